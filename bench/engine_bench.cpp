@@ -1,0 +1,215 @@
+// Benchmarks of the engine (Google Benchmark). Not a test: timing goals live here, not in the test suite.
+//
+//  * q'' per call: the engine (both derivations) vs the hand-written closed form of test/closed_form.h, on 1,024
+//    pre-drawn random states so that nothing is constant-folded. Target: engine within 2x of the closed form.
+//  * CVODE throughput: simulated seconds per wall-clock second, Adams at the default tolerances, 1 kHz output steps.
+//
+// Run: build/devel/lib/lagrangian_sim/lagrangian_sim_bench (or scripts/bench). After the usual output it prints a
+// Markdown table with the ratios, as pasted into the README.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "closed_form.h"
+#include "lagrangian_sim/lagrangian_engine.h"
+#include "lagrangian_sim/simulation.h"
+
+using namespace lagrangian_sim;
+
+namespace
+{
+constexpr int kStates = 1024;
+
+template <int N, int I>
+struct Samples
+{
+  std::vector<Eigen::Matrix<double, N, 1>> q, qd;
+  std::vector<Eigen::Matrix<double, I, 1>> u;
+};
+
+template <int N, int I>
+Samples<N, I> draw(double q_lo, double q_hi)
+{
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> qdist(q_lo, q_hi), vdist(-3.0, 3.0), fdist(-10.0, 10.0);
+  Samples<N, I> s;
+  for (int i = 0; i < kStates; ++i)
+  {
+    Eigen::Matrix<double, N, 1> q, qd;
+    Eigen::Matrix<double, I, 1> u;
+    for (int j = 0; j < N; ++j)
+    {
+      q[j] = qdist(rng);
+      qd[j] = vdist(rng);
+    }
+    for (int k = 0; k < I; ++k)
+      u[k] = fdist(rng);
+    s.q.push_back(q);
+    s.qd.push_back(qd);
+    s.u.push_back(u);
+  }
+  return s;
+}
+
+const auto kCartSamples = draw<2, 1>(0.2, 3.0);
+const auto kSpringSamples = draw<2, 2>(0.2, 3.0);
+const auto kAtwoodSamples = draw<1, 1>(0.2, 1.8);
+
+template <class System, class Samples>
+void engineAcceleration(benchmark::State& state, Derivation derivation, const Samples& s)
+{
+  const LagrangianEngine<System> engine(System(), derivation);
+  int i = 0;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(engine.acceleration(s.q[i], s.qd[i], 0.0, s.u[i]));
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+void closedFormCart(benchmark::State& state)
+{
+  const CartPendulum<> p;
+  int i = 0;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(closed_form::cartPendulum(p, kCartSamples.q[i], kCartSamples.qd[i], kCartSamples.u[i][0]));
+    i = (i + 1) & (kStates - 1);
+  }
+}
+void closedFormSpring(benchmark::State& state)
+{
+  const SpringPendulum<> p;
+  int i = 0;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(closed_form::springPendulum(p, kSpringSamples.q[i], kSpringSamples.qd[i],
+                                                         kSpringSamples.u[i][0], kSpringSamples.u[i][1]));
+    i = (i + 1) & (kStates - 1);
+  }
+}
+void closedFormAtwood(benchmark::State& state)
+{
+  const AtwoodMachine<> p;
+  int i = 0;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(closed_form::atwoodMachine(p, kAtwoodSamples.u[i][0]));
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+// 20 simulated seconds at 1 kHz output with no input, from a large-amplitude state.
+template <class System>
+void cvodeThroughput(benchmark::State& state, State initial)
+{
+  const auto model = std::make_shared<LagrangianEngine<System>>(System());
+  double simulated = 0.0;
+  for (auto _ : state)
+  {
+    Simulation sim(model, IntegratorOptions{}, initial);
+    for (int k = 1; k <= 20000; ++k)
+      sim.advanceTo(k * 1e-3);
+    simulated += sim.time();
+    benchmark::DoNotOptimize(sim.state().position[0]);
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
+State makeState(std::vector<double> q, std::vector<double> qd)
+{
+  return State{ Eigen::Map<Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())),
+                Eigen::Map<Eigen::VectorXd>(qd.data(), static_cast<Eigen::Index>(qd.size())) };
+}
+
+// Collects the times so that the ratios can be printed as one table at the end.
+class TableReporter : public benchmark::ConsoleReporter
+{
+public:
+  void ReportRuns(const std::vector<Run>& runs) override
+  {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs)
+    {
+      if (r.run_type != Run::RT_Iteration || r.error_occurred)
+        continue;
+      ns_[r.benchmark_name()] = r.GetAdjustedRealTime();
+      const auto it = r.counters.find("sim_s_per_wall_s");
+      if (it != r.counters.end())
+        rate_[r.benchmark_name()] = it->second.value;
+    }
+  }
+
+  void printTable() const
+  {
+    std::printf("\n| system | closed form (ns) | engine, particle kinematics (ns) | ratio | engine, Lagrangian Hessian (ns) "
+                "| ratio | CVODE Adams, 1 kHz output (simulated s / wall s) |\n|---|---|---|---|---|---|---|\n");
+    for (const char* system : { "cart_pendulum", "spring_pendulum", "atwood_machine" })
+    {
+      const std::string s(system);
+      const double closed = get(ns_, "closed_form/" + s);
+      const double fast = get(ns_, "engine_particle/" + s);
+      const double hess = get(ns_, "engine_hessian/" + s);
+      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.0f |\n", system, closed, fast, fast / closed, hess,
+                  hess / closed, get(rate_, "cvode_adams/" + s));
+    }
+  }
+
+private:
+  static double get(const std::map<std::string, double>& m, const std::string& key)
+  {
+    const auto it = m.find(key);
+    return it == m.end() ? 0.0 : it->second;
+  }
+  std::map<std::string, double> ns_, rate_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  benchmark::RegisterBenchmark("closed_form/cart_pendulum", closedFormCart);
+  benchmark::RegisterBenchmark("engine_particle/cart_pendulum", [](benchmark::State& s) {
+    engineAcceleration<CartPendulum<>>(s, Derivation::kParticleKinematics, kCartSamples);
+  });
+  benchmark::RegisterBenchmark("engine_hessian/cart_pendulum", [](benchmark::State& s) {
+    engineAcceleration<CartPendulum<>>(s, Derivation::kLagrangianHessian, kCartSamples);
+  });
+  benchmark::RegisterBenchmark("closed_form/spring_pendulum", closedFormSpring);
+  benchmark::RegisterBenchmark("engine_particle/spring_pendulum", [](benchmark::State& s) {
+    engineAcceleration<SpringPendulum<>>(s, Derivation::kParticleKinematics, kSpringSamples);
+  });
+  benchmark::RegisterBenchmark("engine_hessian/spring_pendulum", [](benchmark::State& s) {
+    engineAcceleration<SpringPendulum<>>(s, Derivation::kLagrangianHessian, kSpringSamples);
+  });
+  benchmark::RegisterBenchmark("closed_form/atwood_machine", closedFormAtwood);
+  benchmark::RegisterBenchmark("engine_particle/atwood_machine", [](benchmark::State& s) {
+    engineAcceleration<AtwoodMachine<>>(s, Derivation::kParticleKinematics, kAtwoodSamples);
+  });
+  benchmark::RegisterBenchmark("engine_hessian/atwood_machine", [](benchmark::State& s) {
+    engineAcceleration<AtwoodMachine<>>(s, Derivation::kLagrangianHessian, kAtwoodSamples);
+  });
+  benchmark::RegisterBenchmark("cvode_adams/cart_pendulum", [](benchmark::State& s) {
+    cvodeThroughput<CartPendulum<>>(s, makeState({ 0.0, 2.5 }, { 0.3, 4.0 }));
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cvode_adams/spring_pendulum", [](benchmark::State& s) {
+    cvodeThroughput<SpringPendulum<>>(s, makeState({ 0.8, 0.9 }, { 0.0, 1.0 }));
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cvode_adams/atwood_machine", [](benchmark::State& s) {
+    cvodeThroughput<AtwoodMachine<>>(s, makeState({ 0.5 }, { 0.0 }));
+  })->Unit(benchmark::kMillisecond);
+
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+    return 1;
+  TableReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.printTable();
+  benchmark::Shutdown();
+  return 0;
+}

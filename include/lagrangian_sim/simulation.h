@@ -1,0 +1,61 @@
+// A running system: a Model, an integrator, the current time and state, the held input, and the accumulated input
+// work and action. The Model stays a stateless description; all state lives here.
+#pragma once
+
+#include <memory>
+
+#include "lagrangian_sim/integrator.h"
+#include "lagrangian_sim/model.h"
+
+namespace lagrangian_sim
+{
+class Simulation final : private OdeSystem
+{
+public:
+  /// Throws std::invalid_argument on bad options or a bad initial state (the message names the value).
+  Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial);
+
+  const Model& model() const { return *model_; }
+  const IntegratorOptions& options() const { return options_; }
+  double time() const { return t_; }
+  State state() const;
+  const Input& input() const { return input_; }
+  /// Work done on the system by all applied forces Q since the start or the last reset, J. With no time-dependent
+  /// Lagrangian term, E(t) - E(0) equals this (the work-energy balance).
+  double inputWork() const { return x_[2 * n_]; }
+  /// Integral of L dt since the start or the last reset, J s (Hamilton's action).
+  double action() const { return x_[2 * n_ + 1]; }
+  /// M, h, Q, q'', T, U, L at the current state and input.
+  Dynamics dynamics() const;
+  long rhsEvaluations() const { return integrator_->rhsEvaluations(); }
+
+  /// Holds `input` from the current time on (validated: sizes and finiteness). A changed input restarts the
+  /// integrator at this boundary; an unchanged one costs nothing.
+  void setInput(const Input& input);
+  /// Integrates to t >= time() with the input held. Throws IntegrationError if the solver fails or the state leaves
+  /// the coordinates' domain; the state and time then stay at the last good values and the next call restarts the
+  /// integrator from them.
+  void advanceTo(double t);
+  /// Replaces q and q' (validated); time, work and action go on.
+  void setState(const State& state);
+  /// Back to `state` at t = 0, with work and action zero and the input cleared.
+  void reset(const State& state);
+
+private:
+  int dimension() const override { return 2 * n_ + 2; }
+  void rhs(double t, const double* x, double* xdot) override;
+  void jacobian(double t, const double* x, double* jac) override;
+  void load(const State& state);
+
+  std::shared_ptr<const Model> model_;
+  IntegratorOptions options_;
+  int n_;
+  std::unique_ptr<Integrator> integrator_;
+  double t_ = 0.0;
+  Eigen::VectorXd x_;
+  Eigen::VectorXd scratch_;
+  Input input_;
+  bool restart_ = true;
+};
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,114 @@
+// The vocabulary a system definition is written in: the notes' terms, nothing else.
+//
+// A system is a stateless description, templated on the scalar type P of its physical parameters (double for
+// simulation, a symbol type for printed equations). It provides, in the notes' plane (e_x, e_y) with e_y up:
+//   kName, kDof (generalised coordinates), kParticles (point masses N), kInputs (applied-force inputs),
+//   kEliminatedConstraints (K_H: holonomic constraints removed by the choice of coordinates; M = 2N - K_H - K_S),
+//   coordinates(), particles(), inputs(), parameters()      metadata with names and SI units
+//   masses()                                                m_i of each particle, kg
+//   positions(q)           -> std::array<Vec2<S>, kParticles>     r_i(q), m
+//   potential(q)           -> S                                    U(q), J
+//   appliedForces(q, q', u)-> std::array<Vec2<S>, kParticles>     F_i, N (mapped to Q_j = sum_i F_i . dr_i/dq_j)
+//   validate()             throws std::invalid_argument naming a bad parameter
+//   domainViolation(q)     empty, or why q is outside the coordinates' domain
+// and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so).
+// Everything else (T, L, M(q), the Euler-Lagrange equations, q'') is derived by the engine.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace lagrangian_sim
+{
+/// A vector in the notes' plane: x along e_x, y along e_y (up). In ROS this is world x and world z (REP-103).
+template <class S>
+struct Vec2
+{
+  S x{};
+  S y{};
+};
+
+/// A generalised coordinate: its name in the notes, its SI unit, what it measures.
+struct CoordinateInfo
+{
+  const char* name;
+  const char* unit;
+  const char* description;
+};
+
+/// A point mass of the system.
+struct ParticleInfo
+{
+  const char* name;
+  const char* description;
+};
+
+/// An applied-force input (a component of u in appliedForces(q, q', u)).
+struct InputInfo
+{
+  const char* name;
+  const char* unit;
+  const char* description;
+};
+
+/// What values a physical parameter may take.
+enum class ParameterDomain
+{
+  kPositive,     ///< > 0 and finite (masses, lengths, stiffnesses)
+  kNonNegative,  ///< >= 0 and finite (rest lengths, gravity)
+};
+
+/// A physical parameter: its ROS parameter name, the notes' symbol, SI unit, default, domain and the member it sets.
+template <class System, class P>
+struct ParameterInfo
+{
+  const char* name;
+  const char* symbol;
+  const char* unit;
+  double default_value;
+  ParameterDomain domain;
+  const char* description;
+  P System::*member;
+};
+
+/// Throws std::invalid_argument naming the parameter unless its value is in its domain.
+inline void checkParameter(const char* system, const char* name, const char* symbol, const char* unit, double value,
+                           ParameterDomain domain)
+{
+  const bool ok = std::isfinite(value) && (domain == ParameterDomain::kPositive ? value > 0.0 : value >= 0.0);
+  if (ok)
+    return;
+  std::ostringstream msg;
+  msg << system << ": parameter '" << name << "' (" << symbol << ", " << unit << ") must be "
+      << (domain == ParameterDomain::kPositive ? "positive and finite" : "non-negative and finite") << ", got "
+      << value;
+  throw std::invalid_argument(msg.str());
+}
+
+/// Validates every parameter of a system instantiated with double parameters, from its parameter table.
+template <class System>
+void validateParameters(const System& system)
+{
+  for (const auto& p : System::parameters())
+    checkParameter(System::kName, p.name, p.symbol, p.unit, system.*(p.member), p.domain);
+}
+
+/// Detects an optional extraLagrangian(q, q', t) member, the hook for Lagrangians that are not T - U of particles.
+template <class System, class S, class = void>
+struct HasExtraLagrangian : std::false_type
+{
+};
+template <class System, class S>
+struct HasExtraLagrangian<System, S,
+                          std::void_t<decltype(std::declval<const System&>().extraLagrangian(
+                              std::declval<const std::array<S, System::kDof>&>(),
+                              std::declval<const std::array<S, System::kDof>&>(), std::declval<const S&>()))>>
+  : std::true_type
+{
+};
+
+}  // namespace lagrangian_sim

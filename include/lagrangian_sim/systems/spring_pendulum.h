@@ -1,0 +1,140 @@
+// The spring pendulum (notes, "Spring-Pendulum Example"; conventions of ERRATA.md).
+//
+// A bead of mass m slides on a massless rod pivoted at the origin and is held by a spring of stiffness k and rest
+// length r_0 (the notes take r_0 = 0). Coordinates q = (r, theta): r > 0 is the distance from the pivot, theta the rod
+// angle from the DOWNWARD vertical, positive toward +x. N = 1, K_H = 0, M = 2.
+//
+// The notes derive the motion twice: with the spring in U (U = k (r - r_0)^2 / 2 - m g r cos(theta)), and with the
+// spring as an applied force F = -k (r - r_0) e_r (U_0 = -m g r cos(theta), Q_r = -k (r - r_0); ERRATA 6). Both are
+// kept, selected by spring_model; they must give the same motion.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "lagrangian_sim/system.h"
+
+namespace lagrangian_sim
+{
+enum class SpringModel
+{
+  kPotential,     ///< spring energy in U
+  kAppliedForce,  ///< spring as an applied force, Q_r = -k (r - r_0)
+};
+
+/// "potential" or "applied_force"; throws std::invalid_argument naming the parameter otherwise.
+inline SpringModel parseSpringModel(const std::string& name)
+{
+  if (name == "potential")
+    return SpringModel::kPotential;
+  if (name == "applied_force")
+    return SpringModel::kAppliedForce;
+  throw std::invalid_argument("spring_pendulum: parameter 'spring_model' must be 'potential' or 'applied_force', got '" +
+                              name + "'");
+}
+inline const char* toString(SpringModel model)
+{
+  return model == SpringModel::kPotential ? "potential" : "applied_force";
+}
+
+template <class P = double>
+struct SpringPendulum
+{
+  static constexpr const char* kName = "spring_pendulum";
+  static constexpr int kDof = 2;
+  static constexpr int kParticles = 1;
+  static constexpr int kInputs = 2;
+  static constexpr int kEliminatedConstraints = 0;
+
+  P mass = P(1.0);         ///< m, kg
+  P stiffness = P(20.0);   ///< k, N/m
+  P rest_length = P(0.0);  ///< r_0, m
+  P gravity = P(9.81);     ///< g, m/s^2
+  SpringModel spring_model = SpringModel::kPotential;
+
+  static const std::array<CoordinateInfo, kDof>& coordinates()
+  {
+    static const std::array<CoordinateInfo, kDof> c{ { { "r", "m", "distance of the bead from the pivot (> 0)" },
+                                                       { "theta", "rad", "rod angle from the downward vertical, "
+                                                                         "positive toward +x" } } };
+    return c;
+  }
+  static const std::array<ParticleInfo, kParticles>& particles()
+  {
+    static const std::array<ParticleInfo, kParticles> p{ { { "bead", "the bead, at r e_r" } } };
+    return p;
+  }
+  static const std::array<InputInfo, kInputs>& inputs()
+  {
+    static const std::array<InputInfo, kInputs> u{ { { "F_x", "N", "horizontal force on the bead (+x)" },
+                                                     { "F_y", "N", "vertical force on the bead (up)" } } };
+    return u;
+  }
+  static const std::array<ParameterInfo<SpringPendulum, P>, 4>& parameters()
+  {
+    static const std::array<ParameterInfo<SpringPendulum, P>, 4> t{ {
+        { "mass", "m", "kg", 1.0, ParameterDomain::kPositive, "mass of the bead", &SpringPendulum::mass },
+        { "stiffness", "k", "N/m", 20.0, ParameterDomain::kPositive, "spring stiffness", &SpringPendulum::stiffness },
+        { "rest_length", "r_0", "m", 0.0, ParameterDomain::kNonNegative, "spring rest length (0 in the notes)",
+          &SpringPendulum::rest_length },
+        { "gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
+          &SpringPendulum::gravity },
+    } };
+    return t;
+  }
+
+  std::array<P, kParticles> masses() const { return { mass }; }
+
+  // r = r e_r with e_r = sin(theta) e_x - cos(theta) e_y.
+  template <class S>
+  std::array<Vec2<S>, kParticles> positions(const std::array<S, kDof>& q) const
+  {
+    using std::cos;
+    using std::sin;
+    const S& r = q[0];
+    const S& theta = q[1];
+    return { { { r * sin(theta), -r * cos(theta) } } };
+  }
+
+  // U = k (r - r_0)^2 / 2 - m g r cos(theta), or only the gravity term when the spring is an applied force.
+  template <class S>
+  S potential(const std::array<S, kDof>& q) const
+  {
+    using std::cos;
+    const S& r = q[0];
+    const S gravity_term = -mass * gravity * r * cos(q[1]);
+    if (spring_model == SpringModel::kAppliedForce)
+      return gravity_term;
+    const S stretch = r - rest_length;
+    return 0.5 * stiffness * stretch * stretch + gravity_term;
+  }
+
+  // The input force (F_x, F_y) on the bead, plus -k (r - r_0) e_r when the spring is an applied force.
+  template <class S>
+  std::array<Vec2<S>, kParticles> appliedForces(const std::array<S, kDof>& q, const std::array<S, kDof>& /*qd*/,
+                                                const std::array<S, kInputs>& u) const
+  {
+    if (spring_model == SpringModel::kPotential)
+      return { { { u[0], u[1] } } };
+    using std::cos;
+    using std::sin;
+    const S tension = -stiffness * (q[0] - rest_length);
+    return { { { u[0] + tension * sin(q[1]), u[1] - tension * cos(q[1]) } } };
+  }
+
+  void validate() const { validateParameters(*this); }
+
+  static std::string domainViolation(const std::array<double, kDof>& q)
+  {
+    if (q[0] > 0.0)
+      return {};
+    std::ostringstream msg;
+    msg << "r = " << q[0] << " m: the spring pendulum needs r > 0 (the polar coordinates are singular at the pivot)";
+    return msg.str();
+  }
+};
+
+}  // namespace lagrangian_sim

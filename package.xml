@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>lagrangian_sim</name>
+  <version>0.1.0</version>
+  <description>
+    Simulators of the classic Lagrangian systems of a mechanics course: the inverted pendulum on a cart, the spring
+    pendulum and Atwood's machine. Each system is defined once, in the terms of Lagrangian mechanics (generalised
+    coordinates, point-mass positions, potential, applied forces); its mass matrix, Euler-Lagrange equations and
+    accelerations are derived from that definition by automatic differentiation and integrated with SUNDIALS CVODE.
+  </description>
+  <maintainer email="maintainers@lagrangian-sim.invalid">lagrangian_sim maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>eigen</depend>
+  <depend>sundials</depend>
+
+  <test_depend>gtest</test_depend>
+  <test_depend>catkin_lint</test_depend>
+  <doc_depend>benchmark</doc_depend>
+</package>

@@ -1,0 +1,217 @@
+#include "lagrangian_sim/cvode_integrator.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <sundials/sundials_nvector.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+namespace lagrangian_sim
+{
+CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& system)
+  : options_(options), system_(system), n_(system.dimension())
+{
+  options_.validate();
+  if (options_.type == IntegratorType::kRk4)
+    throw std::invalid_argument("CvodeIntegrator: integrator type must be cvode_adams or cvode_bdf");
+  if (SUNContext_Create(nullptr, &context_) != 0)
+    throw IntegrationError("cvode: SUNContext_Create failed");
+  y_ = N_VNew_Serial(n_, context_);
+  const bool bdf = options_.type == IntegratorType::kCvodeBdf;
+  cvode_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context_);
+  if (!y_ || !cvode_)
+  {
+    release();
+    throw IntegrationError("cvode: out of memory creating the solver");
+  }
+  N_VConst(0.0, y_);
+  try
+  {
+    // Route SUNDIALS' messages into our exceptions instead of stderr: the library never prints.
+    check(CVodeSetErrHandlerFn(cvode_, &CvodeIntegrator::errorCallback, this), "CVodeSetErrHandlerFn");
+    check(CVodeInit(cvode_, &CvodeIntegrator::rhsCallback, 0.0, y_), "CVodeInit");
+    check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
+    check(CVodeSStolerances(cvode_, options_.rel_tol, options_.abs_tol), "CVodeSStolerances");
+    check(CVodeSetMaxNumSteps(cvode_, options_.max_steps), "CVodeSetMaxNumSteps");
+    if (bdf)
+    {
+      // Newton iteration (CVODE's default nonlinear solver) on a dense direct linear solver with the exact Jacobian.
+      matrix_ = SUNDenseMatrix(n_, n_, context_);
+      linear_solver_ = SUNLinSol_Dense(y_, matrix_, context_);
+      if (!matrix_ || !linear_solver_)
+        throw IntegrationError("cvode: out of memory creating the dense linear solver");
+      check(CVodeSetLinearSolver(cvode_, linear_solver_, matrix_), "CVodeSetLinearSolver");
+      check(CVodeSetJacFn(cvode_, &CvodeIntegrator::jacobianCallback), "CVodeSetJacFn");
+    }
+    else
+    {
+      // Adams methods are for non-stiff problems, where fixed-point iteration needs no Jacobian.
+      nonlinear_solver_ = SUNNonlinSol_FixedPoint(y_, 0, context_);
+      if (!nonlinear_solver_)
+        throw IntegrationError("cvode: out of memory creating the fixed-point solver");
+      check(CVodeSetNonlinearSolver(cvode_, nonlinear_solver_), "CVodeSetNonlinearSolver");
+    }
+  }
+  catch (...)
+  {
+    release();
+    throw;
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator()
+{
+  release();
+}
+
+void CvodeIntegrator::release()
+{
+  if (cvode_)
+    CVodeFree(&cvode_);
+  if (linear_solver_)
+    SUNLinSolFree(linear_solver_);
+  if (nonlinear_solver_)
+    SUNNonlinSolFree(nonlinear_solver_);
+  if (matrix_)
+    SUNMatDestroy(matrix_);
+  if (y_)
+    N_VDestroy(y_);
+  if (context_)
+    SUNContext_Free(&context_);
+  cvode_ = nullptr;
+  linear_solver_ = nullptr;
+  nonlinear_solver_ = nullptr;
+  matrix_ = nullptr;
+  y_ = nullptr;
+  context_ = nullptr;
+}
+
+std::string CvodeIntegrator::name() const
+{
+  return toString(options_.type);
+}
+
+long CvodeIntegrator::rhsEvaluations() const
+{
+  long n = 0;
+  CVodeGetNumRhsEvals(cvode_, &n);
+  return n;
+}
+
+void CvodeIntegrator::check(int flag, const char* call) const
+{
+  if (flag >= 0)
+    return;
+  std::ostringstream msg;
+  msg << "cvode: " << call << " failed with " << CVodeGetReturnFlagName(flag);
+  if (!last_error_.empty())
+    msg << ": " << last_error_;
+  throw IntegrationError(msg.str());
+}
+
+void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& x0)
+{
+  if (x0.size() != n_)
+    throw std::invalid_argument("cvode: initial state has " + std::to_string(x0.size()) + " entries, expected " +
+                                std::to_string(n_));
+  for (int i = 0; i < n_; ++i)
+    NV_Ith_S(y_, i) = x0[i];
+  last_error_.clear();
+  check(CVodeReInit(cvode_, t0, y_), "CVodeReInit");
+  t_ = t0;
+}
+
+void CvodeIntegrator::advance(double t_out, Eigen::VectorXd& x)
+{
+  if (t_out < t_)
+    throw IntegrationError("cvode: cannot advance backwards in time");
+  if (t_out > t_)
+  {
+    last_error_.clear();
+    rhs_exception_ = nullptr;
+    realtype t_reached = t_;
+    const int flag = CVode(cvode_, t_out, y_, &t_reached, CV_NORMAL);
+    if (flag < 0)
+    {
+      std::ostringstream msg;
+      msg << "cvode: " << CVodeGetReturnFlagName(flag) << " near t = " << t_reached << " s";
+      if (!last_error_.empty())
+        msg << ": " << last_error_;
+      if (rhs_exception_)
+      {
+        try
+        {
+          std::rethrow_exception(rhs_exception_);
+        }
+        catch (const std::exception& e)
+        {
+          msg << " (right-hand side: " << e.what() << ")";
+        }
+      }
+      throw IntegrationError(msg.str());
+    }
+    t_ = t_out;
+  }
+  x.resize(n_);
+  for (int i = 0; i < n_; ++i)
+    x[i] = NV_Ith_S(y_, i);
+}
+
+int CvodeIntegrator::rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* user_data)
+{
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  // Exceptions must not cross SUNDIALS' C frames: keep the first, tell CVODE whether a smaller step may help.
+  try
+  {
+    self->system_.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    for (int i = 0; i < self->n_; ++i)
+      if (!std::isfinite(NV_Ith_S(ydot, i)))
+        return 1;
+    return 0;
+  }
+  catch (const std::domain_error&)
+  {
+    if (!self->rhs_exception_)
+      self->rhs_exception_ = std::current_exception();
+    return 1;
+  }
+  catch (...)
+  {
+    if (!self->rhs_exception_)
+      self->rhs_exception_ = std::current_exception();
+    return -1;
+  }
+}
+
+int CvodeIntegrator::jacobianCallback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
+                                      N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/)
+{
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  try
+  {
+    // SUNDIALS dense matrices are column-major and contiguous, as jacobian() writes them.
+    self->system_.jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(jac));
+    return 0;
+  }
+  catch (const std::domain_error&)
+  {
+    return 1;
+  }
+  catch (...)
+  {
+    if (!self->rhs_exception_)
+      self->rhs_exception_ = std::current_exception();
+    return -1;
+  }
+}
+
+void CvodeIntegrator::errorCallback(int /*error_code*/, const char* /*module*/, const char* function, char* msg,
+                                    void* user_data)
+{
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  self->last_error_ = std::string(function ? function : "") + ": " + (msg ? msg : "");
+}
+
+}  // namespace lagrangian_sim

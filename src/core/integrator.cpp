@@ -1,0 +1,61 @@
+#include "lagrangian_sim/integrator.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "lagrangian_sim/cvode_integrator.h"
+#include "lagrangian_sim/rk4_integrator.h"
+
+namespace lagrangian_sim
+{
+IntegratorType parseIntegratorType(const std::string& name)
+{
+  if (name == "cvode_adams")
+    return IntegratorType::kCvodeAdams;
+  if (name == "cvode_bdf")
+    return IntegratorType::kCvodeBdf;
+  if (name == "rk4")
+    return IntegratorType::kRk4;
+  throw std::invalid_argument("parameter 'integrator' must be 'cvode_adams', 'cvode_bdf' or 'rk4', got '" + name +
+                              "'");
+}
+
+const char* toString(IntegratorType type)
+{
+  switch (type)
+  {
+    case IntegratorType::kCvodeAdams:
+      return "cvode_adams";
+    case IntegratorType::kCvodeBdf:
+      return "cvode_bdf";
+    case IntegratorType::kRk4:
+      return "rk4";
+  }
+  return "unknown";
+}
+
+void IntegratorOptions::validate() const
+{
+  const auto positive = [](const char* name, double v, const char* unit) {
+    if (std::isfinite(v) && v > 0.0)
+      return;
+    std::ostringstream msg;
+    msg << "parameter '" << name << "' must be positive and finite (" << unit << "), got " << v;
+    throw std::invalid_argument(msg.str());
+  };
+  positive("rel_tol", rel_tol, "dimensionless");
+  positive("abs_tol", abs_tol, "SI units of the state");
+  positive("rk4_step", rk4_step, "s");
+  if (max_steps <= 0)
+    throw std::invalid_argument("parameter 'max_steps' must be positive, got " + std::to_string(max_steps));
+}
+
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorOptions& options, OdeSystem& system)
+{
+  options.validate();
+  if (options.type == IntegratorType::kRk4)
+    return std::make_unique<Rk4Integrator>(options.rk4_step, system);
+  return std::make_unique<CvodeIntegrator>(options, system);
+}
+
+}  // namespace lagrangian_sim

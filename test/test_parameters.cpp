@@ -1,0 +1,141 @@
+// Every bad parameter, state, input and option is refused with std::invalid_argument whose message names it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "lagrangian_sim/lagrangian_engine.h"
+#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/systems/atwood_machine.h"
+#include "lagrangian_sim/systems/cart_pendulum.h"
+#include "lagrangian_sim/systems/spring_pendulum.h"
+#include "test_support.h"
+
+using namespace lagrangian_sim;
+using lagrangian_sim::testing::makeState;
+
+namespace
+{
+const double kNan = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+
+// Throws std::invalid_argument and the message contains every one of `words`.
+template <class F>
+void expectInvalid(F&& f, std::initializer_list<std::string> words)
+{
+  try
+  {
+    f();
+    ADD_FAILURE() << "no exception; expected one mentioning " << *words.begin();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    for (const auto& w : words)
+      EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << "'" << e.what() << "' does not mention " << w;
+  }
+}
+
+// For every parameter of a system: each value outside its domain is refused, naming the parameter and the value.
+template <class System>
+void expectEveryBadParameterRefused()
+{
+  for (const auto& spec : System::parameters())
+  {
+    std::vector<double> bad = { kNan, kInf, -kInf, -1.0 };
+    if (spec.domain == ParameterDomain::kPositive)
+      bad.push_back(0.0);
+    for (double value : bad)
+    {
+      System s;
+      s.*(spec.member) = value;
+      std::ostringstream shown;
+      shown << value;
+      expectInvalid([&] { LagrangianEngine<System> e(s); }, { spec.name, spec.symbol, shown.str() });
+    }
+    System ok;
+    ok.*(spec.member) = spec.domain == ParameterDomain::kPositive ? 1e-3 : 0.0;
+    EXPECT_NO_THROW(LagrangianEngine<System>{ ok }) << spec.name << " at the edge of its domain";
+  }
+}
+
+TEST(Parameters, CartPendulumBadParameters) { expectEveryBadParameterRefused<CartPendulum<>>(); }
+TEST(Parameters, SpringPendulumBadParameters) { expectEveryBadParameterRefused<SpringPendulum<>>(); }
+TEST(Parameters, AtwoodMachineBadParameters) { expectEveryBadParameterRefused<AtwoodMachine<>>(); }
+
+TEST(Parameters, DefaultsMatchTheTable)
+{
+  const CartPendulum<> c;
+  for (const auto& spec : CartPendulum<>::parameters())
+    EXPECT_EQ(c.*(spec.member), spec.default_value) << spec.name;
+  const SpringPendulum<> s;
+  for (const auto& spec : SpringPendulum<>::parameters())
+    EXPECT_EQ(s.*(spec.member), spec.default_value) << spec.name;
+  const AtwoodMachine<> a;
+  for (const auto& spec : AtwoodMachine<>::parameters())
+    EXPECT_EQ(a.*(spec.member), spec.default_value) << spec.name;
+}
+
+TEST(Parameters, SpringModelNames)
+{
+  EXPECT_EQ(parseSpringModel("potential"), SpringModel::kPotential);
+  EXPECT_EQ(parseSpringModel("applied_force"), SpringModel::kAppliedForce);
+  expectInvalid([] { parseSpringModel("hooke"); }, { "spring_model", "hooke" });
+}
+
+TEST(Parameters, BadStatesAreRefused)
+{
+  const auto spring = std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>());
+  expectInvalid([&] { spring->checkState(makeState({ 0.0, 0.1 }, { 0, 0 })); }, { "r = 0", "r > 0" });
+  expectInvalid([&] { spring->checkState(makeState({ -0.5, 0.1 }, { 0, 0 })); }, { "r = -0.5" });
+  expectInvalid([&] { spring->checkState(makeState({ 1.0 }, { 0, 0 })); }, { "position", "1 entries", "expected 2" });
+  expectInvalid([&] { spring->checkState(makeState({ 1.0, 0.0 }, { 0 })); }, { "velocity", "expected 2" });
+  expectInvalid([&] { spring->checkState(makeState({ 1.0, kNan }, { 0, 0 })); }, { "position", "theta", "nan" });
+  expectInvalid([&] { spring->checkState(makeState({ 1.0, 0.0 }, { kInf, 0 })); }, { "velocity", "'r'", "inf" });
+  expectInvalid([&] { Simulation(spring, IntegratorOptions{}, makeState({ -1.0, 0.0 }, { 0, 0 })); }, { "r = -1" });
+
+  Simulation sim(spring, IntegratorOptions{}, makeState({ 1.0, 0.2 }, { 0.0, 0.0 }));
+  sim.advanceTo(0.5);
+  const State before = sim.state();
+  expectInvalid([&] { sim.setState(makeState({ -1.0, 0.0 }, { 0, 0 })); }, { "r = -1" });
+  expectInvalid([&] { sim.reset(makeState({ 1.0, 0.0, 3.0 }, { 0, 0 })); }, { "position", "3 entries" });
+  EXPECT_EQ(sim.state().position, before.position) << "a refused state leaves the state untouched";
+  EXPECT_EQ(sim.time(), 0.5);
+}
+
+TEST(Parameters, BadInputsAreRefusedAndTheOldInputStays)
+{
+  const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>());
+  Simulation sim(cart, IntegratorOptions{}, makeState({ 0.0, 3.0 }, { 0.0, 0.0 }));
+  sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(2.0), Eigen::VectorXd() });
+  expectInvalid([&] { sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(kNan), Eigen::VectorXd() }); },
+                { "applied force input", "'F'", "nan" });
+  expectInvalid([&] { sim.setInput(Input{ Eigen::Vector2d(1, 2), Eigen::VectorXd() }); },
+                { "applied force input", "2 entries", "expected 1" });
+  expectInvalid([&] { sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector3d(1, 2, 3) }); },
+                { "generalized force", "3 entries", "expected 2" });
+  expectInvalid([&] { sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector2d(0, kInf) }); },
+                { "generalized force", "Q_theta", "inf" });
+  EXPECT_EQ(sim.input().applied[0], 2.0);
+}
+
+TEST(Parameters, BadIntegratorOptionsAreRefused)
+{
+  expectInvalid([] { parseIntegratorType("euler"); }, { "integrator", "euler", "cvode_adams" });
+  const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>());
+  const State s = makeState({ 0.0, 3.0 }, { 0.0, 0.0 });
+  IntegratorOptions o;
+  o.rel_tol = -1.0;
+  expectInvalid([&] { Simulation(cart, o, s); }, { "rel_tol", "-1" });
+  o = IntegratorOptions{};
+  o.abs_tol = kNan;
+  expectInvalid([&] { Simulation(cart, o, s); }, { "abs_tol" });
+  o = IntegratorOptions{};
+  o.type = IntegratorType::kRk4;
+  o.rk4_step = 0.0;
+  expectInvalid([&] { Simulation(cart, o, s); }, { "rk4_step" });
+  expectInvalid([&] { Simulation sim(cart, IntegratorOptions{}, s); sim.advanceTo(-1.0); }, { "before the current" });
+}
+
+}  // namespace
