@@ -10,16 +10,18 @@ endif()
 
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
+
 # SUNDIALS 6 (Debian's libsundials-dev): CVODE on serial vectors, dense matrices and solvers, fixed-point iteration.
-# Found by path so that catkin can export plain include directories and libraries to downstream packages.
+# Found by path so that catkin can export plain libraries to downstream packages. Its headers are used only inside
+# the core library's sources, never in installed headers.
 find_path(SUNDIALS_INCLUDE_DIRS cvode/cvode.h)
 file(STRINGS "${SUNDIALS_INCLUDE_DIRS}/sundials/sundials_config.h" _sundials_major
   REGEX "#define SUNDIALS_VERSION_MAJOR")
 if(NOT _sundials_major MATCHES "SUNDIALS_VERSION_MAJOR 6")
-  message(FATAL_ERROR "lagrangian_sim needs SUNDIALS 6.x (Debian bookworm's libsundials-dev), found: ${_sundials_major}")
+  message(FATAL_ERROR "${PROJECT_NAME} needs SUNDIALS 6.x (Debian bookworm's libsundials-dev), found: ${_sundials_major}")
 endif()
 set(SUNDIALS_LIBRARIES)
-foreach(lib sundials_cvode sundials_nvecserial sundials_sunmatrixdense sundials_sunlinsoldense
+foreach(lib sundials_cvode sundials_nvecserial sundials_sunlinsoldense sundials_sunmatrixdense
     sundials_sunnonlinsolfixedpoint)
   find_library(${lib}_LIBRARY ${lib} REQUIRED)
   list(APPEND SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
@@ -27,63 +29,65 @@ endforeach()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES lagrangian_sim_core
+  LIBRARIES ${PROJECT_NAME}_core
   DEPENDS EIGEN3 SUNDIALS
 )
 
-# Warnings are errors in our own targets only (not in ROS, Eigen or SUNDIALS headers, which are -isystem).
+# Warnings are errors in our own targets only (ROS, Eigen and SUNDIALS headers come in as system headers).
 # -fno-math-errno lets the compiler merge sin/cos of one angle into one sincos call; nothing here reads errno.
 set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -Werror -fno-math-errno)
 
+include_directories(include)
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS})
+
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
-add_library(lagrangian_sim_core
-  src/core/model.cpp
-  src/core/integrator.cpp
+add_library(${PROJECT_NAME}_core
   src/core/cvode_integrator.cpp
+  src/core/integrator.cpp
+  src/core/model.cpp
   src/core/rk4_integrator.cpp
   src/core/simulation.cpp
 )
-target_include_directories(lagrangian_sim_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CATKIN_GLOBAL_INCLUDE_DESTINATION}>)
-target_include_directories(lagrangian_sim_core SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIRS})
-target_link_libraries(lagrangian_sim_core PUBLIC Eigen3::Eigen ${SUNDIALS_LIBRARIES})
-target_compile_options(lagrangian_sim_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+# ---- benchmarks (Google Benchmark; built, never run as tests) --------------------------------------------------
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(${PROJECT_NAME}_bench bench/engine_bench.cpp)
+  target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core benchmark::benchmark)
+  target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
+  target_compile_options(${PROJECT_NAME}_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+  install(TARGETS ${PROJECT_NAME}_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  message(STATUS "Google Benchmark (libbenchmark-dev) not found: the bench target is not built")
+endif()
 
 # ---- install ---------------------------------------------------------------------------------------------------
-install(TARGETS lagrangian_sim_core
+install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# scripts/ holds the developer commands (setup, build, test, run, ...) of a source checkout: not installed.
+#catkin_lint: ignore uninstalled_script
 
 # ---- tests (gtest, no ROS master) --------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   set(LAGRANGIAN_SIM_GTESTS
+    test_conservation
     test_dual
     test_engine_closed_form
     test_exact_solutions
-    test_conservation
     test_formulations
-    test_parameters
     test_integrators
+    test_parameters
   )
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
     catkin_add_gtest(${name} test/${name}.cpp)
-    target_link_libraries(${name} lagrangian_sim_core ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(${name} ${PROJECT_NAME}_core ${GTEST_MAIN_LIBRARIES})
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()
-endif()
-
-# ---- benchmarks (Google Benchmark; built, never run as tests) --------------------------------------------------
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(lagrangian_sim_bench bench/engine_bench.cpp)
-  target_link_libraries(lagrangian_sim_bench lagrangian_sim_core benchmark::benchmark)
-  target_include_directories(lagrangian_sim_bench PRIVATE test)
-  target_compile_options(lagrangian_sim_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
-else()
-  message(STATUS "Google Benchmark (libbenchmark-dev) not found: the bench target is not built")
 endif()

@@ -13,6 +13,16 @@
 #include <cmath>
 #include <type_traits>
 
+// Dual arithmetic is a handful of flops per operation: forcing it inline lets the compiler see through nested layers
+// (and, with -fno-math-errno, share one sincos between every use of the same angle in an evaluation).
+#if defined(__GNUC__)
+#define LAGRANGIAN_SIM_INLINE inline __attribute__((always_inline))
+#define LAGRANGIAN_SIM_FLATTEN __attribute__((flatten))
+#else
+#define LAGRANGIAN_SIM_INLINE inline
+#define LAGRANGIAN_SIM_FLATTEN
+#endif
+
 namespace lagrangian_sim
 {
 template <class T, int N>
@@ -54,8 +64,8 @@ struct Dual
       d[k] -= b.d[k];
     return *this;
   }
-  Dual& operator*=(const Dual& b) { return *this = *this * b; }
-  Dual& operator/=(const Dual& b) { return *this = *this / b; }
+  LAGRANGIAN_SIM_INLINE Dual& operator*=(const Dual& b) { return *this = *this * b; }
+  LAGRANGIAN_SIM_INLINE Dual& operator/=(const Dual& b) { return *this = *this / b; }
 };
 
 template <class T>
@@ -77,7 +87,7 @@ double value(const Dual<T, N>& x)
 
 // ---- arithmetic -------------------------------------------------------------------------------------------------
 template <class T, int N>
-Dual<T, N> operator-(const Dual<T, N>& a)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator-(const Dual<T, N>& a)
 {
   Dual<T, N> r;
   r.v = -a.v;
@@ -86,19 +96,19 @@ Dual<T, N> operator-(const Dual<T, N>& a)
   return r;
 }
 template <class T, int N>
-Dual<T, N> operator+(const Dual<T, N>& a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator+(const Dual<T, N>& a, const Dual<T, N>& b)
 {
   Dual<T, N> r(a);
   return r += b;
 }
 template <class T, int N>
-Dual<T, N> operator-(const Dual<T, N>& a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator-(const Dual<T, N>& a, const Dual<T, N>& b)
 {
   Dual<T, N> r(a);
   return r -= b;
 }
 template <class T, int N>
-Dual<T, N> operator*(const Dual<T, N>& a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator*(const Dual<T, N>& a, const Dual<T, N>& b)
 {
   Dual<T, N> r;
   r.v = a.v * b.v;
@@ -107,7 +117,7 @@ Dual<T, N> operator*(const Dual<T, N>& a, const Dual<T, N>& b)
   return r;
 }
 template <class T, int N>
-Dual<T, N> operator/(const Dual<T, N>& a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator/(const Dual<T, N>& a, const Dual<T, N>& b)
 {
   Dual<T, N> r;
   const T inv = T(1.0) / b.v;
@@ -119,31 +129,31 @@ Dual<T, N> operator/(const Dual<T, N>& a, const Dual<T, N>& b)
 
 // Mixed with a plain double: cheaper than promoting the double to a Dual.
 template <class T, int N>
-Dual<T, N> operator+(const Dual<T, N>& a, double b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator+(const Dual<T, N>& a, double b)
 {
   Dual<T, N> r(a);
   r.v += b;
   return r;
 }
 template <class T, int N>
-Dual<T, N> operator+(double a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator+(double a, const Dual<T, N>& b)
 {
   return b + a;
 }
 template <class T, int N>
-Dual<T, N> operator-(const Dual<T, N>& a, double b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator-(const Dual<T, N>& a, double b)
 {
   Dual<T, N> r(a);
   r.v -= b;
   return r;
 }
 template <class T, int N>
-Dual<T, N> operator-(double a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator-(double a, const Dual<T, N>& b)
 {
   return -b + a;
 }
 template <class T, int N>
-Dual<T, N> operator*(const Dual<T, N>& a, double b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator*(const Dual<T, N>& a, double b)
 {
   Dual<T, N> r;
   r.v = a.v * b;
@@ -152,17 +162,17 @@ Dual<T, N> operator*(const Dual<T, N>& a, double b)
   return r;
 }
 template <class T, int N>
-Dual<T, N> operator*(double a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator*(double a, const Dual<T, N>& b)
 {
   return b * a;
 }
 template <class T, int N>
-Dual<T, N> operator/(const Dual<T, N>& a, double b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator/(const Dual<T, N>& a, double b)
 {
   return a * (1.0 / b);
 }
 template <class T, int N>
-Dual<T, N> operator/(double a, const Dual<T, N>& b)
+LAGRANGIAN_SIM_INLINE Dual<T, N> operator/(double a, const Dual<T, N>& b)
 {
   return Dual<T, N>(a) / b;
 }
@@ -171,7 +181,7 @@ Dual<T, N> operator/(double a, const Dual<T, N>& b)
 namespace detail
 {
 template <class T, int N>
-Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df)
+LAGRANGIAN_SIM_INLINE Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df)
 {
   Dual<T, N> r;
   r.v = f;
@@ -181,55 +191,75 @@ Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df)
 }
 }  // namespace detail
 
-template <class T, int N>
-Dual<T, N> sin(const Dual<T, N>& a)
+// sin and cos of a dual need both sin(v) and cos(v); computing them together keeps a nested dual at one libm sincos
+// per angle instead of doubling the calls at every layer.
+LAGRANGIAN_SIM_INLINE void sincos(double x, double& s, double& c)
 {
-  using std::cos;
-  using std::sin;
-  return detail::chain(a, T(sin(a.v)), T(cos(a.v)));
+  s = std::sin(x);  // adjacent calls on one argument become one sincos (with -fno-math-errno)
+  c = std::cos(x);
 }
 template <class T, int N>
-Dual<T, N> cos(const Dual<T, N>& a)
+LAGRANGIAN_SIM_INLINE void sincos(const Dual<T, N>& a, Dual<T, N>& s, Dual<T, N>& c)
 {
-  using std::cos;
-  using std::sin;
-  return detail::chain(a, T(cos(a.v)), T(-sin(a.v)));
+  T s0, c0;
+  sincos(a.v, s0, c0);
+  s.v = s0;
+  c.v = c0;
+  for (int k = 0; k < N; ++k)
+  {
+    s.d[k] = c0 * a.d[k];
+    c.d[k] = -(s0 * a.d[k]);
+  }
 }
 template <class T, int N>
-Dual<T, N> tan(const Dual<T, N>& a)
+LAGRANGIAN_SIM_INLINE Dual<T, N> sin(const Dual<T, N>& a)
+{
+  Dual<T, N> s, c;
+  sincos(a, s, c);
+  return s;
+}
+template <class T, int N>
+LAGRANGIAN_SIM_INLINE Dual<T, N> cos(const Dual<T, N>& a)
+{
+  Dual<T, N> s, c;
+  sincos(a, s, c);
+  return c;
+}
+template <class T, int N>
+LAGRANGIAN_SIM_INLINE Dual<T, N> tan(const Dual<T, N>& a)
 {
   using std::tan;
   const T t = tan(a.v);
   return detail::chain(a, t, T(1.0 + t * t));
 }
 template <class T, int N>
-Dual<T, N> exp(const Dual<T, N>& a)
+LAGRANGIAN_SIM_INLINE Dual<T, N> exp(const Dual<T, N>& a)
 {
   using std::exp;
   const T e = exp(a.v);
   return detail::chain(a, e, e);
 }
 template <class T, int N>
-Dual<T, N> log(const Dual<T, N>& a)
+LAGRANGIAN_SIM_INLINE Dual<T, N> log(const Dual<T, N>& a)
 {
   using std::log;
   return detail::chain(a, T(log(a.v)), T(1.0 / a.v));
 }
 template <class T, int N>
-Dual<T, N> sqrt(const Dual<T, N>& a)
+LAGRANGIAN_SIM_INLINE Dual<T, N> sqrt(const Dual<T, N>& a)
 {
   using std::sqrt;
   const T s = sqrt(a.v);
   return detail::chain(a, s, T(0.5 / s));
 }
 template <class T, int N>
-Dual<T, N> pow(const Dual<T, N>& a, double p)
+LAGRANGIAN_SIM_INLINE Dual<T, N> pow(const Dual<T, N>& a, double p)
 {
   using std::pow;
   return detail::chain(a, T(pow(a.v, p)), T(p * pow(a.v, p - 1.0)));
 }
 template <class T, int N>
-Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x)
+LAGRANGIAN_SIM_INLINE Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x)
 {
   using std::atan2;
   Dual<T, N> r;

@@ -120,8 +120,10 @@ public:
 
   // ---- the equations of motion -----------------------------------------------------------------------------------
   /// M, h, Q, q'', T, U, L at (q, q', t) with inputs u and direct generalised forces q_direct.
+  /// Flattened: the system's positions, potential and forces are inlined into one body, so that the compiler shares
+  /// the work they have in common (one sincos per angle) and keeps the dual numbers in registers.
   template <class B>
-  Terms<B> evaluate(const Vec<B, N>& q, const Vec<B, N>& qd, const B& t, const Vec<B, kI>& u,
+  LAGRANGIAN_SIM_FLATTEN Terms<B> evaluate(const Vec<B, N>& q, const Vec<B, N>& qd, const B& t, const Vec<B, kI>& u,
                     const Vec<B, N>& q_direct) const
   {
     Terms<B> out;

@@ -1,4 +1,4 @@
-#include "lagrangian_sim/cvode_integrator.h"
+#include "cvode_integrator.h"
 
 #include <cmath>
 #include <sstream>

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "lagrangian_sim/cvode_integrator.h"
+#include "cvode_integrator.h"
 #include "lagrangian_sim/rk4_integrator.h"
 
 namespace lagrangian_sim

@@ -1,4 +1,6 @@
 // SUNDIALS CVODE (6.x) behind the Integrator interface, as an RAII owner of every SUNDIALS object it creates.
+// Private to the core library (users get it through makeIntegrator), so that SUNDIALS headers stay out of the
+// installed interface.
 #pragma once
 
 #include <exception>
