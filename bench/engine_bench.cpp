@@ -106,9 +106,9 @@ void closedFormAtwood(benchmark::State& state)
 
 // 20 simulated seconds at 1 kHz output with no input, from a large-amplitude state.
 template <class System>
-void cvodeThroughput(benchmark::State& state, State initial)
+void cvodeThroughput(benchmark::State& state, State initial, System system = System())
 {
-  const auto model = std::make_shared<LagrangianEngine<System>>(System());
+  const auto model = std::make_shared<LagrangianEngine<System>>(system);
   double simulated = 0.0;
   for (auto _ : state)
   {
@@ -201,7 +201,9 @@ int main(int argc, char** argv)
     cvodeThroughput<SpringPendulum<>>(s, makeState({ 0.8, 0.9 }, { 0.0, 1.0 }));
   })->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("cvode_adams/atwood_machine", [](benchmark::State& s) {
-    cvodeThroughput<AtwoodMachine<>>(s, makeState({ 0.5 }, { 0.0 }));
+    AtwoodMachine<> long_rope;
+    long_rope.rope_length = 1e4;  // mass 1 falls about 180 m in the 20 s
+    cvodeThroughput<AtwoodMachine<>>(s, makeState({ 0.5 }, { 0.0 }), long_rope);
   })->Unit(benchmark::kMillisecond);
 
   benchmark::Initialize(&argc, argv);

@@ -50,7 +50,7 @@ TEST(Conservation, EnergySpringPendulum)
 TEST(Conservation, EnergyAtwoodMachine)
 {
   AtwoodMachine<> p;
-  p.rope_length = 2000.0;  // mass 1 falls about 22 m in 100 s with the default masses
+  p.rope_length = 1e4;  // mass 1 falls about 4.5 km in 100 s with the default masses (a = 0.89 m/s^2)
   expectEnergyConserved(std::make_shared<LagrangianEngine<AtwoodMachine<>>>(p), makeState({ 1.0 }, { 0.0 }));
 }
 
@@ -126,7 +126,7 @@ TEST(Conservation, WorkEnergyBalanceAtwoodMachine)
 {
   AtwoodMachine<> p;
   p.rope_length = 100.0;
-  expectWorkEnergyBalance(p, makeState({ 1.0 }, { 0.0 }),
+  expectWorkEnergyBalance(p, makeState({ 50.0 }, { 0.0 }),
                           { applied({ -5.0 }), applied({ 3.0 }), applied({ 0.0 }, { -1.0 }) }, 2.0);
 }
 

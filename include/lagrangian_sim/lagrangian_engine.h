@@ -80,8 +80,12 @@ public:
     description_.particles.assign(System::particles().begin(), System::particles().end());
     description_.inputs.assign(System::inputs().begin(), System::inputs().end());
     description_.eliminated_constraints = System::kEliminatedConstraints;
+    description_.frames.assign(System::frames().begin(), System::frames().end());
     for (const auto& p : System::parameters())
       description_.parameters.push_back({ p.name, p.symbol, p.unit, system_.*(p.member) });
+    if constexpr (HasOptions<System>::value)
+      for (const auto& o : System::options())
+        description_.options.push_back({ o.name, o.get(system_) });
   }
 
   const System& system() const { return system_; }
@@ -285,7 +289,7 @@ public:
     Vec<double, N> a;
     for (int j = 0; j < N; ++j)
       a[j] = q[j];
-    return System::domainViolation(a);
+    return system_.domainViolation(a);
   }
 
   void checkState(const State& state) const override
@@ -297,7 +301,7 @@ public:
       checkFinite("position", j, state.position[j]);
       checkFinite("velocity", j, state.velocity[j]);
     }
-    const std::string why = System::domainViolation(toArray(Vector(state.position)));
+    const std::string why = system_.domainViolation(toArray(Vector(state.position)));
     if (!why.empty())
       throw std::invalid_argument(std::string(System::kName) + ": position outside the domain: " + why);
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -52,7 +53,9 @@ struct SystemDescription
   std::vector<CoordinateInfo> coordinates;
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
+  std::vector<FrameInfo> frames;
   std::vector<NamedValue> parameters;
+  std::vector<std::pair<std::string, std::string>> options;  ///< non-numeric settings, name and value
   int eliminated_constraints = 0;  ///< K_H of the notes' count M = 2N - K_H - K_S
 
   int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }

@@ -9,9 +9,11 @@
 //   positions(q)           -> std::array<Vec2<S>, kParticles>     r_i(q), m
 //   potential(q)           -> S                                    U(q), J
 //   appliedForces(q, q', u)-> std::array<Vec2<S>, kParticles>     F_i, N (mapped to Q_j = sum_i F_i . dr_i/dq_j)
+//   frames()               tf frames: particles and fixed points, with their parents
 //   validate()             throws std::invalid_argument naming a bad parameter
 //   domainViolation(q)     empty, or why q is outside the coordinates' domain
-// and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so).
+// and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so), and
+// options(), a table of non-numeric settings.
 // Everything else (T, L, M(q), the Euler-Lagrange equations, q'') is derived by the engine.
 #pragma once
 
@@ -53,6 +55,37 @@ struct InputInfo
   const char* name;
   const char* unit;
   const char* description;
+};
+
+/// A coordinate frame of the system for visualisation and tf: a particle's position, or a fixed point. Frames are
+/// translated, never rotated: their axes stay parallel to the world's.
+struct FrameInfo
+{
+  const char* name;
+  const char* parent;  ///< nullptr: the root frame (the node's frame_id)
+  int particle;        ///< index of the particle at the frame's origin, or -1 for a frame fixed at the root's origin
+};
+
+/// A non-numeric setting with a fixed set of values (the spring pendulum's spring_model, say).
+template <class System>
+struct OptionInfo
+{
+  const char* name;
+  const char* default_value;
+  const char* allowed;  ///< the allowed values, for messages and docs
+  const char* description;
+  void (*set)(System&, const std::string&);  ///< throws std::invalid_argument naming the option on a bad value
+  const char* (*get)(const System&);
+};
+
+/// Detects an optional static options() table.
+template <class System, class = void>
+struct HasOptions : std::false_type
+{
+};
+template <class System>
+struct HasOptions<System, std::void_t<decltype(System::options())>> : std::true_type
+{
 };
 
 /// What values a physical parameter may take.

@@ -62,6 +62,13 @@ struct AtwoodMachine
     return t;
   }
 
+  static const std::array<FrameInfo, 3>& frames()
+  {
+    static const std::array<FrameInfo, 3> f{ { { "pulley", nullptr, -1 }, { "mass1", "pulley", 0 },
+                                               { "mass2", "pulley", 1 } } };
+    return f;
+  }
+
   std::array<P, kParticles> masses() const { return { mass1, mass2 }; }
 
   // r_1 = z e_z, r_2 = (l - z) e_z with e_z = -e_y (down).
@@ -89,7 +96,18 @@ struct AtwoodMachine
   }
 
   void validate() const { validateParameters(*this); }
-  static std::string domainViolation(const std::array<double, kDof>& /*q*/) { return {}; }
+
+  // Both masses hang below the pulley: 0 <= z <= l. At either end one mass has reached the wheel and the ideal
+  // model stops describing the machine.
+  std::string domainViolation(const std::array<double, kDof>& q) const
+  {
+    if (q[0] >= 0.0 && q[0] <= rope_length)
+      return {};
+    std::ostringstream msg;
+    msg << "z = " << q[0] << " m: Atwood's machine needs 0 <= z <= l = " << rope_length
+        << " m (a mass has reached the pulley)";
+    return msg.str();
+  }
 };
 
 }  // namespace lagrangian_sim

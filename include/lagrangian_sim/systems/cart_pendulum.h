@@ -57,6 +57,12 @@ struct CartPendulum
     return t;
   }
 
+  static const std::array<FrameInfo, 2>& frames()
+  {
+    static const std::array<FrameInfo, 2> f{ { { "cart", nullptr, 0 }, { "bob", "cart", 1 } } };
+    return f;
+  }
+
   std::array<P, kParticles> masses() const { return { cart_mass, bob_mass }; }
 
   // r_Q = x e_x;  r_P = (x + l sin(theta)) e_x + l cos(theta) e_y  (ERRATA 1).

@@ -86,6 +86,22 @@ struct SpringPendulum
     return t;
   }
 
+  static const std::array<FrameInfo, 1>& frames()
+  {
+    static const std::array<FrameInfo, 1> f{ { { "bead", nullptr, 0 } } };
+    return f;
+  }
+  static const std::array<OptionInfo<SpringPendulum>, 1>& options()
+  {
+    static const std::array<OptionInfo<SpringPendulum>, 1> o{ {
+        { "spring_model", "potential", "'potential' or 'applied_force'",
+          "the spring in U, or as the applied force Q_r = -k (r - r_0) (the notes' two formulations)",
+          [](SpringPendulum& s, const std::string& v) { s.spring_model = parseSpringModel(v); },
+          [](const SpringPendulum& s) { return toString(s.spring_model); } },
+    } };
+    return o;
+  }
+
   std::array<P, kParticles> masses() const { return { mass }; }
 
   // r = r e_r with e_r = sin(theta) e_x - cos(theta) e_y.
