@@ -8,7 +8,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+# rosrun skips every executable under <package>/build/, taking it for an in-source build, so the devel space of a
+# standalone build in ./build would be invisible to it. That build keeps its devel space in ./devel instead, with
+# build/devel linked to it, so that `source build/devel/setup.bash` stays the command to use.
+if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${PROJECT_SOURCE_DIR}/build")
+  set(CATKIN_DEVEL_PREFIX "${PROJECT_SOURCE_DIR}/devel")
+  file(MAKE_DIRECTORY "${CATKIN_DEVEL_PREFIX}")
+  if(NOT EXISTS "${CMAKE_BINARY_DIR}/devel")
+    file(CREATE_LINK "${CATKIN_DEVEL_PREFIX}" "${CMAKE_BINARY_DIR}/devel" SYMBOLIC)
+  endif()
+endif()
+
+set(LAGRANGIAN_SIM_ROS_DEPS geometry_msgs rosgraph_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros)
+find_package(catkin REQUIRED COMPONENTS ${LAGRANGIAN_SIM_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 
 # SUNDIALS 6 (Debian's libsundials-dev): CVODE on serial vectors, dense matrices and solvers, fixed-point iteration.
@@ -27,9 +39,14 @@ foreach(lib sundials_cvode sundials_nvecserial sundials_sunlinsoldense sundials_
   list(APPEND SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
 endforeach()
 
+add_message_files(FILES Energy.msg)
+add_service_files(FILES GetEnergy.srv GetEquations.srv SetState.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS ${LAGRANGIAN_SIM_ROS_DEPS} message_runtime
   DEPENDS EIGEN3 SUNDIALS
 )
 
@@ -38,7 +55,7 @@ catkin_package(
 set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -Werror -fno-math-errno)
 
 include_directories(include)
-include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
@@ -50,6 +67,24 @@ add_library(${PROJECT_NAME}_core
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+# ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
+add_library(${PROJECT_NAME}_ros
+  src/ros/parameter_reader.cpp
+  src/ros/simulator_node.cpp
+)
+add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+# ---- one thin node per system ------------------------------------------------------------------------------------
+set(LAGRANGIAN_SIM_SYSTEMS atwood_machine cart_pendulum spring_pendulum)
+foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
+  add_executable(${system}_node src/nodes/${system}_node.cpp)
+  add_dependencies(${system}_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(${system}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_compile_options(${system}_node PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+endforeach()
 
 # ---- benchmarks (Google Benchmark; built, never run as tests) --------------------------------------------------
 find_package(benchmark QUIET)
@@ -64,12 +99,16 @@ else()
 endif()
 
 # ---- install ---------------------------------------------------------------------------------------------------
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
+  install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # scripts/ holds the developer commands (setup, build, test, run, ...) of a source checkout: not installed.
 #catkin_lint: ignore uninstalled_script
 

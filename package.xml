@@ -16,8 +16,21 @@
 
   <depend>eigen</depend>
   <depend>sundials</depend>
+  <depend>geometry_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2_ros</depend>
+  <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
 
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>catkin_lint</test_depend>
   <doc_depend>benchmark</doc_depend>
 </package>

@@ -81,6 +81,8 @@ public:
     description_.inputs.assign(System::inputs().begin(), System::inputs().end());
     description_.eliminated_constraints = System::kEliminatedConstraints;
     description_.frames.assign(System::frames().begin(), System::frames().end());
+    description_.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
+    description_.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
     for (const auto& p : System::parameters())
       description_.parameters.push_back({ p.name, p.symbol, p.unit, system_.*(p.member) });
     if constexpr (HasOptions<System>::value)

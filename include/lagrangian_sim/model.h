@@ -54,6 +54,8 @@ struct SystemDescription
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
   std::vector<FrameInfo> frames;
+  std::vector<double> default_position;  ///< initial q when no ~initial_position is given
+  std::vector<double> default_velocity;  ///< initial q' when no ~initial_velocity is given
   std::vector<NamedValue> parameters;
   std::vector<std::pair<std::string, std::string>> options;  ///< non-numeric settings, name and value
   int eliminated_constraints = 0;  ///< K_H of the notes' count M = 2N - K_H - K_S

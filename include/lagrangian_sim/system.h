@@ -10,6 +10,7 @@
 //   potential(q)           -> S                                    U(q), J
 //   appliedForces(q, q', u)-> std::array<Vec2<S>, kParticles>     F_i, N (mapped to Q_j = sum_i F_i . dr_i/dq_j)
 //   frames()               tf frames: particles and fixed points, with their parents
+//   kDefaultPosition, kDefaultVelocity                        an initial state to start from, SI units
 //   validate()             throws std::invalid_argument naming a bad parameter
 //   domainViolation(q)     empty, or why q is outside the coordinates' domain
 // and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so), and

@@ -25,6 +25,10 @@ struct AtwoodMachine
   static constexpr int kInputs = 1;
   static constexpr int kEliminatedConstraints = 3;
 
+  /// Mass 1 starts 0.5 m below the pulley, at rest.
+  static constexpr std::array<double, kDof> kDefaultPosition{ { 0.5 } };
+  static constexpr std::array<double, kDof> kDefaultVelocity{ { 0.0 } };
+
   P mass1 = P(1.2);          ///< m_1, kg
   P mass2 = P(1.0);          ///< m_2, kg
   P rope_length = P(2.0);    ///< l, m

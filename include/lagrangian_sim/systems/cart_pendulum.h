@@ -22,6 +22,10 @@ struct CartPendulum
   static constexpr int kInputs = 1;
   static constexpr int kEliminatedConstraints = 2;
 
+  /// Released at rest 0.1 rad from the inverted position: it falls, then swings through the hanging position.
+  static constexpr std::array<double, kDof> kDefaultPosition{ { 0.0, 0.1 } };
+  static constexpr std::array<double, kDof> kDefaultVelocity{ { 0.0, 0.0 } };
+
   P cart_mass = P(1.0);  ///< m_Q, kg
   P bob_mass = P(0.1);   ///< m_p, kg
   P length = P(0.5);     ///< l, m

@@ -49,6 +49,10 @@ struct SpringPendulum
   static constexpr int kInputs = 2;
   static constexpr int kEliminatedConstraints = 0;
 
+  /// Stretched and swung out: radial and angular oscillations together.
+  static constexpr std::array<double, kDof> kDefaultPosition{ { 1.0, 0.5 } };
+  static constexpr std::array<double, kDof> kDefaultVelocity{ { 0.0, 0.0 } };
+
   P mass = P(1.0);         ///< m, kg
   P stiffness = P(20.0);   ///< k, N/m
   P rest_length = P(0.0);  ///< r_0, m

@@ -1,0 +1,47 @@
+// The whole main() of a system's node: read the system's physical parameters and options from its definition's
+// tables, build the engine, read the common settings, run. A bad parameter ends in one ROS_FATAL naming it and a
+// non-zero exit status.
+#pragma once
+
+#include <memory>
+
+#include <ros/ros.h>
+
+#include "lagrangian_sim/lagrangian_engine.h"
+#include "lagrangian_sim/ros/parameter_reader.h"
+#include "lagrangian_sim/ros/simulator_node.h"
+#include "lagrangian_sim/system.h"
+
+namespace lagrangian_sim
+{
+template <class System>
+int runSystemNode(int argc, char** argv)
+{
+  ros::init(argc, argv, System::kName);
+  ros::NodeHandle nh;
+  ros::NodeHandle private_nh("~");
+  std::shared_ptr<const Model> model;
+  NodeSettings settings;
+  try
+  {
+    ParameterReader params(private_nh);
+    System system;
+    for (const auto& spec : System::parameters())
+      system.*(spec.member) = params.number(spec.name, spec.default_value, spec.unit);
+    if constexpr (HasOptions<System>::value)
+      for (const auto& option : System::options())
+        option.set(system, params.text(option.name, option.default_value));
+    model = std::make_shared<LagrangianEngine<System>>(system);  // validates every physical parameter
+    settings = readNodeSettings(params, *model);
+    for (const auto& name : params.unread())
+      ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", name.c_str(), System::kName);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("%s", e.what());
+    return 1;
+  }
+  return runSimulatorNode(nh, private_nh, model, settings);
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,110 @@
+// The one generic simulator node: any Model, integrated in fixed output steps, with joint states, energy, tf, force
+// inputs and services. Nothing in it is specific to a system beyond what the system's definition provides.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/Vector3.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/Float64MultiArray.h>
+#include <std_srvs/Empty.h>
+#include <std_srvs/SetBool.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "lagrangian_sim/Energy.h"
+#include "lagrangian_sim/GetEnergy.h"
+#include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/SetState.h"
+#include "lagrangian_sim/model.h"
+#include "lagrangian_sim/ros/parameter_reader.h"
+#include "lagrangian_sim/simulation.h"
+
+namespace lagrangian_sim
+{
+/// The settings every simulator node shares (private parameters; units in config/*.yaml and the README).
+struct NodeSettings
+{
+  State initial;                 ///< ~initial_position (m, rad), ~initial_velocity (m/s, rad/s)
+  double publish_rate = 100.0;   ///< ~publish_rate, Hz: output steps per simulated second
+  double real_time_factor = 1.0; ///< ~real_time_factor: simulated s per wall s; 0 = as fast as possible
+  bool publish_clock = false;    ///< ~publish_clock: publish /clock; stamps are then simulation time (from 0)
+  IntegratorOptions integrator;  ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
+  std::string frame_id = "world";
+  std::string tf_prefix;
+  double input_timeout = 0.0;    ///< ~input_timeout, simulated s; 0 = hold the last input forever
+  double log_period = 1.0;       ///< ~log_period, wall s between INFO status lines; 0 = none
+};
+
+/// Reads and validates the common settings; throws std::invalid_argument naming the bad parameter.
+NodeSettings readNodeSettings(ParameterReader& params, const Model& model);
+
+class SimulatorNode
+{
+public:
+  /// nh: the node's namespace (topics, services); private_nh: its private one. Throws std::invalid_argument on bad
+  /// settings.
+  SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,
+                const NodeSettings& settings);
+
+  /// Runs until shutdown: wait for the next output boundary (serving callbacks meanwhile), apply the inputs
+  /// received, publish the sample, integrate one output step.
+  void run();
+
+private:
+  void boundary();
+  void applyInputs();
+  void publishSample();
+  void integrateStep();
+  void logStatus();
+  Energy energyMessage(const Dynamics& d, const ros::Time& stamp) const;
+  ros::Time stamp() const;
+  void broadcastStaticFrames();
+
+  void onForceScalar(const std_msgs::Float64ConstPtr& msg);
+  void onForceVector(const geometry_msgs::Vector3ConstPtr& msg);
+  void onGeneralizedForce(const std_msgs::Float64MultiArrayConstPtr& msg);
+  void setPendingApplied(const Eigen::VectorXd& u);
+  bool onGetEnergy(GetEnergy::Request& req, GetEnergy::Response& res);
+  bool onGetEquations(GetEquations::Request& req, GetEquations::Response& res);
+  bool onReset(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  bool onSetState(SetState::Request& req, SetState::Response& res);
+  bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+
+  std::string frameName(const char* name) const;
+
+  ros::NodeHandle nh_;
+  std::shared_ptr<const Model> model_;
+  NodeSettings settings_;
+  Simulation sim_;
+  double dt_;                // simulated seconds per output step
+  long step_ = 0;            // output steps integrated since the start or the last reset: t = step_ * dt_
+
+  // Inputs received since the last boundary (zero-order hold: applied at the next one).
+  Eigen::VectorXd pending_applied_, pending_generalized_;
+  double applied_since_ = 0.0, generalized_since_ = 0.0;  // simulated time each input last arrived
+  bool applied_timed_out_ = false, generalized_timed_out_ = false;
+
+  bool paused_ = false;
+  bool failed_ = false;      // the integrator failed: paused until reset or set_state
+  std::string failure_;
+
+  ros::Publisher joint_states_pub_, energy_pub_, clock_pub_;
+  ros::Subscriber force_sub_, generalized_force_sub_;
+  std::vector<ros::ServiceServer> services_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster tf_static_;
+  std::vector<std::string> frame_names_, parent_names_;
+
+  std::chrono::steady_clock::time_point next_log_;
+};
+
+/// Constructs the node and runs it; ROS_FATAL and a non-zero result on an error at start.
+int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,
+                     const NodeSettings& settings);
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,8 @@
+# The energies of a simulated system at one instant (SI units).
+std_msgs/Header header
+float64 kinetic     # T, J
+float64 potential   # U, J (the U in L = T - U)
+float64 total       # E = T + U, J
+float64 lagrangian  # L, J
+float64 input_work  # work done by the applied forces Q since the start or the last reset, J
+float64 action      # integral of L dt since the start or the last reset, J s

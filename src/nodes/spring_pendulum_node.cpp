@@ -1,0 +1,8 @@
+// The spring_pendulum simulator node: the system's definition, run by the generic simulator node.
+#include "lagrangian_sim/ros/run_system.h"
+#include "lagrangian_sim/systems/spring_pendulum.h"
+
+int main(int argc, char** argv)
+{
+  return lagrangian_sim::runSystemNode<lagrangian_sim::SpringPendulum<>>(argc, argv);
+}

@@ -1,0 +1,484 @@
+#include "lagrangian_sim/ros/simulator_node.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/callback_queue.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
+
+namespace lagrangian_sim
+{
+namespace
+{
+std::string trimSlashes(std::string s)
+{
+  while (!s.empty() && s.front() == '/')
+    s.erase(s.begin());
+  while (!s.empty() && s.back() == '/')
+    s.pop_back();
+  return s;
+}
+
+void requireFinite(const std::string& name, double v, bool positive, const char* unit)
+{
+  if (std::isfinite(v) && (positive ? v > 0.0 : v >= 0.0))
+    return;
+  std::ostringstream msg;
+  msg << "parameter '" << name << "' must be " << (positive ? "positive" : "non-negative") << " and finite (" << unit
+      << "), got " << v;
+  throw std::invalid_argument(msg.str());
+}
+
+Eigen::VectorXd toEigen(const std::vector<double>& v)
+{
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+std::vector<double> toStd(const Eigen::VectorXd& v)
+{
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+}  // namespace
+
+NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
+{
+  const SystemDescription& d = model.description();
+  const size_t n = static_cast<size_t>(model.dof());
+  NodeSettings s;
+  std::string units;
+  for (const auto& c : d.coordinates)
+    units += (units.empty() ? "" : ", ") + std::string(c.name) + " in " + c.unit;
+  s.initial.position = toEigen(params.numbers("initial_position", d.default_position, n, units));
+  s.initial.velocity = toEigen(params.numbers("initial_velocity", d.default_velocity, n, units + " per s"));
+  try
+  {
+    model.checkState(s.initial);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument("parameters '" + params.fullName("initial_position") + "' / '" +
+                                params.fullName("initial_velocity") + "': " + e.what());
+  }
+
+  s.publish_rate = params.number("publish_rate", s.publish_rate, "Hz");
+  requireFinite(params.fullName("publish_rate"), s.publish_rate, true, "Hz");
+  s.real_time_factor = params.number("real_time_factor", s.real_time_factor, "simulated s per wall s");
+  requireFinite(params.fullName("real_time_factor"), s.real_time_factor, false, "simulated s per wall s; 0 = as fast "
+                                                                                 "as possible");
+  s.publish_clock = params.boolean("publish_clock", s.publish_clock);
+
+  s.integrator.type = parseIntegratorType(params.text("integrator", toString(s.integrator.type)));
+  s.integrator.rel_tol = params.number("rel_tol", s.integrator.rel_tol, "dimensionless");
+  s.integrator.abs_tol = params.number("abs_tol", s.integrator.abs_tol, "SI units of the state");
+  s.integrator.rk4_step = params.number("rk4_step", s.integrator.rk4_step, "s");
+  s.integrator.validate();
+
+  s.frame_id = params.text("frame_id", s.frame_id);
+  if (s.frame_id.empty() || s.frame_id.front() == '/')
+    throw std::invalid_argument("parameter '" + params.fullName("frame_id") +
+                                "' must be a non-empty tf2 frame id without a leading '/', got '" + s.frame_id + "'");
+  s.tf_prefix = trimSlashes(params.text("tf_prefix", s.tf_prefix));
+
+  s.input_timeout = params.number("input_timeout", s.input_timeout, "s");
+  requireFinite(params.fullName("input_timeout"), s.input_timeout, false, "simulated s; 0 = never");
+  s.log_period = params.number("log_period", s.log_period, "s");
+  requireFinite(params.fullName("log_period"), s.log_period, false, "wall s; 0 = silent");
+  return s;
+}
+
+SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /*private_nh*/,
+                             std::shared_ptr<const Model> model, const NodeSettings& settings)
+  : nh_(nh), model_(model), settings_(settings), sim_(model, settings.integrator, settings.initial)
+{
+  dt_ = 1.0 / settings_.publish_rate;
+  pending_applied_ = Eigen::VectorXd::Zero(model_->inputCount());
+  pending_generalized_ = Eigen::VectorXd::Zero(model_->dof());
+
+  joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
+  energy_pub_ = nh_.advertise<Energy>("energy", 10);
+  if (settings_.publish_clock)
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+
+  // Queue size 1: under the zero-order hold only the latest input before a boundary matters, and a flood of
+  // messages cannot grow memory. No Nagle delay on inputs.
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  if (model_->inputCount() == 1)
+    force_sub_ = nh_.subscribe("force", 1, &SimulatorNode::onForceScalar, this, hints);
+  else if (model_->inputCount() == 2)
+    force_sub_ = nh_.subscribe("force", 1, &SimulatorNode::onForceVector, this, hints);
+  else
+    throw std::logic_error(model_->description().name + ": the force topic supports 1 (scalar) or 2 (planar vector) "
+                                                        "inputs");
+  generalized_force_sub_ = nh_.subscribe("generalized_force", 1, &SimulatorNode::onGeneralizedForce, this, hints);
+
+  services_.push_back(nh_.advertiseService("get_energy", &SimulatorNode::onGetEnergy, this));
+  services_.push_back(nh_.advertiseService("get_equations", &SimulatorNode::onGetEquations, this));
+  services_.push_back(nh_.advertiseService("reset", &SimulatorNode::onReset, this));
+  services_.push_back(nh_.advertiseService("set_state", &SimulatorNode::onSetState, this));
+  services_.push_back(nh_.advertiseService("pause", &SimulatorNode::onPause, this));
+
+  for (const FrameInfo& f : model_->description().frames)
+  {
+    frame_names_.push_back(frameName(f.name));
+    parent_names_.push_back(f.parent ? frameName(f.parent) : settings_.frame_id);
+  }
+  broadcastStaticFrames();
+
+  ROS_INFO("%s: %s at %.1f Hz, real-time factor %g%s, topics in '%s'", model_->description().name.c_str(),
+           toString(settings_.integrator.type), settings_.publish_rate, settings_.real_time_factor,
+           settings_.publish_clock ? ", publishing /clock" : "", nh_.getNamespace().c_str());
+}
+
+std::string SimulatorNode::frameName(const char* name) const
+{
+  return settings_.tf_prefix.empty() ? std::string(name) : settings_.tf_prefix + "/" + name;
+}
+
+ros::Time SimulatorNode::stamp() const
+{
+  return settings_.publish_clock ? ros::Time(sim_.time()) : ros::Time::now();
+}
+
+void SimulatorNode::broadcastStaticFrames()
+{
+  std::vector<geometry_msgs::TransformStamped> fixed;
+  const auto& frames = model_->description().frames;
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    if (frames[i].particle >= 0)
+      continue;
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp();
+    t.header.frame_id = parent_names_[i];
+    t.child_frame_id = frame_names_[i];
+    t.transform.rotation.w = 1.0;
+    fixed.push_back(t);
+  }
+  if (!fixed.empty())
+    tf_static_.sendTransform(fixed);
+}
+
+void SimulatorNode::run()
+{
+  using Clock = std::chrono::steady_clock;
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  const bool real_time = settings_.real_time_factor > 0.0;
+  const auto period = std::chrono::duration<double>(real_time ? dt_ / settings_.real_time_factor : 0.0);
+  Clock::time_point start = Clock::now();
+  next_log_ = start;
+  long k = 0;
+  while (ros::ok())
+  {
+    if (real_time)
+    {
+      // Absolute deadlines (start + k T): sleeping errors never accumulate into drift. Callbacks are served while
+      // waiting, so services answer within one period.
+      const Clock::time_point deadline = start + std::chrono::duration_cast<Clock::duration>(period * k);
+      for (;;)
+      {
+        const Clock::time_point now = Clock::now();
+        if (now >= deadline)
+        {
+          if (now - deadline > period * 20)
+          {
+            ROS_WARN_THROTTLE(5.0, "%s: %.0f ms behind the real-time schedule; skipping ahead",
+                              model_->description().name.c_str(),
+                              std::chrono::duration<double, std::milli>(now - deadline).count());
+            start = now - std::chrono::duration_cast<Clock::duration>(period * k);
+          }
+          break;
+        }
+        queue->callAvailable(ros::WallDuration(std::chrono::duration<double>(deadline - now).count()));
+        if (!ros::ok())
+          return;
+      }
+    }
+    else
+    {
+      queue->callAvailable(ros::WallDuration(0.0));
+    }
+    boundary();
+    ++k;
+  }
+}
+
+void SimulatorNode::boundary()
+{
+  applyInputs();
+  publishSample();
+  integrateStep();
+  logStatus();
+}
+
+void SimulatorNode::applyInputs()
+{
+  if (settings_.input_timeout > 0.0)
+  {
+    const double now = sim_.time();
+    if (!applied_timed_out_ && pending_applied_.any() && now - applied_since_ > settings_.input_timeout)
+    {
+      ROS_WARN("%s: no message on '%s' for %.3f s (input_timeout): the force falls back to zero",
+               model_->description().name.c_str(), force_sub_.getTopic().c_str(), now - applied_since_);
+      pending_applied_.setZero();
+      applied_timed_out_ = true;
+    }
+    if (!generalized_timed_out_ && pending_generalized_.any() && now - generalized_since_ > settings_.input_timeout)
+    {
+      ROS_WARN("%s: no message on '%s' for %.3f s (input_timeout): the generalised force falls back to zero",
+               model_->description().name.c_str(), generalized_force_sub_.getTopic().c_str(),
+               now - generalized_since_);
+      pending_generalized_.setZero();
+      generalized_timed_out_ = true;
+    }
+  }
+  sim_.setInput(Input{ pending_applied_, pending_generalized_ });  // free when unchanged
+}
+
+void SimulatorNode::publishSample()
+{
+  const ros::Time now = stamp();
+  if (settings_.publish_clock)
+  {
+    rosgraph_msgs::Clock c;
+    c.clock = now;
+    clock_pub_.publish(c);
+  }
+  const State s = sim_.state();
+  const Dynamics d = sim_.dynamics();
+
+  sensor_msgs::JointState js;
+  js.header.stamp = now;
+  for (const auto& c : model_->description().coordinates)
+    js.name.emplace_back(c.name);
+  js.position = toStd(s.position);
+  js.velocity = toStd(s.velocity);
+  js.effort = toStd(d.generalized_force);
+  joint_states_pub_.publish(js);
+  energy_pub_.publish(energyMessage(d, now));
+
+  // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
+  const std::vector<Vec2<double>> r = model_->particlePositions(s.position);
+  const auto& frames = model_->description().frames;
+  std::vector<geometry_msgs::TransformStamped> moving;
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    if (frames[i].particle < 0)
+      continue;
+    Vec2<double> origin{ 0.0, 0.0 };
+    if (frames[i].parent)
+      for (const FrameInfo& p : frames)
+        if (std::string(p.name) == frames[i].parent && p.particle >= 0)
+          origin = r[static_cast<size_t>(p.particle)];
+    const Vec2<double>& ri = r[static_cast<size_t>(frames[i].particle)];
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = now;
+    t.header.frame_id = parent_names_[i];
+    t.child_frame_id = frame_names_[i];
+    t.transform.translation.x = ri.x - origin.x;
+    t.transform.translation.y = 0.0;
+    t.transform.translation.z = ri.y - origin.y;
+    t.transform.rotation.w = 1.0;
+    moving.push_back(t);
+  }
+  tf_.sendTransform(moving);
+}
+
+void SimulatorNode::integrateStep()
+{
+  if (paused_ || failed_)
+    return;
+  try
+  {
+    sim_.advanceTo(static_cast<double>(step_ + 1) * dt_);
+    ++step_;
+  }
+  catch (const std::exception& e)
+  {
+    failed_ = true;
+    failure_ = e.what();
+    ROS_ERROR("%s: integration failed at t = %.6f s: %s. Paused, still publishing the last good state; call 'reset' "
+              "or 'set_state' to recover.",
+              model_->description().name.c_str(), sim_.time(), e.what());
+  }
+}
+
+void SimulatorNode::logStatus()
+{
+  if (settings_.log_period <= 0.0)
+    return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_log_)
+    return;
+  next_log_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(settings_.log_period));
+  const State s = sim_.state();
+  std::ostringstream line;
+  line.precision(4);
+  line << std::fixed << "t = " << sim_.time() << " s";
+  const auto& coords = model_->description().coordinates;
+  for (size_t j = 0; j < coords.size(); ++j)
+    line << "  " << coords[j].name << " = " << s.position[static_cast<Eigen::Index>(j)] << " " << coords[j].unit;
+  line << "  E = " << model_->kineticEnergy(s) + model_->potentialEnergy(s.position) << " J";
+  if (failed_)
+    line << "  [integration failed]";
+  else if (paused_)
+    line << "  [paused]";
+  ROS_INFO("%s: %s", model_->description().name.c_str(), line.str().c_str());
+}
+
+Energy SimulatorNode::energyMessage(const Dynamics& d, const ros::Time& stamp) const
+{
+  Energy e;
+  e.header.stamp = stamp;
+  e.header.frame_id = settings_.frame_id;
+  e.kinetic = d.kinetic_energy;
+  e.potential = d.potential_energy;
+  e.total = d.kinetic_energy + d.potential_energy;
+  e.lagrangian = d.lagrangian;
+  e.input_work = sim_.inputWork();
+  e.action = sim_.action();
+  return e;
+}
+
+// ---- inputs -----------------------------------------------------------------------------------------------------
+void SimulatorNode::setPendingApplied(const Eigen::VectorXd& u)
+{
+  if (!u.allFinite())
+  {
+    ROS_WARN_THROTTLE(1.0, "%s: rejected a non-finite force on '%s'; the previous force stays in effect",
+                      model_->description().name.c_str(), force_sub_.getTopic().c_str());
+    return;
+  }
+  pending_applied_ = u;
+  applied_since_ = sim_.time();
+  applied_timed_out_ = false;
+}
+
+void SimulatorNode::onForceScalar(const std_msgs::Float64ConstPtr& msg)
+{
+  setPendingApplied(Eigen::VectorXd::Constant(1, msg->data));
+}
+
+void SimulatorNode::onForceVector(const geometry_msgs::Vector3ConstPtr& msg)
+{
+  // World x and z are the notes' e_x and e_y; y is out of the plane.
+  setPendingApplied(Eigen::Vector2d(msg->x, msg->z));
+}
+
+void SimulatorNode::onGeneralizedForce(const std_msgs::Float64MultiArrayConstPtr& msg)
+{
+  const Eigen::VectorXd q = toEigen(msg->data);
+  if (q.size() != model_->dof() || !q.allFinite())
+  {
+    ROS_WARN_THROTTLE(1.0,
+                      "%s: rejected a message on '%s': expected %d finite values (one per coordinate), got %zu%s; "
+                      "the previous generalised force stays in effect",
+                      model_->description().name.c_str(), generalized_force_sub_.getTopic().c_str(), model_->dof(),
+                      msg->data.size(), q.allFinite() ? "" : " with a non-finite one");
+    return;
+  }
+  pending_generalized_ = q;
+  generalized_since_ = sim_.time();
+  generalized_timed_out_ = false;
+}
+
+// ---- services ---------------------------------------------------------------------------------------------------
+bool SimulatorNode::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Response& res)
+{
+  res.energy = energyMessage(sim_.dynamics(), stamp());
+  return true;
+}
+
+bool SimulatorNode::onGetEquations(GetEquations::Request& /*req*/, GetEquations::Response& res)
+{
+  const SystemDescription& d = model_->description();
+  const Dynamics dyn = sim_.dynamics();
+  res.system = d.name;
+  for (const auto& c : d.coordinates)
+    res.coordinates.emplace_back(c.name);
+  res.degrees_of_freedom = d.degreesOfFreedom();
+  res.particles = static_cast<int>(d.particles.size());
+  res.holonomic_constraints = d.eliminated_constraints;
+  res.nonholonomic_constraints = 0;
+  for (Eigen::Index i = 0; i < dyn.mass_matrix.rows(); ++i)
+    for (Eigen::Index j = 0; j < dyn.mass_matrix.cols(); ++j)
+      res.mass_matrix.push_back(dyn.mass_matrix(i, j));
+  res.bias = toStd(dyn.bias);
+  res.generalized_force = toStd(dyn.generalized_force);
+  res.acceleration = toStd(dyn.acceleration);
+  return true;
+}
+
+bool SimulatorNode::onReset(std_srvs::Empty::Request& /*req*/, std_srvs::Empty::Response& /*res*/)
+{
+  sim_.reset(settings_.initial);
+  step_ = 0;
+  pending_applied_.setZero();
+  pending_generalized_.setZero();
+  applied_since_ = generalized_since_ = 0.0;
+  applied_timed_out_ = generalized_timed_out_ = false;
+  if (failed_)
+    ROS_INFO("%s: recovered from the integration failure by reset", model_->description().name.c_str());
+  failed_ = false;
+  ROS_INFO("%s: reset to the initial state, t = 0", model_->description().name.c_str());
+  return true;
+}
+
+bool SimulatorNode::onSetState(SetState::Request& req, SetState::Response& res)
+{
+  try
+  {
+    sim_.setState(State{ toEigen(req.position), toEigen(req.velocity) });
+  }
+  catch (const std::invalid_argument& e)
+  {
+    res.success = false;
+    res.message = e.what();
+    return true;
+  }
+  if (failed_)
+    ROS_INFO("%s: recovered from the integration failure by set_state", model_->description().name.c_str());
+  failed_ = false;
+  res.success = true;
+  std::ostringstream msg;
+  msg << "state set at t = " << sim_.time() << " s";
+  res.message = msg.str();
+  return true;
+}
+
+bool SimulatorNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res)
+{
+  std::ostringstream msg;
+  if (!req.data && failed_)
+  {
+    res.success = false;
+    res.message = "cannot resume: the integration failed (" + failure_ + "); call 'reset' or 'set_state'";
+    return true;
+  }
+  paused_ = req.data;
+  msg << (paused_ ? "paused" : "resumed") << " at t = " << sim_.time() << " s";
+  res.success = true;
+  res.message = msg.str();
+  ROS_INFO("%s: %s", model_->description().name.c_str(), res.message.c_str());
+  return true;
+}
+
+int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,
+                     const NodeSettings& settings)
+{
+  try
+  {
+    SimulatorNode node(nh, private_nh, std::move(model), settings);
+    node.run();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("%s", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace lagrangian_sim
