@@ -19,8 +19,8 @@ if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${PROJECT_SOUR
   endif()
 endif()
 
-set(LAGRANGIAN_SIM_ROS_DEPS geometry_msgs rosgraph_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros)
-find_package(catkin REQUIRED COMPONENTS ${LAGRANGIAN_SIM_ROS_DEPS} message_generation)
+find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs message_generation roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros)
 find_package(Eigen3 REQUIRED)
 
 # SUNDIALS 6 (Debian's libsundials-dev): CVODE on serial vectors, dense matrices and solvers, fixed-point iteration.
@@ -46,7 +46,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS ${LAGRANGIAN_SIM_ROS_DEPS} message_runtime
+  CATKIN_DEPENDS geometry_msgs message_runtime roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros
   DEPENDS EIGEN3 SUNDIALS
 )
 
@@ -79,7 +79,9 @@ target_compile_options(${PROJECT_NAME}_ros PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- one thin node per system ------------------------------------------------------------------------------------
 set(LAGRANGIAN_SIM_SYSTEMS atwood_machine cart_pendulum spring_pendulum)
+set(LAGRANGIAN_SIM_SYSTEMS_NODES)
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
+  list(APPEND LAGRANGIAN_SIM_SYSTEMS_NODES ${system}_node)
   add_executable(${system}_node src/nodes/${system}_node.cpp)
   add_dependencies(${system}_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
   target_link_libraries(${system}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
@@ -126,6 +128,24 @@ if(CATKIN_ENABLE_TESTING)
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
     catkin_add_gtest(${name} test/${name}.cpp)
     target_link_libraries(${name} ${PROJECT_NAME}_core ${GTEST_MAIN_LIBRARIES})
+    target_include_directories(${name} PRIVATE test)
+    target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+  endforeach()
+
+  # rostest: the nodes through their ROS interface, each scenario with its own .test and time limit.
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
+  add_rostest_gtest(test_node_interface test/ros/cart_pendulum_interface.test test/ros/test_node_interface.cpp)
+  add_rostest(test/ros/spring_pendulum_interface.test DEPENDENCIES test_node_interface)
+  add_rostest(test/ros/atwood_machine_interface.test DEPENDENCIES test_node_interface)
+  add_rostest_gtest(test_force_injection test/ros/force_injection.test test/ros/test_force_injection.cpp)
+  add_rostest_gtest(test_node_services test/ros/node_services.test test/ros/test_node_services.cpp)
+  add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
+  add_rostest_gtest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
+  foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances)
+    add_dependencies(${name} ${LAGRANGIAN_SIM_SYSTEMS_NODES})
+    target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()

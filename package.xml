@@ -30,6 +30,7 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>catkin_lint</test_depend>
   <doc_depend>benchmark</doc_depend>

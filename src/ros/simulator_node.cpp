@@ -197,7 +197,9 @@ void SimulatorNode::run()
     }
     else
     {
-      queue->callAvailable(ros::WallDuration(0.0));
+      // As fast as possible while integrating; while paused there is nothing new to compute, so publish at the
+      // nominal rate in wall time instead of spinning.
+      queue->callAvailable(ros::WallDuration(paused_ || failed_ ? dt_ : 0.0));
     }
     boundary();
     ++k;

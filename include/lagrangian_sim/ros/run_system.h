@@ -14,6 +14,20 @@
 
 namespace lagrangian_sim
 {
+/// The system's engine, with its physical parameters and options read from the private namespace (defaults from its
+/// definition's tables). Throws std::invalid_argument naming a bad parameter.
+template <class System>
+std::shared_ptr<const Model> readModel(ParameterReader& params)
+{
+  System system;
+  for (const auto& spec : System::parameters())
+    system.*(spec.member) = params.number(spec.name, spec.default_value, spec.unit);
+  if constexpr (HasOptions<System>::value)
+    for (const auto& option : System::options())
+      option.set(system, params.text(option.name, option.default_value));
+  return std::make_shared<LagrangianEngine<System>>(system);  // validates every physical parameter
+}
+
 template <class System>
 int runSystemNode(int argc, char** argv)
 {
@@ -25,13 +39,7 @@ int runSystemNode(int argc, char** argv)
   try
   {
     ParameterReader params(private_nh);
-    System system;
-    for (const auto& spec : System::parameters())
-      system.*(spec.member) = params.number(spec.name, spec.default_value, spec.unit);
-    if constexpr (HasOptions<System>::value)
-      for (const auto& option : System::options())
-        option.set(system, params.text(option.name, option.default_value));
-    model = std::make_shared<LagrangianEngine<System>>(system);  // validates every physical parameter
+    model = readModel<System>(params);
     settings = readNodeSettings(params, *model);
     for (const auto& name : params.unread())
       ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", name.c_str(), System::kName);

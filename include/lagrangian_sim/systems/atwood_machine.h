@@ -25,13 +25,14 @@ struct AtwoodMachine
   static constexpr int kInputs = 1;
   static constexpr int kEliminatedConstraints = 3;
 
-  /// Mass 1 starts 0.5 m below the pulley, at rest.
-  static constexpr std::array<double, kDof> kDefaultPosition{ { 0.5 } };
-  static constexpr std::array<double, kDof> kDefaultVelocity{ { 0.0 } };
+  /// Mass 1 starts halfway down, thrown upward: it rises for 3.3 s, turns 0.16 m below the pulley and falls to the
+  /// end of the rope at t = 8.2 s.
+  static constexpr std::array<double, kDof> kDefaultPosition{ { 1.5 } };
+  static constexpr std::array<double, kDof> kDefaultVelocity{ { -0.8 } };
 
-  P mass1 = P(1.2);          ///< m_1, kg
+  P mass1 = P(1.05);         ///< m_1, kg
   P mass2 = P(1.0);          ///< m_2, kg
-  P rope_length = P(2.0);    ///< l, m
+  P rope_length = P(3.0);    ///< l, m
   P gravity = P(9.81);       ///< g, m/s^2
   P pulley_radius = P(0.1);  ///< R, m (horizontal offset of the two ropes; no effect on the motion)
 
@@ -54,9 +55,9 @@ struct AtwoodMachine
   static const std::array<ParameterInfo<AtwoodMachine, P>, 5>& parameters()
   {
     static const std::array<ParameterInfo<AtwoodMachine, P>, 5> t{ {
-        { "mass1", "m_1", "kg", 1.2, ParameterDomain::kPositive, "mass 1 (coordinate z)", &AtwoodMachine::mass1 },
+        { "mass1", "m_1", "kg", 1.05, ParameterDomain::kPositive, "mass 1 (coordinate z)", &AtwoodMachine::mass1 },
         { "mass2", "m_2", "kg", 1.0, ParameterDomain::kPositive, "mass 2", &AtwoodMachine::mass2 },
-        { "rope_length", "l", "m", 2.0, ParameterDomain::kPositive, "length of the two vertical rope segments",
+        { "rope_length", "l", "m", 3.0, ParameterDomain::kPositive, "length of the two vertical rope segments",
           &AtwoodMachine::rope_length },
         { "gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
           &AtwoodMachine::gravity },

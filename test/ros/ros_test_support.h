@@ -1,0 +1,140 @@
+// Helpers for the rostest gtests: rebuild the node's model from the parameter server, wait for messages, call
+// services with a clear failure.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <ros/topic.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/Empty.h>
+#include <std_srvs/SetBool.h>
+
+#include "lagrangian_sim/ros/parameter_reader.h"
+#include "lagrangian_sim/ros/run_system.h"
+#include "lagrangian_sim/systems/atwood_machine.h"
+#include "lagrangian_sim/systems/cart_pendulum.h"
+#include "lagrangian_sim/systems/spring_pendulum.h"
+
+namespace lagrangian_sim
+{
+namespace rostesting
+{
+/// The model the node under test runs, from the same parameters (its private namespace) and the same tables.
+inline std::shared_ptr<const Model> modelOfNode(const std::string& system, const std::string& node_name)
+{
+  ParameterReader params{ ros::NodeHandle(node_name) };
+  if (system == "cart_pendulum")
+    return readModel<CartPendulum<>>(params);
+  if (system == "spring_pendulum")
+    return readModel<SpringPendulum<>>(params);
+  if (system == "atwood_machine")
+    return readModel<AtwoodMachine<>>(params);
+  throw std::invalid_argument("unknown system " + system);
+}
+
+inline NodeSettings settingsOfNode(const Model& model, const std::string& node_name)
+{
+  ParameterReader params{ ros::NodeHandle(node_name) };
+  return readNodeSettings(params, model);
+}
+
+template <class M>
+boost::shared_ptr<const M> waitFor(const std::string& topic, double timeout = 10.0)
+{
+  const auto msg = ros::topic::waitForMessage<M>(topic, ros::Duration(timeout));
+  if (!msg)
+    ADD_FAILURE() << "no message on " << topic << " within " << timeout << " s";
+  return msg;
+}
+
+template <class S>
+S call(const std::string& name, S srv = S())
+{
+  EXPECT_TRUE(ros::service::waitForService(name, ros::Duration(10.0))) << name;
+  EXPECT_TRUE(ros::service::call(name, srv)) << "call to " << name << " failed";
+  return srv;
+}
+
+inline void setPaused(const std::string& ns, bool paused)
+{
+  std_srvs::SetBool srv;
+  srv.request.data = paused;
+  srv = call(ns + "/pause", srv);
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+}
+
+/// A joint state published after this call (skips anything already in flight).
+inline sensor_msgs::JointStateConstPtr freshJointState(const std::string& ns)
+{
+  waitFor<sensor_msgs::JointState>(ns + "/joint_states");
+  return waitFor<sensor_msgs::JointState>(ns + "/joint_states");
+}
+
+/// Records every joint state of one node from construction on, so that tests see each sample exactly once and in
+/// order (waitForMessage subscribes anew on each call and misses samples).
+class JointStateRecorder
+{
+public:
+  explicit JointStateRecorder(const std::string& ns)
+  {
+    sub_ = nh_.subscribe<sensor_msgs::JointState>(
+        ns + "/joint_states", 100000,
+        [this](const sensor_msgs::JointStateConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          samples_.push_back(m);
+          cv_.notify_all();
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  }
+
+  /// The first sample that arrives after this call and satisfies pred, or null after `timeout` wall seconds.
+  template <class P>
+  sensor_msgs::JointStateConstPtr next(P pred, double timeout = 10.0)
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    size_t seen = samples_.size();
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+    for (;;)
+    {
+      for (; seen < samples_.size(); ++seen)
+        if (pred(*samples_[seen]))
+          return samples_[seen];
+      if (cv_.wait_until(lock, end) == std::cv_status::timeout)
+      {
+        ADD_FAILURE() << "no matching joint state within " << timeout << " s";
+        return nullptr;
+      }
+    }
+  }
+  sensor_msgs::JointStateConstPtr next(double timeout = 10.0)
+  {
+    return next([](const sensor_msgs::JointState&) { return true; }, timeout);
+  }
+  bool connected() const { return sub_.getNumPublishers() > 0; }
+
+private:
+  ros::NodeHandle nh_;
+  ros::Subscriber sub_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<sensor_msgs::JointStateConstPtr> samples_;
+};
+
+inline Eigen::VectorXd vec(const std::vector<double>& v)
+{
+  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+  for (size_t i = 0; i < v.size(); ++i)
+    out[static_cast<Eigen::Index>(i)] = v[i];
+  return out;
+}
+
+}  // namespace rostesting
+}  // namespace lagrangian_sim

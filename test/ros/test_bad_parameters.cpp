@@ -1,0 +1,114 @@
+// Each node, started with one bad parameter, exits with status 1 after one ROS_FATAL that names the parameter, its
+// value and what is allowed; no exception escapes main and nothing dumps core. The parameters are set on the
+// rostest master under a private namespace per case, then the real node executable is run in that name.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+#include <ros/ros.h>
+#include <xmlrpcpp/XmlRpcValue.h>
+
+namespace
+{
+struct Outcome
+{
+  int status = -1;
+  bool exited = false;
+  std::string output;
+};
+
+Outcome runNode(const std::string& executable, const std::string& name)
+{
+  // rosrun resolves the executable in this package's devel or install space, as a user would.
+  const std::string command = "timeout -s INT 20 rosrun lagrangian_sim " + executable + " __name:=" + name + " 2>&1";
+  Outcome out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe)
+    return out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe))
+    out.output += buffer;
+  const int raw = pclose(pipe);
+  out.exited = WIFEXITED(raw);
+  out.status = out.exited ? WEXITSTATUS(raw) : -1;
+  return out;
+}
+
+template <class T>
+void expectFatal(const std::string& executable, const std::string& name, const std::string& param, const T& value,
+                 std::initializer_list<const char*> says)
+{
+  ros::param::set("/" + name + "/" + param, value);
+  const Outcome o = runNode(executable, name);
+  EXPECT_TRUE(o.exited) << o.output;
+  EXPECT_EQ(o.status, 1) << o.output;
+  EXPECT_NE(o.output.find("[FATAL]"), std::string::npos) << o.output;
+  for (const char* s : says)
+    EXPECT_NE(o.output.find(s), std::string::npos) << "'" << o.output << "' should mention '" << s << "'";
+  EXPECT_EQ(o.output.find("terminate called"), std::string::npos) << o.output;
+}
+
+XmlRpc::XmlRpcValue list(std::initializer_list<double> values)
+{
+  XmlRpc::XmlRpcValue v;
+  v.setSize(static_cast<int>(values.size()));
+  int i = 0;
+  for (double x : values)
+    v[i++] = x;
+  return v;
+}
+
+TEST(BadParameters, NonPositiveMass)
+{
+  expectFatal("cart_pendulum_node", "bad_mass", "bob_mass", -1.0, { "bob_mass", "m_p", "positive", "-1" });
+}
+TEST(BadParameters, NonNumericLength)
+{
+  expectFatal("cart_pendulum_node", "bad_length", "length", std::string("long"), { "length", "number", "'long'" });
+}
+TEST(BadParameters, NegativeRestLength)
+{
+  expectFatal("spring_pendulum_node", "bad_rest", "rest_length", -0.2, { "rest_length", "r_0", "non-negative" });
+}
+TEST(BadParameters, UnknownSpringModel)
+{
+  expectFatal("spring_pendulum_node", "bad_model", "spring_model", std::string("hooke"),
+              { "spring_model", "'potential' or 'applied_force'", "hooke" });
+}
+TEST(BadParameters, InitialStateOfTheWrongSize)
+{
+  expectFatal("cart_pendulum_node", "bad_size", "initial_position", list({ 0.0 }),
+              { "initial_position", "list of 2 numbers" });
+}
+TEST(BadParameters, InitialStateOutsideTheDomain)
+{
+  expectFatal("spring_pendulum_node", "bad_r", "initial_position", list({ -1.0, 0.0 }),
+              { "initial_position", "r = -1", "r > 0" });
+  expectFatal("atwood_machine_node", "bad_z", "initial_position", list({ 5.0 }), { "initial_position", "z = 5" });
+}
+TEST(BadParameters, UnknownIntegrator)
+{
+  expectFatal("atwood_machine_node", "bad_integrator", "integrator", std::string("euler"),
+              { "integrator", "euler", "cvode_adams" });
+}
+TEST(BadParameters, NonPositiveRate)
+{
+  expectFatal("atwood_machine_node", "bad_rate", "publish_rate", 0.0, { "publish_rate", "positive", "Hz" });
+}
+TEST(BadParameters, NegativeTolerance)
+{
+  expectFatal("cart_pendulum_node", "bad_tol", "rel_tol", -1e-6, { "rel_tol", "positive" });
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "bad_parameters_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
