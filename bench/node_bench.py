@@ -1,0 +1,204 @@
+#!/usr/bin/python3
+"""Benchmarks of the simulator node through ROS (not a test: the figures go in the README).
+
+  1. Real time at publish_rate 1000: achieved rate, p50/p99 of the period jitter (|stamp difference - 1 ms|, from the
+     node's own header stamps, i.e. when it published), and the node's CPU use (utime + stime from /proc over the
+     window, as % of one core).  Targets: rate within 0.5 %, p99 jitter < 1 ms, CPU < 10 %.
+  2. real_time_factor 0 at 100 Hz output with one subscriber, on the node's /clock: simulated s per wall s.
+     Target: >= 500.
+  3. A flood of 10,000 force messages per second for 10 s at 100 Hz real time: the joint_states rate during the
+     flood and the node's resident memory before and after.
+
+Run: scripts/bench (or, with the package's devel space sourced, /usr/bin/python3 bench/node_bench.py [SYSTEM]).
+It starts its own master on port 11399 and stops everything it started.
+"""
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+PORT = 11399
+os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % PORT
+
+import rospy  # noqa: E402  (after ROS_MASTER_URI)
+from lagrangian_sim.srv import GetEnergy  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from std_msgs.msg import Float64  # noqa: E402
+
+
+def node_executable(system):
+    out = subprocess.run(["catkin_find", "--without-underlays", "--libexec", "lagrangian_sim"],
+                         capture_output=True, text=True, check=True).stdout.split()
+    for d in out:
+        path = os.path.join(d, system + "_node")
+        if os.access(path, os.X_OK):
+            return path
+    sys.exit("node_bench: %s_node not found; build first and source the devel space" % system)
+
+
+def cpu_seconds(pid):
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def rss_kib(pid):
+    with open("/proc/%d/status" % pid) as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    return 0
+
+
+def percentile(values, p):
+    s = sorted(values)
+    return s[min(len(s) - 1, int(round(p / 100.0 * (len(s) - 1))))]
+
+
+class Node:
+    def __init__(self, system, ns, params):
+        args = [node_executable(system), "__ns:=/" + ns, "__name:=simulator"]
+        args += ["_%s:=%s" % kv for kv in params.items()]
+        self.proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    def stop(self):
+        self.proc.send_signal(signal.SIGINT)
+        try:
+            self.proc.wait(5)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+
+
+class Recorder:
+    def __init__(self, topic):
+        self.lock = threading.Lock()
+        self.stamps = []
+        self.recording = False
+        self.sub = rospy.Subscriber(topic, JointState, self.cb, queue_size=100000, tcp_nodelay=True)
+
+    def cb(self, msg):
+        if self.recording:
+            with self.lock:
+                self.stamps.append(msg.header.stamp.to_sec())
+
+    def window(self, seconds):
+        with self.lock:
+            self.stamps = []
+        self.recording = True
+        time.sleep(seconds)
+        self.recording = False
+        with self.lock:
+            return list(self.stamps)
+
+
+def wait_for(topic, cls, timeout=10.0):
+    rospy.wait_for_message(topic, cls, timeout=timeout)
+
+
+def real_time_1khz(system, seconds=10.0):
+    node = Node(system, "bench_rt", {"publish_rate": 1000.0, "log_period": 0.0})
+    try:
+        rec = Recorder("/bench_rt/joint_states")
+        wait_for("/bench_rt/joint_states", JointState)
+        time.sleep(1.0)
+        c0, w0 = cpu_seconds(node.proc.pid), time.monotonic()
+        stamps = rec.window(seconds)
+        c1, w1 = cpu_seconds(node.proc.pid), time.monotonic()
+        periods = [b - a for a, b in zip(stamps, stamps[1:])]
+        rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
+        jitter = [abs(p - 1e-3) * 1e3 for p in periods]
+        return {"rate": rate, "p50": percentile(jitter, 50), "p99": percentile(jitter, 99),
+                "max": max(jitter), "cpu": 100.0 * (c1 - c0) / (w1 - w0), "samples": len(stamps)}
+    finally:
+        node.stop()
+
+
+def as_fast_as_possible(system, seconds=10.0):
+    node = Node(system, "bench_fast", {"publish_rate": 100.0, "real_time_factor": 0.0, "publish_clock": True,
+                                       "log_period": 0.0})
+    try:
+        # The one subscriber: joint_states. Simulation time is read from get_energy (its stamp is simulation time
+        # with publish_clock), so that no second high-rate subscriber competes for the CPU.
+        rec = Recorder("/bench_fast/joint_states")
+        wait_for("/bench_fast/joint_states", JointState)
+        rospy.wait_for_service("/bench_fast/get_energy")
+        get_energy = rospy.ServiceProxy("/bench_fast/get_energy", GetEnergy)
+        time.sleep(1.0)
+        t0, w0 = get_energy().energy.header.stamp.to_sec(), time.monotonic()
+        rec.window(seconds)
+        t1, w1 = get_energy().energy.header.stamp.to_sec(), time.monotonic()
+        return {"speed": (t1 - t0) / (w1 - w0)}
+    finally:
+        node.stop()
+
+
+def flood(system, seconds=10.0, rate=10000.0):
+    node = Node(system, "bench_flood", {"publish_rate": 100.0, "log_period": 0.0})
+    try:
+        rec = Recorder("/bench_flood/joint_states")
+        pub = rospy.Publisher("/bench_flood/force", Float64, queue_size=1, tcp_nodelay=True)
+        wait_for("/bench_flood/joint_states", JointState)
+        while pub.get_num_connections() == 0:
+            time.sleep(0.05)
+        time.sleep(1.0)
+        rss0 = rss_kib(node.proc.pid)
+        sent = [0]
+        stop = threading.Event()
+
+        def flooder():
+            period, t = 1.0 / rate, time.monotonic()
+            msg = Float64()
+            while not stop.is_set():
+                msg.data = 0.01 * (sent[0] % 100)
+                pub.publish(msg)
+                sent[0] += 1
+                t += period
+                delay = t - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+
+        th = threading.Thread(target=flooder)
+        th.start()
+        w0 = time.monotonic()
+        stamps = rec.window(seconds)
+        w1 = time.monotonic()
+        stop.set()
+        th.join()
+        rss1 = rss_kib(node.proc.pid)
+        return {"sent_rate": sent[0] / (w1 - w0), "rate": (len(stamps) - 1) / (stamps[-1] - stamps[0]),
+                "rss0": rss0, "rss1": rss1}
+    finally:
+        node.stop()
+
+
+def main():
+    system = sys.argv[1] if len(sys.argv) > 1 else "cart_pendulum"
+    core = subprocess.Popen(["rosmaster", "--core", "-p", str(PORT)], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    try:
+        time.sleep(1.5)
+        rospy.init_node("node_bench", anonymous=True, disable_signals=True)
+        rt = real_time_1khz(system)
+        fast = as_fast_as_possible(system)
+        fl = flood(system)
+        print("\n%s, %s" % (system, time.strftime("%Y-%m-%d")))
+        print("| measurement | result | target |\n|---|---|---|")
+        print("| real time, publish_rate 1000: rate | %.2f Hz (%+.3f %%) | within 0.5 %% |"
+              % (rt["rate"], 100.0 * (rt["rate"] - 1000.0) / 1000.0))
+        print("| period jitter p50 / p99 / max | %.3f / %.3f / %.3f ms | p99 < 1 ms |" % (rt["p50"], rt["p99"], rt["max"]))
+        print("| node CPU at 1 kHz | %.1f %% of one core | < 10 %% |" % rt["cpu"])
+        print("| real_time_factor 0, 100 Hz output, one subscriber | %.0f simulated s per wall s | >= 500 |"
+              % fast["speed"])
+        print("| flood of %.0f force msgs/s for 10 s: joint_states rate | %.2f Hz | 100 Hz |"
+              % (fl["sent_rate"], fl["rate"]))
+        print("| node resident memory before / after the flood | %d / %d KiB | no growth |" % (fl["rss0"], fl["rss1"]))
+    finally:
+        rospy.signal_shutdown("done")
+        core.send_signal(signal.SIGINT)
+        core.wait(10)
+
+
+if __name__ == "__main__":
+    main()
