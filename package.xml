@@ -33,5 +33,5 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>catkin_lint</test_depend>
-  <doc_depend>benchmark</doc_depend>
+  <build_depend>benchmark</build_depend>
 </package>
