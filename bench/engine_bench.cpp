@@ -123,8 +123,8 @@ void cvodeThroughput(benchmark::State& state, State initial, System system = Sys
 
 State makeState(std::vector<double> q, std::vector<double> qd)
 {
-  return State{ Eigen::Map<Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())),
-                Eigen::Map<Eigen::VectorXd>(qd.data(), static_cast<Eigen::Index>(qd.size())) };
+  return State{Eigen::Map<Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())),
+               Eigen::Map<Eigen::VectorXd>(qd.data(), static_cast<Eigen::Index>(qd.size()))};
 }
 
 // Collects the times so that the ratios can be printed as one table at the end.
@@ -147,9 +147,10 @@ public:
 
   void printTable() const
   {
-    std::printf("\n| system | closed form (ns) | engine, particle kinematics (ns) | ratio | engine, Lagrangian Hessian (ns) "
-                "| ratio | CVODE Adams, 1 kHz output (simulated s / wall s) |\n|---|---|---|---|---|---|---|\n");
-    for (const char* system : { "cart_pendulum", "spring_pendulum", "atwood_machine" })
+    std::printf(
+        "\n| system | closed form (ns) | engine, particle kinematics (ns) | ratio | engine, Lagrangian Hessian (ns) "
+        "| ratio | CVODE Adams, 1 kHz output (simulated s / wall s) |\n|---|---|---|---|---|---|---|\n");
+    for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     {
       const std::string s(system);
       const double closed = get(ns_, "closed_form/" + s);
@@ -174,37 +175,44 @@ private:
 int main(int argc, char** argv)
 {
   benchmark::RegisterBenchmark("closed_form/cart_pendulum", closedFormCart);
-  benchmark::RegisterBenchmark("engine_particle/cart_pendulum", [](benchmark::State& s) {
-    engineAcceleration<CartPendulum<>>(s, Derivation::kParticleKinematics, kCartSamples);
-  });
-  benchmark::RegisterBenchmark("engine_hessian/cart_pendulum", [](benchmark::State& s) {
-    engineAcceleration<CartPendulum<>>(s, Derivation::kLagrangianHessian, kCartSamples);
-  });
+  benchmark::RegisterBenchmark(
+      "engine_particle/cart_pendulum", [](benchmark::State& s)
+      { engineAcceleration<CartPendulum<>>(s, Derivation::kParticleKinematics, kCartSamples); });
+  benchmark::RegisterBenchmark(
+      "engine_hessian/cart_pendulum",
+      [](benchmark::State& s) { engineAcceleration<CartPendulum<>>(s, Derivation::kLagrangianHessian, kCartSamples); });
   benchmark::RegisterBenchmark("closed_form/spring_pendulum", closedFormSpring);
-  benchmark::RegisterBenchmark("engine_particle/spring_pendulum", [](benchmark::State& s) {
-    engineAcceleration<SpringPendulum<>>(s, Derivation::kParticleKinematics, kSpringSamples);
-  });
-  benchmark::RegisterBenchmark("engine_hessian/spring_pendulum", [](benchmark::State& s) {
-    engineAcceleration<SpringPendulum<>>(s, Derivation::kLagrangianHessian, kSpringSamples);
-  });
+  benchmark::RegisterBenchmark(
+      "engine_particle/spring_pendulum", [](benchmark::State& s)
+      { engineAcceleration<SpringPendulum<>>(s, Derivation::kParticleKinematics, kSpringSamples); });
+  benchmark::RegisterBenchmark(
+      "engine_hessian/spring_pendulum", [](benchmark::State& s)
+      { engineAcceleration<SpringPendulum<>>(s, Derivation::kLagrangianHessian, kSpringSamples); });
   benchmark::RegisterBenchmark("closed_form/atwood_machine", closedFormAtwood);
-  benchmark::RegisterBenchmark("engine_particle/atwood_machine", [](benchmark::State& s) {
-    engineAcceleration<AtwoodMachine<>>(s, Derivation::kParticleKinematics, kAtwoodSamples);
-  });
-  benchmark::RegisterBenchmark("engine_hessian/atwood_machine", [](benchmark::State& s) {
-    engineAcceleration<AtwoodMachine<>>(s, Derivation::kLagrangianHessian, kAtwoodSamples);
-  });
-  benchmark::RegisterBenchmark("cvode_adams/cart_pendulum", [](benchmark::State& s) {
-    cvodeThroughput<CartPendulum<>>(s, makeState({ 0.0, 2.5 }, { 0.3, 4.0 }));
-  })->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("cvode_adams/spring_pendulum", [](benchmark::State& s) {
-    cvodeThroughput<SpringPendulum<>>(s, makeState({ 0.8, 0.9 }, { 0.0, 1.0 }));
-  })->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("cvode_adams/atwood_machine", [](benchmark::State& s) {
-    AtwoodMachine<> long_rope;
-    long_rope.rope_length = 1e4;  // mass 1 falls about 180 m in the 20 s
-    cvodeThroughput<AtwoodMachine<>>(s, makeState({ 0.5 }, { 0.0 }), long_rope);
-  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(
+      "engine_particle/atwood_machine", [](benchmark::State& s)
+      { engineAcceleration<AtwoodMachine<>>(s, Derivation::kParticleKinematics, kAtwoodSamples); });
+  benchmark::RegisterBenchmark(
+      "engine_hessian/atwood_machine", [](benchmark::State& s)
+      { engineAcceleration<AtwoodMachine<>>(s, Derivation::kLagrangianHessian, kAtwoodSamples); });
+  benchmark::RegisterBenchmark("cvode_adams/cart_pendulum",
+                               [](benchmark::State& s) {
+                                 cvodeThroughput<CartPendulum<>>(s, makeState({0.0, 2.5}, {0.3, 4.0}));
+                               })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cvode_adams/spring_pendulum",
+                               [](benchmark::State& s) {
+                                 cvodeThroughput<SpringPendulum<>>(s, makeState({0.8, 0.9}, {0.0, 1.0}));
+                               })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cvode_adams/atwood_machine",
+                               [](benchmark::State& s)
+                               {
+                                 AtwoodMachine<> long_rope;
+                                 long_rope.rope_length = 1e4;  // mass 1 falls about 180 m in the 20 s
+                                 cvodeThroughput<AtwoodMachine<>>(s, makeState({0.5}, {0.0}), long_rope);
+                               })
+      ->Unit(benchmark::kMillisecond);
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))

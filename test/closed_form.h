@@ -26,7 +26,7 @@ inline Eigen::Vector2d cartPendulum(const CartPendulum<>& p, const Eigen::Vector
   const double inv_det = 1.0 / (p.cart_mass + p.bob_mass * s * s);
   const double xdd = (rhs_x - p.bob_mass * p.gravity * s * c) * inv_det;
   const double thdd = ((p.cart_mass + p.bob_mass) * p.gravity * s - c * rhs_x) * inv_det / p.length;
-  return { xdd, thdd };
+  return {xdd, thdd};
 }
 
 // m r'' - m r th'^2 + k (r - r_0) - m g cos(th) = Q_r;  m r^2 th'' + 2 m r r' th' + m g r sin(th) = Q_th, with the
@@ -41,7 +41,7 @@ inline Eigen::Vector2d springPendulum(const SpringPendulum<>& p, const Eigen::Ve
   const double q_th = r * (force_x * c + force_y * s);
   const double rdd = r * qd[1] * qd[1] - p.stiffness / p.mass * (r - p.rest_length) + p.gravity * c + q_r / p.mass;
   const double thdd = (q_th / p.mass - 2.0 * r * qd[0] * qd[1] - p.gravity * r * s) / (r * r);
-  return { rdd, thdd };
+  return {rdd, thdd};
 }
 
 // (m1 + m2) z'' - (m1 - m2) g = F.

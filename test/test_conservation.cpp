@@ -38,20 +38,20 @@ TEST(Conservation, EnergyCartPendulum)
 {
   // A large swing through the inverted position and back: theta from 2.5 rad with a push.
   expectEnergyConserved(std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>()),
-                        makeState({ 0.0, 2.5 }, { 0.3, 4.0 }));
+                        makeState({0.0, 2.5}, {0.3, 4.0}));
 }
 
 TEST(Conservation, EnergySpringPendulum)
 {
   expectEnergyConserved(std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>()),
-                        makeState({ 0.8, 0.9 }, { 0.0, 1.0 }));
+                        makeState({0.8, 0.9}, {0.0, 1.0}));
 }
 
 TEST(Conservation, EnergyAtwoodMachine)
 {
   AtwoodMachine<> p;
   p.rope_length = 1e4;  // mass 1 falls about 4.5 km in 100 s with the default masses (a = 0.89 m/s^2)
-  expectEnergyConserved(std::make_shared<LagrangianEngine<AtwoodMachine<>>>(p), makeState({ 1.0 }, { 0.0 }));
+  expectEnergyConserved(std::make_shared<LagrangianEngine<AtwoodMachine<>>>(p), makeState({1.0}, {0.0}));
 }
 
 // x is cyclic in the cart pendulum (dL/dx = 0), so p_x = dL/dx' = (m_Q + m_p) x' + m_p l cos(theta) theta' is
@@ -61,8 +61,9 @@ TEST(Conservation, CartMomentumIsConservedWhenXIsCyclic)
 {
   const CartPendulum<> p;
   const auto model = std::make_shared<LagrangianEngine<CartPendulum<>>>(p);
-  Simulation sim(model, IntegratorOptions{}, makeState({ 0.0, 2.0 }, { 0.7, -3.0 }));
-  const auto momentum = [&](const State& s) {
+  Simulation sim(model, IntegratorOptions{}, makeState({0.0, 2.0}, {0.7, -3.0}));
+  const auto momentum = [&](const State& s)
+  {
     return (p.cart_mass + p.bob_mass) * s.velocity[0] + p.bob_mass * p.length * std::cos(s.position[1]) * s.velocity[1];
   };
   const double p0 = momentum(sim.state());
@@ -106,28 +107,26 @@ void expectWorkEnergyBalance(const System& system, const State& initial, const s
 
 Input applied(std::initializer_list<double> u, std::initializer_list<double> q = {})
 {
-  return Input{ lagrangian_sim::testing::vector(u), lagrangian_sim::testing::vector(q) };
+  return Input{lagrangian_sim::testing::vector(u), lagrangian_sim::testing::vector(q)};
 }
 
 TEST(Conservation, WorkEnergyBalanceCartPendulum)
 {
-  expectWorkEnergyBalance(CartPendulum<>(), makeState({ 0.0, 3.0 }, { 0.0, 0.0 }),
-                          { applied({ 2.0 }), applied({ -3.5 }), applied({ 0.0 }), applied({ 1.0 }, { 0.0, 0.05 }) },
-                          2.5);
+  expectWorkEnergyBalance(CartPendulum<>(), makeState({0.0, 3.0}, {0.0, 0.0}),
+                          {applied({2.0}), applied({-3.5}), applied({0.0}), applied({1.0}, {0.0, 0.05})}, 2.5);
 }
 
 TEST(Conservation, WorkEnergyBalanceSpringPendulum)
 {
-  expectWorkEnergyBalance(SpringPendulum<>(), makeState({ 0.7, 0.2 }, { 0.0, 0.0 }),
-                          { applied({ 1.5, 0.0 }), applied({ -0.5, 2.0 }), applied({ 0.0, 0.0 }, { 0.3, -0.1 }) }, 3.0);
+  expectWorkEnergyBalance(SpringPendulum<>(), makeState({0.7, 0.2}, {0.0, 0.0}),
+                          {applied({1.5, 0.0}), applied({-0.5, 2.0}), applied({0.0, 0.0}, {0.3, -0.1})}, 3.0);
 }
 
 TEST(Conservation, WorkEnergyBalanceAtwoodMachine)
 {
   AtwoodMachine<> p;
   p.rope_length = 100.0;
-  expectWorkEnergyBalance(p, makeState({ 50.0 }, { 0.0 }),
-                          { applied({ -5.0 }), applied({ 3.0 }), applied({ 0.0 }, { -1.0 }) }, 2.0);
+  expectWorkEnergyBalance(p, makeState({50.0}, {0.0}), {applied({-5.0}), applied({3.0}), applied({0.0}, {-1.0})}, 2.0);
 }
 
 }  // namespace

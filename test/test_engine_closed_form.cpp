@@ -17,7 +17,7 @@ namespace
 {
 constexpr int kSamples = 1000;
 constexpr double kRelTol = 1e-12;
-const Derivation kDerivations[] = { Derivation::kParticleKinematics, Derivation::kLagrangianHessian };
+const Derivation kDerivations[] = {Derivation::kParticleKinematics, Derivation::kLagrangianHessian};
 
 TEST(EngineClosedForm, CartPendulum)
 {
@@ -48,7 +48,7 @@ TEST(EngineClosedForm, CartPendulum)
 TEST(EngineClosedForm, SpringPendulumBothSpringModels)
 {
   std::mt19937_64 rng(42);
-  for (SpringModel model : { SpringModel::kPotential, SpringModel::kAppliedForce })
+  for (SpringModel model : {SpringModel::kPotential, SpringModel::kAppliedForce})
   {
     for (int i = 0; i < kSamples; ++i)
     {
@@ -105,8 +105,7 @@ TEST(EngineClosedForm, MomentaMatchTheCorrectedNotes)
   const auto pc = cart.lagrangianPartials(q, qd, 0.0);
   EXPECT_NEAR(pc.dL_dqd[0], (cp.bob_mass + cp.cart_mass) * qd[0] + cp.bob_mass * cp.length * std::cos(q[1]) * qd[1],
               1e-14);
-  EXPECT_NEAR(pc.dL_dqd[1], cp.bob_mass * (qd[0] * cp.length * std::cos(q[1]) + cp.length * cp.length * qd[1]),
-              1e-14);
+  EXPECT_NEAR(pc.dL_dqd[1], cp.bob_mass * (qd[0] * cp.length * std::cos(q[1]) + cp.length * cp.length * qd[1]), 1e-14);
   EXPECT_NEAR(pc.dL_dq[0], 0.0, 1e-15) << "x is cyclic";
   EXPECT_NEAR(pc.dL_dq[1],
               cp.bob_mass * (-qd[0] * cp.length * std::sin(q[1]) * qd[1] + cp.gravity * cp.length * std::sin(q[1])),
@@ -135,9 +134,9 @@ TEST(EngineClosedForm, MassMatrixBiasAndForcesAgreeAcrossDerivations)
   std::mt19937_64 rng(3);
   for (int i = 0; i < 100; ++i)
   {
-    State s{ Eigen::Vector2d(uniform(rng, -1, 1), uniform(rng, -3, 3)), Eigen::Vector2d(uniform(rng, -2, 2),
-                                                                                         uniform(rng, -5, 5)) };
-    Input u{ Eigen::Matrix<double, 1, 1>(uniform(rng, -10, 10)), Eigen::Vector2d(0.5, -0.25) };
+    State s{Eigen::Vector2d(uniform(rng, -1, 1), uniform(rng, -3, 3)),
+            Eigen::Vector2d(uniform(rng, -2, 2), uniform(rng, -5, 5))};
+    Input u{Eigen::Matrix<double, 1, 1>(uniform(rng, -10, 10)), Eigen::Vector2d(0.5, -0.25)};
     const Dynamics a = fast.dynamics(s, 0.0, u);
     const Dynamics b = general.dynamics(s, 0.0, u);
     const double c = std::cos(s.position[1]);
@@ -160,11 +159,11 @@ TEST(EngineClosedForm, MassMatrixBiasAndForcesAgreeAcrossDerivations)
 // Only the test uses differences; 1e-6 is the truncation error of a step of 1e-5 on O(10) second derivatives.
 TEST(EngineClosedForm, StateJacobianMatchesDifferences)
 {
-  const LagrangianEngine<SpringPendulum<>> engine{ SpringPendulum<>() };
+  const LagrangianEngine<SpringPendulum<>> engine{SpringPendulum<>()};
   const int n = engine.stateSize();
   Eigen::VectorXd x(n);
   x << 1.2, 0.5, -0.3, 0.9, 0.0, 0.0;
-  const double u[2] = { 0.7, -1.5 };
+  const double u[2] = {0.7, -1.5};
   Eigen::MatrixXd jac(n, n);
   engine.stateJacobian(0.0, x.data(), u, nullptr, jac.data());
   const double h = 1e-5;

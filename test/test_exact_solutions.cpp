@@ -26,13 +26,13 @@ TEST(ExactSolutions, AtwoodMachineIsUniformlyAccelerated)
   const auto model = std::make_shared<LagrangianEngine<AtwoodMachine<>>>(p);
   const double a = (p.mass1 - p.mass2) * p.gravity / (p.mass1 + p.mass2);
   const double z0 = 0.4, v0 = -0.3;
-  for (IntegratorType type : { IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4 })
+  for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
   {
     IntegratorOptions options;
     options.type = type;
     options.rel_tol = 1e-12;
     options.abs_tol = 1e-12;
-    Simulation sim(model, options, makeState({ z0 }, { v0 }));
+    Simulation sim(model, options, makeState({z0}, {v0}));
     double worst = 0.0;
     for (int i = 1; i <= 1000; ++i)
     {
@@ -56,7 +56,7 @@ TEST(ExactSolutions, ZeroRestLengthSpringPendulumIsAnIsotropicOscillator)
   p.mass = 0.8;
   p.stiffness = 12.0;
   p.rest_length = 0.0;
-  for (SpringModel model : { SpringModel::kPotential, SpringModel::kAppliedForce })
+  for (SpringModel model : {SpringModel::kPotential, SpringModel::kAppliedForce})
   {
     p.spring_model = model;
     const auto engine = std::make_shared<LagrangianEngine<SpringPendulum<>>>(p);
@@ -70,14 +70,13 @@ TEST(ExactSolutions, ZeroRestLengthSpringPendulumIsAnIsotropicOscillator)
     IntegratorOptions options;
     options.rel_tol = 1e-12;
     options.abs_tol = 1e-12;
-    Simulation sim(engine, options, makeState({ r0, th0 }, { rd0, thd0 }));
+    Simulation sim(engine, options, makeState({r0, th0}, {rd0, thd0}));
     double worst = 0.0, min_r = INFINITY;
     for (int i = 1; i <= 2000; ++i)
     {
       const double t = 0.01 * i;
       sim.advanceTo(t);
-      const Eigen::Vector2d exact =
-          centre + (x0 - centre) * std::cos(w * t) + v0 * std::sin(w * t) / w;
+      const Eigen::Vector2d exact = centre + (x0 - centre) * std::cos(w * t) + v0 * std::sin(w * t) / w;
       const auto r = engine->particlePositions(sim.state().position)[0];
       worst = std::max(worst, (Eigen::Vector2d(r.x, r.y) - exact).norm());
       min_r = std::min(min_r, sim.state().position[0]);

@@ -36,8 +36,7 @@ IntegratorOptions fixedStep()
   return o;
 }
 
-std::vector<Eigen::VectorXd> run(const std::shared_ptr<const Model>& model, const State& initial,
-                                 const Input& input)
+std::vector<Eigen::VectorXd> run(const std::shared_ptr<const Model>& model, const State& initial, const Input& input)
 {
   Simulation sim(model, fixedStep(), initial);
   sim.setInput(input);
@@ -48,8 +47,8 @@ TEST(Formulations, SpringAsPotentialOrAppliedForceGiveTheSameMotion)
 {
   SpringPendulum<> p;
   p.rest_length = 0.3;
-  const State initial = makeState({ 0.9, 1.0 }, { 0.4, -0.5 });
-  const Input input{ Eigen::Vector2d(0.4, -0.2), Eigen::Vector2d::Zero() };
+  const State initial = makeState({0.9, 1.0}, {0.4, -0.5});
+  const Input input{Eigen::Vector2d(0.4, -0.2), Eigen::Vector2d::Zero()};
   p.spring_model = SpringModel::kPotential;
   const auto in_u = std::make_shared<LagrangianEngine<SpringPendulum<>>>(p);
   p.spring_model = SpringModel::kAppliedForce;
@@ -65,7 +64,8 @@ TEST(Formulations, SpringAsPotentialOrAppliedForceGiveTheSameMotion)
   EXPECT_LE(relativeError(du.acceleration, dq.acceleration), 1e-14);
   EXPECT_LE(maxDeviation(run(in_u, initial, input), run(as_q, initial, input)), kTrajectoryTol);
   // The same holds with CVODE at its default tolerances (here the runs' step choices happen to coincide closely).
-  const auto cvode = [&](const std::shared_ptr<const Model>& m) {
+  const auto cvode = [&](const std::shared_ptr<const Model>& m)
+  {
     Simulation sim(m, IntegratorOptions{}, initial);
     sim.setInput(input);
     return trajectory(sim, 10.0, 0.01);
@@ -143,8 +143,8 @@ void expectGaugeInvariance(const System& system, G gauge, const State& initial, 
 
 TEST(Formulations, GaugeTermLeavesTheCartPendulumUnchanged)
 {
-  const State s = makeState({ 0.1, 2.8 }, { 0.5, 1.0 });
-  const Input u{ Eigen::Matrix<double, 1, 1>(0.8), Eigen::Vector2d::Zero() };
+  const State s = makeState({0.1, 2.8}, {0.5, 1.0});
+  const Input u{Eigen::Matrix<double, 1, 1>(0.8), Eigen::Vector2d::Zero()};
   expectGaugeInvariance(CartPendulum<>(), PolynomialGauge{}, s, u);
   expectGaugeInvariance(CartPendulum<>(), TrigonometricGauge{}, s, u);
   expectGaugeInvariance(CartPendulum<>(), MixedGauge{}, s, u);
@@ -152,8 +152,8 @@ TEST(Formulations, GaugeTermLeavesTheCartPendulumUnchanged)
 
 TEST(Formulations, GaugeTermLeavesTheSpringPendulumUnchanged)
 {
-  const State s = makeState({ 1.1, 0.5 }, { 0.1, -0.7 });
-  const Input u{ Eigen::Vector2d(0.1, 0.3), Eigen::Vector2d::Zero() };
+  const State s = makeState({1.1, 0.5}, {0.1, -0.7});
+  const Input u{Eigen::Vector2d(0.1, 0.3), Eigen::Vector2d::Zero()};
   expectGaugeInvariance(SpringPendulum<>(), PolynomialGauge{}, s, u);
   expectGaugeInvariance(SpringPendulum<>(), MixedGauge{}, s, u);
 }
@@ -162,20 +162,19 @@ TEST(Formulations, GaugeTermLeavesAtwoodsMachineUnchanged)
 {
   AtwoodMachine<> p;
   p.rope_length = 100.0;
-  expectGaugeInvariance(p, AtwoodGauge{}, makeState({ 1.0 }, { 0.2 }),
-                        Input{ Eigen::Matrix<double, 1, 1>(0.5), Eigen::Matrix<double, 1, 1>::Zero() });
+  expectGaugeInvariance(p, AtwoodGauge{}, makeState({1.0}, {0.2}),
+                        Input{Eigen::Matrix<double, 1, 1>(0.5), Eigen::Matrix<double, 1, 1>::Zero()});
 }
 
 TEST(Formulations, BothDerivationsGiveTheSameTrajectory)
 {
   const CartPendulum<> p;
-  const State s = makeState({ 0.0, 2.9 }, { 0.0, 0.5 });
-  const Input u{ Eigen::Matrix<double, 1, 1>(0.3), Eigen::Vector2d::Zero() };
-  EXPECT_LE(maxDeviation(run(std::make_shared<LagrangianEngine<CartPendulum<>>>(p, Derivation::kParticleKinematics),
-                             s, u),
-                         run(std::make_shared<LagrangianEngine<CartPendulum<>>>(p, Derivation::kLagrangianHessian),
-                             s, u)),
-            kTrajectoryTol);
+  const State s = makeState({0.0, 2.9}, {0.0, 0.5});
+  const Input u{Eigen::Matrix<double, 1, 1>(0.3), Eigen::Vector2d::Zero()};
+  EXPECT_LE(
+      maxDeviation(run(std::make_shared<LagrangianEngine<CartPendulum<>>>(p, Derivation::kParticleKinematics), s, u),
+                   run(std::make_shared<LagrangianEngine<CartPendulum<>>>(p, Derivation::kLagrangianHessian), s, u)),
+      kTrajectoryTol);
 }
 
 }  // namespace

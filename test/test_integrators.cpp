@@ -37,11 +37,11 @@ IntegratorOptions withType(IntegratorType type, double tol = 1e-12)
 // it approaches 4 from above as h shrinks: 4.3 at h = 0.02 s, 4.18 at 0.01 s).
 TEST(Integrators, Rk4IsFourthOrder)
 {
-  const State s = makeState({ 0.0, 2.5 }, { 0.0, 1.0 });
+  const State s = makeState({0.0, 2.5}, {0.0, 1.0});
   Simulation reference(cartModel(), withType(IntegratorType::kCvodeAdams, 1e-13), s);
   reference.advanceTo(2.0);
   double errors[2];
-  const double steps[2] = { 0.004, 0.002 };
+  const double steps[2] = {0.004, 0.002};
   for (int i = 0; i < 2; ++i)
   {
     IntegratorOptions o = withType(IntegratorType::kRk4);
@@ -58,7 +58,7 @@ TEST(Integrators, Rk4IsFourthOrder)
 // Adams, BDF and small-step RK4 agree on a chaotic-looking but short run: 1e-8 rad/m over 5 s.
 TEST(Integrators, AllMethodsAgree)
 {
-  const State s = makeState({ 0.0, 2.0 }, { 0.5, -1.0 });
+  const State s = makeState({0.0, 2.0}, {0.5, -1.0});
   Simulation adams(cartModel(), withType(IntegratorType::kCvodeAdams), s);
   Simulation bdf(cartModel(), withType(IntegratorType::kCvodeBdf), s);
   IntegratorOptions rk = withType(IntegratorType::kRk4);
@@ -76,14 +76,14 @@ TEST(Integrators, InputChangesRestartTheIntegratorExactly)
   AtwoodMachine<> p;
   p.rope_length = 1000.0;
   const auto model = std::make_shared<LagrangianEngine<AtwoodMachine<>>>(p);
-  for (IntegratorType type : { IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4 })
+  for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
   {
-    Simulation sim(model, withType(type), makeState({ 1.0 }, { 0.0 }));
+    Simulation sim(model, withType(type), makeState({1.0}, {0.0}));
     double z = 1.0, v = 0.0, t = 0.0;
-    const double forces[] = { 4.0, -10.0, 0.0, 25.0, -3.0 };
+    const double forces[] = {4.0, -10.0, 0.0, 25.0, -3.0};
     for (double force : forces)
     {
-      sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(force), Eigen::VectorXd() });
+      sim.setInput(Input{Eigen::Matrix<double, 1, 1>(force), Eigen::VectorXd()});
       const double a = ((p.mass1 - p.mass2) * p.gravity + force) / (p.mass1 + p.mass2);
       for (int i = 1; i <= 73; ++i)  // 0.73 s segments: not a multiple of any internal step
       {
@@ -101,8 +101,8 @@ TEST(Integrators, InputChangesRestartTheIntegratorExactly)
 // Re-sending the same input before every output step costs no restart: bit-identical to holding it.
 TEST(Integrators, UnchangedInputDoesNotRestart)
 {
-  const State s = makeState({ 0.0, 2.5 }, { 0.0, 0.0 });
-  const Input u{ Eigen::Matrix<double, 1, 1>(1.0), Eigen::VectorXd() };
+  const State s = makeState({0.0, 2.5}, {0.0, 0.0});
+  const Input u{Eigen::Matrix<double, 1, 1>(1.0), Eigen::VectorXd()};
   Simulation held(cartModel(), IntegratorOptions{}, s);
   Simulation resent(cartModel(), IntegratorOptions{}, s);
   held.setInput(u);
@@ -122,10 +122,10 @@ TEST(Integrators, FailureKeepsTheLastGoodStateAndRecovers)
 {
   IntegratorOptions o;
   o.max_steps = 50;
-  Simulation sim(cartModel(), o, makeState({ 0.0, 3.0 }, { 0.0, 0.0 }));
+  Simulation sim(cartModel(), o, makeState({0.0, 3.0}, {0.0, 0.0}));
   sim.advanceTo(0.1);
   const State good = sim.state();
-  sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(1e12), Eigen::VectorXd() });
+  sim.setInput(Input{Eigen::Matrix<double, 1, 1>(1e12), Eigen::VectorXd()});
   try
   {
     sim.advanceTo(10.0);
@@ -137,7 +137,7 @@ TEST(Integrators, FailureKeepsTheLastGoodStateAndRecovers)
   }
   EXPECT_EQ(sim.time(), 0.1);
   EXPECT_EQ(sim.state().position, good.position);
-  sim.reset(makeState({ 0.0, 3.0 }, { 0.0, 0.0 }));
+  sim.reset(makeState({0.0, 3.0}, {0.0, 0.0}));
   EXPECT_EQ(sim.time(), 0.0);
   EXPECT_EQ(sim.input().applied[0], 0.0) << "reset clears the input";
   for (int i = 1; i <= 100; ++i)
@@ -154,7 +154,7 @@ TEST(Integrators, LeavingTheDomainIsReported)
   SpringPendulum<> p;
   p.gravity = 0.0;
   const auto model = std::make_shared<LagrangianEngine<SpringPendulum<>>>(p);
-  Simulation sim(model, IntegratorOptions{}, makeState({ 0.5, 0.0 }, { -5.0, 0.0 }));
+  Simulation sim(model, IntegratorOptions{}, makeState({0.5, 0.0}, {-5.0, 0.0}));
   double t = 0.0;
   try
   {

@@ -43,7 +43,7 @@ void expectEveryBadParameterRefused()
 {
   for (const auto& spec : System::parameters())
   {
-    std::vector<double> bad = { kNan, kInf, -kInf, -1.0 };
+    std::vector<double> bad = {kNan, kInf, -kInf, -1.0};
     if (spec.domain == ParameterDomain::kPositive)
       bad.push_back(0.0);
     for (double value : bad)
@@ -52,17 +52,26 @@ void expectEveryBadParameterRefused()
       s.*(spec.member) = value;
       std::ostringstream shown;
       shown << value;
-      expectInvalid([&] { LagrangianEngine<System> e(s); }, { spec.name, spec.symbol, shown.str() });
+      expectInvalid([&] { LagrangianEngine<System> e(s); }, {spec.name, spec.symbol, shown.str()});
     }
     System ok;
     ok.*(spec.member) = spec.domain == ParameterDomain::kPositive ? 1e-3 : 0.0;
-    EXPECT_NO_THROW(LagrangianEngine<System>{ ok }) << spec.name << " at the edge of its domain";
+    EXPECT_NO_THROW(LagrangianEngine<System>{ok}) << spec.name << " at the edge of its domain";
   }
 }
 
-TEST(Parameters, CartPendulumBadParameters) { expectEveryBadParameterRefused<CartPendulum<>>(); }
-TEST(Parameters, SpringPendulumBadParameters) { expectEveryBadParameterRefused<SpringPendulum<>>(); }
-TEST(Parameters, AtwoodMachineBadParameters) { expectEveryBadParameterRefused<AtwoodMachine<>>(); }
+TEST(Parameters, CartPendulumBadParameters)
+{
+  expectEveryBadParameterRefused<CartPendulum<>>();
+}
+TEST(Parameters, SpringPendulumBadParameters)
+{
+  expectEveryBadParameterRefused<SpringPendulum<>>();
+}
+TEST(Parameters, AtwoodMachineBadParameters)
+{
+  expectEveryBadParameterRefused<AtwoodMachine<>>();
+}
 
 TEST(Parameters, DefaultsMatchTheTable)
 {
@@ -81,25 +90,25 @@ TEST(Parameters, SpringModelNames)
 {
   EXPECT_EQ(parseSpringModel("potential"), SpringModel::kPotential);
   EXPECT_EQ(parseSpringModel("applied_force"), SpringModel::kAppliedForce);
-  expectInvalid([] { parseSpringModel("hooke"); }, { "spring_model", "hooke" });
+  expectInvalid([] { parseSpringModel("hooke"); }, {"spring_model", "hooke"});
 }
 
 TEST(Parameters, BadStatesAreRefused)
 {
   const auto spring = std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>());
-  expectInvalid([&] { spring->checkState(makeState({ 0.0, 0.1 }, { 0, 0 })); }, { "r = 0", "r > 0" });
-  expectInvalid([&] { spring->checkState(makeState({ -0.5, 0.1 }, { 0, 0 })); }, { "r = -0.5" });
-  expectInvalid([&] { spring->checkState(makeState({ 1.0 }, { 0, 0 })); }, { "position", "1 entries", "expected 2" });
-  expectInvalid([&] { spring->checkState(makeState({ 1.0, 0.0 }, { 0 })); }, { "velocity", "expected 2" });
-  expectInvalid([&] { spring->checkState(makeState({ 1.0, kNan }, { 0, 0 })); }, { "position", "theta", "nan" });
-  expectInvalid([&] { spring->checkState(makeState({ 1.0, 0.0 }, { kInf, 0 })); }, { "velocity", "'r'", "inf" });
-  expectInvalid([&] { Simulation(spring, IntegratorOptions{}, makeState({ -1.0, 0.0 }, { 0, 0 })); }, { "r = -1" });
+  expectInvalid([&] { spring->checkState(makeState({0.0, 0.1}, {0, 0})); }, {"r = 0", "r > 0"});
+  expectInvalid([&] { spring->checkState(makeState({-0.5, 0.1}, {0, 0})); }, {"r = -0.5"});
+  expectInvalid([&] { spring->checkState(makeState({1.0}, {0, 0})); }, {"position", "1 entries", "expected 2"});
+  expectInvalid([&] { spring->checkState(makeState({1.0, 0.0}, {0})); }, {"velocity", "expected 2"});
+  expectInvalid([&] { spring->checkState(makeState({1.0, kNan}, {0, 0})); }, {"position", "theta", "nan"});
+  expectInvalid([&] { spring->checkState(makeState({1.0, 0.0}, {kInf, 0})); }, {"velocity", "'r'", "inf"});
+  expectInvalid([&] { Simulation(spring, IntegratorOptions{}, makeState({-1.0, 0.0}, {0, 0})); }, {"r = -1"});
 
-  Simulation sim(spring, IntegratorOptions{}, makeState({ 1.0, 0.2 }, { 0.0, 0.0 }));
+  Simulation sim(spring, IntegratorOptions{}, makeState({1.0, 0.2}, {0.0, 0.0}));
   sim.advanceTo(0.5);
   const State before = sim.state();
-  expectInvalid([&] { sim.setState(makeState({ -1.0, 0.0 }, { 0, 0 })); }, { "r = -1" });
-  expectInvalid([&] { sim.reset(makeState({ 1.0, 0.0, 3.0 }, { 0, 0 })); }, { "position", "3 entries" });
+  expectInvalid([&] { sim.setState(makeState({-1.0, 0.0}, {0, 0})); }, {"r = -1"});
+  expectInvalid([&] { sim.reset(makeState({1.0, 0.0, 3.0}, {0, 0})); }, {"position", "3 entries"});
   EXPECT_EQ(sim.state().position, before.position) << "a refused state leaves the state untouched";
   EXPECT_EQ(sim.time(), 0.5);
 }
@@ -107,35 +116,53 @@ TEST(Parameters, BadStatesAreRefused)
 TEST(Parameters, BadInputsAreRefusedAndTheOldInputStays)
 {
   const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>());
-  Simulation sim(cart, IntegratorOptions{}, makeState({ 0.0, 3.0 }, { 0.0, 0.0 }));
-  sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(2.0), Eigen::VectorXd() });
-  expectInvalid([&] { sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(kNan), Eigen::VectorXd() }); },
-                { "applied force input", "'F'", "nan" });
-  expectInvalid([&] { sim.setInput(Input{ Eigen::Vector2d(1, 2), Eigen::VectorXd() }); },
-                { "applied force input", "2 entries", "expected 1" });
-  expectInvalid([&] { sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector3d(1, 2, 3) }); },
-                { "generalized force", "3 entries", "expected 2" });
-  expectInvalid([&] { sim.setInput(Input{ Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector2d(0, kInf) }); },
-                { "generalized force", "Q_theta", "inf" });
+  Simulation sim(cart, IntegratorOptions{}, makeState({0.0, 3.0}, {0.0, 0.0}));
+  sim.setInput(Input{Eigen::Matrix<double, 1, 1>(2.0), Eigen::VectorXd()});
+  expectInvalid(
+      [&] {
+        sim.setInput(Input{Eigen::Matrix<double, 1, 1>(kNan), Eigen::VectorXd()});
+      },
+      {"applied force input", "'F'", "nan"});
+  expectInvalid(
+      [&] {
+        sim.setInput(Input{Eigen::Vector2d(1, 2), Eigen::VectorXd()});
+      },
+      {"applied force input", "2 entries", "expected 1"});
+  expectInvalid(
+      [&] {
+        sim.setInput(Input{Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector3d(1, 2, 3)});
+      },
+      {"generalized force", "3 entries", "expected 2"});
+  expectInvalid(
+      [&] {
+        sim.setInput(Input{Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector2d(0, kInf)});
+      },
+      {"generalized force", "Q_theta", "inf"});
   EXPECT_EQ(sim.input().applied[0], 2.0);
 }
 
 TEST(Parameters, BadIntegratorOptionsAreRefused)
 {
-  expectInvalid([] { parseIntegratorType("euler"); }, { "integrator", "euler", "cvode_adams" });
+  expectInvalid([] { parseIntegratorType("euler"); }, {"integrator", "euler", "cvode_adams"});
   const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>());
-  const State s = makeState({ 0.0, 3.0 }, { 0.0, 0.0 });
+  const State s = makeState({0.0, 3.0}, {0.0, 0.0});
   IntegratorOptions o;
   o.rel_tol = -1.0;
-  expectInvalid([&] { Simulation(cart, o, s); }, { "rel_tol", "-1" });
+  expectInvalid([&] { Simulation(cart, o, s); }, {"rel_tol", "-1"});
   o = IntegratorOptions{};
   o.abs_tol = kNan;
-  expectInvalid([&] { Simulation(cart, o, s); }, { "abs_tol" });
+  expectInvalid([&] { Simulation(cart, o, s); }, {"abs_tol"});
   o = IntegratorOptions{};
   o.type = IntegratorType::kRk4;
   o.rk4_step = 0.0;
-  expectInvalid([&] { Simulation(cart, o, s); }, { "rk4_step" });
-  expectInvalid([&] { Simulation sim(cart, IntegratorOptions{}, s); sim.advanceTo(-1.0); }, { "before the current" });
+  expectInvalid([&] { Simulation(cart, o, s); }, {"rk4_step"});
+  expectInvalid(
+      [&]
+      {
+        Simulation sim(cart, IntegratorOptions{}, s);
+        sim.advanceTo(-1.0);
+      },
+      {"before the current"});
 }
 
 }  // namespace

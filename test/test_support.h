@@ -42,7 +42,7 @@ inline Eigen::VectorXd vector(std::initializer_list<double> values)
 
 inline State makeState(std::initializer_list<double> q, std::initializer_list<double> qd)
 {
-  return State{ vector(q), vector(qd) };
+  return State{vector(q), vector(qd)};
 }
 
 /// E = T + U at the simulation's current state.
@@ -55,7 +55,7 @@ inline double totalEnergy(const Simulation& sim)
 /// Positions q sampled every `dt` seconds up to `duration` (the first sample is the initial state).
 inline std::vector<Eigen::VectorXd> trajectory(Simulation& sim, double duration, double dt)
 {
-  std::vector<Eigen::VectorXd> out{ sim.state().position };
+  std::vector<Eigen::VectorXd> out{sim.state().position};
   const long steps = std::lround(duration / dt);
   for (long i = 1; i <= steps; ++i)
   {

@@ -78,7 +78,10 @@ struct IsDual<Dual<T, N>> : std::true_type
 };
 
 /// The plain value under any number of dual layers.
-inline double value(double x) { return x; }
+inline double value(double x)
+{
+  return x;
+}
 template <class T, int N>
 double value(const Dual<T, N>& x)
 {

@@ -42,10 +42,10 @@ struct IntegratorOptions
   IntegratorType type = IntegratorType::kCvodeAdams;
   // Defaults chosen by measurement: at 1e-12 the energy of every system drifts by under 1e-9 relative over 100 s
   // (1e-10 lets the spring pendulum drift 1e-7), for about 30 % more right-hand-side evaluations than at 1e-10.
-  double rel_tol = 1e-12;  ///< CVODE relative tolerance, dimensionless
-  double abs_tol = 1e-12;  ///< CVODE absolute tolerance, in the SI unit of each state entry
-  double rk4_step = 1e-4;  ///< RK4 step, s (shortened so that every output time is hit exactly)
-  long max_steps = 500000; ///< CVODE internal steps allowed in one advance()
+  double rel_tol = 1e-12;   ///< CVODE relative tolerance, dimensionless
+  double abs_tol = 1e-12;   ///< CVODE absolute tolerance, in the SI unit of each state entry
+  double rk4_step = 1e-4;   ///< RK4 step, s (shortened so that every output time is hit exactly)
+  long max_steps = 500000;  ///< CVODE internal steps allowed in one advance()
 
   /// Throws std::invalid_argument naming the bad option.
   void validate() const;

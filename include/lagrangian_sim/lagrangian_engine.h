@@ -72,7 +72,7 @@ public:
 
   /// Validates the system's parameters (std::invalid_argument naming the bad one).
   explicit LagrangianEngine(const System& system, Derivation derivation = Derivation::kParticleKinematics)
-    : system_(system), derivation_(derivation)
+      : system_(system), derivation_(derivation)
   {
     system_.validate();
     description_.name = System::kName;
@@ -84,10 +84,10 @@ public:
     description_.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
     description_.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
     for (const auto& p : System::parameters())
-      description_.parameters.push_back({ p.name, p.symbol, p.unit, system_.*(p.member) });
+      description_.parameters.push_back({p.name, p.symbol, p.unit, system_.*(p.member)});
     if constexpr (HasOptions<System>::value)
       for (const auto& o : System::options())
-        description_.options.push_back({ o.name, o.get(system_) });
+        description_.options.push_back({o.name, o.get(system_)});
   }
 
   const System& system() const { return system_; }
@@ -130,7 +130,7 @@ public:
   /// the work they have in common (one sincos per angle) and keeps the dual numbers in registers.
   template <class B>
   LAGRANGIAN_SIM_FLATTEN Terms<B> evaluate(const Vec<B, N>& q, const Vec<B, N>& qd, const B& t, const Vec<B, kI>& u,
-                    const Vec<B, N>& q_direct) const
+                                           const Vec<B, N>& q_direct) const
   {
     Terms<B> out;
     out.generalized_force = q_direct;
@@ -138,7 +138,8 @@ public:
     {
       particleTerms(q, qd, u, out);
       if constexpr (HasExtraLagrangian<System, B>::value)
-        addHessianTerms([this](const auto& a, const auto& b, const auto& c) { return system_.extraLagrangian(a, b, c); },
+        addHessianTerms([this](const auto& a, const auto& b, const auto& c)
+                        { return system_.extraLagrangian(a, b, c); },
                         q, qd, t, out);
       out.lagrangian = out.kinetic_energy - out.potential_energy;
       if constexpr (HasExtraLagrangian<System, B>::value)
@@ -188,8 +189,7 @@ public:
   // ---- Model ------------------------------------------------------------------------------------------------------
   const SystemDescription& description() const override { return description_; }
 
-  void stateDerivative(double t, const double* x, const double* u, const double* q_direct,
-                       double* xdot) const override
+  void stateDerivative(double t, const double* x, const double* u, const double* q_direct, double* xdot) const override
   {
     Vec<double, N> q, qd, qf;
     Vec<double, kI> ui;
@@ -406,8 +406,8 @@ private:
     B twice_t(0.0);
     for (int i = 0; i < kP; ++i)
     {
-      const Out* components[2] = { &r[i].x, &r[i].y };
-      const B force[2] = { f[i].x, f[i].y };
+      const Out* components[2] = {&r[i].x, &r[i].y};
+      const B force[2] = {f[i].x, f[i].y};
       for (int c = 0; c < 2; ++c)
       {
         const Out& rc = *components[c];

@@ -29,13 +29,13 @@ struct State
 /// The terms of the equations of motion M(q) q'' + h(q, q', t) = Q at one state.
 struct Dynamics
 {
-  Eigen::MatrixXd mass_matrix;       ///< M = d2L/dq'2
-  Eigen::VectorXd bias;              ///< h = d2L/dq'dq q' + d2L/dq'dt - dL/dq
-  Eigen::VectorXd generalized_force; ///< Q = sum_i F_i . dr_i/dq_j + direct generalised forces
-  Eigen::VectorXd acceleration;      ///< q'' = M^-1 (Q - h)
-  double kinetic_energy = 0.0;       ///< T, J
-  double potential_energy = 0.0;     ///< U, J
-  double lagrangian = 0.0;           ///< L (T - U plus any extra Lagrangian term), J
+  Eigen::MatrixXd mass_matrix;        ///< M = d2L/dq'2
+  Eigen::VectorXd bias;               ///< h = d2L/dq'dq q' + d2L/dq'dt - dL/dq
+  Eigen::VectorXd generalized_force;  ///< Q = sum_i F_i . dr_i/dq_j + direct generalised forces
+  Eigen::VectorXd acceleration;       ///< q'' = M^-1 (Q - h)
+  double kinetic_energy = 0.0;        ///< T, J
+  double potential_energy = 0.0;      ///< U, J
+  double lagrangian = 0.0;            ///< L (T - U plus any extra Lagrangian term), J
 };
 
 struct NamedValue
@@ -58,7 +58,7 @@ struct SystemDescription
   std::vector<double> default_velocity;  ///< initial q' when no ~initial_velocity is given
   std::vector<NamedValue> parameters;
   std::vector<std::pair<std::string, std::string>> options;  ///< non-numeric settings, name and value
-  int eliminated_constraints = 0;  ///< K_H of the notes' count M = 2N - K_H - K_S
+  int eliminated_constraints = 0;                            ///< K_H of the notes' count M = 2N - K_H - K_S
 
   int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }
 };

@@ -47,7 +47,7 @@ Vec<S, N> solveSymmetricPositiveDefinite(const Mat<S, N>& a, const Vec<S, N>& b)
     if (!(value(a[0][0]) > 0.0))
       throw std::domain_error("mass matrix is not positive definite (" + std::to_string(value(a[0][0])) +
                               "): the configuration is singular");
-    return { b[0] / a[0][0] };
+    return {b[0] / a[0][0]};
   }
   else if constexpr (N == 2)
   {
@@ -56,7 +56,7 @@ Vec<S, N> solveSymmetricPositiveDefinite(const Mat<S, N>& a, const Vec<S, N>& b)
       throw std::domain_error("mass matrix is not positive definite (M00 = " + std::to_string(value(a[0][0])) +
                               ", det = " + std::to_string(value(det)) + "): the configuration is singular");
     const S inv_det = S(1.0) / det;
-    return { (a[1][1] * b[0] - a[0][1] * b[1]) * inv_det, (a[0][0] * b[1] - a[1][0] * b[0]) * inv_det };
+    return {(a[1][1] * b[0] - a[0][1] * b[1]) * inv_det, (a[0][0] * b[1] - a[1][0] * b[0]) * inv_det};
   }
   Mat<S, N> l{};  // unit lower triangular, below the diagonal
   Vec<S, N> d{}, inv_d{};

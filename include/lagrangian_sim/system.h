@@ -141,7 +141,7 @@ struct HasExtraLagrangian<System, S,
                           std::void_t<decltype(std::declval<const System&>().extraLagrangian(
                               std::declval<const std::array<S, System::kDof>&>(),
                               std::declval<const std::array<S, System::kDof>&>(), std::declval<const S&>()))>>
-  : std::true_type
+    : std::true_type
 {
 };
 

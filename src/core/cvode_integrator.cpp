@@ -11,7 +11,7 @@
 namespace lagrangian_sim
 {
 CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& system)
-  : options_(options), system_(system), n_(system.dimension())
+    : options_(options), system_(system), n_(system.dimension())
 {
   options_.validate();
   if (options_.type == IntegratorType::kRk4)

@@ -16,8 +16,7 @@ IntegratorType parseIntegratorType(const std::string& name)
     return IntegratorType::kCvodeBdf;
   if (name == "rk4")
     return IntegratorType::kRk4;
-  throw std::invalid_argument("parameter 'integrator' must be 'cvode_adams', 'cvode_bdf' or 'rk4', got '" + name +
-                              "'");
+  throw std::invalid_argument("parameter 'integrator' must be 'cvode_adams', 'cvode_bdf' or 'rk4', got '" + name + "'");
 }
 
 const char* toString(IntegratorType type)
@@ -36,7 +35,8 @@ const char* toString(IntegratorType type)
 
 void IntegratorOptions::validate() const
 {
-  const auto positive = [](const char* name, double v, const char* unit) {
+  const auto positive = [](const char* name, double v, const char* unit)
+  {
     if (std::isfinite(v) && v > 0.0)
       return;
     std::ostringstream msg;

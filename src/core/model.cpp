@@ -32,15 +32,14 @@ void checkVector(const SystemDescription& d, const char* what, const Eigen::Vect
 void Model::checkInput(const Input& input) const
 {
   const SystemDescription& d = description();
-  checkVector(d, "applied force input", input.applied, inputCount(), false,
-              [&](int i) { return d.inputs[i].name; });
+  checkVector(d, "applied force input", input.applied, inputCount(), false, [&](int i) { return d.inputs[i].name; });
   checkVector(d, "generalized force", input.generalized, dof(), true,
               [&](int i) { return std::string("Q_") + d.coordinates[i].name; });
 }
 
 Input Model::zeroInput() const
 {
-  return Input{ Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof()) };
+  return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};
 }
 
 }  // namespace lagrangian_sim

@@ -5,7 +5,7 @@
 namespace lagrangian_sim
 {
 Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial)
-  : model_(std::move(model)), options_(options)
+    : model_(std::move(model)), options_(options)
 {
   if (!model_)
     throw std::invalid_argument("Simulation: no model");
@@ -20,7 +20,7 @@ Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptio
 
 State Simulation::state() const
 {
-  return State{ x_.head(n_), x_.segment(n_, n_) };
+  return State{x_.head(n_), x_.segment(n_, n_)};
 }
 
 Dynamics Simulation::dynamics() const
@@ -38,7 +38,7 @@ void Simulation::load(const State& state)
 void Simulation::setInput(const Input& input)
 {
   model_->checkInput(input);
-  Input next{ input.applied, input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n_) };
+  Input next{input.applied, input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n_)};
   if (next.applied == input_.applied && next.generalized == input_.generalized)
     return;
   input_ = std::move(next);
@@ -72,9 +72,9 @@ void Simulation::advanceTo(double t)
   if (!why.empty() || !scratch_.allFinite())
   {
     restart_ = true;
-    throw IntegrationError(model_->description().name + ": the state left its domain between t = " +
-                           std::to_string(t_) + " s and " + std::to_string(t) + " s: " +
-                           (why.empty() ? std::string("non-finite state") : why));
+    throw IntegrationError(model_->description().name +
+                           ": the state left its domain between t = " + std::to_string(t_) + " s and " +
+                           std::to_string(t) + " s: " + (why.empty() ? std::string("non-finite state") : why));
   }
   x_ = scratch_;
   t_ = t;

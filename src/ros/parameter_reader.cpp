@@ -48,9 +48,7 @@ bool toNumber(XmlRpc::XmlRpcValue& v, double& out)
 }
 }  // namespace
 
-ParameterReader::ParameterReader(const ros::NodeHandle& private_nh) : nh_(private_nh)
-{
-}
+ParameterReader::ParameterReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
 
 std::string ParameterReader::fullName(const std::string& name) const
 {

@@ -65,8 +65,9 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
   s.publish_rate = params.number("publish_rate", s.publish_rate, "Hz");
   requireFinite(params.fullName("publish_rate"), s.publish_rate, true, "Hz");
   s.real_time_factor = params.number("real_time_factor", s.real_time_factor, "simulated s per wall s");
-  requireFinite(params.fullName("real_time_factor"), s.real_time_factor, false, "simulated s per wall s; 0 = as fast "
-                                                                                 "as possible");
+  requireFinite(params.fullName("real_time_factor"), s.real_time_factor, false,
+                "simulated s per wall s; 0 = as fast "
+                "as possible");
   s.publish_clock = params.boolean("publish_clock", s.publish_clock);
 
   s.integrator.type = parseIntegratorType(params.text("integrator", toString(s.integrator.type)));
@@ -90,7 +91,7 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
 
 SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /*private_nh*/,
                              std::shared_ptr<const Model> model, const NodeSettings& settings)
-  : nh_(nh), model_(model), settings_(settings), sim_(model, settings.integrator, settings.initial)
+    : nh_(nh), model_(model), settings_(settings), sim_(model, settings.integrator, settings.initial)
 {
   dt_ = 1.0 / settings_.publish_rate;
   pending_applied_ = Eigen::VectorXd::Zero(model_->inputCount());
@@ -109,8 +110,9 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
   else if (model_->inputCount() == 2)
     force_sub_ = nh_.subscribe("force", 1, &SimulatorNode::onForceVector, this, hints);
   else
-    throw std::logic_error(model_->description().name + ": the force topic supports 1 (scalar) or 2 (planar vector) "
-                                                        "inputs");
+    throw std::logic_error(model_->description().name +
+                           ": the force topic supports 1 (scalar) or 2 (planar vector) "
+                           "inputs");
   generalized_force_sub_ = nh_.subscribe("generalized_force", 1, &SimulatorNode::onGeneralizedForce, this, hints);
 
   services_.push_back(nh_.advertiseService("get_energy", &SimulatorNode::onGetEnergy, this));
@@ -119,10 +121,16 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
   services_.push_back(nh_.advertiseService("set_state", &SimulatorNode::onSetState, this));
   services_.push_back(nh_.advertiseService("pause", &SimulatorNode::onPause, this));
 
-  for (const FrameInfo& f : model_->description().frames)
+  const auto& frames = model_->description().frames;
+  for (const FrameInfo& f : frames)
   {
     frame_names_.push_back(frameName(f.name));
     parent_names_.push_back(f.parent ? frameName(f.parent) : settings_.frame_id);
+    int parent_particle = -1;
+    for (const FrameInfo& p : frames)
+      if (f.parent && std::string(p.name) == f.parent)
+        parent_particle = p.particle;
+    parent_particles_.push_back(parent_particle);
   }
   broadcastStaticFrames();
 
@@ -229,13 +237,12 @@ void SimulatorNode::applyInputs()
     if (!generalized_timed_out_ && pending_generalized_.any() && now - generalized_since_ > settings_.input_timeout)
     {
       ROS_WARN("%s: no message on '%s' for %.3f s (input_timeout): the generalised force falls back to zero",
-               model_->description().name.c_str(), generalized_force_sub_.getTopic().c_str(),
-               now - generalized_since_);
+               model_->description().name.c_str(), generalized_force_sub_.getTopic().c_str(), now - generalized_since_);
       pending_generalized_.setZero();
       generalized_timed_out_ = true;
     }
   }
-  sim_.setInput(Input{ pending_applied_, pending_generalized_ });  // free when unchanged
+  sim_.setInput(Input{pending_applied_, pending_generalized_});  // free when unchanged
 }
 
 void SimulatorNode::publishSample()
@@ -268,11 +275,8 @@ void SimulatorNode::publishSample()
   {
     if (frames[i].particle < 0)
       continue;
-    Vec2<double> origin{ 0.0, 0.0 };
-    if (frames[i].parent)
-      for (const FrameInfo& p : frames)
-        if (std::string(p.name) == frames[i].parent && p.particle >= 0)
-          origin = r[static_cast<size_t>(p.particle)];
+    const Vec2<double> origin =
+        parent_particles_[i] >= 0 ? r[static_cast<size_t>(parent_particles_[i])] : Vec2<double>{0.0, 0.0};
     const Vec2<double>& ri = r[static_cast<size_t>(frames[i].particle)];
     geometry_msgs::TransformStamped t;
     t.header.stamp = now;
@@ -300,9 +304,10 @@ void SimulatorNode::integrateStep()
   {
     failed_ = true;
     failure_ = e.what();
-    ROS_ERROR("%s: integration failed at t = %.6f s: %s. Paused, still publishing the last good state; call 'reset' "
-              "or 'set_state' to recover.",
-              model_->description().name.c_str(), sim_.time(), e.what());
+    ROS_ERROR(
+        "%s: integration failed at t = %.6f s: %s. Paused, still publishing the last good state; call 'reset' "
+        "or 'set_state' to recover.",
+        model_->description().name.c_str(), sim_.time(), e.what());
   }
 }
 
@@ -432,7 +437,7 @@ bool SimulatorNode::onSetState(SetState::Request& req, SetState::Response& res)
 {
   try
   {
-    sim_.setState(State{ toEigen(req.position), toEigen(req.velocity) });
+    sim_.setState(State{toEigen(req.position), toEigen(req.velocity)});
   }
   catch (const std::invalid_argument& e)
   {

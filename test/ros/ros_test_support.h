@@ -30,7 +30,7 @@ namespace rostesting
 /// The model the node under test runs, from the same parameters (its private namespace) and the same tables.
 inline std::shared_ptr<const Model> modelOfNode(const std::string& system, const std::string& node_name)
 {
-  ParameterReader params{ ros::NodeHandle(node_name) };
+  ParameterReader params{ros::NodeHandle(node_name)};
   if (system == "cart_pendulum")
     return readModel<CartPendulum<>>(params);
   if (system == "spring_pendulum")
@@ -42,7 +42,7 @@ inline std::shared_ptr<const Model> modelOfNode(const std::string& system, const
 
 inline NodeSettings settingsOfNode(const Model& model, const std::string& node_name)
 {
-  ParameterReader params{ ros::NodeHandle(node_name) };
+  ParameterReader params{ros::NodeHandle(node_name)};
   return readNodeSettings(params, model);
 }
 
@@ -87,7 +87,8 @@ public:
   {
     sub_ = nh_.subscribe<sensor_msgs::JointState>(
         ns + "/joint_states", 100000,
-        [this](const sensor_msgs::JointStateConstPtr& m) {
+        [this](const sensor_msgs::JointStateConstPtr& m)
+        {
           std::lock_guard<std::mutex> lock(mutex_);
           samples_.push_back(m);
           cv_.notify_all();

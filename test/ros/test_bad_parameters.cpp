@@ -63,44 +63,44 @@ XmlRpc::XmlRpcValue list(std::initializer_list<double> values)
 
 TEST(BadParameters, NonPositiveMass)
 {
-  expectFatal("cart_pendulum_node", "bad_mass", "bob_mass", -1.0, { "bob_mass", "m_p", "positive", "-1" });
+  expectFatal("cart_pendulum_node", "bad_mass", "bob_mass", -1.0, {"bob_mass", "m_p", "positive", "-1"});
 }
 TEST(BadParameters, NonNumericLength)
 {
-  expectFatal("cart_pendulum_node", "bad_length", "length", std::string("long"), { "length", "number", "'long'" });
+  expectFatal("cart_pendulum_node", "bad_length", "length", std::string("long"), {"length", "number", "'long'"});
 }
 TEST(BadParameters, NegativeRestLength)
 {
-  expectFatal("spring_pendulum_node", "bad_rest", "rest_length", -0.2, { "rest_length", "r_0", "non-negative" });
+  expectFatal("spring_pendulum_node", "bad_rest", "rest_length", -0.2, {"rest_length", "r_0", "non-negative"});
 }
 TEST(BadParameters, UnknownSpringModel)
 {
   expectFatal("spring_pendulum_node", "bad_model", "spring_model", std::string("hooke"),
-              { "spring_model", "'potential' or 'applied_force'", "hooke" });
+              {"spring_model", "'potential' or 'applied_force'", "hooke"});
 }
 TEST(BadParameters, InitialStateOfTheWrongSize)
 {
-  expectFatal("cart_pendulum_node", "bad_size", "initial_position", list({ 0.0 }),
-              { "initial_position", "list of 2 numbers" });
+  expectFatal("cart_pendulum_node", "bad_size", "initial_position", list({0.0}),
+              {"initial_position", "list of 2 numbers"});
 }
 TEST(BadParameters, InitialStateOutsideTheDomain)
 {
-  expectFatal("spring_pendulum_node", "bad_r", "initial_position", list({ -1.0, 0.0 }),
-              { "initial_position", "r = -1", "r > 0" });
-  expectFatal("atwood_machine_node", "bad_z", "initial_position", list({ 5.0 }), { "initial_position", "z = 5" });
+  expectFatal("spring_pendulum_node", "bad_r", "initial_position", list({-1.0, 0.0}),
+              {"initial_position", "r = -1", "r > 0"});
+  expectFatal("atwood_machine_node", "bad_z", "initial_position", list({5.0}), {"initial_position", "z = 5"});
 }
 TEST(BadParameters, UnknownIntegrator)
 {
   expectFatal("atwood_machine_node", "bad_integrator", "integrator", std::string("euler"),
-              { "integrator", "euler", "cvode_adams" });
+              {"integrator", "euler", "cvode_adams"});
 }
 TEST(BadParameters, NonPositiveRate)
 {
-  expectFatal("atwood_machine_node", "bad_rate", "publish_rate", 0.0, { "publish_rate", "positive", "Hz" });
+  expectFatal("atwood_machine_node", "bad_rate", "publish_rate", 0.0, {"publish_rate", "positive", "Hz"});
 }
 TEST(BadParameters, NegativeTolerance)
 {
-  expectFatal("cart_pendulum_node", "bad_tol", "rel_tol", -1e-6, { "rel_tol", "positive" });
+  expectFatal("cart_pendulum_node", "bad_tol", "rel_tol", -1e-6, {"rel_tol", "positive"});
 }
 
 }  // namespace

@@ -44,28 +44,32 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
   bool recording = false;
   const auto sub = nh.subscribe<sensor_msgs::JointState>(
       ns + "/joint_states", 100000,
-      [&](const sensor_msgs::JointStateConstPtr& m) {
+      [&](const sensor_msgs::JointStateConstPtr& m)
+      {
         std::lock_guard<std::mutex> lock(mutex);
         if (recording)
-          samples[std::lround(m->header.stamp.toSec() / dt)] = Sample{ vec(m->position), vec(m->velocity),
-                                                                       vec(m->effort) };
+          samples[std::lround(m->header.stamp.toSec() / dt)] =
+              Sample{vec(m->position), vec(m->velocity), vec(m->effort)};
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   const auto pub = nh.advertise<std_msgs::Float64>(ns + "/force", 10);
   while (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0)
     ros::Duration(0.05).sleep();
-  const auto latest = [&] {
+  const auto latest = [&]
+  {
     std::lock_guard<std::mutex> lock(mutex);
-    return samples.empty() ? std::make_pair(-1L, std::nan("")) : std::make_pair(samples.rbegin()->first,
-                                                                        samples.rbegin()->second.effort[0]);
+    return samples.empty() ? std::make_pair(-1L, std::nan(""))
+                           : std::make_pair(samples.rbegin()->first, samples.rbegin()->second.effort[0]);
   };
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
-  const auto waitUntil = [&](auto pred) {
+  const auto waitUntil = [&](auto pred)
+  {
     while (!pred(latest()) && ros::WallTime::now() < deadline)
       ros::WallDuration(0.001).sleep();
     return pred(latest());
   };
-  const auto publish = [&](double force) {
+  const auto publish = [&](double force)
+  {
     std_msgs::Float64 f;
     f.data = force;
     pub.publish(f);
@@ -104,7 +108,7 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
   double worst = 0.0;
   for (long k = 0; k <= n; ++k)
   {
-    offline.setInput(Input{ Eigen::VectorXd::Constant(1, k < switch_step ? 2.0 : -1.5), Eigen::VectorXd() });
+    offline.setInput(Input{Eigen::VectorXd::Constant(1, k < switch_step ? 2.0 : -1.5), Eigen::VectorXd()});
     const auto it = samples.find(k);
     if (it != samples.end())
     {
@@ -114,8 +118,8 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
     offline.advanceTo(static_cast<double>(k + 1) * dt);
   }
   EXPECT_GE(samples.size(), 30u) << "too few samples received to compare";
-  EXPECT_LE(worst, 1e-8) << samples.size() << " of " << n + 1 << " samples, force switched at t = "
-                         << switch_step * dt << " s";
+  EXPECT_LE(worst, 1e-8) << samples.size() << " of " << n + 1 << " samples, force switched at t = " << switch_step * dt
+                         << " s";
   std::ostringstream shown;
   shown << worst;
   RecordProperty("max_deviation", shown.str());

@@ -66,7 +66,7 @@ TEST_F(NodeInterface, TfFramesAreAtTheParticlePositions)
     const std::string name = settings_.tf_prefix.empty() ? f.name : settings_.tf_prefix + "/" + f.name;
     ASSERT_TRUE(buffer.canTransform(settings_.frame_id, name, ros::Time(0), ros::Duration(5.0))) << name;
     const auto t = buffer.lookupTransform(settings_.frame_id, name, ros::Time(0)).transform.translation;
-    const Vec2<double> expected = f.particle >= 0 ? r[static_cast<size_t>(f.particle)] : Vec2<double>{ 0.0, 0.0 };
+    const Vec2<double> expected = f.particle >= 0 ? r[static_cast<size_t>(f.particle)] : Vec2<double>{0.0, 0.0};
     EXPECT_NEAR(t.x, expected.x, 1e-9) << name;
     EXPECT_NEAR(t.y, 0.0, 1e-12) << name << " leaves the x-z plane";
     EXPECT_NEAR(t.z, expected.y, 1e-9) << name;
@@ -88,7 +88,7 @@ TEST_F(NodeInterface, EnergyTopicMatchesGetEnergyAndTheEngine)
   EXPECT_NEAR(topic->input_work, e.input_work, 1e-12);
   EXPECT_NEAR(topic->action, e.action, 1e-12);
   EXPECT_NEAR(e.total, e.kinetic + e.potential, 1e-12);
-  const State s{ vec(js->position), vec(js->velocity) };
+  const State s{vec(js->position), vec(js->velocity)};
   EXPECT_NEAR(e.kinetic, model_->kineticEnergy(s), 1e-12);
   EXPECT_NEAR(e.potential, model_->potentialEnergy(s.position), 1e-12);
   EXPECT_NEAR(e.lagrangian, e.kinetic - e.potential, 1e-12);
@@ -108,14 +108,13 @@ TEST_F(NodeInterface, GetEquationsDescribesTheCurrentState)
   EXPECT_EQ(r.degrees_of_freedom, 2 * r.particles - r.holonomic_constraints - r.nonholonomic_constraints);
   EXPECT_EQ(r.degrees_of_freedom, d.degreesOfFreedom());
   // ERRATA.md, "Degrees of freedom".
-  const std::map<std::string, std::array<int, 3>> counts{ { "cart_pendulum", { 2, 2, 2 } },
-                                                          { "spring_pendulum", { 1, 0, 2 } },
-                                                          { "atwood_machine", { 2, 3, 1 } } };
+  const std::map<std::string, std::array<int, 3>> counts{
+      {"cart_pendulum", {2, 2, 2}}, {"spring_pendulum", {1, 0, 2}}, {"atwood_machine", {2, 3, 1}}};
   ASSERT_TRUE(counts.count(g_system));
   EXPECT_EQ(r.particles, counts.at(g_system)[0]);
   EXPECT_EQ(r.holonomic_constraints, counts.at(g_system)[1]);
   EXPECT_EQ(r.degrees_of_freedom, counts.at(g_system)[2]);
-  const Dynamics dyn = model_->dynamics(State{ vec(js->position), vec(js->velocity) }, 0.0, model_->zeroInput());
+  const Dynamics dyn = model_->dynamics(State{vec(js->position), vec(js->velocity)}, 0.0, model_->zeroInput());
   const int n = d.degreesOfFreedom();
   ASSERT_EQ(r.mass_matrix.size(), static_cast<size_t>(n * n));
   for (int i = 0; i < n; ++i)

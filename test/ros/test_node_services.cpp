@@ -29,7 +29,7 @@ const double kNan = std::numeric_limits<double>::quiet_NaN();
 Eigen::Vector2d beadForceQ(const JointState& js, double fx, double fy)
 {
   const double r = js.position[0], th = js.position[1];
-  return { fx * std::sin(th) - fy * std::cos(th), r * (fx * std::cos(th) + fy * std::sin(th)) };
+  return {fx * std::sin(th) - fy * std::cos(th), r * (fx * std::cos(th) + fy * std::sin(th))};
 }
 bool effortIs(const JointState& js, const Eigen::Vector2d& q)
 {
@@ -117,24 +117,24 @@ TEST_F(NodeServices, PauseFreezesTimeAndStatePublishingGoesOn)
 TEST_F(NodeServices, SetStateAcceptsAGoodStateAndRefusesBadOnesUntouched)
 {
   setPaused(kNs, true);
-  SetState::Response r = setState({ 0.8, -0.2 }, { 0.1, 0.3 });
+  SetState::Response r = setState({0.8, -0.2}, {0.1, 0.3});
   EXPECT_TRUE(r.success) << r.message;
   auto js = recorder_->next();
   ASSERT_TRUE(js);
-  EXPECT_EQ(js->position, (std::vector<double>{ 0.8, -0.2 }));
-  EXPECT_EQ(js->velocity, (std::vector<double>{ 0.1, 0.3 }));
+  EXPECT_EQ(js->position, (std::vector<double>{0.8, -0.2}));
+  EXPECT_EQ(js->velocity, (std::vector<double>{0.1, 0.3}));
 
   const struct
   {
     std::vector<double> q, qd;
     const char* says;
   } bad[] = {
-    { { 0.8 }, { 0.1, 0.3 }, "position has 1 entries, expected 2" },
-    { { 0.8, -0.2 }, { 0.1, 0.3, 0.0 }, "velocity has 3 entries, expected 2" },
-    { { kNan, -0.2 }, { 0.1, 0.3 }, "position of 'r' is nan" },
-    { { 0.8, -0.2 }, { 0.1, INFINITY }, "velocity of 'theta' is inf" },
-    { { -0.5, 0.0 }, { 0.0, 0.0 }, "r = -0.5 m" },
-    { { 0.0, 0.0 }, { 0.0, 0.0 }, "r > 0" },
+      {{0.8}, {0.1, 0.3}, "position has 1 entries, expected 2"},
+      {{0.8, -0.2}, {0.1, 0.3, 0.0}, "velocity has 3 entries, expected 2"},
+      {{kNan, -0.2}, {0.1, 0.3}, "position of 'r' is nan"},
+      {{0.8, -0.2}, {0.1, INFINITY}, "velocity of 'theta' is inf"},
+      {{-0.5, 0.0}, {0.0, 0.0}, "r = -0.5 m"},
+      {{0.0, 0.0}, {0.0, 0.0}, "r > 0"},
   };
   for (const auto& b : bad)
   {
@@ -144,8 +144,8 @@ TEST_F(NodeServices, SetStateAcceptsAGoodStateAndRefusesBadOnesUntouched)
   }
   js = recorder_->next();
   ASSERT_TRUE(js);
-  EXPECT_EQ(js->position, (std::vector<double>{ 0.8, -0.2 })) << "refused states leave the state untouched";
-  EXPECT_EQ(js->velocity, (std::vector<double>{ 0.1, 0.3 }));
+  EXPECT_EQ(js->position, (std::vector<double>{0.8, -0.2})) << "refused states leave the state untouched";
+  EXPECT_EQ(js->velocity, (std::vector<double>{0.1, 0.3}));
 }
 
 TEST_F(NodeServices, RejectedInputsKeepThePreviousOne)
@@ -155,7 +155,7 @@ TEST_F(NodeServices, RejectedInputsKeepThePreviousOne)
   ASSERT_TRUE(on);
   publishForce(kNan, 0.0);
   std_msgs::Float64MultiArray wrong;
-  wrong.data = { 1.0, 2.0, 3.0 };
+  wrong.data = {1.0, 2.0, 3.0};
   generalized_.publish(wrong);
   // 0.3 s later (well inside the 2 s input timeout) the same force is still in effect and time goes on.
   ros::WallDuration(0.3).sleep();
@@ -166,11 +166,10 @@ TEST_F(NodeServices, RejectedInputsKeepThePreviousOne)
 
   // A right-length generalised force is added to Q.
   std_msgs::Float64MultiArray good;
-  good.data = { 0.25, -0.5 };
+  good.data = {0.25, -0.5};
   generalized_.publish(good);
-  EXPECT_TRUE(recorder_->next([](const JointState& js) {
-    return effortIs(js, beadForceQ(js, 2.0, -1.0) + Eigen::Vector2d(0.25, -0.5));
-  }));
+  EXPECT_TRUE(recorder_->next([](const JointState& js)
+                              { return effortIs(js, beadForceQ(js, 2.0, -1.0) + Eigen::Vector2d(0.25, -0.5)); }));
 }
 
 // input_timeout is 2 s of simulated time in the launch file: one message's force falls back to zero 2 s after the
@@ -209,7 +208,7 @@ TEST_F(NodeServices, IntegratorFailurePausesAndSetStateOrResetRecovers)
   EXPECT_NE(resume.response.message.find("cvode"), std::string::npos) << resume.response.message;
 
   publishForce(0.0, 0.0);
-  const SetState::Response r = setState({ 1.0, 0.1 }, { 0.0, 0.0 });
+  const SetState::Response r = setState({1.0, 0.1}, {0.0, 0.0});
   EXPECT_TRUE(r.success) << r.message;
   EXPECT_GT(timeAfter(0.3), stamp(b) + 0.1) << "integrating again after set_state";
 

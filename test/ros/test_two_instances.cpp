@@ -24,7 +24,7 @@ TEST(TwoInstances, EachHasItsOwnStateTopicsAndFrames)
   const auto b = freshJointState("/second");
   ASSERT_TRUE(a && b);
   EXPECT_NE(a->position, b->position) << "the instances started from different states";
-  for (const auto& [ns, js] : { std::make_pair(std::string("first"), a), std::make_pair(std::string("second"), b) })
+  for (const auto& [ns, js] : {std::make_pair(std::string("first"), a), std::make_pair(std::string("second"), b)})
   {
     const auto model = modelOfNode("cart_pendulum", "/" + ns + "/simulator");
     const auto r = model->particlePositions(vec(js->position));

@@ -29,15 +29,15 @@ namespace lagrangian_sim
 /// The settings every simulator node shares (private parameters; units in config/*.yaml and the README).
 struct NodeSettings
 {
-  State initial;                 ///< ~initial_position (m, rad), ~initial_velocity (m/s, rad/s)
-  double publish_rate = 100.0;   ///< ~publish_rate, Hz: output steps per simulated second
-  double real_time_factor = 1.0; ///< ~real_time_factor: simulated s per wall s; 0 = as fast as possible
-  bool publish_clock = false;    ///< ~publish_clock: publish /clock; stamps are then simulation time (from 0)
-  IntegratorOptions integrator;  ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
+  State initial;                  ///< ~initial_position (m, rad), ~initial_velocity (m/s, rad/s)
+  double publish_rate = 100.0;    ///< ~publish_rate, Hz: output steps per simulated second
+  double real_time_factor = 1.0;  ///< ~real_time_factor: simulated s per wall s; 0 = as fast as possible
+  bool publish_clock = false;     ///< ~publish_clock: publish /clock; stamps are then simulation time (from 0)
+  IntegratorOptions integrator;   ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
   std::string frame_id = "world";
   std::string tf_prefix;
-  double input_timeout = 0.0;    ///< ~input_timeout, simulated s; 0 = hold the last input forever
-  double log_period = 1.0;       ///< ~log_period, wall s between INFO status lines; 0 = none
+  double input_timeout = 0.0;  ///< ~input_timeout, simulated s; 0 = hold the last input forever
+  double log_period = 1.0;     ///< ~log_period, wall s between INFO status lines; 0 = none
 };
 
 /// Reads and validates the common settings; throws std::invalid_argument naming the bad parameter.
@@ -81,8 +81,8 @@ private:
   std::shared_ptr<const Model> model_;
   NodeSettings settings_;
   Simulation sim_;
-  double dt_;                // simulated seconds per output step
-  long step_ = 0;            // output steps integrated since the start or the last reset: t = step_ * dt_
+  double dt_;      // simulated seconds per output step
+  long step_ = 0;  // output steps integrated since the start or the last reset: t = step_ * dt_
 
   // Inputs received since the last boundary (zero-order hold: applied at the next one).
   Eigen::VectorXd pending_applied_, pending_generalized_;
@@ -90,7 +90,7 @@ private:
   bool applied_timed_out_ = false, generalized_timed_out_ = false;
 
   bool paused_ = false;
-  bool failed_ = false;      // the integrator failed: paused until reset or set_state
+  bool failed_ = false;  // the integrator failed: paused until reset or set_state
   std::string failure_;
 
   ros::Publisher joint_states_pub_, energy_pub_, clock_pub_;
@@ -99,6 +99,7 @@ private:
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster tf_static_;
   std::vector<std::string> frame_names_, parent_names_;
+  std::vector<int> parent_particles_;  // the particle at each frame's parent origin, -1 for a fixed one
 
   std::chrono::steady_clock::time_point next_log_;
 };

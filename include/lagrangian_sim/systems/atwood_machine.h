@@ -27,8 +27,8 @@ struct AtwoodMachine
 
   /// Mass 1 starts halfway down, thrown upward: it rises for 3.3 s, turns 0.16 m below the pulley and falls to the
   /// end of the rope at t = 8.2 s.
-  static constexpr std::array<double, kDof> kDefaultPosition{ { 1.5 } };
-  static constexpr std::array<double, kDof> kDefaultVelocity{ { -0.8 } };
+  static constexpr std::array<double, kDof> kDefaultPosition{{1.5}};
+  static constexpr std::array<double, kDof> kDefaultVelocity{{-0.8}};
 
   P mass1 = P(1.05);         ///< m_1, kg
   P mass2 = P(1.0);          ///< m_2, kg
@@ -38,50 +38,49 @@ struct AtwoodMachine
 
   static const std::array<CoordinateInfo, kDof>& coordinates()
   {
-    static const std::array<CoordinateInfo, kDof> c{ { { "z", "m", "depth of mass 1 below the pulley" } } };
+    static const std::array<CoordinateInfo, kDof> c{{{"z", "m", "depth of mass 1 below the pulley"}}};
     return c;
   }
   static const std::array<ParticleInfo, kParticles>& particles()
   {
-    static const std::array<ParticleInfo, kParticles> p{ { { "mass1", "mass 1, z below the pulley" },
-                                                           { "mass2", "mass 2, l - z below the pulley" } } };
+    static const std::array<ParticleInfo, kParticles> p{
+        {{"mass1", "mass 1, z below the pulley"}, {"mass2", "mass 2, l - z below the pulley"}}};
     return p;
   }
   static const std::array<InputInfo, kInputs>& inputs()
   {
-    static const std::array<InputInfo, kInputs> u{ { { "F", "N", "vertical force on mass 1, downward" } } };
+    static const std::array<InputInfo, kInputs> u{{{"F", "N", "vertical force on mass 1, downward"}}};
     return u;
   }
   static const std::array<ParameterInfo<AtwoodMachine, P>, 5>& parameters()
   {
-    static const std::array<ParameterInfo<AtwoodMachine, P>, 5> t{ {
-        { "mass1", "m_1", "kg", 1.05, ParameterDomain::kPositive, "mass 1 (coordinate z)", &AtwoodMachine::mass1 },
-        { "mass2", "m_2", "kg", 1.0, ParameterDomain::kPositive, "mass 2", &AtwoodMachine::mass2 },
-        { "rope_length", "l", "m", 3.0, ParameterDomain::kPositive, "length of the two vertical rope segments",
-          &AtwoodMachine::rope_length },
-        { "gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
-          &AtwoodMachine::gravity },
-        { "pulley_radius", "R", "m", 0.1, ParameterDomain::kPositive,
-          "pulley radius: horizontal offset of each rope from the axle", &AtwoodMachine::pulley_radius },
-    } };
+    static const std::array<ParameterInfo<AtwoodMachine, P>, 5> t{{
+        {"mass1", "m_1", "kg", 1.05, ParameterDomain::kPositive, "mass 1 (coordinate z)", &AtwoodMachine::mass1},
+        {"mass2", "m_2", "kg", 1.0, ParameterDomain::kPositive, "mass 2", &AtwoodMachine::mass2},
+        {"rope_length", "l", "m", 3.0, ParameterDomain::kPositive, "length of the two vertical rope segments",
+         &AtwoodMachine::rope_length},
+        {"gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
+         &AtwoodMachine::gravity},
+        {"pulley_radius", "R", "m", 0.1, ParameterDomain::kPositive,
+         "pulley radius: horizontal offset of each rope from the axle", &AtwoodMachine::pulley_radius},
+    }};
     return t;
   }
 
   static const std::array<FrameInfo, 3>& frames()
   {
-    static const std::array<FrameInfo, 3> f{ { { "pulley", nullptr, -1 }, { "mass1", "pulley", 0 },
-                                               { "mass2", "pulley", 1 } } };
+    static const std::array<FrameInfo, 3> f{{{"pulley", nullptr, -1}, {"mass1", "pulley", 0}, {"mass2", "pulley", 1}}};
     return f;
   }
 
-  std::array<P, kParticles> masses() const { return { mass1, mass2 }; }
+  std::array<P, kParticles> masses() const { return {mass1, mass2}; }
 
   // r_1 = z e_z, r_2 = (l - z) e_z with e_z = -e_y (down).
   template <class S>
   std::array<Vec2<S>, kParticles> positions(const std::array<S, kDof>& q) const
   {
     const S& z = q[0];
-    return { { { S(-pulley_radius), -z }, { S(pulley_radius), z - rope_length } } };
+    return {{{S(-pulley_radius), -z}, {S(pulley_radius), z - rope_length}}};
   }
 
   // U = -m_1 g z - m_2 g (l - z).
@@ -97,7 +96,7 @@ struct AtwoodMachine
   std::array<Vec2<S>, kParticles> appliedForces(const std::array<S, kDof>& /*q*/, const std::array<S, kDof>& /*qd*/,
                                                 const std::array<S, kInputs>& u) const
   {
-    return { { { S(0.0), -u[0] }, { S(0.0), S(0.0) } } };
+    return {{{S(0.0), -u[0]}, {S(0.0), S(0.0)}}};
   }
 
   void validate() const { validateParameters(*this); }

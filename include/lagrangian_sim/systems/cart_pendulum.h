@@ -23,8 +23,8 @@ struct CartPendulum
   static constexpr int kEliminatedConstraints = 2;
 
   /// Released at rest 0.1 rad from the inverted position: it falls, then swings through the hanging position.
-  static constexpr std::array<double, kDof> kDefaultPosition{ { 0.0, 0.1 } };
-  static constexpr std::array<double, kDof> kDefaultVelocity{ { 0.0, 0.0 } };
+  static constexpr std::array<double, kDof> kDefaultPosition{{0.0, 0.1}};
+  static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
 
   P cart_mass = P(1.0);  ///< m_Q, kg
   P bob_mass = P(0.1);   ///< m_p, kg
@@ -33,41 +33,42 @@ struct CartPendulum
 
   static const std::array<CoordinateInfo, kDof>& coordinates()
   {
-    static const std::array<CoordinateInfo, kDof> c{ { { "x", "m", "cart position along the rail (+x)" },
-                                                       { "theta", "rad", "rod angle from the upward vertical, "
-                                                                         "positive toward +x" } } };
+    static const std::array<CoordinateInfo, kDof> c{{{"x", "m", "cart position along the rail (+x)"},
+                                                     {"theta", "rad",
+                                                      "rod angle from the upward vertical, "
+                                                      "positive toward +x"}}};
     return c;
   }
   static const std::array<ParticleInfo, kParticles>& particles()
   {
-    static const std::array<ParticleInfo, kParticles> p{ { { "cart", "cart Q, on the rail" },
-                                                           { "bob", "bob P, at the end of the rod" } } };
+    static const std::array<ParticleInfo, kParticles> p{
+        {{"cart", "cart Q, on the rail"}, {"bob", "bob P, at the end of the rod"}}};
     return p;
   }
   static const std::array<InputInfo, kInputs>& inputs()
   {
-    static const std::array<InputInfo, kInputs> u{ { { "F", "N", "force on the cart along +x" } } };
+    static const std::array<InputInfo, kInputs> u{{{"F", "N", "force on the cart along +x"}}};
     return u;
   }
   static const std::array<ParameterInfo<CartPendulum, P>, 4>& parameters()
   {
-    static const std::array<ParameterInfo<CartPendulum, P>, 4> t{ {
-        { "cart_mass", "m_Q", "kg", 1.0, ParameterDomain::kPositive, "mass of the cart", &CartPendulum::cart_mass },
-        { "bob_mass", "m_p", "kg", 0.1, ParameterDomain::kPositive, "mass of the bob", &CartPendulum::bob_mass },
-        { "length", "l", "m", 0.5, ParameterDomain::kPositive, "rod length, pivot to bob", &CartPendulum::length },
-        { "gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
-          &CartPendulum::gravity },
-    } };
+    static const std::array<ParameterInfo<CartPendulum, P>, 4> t{{
+        {"cart_mass", "m_Q", "kg", 1.0, ParameterDomain::kPositive, "mass of the cart", &CartPendulum::cart_mass},
+        {"bob_mass", "m_p", "kg", 0.1, ParameterDomain::kPositive, "mass of the bob", &CartPendulum::bob_mass},
+        {"length", "l", "m", 0.5, ParameterDomain::kPositive, "rod length, pivot to bob", &CartPendulum::length},
+        {"gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
+         &CartPendulum::gravity},
+    }};
     return t;
   }
 
   static const std::array<FrameInfo, 2>& frames()
   {
-    static const std::array<FrameInfo, 2> f{ { { "cart", nullptr, 0 }, { "bob", "cart", 1 } } };
+    static const std::array<FrameInfo, 2> f{{{"cart", nullptr, 0}, {"bob", "cart", 1}}};
     return f;
   }
 
-  std::array<P, kParticles> masses() const { return { cart_mass, bob_mass }; }
+  std::array<P, kParticles> masses() const { return {cart_mass, bob_mass}; }
 
   // r_Q = x e_x;  r_P = (x + l sin(theta)) e_x + l cos(theta) e_y  (ERRATA 1).
   template <class S>
@@ -77,7 +78,7 @@ struct CartPendulum
     using std::sin;
     const S& x = q[0];
     const S& theta = q[1];
-    return { { { x, S(0.0) }, { x + length * sin(theta), length * cos(theta) } } };
+    return {{{x, S(0.0)}, {x + length * sin(theta), length * cos(theta)}}};
   }
 
   // U = m_p g l cos(theta): the cart stays at y = 0.
@@ -93,7 +94,7 @@ struct CartPendulum
   std::array<Vec2<S>, kParticles> appliedForces(const std::array<S, kDof>& /*q*/, const std::array<S, kDof>& /*qd*/,
                                                 const std::array<S, kInputs>& u) const
   {
-    return { { { u[0], S(0.0) }, { S(0.0), S(0.0) } } };
+    return {{{u[0], S(0.0)}, {S(0.0), S(0.0)}}};
   }
 
   void validate() const { validateParameters(*this); }

@@ -32,8 +32,8 @@ inline SpringModel parseSpringModel(const std::string& name)
     return SpringModel::kPotential;
   if (name == "applied_force")
     return SpringModel::kAppliedForce;
-  throw std::invalid_argument("spring_pendulum: parameter 'spring_model' must be 'potential' or 'applied_force', got '" +
-                              name + "'");
+  throw std::invalid_argument(
+      "spring_pendulum: parameter 'spring_model' must be 'potential' or 'applied_force', got '" + name + "'");
 }
 inline const char* toString(SpringModel model)
 {
@@ -50,8 +50,8 @@ struct SpringPendulum
   static constexpr int kEliminatedConstraints = 0;
 
   /// Stretched and swung out: radial and angular oscillations together.
-  static constexpr std::array<double, kDof> kDefaultPosition{ { 1.0, 0.5 } };
-  static constexpr std::array<double, kDof> kDefaultVelocity{ { 0.0, 0.0 } };
+  static constexpr std::array<double, kDof> kDefaultPosition{{1.0, 0.5}};
+  static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
 
   P mass = P(1.0);         ///< m, kg
   P stiffness = P(20.0);   ///< k, N/m
@@ -61,52 +61,53 @@ struct SpringPendulum
 
   static const std::array<CoordinateInfo, kDof>& coordinates()
   {
-    static const std::array<CoordinateInfo, kDof> c{ { { "r", "m", "distance of the bead from the pivot (> 0)" },
-                                                       { "theta", "rad", "rod angle from the downward vertical, "
-                                                                         "positive toward +x" } } };
+    static const std::array<CoordinateInfo, kDof> c{{{"r", "m", "distance of the bead from the pivot (> 0)"},
+                                                     {"theta", "rad",
+                                                      "rod angle from the downward vertical, "
+                                                      "positive toward +x"}}};
     return c;
   }
   static const std::array<ParticleInfo, kParticles>& particles()
   {
-    static const std::array<ParticleInfo, kParticles> p{ { { "bead", "the bead, at r e_r" } } };
+    static const std::array<ParticleInfo, kParticles> p{{{"bead", "the bead, at r e_r"}}};
     return p;
   }
   static const std::array<InputInfo, kInputs>& inputs()
   {
-    static const std::array<InputInfo, kInputs> u{ { { "F_x", "N", "horizontal force on the bead (+x)" },
-                                                     { "F_y", "N", "vertical force on the bead (up)" } } };
+    static const std::array<InputInfo, kInputs> u{
+        {{"F_x", "N", "horizontal force on the bead (+x)"}, {"F_y", "N", "vertical force on the bead (up)"}}};
     return u;
   }
   static const std::array<ParameterInfo<SpringPendulum, P>, 4>& parameters()
   {
-    static const std::array<ParameterInfo<SpringPendulum, P>, 4> t{ {
-        { "mass", "m", "kg", 1.0, ParameterDomain::kPositive, "mass of the bead", &SpringPendulum::mass },
-        { "stiffness", "k", "N/m", 20.0, ParameterDomain::kPositive, "spring stiffness", &SpringPendulum::stiffness },
-        { "rest_length", "r_0", "m", 0.0, ParameterDomain::kNonNegative, "spring rest length (0 in the notes)",
-          &SpringPendulum::rest_length },
-        { "gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
-          &SpringPendulum::gravity },
-    } };
+    static const std::array<ParameterInfo<SpringPendulum, P>, 4> t{{
+        {"mass", "m", "kg", 1.0, ParameterDomain::kPositive, "mass of the bead", &SpringPendulum::mass},
+        {"stiffness", "k", "N/m", 20.0, ParameterDomain::kPositive, "spring stiffness", &SpringPendulum::stiffness},
+        {"rest_length", "r_0", "m", 0.0, ParameterDomain::kNonNegative, "spring rest length (0 in the notes)",
+         &SpringPendulum::rest_length},
+        {"gravity", "g", "m/s^2", 9.81, ParameterDomain::kNonNegative, "gravitational acceleration",
+         &SpringPendulum::gravity},
+    }};
     return t;
   }
 
   static const std::array<FrameInfo, 1>& frames()
   {
-    static const std::array<FrameInfo, 1> f{ { { "bead", nullptr, 0 } } };
+    static const std::array<FrameInfo, 1> f{{{"bead", nullptr, 0}}};
     return f;
   }
   static const std::array<OptionInfo<SpringPendulum>, 1>& options()
   {
-    static const std::array<OptionInfo<SpringPendulum>, 1> o{ {
-        { "spring_model", "potential", "'potential' or 'applied_force'",
-          "the spring in U, or as the applied force Q_r = -k (r - r_0) (the notes' two formulations)",
-          [](SpringPendulum& s, const std::string& v) { s.spring_model = parseSpringModel(v); },
-          [](const SpringPendulum& s) { return toString(s.spring_model); } },
-    } };
+    static const std::array<OptionInfo<SpringPendulum>, 1> o{{
+        {"spring_model", "potential", "'potential' or 'applied_force'",
+         "the spring in U, or as the applied force Q_r = -k (r - r_0) (the notes' two formulations)",
+         [](SpringPendulum& s, const std::string& v) { s.spring_model = parseSpringModel(v); },
+         [](const SpringPendulum& s) { return toString(s.spring_model); }},
+    }};
     return o;
   }
 
-  std::array<P, kParticles> masses() const { return { mass }; }
+  std::array<P, kParticles> masses() const { return {mass}; }
 
   // r = r e_r with e_r = sin(theta) e_x - cos(theta) e_y.
   template <class S>
@@ -116,7 +117,7 @@ struct SpringPendulum
     using std::sin;
     const S& r = q[0];
     const S& theta = q[1];
-    return { { { r * sin(theta), -r * cos(theta) } } };
+    return {{{r * sin(theta), -r * cos(theta)}}};
   }
 
   // U = k (r - r_0)^2 / 2 - m g r cos(theta), or only the gravity term when the spring is an applied force.
@@ -138,11 +139,11 @@ struct SpringPendulum
                                                 const std::array<S, kInputs>& u) const
   {
     if (spring_model == SpringModel::kPotential)
-      return { { { u[0], u[1] } } };
+      return {{{u[0], u[1]}}};
     using std::cos;
     using std::sin;
     const S tension = -stiffness * (q[0] - rest_length);
-    return { { { u[0] + tension * sin(q[1]), u[1] - tension * cos(q[1]) } } };
+    return {{{u[0] + tension * sin(q[1]), u[1] - tension * cos(q[1])}}};
   }
 
   void validate() const { validateParameters(*this); }
