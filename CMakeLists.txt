@@ -39,15 +39,22 @@ foreach(lib sundials_cvode sundials_nvecserial sundials_sunlinsoldense sundials_
   list(APPEND SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
 endforeach()
 
+# GiNaC (Debian's libginac-dev, with CLN), for the symbolic derivation; found by path, like SUNDIALS, so that
+# catkin_package() can export it.
+find_path(GINAC_INCLUDE_DIRS ginac/ginac.h)
+find_library(GINAC_LIBRARY ginac REQUIRED)
+find_library(CLN_LIBRARY cln REQUIRED)
+set(GINAC_LIBRARIES ${GINAC_LIBRARY} ${CLN_LIBRARY})
+
 add_message_files(FILES Energy.msg)
 add_service_files(FILES GetEnergy.srv GetEquations.srv SetState.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
   CATKIN_DEPENDS geometry_msgs message_runtime roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros
-  DEPENDS EIGEN3 SUNDIALS
+  DEPENDS EIGEN3 GINAC SUNDIALS
 )
 
 # Warnings are errors in our own targets only (ROS, Eigen and SUNDIALS headers come in as system headers).
@@ -55,7 +62,7 @@ catkin_package(
 set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -Werror -fno-math-errno)
 
 include_directories(include)
-include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GINAC_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
@@ -68,13 +75,22 @@ add_library(${PROJECT_NAME}_core
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
+# ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
+add_library(${PROJECT_NAME}_symbolic src/core/symbolic_derivation.cpp)
+target_link_libraries(${PROJECT_NAME}_symbolic ${GINAC_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+add_executable(equations src/tools/equations.cpp)
+target_link_libraries(equations ${PROJECT_NAME}_symbolic)
+target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
 # ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
 add_library(${PROJECT_NAME}_ros
   src/ros/parameter_reader.cpp
   src/ros/simulator_node.cpp
 )
 add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- one thin node per system ------------------------------------------------------------------------------------
@@ -92,7 +108,7 @@ endforeach()
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_bench bench/engine_bench.cpp)
-  target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core benchmark::benchmark)
+  target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic benchmark::benchmark)
   target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
   target_compile_options(${PROJECT_NAME}_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   install(TARGETS ${PROJECT_NAME}_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -101,13 +117,14 @@ else()
 endif()
 
 # ---- install ---------------------------------------------------------------------------------------------------
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
+install(TARGETS equations RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -124,13 +141,16 @@ if(CATKIN_ENABLE_TESTING)
     test_formulations
     test_integrators
     test_parameters
+    test_symbolic
   )
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
     catkin_add_gtest(${name} test/${name}.cpp)
-    target_link_libraries(${name} ${PROJECT_NAME}_core ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(${name} ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${GTEST_MAIN_LIBRARIES})
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()
+  add_dependencies(test_symbolic equations)
+  target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
 
   # rostest: the nodes through their ROS interface, each scenario with its own .test and time limit.
   find_package(rostest REQUIRED)

@@ -15,6 +15,7 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>eigen</depend>
+  <depend>ginac</depend>
   <depend>sundials</depend>
   <depend>geometry_msgs</depend>
   <depend>rosgraph_msgs</depend>

@@ -18,6 +18,7 @@
 #include "closed_form.h"
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
 using namespace lagrangian_sim;
 
@@ -121,6 +122,14 @@ void cvodeThroughput(benchmark::State& state, State initial, System system = Sys
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 
+// The symbolic derivation a node does once at start (and the equations tool per call), with its text rendering.
+template <template <class> class SystemT>
+void symbolicDerivation(benchmark::State& state)
+{
+  for (auto _ : state)
+    benchmark::DoNotOptimize(deriveSymbolic<SystemT>().text());
+}
+
 State makeState(std::vector<double> q, std::vector<double> qd)
 {
   return State{Eigen::Map<Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())),
@@ -149,15 +158,16 @@ public:
   {
     std::printf(
         "\n| system | closed form (ns) | engine, particle kinematics (ns) | ratio | engine, Lagrangian Hessian (ns) "
-        "| ratio | CVODE Adams, 1 kHz output (simulated s / wall s) |\n|---|---|---|---|---|---|---|\n");
+        "| ratio | CVODE Adams, 1 kHz output (simulated s / wall s) | symbolic derivation (ms) |\n"
+        "|---|---|---|---|---|---|---|---|\n");
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     {
       const std::string s(system);
       const double closed = get(ns_, "closed_form/" + s);
       const double fast = get(ns_, "engine_particle/" + s);
       const double hess = get(ns_, "engine_hessian/" + s);
-      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.0f |\n", system, closed, fast, fast / closed, hess,
-                  hess / closed, get(rate_, "cvode_adams/" + s));
+      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.0f | %.1f |\n", system, closed, fast, fast / closed,
+                  hess, hess / closed, get(rate_, "cvode_adams/" + s), get(ns_, "symbolic/" + s) / 1e6);
     }
   }
 
@@ -212,6 +222,13 @@ int main(int argc, char** argv)
                                  long_rope.rope_length = 1e4;  // mass 1 falls about 180 m in the 20 s
                                  cvodeThroughput<AtwoodMachine<>>(s, makeState({0.5}, {0.0}), long_rope);
                                })
+      ->Unit(benchmark::kMillisecond);
+
+  benchmark::RegisterBenchmark("symbolic/cart_pendulum", symbolicDerivation<CartPendulum>)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("symbolic/spring_pendulum", symbolicDerivation<SpringPendulum>)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("symbolic/atwood_machine", symbolicDerivation<AtwoodMachine>)
       ->Unit(benchmark::kMillisecond);
 
   benchmark::Initialize(&argc, argv);

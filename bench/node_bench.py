@@ -97,6 +97,25 @@ def wait_for(topic, cls, timeout=10.0):
     rospy.wait_for_message(topic, cls, timeout=timeout)
 
 
+def start_up(system, runs=5):
+    """Wall time from starting the node process to its first joint_states (parameters, engine, symbolic
+    derivation, advertising): the median of a few runs."""
+    times = []
+    for i in range(runs):
+        ns = "bench_start%d" % i
+        got = threading.Event()
+        sub = rospy.Subscriber("/%s/joint_states" % ns, JointState, lambda m: got.set(), queue_size=1)
+        t0 = time.monotonic()
+        node = Node(system, ns, {"log_period": 0.0})
+        try:
+            got.wait(10.0)
+            times.append(time.monotonic() - t0)
+        finally:
+            node.stop()
+            sub.unregister()
+    return sorted(times)[len(times) // 2]
+
+
 def real_time_1khz(system, seconds=10.0):
     node = Node(system, "bench_rt", {"publish_rate": 1000.0, "log_period": 0.0})
     try:
@@ -183,6 +202,7 @@ def main():
         rt = real_time_1khz(system)
         fast = as_fast_as_possible(system)
         fl = flood(system)
+        st = start_up(system)
         print("\n%s, %s" % (system, time.strftime("%Y-%m-%d")))
         print("| measurement | result | target |\n|---|---|---|")
         print("| real time, publish_rate 1000: rate | %.2f Hz (%+.3f %%) | within 0.5 %% |"
@@ -194,6 +214,7 @@ def main():
         print("| flood of %.0f force msgs/s for 10 s: joint_states rate | %.2f Hz | 100 Hz |"
               % (fl["sent_rate"], fl["rate"]))
         print("| node resident memory before / after the flood | %d / %d KiB | no growth |" % (fl["rss0"], fl["rss1"]))
+        print("| start-up: process start to first joint_states (median of 5) | %.0f ms | < 1 s |" % (1e3 * st))
     finally:
         rospy.signal_shutdown("done")
         core.send_signal(signal.SIGINT)

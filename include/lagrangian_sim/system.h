@@ -16,6 +16,8 @@
 // and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so), and
 // options(), a table of non-numeric settings.
 // Everything else (T, L, M(q), the Euler-Lagrange equations, q'') is derived by the engine.
+// Write constants as integers or ratios of integers (S(0), x / 2): the same code runs on doubles, on dual numbers and
+// on GiNaC expressions, where 0.5 would print as a float.
 #pragma once
 
 #include <array>

@@ -4,5 +4,5 @@
 
 int main(int argc, char** argv)
 {
-  return lagrangian_sim::runSystemNode<lagrangian_sim::AtwoodMachine<>>(argc, argv);
+  return lagrangian_sim::runSystemNode<lagrangian_sim::AtwoodMachine>(argc, argv);
 }

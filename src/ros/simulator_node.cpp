@@ -415,6 +415,14 @@ bool SimulatorNode::onGetEquations(GetEquations::Request& /*req*/, GetEquations:
   res.bias = toStd(dyn.bias);
   res.generalized_force = toStd(dyn.generalized_force);
   res.acceleration = toStd(dyn.acceleration);
+  const EquationText& eq = settings_.equations;
+  res.lagrangian = eq.lagrangian;
+  res.lagrangian_latex = eq.lagrangian_latex;
+  res.kinetic_energy = eq.kinetic_energy;
+  res.potential_energy = eq.potential_energy;
+  res.generalized_forces = eq.generalized_forces;
+  res.equations = eq.equations;
+  res.equations_latex = eq.equations_latex;
   return true;
 }
 

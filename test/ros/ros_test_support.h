@@ -40,6 +40,21 @@ inline std::shared_ptr<const Model> modelOfNode(const std::string& system, const
   throw std::invalid_argument("unknown system " + system);
 }
 
+/// The offline symbolic derivation (what the equations tool prints) for the node's system and formulation.
+inline SymbolicDerivation derivationOfNode(const std::string& system, const Model& model)
+{
+  SymbolicOptions options;
+  for (const auto& [name, value] : model.description().options)
+    options.options[name] = value;
+  if (system == "cart_pendulum")
+    return deriveSymbolic<CartPendulum>(options);
+  if (system == "spring_pendulum")
+    return deriveSymbolic<SpringPendulum>(options);
+  if (system == "atwood_machine")
+    return deriveSymbolic<AtwoodMachine>(options);
+  throw std::invalid_argument("unknown system " + system);
+}
+
 inline NodeSettings settingsOfNode(const Model& model, const std::string& node_name)
 {
   ParameterReader params{ros::NodeHandle(node_name)};

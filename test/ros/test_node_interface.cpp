@@ -127,6 +127,34 @@ TEST_F(NodeInterface, GetEquationsDescribesTheCurrentState)
   setPaused(g_ns, false);
 }
 
+// The symbolic fields are the offline derivation's (the equations tool's) for the node's formulation. Compared as
+// expressions: the printed term order follows GiNaC's hashes, which differ between processes.
+TEST_F(NodeInterface, GetEquationsCarriesTheSymbolicDerivation)
+{
+  const GetEquations srv = call<GetEquations>(g_ns + "/get_equations");
+  const auto& r = srv.response;
+  const SymbolicDerivation d = derivationOfNode(g_system, *model_);
+  GiNaC::parser reader(d.symbols(), true);
+  const auto same = [&](const std::string& text, const GiNaC::ex& e)
+  { return simplifyTrig(reader(text) - e).is_zero(); };
+  EXPECT_TRUE(same(r.lagrangian, d.lagrangian)) << r.lagrangian;
+  EXPECT_TRUE(same(r.kinetic_energy, d.kinetic)) << r.kinetic_energy;
+  EXPECT_TRUE(same(r.potential_energy, d.potential)) << r.potential_energy;
+  ASSERT_EQ(r.equations.size(), d.lhs.size());
+  ASSERT_EQ(r.equations_latex.size(), d.lhs.size());
+  ASSERT_EQ(r.generalized_forces.size(), d.lhs.size());
+  for (size_t j = 0; j < d.lhs.size(); ++j)
+  {
+    const auto split = r.equations[j].find(" = ");
+    ASSERT_NE(split, std::string::npos) << r.equations[j];
+    EXPECT_TRUE(same(r.equations[j].substr(0, split), d.lhs[j])) << r.equations[j];
+    EXPECT_TRUE(same(r.equations[j].substr(split + 3), d.rhs[j])) << r.equations[j];
+    EXPECT_TRUE(same(r.generalized_forces[j], d.generalized_forces[j])) << r.generalized_forces[j];
+    EXPECT_NE(r.equations_latex[j].find("\\ddot{"), std::string::npos) << r.equations_latex[j];
+  }
+  EXPECT_FALSE(r.lagrangian_latex.empty());
+}
+
 }  // namespace
 
 int main(int argc, char** argv)

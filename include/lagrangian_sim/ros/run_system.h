@@ -10,6 +10,7 @@
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/simulator_node.h"
+#include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/system.h"
 
 namespace lagrangian_sim
@@ -28,9 +29,12 @@ std::shared_ptr<const Model> readModel(ParameterReader& params)
   return std::make_shared<LagrangianEngine<System>>(system);  // validates every physical parameter
 }
 
-template <class System>
+/// SystemT is the definition's template (CartPendulum, ...): the node integrates SystemT<double> and derives the
+/// printed equations from SystemT<GiNaC::ex>, once, at start.
+template <template <class> class SystemT>
 int runSystemNode(int argc, char** argv)
 {
+  using System = SystemT<double>;
   ros::init(argc, argv, System::kName);
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
@@ -43,6 +47,13 @@ int runSystemNode(int argc, char** argv)
     settings = readNodeSettings(params, *model);
     for (const auto& name : params.unread())
       ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", name.c_str(), System::kName);
+    // The symbolic equations of the active formulation (the same options as the simulation), in symbols.
+    const auto start = ros::WallTime::now();
+    SymbolicOptions symbolic;
+    for (const auto& [name, value] : model->description().options)
+      symbolic.options[name] = value;
+    settings.equations = deriveSymbolic<SystemT>(symbolic).text();
+    ROS_DEBUG("%s: symbolic derivation took %.1f ms", System::kName, (ros::WallTime::now() - start).toSec() * 1e3);
   }
   catch (const std::exception& e)
   {

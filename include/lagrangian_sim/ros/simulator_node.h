@@ -23,6 +23,7 @@
 #include "lagrangian_sim/model.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/equation_text.h"
 
 namespace lagrangian_sim
 {
@@ -38,6 +39,7 @@ struct NodeSettings
   std::string tf_prefix;
   double input_timeout = 0.0;  ///< ~input_timeout, simulated s; 0 = hold the last input forever
   double log_period = 1.0;     ///< ~log_period, wall s between INFO status lines; 0 = none
+  EquationText equations;      ///< the symbolic derivation, for get_equations (empty: not derived)
 };
 
 /// Reads and validates the common settings; throws std::invalid_argument naming the bad parameter.

@@ -96,7 +96,7 @@ struct AtwoodMachine
   std::array<Vec2<S>, kParticles> appliedForces(const std::array<S, kDof>& /*q*/, const std::array<S, kDof>& /*qd*/,
                                                 const std::array<S, kInputs>& u) const
   {
-    return {{{S(0.0), -u[0]}, {S(0.0), S(0.0)}}};
+    return {{{S(0), -u[0]}, {S(0), S(0)}}};
   }
 
   void validate() const { validateParameters(*this); }

@@ -78,7 +78,7 @@ struct CartPendulum
     using std::sin;
     const S& x = q[0];
     const S& theta = q[1];
-    return {{{x, S(0.0)}, {x + length * sin(theta), length * cos(theta)}}};
+    return {{{x, S(0)}, {x + length * sin(theta), length * cos(theta)}}};
   }
 
   // U = m_p g l cos(theta): the cart stays at y = 0.
@@ -94,7 +94,7 @@ struct CartPendulum
   std::array<Vec2<S>, kParticles> appliedForces(const std::array<S, kDof>& /*q*/, const std::array<S, kDof>& /*qd*/,
                                                 const std::array<S, kInputs>& u) const
   {
-    return {{{u[0], S(0.0)}, {S(0.0), S(0.0)}}};
+    return {{{u[0], S(0)}, {S(0), S(0)}}};
   }
 
   void validate() const { validateParameters(*this); }

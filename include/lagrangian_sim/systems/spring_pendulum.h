@@ -130,7 +130,7 @@ struct SpringPendulum
     if (spring_model == SpringModel::kAppliedForce)
       return gravity_term;
     const S stretch = r - rest_length;
-    return 0.5 * stiffness * stretch * stretch + gravity_term;
+    return stiffness * stretch * stretch / 2 + gravity_term;  // exact halves: the definition is also symbolic
   }
 
   // The input force (F_x, F_y) on the bead, plus -k (r - r_0) e_r when the spring is an applied force.

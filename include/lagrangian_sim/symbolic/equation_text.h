@@ -1,0 +1,28 @@
+// The symbolic derivation as text, for the node's get_equations service and the equations tool. Plain strings: no
+// GiNaC header, so the ROS glue does not need one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace lagrangian_sim
+{
+struct EquationText
+{
+  std::string system;
+  std::string formulation;               ///< e.g. "spring_model = potential", or empty
+  std::vector<std::string> coordinates;  ///< q_j
+  int particles = 0;                     ///< N
+  int holonomic_constraints = 0;         ///< K_H
+  int nonholonomic_constraints = 0;      ///< K_S
+  int degrees_of_freedom = 0;            ///< M = 2N - K_H - K_S
+
+  // Plain text in GiNaC's infix syntax (x_dot, x_ddot, sin(theta), ^ for powers), and LaTeX.
+  std::string lagrangian, lagrangian_latex;
+  std::string kinetic_energy, kinetic_energy_latex;
+  std::string potential_energy, potential_energy_latex;
+  std::vector<std::string> generalized_forces, generalized_forces_latex;  ///< Q_j
+  std::vector<std::string> equations, equations_latex;                    ///< "lhs = rhs", one per coordinate
+};
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,150 @@
+// The notes' derivation done symbolically (GiNaC), from the same system definitions the engine integrates: the
+// definition is instantiated with GiNaC::ex as its scalar, so r_i(q), U and F_i come from the very code that is
+// simulated, and the printed equations cannot disagree with the motion.
+//
+// In the notes' order: coordinates and the DOF count; positions r_i(q); velocities r_i' = sum_j dr_i/dq_j q_j';
+// T = sum_i m_i |r_i'|^2 / 2; U; L = T - U (+ dG/dt with a gauge term G(q)); dL/dq_j', dL/dq_j, d/dt dL/dq_j';
+// Q_j = sum_i F_i . dr_i/dq_j; and the Euler-Lagrange equations d/dt(dL/dq_j') - dL/dq_j = Q_j (ERRATA 4, 9).
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "lagrangian_sim/symbolic/equation_text.h"
+#include "lagrangian_sim/system.h"
+
+namespace lagrangian_sim
+{
+struct SymbolicOptions
+{
+  /// Values for parameters, by symbol (m_p) or parameter name (bob_mass), substituted into every expression.
+  std::map<std::string, double> values;
+  /// Non-numeric options of the system (spring_model), by name; unset ones take their defaults.
+  std::map<std::string, std::string> options;
+  /// A gauge function G(q) in GiNaC syntax over the coordinates ("x*sin(theta)"); dG/dt is added to L.
+  std::string gauge;
+};
+
+struct SymbolicDerivation
+{
+  std::string system;
+  std::string formulation;
+  std::vector<std::string> particle_names;
+  int particles = 0, holonomic_constraints = 0, nonholonomic_constraints = 0;
+
+  std::vector<GiNaC::symbol> q, qd, qdd;     ///< q_j, q_j', q_j''
+  std::vector<GiNaC::symbol> parameters;     ///< the notes' symbols: m_Q, m_p, l, g, ...
+  std::vector<std::string> parameter_units;  ///< SI unit of each parameter symbol
+  std::vector<std::string> parameter_names;  ///< ROS parameter name of each (bob_mass, ...)
+  std::vector<GiNaC::symbol> inputs;         ///< F, or F_x, F_y
+
+  std::vector<std::array<GiNaC::ex, 2>> positions, velocities;  ///< r_i, r_i' in (e_x, e_y)
+  GiNaC::ex kinetic, potential, gauge_term, lagrangian;         ///< T, U, dG/dt (0 without a gauge), L
+  std::vector<GiNaC::ex> dL_dqd, dL_dq, ddt_dL_dqd;
+  std::vector<GiNaC::ex> generalized_forces;  ///< Q_j
+  std::vector<GiNaC::ex> lhs, rhs;            ///< equation j: lhs_j = rhs_j (rhs_j = Q_j, or 0 when Q_j is)
+  std::vector<GiNaC::ex> divided_by;          ///< a common mass factor divided out of equation j (1 if none)
+
+  int degreesOfFreedom() const { return static_cast<int>(q.size()); }
+  /// Every symbol by its plain-text name, for GiNaC's parser.
+  GiNaC::symtab symbols() const;
+  /// The mass matrix and the rest of the equations: lhs - rhs = sum_k M_jk q_k'' + b_j.
+  std::vector<std::vector<GiNaC::ex>> massMatrix() const;
+  std::vector<GiNaC::ex> remainder() const;
+  /// The text forms (plain and LaTeX) of everything a user asks for.
+  EquationText text() const;
+};
+
+/// Simplifies as a person would: expands, then applies sin^2 + cos^2 = 1 where it shortens the expression.
+GiNaC::ex simplifyTrig(const GiNaC::ex& e);
+/// Plain text in GiNaC's infix syntax (readable back by GiNaC's parser; SymPy with convert_xor for ^).
+std::string toText(const GiNaC::ex& e);
+/// LaTeX, with \dot{x}, \cos\theta, m_{p}.
+std::string toLatex(const GiNaC::ex& e);
+/// The Euler-Lagrange part of a derivation, once positions, potential, forces and the gauge are set.
+void completeDerivation(SymbolicDerivation& d, const std::vector<GiNaC::ex>& masses,
+                        const std::vector<std::array<GiNaC::ex, 2>>& forces, const SymbolicOptions& options);
+
+namespace detail
+{
+/// The one symbol of that name, with its LaTeX form: "theta" -> \theta, "m_p" -> m_{p}, "x_dot" -> \dot{x}.
+GiNaC::symbol makeSymbol(const std::string& name);
+}  // namespace detail
+
+/// The derivation of System (a template over its scalar, CartPendulum, ...) with the given options.
+template <template <class> class SystemT>
+SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
+{
+  using GiNaC::ex;
+  using System = SystemT<ex>;
+  constexpr int n = System::kDof;
+  SymbolicDerivation d;
+  d.system = System::kName;
+  d.particles = System::kParticles;
+  d.holonomic_constraints = System::kEliminatedConstraints;
+
+  System system;
+  for (const auto& p : System::parameters())
+  {
+    d.parameters.push_back(detail::makeSymbol(p.symbol));
+    d.parameter_units.push_back(p.unit);
+    d.parameter_names.push_back(p.name);
+    system.*(p.member) = d.parameters.back();
+  }
+  if constexpr (HasOptions<System>::value)
+  {
+    for (const auto& o : System::options())
+    {
+      const auto it = options.options.find(o.name);
+      o.set(system, it == options.options.end() ? o.default_value : it->second);
+      d.formulation += (d.formulation.empty() ? "" : ", ") + std::string(o.name) + " = " + o.get(system);
+    }
+  }
+  for (const auto& [name, value] : options.options)
+  {
+    bool known = false;
+    if constexpr (HasOptions<System>::value)
+      for (const auto& o : System::options())
+        known = known || name == o.name;
+    if (!known)
+      throw std::invalid_argument(d.system + " has no option '" + name + "'");
+  }
+  for (const auto& c : System::coordinates())
+  {
+    d.q.push_back(detail::makeSymbol(c.name));
+    d.qd.push_back(detail::makeSymbol(std::string(c.name) + "_dot"));
+    d.qdd.push_back(detail::makeSymbol(std::string(c.name) + "_ddot"));
+  }
+  for (const auto& u : System::inputs())
+    d.inputs.push_back(detail::makeSymbol(u.name));
+  for (const auto& p : System::particles())
+    d.particle_names.push_back(p.name);
+
+  std::array<ex, n> q, qd;
+  for (int j = 0; j < n; ++j)
+  {
+    q[j] = d.q[j];
+    qd[j] = d.qd[j];
+  }
+  std::array<ex, System::kInputs> u;
+  for (int k = 0; k < System::kInputs; ++k)
+    u[k] = d.inputs[k];
+
+  for (const auto& r : system.positions(q))
+    d.positions.push_back({r.x, r.y});
+  d.potential = system.potential(q);
+  std::vector<std::array<ex, 2>> forces;
+  for (const auto& f : system.appliedForces(q, qd, u))
+    forces.push_back({f.x, f.y});
+  std::vector<ex> masses;
+  for (const auto& m : system.masses())
+    masses.push_back(m);
+  completeDerivation(d, masses, forces, options);
+  return d;
+}
+
+}  // namespace lagrangian_sim

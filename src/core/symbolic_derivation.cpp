@@ -1,0 +1,368 @@
+#include "lagrangian_sim/symbolic/symbolic_derivation.h"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <sstream>
+
+namespace lagrangian_sim
+{
+using GiNaC::ex;
+
+namespace detail
+{
+namespace
+{
+const char* const kGreek[] = {"alpha", "beta",  "gamma",  "delta", "epsilon", "zeta",  "eta", "theta",
+                              "iota",  "kappa", "lambda", "mu",    "nu",      "xi",    "rho", "sigma",
+                              "tau",   "phi",   "chi",    "psi",   "omega",   "varphi"};
+
+std::string latexBase(const std::string& name)
+{
+  for (const char* g : kGreek)
+    if (name == g)
+      return std::string("\\") + g;
+  const auto underscore = name.find('_');
+  if (underscore == std::string::npos)
+    return name;
+  return latexBase(name.substr(0, underscore)) + "_{" + name.substr(underscore + 1) + "}";
+}
+
+bool endsWith(const std::string& s, const std::string& tail)
+{
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+}  // namespace
+
+GiNaC::symbol makeSymbol(const std::string& name)
+{
+  // GiNaC symbols are equal by identity, not by name: one symbol per name (the factory GiNaC's manual recommends)
+  // makes expressions from different derivations, and from the parser, comparable.
+  static std::mutex mutex;
+  static std::map<std::string, GiNaC::symbol> symbols;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto it = symbols.find(name);
+  if (it != symbols.end())
+    return it->second;
+  std::string tex;
+  if (endsWith(name, "_ddot"))
+    tex = "\\ddot{" + latexBase(name.substr(0, name.size() - 5)) + "}";
+  else if (endsWith(name, "_dot"))
+    tex = "\\dot{" + latexBase(name.substr(0, name.size() - 4)) + "}";
+  else
+    tex = latexBase(name);
+  return symbols.emplace(name, GiNaC::symbol(name, tex)).first->second;
+}
+}  // namespace detail
+
+namespace
+{
+size_t complexity(const ex& e)
+{
+  std::ostringstream s;
+  s << e;
+  return s.str().size();
+}
+
+// The rational a user meant by a decimal: 0.2 -> 1/5, 9.81 -> 981/100 (continued fractions, to 1e-12 relative and
+// denominators up to 1e9); a float only when no such rational exists.
+GiNaC::numeric rational(double v)
+{
+  if (!std::isfinite(v))
+    throw std::invalid_argument("parameter value " + std::to_string(v) + " is not finite");
+  long long p0 = 0, p1 = 1, q0 = 1, q1 = 0;  // convergents p_{n-2}/q_{n-2}, p_{n-1}/q_{n-1}
+  double x = std::abs(v);
+  for (int i = 0; i < 40; ++i)
+  {
+    const double a = std::floor(x);
+    if (a > 1e15)
+      break;
+    const long long ai = static_cast<long long>(a);
+    const long long p = ai * p1 + p0, q = ai * q1 + q0;
+    if (q > 1000000000LL)
+      break;
+    p0 = p1;
+    p1 = p;
+    q0 = q1;
+    q1 = q;
+    if (std::abs(static_cast<double>(p) / static_cast<double>(q) - std::abs(v)) <= 1e-12 * std::abs(v) || x == a)
+      return GiNaC::numeric(v < 0 ? -p : p, q);
+    x = 1.0 / (x - a);
+  }
+  return GiNaC::numeric(v);
+}
+
+ex mapAll(const ex& e, const GiNaC::exmap& values)
+{
+  return values.empty() ? e : simplifyTrig(e.subs(values));
+}
+
+// "c*q_ddot" terms first, in coordinate order, then the rest: the order a person writes M q'' + h.
+template <class Print>
+std::string ordered(const ex& e, const std::vector<GiNaC::symbol>& qdd, Print print, const char* times)
+{
+  ex rest = GiNaC::expand(e);
+  std::vector<std::string> terms;
+  for (const auto& a : qdd)
+  {
+    const ex raw = rest.coeff(a, 1);
+    ex c = raw;
+    try
+    {
+      c = GiNaC::factor(raw);  // (m_Q + m_p), not m_Q + m_p spread over two terms
+    }
+    catch (const std::exception&)
+    {
+      c = raw;
+    }
+    if (c.is_zero())
+      continue;
+    rest = GiNaC::expand(rest - c * a);
+    std::string cs = print(c);
+    if (c.is_equal(1))
+      cs.clear();
+    else if (c.is_equal(-1))
+      cs = "-";
+    else
+    {
+      if (GiNaC::is_a<GiNaC::add>(c))
+        cs = "(" + cs + ")";
+      cs += times;
+    }
+    terms.push_back(cs + print(a));
+  }
+  rest = simplifyTrig(rest);
+  if (!rest.is_zero() || terms.empty())
+    terms.push_back(print(rest));
+  std::string out;
+  for (const auto& t : terms)
+  {
+    if (out.empty())
+      out = t;
+    else if (!t.empty() && t[0] == '-')
+      out += " - " + t.substr(t.find_first_not_of(' ', 1));
+    else
+      out += " + " + t;
+  }
+  return out;
+}
+}  // namespace
+
+ex simplifyTrig(const ex& e)
+{
+  using GiNaC::wild;
+  const ex a = GiNaC::expand(e);
+  // sin^2 + cos^2 = 1, applied in whichever direction shortens the expression (algebraic: also inside sin^4).
+  const ex b = GiNaC::expand(a.subs(GiNaC::pow(GiNaC::sin(wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(wild()), 2),
+                                    GiNaC::subs_options::algebraic));
+  const ex c = GiNaC::expand(a.subs(GiNaC::pow(GiNaC::cos(wild()), 2) == 1 - GiNaC::pow(GiNaC::sin(wild()), 2),
+                                    GiNaC::subs_options::algebraic));
+  ex best = a;
+  for (const ex& x : {b, c})
+    if (complexity(x) < complexity(best))
+      best = x;
+  return best;
+}
+
+std::string toText(const ex& e)
+{
+  std::ostringstream s;
+  s << GiNaC::dflt << e;
+  return s.str();
+}
+
+std::string toLatex(const ex& e)
+{
+  std::ostringstream s;
+  s << GiNaC::latex << e << GiNaC::dflt;
+  std::string t = s.str();
+  // \cos(\theta)^{2} -> \cos^{2}\theta and \cos(\theta) -> \cos\theta, for a single-symbol argument.
+  static const std::regex power(R"(\\(sin|cos|tan)\((\\?[A-Za-z]+(?:_\{[^}]*\})?)\)\^\{([^}]*)\})");
+  static const std::regex plain(R"(\\(sin|cos|tan)\((\\?[A-Za-z]+(?:_\{[^}]*\})?)\))");
+  t = std::regex_replace(t, power, "\\$1^{$3}$2");
+  t = std::regex_replace(t, plain, "\\$1$2");
+  // Leave one space between factors (GiNaC writes two after \frac{}{}).
+  static const std::regex spaces("  +");
+  t = std::regex_replace(t, spaces, " ");
+  while (!t.empty() && t.front() == ' ')
+    t.erase(t.begin());
+  return t;
+}
+
+GiNaC::symtab SymbolicDerivation::symbols() const
+{
+  GiNaC::symtab t;
+  for (const auto* group : {&q, &qd, &qdd, &parameters, &inputs})
+    for (const auto& s : *group)
+      t[s.get_name()] = s;
+  return t;
+}
+
+std::vector<std::vector<ex>> SymbolicDerivation::massMatrix() const
+{
+  const int n = degreesOfFreedom();
+  std::vector<std::vector<ex>> m(n, std::vector<ex>(n));
+  for (int j = 0; j < n; ++j)
+  {
+    const ex e = GiNaC::expand(lhs[j] - rhs[j]);
+    for (int k = 0; k < n; ++k)
+      m[j][k] = e.coeff(qdd[k], 1);
+  }
+  return m;
+}
+
+std::vector<ex> SymbolicDerivation::remainder() const
+{
+  std::vector<ex> b;
+  for (int j = 0; j < degreesOfFreedom(); ++j)
+  {
+    ex e = GiNaC::expand(lhs[j] - rhs[j]);
+    for (const auto& a : qdd)
+      e = GiNaC::expand(e - e.coeff(a, 1) * a);
+    b.push_back(e);
+  }
+  return b;
+}
+
+void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
+                        const std::vector<std::array<ex, 2>>& forces, const SymbolicOptions& options)
+{
+  const size_t n = d.q.size();
+
+  // Numeric values for parameters, by symbol or by parameter name.
+  GiNaC::exmap values;
+  for (const auto& [name, value] : options.values)
+  {
+    bool found = false;
+    for (size_t i = 0; i < d.parameters.size(); ++i)
+      if (d.parameters[i].get_name() == name || d.parameter_names[i] == name)
+      {
+        values[d.parameters[i]] = rational(value);
+        found = true;
+      }
+    if (!found)
+      throw std::invalid_argument(d.system + " has no parameter '" + name + "'");
+  }
+
+  // The gauge function G(q): parsed over the coordinates only, so that a typo is an error, not a new symbol.
+  ex gauge = 0;
+  if (!options.gauge.empty())
+  {
+    GiNaC::symtab coordinates;
+    for (const auto& s : d.q)
+      coordinates[s.get_name()] = s;
+    for (const auto& s : d.parameters)
+      coordinates[s.get_name()] = s;
+    try
+    {
+      GiNaC::parser reader(coordinates, true);
+      gauge = reader(options.gauge);
+    }
+    catch (const std::exception& e)
+    {
+      throw std::invalid_argument("gauge 'G(q) = " + options.gauge +
+                                  "': not an expression in the coordinates and parameters (" + e.what() + ")");
+    }
+  }
+
+  // Velocities r_i' = sum_j dr_i/dq_j q_j' and T = sum_i m_i |r_i'|^2 / 2.
+  ex kinetic = 0;
+  for (size_t i = 0; i < d.positions.size(); ++i)
+  {
+    std::array<ex, 2> v;
+    for (int c = 0; c < 2; ++c)
+    {
+      ex s = 0;
+      for (size_t j = 0; j < n; ++j)
+        s += d.positions[i][c].diff(d.q[j]) * d.qd[j];
+      v[c] = simplifyTrig(s);
+    }
+    d.velocities.push_back(v);
+    kinetic += masses[i] * (v[0] * v[0] + v[1] * v[1]) / 2;
+  }
+  d.kinetic = simplifyTrig(kinetic);
+  d.potential = simplifyTrig(d.potential);
+  ex gauge_rate = 0;
+  for (size_t j = 0; j < n; ++j)
+    gauge_rate += gauge.diff(d.q[j]) * d.qd[j];
+  d.gauge_term = simplifyTrig(gauge_rate);
+  d.lagrangian = simplifyTrig(d.kinetic - d.potential + d.gauge_term);
+
+  // Masses, for the one simplification the notes make: dividing a homogeneous equation by a common mass factor.
+  std::vector<GiNaC::symbol> mass_symbols;
+  for (size_t i = 0; i < d.parameters.size(); ++i)
+    if (d.parameter_units[i] == "kg")
+      mass_symbols.push_back(d.parameters[i]);
+
+  for (size_t j = 0; j < n; ++j)
+  {
+    const ex p = simplifyTrig(d.lagrangian.diff(d.qd[j]));
+    ex rate = 0;
+    for (size_t k = 0; k < n; ++k)
+      rate += p.diff(d.q[k]) * d.qd[k] + p.diff(d.qd[k]) * d.qdd[k];
+    d.dL_dqd.push_back(p);
+    d.dL_dq.push_back(simplifyTrig(d.lagrangian.diff(d.q[j])));
+    d.ddt_dL_dqd.push_back(simplifyTrig(rate));
+
+    ex q = 0;
+    for (size_t i = 0; i < forces.size(); ++i)
+      for (int c = 0; c < 2; ++c)
+        q += forces[i][c] * d.positions[i][c].diff(d.q[j]);
+    d.generalized_forces.push_back(simplifyTrig(q));
+
+    ex lhs = simplifyTrig(d.ddt_dL_dqd[j] - d.dL_dq[j]);
+    ex factor = 1;
+    if (d.generalized_forces[j].is_zero())
+    {
+      for (const auto& m : mass_symbols)
+        factor *= GiNaC::pow(m, lhs.ldegree(m));
+      lhs = simplifyTrig(lhs / factor);
+    }
+    d.divided_by.push_back(factor);
+    d.lhs.push_back(lhs);
+    d.rhs.push_back(d.generalized_forces[j]);
+  }
+
+  // Numeric parameter values, substituted last so that the printed structure is the notes'.
+  for (auto& r : d.positions)
+    for (auto& c : r)
+      c = mapAll(c, values);
+  for (auto& v : d.velocities)
+    for (auto& c : v)
+      c = mapAll(c, values);
+  for (ex* e : {&d.kinetic, &d.potential, &d.gauge_term, &d.lagrangian})
+    *e = mapAll(*e, values);
+  for (auto* group : {&d.dL_dqd, &d.dL_dq, &d.ddt_dL_dqd, &d.generalized_forces, &d.lhs, &d.rhs, &d.divided_by})
+    for (auto& e : *group)
+      e = mapAll(e, values);
+}
+
+EquationText SymbolicDerivation::text() const
+{
+  EquationText t;
+  t.system = system;
+  t.formulation = formulation;
+  for (const auto& s : q)
+    t.coordinates.push_back(s.get_name());
+  t.particles = particles;
+  t.holonomic_constraints = holonomic_constraints;
+  t.nonholonomic_constraints = nonholonomic_constraints;
+  t.degrees_of_freedom = degreesOfFreedom();
+  t.lagrangian = toText(lagrangian);
+  t.lagrangian_latex = toLatex(lagrangian);
+  t.kinetic_energy = toText(kinetic);
+  t.kinetic_energy_latex = toLatex(kinetic);
+  t.potential_energy = toText(potential);
+  t.potential_energy_latex = toLatex(potential);
+  for (size_t j = 0; j < q.size(); ++j)
+  {
+    t.generalized_forces.push_back(toText(generalized_forces[j]));
+    t.generalized_forces_latex.push_back(toLatex(generalized_forces[j]));
+    t.equations.push_back(ordered(lhs[j], qdd, toText, "*") + " = " + toText(rhs[j]));
+    t.equations_latex.push_back(ordered(lhs[j], qdd, toLatex, " ") + " = " + toLatex(rhs[j]));
+  }
+  return t;
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,263 @@
+// equations: the Lagrangian derivation of a system, done symbolically from the definition the simulator integrates.
+//
+//   rosrun lagrangian_sim equations SYSTEM [--latex] [--param NAME=VALUE ...] [--spring-model MODEL] [--gauge "G(q)"]
+//
+// SYSTEM is cart_pendulum, spring_pendulum or atwood_machine. --param substitutes a value (by the notes' symbol, m_p,
+// or the parameter name, bob_mass); --spring-model picks the spring pendulum's formulation (potential or
+// applied_force); --gauge adds dG/dt to L, which changes L and the momenta but not the equations. --latex writes a
+// complete LaTeX document (scripts/equations_pdf turns it into a PDF). No ROS master is needed.
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "lagrangian_sim/symbolic/symbolic_derivation.h"
+#include "lagrangian_sim/systems/atwood_machine.h"
+#include "lagrangian_sim/systems/cart_pendulum.h"
+#include "lagrangian_sim/systems/spring_pendulum.h"
+
+using namespace lagrangian_sim;
+
+namespace
+{
+const char* const kUsage =
+    "usage: equations SYSTEM [--latex] [--param NAME=VALUE ...] [--spring-model potential|applied_force] "
+    "[--gauge \"G(q)\"]\n"
+    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
+
+SymbolicDerivation derive(const std::string& system, const SymbolicOptions& options)
+{
+  if (system == "cart_pendulum")
+    return deriveSymbolic<CartPendulum>(options);
+  if (system == "spring_pendulum")
+    return deriveSymbolic<SpringPendulum>(options);
+  if (system == "atwood_machine")
+    return deriveSymbolic<AtwoodMachine>(options);
+  throw std::invalid_argument("unknown system '" + system +
+                              "': choose cart_pendulum, spring_pendulum or atwood_machine");
+}
+
+std::string title(const std::string& system)
+{
+  if (system == "cart_pendulum")
+    return "Pendulum on a cart";
+  if (system == "spring_pendulum")
+    return "Spring pendulum";
+  return "Atwood's machine";
+}
+
+// One printer for both renderings: plain text (GiNaC syntax) or LaTeX (inside align*).
+struct Printer
+{
+  bool latex;
+  std::ostream& out;
+
+  std::string ex(const GiNaC::ex& e) const { return latex ? toLatex(e) : toText(e); }
+  std::string sym(const GiNaC::symbol& s) const { return ex(s); }
+  void heading(const std::string& h) const
+  {
+    if (latex)
+      out << "\\section*{" << h << "}\n";
+    else
+      out << "\n" << h << "\n";
+  }
+  void text(const std::string& t) const { out << (latex ? "" : "  ") << t << (latex ? "\n\n" : "\n"); }
+  void begin() const
+  {
+    if (latex)
+      out << "\\begin{align*}\n";
+  }
+  void end() const
+  {
+    if (latex)
+      out << "\\end{align*}\n";
+  }
+  // lhs = rhs as one line (an align* row in LaTeX).
+  void line(const std::string& lhs, const std::string& rhs) const
+  {
+    if (latex)
+      out << "  " << lhs << " &= " << rhs << " \\\\\n";
+    else
+      out << "  " << lhs << " = " << rhs << "\n";
+  }
+  std::string partial(const char* top, const std::string& var) const
+  {
+    return latex ? std::string("\\frac{\\partial ") + top + "}{\\partial " + var + "}"
+                 : std::string("d") + top + "/d" + var;
+  }
+};
+
+void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& options, std::ostream& out)
+{
+  const Printer p{latex, out};
+  const EquationText t = d.text();
+  const size_t n = d.q.size();
+  if (latex)
+    out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n"
+        << "\\begin{document}\n\\section*{" << title(d.system) << " (\\texttt{"
+        << [&]
+    {
+      std::string s = d.system;
+      for (size_t i = s.find('_'); i != std::string::npos; i = s.find('_', i + 2))
+        s.replace(i, 1, "\\_");
+      return s;
+    }() << "})}\n";
+  else
+    out << title(d.system) << " (" << d.system << ")\n";
+  if (!d.formulation.empty())
+    p.text("Formulation: " + std::string(latex ? "\\texttt{" : "") +
+           [&]
+           {
+             std::string s = d.formulation;
+             if (latex)
+               for (size_t i = s.find('_'); i != std::string::npos; i = s.find('_', i + 2))
+                 s.replace(i, 1, "\\_");
+             return s;
+           }() +
+           (latex ? "}" : ""));
+  if (!options.values.empty())
+  {
+    std::ostringstream v;
+    for (const auto& [name, value] : options.values)
+      v << (v.str().empty() ? "" : ", ") << name << " = " << value;
+    p.text("Parameter values: " + v.str());
+  }
+
+  std::ostringstream dof;
+  std::string qs;
+  for (size_t j = 0; j < n; ++j)
+    qs += (j ? ", " : "") + p.sym(d.q[j]);
+  if (latex)
+    dof << "Generalised coordinates $q = (" << qs << ")$; $N = " << d.particles
+        << "$ particles, $K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints
+        << "$: $M = 2N - K_H - K_S = " << d.degreesOfFreedom() << "$.";
+  else
+    dof << "Generalised coordinates q = (" << qs << "); N = " << d.particles
+        << " particles, K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints
+        << ": M = 2N - K_H - K_S = " << d.degreesOfFreedom();
+  p.heading("Degrees of freedom");
+  p.text(dof.str());
+
+  const auto vector = [&](const std::array<GiNaC::ex, 2>& v)
+  {
+    return latex ? "\\left(" + p.ex(v[0]) + "\\right) \\hat{e}_x + \\left(" + p.ex(v[1]) + "\\right) \\hat{e}_y"
+                 : "(" + p.ex(v[0]) + ") e_x + (" + p.ex(v[1]) + ") e_y";
+  };
+  const auto sub = [&](const std::string& base, const std::string& index)
+  { return latex ? base + "_{\\mathrm{" + index + "}}" : base + "_" + index; };
+  p.heading("Kinematics");
+  p.begin();
+  for (size_t i = 0; i < d.positions.size(); ++i)
+    p.line(sub(latex ? "\\vec{r}" : "r", d.particle_names[i]), vector(d.positions[i]));
+  for (size_t i = 0; i < d.velocities.size(); ++i)
+    p.line(sub(latex ? "\\vec{v}" : "v", d.particle_names[i]), vector(d.velocities[i]));
+  p.end();
+
+  p.heading("Energies and the Lagrangian");
+  p.begin();
+  p.line("T", p.ex(d.kinetic));
+  p.line("U", p.ex(d.potential));
+  if (!options.gauge.empty())
+  {
+    p.line(latex ? "\\frac{dG}{dt}" : "dG/dt",
+           p.ex(d.gauge_term) + (latex ? "\\quad (G = " : "   (G = ") + options.gauge + ")");
+    p.line(latex ? "L' = T - U + \\frac{dG}{dt}" : "L' = T - U + dG/dt", p.ex(d.lagrangian));
+  }
+  else
+    p.line("L = T - U", p.ex(d.lagrangian));
+  p.end();
+
+  p.heading("Partial derivatives");
+  p.begin();
+  for (size_t j = 0; j < n; ++j)
+  {
+    p.line(p.partial("L", p.sym(d.qd[j])), p.ex(d.dL_dqd[j]));
+    p.line(p.partial("L", p.sym(d.q[j])), p.ex(d.dL_dq[j]));
+    p.line(latex ? "\\frac{d}{dt}" + p.partial("L", p.sym(d.qd[j])) : "d/dt(dL/d" + p.sym(d.qd[j]) + ")",
+           p.ex(d.ddt_dL_dqd[j]));
+  }
+  p.end();
+
+  p.heading(latex ? "Generalised forces $Q_j = \\sum_i \\vec{F}_i \\cdot \\partial \\vec{r}_i / \\partial q_j$"
+                  : "Generalised forces Q_j = sum_i F_i . dr_i/dq_j");
+  p.begin();
+  for (size_t j = 0; j < n; ++j)
+    p.line(latex ? "Q_{" + p.sym(d.q[j]) + "}" : "Q_" + p.sym(d.q[j]), p.ex(d.generalized_forces[j]));
+  p.end();
+
+  p.heading(latex ? "Euler-Lagrange equations $\\frac{d}{dt}\\frac{\\partial L}{\\partial \\dot{q}_j} - "
+                    "\\frac{\\partial L}{\\partial q_j} = Q_j$"
+                  : "Euler-Lagrange equations d/dt(dL/dq_j_dot) - dL/dq_j = Q_j");
+  p.begin();
+  for (size_t j = 0; j < n; ++j)
+  {
+    const std::string& eq = latex ? t.equations_latex[j] : t.equations[j];
+    const auto split = eq.rfind(" = ");
+    std::string note;
+    if (!d.divided_by[j].is_equal(1))
+      note = latex ? "\\qquad (\\div " + p.ex(d.divided_by[j]) + ")" : "   (divided by " + p.ex(d.divided_by[j]) + ")";
+    p.line(eq.substr(0, split), eq.substr(split + 3) + note);
+  }
+  p.end();
+  if (latex)
+    out << "\\end{document}\n";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
+  {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string system = argv[1];
+  SymbolicOptions options;
+  bool latex = false;
+  try
+  {
+    for (int i = 2; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      const auto value = [&](const char* what)
+      {
+        if (i + 1 >= argc)
+          throw std::invalid_argument(a + " needs " + what);
+        return std::string(argv[++i]);
+      };
+      if (a == "--latex")
+        latex = true;
+      else if (a == "--param")
+      {
+        const std::string kv = value("NAME=VALUE");
+        const auto eq = kv.find('=');
+        std::size_t used = 0;
+        double v = 0.0;
+        try
+        {
+          v = eq == std::string::npos ? 0.0 : std::stod(kv.substr(eq + 1), &used);
+        }
+        catch (const std::exception&)
+        {
+          used = 0;
+        }
+        if (eq == std::string::npos || used == 0 || used != kv.size() - eq - 1)
+          throw std::invalid_argument("--param takes NAME=VALUE with a number, got '" + kv + "'");
+        options.values[kv.substr(0, eq)] = v;
+      }
+      else if (a == "--spring-model")
+        options.options["spring_model"] = value("potential or applied_force");
+      else if (a == "--gauge")
+        options.gauge = value("an expression G(q)");
+      else
+        throw std::invalid_argument("unknown argument '" + a + "'");
+    }
+    print(derive(system, options), latex, options, std::cout);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "equations: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  return 0;
+}
