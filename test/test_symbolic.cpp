@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include <Eigen/Dense>
@@ -282,6 +283,46 @@ TEST(Symbolic, BadOptionsAreRefused)
   SymbolicOptions values;
   values.values["bob_mass"] = 0.2;  // by parameter name, exact as 1/5
   EXPECT_NE(deriveSymbolic<CartPendulum>(values).text().equations[0].find("1/5"), std::string::npos);
+}
+
+// SymPy reads the plain text too (parse_expr with convert_xor, for ^): each printed expression equals, in SymPy, the
+// same expression in GiNaC's Python syntax. Skipped where Debian's python3-sympy is not installed.
+TEST(Symbolic, PlainTextIsReadBySympy)
+{
+  if (std::system("/usr/bin/python3 -c 'import sympy' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-sympy is not installed (optional)";
+  const std::string dir = ::testing::TempDir();
+  std::ofstream pairs(dir + "/sympy_pairs.txt");
+  const auto add = [&](const std::string& text, const ex& e) {
+    std::ostringstream python;
+    python << GiNaC::python << e << GiNaC::dflt;
+    pairs << text << "\n" << python.str() << "\n";
+  };
+  for (const auto& d : { deriveSymbolic<CartPendulum>(), deriveSymbolic<SpringPendulum>(), deriveSymbolic<AtwoodMachine>() })
+  {
+    const EquationText t = d.text();
+    add(t.lagrangian, d.lagrangian);
+    for (size_t j = 0; j < t.equations.size(); ++j)
+    {
+      const auto split = t.equations[j].find(" = ");
+      add(t.equations[j].substr(0, split), d.lhs[j]);
+      add(t.equations[j].substr(split + 3), d.rhs[j]);
+    }
+  }
+  pairs.close();
+  std::ofstream script(dir + "/sympy_check.py");
+  script << "import sys\n"
+            "from sympy import simplify\n"
+            "from sympy.parsing.sympy_parser import parse_expr, standard_transformations, convert_xor\n"
+            "T = standard_transformations + (convert_xor,)\n"
+            "lines = open(sys.argv[1]).read().splitlines()\n"
+            "bad = [a for a, b in zip(lines[0::2], lines[1::2])\n"
+            "       if simplify(parse_expr(a, transformations=T) - parse_expr(b)) != 0]\n"
+            "print('\\n'.join(bad))\n"
+            "sys.exit(1 if bad else 0)\n";
+  script.close();
+  const std::string cmd = "/usr/bin/python3 " + dir + "/sympy_check.py " + dir + "/sympy_pairs.txt";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "SymPy read some expressions differently (printed above)";
 }
 
 // The tool's LaTeX document compiles where a LaTeX compiler is installed (skipped, not failed, without one).
