@@ -147,7 +147,7 @@ public:
     {
       if (r.run_type != Run::RT_Iteration || r.error_occurred)
         continue;
-      ns_[r.benchmark_name()] = r.GetAdjustedRealTime();
+      time_[r.benchmark_name()] = r.GetAdjustedRealTime();  // in the run's own time unit
       const auto it = r.counters.find("sim_s_per_wall_s");
       if (it != r.counters.end())
         rate_[r.benchmark_name()] = it->second.value;
@@ -163,11 +163,11 @@ public:
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     {
       const std::string s(system);
-      const double closed = get(ns_, "closed_form/" + s);
-      const double fast = get(ns_, "engine_particle/" + s);
-      const double hess = get(ns_, "engine_hessian/" + s);
+      const double closed = get(time_, "closed_form/" + s);
+      const double fast = get(time_, "engine_particle/" + s);
+      const double hess = get(time_, "engine_hessian/" + s);
       std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.0f | %.1f |\n", system, closed, fast, fast / closed,
-                  hess, hess / closed, get(rate_, "cvode_adams/" + s), get(ns_, "symbolic/" + s) / 1e6);
+                  hess, hess / closed, get(rate_, "cvode_adams/" + s), get(time_, "symbolic/" + s));  // reported in ms, its unit
     }
   }
 
@@ -177,7 +177,7 @@ private:
     const auto it = m.find(key);
     return it == m.end() ? 0.0 : it->second;
   }
-  std::map<std::string, double> ns_, rate_;
+  std::map<std::string, double> time_, rate_;
 };
 
 }  // namespace
