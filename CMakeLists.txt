@@ -152,6 +152,10 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_symbolic equations)
   target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
 
+  # scripts/plot end to end (its own master; skipped without matplotlib)
+  add_test(NAME plot_script COMMAND ${CATKIN_ENV} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_plot.py)
+  set_tests_properties(plot_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
   # rostest: the nodes through their ROS interface, each scenario with its own .test and time limit.
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)

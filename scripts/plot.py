@@ -1,0 +1,166 @@
+#!/usr/bin/python3
+"""Energy and coordinate plots of one run of a system (called by scripts/plot, which sets up and builds first).
+
+    scripts/plot SYSTEM [SECONDS] [OUT.png]
+
+Runs the node on its own master and its own /clock at 10x real time, pushes it with a known force from about
+t = 1 s to t = 2 s, records `energy` and `joint_states`, and writes a PNG: T, U, E = T + U and the input work W
+against time (E - W stays at E(0): the work-energy balance), and each coordinate against time.
+
+Not as fast as possible: at real_time_factor 0 the node outruns a Python recorder (it keeps about 1 % of the
+samples) and moves ~10 simulated seconds during one service call, so a push could not be placed. At 10x every sample
+arrives; the integration is the same (simulated time only), and the shaded push interval is the one the node
+actually applied, read from the effort in joint_states.
+"""
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+PORT = 11398
+os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % PORT
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import rospy  # noqa: E402
+from geometry_msgs.msg import Vector3  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from std_msgs.msg import Float64  # noqa: E402
+from std_srvs.srv import Empty, SetBool  # noqa: E402
+
+from lagrangian_sim.msg import Energy  # noqa: E402
+
+TITLES = {"cart_pendulum": "Pendulum on a cart", "spring_pendulum": "Spring pendulum",
+          "atwood_machine": "Atwood's machine"}
+UNITS = {"x": "m", "theta": "rad", "r": "m", "z": "m"}
+# The push, from t = 1 s to 2 s: its message, and a description for the legend.
+PUSH = {"cart_pendulum": (Float64, Float64(data=0.5), "0.5 N on the cart along +x"),
+        "spring_pendulum": (Vector3, Vector3(x=2.0, y=0.0, z=0.0), "2 N on the bead along +x"),
+        "atwood_machine": (Float64, Float64(data=0.5), "0.5 N down on mass 1")}
+
+
+def main():
+    system = sys.argv[1] if len(sys.argv) > 1 else "cart_pendulum"
+    seconds = float(sys.argv[2]) if len(sys.argv) > 2 else 10.0
+    out = sys.argv[3] if len(sys.argv) > 3 else "%s_energy.png" % system
+    if system not in TITLES:
+        sys.exit("scripts/plot: unknown system '%s'; choose one of %s" % (system, ", ".join(TITLES)))
+    if not seconds > 2.0:
+        sys.exit("scripts/plot: SECONDS must be more than 2 (the push lasts from 1 s to 2 s)")
+    libexec = subprocess.run(["catkin_find", "--without-underlays", "--libexec", "lagrangian_sim"],
+                             capture_output=True, text=True, check=True).stdout.split()[0]
+    core = subprocess.Popen(["rosmaster", "--core", "-p", str(PORT)], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    node = None
+    try:
+        time.sleep(1.5)
+        rospy.init_node("plot", anonymous=True, disable_signals=True)
+        node = subprocess.Popen([os.path.join(libexec, system + "_node"), "__ns:=/plot", "__name:=simulator",
+                                 "_publish_clock:=true", "_real_time_factor:=10.0", "_publish_rate:=100.0",
+                                 "_log_period:=0.0"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        lock = threading.Lock()
+        energy, states = {}, {}
+        recording = threading.Event()
+        done = threading.Event()
+        msg_type, push, push_text = PUSH[system]
+        force = rospy.Publisher("/plot/force", msg_type, queue_size=1, tcp_nodelay=True)
+        phase = [0]  # 0: before the push, 1: pushing, 2: after
+
+        def on_energy(m):
+            if recording.is_set():
+                with lock:
+                    energy[m.header.stamp.to_sec()] = m
+
+        def on_state(m):
+            if not recording.is_set():
+                return
+            t = m.header.stamp.to_sec()
+            with lock:
+                states[t] = m
+            if phase[0] == 0 and t >= 1.0:
+                phase[0] = 1
+                force.publish(push)
+            elif phase[0] == 1 and t >= 2.0:
+                phase[0] = 2
+                force.publish(type(push)())
+            elif t >= seconds:
+                done.set()
+
+        rospy.Subscriber("/plot/energy", Energy, on_energy, queue_size=100000, tcp_nodelay=True)
+        rospy.Subscriber("/plot/joint_states", JointState, on_state, queue_size=100000, tcp_nodelay=True)
+        rospy.wait_for_service("/plot/pause", timeout=10.0)
+        pause = rospy.ServiceProxy("/plot/pause", SetBool)
+        reset = rospy.ServiceProxy("/plot/reset", Empty)
+        rospy.wait_for_message("/plot/joint_states", JointState, timeout=10.0)
+        while force.get_num_connections() == 0:
+            time.sleep(0.05)
+        pause(True)
+        reset()
+        time.sleep(0.3)
+        recording.set()
+        pause(False)
+        # Until SECONDS, or until time stops advancing: the node pauses itself when the state leaves its domain
+        # (Atwood's mass reaching the pulley) or the integrator fails.
+        stopped_at, last, last_change = None, -1.0, time.monotonic()
+        while not done.wait(0.1):
+            with lock:
+                now = max(states) if states else -1.0
+            if now != last:
+                last, last_change = now, time.monotonic()
+            elif time.monotonic() - last_change > 2.0:
+                stopped_at = now
+                break
+        recording.clear()
+
+        with lock:
+            et = sorted(energy)
+            st = sorted(states)
+            e = [energy[t] for t in et]
+            s = [states[t] for t in st]
+        names = list(s[0].name)
+        pushed = [t for t, m in zip(st, s) if any(abs(q) > 0.0 for q in m.effort)]
+        span = (pushed[0], pushed[-1] + 0.01) if pushed else (1.0, 2.0)
+        fig, axes = plt.subplots(1 + len(names), 1, figsize=(11, 3.0 + 2.0 * len(names)), sharex=True,
+                                 gridspec_kw={"height_ratios": [2] + [1] * len(names)})
+        ax = axes[0]
+        # Changes since t = 0: U's zero is arbitrary (Atwood's is -30 J), and E - E(0) = W is the balance to see.
+        u0, e0 = e[0].potential, e[0].total
+        ax.plot(et, [m.kinetic for m in e], label="T (kinetic)")
+        ax.plot(et, [m.potential - u0 for m in e], label="U - U(0)  (U(0) = %.4g J)" % u0)
+        ax.plot(et, [m.total - e0 for m in e], label="E - E(0)  (E = T + U, E(0) = %.4g J)" % e0, linewidth=3)
+        ax.plot(et, [m.input_work for m in e], label="W (work of the applied force)")
+        ax.plot(et, [m.total - e0 - m.input_work for m in e], "k--", label="E - E(0) - W (stays 0)")
+        ax.axvspan(*span, color="0.9", zorder=0, label="push: %s, t = %.2f to %.2f s" % ((push_text,) + span))
+        ax.set_ylabel("energy (J)")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+        title = "%s: energies and coordinates (%d samples, simulation time)" % (TITLES[system], len(s))
+        if stopped_at is not None:
+            title += "\nthe node stopped at t = %.2f s (it left its domain or the integrator failed)" % stopped_at
+        ax.set_title(title)
+        ax.grid(alpha=0.3)
+        for j, name in enumerate(names):
+            axes[1 + j].plot(st, [m.position[j] for m in s], color="C%d" % (5 + j))
+            axes[1 + j].set_ylabel("%s (%s)" % (name, UNITS.get(name, "")))
+            axes[1 + j].axvspan(*span, color="0.9", zorder=0)
+            axes[1 + j].grid(alpha=0.3)
+        axes[-1].set_xlabel("t (s)")
+        fig.tight_layout()
+        fig.savefig(out, dpi=80)
+        print("scripts/plot: wrote %s (%d energy and %d joint-state samples over %.1f s)" % (out, len(e), len(s), seconds))
+    finally:
+        rospy.signal_shutdown("done")
+        for p in (node, core):
+            if p is not None:
+                p.send_signal(signal.SIGINT)
+                try:
+                    p.wait(10)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+
+
+if __name__ == "__main__":
+    main()
