@@ -20,7 +20,8 @@ if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${PROJECT_SOUR
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  geometry_msgs message_generation roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros)
+  geometry_msgs message_generation roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros
+  visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 # SUNDIALS 6 (Debian's libsundials-dev): CVODE on serial vectors, dense matrices and solvers, fixed-point iteration.
@@ -54,6 +55,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
   CATKIN_DEPENDS geometry_msgs message_runtime roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros
+    visualization_msgs
   DEPENDS EIGEN3 GINAC SUNDIALS
 )
 
@@ -153,7 +155,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
 
   # scripts/plot end to end (its own master; skipped without matplotlib)
-  add_test(NAME plot_script COMMAND ${CATKIN_ENV} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_plot.py)
+  add_test(NAME plot_script COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_plot.py
+    ${CATKIN_DEVEL_PREFIX}/setup.bash)
   set_tests_properties(plot_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
   # rostest: the nodes through their ROS interface, each scenario with its own .test and time limit.

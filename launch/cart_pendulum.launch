@@ -13,6 +13,8 @@
   <arg name="tf_prefix" default="" doc="prefix of the system's tf frames (for several instances)"/>
   <arg name="input_timeout" default="0.0" doc="simulated s after which an input falls back to zero; 0 = never"/>
   <arg name="log_period" default="1.0" doc="wall s between status lines; 0 = silent"/>
+  <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers; 0 = none"/>
+  <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies; 0 = none"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
 
   <group ns="$(arg ns)">
@@ -28,6 +30,8 @@
       <param name="tf_prefix" type="str" value="$(arg tf_prefix)"/>
       <param name="input_timeout" type="double" value="$(arg input_timeout)"/>
       <param name="log_period" type="double" value="$(arg log_period)"/>
+      <param name="marker_rate" type="double" value="$(arg marker_rate)"/>
+      <param name="trail_length" type="double" value="$(arg trail_length)"/>
     </node>
   </group>
 </launch>

@@ -286,6 +286,8 @@ public:
     return std::vector<Vec2<double>>(r.begin(), r.end());
   }
 
+  std::vector<VisualInfo> visuals(double density) const override { return system_.visuals(density); }
+
   std::string domainViolation(const double* q) const override
   {
     Vec<double, N> a;

@@ -88,6 +88,8 @@ public:
   /// r_i(q) of every particle, in the notes' plane (m).
   virtual std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const = 0;
 
+  /// The system's rviz shapes, sized from its parameters; bodies are spheres or cubes of their mass at `density`.
+  virtual std::vector<VisualInfo> visuals(double density) const = 0;
   /// Empty if q (dof() entries) is inside the coordinates' domain, otherwise why not. Cheap: checked every step.
   virtual std::string domainViolation(const double* q) const = 0;
   /// Throws std::invalid_argument naming the offending value: wrong sizes, a non-finite entry, or q outside the

@@ -10,6 +10,7 @@
 //   potential(q)           -> S                                    U(q), J
 //   appliedForces(q, q', u)-> std::array<Vec2<S>, kParticles>     F_i, N (mapped to Q_j = sum_i F_i . dr_i/dq_j)
 //   frames()               tf frames: particles and fixed points, with their parents
+//   visuals(density)       rviz shapes in those frames, sized from the parameters
 //   kDefaultPosition, kDefaultVelocity                        an initial state to start from, SI units
 //   validate()             throws std::invalid_argument naming a bad parameter
 //   domainViolation(q)     empty, or why q is outside the coordinates' domain
@@ -68,6 +69,35 @@ struct FrameInfo
   const char* parent;  ///< nullptr: the root frame (the node's frame_id)
   int particle;        ///< index of the particle at the frame's origin, or -1 for a frame fixed at the root's origin
 };
+
+/// A shape that draws part of the system in rviz. It sits at the origin of `frame` (nullptr: the root frame) and so
+/// moves with tf; a link or spring runs from its frame's origin to the origin of `to_frame`.
+struct VisualInfo
+{
+  enum Kind
+  {
+    kBox,       ///< size = edge lengths (x, y, z), m
+    kSphere,    ///< size[0] = diameter, m
+    kCylinder,  ///< size[0] = diameter, size[2] = length along world y (the axle of a wheel), m
+    kLink,      ///< a straight line to to_frame; size[0] = line width, m
+    kSpring,    ///< a zig-zag to to_frame whose coils stretch with the length; size = (width, amplitude, coils)
+    kRope,  ///< from frame up over a wheel of diameter size[1] at their parent's origin, down to to_frame; size[0] =
+            ///< width
+  };
+  const char* name;
+  Kind kind;
+  const char* frame;
+  const char* to_frame;
+  std::array<double, 3> size;
+  std::array<float, 4> color;  ///< RGBA, 0..1
+  bool trail;                  ///< draw the path of this frame's origin (with ~trail_length)
+};
+
+/// The diameter of a sphere of mass m (kg) and density rho (kg/m^3), m: visual sizes follow the physical parameters.
+inline double sphereDiameter(double mass, double density)
+{
+  return 2.0 * std::cbrt(3.0 * mass / (4.0 * M_PI * density));
+}
 
 /// A non-numeric setting with a fixed set of values (the spring pendulum's spring_model, say).
 template <class System>

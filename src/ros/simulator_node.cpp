@@ -86,6 +86,13 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
   requireFinite(params.fullName("input_timeout"), s.input_timeout, false, "simulated s; 0 = never");
   s.log_period = params.number("log_period", s.log_period, "s");
   requireFinite(params.fullName("log_period"), s.log_period, false, "wall s; 0 = silent");
+  s.marker_rate = params.number("marker_rate", s.marker_rate, "Hz");
+  requireFinite(params.fullName("marker_rate"), s.marker_rate, false, "wall Hz; 0 = no markers");
+  s.trail_length = params.number("trail_length", s.trail_length, "s");
+  requireFinite(params.fullName("trail_length"), s.trail_length, false, "simulated s; 0 = no trails");
+  s.visual_density = params.number("visual_density", s.visual_density, "kg/m^3");
+  requireFinite(params.fullName("visual_density"), s.visual_density, true, "kg/m^3");
+  s.show_text = params.boolean("show_text", s.show_text);
   return s;
 }
 
@@ -133,6 +140,25 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
     parent_particles_.push_back(parent_particle);
   }
   broadcastStaticFrames();
+
+  if (settings_.marker_rate > 0.0)
+  {
+    markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("markers", 2);
+    visuals_ = model_->visuals(settings_.visual_density);
+    const auto index = [&](const char* name)
+    {
+      for (size_t i = 0; name && i < frames.size(); ++i)
+        if (std::string(frames[i].name) == name)
+          return static_cast<int>(i);
+      return -1;
+    };
+    for (const VisualInfo& v : visuals_)
+    {
+      visual_frame_.push_back(index(v.frame));
+      visual_to_frame_.push_back(index(v.to_frame));
+    }
+    trails_.resize(visuals_.size());
+  }
 
   ROS_INFO("%s: %s at %.1f Hz, real-time factor %g%s, topics in '%s'", model_->description().name.c_str(),
            toString(settings_.integrator.type), settings_.publish_rate, settings_.real_time_factor,
@@ -218,8 +244,196 @@ void SimulatorNode::boundary()
 {
   applyInputs();
   publishSample();
+  recordTrails();
+  publishMarkers();
   integrateStep();
   logStatus();
+}
+
+std::vector<Vec2<double>> SimulatorNode::frameOrigins() const
+{
+  const std::vector<Vec2<double>> r = model_->particlePositions(sim_.state().position);
+  const auto& frames = model_->description().frames;
+  std::vector<Vec2<double>> out(frames.size(), Vec2<double>{0.0, 0.0});
+  for (size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].particle >= 0)
+      out[i] = r[static_cast<size_t>(frames[i].particle)];
+  return out;
+}
+
+void SimulatorNode::recordTrails()
+{
+  if (visuals_.empty() || settings_.trail_length <= 0.0)
+    return;
+  const std::vector<Vec2<double>> origins = frameOrigins();
+  const double t = sim_.time();
+  for (size_t v = 0; v < visuals_.size(); ++v)
+  {
+    if (!visuals_[v].trail || visual_frame_[v] < 0)
+      continue;
+    auto& trail = trails_[v];
+    if (!trail.empty() && trail.back().first == t)
+      continue;  // paused: the same point
+    trail.emplace_back(t, origins[static_cast<size_t>(visual_frame_[v])]);
+    while (!trail.empty() && trail.front().first < t - settings_.trail_length)
+      trail.pop_front();
+  }
+}
+
+void SimulatorNode::publishMarkers()
+{
+  if (visuals_.empty())
+    return;
+  const auto wall = std::chrono::steady_clock::now();
+  if (wall < next_markers_)
+    return;
+  // An absolute schedule: markers go out at step boundaries, so "now + period" would round every period up to a
+  // whole number of steps (25 Hz instead of 30 at 100 Hz steps); next += period keeps the average rate.
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(1.0 / settings_.marker_rate));
+  next_markers_ = wall - next_markers_ > period ? wall + period : next_markers_ + period;
+  if (markers_pub_.getNumSubscribers() == 0)
+    return;
+
+  const ros::Time now = stamp();
+  const std::vector<Vec2<double>> origins = frameOrigins();
+  const auto& frames = model_->description().frames;
+  const auto point = [](const Vec2<double>& a)
+  {
+    geometry_msgs::Point p;
+    p.x = a.x;
+    p.z = a.y;  // the notes' e_y is world z
+    return p;
+  };
+  const auto origin = [&](int frame) {
+    return frame < 0 ? Vec2<double>{0.0, 0.0} : origins[static_cast<size_t>(frame)];
+  };
+  const auto name = [&](int frame)
+  { return frame < 0 ? settings_.frame_id : frame_names_[static_cast<size_t>(frame)]; };
+
+  visualization_msgs::MarkerArray array;
+  for (size_t v = 0; v < visuals_.size(); ++v)
+  {
+    const VisualInfo& vis = visuals_[v];
+    visualization_msgs::Marker m;
+    m.header.stamp = now;
+    m.header.frame_id = name(visual_frame_[v]);
+    m.ns = vis.name;
+    m.id = 0;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.frame_locked = true;  // moves with tf between updates
+    m.color.r = vis.color[0];
+    m.color.g = vis.color[1];
+    m.color.b = vis.color[2];
+    m.color.a = vis.color[3];
+    m.scale.x = vis.size[0];
+    m.scale.y = vis.size[1] > 0.0 ? vis.size[1] : vis.size[0];
+    m.scale.z = vis.size[2] > 0.0 ? vis.size[2] : vis.size[0];
+    const Vec2<double> o = origin(visual_frame_[v]), to = origin(visual_to_frame_[v]);
+    const Vec2<double> rel{to.x - o.x, to.y - o.y};
+    switch (vis.kind)
+    {
+      case VisualInfo::kBox:
+        m.type = visualization_msgs::Marker::CUBE;
+        break;
+      case VisualInfo::kSphere:
+        m.type = visualization_msgs::Marker::SPHERE;
+        break;
+      case VisualInfo::kCylinder:
+        m.type = visualization_msgs::Marker::CYLINDER;
+        m.scale.z = vis.size[2];
+        m.pose.orientation.x = std::sqrt(0.5);  // the cylinder's axis from z to world y: the axle of a wheel
+        m.pose.orientation.w = std::sqrt(0.5);
+        break;
+      case VisualInfo::kLink:
+        m.type = visualization_msgs::Marker::LINE_LIST;
+        m.scale.y = m.scale.z = 0.0;
+        m.points = {point({0.0, 0.0}), point(rel)};
+        break;
+      case VisualInfo::kSpring:
+      {
+        // A zig-zag of size[2] coils with amplitude size[1] across the axis, in the x-z plane: it stretches with r.
+        m.type = visualization_msgs::Marker::LINE_STRIP;
+        m.scale.y = m.scale.z = 0.0;
+        const double length = std::hypot(rel.x, rel.y);
+        const Vec2<double> across = length > 0.0 ? Vec2<double>{-rel.y / length, rel.x / length} : Vec2<double>{1, 0};
+        const int turns = 2 * static_cast<int>(vis.size[2]);
+        m.points.push_back(point({0.0, 0.0}));
+        for (int i = 0; i < turns; ++i)
+        {
+          const double f = (i + 0.5) / turns, side = (i % 2 ? -1.0 : 1.0) * vis.size[1];
+          m.points.push_back(point({f * rel.x + side * across.x, f * rel.y + side * across.y}));
+        }
+        m.points.push_back(point(rel));
+        break;
+      }
+      case VisualInfo::kRope:
+      {
+        // Drawn in the parent frame of both ends (the pulley): up from one end, over the top of the wheel, down.
+        m.type = visualization_msgs::Marker::LINE_STRIP;
+        m.scale.y = m.scale.z = 0.0;
+        const int parent = visual_frame_[v] >= 0 && frames[static_cast<size_t>(visual_frame_[v])].parent ?
+                               [&] {
+                                 for (size_t i = 0; i < frames.size(); ++i)
+                                   if (std::string(frames[i].name) == frames[static_cast<size_t>(visual_frame_[v])].parent)
+                                     return static_cast<int>(i);
+                                 return -1;
+                               }() :
+                               -1;
+        m.header.frame_id = name(parent);
+        const Vec2<double> c = origin(parent);
+        const double r = vis.size[1] / 2.0;
+        m.points.push_back(point({o.x - c.x, o.y - c.y}));
+        for (int i = 0; i <= 16; ++i)
+        {
+          const double a = M_PI * (1.0 - i / 16.0);
+          m.points.push_back(point({r * std::cos(a), r * std::sin(a)}));
+        }
+        m.points.push_back(point({to.x - c.x, to.y - c.y}));
+        break;
+      }
+    }
+    array.markers.push_back(m);
+
+    if (vis.trail && settings_.trail_length > 0.0 && trails_[v].size() >= 2)
+    {
+      visualization_msgs::Marker trail;
+      trail.header.stamp = now;
+      trail.header.frame_id = settings_.frame_id;
+      trail.ns = std::string(vis.name) + "_trail";
+      trail.type = visualization_msgs::Marker::LINE_STRIP;
+      trail.action = visualization_msgs::Marker::ADD;
+      trail.pose.orientation.w = 1.0;
+      trail.scale.x = 0.005;
+      trail.color = m.color;
+      trail.color.a = 0.6f;
+      for (const auto& tp : trails_[v])
+        trail.points.push_back(point(tp.second));
+      array.markers.push_back(trail);
+    }
+  }
+  if (settings_.show_text)
+  {
+    visualization_msgs::Marker text;
+    text.header.stamp = now;
+    text.header.frame_id = settings_.frame_id;
+    text.ns = "status";
+    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    text.action = visualization_msgs::Marker::ADD;
+    text.pose.orientation.w = 1.0;
+    text.pose.position.z = 1.0;
+    text.scale.z = 0.08;
+    text.color.r = text.color.g = text.color.b = text.color.a = 1.0f;
+    const State s = sim_.state();
+    std::ostringstream line;
+    line.precision(4);
+    line << std::fixed << "t = " << sim_.time()
+         << " s   E = " << model_->kineticEnergy(s) + model_->potentialEnergy(s.position) << " J";
+    text.text = line.str();
+    array.markers.push_back(text);
+  }
+  markers_pub_.publish(array);
 }
 
 void SimulatorNode::applyInputs()
@@ -434,6 +648,8 @@ bool SimulatorNode::onReset(std_srvs::Empty::Request& /*req*/, std_srvs::Empty::
   pending_generalized_.setZero();
   applied_since_ = generalized_since_ = 0.0;
   applied_timed_out_ = generalized_timed_out_ = false;
+  for (auto& trail : trails_)
+    trail.clear();
   if (failed_)
     ROS_INFO("%s: recovered from the integration failure by reset", model_->description().name.c_str());
   failed_ = false;

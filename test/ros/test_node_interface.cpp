@@ -13,6 +13,7 @@
 #include <sensor_msgs/JointState.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "lagrangian_sim/Energy.h"
 #include "lagrangian_sim/GetEnergy.h"
@@ -153,6 +154,45 @@ TEST_F(NodeInterface, GetEquationsCarriesTheSymbolicDerivation)
     EXPECT_NE(r.equations_latex[j].find("\\ddot{"), std::string::npos) << r.equations_latex[j];
   }
   EXPECT_FALSE(r.lagrangian_latex.empty());
+}
+
+// Every marker's frame exists in tf, and each body (a sphere or box at a particle's frame) sits, in the root frame,
+// at that particle's r_i(q) of the published state, to 1e-9 m.
+TEST_F(NodeInterface, MarkersAreInTfFramesAndBodiesFollowTheState)
+{
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  setPaused(g_ns, true);
+  const auto js = freshJointState(g_ns);
+  waitFor<visualization_msgs::MarkerArray>(g_ns + "/markers");
+  const auto markers = waitFor<visualization_msgs::MarkerArray>(g_ns + "/markers");
+  ASSERT_TRUE(js && markers);
+  const auto r = model_->particlePositions(vec(js->position));
+  int bodies = 0;
+  bool trail = false;
+  for (const auto& m : markers->markers)
+  {
+    ASSERT_TRUE(buffer.canTransform(settings_.frame_id, m.header.frame_id, ros::Time(0), ros::Duration(5.0)))
+        << m.ns << " in " << m.header.frame_id;
+    trail = trail || m.ns.find("_trail") != std::string::npos;
+    if (m.type != visualization_msgs::Marker::SPHERE && m.type != visualization_msgs::Marker::CUBE)
+      continue;
+    for (const FrameInfo& f : model_->description().frames)
+    {
+      const std::string name = settings_.tf_prefix.empty() ? f.name : settings_.tf_prefix + "/" + f.name;
+      if (f.particle < 0 || name != m.header.frame_id)
+        continue;
+      const auto t = buffer.lookupTransform(settings_.frame_id, name, ros::Time(0)).transform.translation;
+      EXPECT_NEAR(t.x + m.pose.position.x, r[static_cast<size_t>(f.particle)].x, 1e-9) << m.ns;
+      EXPECT_NEAR(t.y + m.pose.position.y, 0.0, 1e-12) << m.ns;
+      EXPECT_NEAR(t.z + m.pose.position.z, r[static_cast<size_t>(f.particle)].y, 1e-9) << m.ns;
+      EXPECT_GT(m.scale.x, 0.0) << m.ns;
+      ++bodies;
+    }
+  }
+  EXPECT_EQ(bodies, static_cast<int>(model_->description().particles.size())) << "one body marker per particle";
+  EXPECT_TRUE(trail) << "trail_length is 2 s in the launch file";
+  setPaused(g_ns, false);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "lagrangian_sim/Energy.h"
 #include "lagrangian_sim/GetEnergy.h"
@@ -37,9 +39,13 @@ struct NodeSettings
   IntegratorOptions integrator;   ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
   std::string frame_id = "world";
   std::string tf_prefix;
-  double input_timeout = 0.0;  ///< ~input_timeout, simulated s; 0 = hold the last input forever
-  double log_period = 1.0;     ///< ~log_period, wall s between INFO status lines; 0 = none
-  EquationText equations;      ///< the symbolic derivation, for get_equations (empty: not derived)
+  double input_timeout = 0.0;      ///< ~input_timeout, simulated s; 0 = hold the last input forever
+  double log_period = 1.0;         ///< ~log_period, wall s between INFO status lines; 0 = none
+  EquationText equations;          ///< the symbolic derivation, for get_equations (empty: not derived)
+  double marker_rate = 30.0;       ///< ~marker_rate, wall Hz of the markers topic; 0 = no markers
+  double trail_length = 0.0;       ///< ~trail_length, simulated s of path drawn behind the moving bodies; 0 = none
+  double visual_density = 1000.0;  ///< ~visual_density, kg/m^3: bodies are spheres or cubes of their mass
+  bool show_text = true;           ///< ~show_text: a text marker with t and E
 };
 
 /// Reads and validates the common settings; throws std::invalid_argument naming the bad parameter.
@@ -66,6 +72,10 @@ private:
   Energy energyMessage(const Dynamics& d, const ros::Time& stamp) const;
   ros::Time stamp() const;
   void broadcastStaticFrames();
+  void recordTrails();
+  void publishMarkers();
+  /// Origins of every frame in the root frame (world x, z), from the current state.
+  std::vector<Vec2<double>> frameOrigins() const;
 
   void onForceScalar(const std_msgs::Float64ConstPtr& msg);
   void onForceVector(const geometry_msgs::Vector3ConstPtr& msg);
@@ -103,7 +113,11 @@ private:
   std::vector<std::string> frame_names_, parent_names_;
   std::vector<int> parent_particles_;  // the particle at each frame's parent origin, -1 for a fixed one
 
-  std::chrono::steady_clock::time_point next_log_;
+  std::chrono::steady_clock::time_point next_log_, next_markers_;
+  ros::Publisher markers_pub_;
+  std::vector<VisualInfo> visuals_;
+  std::vector<int> visual_frame_, visual_to_frame_;  // frame index of each visual's frame / to_frame (-1: root)
+  std::vector<std::deque<std::pair<double, Vec2<double>>>> trails_;  // (simulated t, origin) per visual
 };
 
 /// Constructs the node and runs it; ROS_FATAL and a non-zero result on an error at start.

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 #include <sstream>
 
 #include "lagrangian_sim/system.h"
@@ -71,6 +72,37 @@ struct AtwoodMachine
   {
     static const std::array<FrameInfo, 3> f{{{"pulley", nullptr, -1}, {"mass1", "pulley", 0}, {"mass2", "pulley", 1}}};
     return f;
+  }
+
+  /// The pulley wheel (radius R), the rope over it, and both masses (cubes of their mass at `density`).
+  std::vector<VisualInfo> visuals(double density) const
+  {
+    const double r = pulley_radius;
+    const auto cube = [&](double m) { return std::cbrt(m / density); };
+    return {
+        {"pulley",
+         VisualInfo::kCylinder,
+         "pulley",
+         nullptr,
+         {2.0 * r, 2.0 * r, 0.2 * r},
+         {0.5f, 0.5f, 0.5f, 1.0f},
+         false},
+        {"rope", VisualInfo::kRope, "mass1", "mass2", {0.01, 2.0 * r, 0.0}, {0.8f, 0.8f, 0.8f, 1.0f}, false},
+        {"mass1",
+         VisualInfo::kBox,
+         "mass1",
+         nullptr,
+         {cube(mass1), cube(mass1), cube(mass1)},
+         {0.2f, 0.4f, 0.9f, 1.0f},
+         true},
+        {"mass2",
+         VisualInfo::kBox,
+         "mass2",
+         nullptr,
+         {cube(mass2), cube(mass2), cube(mass2)},
+         {0.9f, 0.2f, 0.2f, 1.0f},
+         true},
+    };
   }
 
   std::array<P, kParticles> masses() const { return {mass1, mass2}; }

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "lagrangian_sim/system.h"
 
@@ -66,6 +67,24 @@ struct CartPendulum
   {
     static const std::array<FrameInfo, 2> f{{{"cart", nullptr, 0}, {"bob", "cart", 1}}};
     return f;
+  }
+
+  /// Rail, cart (proportional to l), rod, bob (a sphere of the bob's mass at `density`, kg/m^3).
+  std::vector<VisualInfo> visuals(double density) const
+  {
+    const double l = length;
+    return {
+        {"rail", VisualInfo::kBox, nullptr, nullptr, {40.0, 0.02 * l, 0.02 * l}, {0.5f, 0.5f, 0.5f, 1.0f}, false},
+        {"cart", VisualInfo::kBox, "cart", nullptr, {0.6 * l, 0.3 * l, 0.25 * l}, {0.2f, 0.4f, 0.9f, 1.0f}, false},
+        {"rod", VisualInfo::kLink, "cart", "bob", {0.02 * l, 0.0, 0.0}, {0.8f, 0.8f, 0.8f, 1.0f}, false},
+        {"bob",
+         VisualInfo::kSphere,
+         "bob",
+         nullptr,
+         {sphereDiameter(bob_mass, density), 0.0, 0.0},
+         {0.9f, 0.2f, 0.2f, 1.0f},
+         true},
+    };
   }
 
   std::array<P, kParticles> masses() const { return {cart_mass, bob_mass}; }

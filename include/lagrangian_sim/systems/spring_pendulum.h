@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -105,6 +106,17 @@ struct SpringPendulum
          [](const SpringPendulum& s) { return toString(s.spring_model); }},
     }};
     return o;
+  }
+
+  /// Pivot, a zig-zag spring to the bead (its 12 coils stretch with r), the bead (a sphere of its mass at `density`).
+  std::vector<VisualInfo> visuals(double density) const
+  {
+    const double d = sphereDiameter(mass, density);
+    return {
+        {"pivot", VisualInfo::kSphere, nullptr, nullptr, {0.3 * d, 0.0, 0.0}, {0.5f, 0.5f, 0.5f, 1.0f}, false},
+        {"spring", VisualInfo::kSpring, nullptr, "bead", {0.01, 0.4 * d, 12.0}, {0.9f, 0.7f, 0.1f, 1.0f}, false},
+        {"bead", VisualInfo::kSphere, "bead", nullptr, {d, 0.0, 0.0}, {0.2f, 0.7f, 0.3f, 1.0f}, true},
+    };
   }
 
   std::array<P, kParticles> masses() const { return {mass}; }
