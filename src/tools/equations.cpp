@@ -12,9 +12,7 @@
 #include <string>
 
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
-#include "lagrangian_sim/systems/atwood_machine.h"
-#include "lagrangian_sim/systems/cart_pendulum.h"
-#include "lagrangian_sim/systems/spring_pendulum.h"
+#include "lagrangian_sim/systems/registry.h"
 
 using namespace lagrangian_sim;
 
@@ -27,14 +25,7 @@ const char* const kUsage =
 
 SymbolicDerivation derive(const std::string& system, const SymbolicOptions& options)
 {
-  if (system == "cart_pendulum")
-    return deriveSymbolic<CartPendulum>(options);
-  if (system == "spring_pendulum")
-    return deriveSymbolic<SpringPendulum>(options);
-  if (system == "atwood_machine")
-    return deriveSymbolic<AtwoodMachine>(options);
-  throw std::invalid_argument("unknown system '" + system +
-                              "': choose cart_pendulum, spring_pendulum or atwood_machine");
+  return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(options); });
 }
 
 std::string title(const std::string& system)

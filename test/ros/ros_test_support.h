@@ -19,9 +19,7 @@
 
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/run_system.h"
-#include "lagrangian_sim/systems/atwood_machine.h"
-#include "lagrangian_sim/systems/cart_pendulum.h"
-#include "lagrangian_sim/systems/spring_pendulum.h"
+#include "lagrangian_sim/systems/registry.h"
 
 namespace lagrangian_sim
 {
@@ -31,13 +29,7 @@ namespace rostesting
 inline std::shared_ptr<const Model> modelOfNode(const std::string& system, const std::string& node_name)
 {
   ParameterReader params{ros::NodeHandle(node_name)};
-  if (system == "cart_pendulum")
-    return readModel<CartPendulum<>>(params);
-  if (system == "spring_pendulum")
-    return readModel<SpringPendulum<>>(params);
-  if (system == "atwood_machine")
-    return readModel<AtwoodMachine<>>(params);
-  throw std::invalid_argument("unknown system " + system);
+  return withSystem(system, [&](auto tag) { return readModel<typename decltype(tag)::template Type<double>>(params); });
 }
 
 /// The offline symbolic derivation (what the equations tool prints) for the node's system and formulation.
@@ -46,13 +38,7 @@ inline SymbolicDerivation derivationOfNode(const std::string& system, const Mode
   SymbolicOptions options;
   for (const auto& [name, value] : model.description().options)
     options.options[name] = value;
-  if (system == "cart_pendulum")
-    return deriveSymbolic<CartPendulum>(options);
-  if (system == "spring_pendulum")
-    return deriveSymbolic<SpringPendulum>(options);
-  if (system == "atwood_machine")
-    return deriveSymbolic<AtwoodMachine>(options);
-  throw std::invalid_argument("unknown system " + system);
+  return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(options); });
 }
 
 inline NodeSettings settingsOfNode(const Model& model, const std::string& node_name)
