@@ -133,11 +133,11 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
   {
     frame_names_.push_back(frameName(f.name));
     parent_names_.push_back(f.parent ? frameName(f.parent) : settings_.frame_id);
-    int parent_particle = -1;
-    for (const FrameInfo& p : frames)
-      if (f.parent && std::string(p.name) == f.parent)
-        parent_particle = p.particle;
-    parent_particles_.push_back(parent_particle);
+    int parent = -1;
+    for (size_t i = 0; f.parent && i < frames.size(); ++i)
+      if (std::string(frames[i].name) == f.parent)
+        parent = static_cast<int>(i);
+    parent_frames_.push_back(parent);
   }
   broadcastStaticFrames();
 
@@ -297,7 +297,6 @@ void SimulatorNode::publishMarkers()
 
   const ros::Time now = stamp();
   const std::vector<Vec2<double>> origins = frameOrigins();
-  const auto& frames = model_->description().frames;
   const auto point = [](const Vec2<double>& a)
   {
     geometry_msgs::Point p;
@@ -373,14 +372,7 @@ void SimulatorNode::publishMarkers()
         // Drawn in the parent frame of both ends (the pulley): up from one end, over the top of the wheel, down.
         m.type = visualization_msgs::Marker::LINE_STRIP;
         m.scale.y = m.scale.z = 0.0;
-        const int parent = visual_frame_[v] >= 0 && frames[static_cast<size_t>(visual_frame_[v])].parent ?
-                               [&] {
-                                 for (size_t i = 0; i < frames.size(); ++i)
-                                   if (std::string(frames[i].name) == frames[static_cast<size_t>(visual_frame_[v])].parent)
-                                     return static_cast<int>(i);
-                                 return -1;
-                               }() :
-                               -1;
+        const int parent = visual_frame_[v] >= 0 ? parent_frames_[static_cast<size_t>(visual_frame_[v])] : -1;
         m.header.frame_id = name(parent);
         const Vec2<double> c = origin(parent);
         const double r = vis.size[1] / 2.0;
@@ -489,8 +481,9 @@ void SimulatorNode::publishSample()
   {
     if (frames[i].particle < 0)
       continue;
-    const Vec2<double> origin =
-        parent_particles_[i] >= 0 ? r[static_cast<size_t>(parent_particles_[i])] : Vec2<double>{0.0, 0.0};
+    const Vec2<double> origin = parent_frames_[i] >= 0 && frames[static_cast<size_t>(parent_frames_[i])].particle >= 0
+                                    ? r[static_cast<size_t>(frames[static_cast<size_t>(parent_frames_[i])].particle)]
+                                    : Vec2<double>{0.0, 0.0};
     const Vec2<double>& ri = r[static_cast<size_t>(frames[i].particle)];
     geometry_msgs::TransformStamped t;
     t.header.stamp = now;

@@ -111,7 +111,7 @@ private:
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster tf_static_;
   std::vector<std::string> frame_names_, parent_names_;
-  std::vector<int> parent_particles_;  // the particle at each frame's parent origin, -1 for a fixed one
+  std::vector<int> parent_frames_;  // index of each frame's parent frame, -1 for the root (resolved once)
 
   std::chrono::steady_clock::time_point next_log_, next_markers_;
   ros::Publisher markers_pub_;
