@@ -69,6 +69,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GIN
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
   src/core/cvode_integrator.cpp
+  src/core/frames.cpp
   src/core/integrator.cpp
   src/core/model.cpp
   src/core/rk4_integrator.cpp
@@ -85,6 +86,13 @@ target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLA
 add_executable(equations src/tools/equations.cpp)
 target_link_libraries(equations ${PROJECT_NAME}_symbolic)
 target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+# The URDF writer reads the node's yaml config (yaml-cpp, Debian's libyaml-cpp-dev) so that both use one parameter set.
+find_package(yaml-cpp REQUIRED)
+add_executable(urdf src/tools/urdf.cpp)
+target_include_directories(urdf SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_link_libraries(urdf ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+target_compile_options(urdf PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
 add_library(${PROJECT_NAME}_ros
@@ -126,10 +134,10 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symboli
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS equations RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS equations urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # scripts/ holds the developer commands (setup, build, test, run, ...) of a source checkout: not installed.
 #catkin_lint: ignore uninstalled_script
 
@@ -141,6 +149,7 @@ if(CATKIN_ENABLE_TESTING)
     test_engine_closed_form
     test_exact_solutions
     test_formulations
+    test_frames
     test_integrators
     test_parameters
     test_symbolic
@@ -153,6 +162,10 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_dependencies(test_symbolic equations)
   target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
+
+  # The URDFs parse (check_urdf), match the committed files, and bad parameters are refused.
+  add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:urdf> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(urdf_files PROPERTIES TIMEOUT 60)
 
   # scripts/plot end to end (its own master; skipped without matplotlib)
   add_test(NAME plot_script COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_plot.py

@@ -29,11 +29,18 @@
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>roslaunch</exec_depend>
+  <!-- use_robot_state_publisher:=true and rviz:=true in the launch files -->
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <!-- the urdf tool reads the node's yaml config -->
+  <build_depend>yaml-cpp</build_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>catkin_lint</test_depend>
+  <!-- check_urdf -->
+  <test_depend>liburdfdom-tools</test_depend>
   <build_depend>benchmark</build_depend>
 </package>

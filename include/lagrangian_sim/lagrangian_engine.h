@@ -80,7 +80,8 @@ public:
     description_.particles.assign(System::particles().begin(), System::particles().end());
     description_.inputs.assign(System::inputs().begin(), System::inputs().end());
     description_.eliminated_constraints = System::kEliminatedConstraints;
-    description_.frames.assign(System::frames().begin(), System::frames().end());
+    const auto frames = system_.frames();
+    description_.frames.assign(frames.begin(), frames.end());
     description_.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
     description_.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
     for (const auto& p : System::parameters())

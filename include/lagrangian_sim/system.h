@@ -9,7 +9,7 @@
 //   positions(q)           -> std::array<Vec2<S>, kParticles>     r_i(q), m
 //   potential(q)           -> S                                    U(q), J
 //   appliedForces(q, q', u)-> std::array<Vec2<S>, kParticles>     F_i, N (mapped to Q_j = sum_i F_i . dr_i/dq_j)
-//   frames()               tf frames: particles and fixed points, with their parents
+//   frames()               tf frames and the URDF joints that move them (sized from the parameters)
 //   visuals(density)       rviz shapes in those frames, sized from the parameters
 //   kDefaultPosition, kDefaultVelocity                        an initial state to start from, SI units
 //   validate()             throws std::invalid_argument naming a bad parameter
@@ -23,6 +23,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -61,13 +62,35 @@ struct InputInfo
   const char* description;
 };
 
-/// A coordinate frame of the system for visualisation and tf: a particle's position, or a fixed point. Frames are
-/// translated, never rotated: their axes stay parallel to the world's.
+/// A tf frame of the system and the joint that attaches it to its parent, in URDF's terms (so that the node's tf and
+/// robot_state_publisher with the generated URDF give the same frames). The frame sits at `origin` in its parent's
+/// axes and then slides along `axis` (prismatic) or turns about it (revolute, right-handed) by the joint value
+/// multiplier * q[coordinate] + offset. Vectors are in ROS axes (x, y, z): the notes' plane (e_x, e_y) is the world
+/// x-z plane, so translations lie in x-z and rotations are about +-y. A frame with a particle has that particle's
+/// r_i(q) as its origin (test_frames checks it against positions(q) for every system). Parents come before their
+/// children.
 struct FrameInfo
 {
+  enum Joint
+  {
+    kFixed,
+    kPrismatic,
+    kRevolute,
+  };
   const char* name;
   const char* parent;  ///< nullptr: the root frame (the node's frame_id)
-  int particle;        ///< index of the particle at the frame's origin, or -1 for a frame fixed at the root's origin
+  int particle;        ///< index of the particle at the frame's origin, or -1
+  Joint joint;
+  int coordinate;                ///< index into q that drives the joint, -1 for a fixed joint
+  std::array<double, 3> origin;  ///< joint origin in the parent frame, m
+  std::array<double, 3> axis;    ///< unit joint axis in the parent frame (unused for a fixed joint)
+  /// The joint value's range (URDF <limit>): the coordinate's domain, infinite where it is unbounded. Informative:
+  /// the simulation checks the domain itself (domainViolation).
+  std::array<double, 2> limits{{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}};
+  /// Joint value = multiplier * q[coordinate] + offset. The first frame driven by a coordinate with multiplier 1 and
+  /// offset 0 is that coordinate's joint and carries its name; any other one is a URDF <mimic> of it.
+  double multiplier = 1.0;
+  double offset = 0.0;  ///< m or rad
 };
 
 /// A shape that draws part of the system in rviz. It sits at the origin of `frame` (nullptr: the root frame) and so

@@ -9,6 +9,8 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
+#include "lagrangian_sim/frames.h"
+
 namespace lagrangian_sim
 {
 namespace
@@ -81,6 +83,7 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     throw std::invalid_argument("parameter '" + params.fullName("frame_id") +
                                 "' must be a non-empty tf2 frame id without a leading '/', got '" + s.frame_id + "'");
   s.tf_prefix = trimSlashes(params.text("tf_prefix", s.tf_prefix));
+  s.publish_tf = params.boolean("publish_tf", s.publish_tf);
 
   s.input_timeout = params.number("input_timeout", s.input_timeout, "s");
   requireFinite(params.fullName("input_timeout"), s.input_timeout, false, "simulated s; 0 = never");
@@ -128,18 +131,16 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
   services_.push_back(nh_.advertiseService("set_state", &SimulatorNode::onSetState, this));
   services_.push_back(nh_.advertiseService("pause", &SimulatorNode::onPause, this));
 
-  const auto& frames = model_->description().frames;
+  const SystemDescription& description = model_->description();
+  const auto& frames = description.frames;
+  parent_frames_ = frameParents(description.name, frames, model_->dof(), static_cast<int>(description.particles.size()));
   for (const FrameInfo& f : frames)
   {
     frame_names_.push_back(frameName(f.name));
     parent_names_.push_back(f.parent ? frameName(f.parent) : settings_.frame_id);
-    int parent = -1;
-    for (size_t i = 0; f.parent && i < frames.size(); ++i)
-      if (std::string(frames[i].name) == f.parent)
-        parent = static_cast<int>(i);
-    parent_frames_.push_back(parent);
   }
-  broadcastStaticFrames();
+  if (settings_.publish_tf)
+    broadcastStaticFrames();
 
   if (settings_.marker_rate > 0.0)
   {
@@ -175,21 +176,32 @@ ros::Time SimulatorNode::stamp() const
   return settings_.publish_clock ? ros::Time(sim_.time()) : ros::Time::now();
 }
 
+geometry_msgs::TransformStamped SimulatorNode::frameTransform(size_t frame, const ros::Time& stamp) const
+{
+  // The frame in its parent, joint by joint, as robot_state_publisher computes it from the URDF.
+  const Eigen::Isometry3d local = jointTransform(model_->description().frames[frame], sim_.state().position);
+  const Eigen::Quaterniond rotation(local.linear());
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent_names_[frame];
+  t.child_frame_id = frame_names_[frame];
+  t.transform.translation.x = local.translation().x();
+  t.transform.translation.y = local.translation().y();
+  t.transform.translation.z = local.translation().z();
+  t.transform.rotation.x = rotation.x();
+  t.transform.rotation.y = rotation.y();
+  t.transform.rotation.z = rotation.z();
+  t.transform.rotation.w = rotation.w();
+  return t;
+}
+
 void SimulatorNode::broadcastStaticFrames()
 {
   std::vector<geometry_msgs::TransformStamped> fixed;
   const auto& frames = model_->description().frames;
   for (size_t i = 0; i < frames.size(); ++i)
-  {
-    if (frames[i].particle >= 0)
-      continue;
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = stamp();
-    t.header.frame_id = parent_names_[i];
-    t.child_frame_id = frame_names_[i];
-    t.transform.rotation.w = 1.0;
-    fixed.push_back(t);
-  }
+    if (frames[i].joint == FrameInfo::kFixed)
+      fixed.push_back(frameTransform(i, stamp()));
   if (!fixed.empty())
     tf_static_.sendTransform(fixed);
 }
@@ -250,22 +262,16 @@ void SimulatorNode::boundary()
   logStatus();
 }
 
-std::vector<Vec2<double>> SimulatorNode::frameOrigins() const
+std::vector<Eigen::Isometry3d> SimulatorNode::rootFrames() const
 {
-  const std::vector<Vec2<double>> r = model_->particlePositions(sim_.state().position);
-  const auto& frames = model_->description().frames;
-  std::vector<Vec2<double>> out(frames.size(), Vec2<double>{0.0, 0.0});
-  for (size_t i = 0; i < frames.size(); ++i)
-    if (frames[i].particle >= 0)
-      out[i] = r[static_cast<size_t>(frames[i].particle)];
-  return out;
+  return rootTransforms(model_->description().frames, parent_frames_, sim_.state().position);
 }
 
 void SimulatorNode::recordTrails()
 {
   if (visuals_.empty() || settings_.trail_length <= 0.0)
     return;
-  const std::vector<Vec2<double>> origins = frameOrigins();
+  const std::vector<Eigen::Isometry3d> frames = rootFrames();
   const double t = sim_.time();
   for (size_t v = 0; v < visuals_.size(); ++v)
   {
@@ -274,7 +280,7 @@ void SimulatorNode::recordTrails()
     auto& trail = trails_[v];
     if (!trail.empty() && trail.back().first == t)
       continue;  // paused: the same point
-    trail.emplace_back(t, origins[static_cast<size_t>(visual_frame_[v])]);
+    trail.emplace_back(t, frames[static_cast<size_t>(visual_frame_[v])].translation());
     while (!trail.empty() && trail.front().first < t - settings_.trail_length)
       trail.pop_front();
   }
@@ -296,17 +302,17 @@ void SimulatorNode::publishMarkers()
     return;
 
   const ros::Time now = stamp();
-  const std::vector<Vec2<double>> origins = frameOrigins();
-  const auto point = [](const Vec2<double>& a)
+  const std::vector<Eigen::Isometry3d> frames = rootFrames();
+  const auto point = [](const Eigen::Vector3d& a)
   {
     geometry_msgs::Point p;
-    p.x = a.x;
-    p.z = a.y;  // the notes' e_y is world z
+    p.x = a.x();
+    p.y = a.y();
+    p.z = a.z();
     return p;
   };
-  const auto origin = [&](int frame) {
-    return frame < 0 ? Vec2<double>{0.0, 0.0} : origins[static_cast<size_t>(frame)];
-  };
+  const auto pose = [&](int frame)
+  { return frame < 0 ? Eigen::Isometry3d::Identity() : frames[static_cast<size_t>(frame)]; };
   const auto name = [&](int frame)
   { return frame < 0 ? settings_.frame_id : frame_names_[static_cast<size_t>(frame)]; };
 
@@ -329,8 +335,10 @@ void SimulatorNode::publishMarkers()
     m.scale.x = vis.size[0];
     m.scale.y = vis.size[1] > 0.0 ? vis.size[1] : vis.size[0];
     m.scale.z = vis.size[2] > 0.0 ? vis.size[2] : vis.size[0];
-    const Vec2<double> o = origin(visual_frame_[v]), to = origin(visual_to_frame_[v]);
-    const Vec2<double> rel{to.x - o.x, to.y - o.y};
+    // to_frame's origin in this marker's frame. Every frame keeps its y axis along world +-y (frameParents checks
+    // it), so the marker's x-z plane is the system's plane.
+    const Eigen::Isometry3d in_root = pose(visual_frame_[v]);
+    const Eigen::Vector3d rel = in_root.inverse() * pose(visual_to_frame_[v]).translation();
     switch (vis.kind)
     {
       case VisualInfo::kBox:
@@ -348,21 +356,22 @@ void SimulatorNode::publishMarkers()
       case VisualInfo::kLink:
         m.type = visualization_msgs::Marker::LINE_LIST;
         m.scale.y = m.scale.z = 0.0;
-        m.points = {point({0.0, 0.0}), point(rel)};
+        m.points = {point(Eigen::Vector3d::Zero()), point(rel)};
         break;
       case VisualInfo::kSpring:
       {
         // A zig-zag of size[2] coils with amplitude size[1] across the axis, in the x-z plane: it stretches with r.
         m.type = visualization_msgs::Marker::LINE_STRIP;
         m.scale.y = m.scale.z = 0.0;
-        const double length = std::hypot(rel.x, rel.y);
-        const Vec2<double> across = length > 0.0 ? Vec2<double>{-rel.y / length, rel.x / length} : Vec2<double>{1, 0};
+        const double length = rel.norm();
+        const Eigen::Vector3d across =
+            length > 0.0 ? Eigen::Vector3d(-rel.z() / length, 0.0, rel.x() / length) : Eigen::Vector3d::UnitX();
         const int turns = 2 * static_cast<int>(vis.size[2]);
-        m.points.push_back(point({0.0, 0.0}));
+        m.points.push_back(point(Eigen::Vector3d::Zero()));
         for (int i = 0; i < turns; ++i)
         {
           const double f = (i + 0.5) / turns, side = (i % 2 ? -1.0 : 1.0) * vis.size[1];
-          m.points.push_back(point({f * rel.x + side * across.x, f * rel.y + side * across.y}));
+          m.points.push_back(point(f * rel + side * across));
         }
         m.points.push_back(point(rel));
         break;
@@ -374,15 +383,15 @@ void SimulatorNode::publishMarkers()
         m.scale.y = m.scale.z = 0.0;
         const int parent = visual_frame_[v] >= 0 ? parent_frames_[static_cast<size_t>(visual_frame_[v])] : -1;
         m.header.frame_id = name(parent);
-        const Vec2<double> c = origin(parent);
+        const Eigen::Isometry3d to_parent = pose(parent).inverse();
         const double r = vis.size[1] / 2.0;
-        m.points.push_back(point({o.x - c.x, o.y - c.y}));
+        m.points.push_back(point(to_parent * in_root.translation()));
         for (int i = 0; i <= 16; ++i)
         {
           const double a = M_PI * (1.0 - i / 16.0);
-          m.points.push_back(point({r * std::cos(a), r * std::sin(a)}));
+          m.points.push_back(point(Eigen::Vector3d(r * std::cos(a), 0.0, r * std::sin(a))));
         }
-        m.points.push_back(point({to.x - c.x, to.y - c.y}));
+        m.points.push_back(point(to_parent * pose(visual_to_frame_[v]).translation()));
         break;
       }
     }
@@ -473,28 +482,15 @@ void SimulatorNode::publishSample()
   joint_states_pub_.publish(js);
   energy_pub_.publish(energyMessage(d, now));
 
-  // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
-  const std::vector<Vec2<double>> r = model_->particlePositions(s.position);
+  // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up). With use_robot_state_publisher the
+  // launch files turn this off and robot_state_publisher computes the same frames from the URDF.
+  if (!settings_.publish_tf)
+    return;
   const auto& frames = model_->description().frames;
   std::vector<geometry_msgs::TransformStamped> moving;
   for (size_t i = 0; i < frames.size(); ++i)
-  {
-    if (frames[i].particle < 0)
-      continue;
-    const Vec2<double> origin = parent_frames_[i] >= 0 && frames[static_cast<size_t>(parent_frames_[i])].particle >= 0
-                                    ? r[static_cast<size_t>(frames[static_cast<size_t>(parent_frames_[i])].particle)]
-                                    : Vec2<double>{0.0, 0.0};
-    const Vec2<double>& ri = r[static_cast<size_t>(frames[i].particle)];
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = now;
-    t.header.frame_id = parent_names_[i];
-    t.child_frame_id = frame_names_[i];
-    t.transform.translation.x = ri.x - origin.x;
-    t.transform.translation.y = 0.0;
-    t.transform.translation.z = ri.y - origin.y;
-    t.transform.rotation.w = 1.0;
-    moving.push_back(t);
-  }
+    if (frames[i].joint != FrameInfo::kFixed)
+      moving.push_back(frameTransform(i, now));
   tf_.sendTransform(moving);
 }
 

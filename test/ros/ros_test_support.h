@@ -11,12 +11,15 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+#include <geometry_msgs/Transform.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
 
+#include "lagrangian_sim/frames.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/run_system.h"
 #include "lagrangian_sim/systems/registry.h"
@@ -129,6 +132,14 @@ private:
   std::condition_variable cv_;
   std::vector<sensor_msgs::JointStateConstPtr> samples_;
 };
+
+inline Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t)
+{
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  out.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).toRotationMatrix();
+  return out;
+}
 
 inline Eigen::VectorXd vec(const std::vector<double>& v)
 {

@@ -52,8 +52,8 @@ TEST_F(NodeInterface, JointStatesNameTheCoordinates)
   EXPECT_EQ(js->effort.size(), coords.size());
 }
 
-// Every frame's origin in the root frame equals the particle position r_i(q) of the published state (the notes'
-// (x, y) mapped to world (x, z)), to 1e-9 m; fixed frames sit at the root's origin.
+// Every frame in the root frame equals the model's forward kinematics at the published state (origin and
+// orientation, 1e-9), and a frame at a particle sits at r_i(q) (the notes' (x, y) mapped to world (x, z)), 1e-9 m.
 TEST_F(NodeInterface, TfFramesAreAtTheParticlePositions)
 {
   tf2_ros::Buffer buffer;
@@ -61,16 +61,23 @@ TEST_F(NodeInterface, TfFramesAreAtTheParticlePositions)
   setPaused(g_ns, true);
   const auto js = freshJointState(g_ns);
   ASSERT_TRUE(js);
-  const auto r = model_->particlePositions(vec(js->position));
-  for (const FrameInfo& f : model_->description().frames)
+  const Eigen::VectorXd q = vec(js->position);
+  const auto r = model_->particlePositions(q);
+  const SystemDescription& d = model_->description();
+  const auto expected = rootTransforms(d.frames, frameParents(d.name, d.frames, model_->dof(), static_cast<int>(r.size())), q);
+  for (size_t i = 0; i < d.frames.size(); ++i)
   {
+    const FrameInfo& f = d.frames[i];
     const std::string name = settings_.tf_prefix.empty() ? f.name : settings_.tf_prefix + "/" + f.name;
     ASSERT_TRUE(buffer.canTransform(settings_.frame_id, name, ros::Time(0), ros::Duration(5.0))) << name;
-    const auto t = buffer.lookupTransform(settings_.frame_id, name, ros::Time(0)).transform.translation;
-    const Vec2<double> expected = f.particle >= 0 ? r[static_cast<size_t>(f.particle)] : Vec2<double>{0.0, 0.0};
-    EXPECT_NEAR(t.x, expected.x, 1e-9) << name;
-    EXPECT_NEAR(t.y, 0.0, 1e-12) << name << " leaves the x-z plane";
-    EXPECT_NEAR(t.z, expected.y, 1e-9) << name;
+    const Eigen::Isometry3d t = toEigen(buffer.lookupTransform(settings_.frame_id, name, ros::Time(0)).transform);
+    EXPECT_LE((t.translation() - expected[i].translation()).norm(), 1e-9) << name;
+    EXPECT_LE((t.linear() - expected[i].linear()).norm(), 1e-9) << name;
+    EXPECT_NEAR(t.translation().y(), 0.0, 1e-12) << name << " leaves the x-z plane";
+    if (f.particle < 0)
+      continue;
+    EXPECT_NEAR(t.translation().x(), r[static_cast<size_t>(f.particle)].x, 1e-9) << name;
+    EXPECT_NEAR(t.translation().z(), r[static_cast<size_t>(f.particle)].y, 1e-9) << name;
   }
   setPaused(g_ns, false);
 }
@@ -182,10 +189,11 @@ TEST_F(NodeInterface, MarkersAreInTfFramesAndBodiesFollowTheState)
       const std::string name = settings_.tf_prefix.empty() ? f.name : settings_.tf_prefix + "/" + f.name;
       if (f.particle < 0 || name != m.header.frame_id)
         continue;
-      const auto t = buffer.lookupTransform(settings_.frame_id, name, ros::Time(0)).transform.translation;
-      EXPECT_NEAR(t.x + m.pose.position.x, r[static_cast<size_t>(f.particle)].x, 1e-9) << m.ns;
-      EXPECT_NEAR(t.y + m.pose.position.y, 0.0, 1e-12) << m.ns;
-      EXPECT_NEAR(t.z + m.pose.position.z, r[static_cast<size_t>(f.particle)].y, 1e-9) << m.ns;
+      const Eigen::Isometry3d t = toEigen(buffer.lookupTransform(settings_.frame_id, name, ros::Time(0)).transform);
+      const Eigen::Vector3d p = t * Eigen::Vector3d(m.pose.position.x, m.pose.position.y, m.pose.position.z);
+      EXPECT_NEAR(p.x(), r[static_cast<size_t>(f.particle)].x, 1e-9) << m.ns;
+      EXPECT_NEAR(p.y(), 0.0, 1e-12) << m.ns;
+      EXPECT_NEAR(p.z(), r[static_cast<size_t>(f.particle)].y, 1e-9) << m.ns;
       EXPECT_GT(m.scale.x, 0.0) << m.ns;
       ++bodies;
     }

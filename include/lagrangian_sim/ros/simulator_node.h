@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+#include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Vector3.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
@@ -39,6 +41,7 @@ struct NodeSettings
   IntegratorOptions integrator;   ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
   std::string frame_id = "world";
   std::string tf_prefix;
+  bool publish_tf = true;          ///< ~publish_tf: false when robot_state_publisher broadcasts the frames instead
   double input_timeout = 0.0;      ///< ~input_timeout, simulated s; 0 = hold the last input forever
   double log_period = 1.0;         ///< ~log_period, wall s between INFO status lines; 0 = none
   EquationText equations;          ///< the symbolic derivation, for get_equations (empty: not derived)
@@ -74,8 +77,10 @@ private:
   void broadcastStaticFrames();
   void recordTrails();
   void publishMarkers();
-  /// Origins of every frame in the root frame (world x, z), from the current state.
-  std::vector<Vec2<double>> frameOrigins() const;
+  /// Every frame in the root frame, from the current state.
+  std::vector<Eigen::Isometry3d> rootFrames() const;
+  /// Frame `frame` in its parent, from the current state.
+  geometry_msgs::TransformStamped frameTransform(size_t frame, const ros::Time& stamp) const;
 
   void onForceScalar(const std_msgs::Float64ConstPtr& msg);
   void onForceVector(const geometry_msgs::Vector3ConstPtr& msg);
@@ -117,7 +122,7 @@ private:
   ros::Publisher markers_pub_;
   std::vector<VisualInfo> visuals_;
   std::vector<int> visual_frame_, visual_to_frame_;  // frame index of each visual's frame / to_frame (-1: root)
-  std::vector<std::deque<std::pair<double, Vec2<double>>>> trails_;  // (simulated t, origin) per visual
+  std::vector<std::deque<std::pair<double, Eigen::Vector3d>>> trails_;  // (simulated t, origin in root) per visual
 };
 
 /// Constructs the node and runs it; ROS_FATAL and a non-zero result on an error at start.

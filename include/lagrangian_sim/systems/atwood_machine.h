@@ -10,8 +10,8 @@
 
 #include <array>
 #include <cmath>
-#include <vector>
 #include <sstream>
+#include <vector>
 
 #include "lagrangian_sim/system.h"
 
@@ -68,10 +68,14 @@ struct AtwoodMachine
     return t;
   }
 
-  static const std::array<FrameInfo, 3>& frames()
+  /// pulley: fixed at the root; mass1 slides z down from x = -R; mass2 hangs at x = +R, l below the pulley, and rises
+  /// by z (a mimic of the joint z in the URDF).
+  std::array<FrameInfo, 3> frames() const
   {
-    static const std::array<FrameInfo, 3> f{{{"pulley", nullptr, -1}, {"mass1", "pulley", 0}, {"mass2", "pulley", 1}}};
-    return f;
+    const double r = pulley_radius, l = rope_length;
+    return {{{"pulley", nullptr, -1, FrameInfo::kFixed, -1, {{0, 0, 0}}, {{0, 0, 0}}},
+             {"mass1", "pulley", 0, FrameInfo::kPrismatic, 0, {{-r, 0, 0}}, {{0, 0, -1}}, {{0, l}}},
+             {"mass2", "pulley", 1, FrameInfo::kPrismatic, 0, {{r, 0, -l}}, {{0, 0, 1}}, {{0, l}}}}};
   }
 
   /// The pulley wheel (radius R), the rope over it, and both masses (cubes of their mass at `density`).

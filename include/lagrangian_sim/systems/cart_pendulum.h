@@ -26,6 +26,8 @@ struct CartPendulum
   /// Released at rest 0.1 rad from the inverted position: it falls, then swings through the hanging position.
   static constexpr std::array<double, kDof> kDefaultPosition{{0.0, 0.1}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
+  /// The drawn rail, m: the motion is not limited to it (x is free), but the URDF gives x its ends as limits.
+  static constexpr double kRailLength = 40.0;
 
   P cart_mass = P(1.0);  ///< m_Q, kg
   P bob_mass = P(0.1);   ///< m_p, kg
@@ -63,10 +65,14 @@ struct CartPendulum
     return t;
   }
 
-  static const std::array<FrameInfo, 2>& frames()
+  /// cart slides along world x; pole turns about world +y by theta at the cart (theta from the upward vertical toward
+  /// +x is right-handed about +y: it carries e_z to sin(theta) e_x + cos(theta) e_z); bob sits l up the pole.
+  std::array<FrameInfo, 3> frames() const
   {
-    static const std::array<FrameInfo, 2> f{{{"cart", nullptr, 0}, {"bob", "cart", 1}}};
-    return f;
+    const double h = kRailLength / 2;
+    return {{{"cart", nullptr, 0, FrameInfo::kPrismatic, 0, {{0, 0, 0}}, {{1, 0, 0}}, {{-h, h}}},
+             {"pole", "cart", -1, FrameInfo::kRevolute, 1, {{0, 0, 0}}, {{0, 1, 0}}},
+             {"bob", "pole", 1, FrameInfo::kFixed, -1, {{0, 0, length}}, {{0, 0, 0}}}}};
   }
 
   /// Rail, cart (proportional to l), rod, bob (a sphere of the bob's mass at `density`, kg/m^3).
@@ -74,9 +80,9 @@ struct CartPendulum
   {
     const double l = length;
     return {
-        {"rail", VisualInfo::kBox, nullptr, nullptr, {40.0, 0.02 * l, 0.02 * l}, {0.5f, 0.5f, 0.5f, 1.0f}, false},
+        {"rail", VisualInfo::kBox, nullptr, nullptr, {kRailLength, 0.02 * l, 0.02 * l}, {0.5f, 0.5f, 0.5f, 1.0f}, false},
         {"cart", VisualInfo::kBox, "cart", nullptr, {0.6 * l, 0.3 * l, 0.25 * l}, {0.2f, 0.4f, 0.9f, 1.0f}, false},
-        {"rod", VisualInfo::kLink, "cart", "bob", {0.02 * l, 0.0, 0.0}, {0.8f, 0.8f, 0.8f, 1.0f}, false},
+        {"rod", VisualInfo::kLink, "pole", "bob", {0.02 * l, 0.0, 0.0}, {0.8f, 0.8f, 0.8f, 1.0f}, false},
         {"bob",
          VisualInfo::kSphere,
          "bob",

@@ -11,10 +11,11 @@
 
 #include <array>
 #include <cmath>
-#include <vector>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "lagrangian_sim/system.h"
 
@@ -92,10 +93,14 @@ struct SpringPendulum
     return t;
   }
 
-  static const std::array<FrameInfo, 1>& frames()
+  /// spring turns about world -y by theta at the pivot (theta from the downward vertical toward +x is
+  /// counter-clockwise in the notes' plane, whose normal e_x x e_y is world -y); the bead slides r along the spring
+  /// frame's -z, which then points from the pivot to the bead.
+  std::array<FrameInfo, 2> frames() const
   {
-    static const std::array<FrameInfo, 1> f{{{"bead", nullptr, 0}}};
-    return f;
+    const double inf = std::numeric_limits<double>::infinity();
+    return {{{"spring", nullptr, -1, FrameInfo::kRevolute, 1, {{0, 0, 0}}, {{0, -1, 0}}},
+             {"bead", "spring", 0, FrameInfo::kPrismatic, 0, {{0, 0, 0}}, {{0, 0, -1}}, {{0, inf}}}}};
   }
   static const std::array<OptionInfo<SpringPendulum>, 1>& options()
   {

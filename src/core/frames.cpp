@@ -1,0 +1,249 @@
+#include "lagrangian_sim/frames.h"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+namespace
+{
+Eigen::Vector3d vec(const std::array<double, 3>& a)
+{
+  return {a[0], a[1], a[2]};
+}
+
+int indexOf(const std::vector<FrameInfo>& frames, const char* name)
+{
+  for (size_t i = 0; name && i < frames.size(); ++i)
+    if (std::string(frames[i].name) == name)
+      return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
+{
+  return frame.joint == FrameInfo::kFixed ? 0.0 : frame.multiplier * q[frame.coordinate] + frame.offset;
+}
+
+Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q)
+{
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = vec(frame.origin);
+  const double value = jointValue(frame, q);
+  if (frame.joint == FrameInfo::kPrismatic)
+    t.translation() += value * vec(frame.axis);
+  else if (frame.joint == FrameInfo::kRevolute)
+    t.linear() = Eigen::AngleAxisd(value, vec(frame.axis)).toRotationMatrix();
+  return t;
+}
+
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof,
+                              int particles)
+{
+  std::vector<int> parents;
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const FrameInfo& f = frames[i];
+    const auto fail = [&](const std::string& why)
+    { throw std::invalid_argument(system + ": frame '" + f.name + "' " + why); };
+    if (indexOf(frames, f.name) != static_cast<int>(i))
+      fail("is defined twice");
+    const int parent = indexOf(frames, f.parent);
+    if (f.parent && (parent < 0 || parent >= static_cast<int>(i)))
+      fail(std::string("has parent '") + f.parent + "', which is not a frame defined before it");
+    if (f.particle < -1 || f.particle >= particles)
+      fail("names particle " + std::to_string(f.particle) + " of " + std::to_string(particles));
+    if (f.origin[1] != 0.0)
+      fail("has its origin off the plane y = 0");
+    if (f.joint != FrameInfo::kFixed)
+    {
+      if (f.coordinate < 0 || f.coordinate >= dof)
+        fail("is driven by coordinate " + std::to_string(f.coordinate) + " of " + std::to_string(dof));
+      const Eigen::Vector3d a = vec(f.axis);
+      if (std::abs(a.norm() - 1.0) > 1e-12)
+        fail("has an axis that is not a unit vector");
+      // In the plane: a slide along x-z, a turn about y, so that every frame keeps its y axis along world +-y.
+      if (f.joint == FrameInfo::kPrismatic ? a.y() != 0.0 : (a.x() != 0.0 || a.z() != 0.0))
+        fail("has a joint axis that leaves the x-z plane");
+    }
+    parents.push_back(parent);
+  }
+  return parents;
+}
+
+std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
+                                              const Eigen::VectorXd& q)
+{
+  std::vector<Eigen::Isometry3d> out;
+  out.reserve(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const Eigen::Isometry3d local = jointTransform(frames[i], q);
+    out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
+  }
+  return out;
+}
+
+// ---- URDF -------------------------------------------------------------------------------------------------------
+namespace
+{
+// The shortest decimal that reads back as v (0.1, not 0.10000000000000001), without "-0".
+std::string number(double v)
+{
+  for (int digits = 6;; ++digits)
+  {
+    std::ostringstream s;
+    s << std::setprecision(digits) << (v == 0.0 ? 0.0 : v);
+    if (digits >= 17 || std::stod(s.str()) == v)
+      return s.str();
+  }
+}
+
+std::string triple(double a, double b, double c)
+{
+  return number(a) + " " + number(b) + " " + number(c);
+}
+
+std::string escaped(const std::string& text)  // for XML comments: "--" may not appear in them
+{
+  std::string out;
+  for (char c : text)
+    out += (c == '-' && !out.empty() && out.back() == '-') ? std::string(" -") : std::string(1, c);
+  return out;
+}
+
+// One <visual> of a rigid shape at `xyz` in its link, rotated by `rpy`.
+void visual(std::ostream& out, const VisualInfo& v, const std::string& geometry, const Eigen::Vector3d& xyz,
+            const Eigen::Vector3d& rpy)
+{
+  out << "    <visual name=\"" << v.name << "\">\n"
+      << "      <origin xyz=\"" << triple(xyz.x(), xyz.y(), xyz.z()) << "\" rpy=\"" << triple(rpy.x(), rpy.y(), rpy.z())
+      << "\"/>\n"
+      << "      <geometry>" << geometry << "</geometry>\n"
+      << "      <material name=\"" << v.name << "\"><color rgba=\"" << v.color[0] << " " << v.color[1] << " "
+      << v.color[2] << " " << v.color[3] << "\"/></material>\n"
+      << "    </visual>\n";
+}
+
+// The shapes of visuals that sit in frame `frame` (-1: the root) and keep their shape: boxes, spheres, wheels, and
+// links to a child held by a fixed joint.
+void linkVisuals(std::ostream& out, const std::vector<FrameInfo>& frames, const std::vector<VisualInfo>& visuals,
+                 int frame)
+{
+  for (const VisualInfo& v : visuals)
+  {
+    if (indexOf(frames, v.frame) != frame)
+      continue;
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    switch (v.kind)
+    {
+      case VisualInfo::kBox:
+        visual(out, v, "<box size=\"" + triple(v.size[0], v.size[1], v.size[2]) + "\"/>", zero, zero);
+        break;
+      case VisualInfo::kSphere:
+        visual(out, v, "<sphere radius=\"" + number(v.size[0] / 2) + "\"/>", zero, zero);
+        break;
+      case VisualInfo::kCylinder:  // a URDF cylinder's axis is z; the wheel's axle is y
+        visual(out, v, "<cylinder radius=\"" + number(v.size[0] / 2) + "\" length=\"" + number(v.size[2]) + "\"/>",
+               zero, Eigen::Vector3d(M_PI / 2, 0, 0));
+        break;
+      case VisualInfo::kLink:
+      {
+        const int to = indexOf(frames, v.to_frame);
+        if (to < 0 || frames[to].joint != FrameInfo::kFixed || indexOf(frames, frames[to].parent) != frame)
+          break;  // not rigid in this link
+        const Eigen::Vector3d d = vec(frames[to].origin);
+        // A cylinder from this link's origin to d: rotate z onto d (about y, since d lies in the x-z plane).
+        visual(out, v,
+               "<cylinder radius=\"" + number(v.size[0] / 2) + "\" length=\"" + number(d.norm()) + "\"/>", d / 2,
+               Eigen::Vector3d(0, std::atan2(d.x(), d.z()), 0));
+        break;
+      }
+      case VisualInfo::kSpring:
+      case VisualInfo::kRope:
+        break;  // they change shape: the markers draw them
+    }
+  }
+}
+}  // namespace
+
+std::string robotDescription(const Model& model, const UrdfOptions& options)
+{
+  const SystemDescription& d = model.description();
+  const std::vector<FrameInfo>& frames = d.frames;
+  frameParents(d.name, frames, d.degreesOfFreedom(), static_cast<int>(d.particles.size()));
+  const std::vector<VisualInfo> visuals = model.visuals(options.visual_density);
+  const auto link = [&](int frame)
+  {
+    if (frame < 0)
+      return options.root;
+    return options.prefix.empty() ? std::string(frames[frame].name) : options.prefix + "/" + frames[frame].name;
+  };
+
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<!-- " << d.name << ", written by `rosrun lagrangian_sim urdf " << d.name
+      << "`\n     from its definition (include/lagrangian_sim/systems/" << d.name << ".h). Do not edit.\n";
+  for (const NamedValue& p : d.parameters)
+    out << "     " << p.name << " = " << number(p.value) << " " << escaped(p.unit) << " (" << p.symbol << ")\n";
+  for (const auto& [name, value] : d.options)
+    out << "     " << name << " = " << value << "\n";
+  out << "     visual_density = " << number(options.visual_density) << " kg/m^3\n"
+      << "     Joints are named as the coordinates; feed robot_state_publisher the node's joint_states. Limits are\n"
+      << "     the coordinates' domains, +-1e6 where there is none: the simulation does not use them. -->\n"
+      << "<robot name=\"" << d.name << "\">\n";
+  out << "  <link name=\"" << options.root << "\">\n";
+  linkVisuals(out, frames, visuals, -1);
+  out << "  </link>\n";
+  std::vector<bool> named(d.coordinates.size(), false);
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const FrameInfo& f = frames[i];
+    const int frame = static_cast<int>(i);
+    out << "  <link name=\"" << link(frame) << "\">\n";
+    linkVisuals(out, frames, visuals, frame);
+    out << "  </link>\n";
+
+    std::string joint = std::string(f.name) + "_joint", mimic;
+    if (f.joint != FrameInfo::kFixed)
+    {
+      const std::string coordinate = d.coordinates[f.coordinate].name;
+      if (!named[f.coordinate] && f.multiplier == 1.0 && f.offset == 0.0)
+      {
+        joint = coordinate;
+        named[f.coordinate] = true;
+      }
+      else
+        mimic = "    <mimic joint=\"" + coordinate + "\" multiplier=\"" + number(f.multiplier) + "\" offset=\"" +
+                number(f.offset) + "\"/>\n";
+    }
+    const bool bounded = std::isfinite(f.limits[0]) || std::isfinite(f.limits[1]);
+    const char* type = f.joint == FrameInfo::kFixed       ? "fixed"
+                       : f.joint == FrameInfo::kPrismatic ? "prismatic"
+                       : bounded                          ? "revolute"
+                                                          : "continuous";
+    // Joint names stay unprefixed: they are the names in joint_states.
+    out << "  <joint name=\"" << joint << "\" type=\""
+        << type << "\">\n"
+        << "    <parent link=\"" << link(indexOf(frames, f.parent)) << "\"/>\n"
+        << "    <child link=\"" << link(frame) << "\"/>\n"
+        << "    <origin xyz=\"" << triple(f.origin[0], f.origin[1], f.origin[2]) << "\" rpy=\"0 0 0\"/>\n";
+    if (f.joint != FrameInfo::kFixed)
+      out << "    <axis xyz=\"" << triple(f.axis[0], f.axis[1], f.axis[2]) << "\"/>\n";
+    if (f.joint == FrameInfo::kPrismatic || bounded)
+    {
+      const auto limit = [](double v) { return std::isfinite(v) ? v : std::copysign(1e6, v); };
+      out << "    <limit lower=\"" << number(limit(f.limits[0])) << "\" upper=\"" << number(limit(f.limits[1]))
+          << "\" effort=\"1e6\" velocity=\"1e6\"/>\n";
+    }
+    out << mimic << "  </joint>\n";
+  }
+  out << "</robot>\n";
+  return out.str();
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,175 @@
+// urdf: a URDF of a system, written from its definition (frames, joints, shapes) with its parameters, for
+// robot_state_publisher and rviz's RobotModel display.
+//
+//   rosrun lagrangian_sim urdf SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX]
+//                                     [--density RHO]
+//
+// --config reads the physical parameters (and the spring pendulum's spring_model, and visual_density) from the yaml
+// the node loads, so the URDF and the node agree; the node's other settings in it are ignored. --param overrides one
+// (by its ROS parameter name, SI units). --root and --prefix give the node's frame_id and tf_prefix. The launch files
+// run it with use_robot_state_publisher:=true. No ROS master is needed.
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <map>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "lagrangian_sim/frames.h"
+#include "lagrangian_sim/lagrangian_engine.h"
+#include "lagrangian_sim/systems/registry.h"
+
+using namespace lagrangian_sim;
+
+namespace
+{
+const char* const kUsage =
+    "usage: urdf SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX] "
+    "[--density RHO]\n"
+    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
+
+double toNumber(const std::string& what, const std::string& text)
+{
+  try
+  {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size())
+      return v;
+  }
+  catch (const std::exception&)
+  {
+  }
+  throw std::invalid_argument(what + " is '" + text + "', expected a number");
+}
+
+struct Settings
+{
+  std::map<std::string, std::string> values;  // parameter or option name -> text, from --config then --param
+  UrdfOptions urdf;
+};
+
+template <class System>
+std::string describe(const Settings& settings)
+{
+  System system;
+  std::map<std::string, std::string> left = settings.values;
+  for (const auto& spec : System::parameters())
+    if (auto it = left.find(spec.name); it != left.end())
+    {
+      system.*(spec.member) = toNumber(std::string("parameter '") + spec.name + "' (" + spec.unit + ")", it->second);
+      left.erase(it);
+    }
+  if constexpr (HasOptions<System>::value)
+    for (const auto& option : System::options())
+      if (auto it = left.find(option.name); it != left.end())
+      {
+        option.set(system, it->second);
+        left.erase(it);
+      }
+  if (!left.empty())
+    throw std::invalid_argument(std::string(System::kName) + " has no parameter '" + left.begin()->first + "'");
+  return robotDescription(LagrangianEngine<System>(system), settings.urdf);  // validates the parameters
+}
+
+// The yaml's scalars that name a parameter or option of the system (the node's other settings are skipped).
+template <class System>
+void readConfig(const std::string& file, Settings& settings)
+{
+  const YAML::Node root = YAML::LoadFile(file);
+  if (!root.IsMap())
+    throw std::invalid_argument("config '" + file + "' is not a map of parameters");
+  const auto take = [&](const char* name)
+  {
+    if (const YAML::Node n = root[name]; n && n.IsScalar())
+      settings.values[name] = n.Scalar();
+    else if (n)
+      throw std::invalid_argument("config '" + file + "': '" + name + "' is not a single value");
+  };
+  for (const auto& spec : System::parameters())
+    take(spec.name);
+  if constexpr (HasOptions<System>::value)
+    for (const auto& option : System::options())
+      take(option.name);
+  if (const YAML::Node n = root["visual_density"])
+    settings.urdf.visual_density = toNumber("config '" + file + "': visual_density (kg/m^3)", n.Scalar());
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
+  {
+    std::cerr << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  try
+  {
+    const std::string system = argv[1];
+    Settings settings;
+    std::map<std::string, std::string> overrides;
+    std::string config;
+    std::optional<std::string> density;
+    for (int i = 2; i < argc; ++i)
+    {
+      const std::string arg = argv[i];
+      const auto value = [&]() -> std::string
+      {
+        if (i + 1 >= argc)
+          throw std::invalid_argument(arg + " needs a value");
+        return argv[++i];
+      };
+      if (arg == "--config")
+        config = value();
+      else if (arg == "--param")
+      {
+        const std::string p = value();
+        const size_t eq = p.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw std::invalid_argument("--param '" + p + "': expected NAME=VALUE");
+        overrides[p.substr(0, eq)] = p.substr(eq + 1);
+      }
+      else if (arg == "--root")
+        settings.urdf.root = value();
+      else if (arg == "--prefix")
+        settings.urdf.prefix = value();
+      else if (arg == "--density")
+        density = value();
+      else
+        throw std::invalid_argument("unknown argument '" + arg + "'");
+    }
+    if (settings.urdf.root.empty() || settings.urdf.root.front() == '/')
+      throw std::invalid_argument("--root '" + settings.urdf.root + "' must be a tf2 frame id without a leading '/'");
+    while (!settings.urdf.prefix.empty() && settings.urdf.prefix.front() == '/')
+      settings.urdf.prefix.erase(0, 1);
+    while (!settings.urdf.prefix.empty() && settings.urdf.prefix.back() == '/')
+      settings.urdf.prefix.pop_back();
+    std::cout << withSystem(system,
+                            [&](auto tag)
+                            {
+                              using System = typename decltype(tag)::template Type<double>;
+                              if (!config.empty())
+                                readConfig<System>(config, settings);
+                              for (const auto& [name, text] : overrides)
+                                settings.values[name] = text;
+                              if (density)
+                                settings.urdf.visual_density = toNumber("--density (kg/m^3)", *density);
+                              const double rho = settings.urdf.visual_density;
+                              if (!(rho > 0.0) || !std::isfinite(rho))
+                                throw std::invalid_argument("visual_density must be positive and finite (kg/m^3)");
+                              return describe<System>(settings);
+                            });
+  }
+  catch (const YAML::Exception& e)
+  {
+    std::cerr << "urdf: " << e.what() << "\n";
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "urdf: " << e.what() << "\n" << kUsage;
+    return 1;
+  }
+  return 0;
+}

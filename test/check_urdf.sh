@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The URDFs: what the urdf tool writes for each system parses with check_urdf (Debian's liburdfdom-tools), equals
+# the committed urdf/<system>.urdf (so it cannot go stale), and a bad parameter is refused by name.
+#   test/check_urdf.sh URDF_TOOL SOURCE_DIR
+set -uo pipefail
+tool="$1"
+src="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+status=0
+fail() {
+  echo "FAIL: $*"
+  status=1
+}
+for system in atwood_machine cart_pendulum spring_pendulum; do
+  out="$work/$system.urdf"
+  "$tool" "$system" --config "$src/config/$system.yaml" >"$out" || fail "$system: the urdf tool exited $?"
+  if check_urdf "$out" >"$work/check.log" 2>&1 && grep -q "Successfully Parsed XML" "$work/check.log"; then
+    echo "ok: $system: check_urdf parses it: $(grep -c '^ *child(' "$work/check.log") links below the root"
+  else
+    cat "$work/check.log"
+    fail "$system: check_urdf rejects the generated URDF"
+  fi
+  if cmp -s "$out" "$src/urdf/$system.urdf"; then
+    echo "ok: $system: urdf/$system.urdf is what the tool writes"
+  else
+    diff "$src/urdf/$system.urdf" "$out" | head -20
+    fail "$system: urdf/$system.urdf is stale; regenerate it with scripts/urdf"
+  fi
+  # The prefixed variant (several instances) parses too.
+  "$tool" "$system" --prefix second --root map >"$work/prefixed.urdf" && check_urdf "$work/prefixed.urdf" >/dev/null ||
+    fail "$system: the URDF with --prefix second --root map does not parse"
+done
+# Bad input: one message naming the parameter, exit status 1.
+if "$tool" cart_pendulum --param length=-0.5 >/dev/null 2>"$work/err"; then
+  fail "length = -0.5 was accepted"
+elif grep -q "parameter 'length' (l, m) must be positive" "$work/err"; then
+  echo "ok: a negative length is refused: $(head -n1 "$work/err")"
+else
+  cat "$work/err"
+  fail "the message for length = -0.5 does not name the parameter"
+fi
+if "$tool" cart_pendulum --param lenght=1 >/dev/null 2>"$work/err" || ! grep -q "no parameter 'lenght'" "$work/err"; then
+  cat "$work/err"
+  fail "a misspelt parameter was not refused by name"
+fi
+exit $status
