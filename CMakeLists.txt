@@ -87,12 +87,12 @@ add_executable(equations src/tools/equations.cpp)
 target_link_libraries(equations ${PROJECT_NAME}_symbolic)
 target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
-# The URDF writer reads the node's yaml config (yaml-cpp, Debian's libyaml-cpp-dev) so that both use one parameter set.
+# The URDF writer (robot_description) reads the node's yaml config (yaml-cpp, Debian's libyaml-cpp-dev) so that both use one parameter set.
 find_package(yaml-cpp REQUIRED)
-add_executable(urdf src/tools/urdf.cpp)
-target_include_directories(urdf SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(urdf ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
-target_compile_options(urdf PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+add_executable(robot_description src/tools/robot_description.cpp)
+target_include_directories(robot_description SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_link_libraries(robot_description ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+target_compile_options(robot_description PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
 add_library(${PROJECT_NAME}_ros
@@ -134,7 +134,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symboli
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS equations urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS equations robot_description RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -164,7 +164,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
 
   # The URDFs parse (check_urdf), match the committed files, and bad parameters are refused.
-  add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:urdf> ${PROJECT_SOURCE_DIR})
+  add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:robot_description> ${PROJECT_SOURCE_DIR})
   set_tests_properties(urdf_files PROPERTIES TIMEOUT 60)
 
   # scripts/plot end to end (its own master; skipped without matplotlib)
@@ -183,7 +183,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_node_services test/ros/node_services.test test/ros/test_node_services.cpp)
   add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
   add_rostest_gtest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
-  foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances)
+  add_rostest_gtest(test_robot_state_publisher test/ros/robot_state_publisher.test
+    test/ros/test_robot_state_publisher.cpp)
+  add_dependencies(test_robot_state_publisher robot_description)
+  foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances
+      test_robot_state_publisher)
     add_dependencies(${name} ${LAGRANGIAN_SIM_SYSTEMS_NODES})
     target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
     target_include_directories(${name} PRIVATE test)

@@ -32,7 +32,7 @@
   <!-- use_robot_state_publisher:=true and rviz:=true in the launch files -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
-  <!-- the urdf tool reads the node's yaml config -->
+  <!-- the robot_description tool reads the node's yaml config -->
   <build_depend>yaml-cpp</build_depend>
 
   <test_depend>gtest</test_depend>
@@ -40,6 +40,7 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>catkin_lint</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <!-- check_urdf -->
   <test_depend>liburdfdom-tools</test_depend>
   <build_depend>benchmark</build_depend>

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The URDFs: what the urdf tool writes for each system parses with check_urdf (Debian's liburdfdom-tools), equals
-# the committed urdf/<system>.urdf (so it cannot go stale), and a bad parameter is refused by name.
-#   test/check_urdf.sh URDF_TOOL SOURCE_DIR
+# The URDFs: what the robot_description tool writes for each system parses with check_urdf (Debian's
+# liburdfdom-tools) and equals the committed urdf/<system>.urdf (so it cannot go stale); a bad parameter is refused
+# by name; all_systems.launch's layout parses.
+#   test/check_urdf.sh ROBOT_DESCRIPTION_TOOL SOURCE_DIR
 set -uo pipefail
 tool="$1"
 src="$2"
@@ -14,7 +15,7 @@ fail() {
 }
 for system in atwood_machine cart_pendulum spring_pendulum; do
   out="$work/$system.urdf"
-  "$tool" "$system" --config "$src/config/$system.yaml" >"$out" || fail "$system: the urdf tool exited $?"
+  "$tool" "$system" --config "$src/config/$system.yaml" >"$out" || fail "$system: the robot_description tool exited $?"
   if check_urdf "$out" >"$work/check.log" 2>&1 && grep -q "Successfully Parsed XML" "$work/check.log"; then
     echo "ok: $system: check_urdf parses it: $(grep -c '^ *child(' "$work/check.log") links below the root"
   else
@@ -25,12 +26,17 @@ for system in atwood_machine cart_pendulum spring_pendulum; do
     echo "ok: $system: urdf/$system.urdf is what the tool writes"
   else
     diff "$src/urdf/$system.urdf" "$out" | head -20
-    fail "$system: urdf/$system.urdf is stale; regenerate it with scripts/urdf"
+    fail "$system: urdf/$system.urdf is stale; regenerate it with scripts/update_urdf"
   fi
   # The prefixed variant (several instances) parses too.
   "$tool" "$system" --prefix second --root map >"$work/prefixed.urdf" && check_urdf "$work/prefixed.urdf" >/dev/null ||
     fail "$system: the URDF with --prefix second --root map does not parse"
 done
+if check_urdf "$src/urdf/all_systems_layout.urdf" >/dev/null 2>&1; then
+  echo "ok: urdf/all_systems_layout.urdf parses"
+else
+  fail "check_urdf rejects urdf/all_systems_layout.urdf"
+fi
 # Bad input: one message naming the parameter, exit status 1.
 if "$tool" cart_pendulum --param length=-0.5 >/dev/null 2>"$work/err"; then
   fail "length = -0.5 was accepted"

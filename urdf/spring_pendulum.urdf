@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- spring_pendulum, written by `rosrun lagrangian_sim urdf spring_pendulum`
+<!-- spring_pendulum, written by `rosrun lagrangian_sim robot_description spring_pendulum`
      from its definition (include/lagrangian_sim/systems/spring_pendulum.h). Do not edit.
      mass = 1 kg (m)
      stiffness = 20 N/m (k)

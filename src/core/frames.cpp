@@ -186,7 +186,7 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
 
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n"
-      << "<!-- " << d.name << ", written by `rosrun lagrangian_sim urdf " << d.name
+      << "<!-- " << d.name << ", written by `rosrun lagrangian_sim robot_description " << d.name
       << "`\n     from its definition (include/lagrangian_sim/systems/" << d.name << ".h). Do not edit.\n";
   for (const NamedValue& p : d.parameters)
     out << "     " << p.name << " = " << number(p.value) << " " << escaped(p.unit) << " (" << p.symbol << ")\n";

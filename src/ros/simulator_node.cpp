@@ -1,5 +1,6 @@
 #include "lagrangian_sim/ros/simulator_node.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -159,6 +160,15 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
       visual_to_frame_.push_back(index(v.to_frame));
     }
     trails_.resize(visuals_.size());
+    // The status text goes just above the system as it starts, sized with it: L is the farthest frame from the root.
+    double top = 0.0, extent = 0.2;
+    for (const Eigen::Isometry3d& t : rootFrames())
+    {
+      top = std::max(top, t.translation().z());
+      extent = std::max(extent, t.translation().norm());
+    }
+    text_height_ = std::max(0.05, 0.06 * extent);
+    text_z_ = top + 0.1 * extent + text_height_;
   }
 
   ROS_INFO("%s: %s at %.1f Hz, real-time factor %g%s, topics in '%s'", model_->description().name.c_str(),
@@ -423,8 +433,8 @@ void SimulatorNode::publishMarkers()
     text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
     text.action = visualization_msgs::Marker::ADD;
     text.pose.orientation.w = 1.0;
-    text.pose.position.z = 1.0;
-    text.scale.z = 0.08;
+    text.pose.position.z = text_z_;
+    text.scale.z = text_height_;
     text.color.r = text.color.g = text.color.b = text.color.a = 1.0f;
     const State s = sim_.state();
     std::ostringstream line;

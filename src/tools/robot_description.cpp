@@ -1,8 +1,8 @@
-// urdf: a URDF of a system, written from its definition (frames, joints, shapes) with its parameters, for
+// robot_description: a URDF of a system, written from its definition (frames, joints, shapes) with its parameters, for
 // robot_state_publisher and rviz's RobotModel display.
 //
-//   rosrun lagrangian_sim urdf SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX]
-//                                     [--density RHO]
+//   rosrun lagrangian_sim robot_description SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX]
+//                                                  [--density RHO]
 //
 // --config reads the physical parameters (and the spring pendulum's spring_model, and visual_density) from the yaml
 // the node loads, so the URDF and the node agree; the node's other settings in it are ignored. --param overrides one
@@ -25,7 +25,7 @@ using namespace lagrangian_sim;
 namespace
 {
 const char* const kUsage =
-    "usage: urdf SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX] "
+    "usage: robot_description SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX] "
     "[--density RHO]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
 
@@ -163,12 +163,12 @@ int main(int argc, char** argv)
   }
   catch (const YAML::Exception& e)
   {
-    std::cerr << "urdf: " << e.what() << "\n";
+    std::cerr << "robot_description: " << e.what() << "\n";
     return 1;
   }
   catch (const std::exception& e)
   {
-    std::cerr << "urdf: " << e.what() << "\n" << kUsage;
+    std::cerr << "robot_description: " << e.what() << "\n" << kUsage;
     return 1;
   }
   return 0;
