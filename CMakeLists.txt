@@ -172,6 +172,10 @@ if(CATKIN_ENABLE_TESTING)
     ${CATKIN_DEVEL_PREFIX}/setup.bash)
   set_tests_properties(plot_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+  # scripts/screenshot end to end (Xvfb, rviz, its own master; skipped without scripts/setup --screenshot's packages)
+  add_test(NAME screenshot_script COMMAND ${PROJECT_SOURCE_DIR}/test/check_screenshot.sh ${CATKIN_DEVEL_PREFIX})
+  set_tests_properties(screenshot_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
   # rostest: the nodes through their ROS interface, each scenario with its own .test and time limit.
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# scripts/screenshot end to end: the PNG exists, has the asked size, is not one flat colour, shows the cart's blue box
+# (so rviz drew the markers), and no Xvfb or rviz process is left behind. Exit 77 (CTest's skip code here) where
+# Xvfb, rviz, ImageMagick or xdotool is missing (scripts/setup --screenshot installs them).
+#   test/check_screenshot.sh DEVEL_SPACE
+set -uo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+for tool in Xvfb rviz import convert identify xdotool; do
+  command -v "$tool" >/dev/null || { echo "$tool is not installed: skipped"; exit 77; }
+done
+/usr/bin/python3 -c "import visualization_msgs.msg" 2>/dev/null ||
+  { echo "python3-visualization-msgs is not installed: skipped"; exit 77; }
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+before="$(pgrep -x 'Xvfb|rviz' | sort)"
+LAGRANGIAN_SIM_DEVEL="$1" "$root/scripts/screenshot" cart_pendulum "$work/shot.png" --no-build --seconds 2 \
+  --size 800x600 || { echo "FAIL: scripts/screenshot exited $?"; exit 1; }
+status=0
+size="$(identify -format '%wx%h' "$work/shot.png")"
+[ "$size" = 800x600 ] && echo "ok: 800x600" || { echo "FAIL: the PNG is $size, expected 800x600"; status=1; }
+colours="$(identify -format '%k' "$work/shot.png")"
+((colours > 100)) && echo "ok: $colours colours" || { echo "FAIL: only $colours colours: a blank picture"; status=1; }
+# The cart is an RGB (0.2, 0.4, 0.9) box (lit, so within a fuzz): it covers some of the 3-D view (the right part of
+# the window; the Displays panel on the left has blue labels of its own).
+blue="$(convert "$work/shot.png" -gravity east -crop 60%x100%+0+0 +repage -fuzz 12% -fill black +opaque 'rgb(51,102,230)' -fill white -opaque 'rgb(51,102,230)' \
+  -format '%[fx:mean]' info:)"
+if awk -v f="$blue" 'BEGIN { exit !(f > 0.002) }'; then
+  echo "ok: the cart's blue covers a fraction $blue of the 3-D view"
+else
+  echo "FAIL: no cart in the 3-D view (blue fraction $blue)"
+  status=1
+fi
+after="$(pgrep -x 'Xvfb|rviz' | sort)"
+left="$(comm -13 <(echo "$before") <(echo "$after"))"
+[ -z "$left" ] && echo "ok: no Xvfb or rviz left" || { echo "FAIL: left behind: $left"; status=1; }
+exit $status
