@@ -167,7 +167,8 @@ public:
       const double fast = get(time_, "engine_particle/" + s);
       const double hess = get(time_, "engine_hessian/" + s);
       std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.0f | %.1f |\n", system, closed, fast, fast / closed,
-                  hess, hess / closed, get(rate_, "cvode_adams/" + s), get(time_, "symbolic/" + s));  // reported in ms, its unit
+                  hess, hess / closed, get(rate_, "cvode_adams/" + s),
+                  get(time_, "symbolic/" + s));  // reported in ms, its unit
     }
   }
 

@@ -293,12 +293,14 @@ TEST(Symbolic, PlainTextIsReadBySympy)
     GTEST_SKIP() << "python3-sympy is not installed (optional)";
   const std::string dir = ::testing::TempDir();
   std::ofstream pairs(dir + "/sympy_pairs.txt");
-  const auto add = [&](const std::string& text, const ex& e) {
+  const auto add = [&](const std::string& text, const ex& e)
+  {
     std::ostringstream python;
     python << GiNaC::python << e << GiNaC::dflt;
     pairs << text << "\n" << python.str() << "\n";
   };
-  for (const auto& d : { deriveSymbolic<CartPendulum>(), deriveSymbolic<SpringPendulum>(), deriveSymbolic<AtwoodMachine>() })
+  for (const auto& d :
+       {deriveSymbolic<CartPendulum>(), deriveSymbolic<SpringPendulum>(), deriveSymbolic<AtwoodMachine>()})
   {
     const EquationText t = d.text();
     add(t.lagrangian, d.lagrangian);

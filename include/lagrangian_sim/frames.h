@@ -19,8 +19,7 @@ Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& 
 
 /// The index of each frame's parent, -1 for the root frame. Throws std::invalid_argument naming the frame if its
 /// parent is unknown or listed after it, if a name repeats, or if its joint does not fit the plane (see FrameInfo).
-std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof,
-                              int particles);
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int particles);
 
 /// Every frame in the root frame at q; `parents` from frameParents.
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
@@ -29,8 +28,8 @@ std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& fram
 /// Names and placement of the generated URDF.
 struct UrdfOptions
 {
-  std::string root = "world";  ///< the root link: the node's frame_id
-  std::string prefix;          ///< prepended with '/' to every other link (the node's tf_prefix)
+  std::string root = "world";      ///< the root link: the node's frame_id
+  std::string prefix;              ///< prepended with '/' to every other link (the node's tf_prefix)
   double visual_density = 1000.0;  ///< kg/m^3, as the node's ~visual_density: sizes the bodies' shapes
 };
 

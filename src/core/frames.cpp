@@ -41,8 +41,7 @@ Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& 
   return t;
 }
 
-std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof,
-                              int particles)
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int particles)
 {
   std::vector<int> parents;
   for (size_t i = 0; i < frames.size(); ++i)
@@ -158,9 +157,8 @@ void linkVisuals(std::ostream& out, const std::vector<FrameInfo>& frames, const 
           break;  // not rigid in this link
         const Eigen::Vector3d d = vec(frames[to].origin);
         // A cylinder from this link's origin to d: rotate z onto d (about y, since d lies in the x-z plane).
-        visual(out, v,
-               "<cylinder radius=\"" + number(v.size[0] / 2) + "\" length=\"" + number(d.norm()) + "\"/>", d / 2,
-               Eigen::Vector3d(0, std::atan2(d.x(), d.z()), 0));
+        visual(out, v, "<cylinder radius=\"" + number(v.size[0] / 2) + "\" length=\"" + number(d.norm()) + "\"/>",
+               d / 2, Eigen::Vector3d(0, std::atan2(d.x(), d.z()), 0));
         break;
       }
       case VisualInfo::kSpring:
@@ -227,8 +225,7 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
                        : bounded                          ? "revolute"
                                                           : "continuous";
     // Joint names stay unprefixed: they are the names in joint_states.
-    out << "  <joint name=\"" << joint << "\" type=\""
-        << type << "\">\n"
+    out << "  <joint name=\"" << joint << "\" type=\"" << type << "\">\n"
         << "    <parent link=\"" << link(indexOf(frames, f.parent)) << "\"/>\n"
         << "    <child link=\"" << link(frame) << "\"/>\n"
         << "    <origin xyz=\"" << triple(f.origin[0], f.origin[1], f.origin[2]) << "\" rpy=\"0 0 0\"/>\n";

@@ -134,7 +134,8 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
 
   const SystemDescription& description = model_->description();
   const auto& frames = description.frames;
-  parent_frames_ = frameParents(description.name, frames, model_->dof(), static_cast<int>(description.particles.size()));
+  parent_frames_ =
+      frameParents(description.name, frames, model_->dof(), static_cast<int>(description.particles.size()));
   for (const FrameInfo& f : frames)
   {
     frame_names_.push_back(frameName(f.name));

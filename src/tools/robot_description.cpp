@@ -1,7 +1,8 @@
 // robot_description: a URDF of a system, written from its definition (frames, joints, shapes) with its parameters, for
 // robot_state_publisher and rviz's RobotModel display.
 //
-//   rosrun lagrangian_sim robot_description SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX]
+//   rosrun lagrangian_sim robot_description SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME]
+//   [--prefix PREFIX]
 //                                                  [--density RHO]
 //
 // --config reads the physical parameters (and the spring pendulum's spring_model, and visual_density) from the yaml

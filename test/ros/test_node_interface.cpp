@@ -64,7 +64,8 @@ TEST_F(NodeInterface, TfFramesAreAtTheParticlePositions)
   const Eigen::VectorXd q = vec(js->position);
   const auto r = model_->particlePositions(q);
   const SystemDescription& d = model_->description();
-  const auto expected = rootTransforms(d.frames, frameParents(d.name, d.frames, model_->dof(), static_cast<int>(r.size())), q);
+  const auto expected =
+      rootTransforms(d.frames, frameParents(d.name, d.frames, model_->dof(), static_cast<int>(r.size())), q);
   for (size_t i = 0; i < d.frames.size(); ++i)
   {
     const FrameInfo& f = d.frames[i];

@@ -122,7 +122,7 @@ private:
   ros::Publisher markers_pub_;
   std::vector<VisualInfo> visuals_;
   std::vector<int> visual_frame_, visual_to_frame_;  // frame index of each visual's frame / to_frame (-1: root)
-  double text_z_ = 1.0, text_height_ = 0.08;  // m: where the status text sits above the root, and its height
+  double text_z_ = 1.0, text_height_ = 0.08;         // m: where the status text sits above the root, and its height
   std::vector<std::deque<std::pair<double, Eigen::Vector3d>>> trails_;  // (simulated t, origin in root) per visual
 };
 

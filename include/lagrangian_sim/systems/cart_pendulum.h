@@ -80,7 +80,13 @@ struct CartPendulum
   {
     const double l = length;
     return {
-        {"rail", VisualInfo::kBox, nullptr, nullptr, {kRailLength, 0.02 * l, 0.02 * l}, {0.5f, 0.5f, 0.5f, 1.0f}, false},
+        {"rail",
+         VisualInfo::kBox,
+         nullptr,
+         nullptr,
+         {kRailLength, 0.02 * l, 0.02 * l},
+         {0.5f, 0.5f, 0.5f, 1.0f},
+         false},
         {"cart", VisualInfo::kBox, "cart", nullptr, {0.6 * l, 0.3 * l, 0.25 * l}, {0.2f, 0.4f, 0.9f, 1.0f}, false},
         {"rod", VisualInfo::kLink, "pole", "bob", {0.02 * l, 0.0, 0.0}, {0.8f, 0.8f, 0.8f, 1.0f}, false},
         {"bob",
