@@ -13,8 +13,14 @@ done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 before="$(pgrep -x 'Xvfb|rviz' | sort)"
-LAGRANGIAN_SIM_DEVEL="$1" "$root/scripts/screenshot" cart_pendulum "$work/shot.png" --no-build --seconds 2 \
-  --size 800x600 || { echo "FAIL: scripts/screenshot exited $?"; exit 1; }
+# rviz on Mesa's software renderer has been seen to crash at start (SIGSEGV, once in about 20 runs, on a loaded
+# 2-core machine): a second attempt is allowed, and reported.
+for attempt in 1 2; do
+  LAGRANGIAN_SIM_DEVEL="$1" "$root/scripts/screenshot" cart_pendulum "$work/shot.png" --no-build --seconds 2 \
+    --size 800x600 && break
+  echo "scripts/screenshot failed (attempt $attempt)"
+  ((attempt == 2)) && { echo "FAIL: scripts/screenshot failed twice"; exit 1; }
+done
 status=0
 size="$(identify -format '%wx%h' "$work/shot.png")"
 [ "$size" = 800x600 ] && echo "ok: 800x600" || { echo "FAIL: the PNG is $size, expected 800x600"; status=1; }

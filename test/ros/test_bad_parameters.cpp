@@ -98,6 +98,11 @@ TEST(BadParameters, NonPositiveRate)
 {
   expectFatal("atwood_machine_node", "bad_rate", "publish_rate", 0.0, {"publish_rate", "positive", "Hz"});
 }
+TEST(BadParameters, PublishTfThatIsNotABoolean)
+{
+  expectFatal("spring_pendulum_node", "bad_publish_tf", "publish_tf", std::string("sometimes"),
+              {"publish_tf", "true or false", "sometimes"});
+}
 TEST(BadParameters, NegativeTolerance)
 {
   expectFatal("cart_pendulum_node", "bad_tol", "rel_tol", -1e-6, {"rel_tol", "positive"});
