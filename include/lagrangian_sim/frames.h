@@ -11,6 +11,9 @@
 
 namespace lagrangian_sim
 {
+/// The index of the frame called `name` in `frames`, or -1 (also for a null name: the root frame).
+int frameIndex(const std::vector<FrameInfo>& frames, const char* name);
+
 /// multiplier * q[coordinate] + offset (0 for a fixed joint), m or rad.
 double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q);
 

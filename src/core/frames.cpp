@@ -14,15 +14,15 @@ Eigen::Vector3d vec(const std::array<double, 3>& a)
 {
   return {a[0], a[1], a[2]};
 }
+}  // namespace
 
-int indexOf(const std::vector<FrameInfo>& frames, const char* name)
+int frameIndex(const std::vector<FrameInfo>& frames, const char* name)
 {
   for (size_t i = 0; name && i < frames.size(); ++i)
     if (std::string(frames[i].name) == name)
       return static_cast<int>(i);
   return -1;
 }
-}  // namespace
 
 double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
 {
@@ -49,9 +49,9 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
     const FrameInfo& f = frames[i];
     const auto fail = [&](const std::string& why)
     { throw std::invalid_argument(system + ": frame '" + f.name + "' " + why); };
-    if (indexOf(frames, f.name) != static_cast<int>(i))
+    if (frameIndex(frames, f.name) != static_cast<int>(i))
       fail("is defined twice");
-    const int parent = indexOf(frames, f.parent);
+    const int parent = frameIndex(frames, f.parent);
     if (f.parent && (parent < 0 || parent >= static_cast<int>(i)))
       fail(std::string("has parent '") + f.parent + "', which is not a frame defined before it");
     if (f.particle < -1 || f.particle >= particles)
@@ -135,7 +135,7 @@ void linkVisuals(std::ostream& out, const std::vector<FrameInfo>& frames, const 
 {
   for (const VisualInfo& v : visuals)
   {
-    if (indexOf(frames, v.frame) != frame)
+    if (frameIndex(frames, v.frame) != frame)
       continue;
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
     switch (v.kind)
@@ -152,8 +152,8 @@ void linkVisuals(std::ostream& out, const std::vector<FrameInfo>& frames, const 
         break;
       case VisualInfo::kLink:
       {
-        const int to = indexOf(frames, v.to_frame);
-        if (to < 0 || frames[to].joint != FrameInfo::kFixed || indexOf(frames, frames[to].parent) != frame)
+        const int to = frameIndex(frames, v.to_frame);
+        if (to < 0 || frames[to].joint != FrameInfo::kFixed || frameIndex(frames, frames[to].parent) != frame)
           break;  // not rigid in this link
         const Eigen::Vector3d d = vec(frames[to].origin);
         // A cylinder from this link's origin to d: rotate z onto d (about y, since d lies in the x-z plane).
@@ -226,7 +226,7 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
                                                           : "continuous";
     // Joint names stay unprefixed: they are the names in joint_states.
     out << "  <joint name=\"" << joint << "\" type=\"" << type << "\">\n"
-        << "    <parent link=\"" << link(indexOf(frames, f.parent)) << "\"/>\n"
+        << "    <parent link=\"" << link(frameIndex(frames, f.parent)) << "\"/>\n"
         << "    <child link=\"" << link(frame) << "\"/>\n"
         << "    <origin xyz=\"" << triple(f.origin[0], f.origin[1], f.origin[2]) << "\" rpy=\"0 0 0\"/>\n";
     if (f.joint != FrameInfo::kFixed)

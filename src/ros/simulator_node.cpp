@@ -148,17 +148,10 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
   {
     markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("markers", 2);
     visuals_ = model_->visuals(settings_.visual_density);
-    const auto index = [&](const char* name)
-    {
-      for (size_t i = 0; name && i < frames.size(); ++i)
-        if (std::string(frames[i].name) == name)
-          return static_cast<int>(i);
-      return -1;
-    };
     for (const VisualInfo& v : visuals_)
     {
-      visual_frame_.push_back(index(v.frame));
-      visual_to_frame_.push_back(index(v.to_frame));
+      visual_frame_.push_back(frameIndex(frames, v.frame));
+      visual_to_frame_.push_back(frameIndex(frames, v.to_frame));
     }
     trails_.resize(visuals_.size());
     // The status text goes just above the system as it starts, sized with it: L is the farthest frame from the root.
@@ -187,10 +180,11 @@ ros::Time SimulatorNode::stamp() const
   return settings_.publish_clock ? ros::Time(sim_.time()) : ros::Time::now();
 }
 
-geometry_msgs::TransformStamped SimulatorNode::frameTransform(size_t frame, const ros::Time& stamp) const
+geometry_msgs::TransformStamped SimulatorNode::frameTransform(size_t frame, const Eigen::VectorXd& q,
+                                                              const ros::Time& stamp) const
 {
   // The frame in its parent, joint by joint, as robot_state_publisher computes it from the URDF.
-  const Eigen::Isometry3d local = jointTransform(model_->description().frames[frame], sim_.state().position);
+  const Eigen::Isometry3d local = jointTransform(model_->description().frames[frame], q);
   const Eigen::Quaterniond rotation(local.linear());
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
@@ -212,7 +206,7 @@ void SimulatorNode::broadcastStaticFrames()
   const auto& frames = model_->description().frames;
   for (size_t i = 0; i < frames.size(); ++i)
     if (frames[i].joint == FrameInfo::kFixed)
-      fixed.push_back(frameTransform(i, stamp()));
+      fixed.push_back(frameTransform(i, sim_.state().position, stamp()));
   if (!fixed.empty())
     tf_static_.sendTransform(fixed);
 }
@@ -501,7 +495,7 @@ void SimulatorNode::publishSample()
   std::vector<geometry_msgs::TransformStamped> moving;
   for (size_t i = 0; i < frames.size(); ++i)
     if (frames[i].joint != FrameInfo::kFixed)
-      moving.push_back(frameTransform(i, now));
+      moving.push_back(frameTransform(i, s.position, now));
   tf_.sendTransform(moving);
 }
 

@@ -79,8 +79,8 @@ private:
   void publishMarkers();
   /// Every frame in the root frame, from the current state.
   std::vector<Eigen::Isometry3d> rootFrames() const;
-  /// Frame `frame` in its parent, from the current state.
-  geometry_msgs::TransformStamped frameTransform(size_t frame, const ros::Time& stamp) const;
+  /// Frame `frame` in its parent at q.
+  geometry_msgs::TransformStamped frameTransform(size_t frame, const Eigen::VectorXd& q, const ros::Time& stamp) const;
 
   void onForceScalar(const std_msgs::Float64ConstPtr& msg);
   void onForceVector(const geometry_msgs::Vector3ConstPtr& msg);
