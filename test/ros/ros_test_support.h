@@ -133,6 +133,17 @@ private:
   std::vector<sensor_msgs::JointStateConstPtr> samples_;
 };
 
+/// The main() of a rostest gtest: gtest and ROS initialised, callbacks served by `threads` spinner threads while the
+/// tests run (the tests wait on topics and services from the main thread).
+inline int runRosTests(int argc, char** argv, const char* node_name, int threads)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, node_name);
+  ros::AsyncSpinner spinner(threads);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
+
 inline Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t)
 {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();

@@ -130,9 +130,5 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "force_injection_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return runRosTests(argc, argv, "force_injection_test", 2);
 }

@@ -223,9 +223,5 @@ TEST_F(NodeServices, IntegratorFailurePausesAndSetStateOrResetRecovers)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "node_services_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return runRosTests(argc, argv, "node_services_test", 2);
 }

@@ -157,9 +157,5 @@ TEST(RobotStatePublisher, GivesTheNodesFramesForEverySystem)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "robot_state_publisher_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return runRosTests(argc, argv, "robot_state_publisher_test", 2);
 }

@@ -46,9 +46,5 @@ TEST(TwoInstances, EachHasItsOwnStateTopicsAndFrames)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "two_instances_test");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return runRosTests(argc, argv, "two_instances_test", 1);
 }
