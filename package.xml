@@ -13,6 +13,8 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>build-essential</buildtool_depend>
+  <buildtool_depend>cmake</buildtool_depend>
 
   <depend>eigen</depend>
   <depend>ginac</depend>
@@ -29,6 +31,13 @@
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>roslaunch</exec_depend>
+  <!-- the command-line tools the README's commands use -->
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>rospack</exec_depend>
+  <exec_depend>rosnode</exec_depend>
+  <exec_depend>rosparam</exec_depend>
+  <exec_depend>rostopic</exec_depend>
+  <exec_depend>rosservice</exec_depend>
   <!-- use_robot_state_publisher:=true and rviz:=true in the launch files -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
@@ -40,6 +49,9 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>catkin_lint</test_depend>
+  <test_depend>clang-format</test_depend>
+  <!-- SymPy reads the printed equations back (test_symbolic) -->
+  <test_depend>python3-sympy</test_depend>
   <test_depend>tf2_msgs</test_depend>
   <!-- check_urdf -->
   <test_depend>liburdfdom-tools</test_depend>
