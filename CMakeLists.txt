@@ -62,6 +62,15 @@ catkin_package(
 # Warnings are errors in our own targets only (ROS, Eigen and SUNDIALS headers come in as system headers).
 # -fno-math-errno lets the compiler merge sin/cos of one angle into one sincos call; nothing here reads errno.
 set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -Werror -fno-math-errno)
+# scripts/test builds the engine's gtests a second time, in a build directory of their own, under AddressSanitizer
+# (with LeakSanitizer) and UndefinedBehaviorSanitizer; any finding aborts the test. GCC 12 reports false
+# maybe-uninitialized warnings in the instrumented code, so that one warning is not an error there.
+option(${PROJECT_NAME}_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(${PROJECT_NAME}_SANITIZE)
+  list(APPEND LAGRANGIAN_SIM_CXX_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include_directories(include)
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GINAC_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
@@ -96,6 +105,7 @@ target_compile_options(robot_description PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
 add_library(${PROJECT_NAME}_ros
+  src/ros/node_settings.cpp
   src/ros/parameter_reader.cpp
   src/ros/simulator_node.cpp
 )
@@ -152,6 +162,7 @@ if(CATKIN_ENABLE_TESTING)
     test_frames
     test_integrators
     test_parameters
+    test_state_validity
     test_symbolic
   )
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
@@ -160,6 +171,9 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()
+  # The plain gtests alone (scripts/test builds and runs them again under the sanitizers).
+  add_custom_target(engine_gtests)
+  add_dependencies(engine_gtests ${LAGRANGIAN_SIM_GTESTS})
   add_dependencies(test_symbolic equations)
   target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
 
@@ -187,11 +201,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_node_services test/ros/node_services.test test/ros/test_node_services.cpp)
   add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
   add_rostest_gtest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
+  add_rostest_gtest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
   add_rostest_gtest(test_robot_state_publisher test/ros/robot_state_publisher.test
     test/ros/test_robot_state_publisher.cpp)
   add_dependencies(test_robot_state_publisher robot_description)
   foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances
-      test_robot_state_publisher)
+      test_robot_state_publisher test_fuzz)
     add_dependencies(${name} ${LAGRANGIAN_SIM_SYSTEMS_NODES})
     target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
     target_include_directories(${name} PRIVATE test)

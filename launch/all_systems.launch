@@ -3,10 +3,10 @@
      its own root frame <system>/origin, placed in world by urdf/all_systems_layout.urdf. rviz:=true shows them all
      with config/all_systems.rviz. -->
 <launch>
-  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
-  <arg name="log_period" default="1.0" doc="wall s between status lines; 0 = silent"/>
-  <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers; 0 = none"/>
-  <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies; 0 = none"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s (1e-3 to 1e3); 0 = as fast as possible"/>
+  <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
+  <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
+  <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
   <arg name="use_robot_state_publisher" default="false"
        doc="true: robot_state_publisher broadcasts each system's tf from its URDF; the nodes' own tf is off"/>
   <arg name="rviz" default="false" doc="start rviz with config/all_systems.rviz"/>

@@ -5,18 +5,18 @@
 <launch>
   <arg name="ns" default="spring_pendulum" doc="namespace of the node's topics and services"/>
   <arg name="config" default="$(find lagrangian_sim)/config/spring_pendulum.yaml" doc="physical parameters and initial state"/>
-  <arg name="publish_rate" default="100.0" doc="output steps per simulated second, Hz"/>
-  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
+  <arg name="publish_rate" default="100.0" doc="output steps per simulated second, Hz (0.1 to 1e4)"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s (1e-3 to 1e3); 0 = as fast as possible"/>
   <arg name="publish_clock" default="false" doc="publish /clock and stamp with simulation time (from 0)"/>
   <arg name="integrator" default="cvode_adams" doc="cvode_adams, cvode_bdf or rk4"/>
   <arg name="rel_tol" default="1e-12" doc="CVODE relative tolerance"/>
   <arg name="abs_tol" default="1e-12" doc="CVODE absolute tolerance, SI units of the state"/>
   <arg name="frame_id" default="world" doc="parent tf frame of the system"/>
   <arg name="tf_prefix" default="" doc="prefix of the system's tf frames (for several instances)"/>
-  <arg name="input_timeout" default="0.0" doc="simulated s after which an input falls back to zero; 0 = never"/>
-  <arg name="log_period" default="1.0" doc="wall s between status lines; 0 = silent"/>
-  <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers; 0 = none"/>
-  <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies; 0 = none"/>
+  <arg name="input_timeout" default="0.0" doc="simulated s after which an input falls back to zero (up to 1e6); 0 = never"/>
+  <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
+  <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
+  <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="use_robot_state_publisher" default="false"
        doc="true: robot_state_publisher broadcasts tf from the URDF and joint_states; the node's own tf is off"/>

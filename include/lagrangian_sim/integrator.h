@@ -36,6 +36,8 @@ enum class IntegratorType
 /// "cvode_adams", "cvode_bdf" or "rk4"; throws std::invalid_argument naming the parameter otherwise.
 IntegratorType parseIntegratorType(const std::string& name);
 const char* toString(IntegratorType type);
+/// The accepted names, for messages: "'cvode_adams', 'cvode_bdf' or 'rk4'".
+const char* integratorTypeNames();
 
 struct IntegratorOptions
 {

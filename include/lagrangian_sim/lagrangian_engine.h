@@ -250,7 +250,7 @@ public:
 
   Dynamics dynamics(const State& state, double t, const Input& input) const override
   {
-    checkState(state);
+    checkShape(state);
     checkInput(input);
     Vec<double, N> qf = zeroVec<double, N>();
     if (input.generalized.size() == N)
@@ -270,7 +270,7 @@ public:
 
   double kineticEnergy(const State& state) const override
   {
-    checkState(state);
+    checkShape(state);
     return kineticEnergyT<double>(toArray(Vector(state.position)), toArray(Vector(state.velocity)));
   }
 
@@ -289,26 +289,58 @@ public:
 
   std::vector<VisualInfo> visuals(double density) const override { return system_.visuals(density); }
 
-  std::string domainViolation(const double* q) const override
+  std::string stateViolation(double t, const double* q, const double* qd) const override
   {
-    Vec<double, N> a;
+    Vec<double, N> qa, qda;
     for (int j = 0; j < N; ++j)
-      a[j] = q[j];
-    return system_.domainViolation(a);
+    {
+      qa[j] = q[j];
+      qda[j] = qd[j];
+    }
+    const std::string outside = system_.domainViolation(qa);
+    if (!outside.empty())
+      return "position outside the domain: " + outside;
+    const char* names[N];
+    for (int j = 0; j < N; ++j)
+      names[j] = System::coordinates()[j].name;
+    Terms<double> terms;
+    try
+    {
+      terms = evaluate<double>(qa, qda, t, zeroVec<double, kI>(), zeroVec<double, N>());
+    }
+    catch (const std::domain_error& e)
+    {
+      return std::string("the equations of motion are not defined here: ") + e.what();
+    }
+    std::string why = massMatrixViolation<N>(terms.mass_matrix, names, kSolveDigits);
+    if (!why.empty())
+      return "the equations of motion are not defined here: " + why;
+    std::ostringstream msg;
+    msg << "the equations of motion are not defined here: ";
+    const auto notFinite = [&](const char* what, double v)
+    {
+      if (std::isfinite(v))
+        return false;
+      msg << what << " is " << v;
+      return true;
+    };
+    if (notFinite("the kinetic energy T (J)", terms.kinetic_energy) ||
+        notFinite("the potential energy U (J)", terms.potential_energy) ||
+        notFinite("the Lagrangian L (J)", terms.lagrangian))
+      return msg.str();
+    for (int j = 0; j < N; ++j)
+      if (notFinite((std::string("the bias term h_") + names[j]).c_str(), terms.bias[j]) ||
+          notFinite((std::string("the unforced acceleration of ") + names[j]).c_str(), terms.acceleration[j]))
+        return msg.str();
+    return {};
   }
 
   void checkState(const State& state) const override
   {
-    checkSize("position", state.position, N);
-    checkSize("velocity", state.velocity, N);
-    for (int j = 0; j < N; ++j)
-    {
-      checkFinite("position", j, state.position[j]);
-      checkFinite("velocity", j, state.velocity[j]);
-    }
-    const std::string why = system_.domainViolation(toArray(Vector(state.position)));
+    checkShape(state);
+    const std::string why = stateViolation(0.0, state.position.data(), state.velocity.data());
     if (!why.empty())
-      throw std::invalid_argument(std::string(System::kName) + ": position outside the domain: " + why);
+      throw std::invalid_argument(std::string(System::kName) + ": " + why);
   }
 
 private:
@@ -449,6 +481,18 @@ private:
       out.bias[j] += potential.d[j];
   }
 
+  // Sizes and finiteness: what every read of a state needs. Whether the equations are defined there is judged once,
+  // where a state enters (checkState).
+  static void checkShape(const State& state)
+  {
+    checkSize("position", state.position, N);
+    checkSize("velocity", state.velocity, N);
+    for (int j = 0; j < N; ++j)
+    {
+      checkFinite("position", j, state.position[j]);
+      checkFinite("velocity", j, state.velocity[j]);
+    }
+  }
   static void checkSize(const char* what, const Eigen::VectorXd& v, int n)
   {
     if (v.size() != n)

@@ -90,11 +90,16 @@ public:
 
   /// The system's rviz shapes, sized from its parameters; bodies are spheres or cubes of their mass at `density`.
   virtual std::vector<VisualInfo> visuals(double density) const = 0;
-  /// Empty if q (dof() entries) is inside the coordinates' domain, otherwise why not. Cheap: checked every step.
-  virtual std::string domainViolation(const double* q) const = 0;
-  /// Throws std::invalid_argument naming the offending value: wrong sizes, a non-finite entry, or q outside the
-  /// coordinates' domain (r <= 0 for the spring pendulum, say).
+  /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t, otherwise why not:
+  /// q inside the coordinates' domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough
+  /// conditioned to solve for q'' to kSolveDigits significant digits (massMatrixViolation), and T, U, L, h and the
+  /// unforced q'' finite. One evaluation of the equations: the simulation checks every accepted output step with it.
+  virtual std::string stateViolation(double t, const double* q, const double* qd) const = 0;
+  /// Throws std::invalid_argument naming the offending value: wrong sizes, a non-finite entry, or a state where the
+  /// equations are not defined (stateViolation at t = 0).
   virtual void checkState(const State& state) const = 0;
+  /// Significant digits q'' must keep for a state to be accepted (see massMatrixViolation).
+  static constexpr int kSolveDigits = 6;
   /// Throws std::invalid_argument on wrong sizes or a non-finite entry (an empty generalized vector means zero).
   void checkInput(const Input& input) const;
   /// An input of the right sizes, all zero.

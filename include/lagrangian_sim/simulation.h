@@ -2,6 +2,7 @@
 // work and action. The Model stays a stateless description; all state lives here.
 #pragma once
 
+#include <exception>
 #include <memory>
 
 #include "lagrangian_sim/integrator.h"
@@ -29,8 +30,9 @@ public:
   Dynamics dynamics() const;
   long rhsEvaluations() const { return integrator_->rhsEvaluations(); }
 
-  /// Holds `input` from the current time on (validated: sizes and finiteness). A changed input restarts the
-  /// integrator at this boundary; an unchanged one costs nothing.
+  /// Holds `input` from the current time on (validated: sizes, finiteness, and a finite Q at the current state;
+  /// std::invalid_argument otherwise, with the held input unchanged). A changed input restarts the integrator at this
+  /// boundary; an unchanged one costs nothing.
   void setInput(const Input& input);
   /// Integrates to t >= time() with the input held. Throws IntegrationError if the solver fails or the state leaves
   /// the coordinates' domain; the state and time then stay at the last good values and the next call restarts the
@@ -41,11 +43,20 @@ public:
   /// Back to `state` at t = 0, with work and action zero and the input cleared.
   void reset(const State& state);
 
+  /// The largest |x'| entry the integrators are given. CVODE's error control takes weighted RMS norms, which square
+  /// f_i / (rel_tol |x_i| + abs_tol) with abs_tol down to 1e-20: at |f_i| = 1e100 that is 1e240, short of overflow
+  /// (1.8e308), while a 1e308 N push on a finite state would wreck the solver's step size without one non-finite
+  /// value. No system of the notes comes near (1e100 m/s^2).
+  static constexpr double kMaxDerivative = 1e100;
+
 private:
   int dimension() const override { return 2 * n_ + 2; }
   void rhs(double t, const double* x, double* xdot) override;
   void jacobian(double t, const double* x, double* jac) override;
   void load(const State& state);
+  /// The error for an entry `value` of x' at (t, x) that is not finite or beyond kMaxDerivative:
+  /// std::invalid_argument naming the inputs when they made it so, std::domain_error when the state did.
+  std::exception_ptr nonFiniteDerivative(double t, const double* x, int entry, double value) const;
 
   std::shared_ptr<const Model> model_;
   IntegratorOptions options_;

@@ -5,8 +5,13 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <Eigen/Eigenvalues>
 
 #include "lagrangian_sim/dual.h"
 
@@ -94,6 +99,58 @@ Vec<S, N> solveSymmetricPositiveDefinite(const Mat<S, N>& a, const Vec<S, N>& b)
     x[i] = s;
   }
   return x;
+}
+
+/// Empty if M q'' = b can be solved for q'' to at least `digits` significant digits, otherwise why not. Judged on the
+/// Jacobi-scaled matrix S = D^-1/2 M D^-1/2 (D = diag M): the coordinates have different units (m, rad), so M's own
+/// condition number says more about the units than about the equations (diag(m, m r^2) is solved exactly however
+/// small r is), while S's is unit-free and bounds the solve's relative error by about cond(S) eps. M must be finite,
+/// its diagonal positive normal numbers (a subnormal pivot has lost precision already), and S positive definite with
+/// cond(S) eps <= 10^-digits.
+template <int N>
+std::string massMatrixViolation(const Mat<double, N>& m, const char* const* names, int digits)
+{
+  std::ostringstream why;
+  Eigen::Matrix<double, N, N> s;
+  for (int j = 0; j < N; ++j)
+    for (int k = 0; k < N; ++k)
+      if (!std::isfinite(m[j][k]))
+      {
+        why << "the mass matrix entry M(" << names[j] << ", " << names[k] << ") is " << m[j][k];
+        return why.str();
+      }
+  for (int j = 0; j < N; ++j)
+    if (!(m[j][j] >= std::numeric_limits<double>::min()))
+    {
+      why << "the mass matrix entry M(" << names[j] << ", " << names[j] << ") = " << m[j][j]
+          << " is not a positive normal number: the configuration is singular";
+      return why.str();
+    }
+  for (int j = 0; j < N; ++j)
+    for (int k = 0; k < N; ++k)
+      s(j, k) = j == k ? 1.0 : m[j][k] / std::sqrt(m[j][j] * m[k][k]);
+  double lo = 1.0, hi = 1.0;
+  if constexpr (N == 2)
+  {
+    const double c = std::abs(s(0, 1));  // eigenvalues 1 -+ |c|
+    lo = 1.0 - c;
+    hi = 1.0 + c;
+  }
+  else if constexpr (N > 2)
+  {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(s, Eigen::EigenvaluesOnly);
+    lo = eig.eigenvalues().minCoeff();
+    hi = eig.eigenvalues().maxCoeff();
+  }
+  const double eps = std::numeric_limits<double>::epsilon();
+  if (lo > 0.0 && hi / lo * eps <= std::pow(10.0, -digits))
+    return {};
+  if (lo <= 0.0)
+    why << "the mass matrix is not positive definite: the configuration is singular";
+  else
+    why << "the mass matrix is too ill-conditioned to solve to " << digits << " significant digits (scaled condition "
+        << "number " << hi / lo << ")";
+  return why.str();
 }
 
 }  // namespace lagrangian_sim

@@ -1,6 +1,7 @@
 #include "cvode_integrator.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include <sundials/sundials_nvector.h>
@@ -10,6 +11,18 @@
 
 namespace lagrangian_sim
 {
+namespace
+{
+// CVodeGetReturnFlagName returns a string the caller must free (SUNDIALS 6 documentation, CVODE "Return flags").
+std::string returnFlagName(int flag)
+{
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name ? name : "unknown flag " + std::to_string(flag);
+  std::free(name);
+  return out;
+}
+}  // namespace
+
 CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& system)
     : options_(options), system_(system), n_(system.dimension())
 {
@@ -105,7 +118,7 @@ void CvodeIntegrator::check(int flag, const char* call) const
   if (flag >= 0)
     return;
   std::ostringstream msg;
-  msg << "cvode: " << call << " failed with " << CVodeGetReturnFlagName(flag);
+  msg << "cvode: " << call << " failed with " << returnFlagName(flag);
   if (!last_error_.empty())
     msg << ": " << last_error_;
   throw IntegrationError(msg.str());
@@ -136,7 +149,7 @@ void CvodeIntegrator::advance(double t_out, Eigen::VectorXd& x)
     if (flag < 0)
     {
       std::ostringstream msg;
-      msg << "cvode: " << CVodeGetReturnFlagName(flag) << " near t = " << t_reached << " s";
+      msg << "cvode: " << returnFlagName(flag) << " near t = " << t_reached << " s";
       if (!last_error_.empty())
         msg << ": " << last_error_;
       if (rhs_exception_)

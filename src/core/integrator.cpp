@@ -16,7 +16,13 @@ IntegratorType parseIntegratorType(const std::string& name)
     return IntegratorType::kCvodeBdf;
   if (name == "rk4")
     return IntegratorType::kRk4;
-  throw std::invalid_argument("parameter 'integrator' must be 'cvode_adams', 'cvode_bdf' or 'rk4', got '" + name + "'");
+  throw std::invalid_argument(std::string("parameter 'integrator' must be ") + integratorTypeNames() + ", got '" +
+                              name + "'");
+}
+
+const char* integratorTypeNames()
+{
+  return "'cvode_adams', 'cvode_bdf' or 'rk4'";
 }
 
 const char* toString(IntegratorType type)

@@ -1,5 +1,7 @@
 #include "lagrangian_sim/simulation.h"
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace lagrangian_sim
@@ -41,6 +43,17 @@ void Simulation::setInput(const Input& input)
   Input next{input.applied, input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n_)};
   if (next.applied == input_.applied && next.generalized == input_.generalized)
     return;
+  // Finite inputs can still overflow Q = sum_i F_i . dr_i/dq_j (1e308 N times a lever arm): refuse those here, where
+  // the input enters, so that no published generalised force is infinite.
+  const Eigen::VectorXd q = model_->dynamics(state(), t_, next).generalized_force;
+  for (int j = 0; j < n_; ++j)
+    if (!std::isfinite(q[j]))
+    {
+      std::ostringstream msg;
+      msg << model_->description().name << ": the inputs give Q_" << model_->description().coordinates[j].name << " = "
+          << q[j] << " at the current state";
+      throw std::invalid_argument(msg.str());
+    }
   input_ = std::move(next);
   restart_ = true;
 }
@@ -67,14 +80,16 @@ void Simulation::advanceTo(double t)
     throw;
   }
   // An integrator can carry the state smoothly out of the coordinates' domain (the spring pendulum through r = 0,
-  // where no evaluation is singular but the polar description stops meaning what it says): refuse that step.
-  const std::string why = model_->domainViolation(scratch_.data());
-  if (!why.empty() || !scratch_.allFinite())
+  // where no evaluation is singular but the polar description stops meaning what it says), or to where the equations
+  // lose their precision: refuse that step with the same judgement as a state that is set (Model::stateViolation),
+  // so that the held state is always one whose equations can be evaluated.
+  const std::string why = scratch_.allFinite() ? model_->stateViolation(t, scratch_.data(), scratch_.data() + n_)
+                                               : std::string("non-finite state");
+  if (!why.empty())
   {
     restart_ = true;
-    throw IntegrationError(model_->description().name +
-                           ": the state left its domain between t = " + std::to_string(t_) + " s and " +
-                           std::to_string(t) + " s: " + (why.empty() ? std::string("non-finite state") : why));
+    throw IntegrationError(model_->description().name + ": the state left its domain between t = " +
+                           std::to_string(t_) + " s and " + std::to_string(t) + " s: " + why);
   }
   x_ = scratch_;
   t_ = t;
@@ -98,6 +113,38 @@ void Simulation::reset(const State& state)
 void Simulation::rhs(double t, const double* x, double* xdot)
 {
   model_->stateDerivative(t, x, input_.applied.data(), input_.generalized.data(), xdot);
+  const int size = dimension();
+  for (int i = 0; i < size; ++i)
+    if (!(std::abs(xdot[i]) <= kMaxDerivative))
+      std::rethrow_exception(nonFiniteDerivative(t, x, i, xdot[i]));
+}
+
+std::exception_ptr Simulation::nonFiniteDerivative(double t, const double* x, int entry, double value) const
+{
+  // Which input made it so: with every input zero, is the right-hand side within bounds at the same (t, x)? Then no
+  // smaller step can help (an overflowing force, say 1e308 N): a plain error that stops the solver at once, naming
+  // the inputs. Otherwise the state itself is where f is undefined: std::domain_error, which lets CVODE try a
+  // smaller step.
+  const int size = dimension();
+  Eigen::VectorXd unforced(size);
+  const Input zero = model_->zeroInput();
+  model_->stateDerivative(t, x, zero.applied.data(), zero.generalized.data(), unforced.data());
+  const SystemDescription& d = model_->description();
+  const char* what = entry < 2 * n_ ? (entry < n_ ? "q'" : "q''") : (entry == 2 * n_ ? "the input power" : "L");
+  std::ostringstream msg;
+  msg << d.name << ": " << what << " = " << value << " is not finite or beyond " << kMaxDerivative
+      << " in magnitude at t = " << t << " s";
+  if (!(unforced.cwiseAbs().maxCoeff() <= kMaxDerivative))
+    return std::make_exception_ptr(std::domain_error(msg.str()));
+  msg << " under the inputs";
+  for (int k = 0; k < input_.applied.size(); ++k)
+    if (input_.applied[k] != 0.0)
+      msg << " " << d.inputs[k].name << " = " << input_.applied[k] << " " << d.inputs[k].unit;
+  for (int j = 0; j < input_.generalized.size(); ++j)
+    if (input_.generalized[j] != 0.0)
+      msg << " Q_" << d.coordinates[j].name << " = " << input_.generalized[j];
+  msg << " (within bounds without them): an input too large to integrate";
+  return std::make_exception_ptr(std::invalid_argument(msg.str()));
 }
 
 void Simulation::jacobian(double t, const double* x, double* jac)

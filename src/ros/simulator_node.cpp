@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <geometry_msgs/TransformStamped.h>
-#include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
@@ -16,89 +16,20 @@ namespace lagrangian_sim
 {
 namespace
 {
-std::string trimSlashes(std::string s)
-{
-  while (!s.empty() && s.front() == '/')
-    s.erase(s.begin());
-  while (!s.empty() && s.back() == '/')
-    s.pop_back();
-  return s;
-}
-
-void requireFinite(const std::string& name, double v, bool positive, const char* unit)
-{
-  if (std::isfinite(v) && (positive ? v > 0.0 : v >= 0.0))
-    return;
-  std::ostringstream msg;
-  msg << "parameter '" << name << "' must be " << (positive ? "positive" : "non-negative") << " and finite (" << unit
-      << "), got " << v;
-  throw std::invalid_argument(msg.str());
-}
-
-Eigen::VectorXd toEigen(const std::vector<double>& v)
-{
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
 std::vector<double> toStd(const Eigen::VectorXd& v)
 {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
-}  // namespace
 
-NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
+// A duration in seconds as the steady clock's, saturated: 1 / rate or a log period far beyond the clock's range
+// (about 292 years in nanoseconds) must not wrap around into the past.
+std::chrono::steady_clock::duration clockDuration(double seconds)
 {
-  const SystemDescription& d = model.description();
-  const size_t n = static_cast<size_t>(model.dof());
-  NodeSettings s;
-  std::string units;
-  for (const auto& c : d.coordinates)
-    units += (units.empty() ? "" : ", ") + std::string(c.name) + " in " + c.unit;
-  s.initial.position = toEigen(params.numbers("initial_position", d.default_position, n, units));
-  s.initial.velocity = toEigen(params.numbers("initial_velocity", d.default_velocity, n, units + " per s"));
-  try
-  {
-    model.checkState(s.initial);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument("parameters '" + params.fullName("initial_position") + "' / '" +
-                                params.fullName("initial_velocity") + "': " + e.what());
-  }
-
-  s.publish_rate = params.number("publish_rate", s.publish_rate, "Hz");
-  requireFinite(params.fullName("publish_rate"), s.publish_rate, true, "Hz");
-  s.real_time_factor = params.number("real_time_factor", s.real_time_factor, "simulated s per wall s");
-  requireFinite(params.fullName("real_time_factor"), s.real_time_factor, false,
-                "simulated s per wall s; 0 = as fast "
-                "as possible");
-  s.publish_clock = params.boolean("publish_clock", s.publish_clock);
-
-  s.integrator.type = parseIntegratorType(params.text("integrator", toString(s.integrator.type)));
-  s.integrator.rel_tol = params.number("rel_tol", s.integrator.rel_tol, "dimensionless");
-  s.integrator.abs_tol = params.number("abs_tol", s.integrator.abs_tol, "SI units of the state");
-  s.integrator.rk4_step = params.number("rk4_step", s.integrator.rk4_step, "s");
-  s.integrator.validate();
-
-  s.frame_id = params.text("frame_id", s.frame_id);
-  if (s.frame_id.empty() || s.frame_id.front() == '/')
-    throw std::invalid_argument("parameter '" + params.fullName("frame_id") +
-                                "' must be a non-empty tf2 frame id without a leading '/', got '" + s.frame_id + "'");
-  s.tf_prefix = trimSlashes(params.text("tf_prefix", s.tf_prefix));
-  s.publish_tf = params.boolean("publish_tf", s.publish_tf);
-
-  s.input_timeout = params.number("input_timeout", s.input_timeout, "s");
-  requireFinite(params.fullName("input_timeout"), s.input_timeout, false, "simulated s; 0 = never");
-  s.log_period = params.number("log_period", s.log_period, "s");
-  requireFinite(params.fullName("log_period"), s.log_period, false, "wall s; 0 = silent");
-  s.marker_rate = params.number("marker_rate", s.marker_rate, "Hz");
-  requireFinite(params.fullName("marker_rate"), s.marker_rate, false, "wall Hz; 0 = no markers");
-  s.trail_length = params.number("trail_length", s.trail_length, "s");
-  requireFinite(params.fullName("trail_length"), s.trail_length, false, "simulated s; 0 = no trails");
-  s.visual_density = params.number("visual_density", s.visual_density, "kg/m^3");
-  requireFinite(params.fullName("visual_density"), s.visual_density, true, "kg/m^3");
-  s.show_text = params.boolean("show_text", s.show_text);
-  return s;
+  using D = std::chrono::steady_clock::duration;
+  const double limit = std::chrono::duration<double>(D::max()).count() / 2.0;
+  return std::chrono::duration_cast<D>(std::chrono::duration<double>(std::min(std::max(seconds, 0.0), limit)));
 }
+}  // namespace
 
 SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /*private_nh*/,
                              std::shared_ptr<const Model> model, const NodeSettings& settings)
@@ -211,60 +142,112 @@ void SimulatorNode::broadcastStaticFrames()
     tf_static_.sendTransform(fixed);
 }
 
+std::unique_lock<std::mutex> SimulatorNode::lockForCallback()
+{
+  ++waiting_;
+  std::unique_lock<std::mutex> lock(mutex_);
+  --waiting_;
+  return lock;
+}
+
+std::unique_lock<std::mutex> SimulatorNode::lockForLoop()
+{
+  while (waiting_.load() > 0)
+    std::this_thread::yield();
+  return std::unique_lock<std::mutex>(mutex_);
+}
+
 void SimulatorNode::run()
 {
   using Clock = std::chrono::steady_clock;
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  ros::AsyncSpinner spinner(1);  // every subscription and service of this node (the global queue)
+  spinner.start();
   const bool real_time = settings_.real_time_factor > 0.0;
-  const auto period = std::chrono::duration<double>(real_time ? dt_ / settings_.real_time_factor : 0.0);
+  const double period_s = real_time ? dt_ / settings_.real_time_factor : 0.0;
+  const auto period = std::chrono::duration<double>(period_s);
+  const auto idle = clockDuration(dt_);  // while paused at real_time_factor 0: publish at the nominal rate
   Clock::time_point start = Clock::now();
   next_log_ = start;
   long k = 0;
   while (ros::ok())
   {
+    // Sleep in slices, so that a long period (a slow rate or real-time factor) still notices shutdown.
+    const auto sleepUntil = [](Clock::time_point t)
+    {
+      for (Clock::time_point now = Clock::now(); now < t && ros::ok(); now = Clock::now())
+        std::this_thread::sleep_until(std::min(t, now + std::chrono::milliseconds(100)));
+    };
     if (real_time)
     {
-      // Absolute deadlines (start + k T): sleeping errors never accumulate into drift. Callbacks are served while
-      // waiting, so services answer within one period.
+      // Absolute deadlines (start + k T): sleeping errors never accumulate into drift.
       const Clock::time_point deadline = start + std::chrono::duration_cast<Clock::duration>(period * k);
-      for (;;)
+      const Clock::time_point now = Clock::now();
+      if (now - deadline > period * 20)
       {
-        const Clock::time_point now = Clock::now();
-        if (now >= deadline)
-        {
-          if (now - deadline > period * 20)
-          {
-            ROS_WARN_THROTTLE(5.0, "%s: %.0f ms behind the real-time schedule; skipping ahead",
-                              model_->description().name.c_str(),
-                              std::chrono::duration<double, std::milli>(now - deadline).count());
-            start = now - std::chrono::duration_cast<Clock::duration>(period * k);
-          }
-          break;
-        }
-        queue->callAvailable(ros::WallDuration(std::chrono::duration<double>(deadline - now).count()));
-        if (!ros::ok())
-          return;
+        ROS_WARN_THROTTLE(5.0, "%s: %.3g s behind the real-time schedule (%.3g s per output step); skipping ahead",
+                          model_->description().name.c_str(), std::chrono::duration<double>(now - deadline).count(),
+                          period_s);
+        start = now - std::chrono::duration_cast<Clock::duration>(period * k);
       }
+      sleepUntil(deadline);
     }
     else
     {
-      // As fast as possible while integrating; while paused there is nothing new to compute, so publish at the
-      // nominal rate in wall time instead of spinning.
-      queue->callAvailable(ros::WallDuration(paused_ || failed_ ? dt_ : 0.0));
+      bool idling;
+      {
+        auto lock = lockForLoop();
+        idling = paused_ || failed_;
+      }
+      if (idling)
+        sleepUntil(Clock::now() + idle);
     }
-    boundary();
+    if (!ros::ok())
+      break;
+    {
+      auto lock = lockForLoop();
+      boundary();
+    }
     ++k;
   }
+  spinner.stop();
+}
+
+void SimulatorNode::fail(const char* where, const std::string& why)
+{
+  if (failed_)
+    return;
+  failed_ = true;
+  failure_ = why;
+  ROS_ERROR(
+      "%s: %s failed at t = %.6f s: %s. Paused, still publishing the last good state; call 'reset' or "
+      "'set_state' to recover.",
+      model_->description().name.c_str(), where, sim_.time(), why.c_str());
 }
 
 void SimulatorNode::boundary()
 {
-  applyInputs();
-  publishSample();
-  recordTrails();
-  publishMarkers();
+  // Nothing that fails here may end the node: whatever throws is handled as an integration failure is (paused, the
+  // last good state kept and published, reset or set_state recover).
+  try
+  {
+    applyInputs();
+    publishSample();
+    recordTrails();
+    publishMarkers();
+  }
+  catch (const std::exception& e)
+  {
+    fail("publishing", e.what());
+  }
   integrateStep();
-  logStatus();
+  try
+  {
+    logStatus();
+  }
+  catch (const std::exception& e)
+  {
+    fail("logging", e.what());
+  }
 }
 
 std::vector<Eigen::Isometry3d> SimulatorNode::rootFrames() const
@@ -300,8 +283,7 @@ void SimulatorNode::publishMarkers()
     return;
   // An absolute schedule: markers go out at step boundaries, so "now + period" would round every period up to a
   // whole number of steps (25 Hz instead of 30 at 100 Hz steps); next += period keeps the average rate.
-  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(1.0 / settings_.marker_rate));
+  const auto period = clockDuration(1.0 / settings_.marker_rate);
   next_markers_ = wall - next_markers_ > period ? wall + period : next_markers_ + period;
   if (markers_pub_.getNumSubscribers() == 0)
     return;
@@ -462,7 +444,18 @@ void SimulatorNode::applyInputs()
       generalized_timed_out_ = true;
     }
   }
-  sim_.setInput(Input{pending_applied_, pending_generalized_});  // free when unchanged
+  try
+  {
+    sim_.setInput(Input{pending_applied_, pending_generalized_});  // free when unchanged
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_WARN_THROTTLE(1.0, "%s: rejected the inputs received on '%s' / '%s': %s; the previous ones stay in effect",
+                      model_->description().name.c_str(), force_sub_.getTopic().c_str(),
+                      generalized_force_sub_.getTopic().c_str(), e.what());
+    pending_applied_ = sim_.input().applied;
+    pending_generalized_ = sim_.input().generalized;
+  }
 }
 
 void SimulatorNode::publishSample()
@@ -474,6 +467,15 @@ void SimulatorNode::publishSample()
     c.clock = now;
     clock_pub_.publish(c);
   }
+  // Under simulated time (publish_clock) a paused or failed node's time stands still. A sample stamped like the last
+  // one would be a second state at the same instant, which every tf2 listener drops with a TF_REPEATED_DATA warning
+  // per frame (some 200 a second at 100 Hz): publish nothing until time moves. /clock goes on, the markers too (rviz
+  // keeps showing the system), and the services answer with the current state. Wall-clock stamps always move, so a
+  // paused node without publish_clock goes on publishing.
+  if (published_ && now == last_stamp_)
+    return;
+  last_stamp_ = now;
+  published_ = true;
   const State s = sim_.state();
   const Dynamics d = sim_.dynamics();
 
@@ -510,12 +512,7 @@ void SimulatorNode::integrateStep()
   }
   catch (const std::exception& e)
   {
-    failed_ = true;
-    failure_ = e.what();
-    ROS_ERROR(
-        "%s: integration failed at t = %.6f s: %s. Paused, still publishing the last good state; call 'reset' "
-        "or 'set_state' to recover.",
-        model_->description().name.c_str(), sim_.time(), e.what());
+    fail("integration", e.what());
   }
 }
 
@@ -526,8 +523,7 @@ void SimulatorNode::logStatus()
   const auto now = std::chrono::steady_clock::now();
   if (now < next_log_)
     return;
-  next_log_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                        std::chrono::duration<double>(settings_.log_period));
+  next_log_ = now + clockDuration(settings_.log_period);
   const State s = sim_.state();
   std::ostringstream line;
   line.precision(4);
@@ -560,6 +556,7 @@ Energy SimulatorNode::energyMessage(const Dynamics& d, const ros::Time& stamp) c
 // ---- inputs -----------------------------------------------------------------------------------------------------
 void SimulatorNode::setPendingApplied(const Eigen::VectorXd& u)
 {
+  auto lock = lockForCallback();
   if (!u.allFinite())
   {
     ROS_WARN_THROTTLE(1.0, "%s: rejected a non-finite force on '%s'; the previous force stays in effect",
@@ -578,23 +575,26 @@ void SimulatorNode::onForceScalar(const std_msgs::Float64ConstPtr& msg)
 
 void SimulatorNode::onForceVector(const geometry_msgs::Vector3ConstPtr& msg)
 {
-  // World x and z are the notes' e_x and e_y; y is out of the plane.
-  setPendingApplied(Eigen::Vector2d(msg->x, msg->z));
+  // World x and z are the notes' e_x and e_y; y is out of the plane and has no effect, but a non-finite one is a
+  // bad message like any other.
+  setPendingApplied(std::isfinite(msg->y) ? Eigen::Vector2d(msg->x, msg->z) : Eigen::Vector2d::Constant(NAN));
 }
 
 void SimulatorNode::onGeneralizedForce(const std_msgs::Float64MultiArrayConstPtr& msg)
 {
-  const Eigen::VectorXd q = toEigen(msg->data);
-  if (q.size() != model_->dof() || !q.allFinite())
+  const int n = model_->dof();
+  const bool finite = std::all_of(msg->data.begin(), msg->data.end(), [](double v) { return std::isfinite(v); });
+  if (msg->data.size() != static_cast<size_t>(n) || !finite)
   {
     ROS_WARN_THROTTLE(1.0,
                       "%s: rejected a message on '%s': expected %d finite values (one per coordinate), got %zu%s; "
                       "the previous generalised force stays in effect",
                       model_->description().name.c_str(), generalized_force_sub_.getTopic().c_str(), model_->dof(),
-                      msg->data.size(), q.allFinite() ? "" : " with a non-finite one");
+                      msg->data.size(), finite ? "" : " with a non-finite one");
     return;
   }
-  pending_generalized_ = q;
+  auto lock = lockForCallback();
+  pending_generalized_ = Eigen::Map<const Eigen::VectorXd>(msg->data.data(), n);
   generalized_since_ = sim_.time();
   generalized_timed_out_ = false;
 }
@@ -602,6 +602,7 @@ void SimulatorNode::onGeneralizedForce(const std_msgs::Float64MultiArrayConstPtr
 // ---- services ---------------------------------------------------------------------------------------------------
 bool SimulatorNode::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Response& res)
 {
+  auto lock = lockForCallback();
   res.energy = energyMessage(sim_.dynamics(), stamp());
   return true;
 }
@@ -609,7 +610,11 @@ bool SimulatorNode::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Response
 bool SimulatorNode::onGetEquations(GetEquations::Request& /*req*/, GetEquations::Response& res)
 {
   const SystemDescription& d = model_->description();
-  const Dynamics dyn = sim_.dynamics();
+  Dynamics dyn;
+  {
+    auto lock = lockForCallback();
+    dyn = sim_.dynamics();
+  }
   res.system = d.name;
   for (const auto& c : d.coordinates)
     res.coordinates.emplace_back(c.name);
@@ -636,6 +641,7 @@ bool SimulatorNode::onGetEquations(GetEquations::Request& /*req*/, GetEquations:
 
 bool SimulatorNode::onReset(std_srvs::Empty::Request& /*req*/, std_srvs::Empty::Response& /*res*/)
 {
+  auto lock = lockForCallback();
   sim_.reset(settings_.initial);
   step_ = 0;
   pending_applied_.setZero();
@@ -653,9 +659,13 @@ bool SimulatorNode::onReset(std_srvs::Empty::Request& /*req*/, std_srvs::Empty::
 
 bool SimulatorNode::onSetState(SetState::Request& req, SetState::Response& res)
 {
+  const auto toEigen = [](const std::vector<double>& v)
+  { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); };
+  const State state{toEigen(req.position), toEigen(req.velocity)};  // copied before the lock is taken
+  auto lock = lockForCallback();
   try
   {
-    sim_.setState(State{toEigen(req.position), toEigen(req.velocity)});
+    sim_.setState(state);
   }
   catch (const std::invalid_argument& e)
   {
@@ -675,6 +685,7 @@ bool SimulatorNode::onSetState(SetState::Request& req, SetState::Response& res)
 
 bool SimulatorNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res)
 {
+  auto lock = lockForCallback();
   std::ostringstream msg;
   if (!req.data && failed_)
   {

@@ -104,8 +104,15 @@ public:
   template <class P>
   sensor_msgs::JointStateConstPtr next(P pred, double timeout = 10.0)
   {
+    return nextSince(size(), pred, timeout);
+  }
+  /// The first sample from index `since` on (see size()) that satisfies pred: for a sample that a service call
+  /// causes, mark size() before the call, since the sample may arrive before the call returns.
+  template <class P>
+  sensor_msgs::JointStateConstPtr nextSince(size_t since, P pred, double timeout = 10.0)
+  {
     std::unique_lock<std::mutex> lock(mutex_);
-    size_t seen = samples_.size();
+    size_t seen = since;
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
     for (;;)
     {
@@ -124,6 +131,26 @@ public:
     return next([](const sensor_msgs::JointState&) { return true; }, timeout);
   }
   bool connected() const { return sub_.getNumPublishers() > 0; }
+  /// Samples received so far.
+  size_t size()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return samples_.size();
+  }
+  sensor_msgs::JointStateConstPtr last()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return samples_.empty() ? nullptr : samples_.back();
+  }
+  /// The stamps of the samples from index `since` on.
+  std::vector<ros::Time> stampsSince(size_t since)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<ros::Time> out;
+    for (size_t i = since; i < samples_.size(); ++i)
+      out.push_back(samples_[i]->header.stamp);
+    return out;
+  }
 
 private:
   ros::NodeHandle nh_;

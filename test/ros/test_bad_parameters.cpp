@@ -108,6 +108,39 @@ TEST(BadParameters, NegativeTolerance)
   expectFatal("cart_pendulum_node", "bad_tol", "rel_tol", -1e-6, {"rel_tol", "positive"});
 }
 
+// The timing parameters have ranges: outside them the loop would overflow its durations, spin, or starve its
+// callbacks, so the node refuses to start, naming the parameter by its full name.
+TEST(BadParameters, TimingParametersOutsideTheirRanges)
+{
+  expectFatal("cart_pendulum_node", "fast_rate", "publish_rate", 1.0e9, {"/fast_rate/publish_rate", "10000", "Hz"});
+  expectFatal("cart_pendulum_node", "slow_rate", "publish_rate", 1.0e-300, {"/slow_rate/publish_rate", "0.1"});
+  expectFatal("spring_pendulum_node", "slow_factor", "real_time_factor", 1.0e-300,
+              {"/slow_factor/real_time_factor", "as fast as possible", "0.001"});
+  expectFatal("spring_pendulum_node", "fast_factor", "real_time_factor", 1.0e300,
+              {"/fast_factor/real_time_factor", "1000"});
+  expectFatal("atwood_machine_node", "long_log", "log_period", 1.0e300, {"/long_log/log_period", "1e+06"});
+  expectFatal("atwood_machine_node", "fast_markers", "marker_rate", 1.0e9, {"/fast_markers/marker_rate", "1000"});
+  expectFatal("cart_pendulum_node", "tiny_step", "rk4_step", 1.0e-300, {"/tiny_step/rk4_step", "1e-06"});
+}
+
+// Every parameter's error names it in full (these three once used the short name).
+TEST(BadParameters, IntegratorOptionsUseTheFullName)
+{
+  expectFatal("atwood_machine_node", "full_integrator", "integrator", std::string("euler"),
+              {"'/full_integrator/integrator'", "cvode_adams"});
+  expectFatal("atwood_machine_node", "full_rel_tol", "rel_tol", 0.0, {"'/full_rel_tol/rel_tol'"});
+  expectFatal("atwood_machine_node", "full_rk4_step", "rk4_step", -1.0, {"'/full_rk4_step/rk4_step'"});
+}
+
+// A start state where the equations are undefined (r^2 underflows) or the energy is infinite is refused by name.
+TEST(BadParameters, InitialStateWhereTheEquationsAreUndefined)
+{
+  expectFatal("spring_pendulum_node", "singular_start", "initial_position", list({1.0e-170, 0.5}),
+              {"/singular_start/initial_position", "mass matrix"});
+  expectFatal("spring_pendulum_node", "fast_start", "initial_velocity", list({1.0e200, 0.0}),
+              {"/fast_start/initial_velocity", "kinetic energy"});
+}
+
 }  // namespace
 
 int main(int argc, char** argv)

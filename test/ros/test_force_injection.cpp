@@ -4,7 +4,9 @@
 //
 // At real_time_factor 0 the node outruns any subscriber, so some samples are dropped in transport; the comparison
 // uses those received. The force is switched while the node is paused, so the step at which it changes is known
-// exactly: the paused step is published again with the new effort.
+// exactly: the paused step's sample went out with the old force (a paused node under simulated time publishes no
+// second sample with the same stamp), get_equations shows when the node holds the new one, and the integration from
+// the paused step on uses it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +18,7 @@
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
 
+#include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/simulation.h"
 #include "ros_test_support.h"
 
@@ -74,6 +77,18 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
     f.data = force;
     pub.publish(f);
   };
+  // Whether the node holds `force` now: get_equations evaluates Q at its state and held input.
+  const auto holds = [&](double force)
+  {
+    while (ros::WallTime::now() < deadline)
+    {
+      const auto eq = call<GetEquations>(ns + "/get_equations");
+      if (!eq.response.generalized_force.empty() && eq.response.generalized_force[0] == force)
+        return true;
+      ros::WallDuration(0.002).sleep();
+    }
+    return false;
+  };
 
   // Reset while paused: t = 0. F = 2 N takes effect at step 0; run to t >= 1 s; pause; F = -1.5 N takes effect at
   // the paused step; run to t >= 3 s.
@@ -85,14 +100,14 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
     recording = true;
   }
   publish(2.0);
-  ASSERT_TRUE(waitUntil([](auto s) { return s.first == 0 && s.second == 2.0; }));
+  ASSERT_TRUE(holds(2.0));
   setPaused(ns, false);
   ASSERT_TRUE(waitUntil([&](auto s) { return s.first * dt >= 1.0; }));
   setPaused(ns, true);
   ros::WallDuration(0.1).sleep();
   const long switch_step = latest().first;
   publish(-1.5);
-  ASSERT_TRUE(waitUntil([&](auto s) { return s.first == switch_step && s.second == -1.5; }));
+  ASSERT_TRUE(holds(-1.5));
   setPaused(ns, false);
   ASSERT_TRUE(waitUntil([&](auto s) { return s.first * dt >= 3.0; })) << "the node did not reach t = 3 s";
   setPaused(ns, true);
@@ -100,7 +115,7 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
 
   std::lock_guard<std::mutex> lock(mutex);
   for (const auto& [k, s] : samples)
-    ASSERT_EQ(s.effort[0], k < switch_step ? 2.0 : -1.5) << "step " << k;
+    ASSERT_EQ(s.effort[0], k <= switch_step ? 2.0 : -1.5) << "step " << k;
 
   // Offline: the same model, integrator, initial state and schedule, advanced to the same boundaries.
   Simulation offline(model, settings.integrator, settings.initial);

@@ -1,11 +1,19 @@
-// reset, set_state (good and each kind of bad), pause, input_timeout, rejected inputs (NaN, wrong length) and
+// reset, set_state (good and each kind of bad, singular and non-finite-energy states among them), pause, input_timeout,
+// rejected inputs (NaN, wrong length, a non-finite out-of-plane component), an overflowing force, a huge request, and
 // recovery from an integrator failure, on the spring pendulum node. It publishes /clock at real time, so joint_states
-// stamps are simulation time.
+// stamps are simulation time, and while time stands still (paused, failed) nothing with a repeated stamp goes out:
+// the tests see a paused state through get_energy, and tf through a real tf2 listener.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
+
+#include <console_bridge/console.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <geometry_msgs/Vector3.h>
 #include <ros/ros.h>
@@ -14,6 +22,7 @@
 
 #include "lagrangian_sim/GetEnergy.h"
 #include "lagrangian_sim/SetState.h"
+#include "lagrangian_sim/simulation.h"
 #include "ros_test_support.h"
 
 using namespace lagrangian_sim;
@@ -70,6 +79,15 @@ protected:
     srv.request.velocity = qd;
     return call(kNs + "/set_state", srv).response;
   }
+  // Asks a failed node to resume, which it must refuse; returns why.
+  std::string refusedResume()
+  {
+    std_srvs::SetBool resume;
+    resume.request.data = false;
+    resume = call(kNs + "/pause", resume);
+    EXPECT_FALSE(resume.response.success);
+    return resume.response.message;
+  }
   // The simulation time of a sample published after `wall` seconds from now.
   double timeAfter(double wall)
   {
@@ -89,8 +107,9 @@ TEST_F(NodeServices, ResetReturnsToTheInitialStateAtTimeZero)
   publishForce(1.0, 0.0);
   ASSERT_GT(timeAfter(0.5), 0.3);
   setPaused(kNs, true);
+  const size_t mark = recorder_->size();
   call<std_srvs::Empty>(kNs + "/reset");
-  const auto js = recorder_->next();
+  const auto js = recorder_->nextSince(mark, [](const JointState& s) { return s.header.stamp.isZero(); });
   ASSERT_TRUE(js);
   EXPECT_EQ(stamp(js), 0.0);
   EXPECT_LE((vec(js->position) - settings_.initial.position).norm(), 1e-15);
@@ -101,17 +120,76 @@ TEST_F(NodeServices, ResetReturnsToTheInitialStateAtTimeZero)
   EXPECT_EQ(e.response.energy.action, 0.0);
 }
 
-TEST_F(NodeServices, PauseFreezesTimeAndStatePublishingGoesOn)
+// Under simulated time a paused node publishes no sample whose stamp repeats the last one (tf2 would drop each with
+// a TF_REPEATED_DATA warning), while /clock stays at the paused time and the services answer.
+TEST_F(NodeServices, PauseFreezesTimeWithoutRepeatingAStamp)
 {
+  std::mutex clock_mutex;
+  std::vector<ros::Time> clock;
+  const auto clock_sub = nh_.subscribe<rosgraph_msgs::Clock>("/clock", 1000,
+                                                             [&](const rosgraph_msgs::ClockConstPtr& c)
+                                                             {
+                                                               std::lock_guard<std::mutex> lock(clock_mutex);
+                                                               clock.push_back(c->clock);
+                                                             });
+  ASSERT_TRUE(recorder_->next()) << "running before the pause";
   setPaused(kNs, true);
-  const auto a = recorder_->next();
-  ros::WallDuration(0.3).sleep();
-  const auto b = recorder_->next();
-  ASSERT_TRUE(a && b);
-  EXPECT_EQ(a->header.stamp, b->header.stamp);
-  EXPECT_EQ(a->position, b->position);
+  ros::WallDuration(0.1).sleep();  // a sample in flight as the pause took effect arrives
+  const size_t mark = recorder_->size();
+  const auto paused_at = recorder_->last();
+  ASSERT_TRUE(paused_at);
+  {
+    std::lock_guard<std::mutex> lock(clock_mutex);
+    clock.clear();
+  }
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(recorder_->size(), mark) << "joint states published while time stood still";
+  {
+    std::lock_guard<std::mutex> lock(clock_mutex);
+    EXPECT_GE(clock.size(), 20u) << "/clock goes on while paused";
+    for (const ros::Time& c : clock)
+      EXPECT_EQ(c, paused_at->header.stamp) << "/clock stays at the paused time";
+  }
+  const GetEnergy e = call<GetEnergy>(kNs + "/get_energy");
+  EXPECT_EQ(e.response.energy.header.stamp, paused_at->header.stamp);
+  EXPECT_DOUBLE_EQ(e.response.energy.kinetic,
+                   model_->kineticEnergy(State{vec(paused_at->position), vec(paused_at->velocity)}));
   setPaused(kNs, false);
-  EXPECT_GT(timeAfter(0.3), stamp(b) + 0.1);
+  EXPECT_GT(timeAfter(0.3), stamp(paused_at) + 0.1);
+  const std::vector<ros::Time> stamps = recorder_->stampsSince(mark);
+  for (size_t i = 1; i < stamps.size(); ++i)
+    EXPECT_GT(stamps[i], stamps[i - 1]) << "sample " << i << " after resuming";
+}
+
+// What a tf2 listener (rviz, tf_echo, any tf2_ros::Buffer) sees of a node paused under simulated time: no
+// TF_REPEATED_DATA warning at all (about 200 a second before they were suppressed at the source).
+class WarningCounter : public console_bridge::OutputHandler
+{
+public:
+  void log(const std::string& text, console_bridge::LogLevel /*level*/, const char* /*file*/, int /*line*/) override
+  {
+    if (text.find("TF_REPEATED_DATA") != std::string::npos)
+      ++repeated;
+  }
+  std::atomic<int> repeated{0};
+};
+
+TEST_F(NodeServices, TfListenersSeeNoRepeatedDataWhilePaused)
+{
+  WarningCounter counter;
+  console_bridge::useOutputHandler(&counter);
+  {
+    tf2_ros::Buffer buffer;  // new: holds only what arrives from now on
+    tf2_ros::TransformListener listener(buffer);
+    ros::WallDuration(0.5).sleep();
+    EXPECT_TRUE(buffer.canTransform("world", "bead", ros::Time(0))) << "the listener receives the node's tf";
+    setPaused(kNs, true);
+    ros::WallDuration(1.0).sleep();
+    setPaused(kNs, false);
+    ros::WallDuration(0.3).sleep();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  EXPECT_EQ(counter.repeated.load(), 0) << "TF_REPEATED_DATA warnings";
 }
 
 TEST_F(NodeServices, SetStateAcceptsAGoodStateAndRefusesBadOnesUntouched)
@@ -119,10 +197,15 @@ TEST_F(NodeServices, SetStateAcceptsAGoodStateAndRefusesBadOnesUntouched)
   setPaused(kNs, true);
   SetState::Response r = setState({0.8, -0.2}, {0.1, 0.3});
   EXPECT_TRUE(r.success) << r.message;
-  auto js = recorder_->next();
-  ASSERT_TRUE(js);
-  EXPECT_EQ(js->position, (std::vector<double>{0.8, -0.2}));
-  EXPECT_EQ(js->velocity, (std::vector<double>{0.1, 0.3}));
+  // Paused under simulated time, the state shows in get_energy at once and in joint_states when time moves.
+  const State set{Eigen::Vector2d(0.8, -0.2), Eigen::Vector2d(0.1, 0.3)};
+  const auto energies = [&]
+  {
+    const GetEnergy e = call<GetEnergy>(kNs + "/get_energy");
+    return Eigen::Vector2d(e.response.energy.kinetic, e.response.energy.potential);
+  };
+  const Eigen::Vector2d expected(model_->kineticEnergy(set), model_->potentialEnergy(set.position));
+  EXPECT_EQ(energies(), expected);
 
   const struct
   {
@@ -135,6 +218,11 @@ TEST_F(NodeServices, SetStateAcceptsAGoodStateAndRefusesBadOnesUntouched)
       {{0.8, -0.2}, {0.1, INFINITY}, "velocity of 'theta' is inf"},
       {{-0.5, 0.0}, {0.0, 0.0}, "r = -0.5 m"},
       {{0.0, 0.0}, {0.0, 0.0}, "r > 0"},
+      // r > 0, but r^2 underflows: the mass matrix diag(m, m r^2) is singular in double precision.
+      {{1.0e-170, 0.5}, {0.0, 0.0}, "mass matrix"},
+      {{5e-324, 0.5}, {0.0, 0.0}, "mass matrix"},
+      {{1.0e200, 0.5}, {0.0, 0.0}, "mass matrix"},
+      {{0.8, -0.2}, {1e200, 0.0}, "kinetic energy T"},
   };
   for (const auto& b : bad)
   {
@@ -142,10 +230,83 @@ TEST_F(NodeServices, SetStateAcceptsAGoodStateAndRefusesBadOnesUntouched)
     EXPECT_FALSE(r.success);
     EXPECT_NE(r.message.find(b.says), std::string::npos) << "'" << r.message << "' should say '" << b.says << "'";
   }
-  js = recorder_->next();
+  EXPECT_EQ(energies(), expected) << "refused states leave the state untouched";
+
+  // The first sample after resuming is one output step integrated from the state that was set.
+  const size_t mark = recorder_->size();
+  setPaused(kNs, false);
+  const auto js = recorder_->nextSince(mark, [](const JointState&) { return true; });
   ASSERT_TRUE(js);
-  EXPECT_EQ(js->position, (std::vector<double>{0.8, -0.2})) << "refused states leave the state untouched";
-  EXPECT_EQ(js->velocity, (std::vector<double>{0.1, 0.3}));
+  Simulation offline(model_, settings_.integrator, set);
+  offline.advanceTo(1.0 / settings_.publish_rate);
+  EXPECT_LE((vec(js->position) - offline.state().position).norm(), 1e-8);
+  EXPECT_LE((vec(js->velocity) - offline.state().velocity).norm(), 1e-8);
+
+  // A state where r^2 is not yet subnormal is accepted, and the node lives on whatever the integrator makes of it.
+  setPaused(kNs, true);
+  r = setState({1.0e-150, 0.5}, {0.0, 0.0});
+  EXPECT_TRUE(r.success) << r.message;
+  setPaused(kNs, false);
+  ros::WallDuration(0.2).sleep();
+  const GetEnergy e = call<GetEnergy>(kNs + "/get_energy");
+  EXPECT_TRUE(std::isfinite(e.response.energy.total));
+}
+
+// A state's request of ten million entries is refused by its size, and deserialising it (on the services' own
+// thread) does not hold up the loop: joint states keep coming at about the publish rate.
+TEST_F(NodeServices, AHugeRequestIsRefusedWithoutStallingTheLoop)
+{
+  std::mutex mutex;
+  std::vector<ros::WallTime> arrivals;
+  const auto sub = nh_.subscribe<JointState>(kNs + "/joint_states", 10000,
+                                             [&](const sensor_msgs::JointStateConstPtr&)
+                                             {
+                                               std::lock_guard<std::mutex> lock(mutex);
+                                               arrivals.push_back(ros::WallTime::now());
+                                             });
+  while (sub.getNumPublishers() == 0)
+    ros::Duration(0.05).sleep();
+  ros::WallDuration(0.2).sleep();
+  const SetState::Response r = setState(std::vector<double>(10000000, 1.0), {0.0, 0.0});
+  ros::WallDuration(0.2).sleep();
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("position has 10000000 entries, expected 2"), std::string::npos) << r.message;
+  std::lock_guard<std::mutex> lock(mutex);
+  double gap = 0.0;
+  for (size_t i = 1; i < arrivals.size(); ++i)
+    gap = std::max(gap, (arrivals[i] - arrivals[i - 1]).toSec());
+  EXPECT_LE(gap, 0.3) << "s between joint states around the request (10 ms nominal)";
+  RecordProperty("longest_gap_ms", std::to_string(gap * 1e3));
+}
+
+// The out-of-plane component of the force has no effect, but a non-finite one is refused like any bad input.
+TEST_F(NodeServices, ANonFiniteOutOfPlaneForceIsRefused)
+{
+  publishForce(1.5, 0.5);
+  ASSERT_TRUE(recorder_->next([](const JointState& js) { return effortIs(js, beadForceQ(js, 1.5, 0.5)); }));
+  geometry_msgs::Vector3 v;
+  v.x = -3.0;
+  v.y = kNan;
+  v.z = 2.0;
+  force_.publish(v);
+  ros::WallDuration(0.3).sleep();
+  const auto later = recorder_->next();
+  ASSERT_TRUE(later);
+  EXPECT_TRUE(effortIs(*later, beadForceQ(*later, 1.5, 0.5))) << "effort " << vec(later->effort).transpose();
+}
+
+// 1e308 N is finite, so it is accepted, but q'' overflows: the failure says which input made it so (not CVODE's
+// "tout too far back").
+TEST_F(NodeServices, AnOverflowingForceIsNamedInTheFailure)
+{
+  publishForce(1e308, 0.0);
+  ros::WallDuration(0.5).sleep();
+  const std::string why = refusedResume();
+  EXPECT_NE(why.find("F_x = 1e+308 N"), std::string::npos) << why;
+  EXPECT_EQ(why.find("too far back"), std::string::npos) << why;
+  publishForce(0.0, 0.0);
+  call<std_srvs::Empty>(kNs + "/reset");
+  EXPECT_GT(timeAfter(0.3), 0.1) << "integrating again after reset";
 }
 
 TEST_F(NodeServices, RejectedInputsKeepThePreviousOne)
@@ -192,20 +353,16 @@ TEST_F(NodeServices, IntegratorFailurePausesAndSetStateOrResetRecovers)
 {
   publishForce(1e30, 0.0);
   ros::WallDuration(0.5).sleep();
-  const auto a = recorder_->next();
+  const size_t mark = recorder_->size();
   ros::WallDuration(0.2).sleep();
-  const auto b = recorder_->next();
-  ASSERT_TRUE(a && b);
-  EXPECT_EQ(a->header.stamp, b->header.stamp) << "time stops";
-  EXPECT_EQ(a->position, b->position);
+  EXPECT_EQ(recorder_->size(), mark) << "time stops: nothing new with the same stamp";
+  const auto b = recorder_->last();
+  ASSERT_TRUE(b);
   for (double x : b->position)
     EXPECT_TRUE(std::isfinite(x));
-  std_srvs::SetBool resume;
-  resume.request.data = false;
-  resume = call(kNs + "/pause", resume);
-  EXPECT_FALSE(resume.response.success);
-  EXPECT_NE(resume.response.message.find("cannot resume"), std::string::npos) << resume.response.message;
-  EXPECT_NE(resume.response.message.find("cvode"), std::string::npos) << resume.response.message;
+  const std::string why = refusedResume();
+  EXPECT_NE(why.find("cannot resume"), std::string::npos) << why;
+  EXPECT_NE(why.find("cvode"), std::string::npos) << why;
 
   publishForce(0.0, 0.0);
   const SetState::Response r = setState({1.0, 0.1}, {0.0, 0.0});
@@ -213,8 +370,10 @@ TEST_F(NodeServices, IntegratorFailurePausesAndSetStateOrResetRecovers)
   EXPECT_GT(timeAfter(0.3), stamp(b) + 0.1) << "integrating again after set_state";
 
   publishForce(1e30, 0.0);
-  const double stuck = timeAfter(0.5);
-  EXPECT_EQ(timeAfter(0.2), stuck);
+  ros::WallDuration(0.5).sleep();
+  const size_t stuck = recorder_->size();
+  ros::WallDuration(0.2).sleep();
+  EXPECT_EQ(recorder_->size(), stuck) << "failed again: time stops";
   call<std_srvs::Empty>(kNs + "/reset");
   EXPECT_GT(timeAfter(0.3), 0.1) << "integrating again after reset";
 }

@@ -2,9 +2,11 @@
 // inputs and services. Nothing in it is specific to a system beyond what the system's definition provides.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -25,35 +27,12 @@
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/SetState.h"
 #include "lagrangian_sim/model.h"
+#include "lagrangian_sim/ros/node_settings.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/simulation.h"
-#include "lagrangian_sim/symbolic/equation_text.h"
 
 namespace lagrangian_sim
 {
-/// The settings every simulator node shares (private parameters; units in config/*.yaml and the README).
-struct NodeSettings
-{
-  State initial;                  ///< ~initial_position (m, rad), ~initial_velocity (m/s, rad/s)
-  double publish_rate = 100.0;    ///< ~publish_rate, Hz: output steps per simulated second
-  double real_time_factor = 1.0;  ///< ~real_time_factor: simulated s per wall s; 0 = as fast as possible
-  bool publish_clock = false;     ///< ~publish_clock: publish /clock; stamps are then simulation time (from 0)
-  IntegratorOptions integrator;   ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
-  std::string frame_id = "world";
-  std::string tf_prefix;
-  bool publish_tf = true;          ///< ~publish_tf: false when robot_state_publisher broadcasts the frames instead
-  double input_timeout = 0.0;      ///< ~input_timeout, simulated s; 0 = hold the last input forever
-  double log_period = 1.0;         ///< ~log_period, wall s between INFO status lines; 0 = none
-  EquationText equations;          ///< the symbolic derivation, for get_equations (empty: not derived)
-  double marker_rate = 30.0;       ///< ~marker_rate, wall Hz of the markers topic; 0 = no markers
-  double trail_length = 0.0;       ///< ~trail_length, simulated s of path drawn behind the moving bodies; 0 = none
-  double visual_density = 1000.0;  ///< ~visual_density, kg/m^3: bodies are spheres or cubes of their mass
-  bool show_text = true;           ///< ~show_text: a text marker with t and E
-};
-
-/// Reads and validates the common settings; throws std::invalid_argument naming the bad parameter.
-NodeSettings readNodeSettings(ParameterReader& params, const Model& model);
-
 class SimulatorNode
 {
 public:
@@ -62,11 +41,19 @@ public:
   SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,
                 const NodeSettings& settings);
 
-  /// Runs until shutdown: wait for the next output boundary (serving callbacks meanwhile), apply the inputs
-  /// received, publish the sample, integrate one output step.
+  /// Runs until shutdown: wait for the next output boundary, apply the inputs received, publish the sample, integrate
+  /// one output step. Subscriptions and services are served meanwhile by a spinner thread of their own, so that no
+  /// message or request, however large or frequent, holds up the schedule (deserialising it happens there, without
+  /// the lock), and no schedule, however far behind, starves them.
   void run();
 
 private:
+  /// The simulation and the inputs are shared by the loop and the callbacks. The loop holds them for one boundary
+  /// at a time and lets a waiting callback go first, so that a loop running as fast as possible cannot starve them.
+  std::unique_lock<std::mutex> lockForCallback();
+  std::unique_lock<std::mutex> lockForLoop();
+  /// Pauses the node after a failure in the integrate or publish path, keeping the last good state; logged once.
+  void fail(const char* where, const std::string& why);
   void boundary();
   void applyInputs();
   void publishSample();
@@ -109,6 +96,10 @@ private:
   bool paused_ = false;
   bool failed_ = false;  // the integrator failed: paused until reset or set_state
   std::string failure_;
+  ros::Time last_stamp_;         // of the last sample published
+  bool published_ = false;       // a sample has been published (last_stamp_ is meaningful)
+  std::mutex mutex_;             // guards everything above that the callbacks touch (see lockForCallback)
+  std::atomic<int> waiting_{0};  // callbacks waiting for mutex_
 
   ros::Publisher joint_states_pub_, energy_pub_, clock_pub_;
   ros::Subscriber force_sub_, generalized_force_sub_;

@@ -1,0 +1,63 @@
+// The settings every simulator node shares, read from its private parameters through one table: each number has its
+// unit, its default and its allowed range there, and is validated once, as it is read, with its full name in any
+// error (REP-135). The ranges keep every duration the loop computes representable (no overflow of the wall clock's
+// nanoseconds) and every rate within what one node can do.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lagrangian_sim/integrator.h"
+#include "lagrangian_sim/model.h"
+#include "lagrangian_sim/ros/parameter_reader.h"
+#include "lagrangian_sim/symbolic/equation_text.h"
+
+namespace lagrangian_sim
+{
+/// The settings every simulator node shares (private parameters; units and ranges in numberSettings() and the
+/// README).
+struct NodeSettings
+{
+  State initial;                  ///< ~initial_position (m, rad), ~initial_velocity (m/s, rad/s)
+  double publish_rate = 100.0;    ///< ~publish_rate, Hz: output steps per simulated second
+  double real_time_factor = 1.0;  ///< ~real_time_factor: simulated s per wall s; 0 = as fast as possible
+  bool publish_clock = false;     ///< ~publish_clock: publish /clock; stamps are then simulation time (from 0)
+  IntegratorOptions integrator;   ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
+  std::string frame_id = "world";
+  std::string tf_prefix;
+  bool publish_tf = true;          ///< ~publish_tf: false when robot_state_publisher broadcasts the frames instead
+  double input_timeout = 0.0;      ///< ~input_timeout, simulated s; 0 = hold the last input forever
+  double log_period = 1.0;         ///< ~log_period, wall s between INFO status lines; 0 = none
+  EquationText equations;          ///< the symbolic derivation, for get_equations (empty: not derived)
+  double marker_rate = 30.0;       ///< ~marker_rate, wall Hz of the markers topic; 0 = no markers
+  double trail_length = 0.0;       ///< ~trail_length, simulated s of path drawn behind the moving bodies; 0 = none
+  double visual_density = 1000.0;  ///< ~visual_density, kg/m^3: bodies are spheres or cubes of their mass
+  bool show_text = true;           ///< ~show_text: a text marker with t and E
+};
+
+/// One numeric setting: accepted if it is finite and in [min, max], or exactly 0 when zero_means says what 0 does.
+struct NumberSetting
+{
+  const char* name;
+  const char* unit;
+  double min, max;
+  const char* zero_means;  ///< nullptr: 0 is not special
+  const char* description;
+  double NodeSettings::*member = nullptr;
+  double IntegratorOptions::*option = nullptr;
+  long IntegratorOptions::*count = nullptr;  ///< a whole number
+
+  /// Empty if v is allowed, otherwise what is allowed ("positive, from 0.1 to 10000 Hz", ...).
+  std::string violation(double v) const;
+};
+
+/// The node's default ~max_steps (the core's IntegratorOptions default is for offline runs of any length).
+constexpr long kNodeMaxSteps = 10000;
+
+/// Every numeric setting, in the README's order.
+const std::vector<NumberSetting>& numberSettings();
+
+/// Reads and validates the common settings; throws std::invalid_argument naming the bad parameter by its full name.
+NodeSettings readNodeSettings(ParameterReader& params, const Model& model);
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,142 @@
+#include "lagrangian_sim/ros/node_settings.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+namespace
+{
+std::string trimSlashes(std::string s)
+{
+  while (!s.empty() && s.front() == '/')
+    s.erase(s.begin());
+  while (!s.empty() && s.back() == '/')
+    s.pop_back();
+  return s;
+}
+
+Eigen::VectorXd toEigen(const std::vector<double>& v)
+{
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+}  // namespace
+
+std::string NumberSetting::violation(double v) const
+{
+  if (std::isfinite(v) && ((v >= min && v <= max) || (zero_means && v == 0.0)))
+    return {};
+  std::ostringstream allowed;
+  if (zero_means && min > 0.0)
+    allowed << "0 (" << zero_means << ") or from " << min << " to " << max;
+  else if (min > 0.0)
+    allowed << "positive, from " << min << " to " << max;
+  else
+    allowed << "non-negative and at most " << max;
+  allowed << " " << unit;
+  if (zero_means && min == 0.0)
+    allowed << " (0 = " << zero_means << ")";
+  return allowed.str();
+}
+
+const std::vector<NumberSetting>& numberSettings()
+{
+  // Upper rates: one output step costs the node some 10 us (integration, joint_states, energy, tf), so 10 kHz is
+  // what one core sustains with room to serve callbacks; faster is a setting to report, not to spin on. Lower
+  // bounds keep 1 / rate and rate ratios far from overflow. Durations are capped below the ~292 years that the
+  // wall clock's signed 64-bit nanoseconds hold.
+  static const std::vector<NumberSetting> table{
+      {"publish_rate", "Hz", 0.1, 1e4, nullptr, "output steps per simulated second", &NodeSettings::publish_rate},
+      {"real_time_factor", "(simulated s per wall s)", 1e-3, 1e3, "as fast as possible", "simulated s per wall s",
+       &NodeSettings::real_time_factor},
+      {"rel_tol", "(dimensionless)", 1e-15, 0.1, nullptr, "CVODE relative tolerance", nullptr,
+       &IntegratorOptions::rel_tol},
+      {"abs_tol", "(SI units of the state)", 1e-20, 1.0, nullptr, "CVODE absolute tolerance", nullptr,
+       &IntegratorOptions::abs_tol},
+      {"rk4_step", "s", 1e-6, 1.0, nullptr, "largest RK4 step", nullptr, &IntegratorOptions::rk4_step},
+      // CVODE's internal steps allowed in one output step. Bounded, so that a state or input that would need
+      // millions of steps (a velocity of 1e50 rad/s is finite, and its energy too) fails that output step in tens of
+      // milliseconds, as an integration failure, instead of holding the loop for seconds. A smooth system at the
+      // default tolerances takes tens of steps per 10 ms output step.
+      {"max_steps", "(CVODE steps per output step)", 100, 1e7, nullptr, "CVODE steps allowed per output step", nullptr,
+       nullptr, &IntegratorOptions::max_steps},
+      {"input_timeout", "s (simulated)", 0.0, 1e6, "hold the last input forever",
+       "an input older than this falls back to zero", &NodeSettings::input_timeout},
+      {"log_period", "s (wall)", 0.0, 1e6, "silent", "period of the INFO status line", &NodeSettings::log_period},
+      {"marker_rate", "Hz (wall)", 0.0, 1e3, "no markers", "rate of the markers topic", &NodeSettings::marker_rate},
+      {"trail_length", "s (simulated)", 0.0, 600.0, "no trails", "path drawn behind the bodies",
+       &NodeSettings::trail_length},
+      {"visual_density", "kg/m^3", 1e-3, 1e6, nullptr, "density at which the bodies are drawn",
+       &NodeSettings::visual_density},
+  };
+  return table;
+}
+
+NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
+{
+  const SystemDescription& d = model.description();
+  const size_t n = static_cast<size_t>(model.dof());
+  NodeSettings s;
+  std::string units;
+  for (const auto& c : d.coordinates)
+    units += (units.empty() ? "" : ", ") + std::string(c.name) + " in " + c.unit;
+  s.initial.position = toEigen(params.numbers("initial_position", d.default_position, n, units));
+  s.initial.velocity = toEigen(params.numbers("initial_velocity", d.default_velocity, n, units + " per s"));
+  try
+  {
+    model.checkState(s.initial);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument("parameters '" + params.fullName("initial_position") + "' / '" +
+                                params.fullName("initial_velocity") + "': " + e.what());
+  }
+
+  s.integrator.max_steps = kNodeMaxSteps;
+  for (const NumberSetting& spec : numberSettings())
+  {
+    const double current = spec.member   ? s.*(spec.member)
+                           : spec.option ? s.integrator.*(spec.option)
+                                         : static_cast<double>(s.integrator.*(spec.count));
+    const double value = params.number(spec.name, current, spec.unit);
+    std::string allowed = spec.violation(value);
+    if (allowed.empty() && spec.count && std::floor(value) != value)
+      allowed = "a whole number";
+    if (!allowed.empty())
+    {
+      std::ostringstream msg;
+      msg << "parameter '" << params.fullName(spec.name) << "' must be " << allowed << ", got " << value;
+      throw std::invalid_argument(msg.str());
+    }
+    if (spec.member)
+      s.*(spec.member) = value;
+    else if (spec.option)
+      s.integrator.*(spec.option) = value;
+    else
+      s.integrator.*(spec.count) = static_cast<long>(value);
+  }
+  s.publish_clock = params.boolean("publish_clock", s.publish_clock);
+
+  const std::string integrator = params.text("integrator", toString(s.integrator.type));
+  try
+  {
+    s.integrator.type = parseIntegratorType(integrator);
+  }
+  catch (const std::invalid_argument&)
+  {
+    throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' must be " + integratorTypeNames() +
+                                ", got '" + integrator + "'");
+  }
+
+  s.frame_id = params.text("frame_id", s.frame_id);
+  if (s.frame_id.empty() || s.frame_id.front() == '/')
+    throw std::invalid_argument("parameter '" + params.fullName("frame_id") +
+                                "' must be a non-empty tf2 frame id without a leading '/', got '" + s.frame_id + "'");
+  s.tf_prefix = trimSlashes(params.text("tf_prefix", s.tf_prefix));
+  s.publish_tf = params.boolean("publish_tf", s.publish_tf);
+  s.show_text = params.boolean("show_text", s.show_text);
+  return s;
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,170 @@
+// Where the equations of motion are defined, judged on the equations themselves (Model::stateViolation): the mass
+// matrix must be finite and solvable to kSolveDigits digits, T, U, L, h and q'' finite. A state that fails is refused
+// where it enters (checkState, Simulation::setState) and a step that reaches one is refused; an input that makes the
+// right-hand side overflow is named in the integrator's error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "lagrangian_sim/lagrangian_engine.h"
+#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/small_linear_algebra.h"
+#include "lagrangian_sim/systems/atwood_machine.h"
+#include "lagrangian_sim/systems/cart_pendulum.h"
+#include "lagrangian_sim/systems/spring_pendulum.h"
+#include "test_support.h"
+
+using namespace lagrangian_sim;
+using lagrangian_sim::testing::makeState;
+
+namespace
+{
+const char* const kNames[] = {"a", "b", "c"};
+
+template <class F>
+std::string refusal(F&& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(MassMatrixViolation, DiagonalMatricesAreSolvedExactlyHoweverTheirScales)
+{
+  // diag(m, m r^2) for r = 1e-150: cond(M) = 1e300, but the scaled matrix is the identity.
+  EXPECT_EQ(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, 1e-300}}}, kNames, 6), "");
+  EXPECT_EQ(massMatrixViolation<1>({{{1e-300}}}, kNames, 6), "");
+}
+
+TEST(MassMatrixViolation, SubnormalZeroAndNonFiniteDiagonalsAreSingular)
+{
+  EXPECT_NE(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, 0.0}}}, kNames, 6).find("M(b, b) = 0"), std::string::npos);
+  EXPECT_NE(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, 1e-320}}}, kNames, 6).find("positive normal"),
+            std::string::npos);
+  EXPECT_NE(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, INFINITY}}}, kNames, 6).find("M(b, b) is inf"),
+            std::string::npos);
+  EXPECT_NE(massMatrixViolation<1>({{{-1.0}}}, kNames, 6).find("M(a, a) = -1"), std::string::npos);
+}
+
+TEST(MassMatrixViolation, NearlyDependentRowsAreIllConditioned)
+{
+  // [[1, c], [c, 1]]: cond = (1 + c) / (1 - c). At c = 1 - 1e-8 that is 2e8, and 2e8 eps = 4.4e-8 <= 1e-6: more
+  // than 6 digits are left. At c = 1 - 1e-12, cond = 2e12 leaves about 3: refused.
+  EXPECT_EQ(massMatrixViolation<2>({{{1.0, 1.0 - 1e-8}, {1.0 - 1e-8, 1.0}}}, kNames, 6), "");
+  EXPECT_NE(massMatrixViolation<2>({{{1.0, 1.0 - 1e-12}, {1.0 - 1e-12, 1.0}}}, kNames, 6).find("ill-conditioned"),
+            std::string::npos);
+  EXPECT_NE(massMatrixViolation<2>({{{1.0, 2.0}, {2.0, 1.0}}}, kNames, 6).find("not positive definite"),
+            std::string::npos);
+  // The general path (N > 2) agrees: a rank-deficient 3x3 and a well-conditioned one.
+  EXPECT_NE(massMatrixViolation<3>({{{1.0, 1.0, 0.0}, {1.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}}, kNames, 6), "");
+  EXPECT_EQ(massMatrixViolation<3>({{{2.0, 0.5, 0.0}, {0.5, 1.0, 0.0}, {0.0, 0.0, 1e200}}}, kNames, 6), "");
+}
+
+TEST(StateValidity, SpringPendulumNearThePivot)
+{
+  const auto spring = std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>{});
+  // r^2 underflows to 0 (1e-170) or the pivot is subnormal (5e-324, 1e-160): refused, naming the mass matrix.
+  for (double r : {1e-170, 5e-324, 1e-160})
+  {
+    const std::string why = refusal([&] { spring->checkState(makeState({r, 0.5}, {0, 0})); });
+    EXPECT_NE(why.find("mass matrix"), std::string::npos) << "r = " << r << ": '" << why << "'";
+  }
+  // r = 1e-150: M = diag(1, 1e-300) is exact to solve, so the state is accepted and q'' is finite (about 1e150).
+  EXPECT_EQ(refusal([&] { spring->checkState(makeState({1e-150, 0.5}, {0, 0})); }), "");
+  const Dynamics d = spring->dynamics(makeState({1e-150, 0.5}, {0, 0}), 0.0, spring->zeroInput());
+  EXPECT_TRUE(d.acceleration.allFinite());
+  // Far out, r^2 overflows.
+  EXPECT_NE(refusal(
+                [&] {
+                  spring->checkState(makeState({1e200, 0.5}, {0, 0}));
+                })
+                .find("M(theta, theta) is inf"),
+            std::string::npos);
+  // A finite velocity whose kinetic energy is not.
+  EXPECT_NE(refusal(
+                [&] {
+                  spring->checkState(makeState({1.0, 0.5}, {1e200, 0}));
+                })
+                .find("kinetic energy T"),
+            std::string::npos);
+  EXPECT_NE(refusal(
+                [&] {
+                  spring->checkState(makeState({1.0, 0.5}, {0, 1e200}));
+                })
+                .find("kinetic energy T"),
+            std::string::npos);
+}
+
+TEST(StateValidity, CartPendulumWithANearlyMasslessCart)
+{
+  // M = [[m_p + m_Q, m_p l cos], [m_p l cos, m_p l^2]]: scaled off-diagonal c^2 = m_p cos^2 / (m_p + m_Q). With
+  // m_Q = 1e-14 m_p the upright pole (cos = 1) leaves about 2 digits; with the pole horizontal c = 0.
+  CartPendulum<> system;
+  system.bob_mass = 1.0;
+  system.cart_mass = 1e-14;
+  const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(system);
+  EXPECT_NE(refusal(
+                [&] {
+                  cart->checkState(makeState({0.0, 0.0}, {0, 0}));
+                })
+                .find("ill-conditioned"),
+            std::string::npos);
+  EXPECT_EQ(refusal([&] { cart->checkState(makeState({0.0, M_PI / 2}, {0, 0})); }), "");
+  // The default cart is fine everywhere.
+  const auto normal = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>{});
+  for (double theta = -4.0; theta < 4.0; theta += 0.01)
+    EXPECT_EQ(refusal([&] { normal->checkState(makeState({0.3, theta}, {1.0, -2.0})); }), "") << theta;
+}
+
+TEST(StateValidity, RefusedStatesLeaveTheSimulationUntouched)
+{
+  const auto spring = std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>{});
+  Simulation sim(spring, IntegratorOptions{}, makeState({1.0, 0.5}, {0.1, 0.0}));
+  sim.advanceTo(0.25);
+  const State before = sim.state();
+  EXPECT_THROW(sim.setState(makeState({1e-170, 0.5}, {0, 0})), std::invalid_argument);
+  EXPECT_THROW(sim.setState(makeState({1.0, 0.5}, {1e200, 0})), std::invalid_argument);
+  EXPECT_EQ(sim.state().position, before.position);
+  EXPECT_EQ(sim.state().velocity, before.velocity);
+  EXPECT_EQ(sim.time(), 0.25);
+  sim.advanceTo(0.5);  // and it goes on
+  EXPECT_TRUE(sim.state().position.allFinite());
+}
+
+// 1e308 N is finite and passes the input check, but the right-hand side overflows: each integrator's error names
+// the input (and the state stays at the last good one).
+TEST(StateValidity, AnOverflowingInputIsNamedByEveryIntegrator)
+{
+  for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
+  {
+    const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>{});
+    IntegratorOptions options;
+    options.type = type;
+    Simulation sim(cart, options, makeState({0.0, 0.1}, {0.0, 0.0}));
+    sim.setInput(Input{Eigen::VectorXd::Constant(1, 1e308), Eigen::VectorXd()});
+    std::string message;
+    try
+    {
+      sim.advanceTo(0.01);
+    }
+    catch (const IntegrationError& e)
+    {
+      message = e.what();
+    }
+    EXPECT_NE(message.find("F = 1e+308 N"), std::string::npos) << toString(type) << ": '" << message << "'";
+    EXPECT_EQ(message.find("too far back"), std::string::npos) << toString(type) << ": '" << message << "'";
+    EXPECT_EQ(sim.time(), 0.0);
+    EXPECT_TRUE(sim.state().position.allFinite());
+  }
+}
+
+}  // namespace
