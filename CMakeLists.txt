@@ -68,7 +68,7 @@ set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -Werror -fno-math-errno)
 option(${PROJECT_NAME}_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(${PROJECT_NAME}_SANITIZE)
   list(APPEND LAGRANGIAN_SIM_CXX_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    -Wno-maybe-uninitialized)
+    -Wno-maybe-uninitialized -DLAGRANGIAN_SIM_NO_FORCED_INLINING)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

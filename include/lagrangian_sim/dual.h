@@ -15,7 +15,9 @@
 
 // Dual arithmetic is a handful of flops per operation: forcing it inline lets the compiler see through nested layers
 // (and, with -fno-math-errno, share one sincos between every use of the same angle in an evaluation).
-#if defined(__GNUC__)
+// LAGRANGIAN_SIM_NO_FORCED_INLINING (the sanitizer build) leaves inlining to the compiler: the same code, built in a
+// quarter of the time once instrumented (2.5 instead of 9.3 minutes for the gtests on 2 cores).
+#if defined(__GNUC__) && !defined(LAGRANGIAN_SIM_NO_FORCED_INLINING)
 #define LAGRANGIAN_SIM_INLINE inline __attribute__((always_inline))
 #define LAGRANGIAN_SIM_FLATTEN __attribute__((flatten))
 #else

@@ -116,6 +116,17 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     else
       s.integrator.*(spec.count) = static_cast<long>(value);
   }
+  // Each within its range, the two can still ask for more output steps per wall second than a node does: at
+  // real_time_factor 0 (as fast as possible) one does about 70,000 (README, Performance).
+  const double steps_per_wall_second = s.publish_rate * s.real_time_factor;
+  if (steps_per_wall_second > kMaxStepsPerWallSecond)
+  {
+    std::ostringstream msg;
+    msg << "parameters '" << params.fullName("publish_rate") << "' x '" << params.fullName("real_time_factor")
+        << "' ask for " << steps_per_wall_second << " output steps per wall second; at most " << kMaxStepsPerWallSecond
+        << " can be kept (real_time_factor 0 runs as fast as possible)";
+    throw std::invalid_argument(msg.str());
+  }
   s.publish_clock = params.boolean("publish_clock", s.publish_clock);
 
   const std::string integrator = params.text("integrator", toString(s.integrator.type));

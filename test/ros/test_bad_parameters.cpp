@@ -121,6 +121,10 @@ TEST(BadParameters, TimingParametersOutsideTheirRanges)
   expectFatal("atwood_machine_node", "long_log", "log_period", 1.0e300, {"/long_log/log_period", "1e+06"});
   expectFatal("atwood_machine_node", "fast_markers", "marker_rate", 1.0e9, {"/fast_markers/marker_rate", "1000"});
   expectFatal("cart_pendulum_node", "tiny_step", "rk4_step", 1.0e-300, {"/tiny_step/rk4_step", "1e-06"});
+  // Each in range, but 10^4 Hz at 1000 x real time is 10^7 output steps per wall second.
+  ros::param::set("/too_fast/publish_rate", 1.0e4);
+  expectFatal("cart_pendulum_node", "too_fast", "real_time_factor", 1.0e3,
+              {"/too_fast/publish_rate", "/too_fast/real_time_factor", "1e+07 output steps per wall second"});
 }
 
 // Every parameter's error names it in full (these three once used the short name).

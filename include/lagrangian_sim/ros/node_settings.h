@@ -54,6 +54,9 @@ struct NumberSetting
 /// The node's default ~max_steps (the core's IntegratorOptions default is for offline runs of any length).
 constexpr long kNodeMaxSteps = 10000;
 
+/// The most output steps per wall second (publish_rate x real_time_factor) a node is asked to keep.
+constexpr double kMaxStepsPerWallSecond = 1e5;
+
 /// Every numeric setting, in the README's order.
 const std::vector<NumberSetting>& numberSettings();
 
