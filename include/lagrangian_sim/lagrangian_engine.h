@@ -315,24 +315,30 @@ public:
     std::string why = massMatrixViolation<N>(terms.mass_matrix, names, kSolveDigits);
     if (!why.empty())
       return "the equations of motion are not defined here: " + why;
+    // Numbers first, words only for a state that fails: this runs every output step.
+    bool finite = std::isfinite(terms.kinetic_energy) && std::isfinite(terms.potential_energy) &&
+                  std::isfinite(terms.lagrangian);
+    for (int j = 0; j < N; ++j)
+      finite = finite && std::isfinite(terms.bias[j]) && std::isfinite(terms.acceleration[j]);
+    if (finite)
+      return {};
     std::ostringstream msg;
     msg << "the equations of motion are not defined here: ";
-    const auto notFinite = [&](const char* what, double v)
-    {
-      if (std::isfinite(v))
-        return false;
-      msg << what << " is " << v;
-      return true;
-    };
-    if (notFinite("the kinetic energy T (J)", terms.kinetic_energy) ||
-        notFinite("the potential energy U (J)", terms.potential_energy) ||
-        notFinite("the Lagrangian L (J)", terms.lagrangian))
-      return msg.str();
-    for (int j = 0; j < N; ++j)
-      if (notFinite((std::string("the bias term h_") + names[j]).c_str(), terms.bias[j]) ||
-          notFinite((std::string("the unforced acceleration of ") + names[j]).c_str(), terms.acceleration[j]))
-        return msg.str();
-    return {};
+    if (!std::isfinite(terms.kinetic_energy))
+      msg << "the kinetic energy T (J) is " << terms.kinetic_energy;
+    else if (!std::isfinite(terms.potential_energy))
+      msg << "the potential energy U (J) is " << terms.potential_energy;
+    else if (!std::isfinite(terms.lagrangian))
+      msg << "the Lagrangian L (J) is " << terms.lagrangian;
+    else
+      for (int j = 0; j < N; ++j)
+        if (!std::isfinite(terms.bias[j]) || !std::isfinite(terms.acceleration[j]))
+        {
+          msg << "the bias term h_" << names[j] << " is " << terms.bias[j] << " and the unforced acceleration "
+              << terms.acceleration[j];
+          break;
+        }
+    return msg.str();
   }
 
   void checkState(const State& state) const override

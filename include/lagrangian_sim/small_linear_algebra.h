@@ -110,42 +110,49 @@ Vec<S, N> solveSymmetricPositiveDefinite(const Mat<S, N>& a, const Vec<S, N>& b)
 template <int N>
 std::string massMatrixViolation(const Mat<double, N>& m, const char* const* names, int digits)
 {
-  std::ostringstream why;
-  Eigen::Matrix<double, N, N> s;
-  for (int j = 0; j < N; ++j)
+  // Judged with numbers only; a message is written only for a matrix that fails (this runs every output step).
+  int bad_j = -1, bad_k = -1;
+  for (int j = 0; j < N && bad_j < 0; ++j)
     for (int k = 0; k < N; ++k)
       if (!std::isfinite(m[j][k]))
       {
-        why << "the mass matrix entry M(" << names[j] << ", " << names[k] << ") is " << m[j][k];
-        return why.str();
+        bad_j = j;
+        bad_k = k;
+        break;
       }
-  for (int j = 0; j < N; ++j)
+  int bad_pivot = -1;
+  for (int j = 0; j < N && bad_j < 0 && bad_pivot < 0; ++j)
     if (!(m[j][j] >= std::numeric_limits<double>::min()))
-    {
-      why << "the mass matrix entry M(" << names[j] << ", " << names[j] << ") = " << m[j][j]
-          << " is not a positive normal number: the configuration is singular";
-      return why.str();
-    }
-  for (int j = 0; j < N; ++j)
-    for (int k = 0; k < N; ++k)
-      s(j, k) = j == k ? 1.0 : m[j][k] / std::sqrt(m[j][j] * m[k][k]);
+      bad_pivot = j;
   double lo = 1.0, hi = 1.0;
-  if constexpr (N == 2)
+  if (bad_j < 0 && bad_pivot < 0)
   {
-    const double c = std::abs(s(0, 1));  // eigenvalues 1 -+ |c|
-    lo = 1.0 - c;
-    hi = 1.0 + c;
+    if constexpr (N == 2)
+    {
+      const double c = std::abs(m[0][1] / std::sqrt(m[0][0] * m[1][1]));  // S's eigenvalues are 1 -+ |c|
+      lo = 1.0 - c;
+      hi = 1.0 + c;
+    }
+    else if constexpr (N > 2)
+    {
+      Eigen::Matrix<double, N, N> s;
+      for (int j = 0; j < N; ++j)
+        for (int k = 0; k < N; ++k)
+          s(j, k) = j == k ? 1.0 : m[j][k] / std::sqrt(m[j][j] * m[k][k]);
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(s, Eigen::EigenvaluesOnly);
+      lo = eig.eigenvalues().minCoeff();
+      hi = eig.eigenvalues().maxCoeff();
+    }
+    if (lo > 0.0 && hi / lo * std::numeric_limits<double>::epsilon() <= std::pow(10.0, -digits))
+      return {};
   }
-  else if constexpr (N > 2)
-  {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(s, Eigen::EigenvaluesOnly);
-    lo = eig.eigenvalues().minCoeff();
-    hi = eig.eigenvalues().maxCoeff();
-  }
-  const double eps = std::numeric_limits<double>::epsilon();
-  if (lo > 0.0 && hi / lo * eps <= std::pow(10.0, -digits))
-    return {};
-  if (lo <= 0.0)
+  std::ostringstream why;
+  if (bad_j >= 0)
+    why << "the mass matrix entry M(" << names[bad_j] << ", " << names[bad_k] << ") is " << m[bad_j][bad_k];
+  else if (bad_pivot >= 0)
+    why << "the mass matrix entry M(" << names[bad_pivot] << ", " << names[bad_pivot] << ") = " << m[bad_pivot][bad_pivot]
+        << " is not a positive normal number: the configuration is singular";
+  else if (lo <= 0.0)
     why << "the mass matrix is not positive definite: the configuration is singular";
   else
     why << "the mass matrix is too ill-conditioned to solve to " << digits << " significant digits (scaled condition "
