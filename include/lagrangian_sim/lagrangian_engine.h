@@ -316,8 +316,8 @@ public:
     if (!why.empty())
       return "the equations of motion are not defined here: " + why;
     // Numbers first, words only for a state that fails: this runs every output step.
-    bool finite = std::isfinite(terms.kinetic_energy) && std::isfinite(terms.potential_energy) &&
-                  std::isfinite(terms.lagrangian);
+    bool finite =
+        std::isfinite(terms.kinetic_energy) && std::isfinite(terms.potential_energy) && std::isfinite(terms.lagrangian);
     for (int j = 0; j < N; ++j)
       finite = finite && std::isfinite(terms.bias[j]) && std::isfinite(terms.acceleration[j]);
     if (finite)

@@ -150,8 +150,8 @@ std::string massMatrixViolation(const Mat<double, N>& m, const char* const* name
   if (bad_j >= 0)
     why << "the mass matrix entry M(" << names[bad_j] << ", " << names[bad_k] << ") is " << m[bad_j][bad_k];
   else if (bad_pivot >= 0)
-    why << "the mass matrix entry M(" << names[bad_pivot] << ", " << names[bad_pivot] << ") = " << m[bad_pivot][bad_pivot]
-        << " is not a positive normal number: the configuration is singular";
+    why << "the mass matrix entry M(" << names[bad_pivot] << ", " << names[bad_pivot]
+        << ") = " << m[bad_pivot][bad_pivot] << " is not a positive normal number: the configuration is singular";
   else if (lo <= 0.0)
     why << "the mass matrix is not positive definite: the configuration is singular";
   else
