@@ -78,17 +78,18 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GIN
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
   src/core/cvode_integrator.cpp
-  src/core/frames.cpp
   src/core/integrator.cpp
+  src/core/kinematics.cpp
   src/core/model.cpp
   src/core/rk4_integrator.cpp
   src/core/simulation.cpp
+  src/core/urdf_writer.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
-add_library(${PROJECT_NAME}_symbolic src/core/symbolic_derivation.cpp)
+add_library(${PROJECT_NAME}_symbolic src/symbolic/symbolic_derivation.cpp)
 target_link_libraries(${PROJECT_NAME}_symbolic ${GINAC_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 

@@ -1,4 +1,4 @@
-// Hand-written closed-form equations of motion from ERRATA.md ("Correct equations of motion (verified)"), solved for
+// Hand-written closed-form equations of motion from docs/errata.md ("The equations of motion"), solved for
 // the accelerations. REFERENCE ONLY: the tests and benchmarks compare the engine against these; the product never
 // uses them.
 #pragma once

@@ -1,5 +1,5 @@
 // The engine's q'' (derived by automatic differentiation from the system definitions) against the closed-form
-// equations of ERRATA.md, at 1,000 random states, inputs and parameter sets per system, for both derivations.
+// equations of docs/errata.md, at 1,000 random states, inputs and parameter sets per system, for both derivations.
 // Tolerance: norm-wise relative error 1e-12, i.e. agreement to rounding (a few hundred ulps on O(10) terms).
 #include <gtest/gtest.h>
 
@@ -95,8 +95,9 @@ TEST(EngineClosedForm, AtwoodMachine)
   }
 }
 
-// The intermediate lines the notes get wrong, checked on the engine's own partial derivatives (ERRATA 2, 5, 7):
-// dL/dtheta' = m_p (x' l cos(theta) + l^2 theta'), dL/dr' = m r', dL/dtheta' = m r^2 theta', dL/dz' = (m1 + m2) z'.
+// The intermediate lines the notes get wrong, checked on the engine's own partial derivatives (docs/errata.md items 2,
+// 5, 7): dL/dtheta' = m_p (x' l cos(theta) + l^2 theta'), dL/dr' = m r', dL/dtheta' = m r^2 theta', dL/dz' = (m1 + m2)
+// z'.
 TEST(EngineClosedForm, MomentaMatchTheCorrectedNotes)
 {
   const CartPendulum<> cp;

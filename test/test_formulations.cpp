@@ -1,8 +1,8 @@
 // Different formulations of the same physics give the same motion: the spring as a potential or as an applied
-// force (notes, ERRATA 6); L and L + dG/dt (notes, non-uniqueness, ERRATA 8); and the engine's two derivations.
-// Trajectories agree to 1e-10 over 10 s, sampled at 100 Hz. Both runs of a pair use the same fixed-step RK4
-// (h = 1 ms), so that their step sequences are identical and any difference comes from the equations themselves;
-// an adaptive integrator would add differences at its own tolerance from diverging step choices.
+// force (notes, docs/errata.md item 6); L and L + dG/dt (notes, non-uniqueness, docs/errata.md item 8); and the
+// engine's two derivations. Trajectories agree to 1e-10 over 10 s, sampled at 100 Hz. Both runs of a pair use the same
+// fixed-step RK4 (h = 1 ms), so that their step sequences are identical and any difference comes from the equations
+// themselves; an adaptive integrator would add differences at its own tolerance from diverging step choices.
 #include <gtest/gtest.h>
 
 #include <cmath>

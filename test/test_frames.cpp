@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/frames.h"
+#include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/urdf_writer.h"
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/systems/registry.h"
 #include "test_support.h"

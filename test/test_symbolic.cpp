@@ -1,4 +1,4 @@
-// The symbolic derivation (GiNaC) against ERRATA.md's closed forms, against the numeric engine, against its own
+// The symbolic derivation (GiNaC) against docs/errata.md's closed forms, against the numeric engine, against its own
 // printed text, under gauge terms, and as a LaTeX document.
 #include <gtest/gtest.h>
 
@@ -34,7 +34,7 @@ bool simplifiesToZero(const ex& e)
   return simplifyTrig(e).is_zero();
 }
 
-// ERRATA.md, "Correct equations of motion (verified)", written lhs - rhs with the input forces on the right; the
+// docs/errata.md, "The equations of motion", written lhs - rhs with the input forces on the right; the
 // spring pendulum with a rest length r_0 (the notes' case is r_0 = 0).
 void expectClosedForm(const SymbolicDerivation& d, const std::vector<std::string>& closed)
 {
@@ -52,7 +52,7 @@ TEST(Symbolic, CartPendulumIsTheNotesEquations)
                        "x_ddot*l*cos(theta) + l^2*theta_ddot - g*l*sin(theta)"});
   EXPECT_TRUE(d.divided_by[1].is_equal(parse(d, "m_p")));
   EXPECT_TRUE(d.divided_by[0].is_equal(1));
-  // The corrected intermediate lines (ERRATA 2, 3).
+  // The corrected intermediate lines (docs/errata.md items 2, 3).
   EXPECT_TRUE(simplifiesToZero(d.dL_dqd[1] - parse(d, "m_p*(x_dot*l*cos(theta) + l^2*theta_dot)")));
   EXPECT_TRUE(simplifiesToZero(d.dL_dqd[0] - parse(d, "m_p*(x_dot + l*cos(theta)*theta_dot) + m_Q*x_dot")));
   EXPECT_TRUE(d.dL_dq[0].is_zero()) << "x is cyclic";
@@ -72,13 +72,13 @@ TEST(Symbolic, SpringPendulumBothFormulationsAreTheNotesEquations)
   const auto as_q = deriveSymbolic<SpringPendulum>(force);
   expectClosedForm(in_u, closed);
   expectClosedForm(as_q, closed);
-  // Different L and Q (ERRATA 6: U_0 = -m g r cos(theta), Q_r gains -k (r - r_0)), the same equations.
+  // Different L and Q (docs/errata.md item 6: U_0 = -m g r cos(theta), Q_r gains -k (r - r_0)), the same equations.
   EXPECT_TRUE(simplifiesToZero(in_u.potential - parse(in_u, "k*(r - r_0)^2/2 - m*g*r*cos(theta)")));
   EXPECT_TRUE(simplifiesToZero(as_q.potential - parse(as_q, "-m*g*r*cos(theta)")));
   EXPECT_TRUE(simplifiesToZero(as_q.generalized_forces[0] - in_u.generalized_forces[0] - parse(as_q, "-k*(r - r_0)")));
   EXPECT_NE(in_u.text().lagrangian, as_q.text().lagrangian);
   EXPECT_EQ(as_q.formulation, "spring_model = applied_force");
-  // ERRATA 5: dL/dr' = m r', dL/dtheta' = m r^2 theta'.
+  // docs/errata.md item 5: dL/dr' = m r', dL/dtheta' = m r^2 theta'.
   EXPECT_TRUE(simplifiesToZero(in_u.dL_dqd[0] - parse(in_u, "m*r_dot")));
   EXPECT_TRUE(simplifiesToZero(in_u.dL_dqd[1] - parse(in_u, "m*r^2*theta_dot")));
 }
@@ -87,7 +87,7 @@ TEST(Symbolic, AtwoodMachineIsTheNotesEquation)
 {
   const auto d = deriveSymbolic<AtwoodMachine>();
   expectClosedForm(d, {"(m_1 + m_2)*z_ddot - (m_1 - m_2)*g - F"});
-  EXPECT_TRUE(simplifiesToZero(d.dL_dqd[0] - parse(d, "(m_1 + m_2)*z_dot")));  // ERRATA 7
+  EXPECT_TRUE(simplifiesToZero(d.dL_dqd[0] - parse(d, "(m_1 + m_2)*z_dot")));  // docs/errata.md item 7
 }
 
 TEST(Symbolic, DegreeOfFreedomCounts)
@@ -241,7 +241,7 @@ TEST(Symbolic, LatexUsesTheNotesNotation)
   EXPECT_EQ(t.equations_latex[0].find("\\cos(\\theta)"), std::string::npos) << t.equations_latex[0];
 }
 
-// L + dG/dt for polynomial, trigonometric and mixed G: L changes, the equations do not (ERRATA 8).
+// L + dG/dt for polynomial, trigonometric and mixed G: L changes, the equations do not (docs/errata.md item 8).
 TEST(Symbolic, GaugeTermsLeaveTheEquationsUnchanged)
 {
   const auto plain = deriveSymbolic<CartPendulum>();

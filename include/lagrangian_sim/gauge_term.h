@@ -1,6 +1,7 @@
 // The notes' non-uniqueness of the Lagrangian: L' = L + dG(q)/dt gives the same Euler-Lagrange equations
-// (ERRATA 8). WithGaugeTerm<System, G> is System with dG/dt added to L as its extraLagrangian, for any G(q) written
-// as a function templated on the scalar type. dG/dt = (dG/dq) q' is itself obtained by a dual evaluation of G.
+// (docs/errata.md item 8). WithGaugeTerm<System, G> is System with dG/dt added to L as its extraLagrangian, for any
+// G(q) written as a function templated on the scalar type. dG/dt = (dG/dq) q' is itself obtained by a dual evaluation
+// of G.
 #pragma once
 
 #include <array>

@@ -1,9 +1,9 @@
 // The Lagrangian engine: from a system definition (system.h) to its equations of motion, by automatic
 // differentiation. No equation of motion is typed by hand anywhere.
 //
-// The Euler-Lagrange equations d/dt(dL/dq') - dL/dq = Q (notes, ERRATA 9) expand, by the chain rule, to
+// The Euler-Lagrange equations d/dt(dL/dq') - dL/dq = Q (notes, docs/errata.md item 9) expand, by the chain rule, to
 //   M q'' + h = Q,   M = d2L/dq'2,   h = d2L/dq'dq q' + d2L/dq'dt - dL/dq,
-// with Q_j = sum_i F_i . dr_i/dq_j over the particles (ERRATA 4). Two derivations are provided:
+// with Q_j = sum_i F_i . dr_i/dq_j over the particles (docs/errata.md item 4). Two derivations are provided:
 //   kLagrangianHessian: differentiate any L(q, q', t) twice with nested dual numbers. Works for every Lagrangian,
 //     including L + dG/dt (the notes' non-uniqueness) and the optional extraLagrangian term of a system.
 //   kParticleKinematics (default): for L = sum_i m_i |r_i'|^2 / 2 - U(q) (+ extraLagrangian), the same equations in

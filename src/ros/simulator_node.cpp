@@ -10,7 +10,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
-#include "lagrangian_sim/frames.h"
+#include "lagrangian_sim/kinematics.h"
 
 namespace lagrangian_sim
 {

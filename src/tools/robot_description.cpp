@@ -17,7 +17,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "lagrangian_sim/frames.h"
+#include "lagrangian_sim/urdf_writer.h"
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/systems/registry.h"
 

@@ -19,7 +19,7 @@
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
 
-#include "lagrangian_sim/frames.h"
+#include "lagrangian_sim/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/run_system.h"
 #include "lagrangian_sim/systems/registry.h"

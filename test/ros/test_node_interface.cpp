@@ -116,7 +116,7 @@ TEST_F(NodeInterface, GetEquationsDescribesTheCurrentState)
   EXPECT_EQ(r.system, g_system);
   EXPECT_EQ(r.degrees_of_freedom, 2 * r.particles - r.holonomic_constraints - r.nonholonomic_constraints);
   EXPECT_EQ(r.degrees_of_freedom, d.degreesOfFreedom());
-  // ERRATA.md, "Degrees of freedom".
+  // docs/errata.md, "Degrees of freedom".
   const std::map<std::string, std::array<int, 3>> counts{
       {"cart_pendulum", {2, 2, 2}}, {"spring_pendulum", {1, 0, 2}}, {"atwood_machine", {2, 3, 1}}};
   ASSERT_TRUE(counts.count(g_system));

@@ -4,7 +4,8 @@
 //
 // In the notes' order: coordinates and the DOF count; positions r_i(q); velocities r_i' = sum_j dr_i/dq_j q_j';
 // T = sum_i m_i |r_i'|^2 / 2; U; L = T - U (+ dG/dt with a gauge term G(q)); dL/dq_j', dL/dq_j, d/dt dL/dq_j';
-// Q_j = sum_i F_i . dr_i/dq_j; and the Euler-Lagrange equations d/dt(dL/dq_j') - dL/dq_j = Q_j (ERRATA 4, 9).
+// Q_j = sum_i F_i . dr_i/dq_j; and the Euler-Lagrange equations d/dt(dL/dq_j') - dL/dq_j = Q_j (docs/errata.md items 4,
+// 9).
 #pragma once
 
 #include <map>

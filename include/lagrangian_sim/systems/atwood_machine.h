@@ -1,4 +1,4 @@
-// Atwood's machine (notes, "Ex. Atwood's Machine"; conventions of ERRATA.md).
+// Atwood's machine (notes, "Ex. Atwood's Machine"; conventions of docs/errata.md).
 //
 // Two masses hang from an ideal (massless, frictionless) pulley on an inextensible rope. The coordinate z is the
 // distance of mass 1 below the pulley; mass 2 hangs l - z below it, where l is the length of the two vertical rope

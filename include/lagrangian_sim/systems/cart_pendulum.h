@@ -1,4 +1,4 @@
-// The inverted pendulum on a cart (notes, "Ex. Pendulum on a cart"; conventions of ERRATA.md).
+// The inverted pendulum on a cart (notes, "Ex. Pendulum on a cart"; conventions of docs/errata.md).
 //
 // A cart Q of mass m_Q runs on the horizontal rail y = 0; a bob P of mass m_p hangs on a massless rod of length l
 // pivoted on the cart. Coordinates q = (x, theta): x is the cart position, theta the rod angle from the UPWARD
@@ -101,7 +101,7 @@ struct CartPendulum
 
   std::array<P, kParticles> masses() const { return {cart_mass, bob_mass}; }
 
-  // r_Q = x e_x;  r_P = (x + l sin(theta)) e_x + l cos(theta) e_y  (ERRATA 1).
+  // r_Q = x e_x;  r_P = (x + l sin(theta)) e_x + l cos(theta) e_y  (docs/errata.md item 1).
   template <class S>
   std::array<Vec2<S>, kParticles> positions(const std::array<S, kDof>& q) const
   {

@@ -1,12 +1,12 @@
-// The spring pendulum (notes, "Spring-Pendulum Example"; conventions of ERRATA.md).
+// The spring pendulum (notes, "Spring-Pendulum Example"; conventions of docs/errata.md).
 //
 // A bead of mass m slides on a massless rod pivoted at the origin and is held by a spring of stiffness k and rest
 // length r_0 (the notes take r_0 = 0). Coordinates q = (r, theta): r > 0 is the distance from the pivot, theta the rod
 // angle from the DOWNWARD vertical, positive toward +x. N = 1, K_H = 0, M = 2.
 //
 // The notes derive the motion twice: with the spring in U (U = k (r - r_0)^2 / 2 - m g r cos(theta)), and with the
-// spring as an applied force F = -k (r - r_0) e_r (U_0 = -m g r cos(theta), Q_r = -k (r - r_0); ERRATA 6). Both are
-// kept, selected by spring_model; they must give the same motion.
+// spring as an applied force F = -k (r - r_0) e_r (U_0 = -m g r cos(theta), Q_r = -k (r - r_0); docs/errata.md item 6).
+// Both are kept, selected by spring_model; they must give the same motion.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-#include "lagrangian_sim/frames.h"
+#include "lagrangian_sim/urdf_writer.h"
 
 #include <cmath>
 #include <iomanip>
@@ -6,88 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lagrangian_sim/kinematics.h"
+
 namespace lagrangian_sim
 {
-namespace
-{
-Eigen::Vector3d vec(const std::array<double, 3>& a)
-{
-  return {a[0], a[1], a[2]};
-}
-}  // namespace
-
-int frameIndex(const std::vector<FrameInfo>& frames, const char* name)
-{
-  for (size_t i = 0; name && i < frames.size(); ++i)
-    if (std::string(frames[i].name) == name)
-      return static_cast<int>(i);
-  return -1;
-}
-
-double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
-{
-  return frame.joint == FrameInfo::kFixed ? 0.0 : frame.multiplier * q[frame.coordinate] + frame.offset;
-}
-
-Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q)
-{
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = vec(frame.origin);
-  const double value = jointValue(frame, q);
-  if (frame.joint == FrameInfo::kPrismatic)
-    t.translation() += value * vec(frame.axis);
-  else if (frame.joint == FrameInfo::kRevolute)
-    t.linear() = Eigen::AngleAxisd(value, vec(frame.axis)).toRotationMatrix();
-  return t;
-}
-
-std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int particles)
-{
-  std::vector<int> parents;
-  for (size_t i = 0; i < frames.size(); ++i)
-  {
-    const FrameInfo& f = frames[i];
-    const auto fail = [&](const std::string& why)
-    { throw std::invalid_argument(system + ": frame '" + f.name + "' " + why); };
-    if (frameIndex(frames, f.name) != static_cast<int>(i))
-      fail("is defined twice");
-    const int parent = frameIndex(frames, f.parent);
-    if (f.parent && (parent < 0 || parent >= static_cast<int>(i)))
-      fail(std::string("has parent '") + f.parent + "', which is not a frame defined before it");
-    if (f.particle < -1 || f.particle >= particles)
-      fail("names particle " + std::to_string(f.particle) + " of " + std::to_string(particles));
-    if (f.origin[1] != 0.0)
-      fail("has its origin off the plane y = 0");
-    if (f.joint != FrameInfo::kFixed)
-    {
-      if (f.coordinate < 0 || f.coordinate >= dof)
-        fail("is driven by coordinate " + std::to_string(f.coordinate) + " of " + std::to_string(dof));
-      const Eigen::Vector3d a = vec(f.axis);
-      if (std::abs(a.norm() - 1.0) > 1e-12)
-        fail("has an axis that is not a unit vector");
-      // In the plane: a slide along x-z, a turn about y, so that every frame keeps its y axis along world +-y.
-      if (f.joint == FrameInfo::kPrismatic ? a.y() != 0.0 : (a.x() != 0.0 || a.z() != 0.0))
-        fail("has a joint axis that leaves the x-z plane");
-    }
-    parents.push_back(parent);
-  }
-  return parents;
-}
-
-std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
-                                              const Eigen::VectorXd& q)
-{
-  std::vector<Eigen::Isometry3d> out;
-  out.reserve(frames.size());
-  for (size_t i = 0; i < frames.size(); ++i)
-  {
-    const Eigen::Isometry3d local = jointTransform(frames[i], q);
-    out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
-  }
-  return out;
-}
-
-// ---- URDF -------------------------------------------------------------------------------------------------------
 namespace
 {
 // The shortest decimal that reads back as v (0.1, not 0.10000000000000001), without "-0".
@@ -155,7 +77,7 @@ void linkVisuals(std::ostream& out, const std::vector<FrameInfo>& frames, const 
         const int to = frameIndex(frames, v.to_frame);
         if (to < 0 || frames[to].joint != FrameInfo::kFixed || frameIndex(frames, frames[to].parent) != frame)
           break;  // not rigid in this link
-        const Eigen::Vector3d d = vec(frames[to].origin);
+        const Eigen::Vector3d d = toVector3(frames[to].origin);
         // A cylinder from this link's origin to d: rotate z onto d (about y, since d lies in the x-z plane).
         visual(out, v, "<cylinder radius=\"" + number(v.size[0] / 2) + "\" length=\"" + number(d.norm()) + "\"/>",
                d / 2, Eigen::Vector3d(0, std::atan2(d.x(), d.z()), 0));

@@ -1,0 +1,82 @@
+#include "lagrangian_sim/kinematics.h"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+int frameIndex(const std::vector<FrameInfo>& frames, const char* name)
+{
+  for (size_t i = 0; name && i < frames.size(); ++i)
+    if (std::string(frames[i].name) == name)
+      return static_cast<int>(i);
+  return -1;
+}
+
+double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
+{
+  return frame.joint == FrameInfo::kFixed ? 0.0 : frame.multiplier * q[frame.coordinate] + frame.offset;
+}
+
+Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q)
+{
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = toVector3(frame.origin);
+  const double value = jointValue(frame, q);
+  if (frame.joint == FrameInfo::kPrismatic)
+    t.translation() += value * toVector3(frame.axis);
+  else if (frame.joint == FrameInfo::kRevolute)
+    t.linear() = Eigen::AngleAxisd(value, toVector3(frame.axis)).toRotationMatrix();
+  return t;
+}
+
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int particles)
+{
+  std::vector<int> parents;
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const FrameInfo& f = frames[i];
+    const auto fail = [&](const std::string& why)
+    { throw std::invalid_argument(system + ": frame '" + f.name + "' " + why); };
+    if (frameIndex(frames, f.name) != static_cast<int>(i))
+      fail("is defined twice");
+    const int parent = frameIndex(frames, f.parent);
+    if (f.parent && (parent < 0 || parent >= static_cast<int>(i)))
+      fail(std::string("has parent '") + f.parent + "', which is not a frame defined before it");
+    if (f.particle < -1 || f.particle >= particles)
+      fail("names particle " + std::to_string(f.particle) + " of " + std::to_string(particles));
+    if (f.origin[1] != 0.0)
+      fail("has its origin off the plane y = 0");
+    if (f.joint != FrameInfo::kFixed)
+    {
+      if (f.coordinate < 0 || f.coordinate >= dof)
+        fail("is driven by coordinate " + std::to_string(f.coordinate) + " of " + std::to_string(dof));
+      const Eigen::Vector3d a = toVector3(f.axis);
+      if (std::abs(a.norm() - 1.0) > 1e-12)
+        fail("has an axis that is not a unit vector");
+      // In the plane: a slide along x-z, a turn about y, so that every frame keeps its y axis along world +-y.
+      if (f.joint == FrameInfo::kPrismatic ? a.y() != 0.0 : (a.x() != 0.0 || a.z() != 0.0))
+        fail("has a joint axis that leaves the x-z plane");
+    }
+    parents.push_back(parent);
+  }
+  return parents;
+}
+
+std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
+                                              const Eigen::VectorXd& q)
+{
+  std::vector<Eigen::Isometry3d> out;
+  out.reserve(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const Eigen::Isometry3d local = jointTransform(frames[i], q);
+    out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
+  }
+  return out;
+}
+
+}  // namespace lagrangian_sim
