@@ -106,6 +106,9 @@ target_compile_options(robot_description PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
 add_library(${PROJECT_NAME}_ros
+  src/ros/frame_publisher.cpp
+  src/ros/input_hold.cpp
+  src/ros/marker_publisher.cpp
   src/ros/node_settings.cpp
   src/ros/parameter_reader.cpp
   src/ros/simulator_node.cpp

@@ -138,33 +138,46 @@ TEST(StateValidity, RefusedStatesLeaveTheSimulationUntouched)
   EXPECT_EQ(sim.time(), 0.25);
   sim.advanceTo(0.5);  // and it goes on
   EXPECT_TRUE(sim.state().position.allFinite());
+
+  // A state is judged under the inputs held: F_x = 1e305 N gives a finite Q at r = 1 m, but Q_theta = r F cos(theta)
+  // overflows at r = 1e5 m.
+  sim.setInput(Input{Eigen::Vector2d(1e305, 0.0), Eigen::VectorXd()});
+  const State held = sim.state();
+  const std::string why = refusal([&] { sim.setState(makeState({1e5, 0.5}, {0, 0})); });
+  EXPECT_NE(why.find("under the inputs held"), std::string::npos) << why;
+  EXPECT_NE(why.find("Q_theta is inf"), std::string::npos) << why;
+  EXPECT_EQ(sim.state().position, held.position);
 }
 
-// 1e308 N is finite and passes the input check, but the right-hand side overflows: each integrator's error names
-// the input (and the state stays at the last good one).
+// 1e308 N is finite, but it overflows: q'' at the state where it is applied (refused by setInput), or the right-hand
+// side as the state moves on (an integration error). Either way the error names the input, and the state stays at
+// the last good one. With the pendulum upright q'' is finite at the start (x'' ~ 1e308 / 1.1), so each integrator
+// meets it; tilted, setInput does.
 TEST(StateValidity, AnOverflowingInputIsNamedByEveryIntegrator)
 {
-  for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
-  {
-    const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>{});
-    IntegratorOptions options;
-    options.type = type;
-    Simulation sim(cart, options, makeState({0.0, 0.1}, {0.0, 0.0}));
-    sim.setInput(Input{Eigen::VectorXd::Constant(1, 1e308), Eigen::VectorXd()});
-    std::string message;
-    try
+  for (double theta : {0.0, 0.1})
+    for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
     {
-      sim.advanceTo(0.01);
+      const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>{});
+      IntegratorOptions options;
+      options.type = type;
+      Simulation sim(cart, options, makeState({0.0, theta}, {0.0, 0.0}));
+      std::string message;
+      try
+      {
+        sim.setInput(Input{Eigen::VectorXd::Constant(1, 1e308), Eigen::VectorXd()});
+        sim.advanceTo(0.01);
+      }
+      catch (const std::exception& e)
+      {
+        message = e.what();
+      }
+      EXPECT_NE(message.find("F = 1e+308 N"), std::string::npos)
+          << toString(type) << " at theta = " << theta << ": '" << message << "'";
+      EXPECT_EQ(message.find("too far back"), std::string::npos) << toString(type) << ": '" << message << "'";
+      EXPECT_EQ(sim.time(), 0.0);
+      EXPECT_TRUE(sim.state().position.allFinite());
     }
-    catch (const IntegrationError& e)
-    {
-      message = e.what();
-    }
-    EXPECT_NE(message.find("F = 1e+308 N"), std::string::npos) << toString(type) << ": '" << message << "'";
-    EXPECT_EQ(message.find("too far back"), std::string::npos) << toString(type) << ": '" << message << "'";
-    EXPECT_EQ(sim.time(), 0.0);
-    EXPECT_TRUE(sim.state().position.allFinite());
-  }
 }
 
 }  // namespace

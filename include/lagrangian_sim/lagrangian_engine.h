@@ -289,14 +289,20 @@ public:
 
   std::vector<VisualInfo> visuals(double density) const override { return system_.visuals(density); }
 
-  std::string stateViolation(double t, const double* q, const double* qd) const override
+  std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
+                             const double* q_direct = nullptr) const override
   {
-    Vec<double, N> qa, qda;
+    Vec<double, N> qa, qda, qf = zeroVec<double, N>();
+    Vec<double, kI> ua = zeroVec<double, kI>();
     for (int j = 0; j < N; ++j)
     {
       qa[j] = q[j];
       qda[j] = qd[j];
+      if (q_direct)
+        qf[j] = q_direct[j];
     }
+    for (int k = 0; k < kI && u; ++k)
+      ua[k] = u[k];
     const std::string outside = system_.domainViolation(qa);
     if (!outside.empty())
       return "position outside the domain: " + outside;
@@ -306,7 +312,7 @@ public:
     Terms<double> terms;
     try
     {
-      terms = evaluate<double>(qa, qda, t, zeroVec<double, kI>(), zeroVec<double, N>());
+      terms = evaluate<double>(qa, qda, t, ua, qf);
     }
     catch (const std::domain_error& e)
     {
@@ -319,7 +325,8 @@ public:
     bool finite =
         std::isfinite(terms.kinetic_energy) && std::isfinite(terms.potential_energy) && std::isfinite(terms.lagrangian);
     for (int j = 0; j < N; ++j)
-      finite = finite && std::isfinite(terms.bias[j]) && std::isfinite(terms.acceleration[j]);
+      finite = finite && std::isfinite(terms.bias[j]) && std::isfinite(terms.generalized_force[j]) &&
+               std::isfinite(terms.acceleration[j]);
     if (finite)
       return {};
     std::ostringstream msg;
@@ -331,13 +338,22 @@ public:
     else if (!std::isfinite(terms.lagrangian))
       msg << "the Lagrangian L (J) is " << terms.lagrangian;
     else
-      for (int j = 0; j < N; ++j)
-        if (!std::isfinite(terms.bias[j]) || !std::isfinite(terms.acceleration[j]))
-        {
-          msg << "the bias term h_" << names[j] << " is " << terms.bias[j] << " and the unforced acceleration "
-              << terms.acceleration[j];
-          break;
-        }
+    {
+      // An infinite Q makes every q'' NaN: name the cause.
+      int j = 0;
+      while (j < N && std::isfinite(terms.generalized_force[j]))
+        ++j;
+      if (j < N)
+        msg << "the generalised force Q_" << names[j] << " is " << terms.generalized_force[j] << " under the inputs";
+      else
+        for (j = 0; j < N; ++j)
+          if (!std::isfinite(terms.bias[j]) || !std::isfinite(terms.acceleration[j]))
+          {
+            msg << "the bias term h_" << names[j] << " is " << terms.bias[j] << " and the acceleration "
+                << terms.acceleration[j];
+            break;
+          }
+    }
     return msg.str();
   }
 

@@ -90,11 +90,13 @@ public:
 
   /// The system's rviz shapes, sized from its parameters; bodies are spheres or cubes of their mass at `density`.
   virtual std::vector<VisualInfo> visuals(double density) const = 0;
-  /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t, otherwise why not:
-  /// q inside the coordinates' domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough
-  /// conditioned to solve for q'' to kSolveDigits significant digits (massMatrixViolation), and T, U, L, h and the
-  /// unforced q'' finite. One evaluation of the equations: the simulation checks every accepted output step with it.
-  virtual std::string stateViolation(double t, const double* q, const double* qd) const = 0;
+  /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t under the inputs u
+  /// (inputCount() entries) and q_direct (dof() entries; null: zero), otherwise why not: q inside the coordinates'
+  /// domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough conditioned to solve for q''
+  /// to kSolveDigits significant digits (massMatrixViolation), and T, U, L, h, Q and q'' finite. One evaluation of
+  /// the equations: the simulation judges every state it holds with it, under the inputs it holds.
+  virtual std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
+                                     const double* q_direct = nullptr) const = 0;
   /// Throws std::invalid_argument naming the offending value: wrong sizes, a non-finite entry, or a state where the
   /// equations are not defined (stateViolation at t = 0).
   virtual void checkState(const State& state) const = 0;

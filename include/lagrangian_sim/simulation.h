@@ -4,6 +4,7 @@
 
 #include <exception>
 #include <memory>
+#include <string>
 
 #include "lagrangian_sim/integrator.h"
 #include "lagrangian_sim/model.h"
@@ -30,15 +31,15 @@ public:
   Dynamics dynamics() const;
   long rhsEvaluations() const { return integrator_->rhsEvaluations(); }
 
-  /// Holds `input` from the current time on (validated: sizes, finiteness, and a finite Q at the current state;
-  /// std::invalid_argument otherwise, with the held input unchanged). A changed input restarts the integrator at this
-  /// boundary; an unchanged one costs nothing.
+  /// Holds `input` from the current time on (validated: sizes, finiteness, and the current state judged under it by
+  /// Model::stateViolation; std::invalid_argument otherwise, with the held input unchanged). A changed input restarts
+  /// the integrator at this boundary; an unchanged one costs nothing.
   void setInput(const Input& input);
   /// Integrates to t >= time() with the input held. Throws IntegrationError if the solver fails or the state leaves
   /// the coordinates' domain; the state and time then stay at the last good values and the next call restarts the
   /// integrator from them.
   void advanceTo(double t);
-  /// Replaces q and q' (validated); time, work and action go on.
+  /// Replaces q and q' (validated, under the inputs held); time, work and action go on.
   void setState(const State& state);
   /// Back to `state` at t = 0, with work and action zero and the input cleared.
   void reset(const State& state);
@@ -57,6 +58,8 @@ private:
   /// The error for an entry `value` of x' at (t, x) that is not finite or beyond kMaxDerivative:
   /// std::invalid_argument naming the inputs when they made it so, std::domain_error when the state did.
   std::exception_ptr nonFiniteDerivative(double t, const double* x, int entry, double value) const;
+  /// " F = 1e+308 N Q_x = 2": the non-zero entries of an input, named, for messages.
+  std::string describeInputs(const Input& input) const;
 
   std::shared_ptr<const Model> model_;
   IntegratorOptions options_;

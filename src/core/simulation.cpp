@@ -43,17 +43,13 @@ void Simulation::setInput(const Input& input)
   Input next{input.applied, input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n_)};
   if (next.applied == input_.applied && next.generalized == input_.generalized)
     return;
-  // Finite inputs can still overflow Q = sum_i F_i . dr_i/dq_j (1e308 N times a lever arm): refuse those here, where
-  // the input enters, so that no published generalised force is infinite.
-  const Eigen::VectorXd q = model_->dynamics(state(), t_, next).generalized_force;
-  for (int j = 0; j < n_; ++j)
-    if (!std::isfinite(q[j]))
-    {
-      std::ostringstream msg;
-      msg << model_->description().name << ": the inputs give Q_" << model_->description().coordinates[j].name << " = "
-          << q[j] << " at the current state";
-      throw std::invalid_argument(msg.str());
-    }
+  // Finite inputs can still overflow Q = sum_i F_i . dr_i/dq_j (1e308 N times a lever arm): judge the held state
+  // under the new inputs here, where they enter, so that no published generalised force is infinite.
+  const std::string why =
+      model_->stateViolation(t_, x_.data(), x_.data() + n_, next.applied.data(), next.generalized.data());
+  if (!why.empty())
+    throw std::invalid_argument(model_->description().name + ": the inputs" + describeInputs(next) +
+                                " are refused at the current state: " + why);
   input_ = std::move(next);
   restart_ = true;
 }
@@ -83,8 +79,10 @@ void Simulation::advanceTo(double t)
   // where no evaluation is singular but the polar description stops meaning what it says), or to where the equations
   // lose their precision: refuse that step with the same judgement as a state that is set (Model::stateViolation),
   // so that the held state is always one whose equations can be evaluated.
-  const std::string why = scratch_.allFinite() ? model_->stateViolation(t, scratch_.data(), scratch_.data() + n_)
-                                               : std::string("non-finite state");
+  const std::string why = scratch_.allFinite()
+                              ? model_->stateViolation(t, scratch_.data(), scratch_.data() + n_, input_.applied.data(),
+                                                       input_.generalized.data())
+                              : std::string("non-finite state");
   if (!why.empty())
   {
     restart_ = true;
@@ -98,6 +96,11 @@ void Simulation::advanceTo(double t)
 void Simulation::setState(const State& state)
 {
   model_->checkState(state);
+  // Under the inputs held, too: a force that is fine at one state can overflow Q at another (r F at large r).
+  const std::string why = model_->stateViolation(t_, state.position.data(), state.velocity.data(),
+                                                 input_.applied.data(), input_.generalized.data());
+  if (!why.empty())
+    throw std::invalid_argument(model_->description().name + ": under the inputs held, " + why);
   load(state);
 }
 
@@ -119,6 +122,19 @@ void Simulation::rhs(double t, const double* x, double* xdot)
       std::rethrow_exception(nonFiniteDerivative(t, x, i, xdot[i]));
 }
 
+std::string Simulation::describeInputs(const Input& input) const
+{
+  const SystemDescription& d = model_->description();
+  std::ostringstream out;
+  for (int k = 0; k < input.applied.size(); ++k)
+    if (input.applied[k] != 0.0)
+      out << " " << d.inputs[k].name << " = " << input.applied[k] << " " << d.inputs[k].unit;
+  for (int j = 0; j < input.generalized.size(); ++j)
+    if (input.generalized[j] != 0.0)
+      out << " Q_" << d.coordinates[j].name << " = " << input.generalized[j];
+  return out.str();
+}
+
 std::exception_ptr Simulation::nonFiniteDerivative(double t, const double* x, int entry, double value) const
 {
   // Which input made it so: with every input zero, is the right-hand side within bounds at the same (t, x)? Then no
@@ -136,14 +152,8 @@ std::exception_ptr Simulation::nonFiniteDerivative(double t, const double* x, in
       << " in magnitude at t = " << t << " s";
   if (!(unforced.cwiseAbs().maxCoeff() <= kMaxDerivative))
     return std::make_exception_ptr(std::domain_error(msg.str()));
-  msg << " under the inputs";
-  for (int k = 0; k < input_.applied.size(); ++k)
-    if (input_.applied[k] != 0.0)
-      msg << " " << d.inputs[k].name << " = " << input_.applied[k] << " " << d.inputs[k].unit;
-  for (int j = 0; j < input_.generalized.size(); ++j)
-    if (input_.generalized[j] != 0.0)
-      msg << " Q_" << d.coordinates[j].name << " = " << input_.generalized[j];
-  msg << " (within bounds without them): an input too large to integrate";
+  msg << " under the inputs" << describeInputs(input_) << " (within bounds without them): an input too large to "
+      << "integrate";
   return std::make_exception_ptr(std::invalid_argument(msg.str()));
 }
 

@@ -1,5 +1,6 @@
 #include "lagrangian_sim/ros/node_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -22,6 +23,13 @@ Eigen::VectorXd toEigen(const std::vector<double>& v)
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 }  // namespace
+
+std::chrono::steady_clock::duration clockDuration(double seconds)
+{
+  using D = std::chrono::steady_clock::duration;
+  const double limit = std::chrono::duration<double>(D::max()).count() / 2.0;
+  return std::chrono::duration_cast<D>(std::chrono::duration<double>(std::min(std::max(seconds, 0.0), limit)));
+}
 
 std::string NumberSetting::violation(double v) const
 {

@@ -279,6 +279,20 @@ TEST_F(NodeServices, AHugeRequestIsRefusedWithoutStallingTheLoop)
   RecordProperty("longest_gap_ms", std::to_string(gap * 1e3));
 }
 
+// A state is judged under the force held: 1e305 N is a finite Q at r = 1 m, but r F overflows at r = 1e5 m.
+TEST_F(NodeServices, ASetStateWhereTheHeldForceOverflowsQIsRefused)
+{
+  publishForce(1e305, 0.0);
+  ros::WallDuration(0.3).sleep();
+  const SetState::Response r = setState({1e5, 0.5}, {0.0, 0.0});
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("under the inputs held"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("Q_theta is inf"), std::string::npos) << r.message;
+  publishForce(0.0, 0.0);
+  call<std_srvs::Empty>(kNs + "/reset");
+  EXPECT_GT(timeAfter(0.3), 0.1) << "integrating again after reset";
+}
+
 // The out-of-plane component of the force has no effect, but a non-finite one is refused like any bad input.
 TEST_F(NodeServices, ANonFiniteOutOfPlaneForceIsRefused)
 {

@@ -4,6 +4,7 @@
 // nanoseconds) and every rate within what one node can do.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ constexpr double kMaxStepsPerWallSecond = 1e5;
 
 /// Every numeric setting, in the README's order.
 const std::vector<NumberSetting>& numberSettings();
+
+/// A duration in seconds as the steady clock's, saturated: 1 / rate or a log period far beyond the clock's range
+/// (about 292 years in nanoseconds) must not wrap around into the past.
+std::chrono::steady_clock::duration clockDuration(double seconds);
 
 /// Reads and validates the common settings; throws std::invalid_argument naming the bad parameter by its full name.
 NodeSettings readNodeSettings(ParameterReader& params, const Model& model);

@@ -1,0 +1,50 @@
+// The node's inputs: the `force` topic, whose message type follows the system's inputs (std_msgs/Float64 for one,
+// geometry_msgs/Vector3 in the world x-z plane for a planar force, std_msgs/Float64MultiArray otherwise), and
+// `generalized_force` (one value per coordinate). Each message is validated as it arrives and held (zero-order
+// hold) until the next output boundary hands it to the simulation; after input_timeout simulated seconds without a
+// message an input falls back to zero.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Dense>
+#include <ros/ros.h>
+
+#include "lagrangian_sim/ros/state_guard.h"
+#include "lagrangian_sim/simulation.h"
+
+namespace lagrangian_sim
+{
+class InputHold
+{
+public:
+  /// Subscribes in nh's namespace. `sim` and `guard` must outlive it.
+  InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout);
+
+  /// At a boundary, with the guard held: applies input_timeout and hands the held inputs to the simulation. Inputs
+  /// the simulation refuses (a Q that overflows at this state) are dropped for the ones it had, with a warning.
+  void apply();
+  /// Back to zero inputs (reset), with the guard held.
+  void clear();
+
+private:
+  struct Channel
+  {
+    ros::Subscriber subscriber;
+    const char* what;       // for messages: "force", "generalised force"
+    Eigen::VectorXd value;  // held since `since` (simulated s)
+    double since = 0.0;
+    bool timed_out = false;
+  };
+  /// Holds v on c if every entry is finite (with the guard taken), else warns and keeps what c held.
+  void hold(Channel& c, const Eigen::VectorXd& v, const char* why_not);
+  void expire(Channel& c, double now);
+
+  Simulation& sim_;
+  StateGuard& guard_;
+  const std::string system_;
+  const double timeout_;
+  Channel applied_, generalized_;
+};
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,71 @@
+#include "lagrangian_sim/ros/frame_publisher.h"
+
+#include "lagrangian_sim/kinematics.h"
+
+namespace lagrangian_sim
+{
+FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
+    : frames_(model.description().frames), root_(settings.frame_id)
+{
+  const SystemDescription& d = model.description();
+  parents_ = frameParents(d.name, frames_, model.dof(), static_cast<int>(d.particles.size()));
+  const auto prefixed = [&](const char* name)
+  { return settings.tf_prefix.empty() ? std::string(name) : settings.tf_prefix + "/" + name; };
+  for (const FrameInfo& f : frames_)
+  {
+    names_.push_back(prefixed(f.name));
+    parent_names_.push_back(f.parent ? prefixed(f.parent) : root_);
+  }
+}
+
+const std::string& FramePublisher::name(int frame) const
+{
+  return frame < 0 ? root_ : names_[static_cast<size_t>(frame)];
+}
+
+std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q) const
+{
+  return rootTransforms(frames_, parents_, q);
+}
+
+geometry_msgs::TransformStamped FramePublisher::transform(size_t frame, const Eigen::VectorXd& q,
+                                                          const ros::Time& stamp) const
+{
+  // The frame in its parent, joint by joint, as robot_state_publisher computes it from the URDF.
+  const Eigen::Isometry3d local = jointTransform(frames_[frame], q);
+  const Eigen::Quaterniond rotation(local.linear());
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent_names_[frame];
+  t.child_frame_id = names_[frame];
+  t.transform.translation.x = local.translation().x();
+  t.transform.translation.y = local.translation().y();
+  t.transform.translation.z = local.translation().z();
+  t.transform.rotation.x = rotation.x();
+  t.transform.rotation.y = rotation.y();
+  t.transform.rotation.z = rotation.z();
+  t.transform.rotation.w = rotation.w();
+  return t;
+}
+
+void FramePublisher::publishStatic(const Eigen::VectorXd& q, const ros::Time& stamp)
+{
+  std::vector<geometry_msgs::TransformStamped> fixed;
+  for (size_t i = 0; i < frames_.size(); ++i)
+    if (frames_[i].joint == FrameInfo::kFixed)
+      fixed.push_back(transform(i, q, stamp));
+  if (!fixed.empty())
+    tf_static_.sendTransform(fixed);
+}
+
+void FramePublisher::publish(const Eigen::VectorXd& q, const ros::Time& stamp)
+{
+  // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
+  std::vector<geometry_msgs::TransformStamped> moving;
+  for (size_t i = 0; i < frames_.size(); ++i)
+    if (frames_[i].joint != FrameInfo::kFixed)
+      moving.push_back(transform(i, q, stamp));
+  tf_.sendTransform(moving);
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,133 @@
+#include "lagrangian_sim/ros/input_hold.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <geometry_msgs/Vector3.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/Float64MultiArray.h>
+
+namespace lagrangian_sim
+{
+namespace
+{
+bool allFinite(const std::vector<double>& v)
+{
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+}  // namespace
+
+InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout)
+    : sim_(sim), guard_(guard), system_(sim.model().description().name), timeout_(input_timeout)
+{
+  const Model& model = sim.model();
+  const int inputs = model.inputCount(), dof = model.dof();
+  applied_.what = "force";
+  applied_.value = Eigen::VectorXd::Zero(inputs);
+  generalized_.what = "generalised force";
+  generalized_.value = Eigen::VectorXd::Zero(dof);
+
+  // Queue size 1: under the zero-order hold only the latest input before a boundary matters, and a flood of
+  // messages cannot grow memory. No Nagle delay on inputs.
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  if (inputs == 1)
+    applied_.subscriber = nh.subscribe<std_msgs::Float64>(
+        "force", 1,
+        [this](const std_msgs::Float64ConstPtr& m)
+        { hold(applied_, Eigen::VectorXd::Constant(1, m->data), "a non-finite force"); },
+        ros::VoidConstPtr(), hints);
+  else if (inputs == 2)
+    // World x and z are the notes' e_x and e_y; y is out of the plane and has no effect, but a non-finite one is a
+    // bad message like any other.
+    applied_.subscriber = nh.subscribe<geometry_msgs::Vector3>(
+        "force", 1,
+        [this](const geometry_msgs::Vector3ConstPtr& m)
+        {
+          hold(applied_, std::isfinite(m->y) ? Eigen::Vector2d(m->x, m->z) : Eigen::Vector2d::Constant(NAN),
+               "a non-finite force");
+        },
+        ros::VoidConstPtr(), hints);
+  else if (inputs > 2)
+    applied_.subscriber = nh.subscribe<std_msgs::Float64MultiArray>(
+        "force", 1,
+        [this, inputs](const std_msgs::Float64MultiArrayConstPtr& m)
+        {
+          if (m->data.size() != static_cast<size_t>(inputs) || !allFinite(m->data))
+            hold(applied_, Eigen::VectorXd::Constant(1, NAN), "a force that is not one finite value per input");
+          else
+            hold(applied_, Eigen::Map<const Eigen::VectorXd>(m->data.data(), inputs), "");
+        },
+        ros::VoidConstPtr(), hints);
+  generalized_.subscriber = nh.subscribe<std_msgs::Float64MultiArray>(
+      "generalized_force", 1,
+      [this, dof](const std_msgs::Float64MultiArrayConstPtr& m)
+      {
+        // The size is checked before anything is copied, and before the guard is taken.
+        if (m->data.size() != static_cast<size_t>(dof) || !allFinite(m->data))
+        {
+          ROS_WARN_THROTTLE(
+              1.0,
+              "%s: rejected a message on '%s': expected %d finite values (one per coordinate), got %zu%s; "
+              "the previous generalised force stays in effect",
+              system_.c_str(), generalized_.subscriber.getTopic().c_str(), dof, m->data.size(),
+              allFinite(m->data) ? "" : " with a non-finite one");
+          return;
+        }
+        hold(generalized_, Eigen::Map<const Eigen::VectorXd>(m->data.data(), dof), "");
+      },
+      ros::VoidConstPtr(), hints);
+}
+
+void InputHold::hold(Channel& c, const Eigen::VectorXd& v, const char* why_not)
+{
+  auto lock = guard_.forCallback();
+  if (!v.allFinite())
+  {
+    ROS_WARN_THROTTLE(1.0, "%s: rejected %s on '%s'; the previous %s stays in effect", system_.c_str(), why_not,
+                      c.subscriber.getTopic().c_str(), c.what);
+    return;
+  }
+  c.value = v;
+  c.since = sim_.time();
+  c.timed_out = false;
+}
+
+void InputHold::expire(Channel& c, double now)
+{
+  if (timeout_ <= 0.0 || c.timed_out || !c.value.any() || now - c.since <= timeout_)
+    return;
+  ROS_WARN("%s: no message on '%s' for %.3f s (input_timeout): the %s falls back to zero", system_.c_str(),
+           c.subscriber.getTopic().c_str(), now - c.since, c.what);
+  c.value.setZero();
+  c.timed_out = true;
+}
+
+void InputHold::apply()
+{
+  expire(applied_, sim_.time());
+  expire(generalized_, sim_.time());
+  try
+  {
+    sim_.setInput(Input{applied_.value, generalized_.value});  // free when unchanged
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_WARN_THROTTLE(1.0, "%s: rejected the inputs received on '%s' / '%s': %s; the previous ones stay in effect",
+                      system_.c_str(), applied_.subscriber.getTopic().c_str(),
+                      generalized_.subscriber.getTopic().c_str(), e.what());
+    applied_.value = sim_.input().applied;
+    generalized_.value = sim_.input().generalized;
+  }
+}
+
+void InputHold::clear()
+{
+  for (Channel* c : {&applied_, &generalized_})
+  {
+    c->value.setZero();
+    c->since = 0.0;
+    c->timed_out = false;
+  }
+}
+
+}  // namespace lagrangian_sim
