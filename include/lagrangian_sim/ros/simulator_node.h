@@ -1,5 +1,7 @@
-// The one generic simulator node: any Model, integrated in fixed output steps, with joint states, energy, tf, force
-// inputs and services. Nothing in it is specific to a system beyond what the system's definition provides.
+// The one generic simulator node: any Model, integrated in fixed output steps. It keeps the loop, the samples
+// (joint_states, energy, /clock), the services and the status line; its parts do the rest: InputHold (the input
+// topics), FramePublisher (tf), MarkerPublisher (rviz). Nothing in it is specific to a system beyond what the
+// system's definition provides.
 #pragma once
 
 #include <chrono>
