@@ -1,6 +1,5 @@
 #include "cvode_integrator.h"
 
-#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -178,10 +177,7 @@ int CvodeIntegrator::rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* us
   // Exceptions must not cross SUNDIALS' C frames: keep the first, tell CVODE whether a smaller step may help.
   try
   {
-    self->system_.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    for (int i = 0; i < self->n_; ++i)
-      if (!std::isfinite(NV_Ith_S(ydot, i)))
-        return 1;
+    self->system_.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));  // finite, or it throws (OdeSystem)
     return 0;
   }
   catch (const std::domain_error&)

@@ -49,33 +49,28 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
         ros::VoidConstPtr(), hints);
   else if (inputs > 2)
     applied_.subscriber = nh.subscribe<std_msgs::Float64MultiArray>(
-        "force", 1,
-        [this, inputs](const std_msgs::Float64MultiArrayConstPtr& m)
-        {
-          if (m->data.size() != static_cast<size_t>(inputs) || !allFinite(m->data))
-            hold(applied_, Eigen::VectorXd::Constant(1, NAN), "a force that is not one finite value per input");
-          else
-            hold(applied_, Eigen::Map<const Eigen::VectorXd>(m->data.data(), inputs), "");
-        },
+        "force", 1, [this](const std_msgs::Float64MultiArrayConstPtr& m) { holdArray(applied_, m->data, "input"); },
         ros::VoidConstPtr(), hints);
   generalized_.subscriber = nh.subscribe<std_msgs::Float64MultiArray>(
       "generalized_force", 1,
-      [this, dof](const std_msgs::Float64MultiArrayConstPtr& m)
-      {
-        // The size is checked before anything is copied, and before the guard is taken.
-        if (m->data.size() != static_cast<size_t>(dof) || !allFinite(m->data))
-        {
-          ROS_WARN_THROTTLE(
-              1.0,
-              "%s: rejected a message on '%s': expected %d finite values (one per coordinate), got %zu%s; "
-              "the previous generalised force stays in effect",
-              system_.c_str(), generalized_.subscriber.getTopic().c_str(), dof, m->data.size(),
-              allFinite(m->data) ? "" : " with a non-finite one");
-          return;
-        }
-        hold(generalized_, Eigen::Map<const Eigen::VectorXd>(m->data.data(), dof), "");
-      },
+      [this](const std_msgs::Float64MultiArrayConstPtr& m) { holdArray(generalized_, m->data, "coordinate"); },
       ros::VoidConstPtr(), hints);
+}
+
+void InputHold::holdArray(Channel& c, const std::vector<double>& data, const char* per)
+{
+  // The size is checked before anything is copied, and before the guard is taken.
+  const size_t n = static_cast<size_t>(c.value.size());
+  if (data.size() != n || !allFinite(data))
+  {
+    ROS_WARN_THROTTLE(1.0,
+                      "%s: rejected a message on '%s': expected %zu finite values (one per %s), got %zu%s; the "
+                      "previous %s stays in effect",
+                      system_.c_str(), c.subscriber.getTopic().c_str(), n, per, data.size(),
+                      allFinite(data) ? "" : " with a non-finite one", c.what);
+    return;
+  }
+  hold(c, Eigen::Map<const Eigen::VectorXd>(data.data(), static_cast<Eigen::Index>(n)), "");
 }
 
 void InputHold::hold(Channel& c, const Eigen::VectorXd& v, const char* why_not)

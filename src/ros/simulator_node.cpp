@@ -63,18 +63,18 @@ void SimulatorNode::run()
   const bool real_time = settings_.real_time_factor > 0.0;
   const double period_s = real_time ? dt_ / settings_.real_time_factor : 0.0;
   const auto period = std::chrono::duration<double>(period_s);
-  const auto idle = clockDuration(dt_);  // while paused at real_time_factor 0: publish at the nominal rate
+  const auto idle_period = clockDuration(dt_);  // while paused at real_time_factor 0: publish at the nominal rate
   Clock::time_point start = Clock::now();
   next_log_ = start;
+  // Sleep in slices, so that a long period (a slow rate or real-time factor) still notices shutdown.
+  const auto sleepUntil = [](Clock::time_point t)
+  {
+    for (Clock::time_point now = Clock::now(); now < t && ros::ok(); now = Clock::now())
+      std::this_thread::sleep_until(std::min(t, now + std::chrono::milliseconds(100)));
+  };
   long k = 0;
   while (ros::ok())
   {
-    // Sleep in slices, so that a long period (a slow rate or real-time factor) still notices shutdown.
-    const auto sleepUntil = [](Clock::time_point t)
-    {
-      for (Clock::time_point now = Clock::now(); now < t && ros::ok(); now = Clock::now())
-        std::this_thread::sleep_until(std::min(t, now + std::chrono::milliseconds(100)));
-    };
     if (real_time)
     {
       // Absolute deadlines (start + k T): sleeping errors never accumulate into drift.
@@ -88,24 +88,18 @@ void SimulatorNode::run()
         start = now - std::chrono::duration_cast<Clock::duration>(period * k);
       }
       sleepUntil(deadline);
+      if (!ros::ok())
+        break;
     }
-    else
-    {
-      bool idling;
-      {
-        auto lock = guard_.forLoop();
-        idling = paused_ || failed_;
-      }
-      if (idling)
-        sleepUntil(Clock::now() + idle);
-    }
-    if (!ros::ok())
-      break;
+    bool idle;
     {
       auto lock = guard_.forLoop();
       boundary();
+      idle = paused_ || failed_;
     }
     ++k;
+    if (!real_time && idle)
+      sleepUntil(Clock::now() + idle_period);
   }
   spinner.stop();
 }
@@ -132,8 +126,9 @@ void SimulatorNode::boundary()
     publishSample();
     if (markers_)
     {
-      markers_->record(sim_.time(), sim_.state().position);
-      markers_->publishIfDue(stamp(), sim_.time(), sim_.state());
+      const State state = sim_.state();
+      markers_->record(sim_.time(), state.position);
+      markers_->publishIfDue(stamp(), sim_.time(), state);
     }
   }
   catch (const std::exception& e)

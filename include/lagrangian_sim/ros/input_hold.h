@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <ros/ros.h>
@@ -38,6 +39,8 @@ private:
   };
   /// Holds v on c if every entry is finite (with the guard taken), else warns and keeps what c held.
   void hold(Channel& c, const Eigen::VectorXd& v, const char* why_not);
+  /// Holds a Float64MultiArray's data on c if it has one finite value per entry of c ("per" names them).
+  void holdArray(Channel& c, const std::vector<double>& data, const char* per);
   void expire(Channel& c, double now);
 
   Simulation& sim_;
