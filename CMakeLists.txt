@@ -111,7 +111,9 @@ add_library(${PROJECT_NAME}_ros
   src/ros/marker_publisher.cpp
   src/ros/node_settings.cpp
   src/ros/parameter_reader.cpp
+  src/ros/sample_messages.cpp
   src/ros/simulator_node.cpp
+  src/ros/simulator_services.cpp
 )
 add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${catkin_LIBRARIES})

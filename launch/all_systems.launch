@@ -15,7 +15,8 @@
     <param name="robot_description" textfile="$(find lagrangian_sim)/urdf/all_systems_layout.urdf"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
   </group>
-  <include file="$(find lagrangian_sim)/launch/cart_pendulum.launch">
+  <include file="$(find lagrangian_sim)/launch/simulator.launch">
+    <arg name="system" value="cart_pendulum"/>
     <arg name="tf_prefix" value="cart_pendulum"/>
     <arg name="frame_id" value="cart_pendulum/origin"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -24,7 +25,8 @@
     <arg name="trail_length" value="$(arg trail_length)"/>
     <arg name="use_robot_state_publisher" value="$(arg use_robot_state_publisher)"/>
   </include>
-  <include file="$(find lagrangian_sim)/launch/spring_pendulum.launch">
+  <include file="$(find lagrangian_sim)/launch/simulator.launch">
+    <arg name="system" value="spring_pendulum"/>
     <arg name="tf_prefix" value="spring_pendulum"/>
     <arg name="frame_id" value="spring_pendulum/origin"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -33,7 +35,8 @@
     <arg name="trail_length" value="$(arg trail_length)"/>
     <arg name="use_robot_state_publisher" value="$(arg use_robot_state_publisher)"/>
   </include>
-  <include file="$(find lagrangian_sim)/launch/atwood_machine.launch">
+  <include file="$(find lagrangian_sim)/launch/simulator.launch">
+    <arg name="system" value="atwood_machine"/>
     <arg name="tf_prefix" value="atwood_machine"/>
     <arg name="frame_id" value="atwood_machine/origin"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
-<!-- The cart_pendulum simulator in the namespace /$(arg ns), with config/cart_pendulum.yaml in its private namespace.
-     rviz:=true starts rviz with config/cart_pendulum.rviz; use_robot_state_publisher:=true has robot_state_publisher
-     broadcast the frames from the URDF (written from the same config) instead of the node. -->
+<!-- The cart_pendulum simulator: launch/simulator.launch with system:=cart_pendulum. Written by
+     scripts/generate_launch from simulator.launch's arguments (edit those, then run it); see simulator.launch
+     for what the node, robot_state_publisher and rviz do with them. -->
 <launch>
   <arg name="ns" default="cart_pendulum" doc="namespace of the node's topics and services"/>
   <arg name="config" default="$(find lagrangian_sim)/config/cart_pendulum.yaml" doc="physical parameters and initial state"/>
@@ -18,39 +18,10 @@
   <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
-  <arg name="use_robot_state_publisher" default="false"
-       doc="true: robot_state_publisher broadcasts tf from the URDF and joint_states; the node's own tf is off"/>
+  <arg name="use_robot_state_publisher" default="false" doc="true: robot_state_publisher broadcasts tf from the URDF and joint_states; the node's own tf is off"/>
   <arg name="rviz" default="false" doc="start rviz with rviz_config"/>
   <arg name="rviz_config" default="$(find lagrangian_sim)/config/cart_pendulum.rviz" doc="rviz display config"/>
-
-  <group ns="$(arg ns)">
-    <node pkg="lagrangian_sim" type="cart_pendulum_node" name="simulator" output="$(arg output)" required="true">
-      <rosparam command="load" file="$(arg config)"/>
-      <param name="publish_rate" type="double" value="$(arg publish_rate)"/>
-      <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
-      <param name="publish_clock" type="bool" value="$(arg publish_clock)"/>
-      <param name="integrator" type="str" value="$(arg integrator)"/>
-      <param name="rel_tol" type="double" value="$(arg rel_tol)"/>
-      <param name="abs_tol" type="double" value="$(arg abs_tol)"/>
-      <param name="frame_id" type="str" value="$(arg frame_id)"/>
-      <param name="tf_prefix" type="str" value="$(arg tf_prefix)"/>
-      <param name="input_timeout" type="double" value="$(arg input_timeout)"/>
-      <param name="log_period" type="double" value="$(arg log_period)"/>
-      <param name="marker_rate" type="double" value="$(arg marker_rate)"/>
-      <param name="trail_length" type="double" value="$(arg trail_length)"/>
-      <param name="publish_tf" type="bool" value="$(eval not use_robot_state_publisher)"/>
-    </node>
-
-    <!-- The URDF, written from this launch's config, frame_id and tf_prefix (for rviz's RobotModel display and
-         robot_state_publisher). With use_robot_state_publisher, robot_state_publisher broadcasts the same frames. -->
-    <param name="robot_description"
-           command="rosrun lagrangian_sim robot_description cart_pendulum --config '$(arg config)' --root '$(arg frame_id)' --prefix '$(arg tf_prefix)'"/>
-    <node if="$(arg use_robot_state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
-          name="robot_state_publisher" output="$(arg output)">
-      <param name="publish_frequency" type="double" value="$(arg publish_rate)"/>
-    </node>
-
-    <!-- In the system's namespace, so that the config's relative topic names (markers) resolve to this instance. -->
-    <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
-  </group>
+  <include file="$(find lagrangian_sim)/launch/simulator.launch" pass_all_args="true">
+    <arg name="system" value="cart_pendulum"/>
+  </include>
 </launch>

@@ -7,6 +7,7 @@
 
 #include "closed_form.h"
 #include "lagrangian_sim/lagrangian_engine.h"
+#include "lagrangian_sim/simulation.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;
@@ -156,26 +157,152 @@ TEST(EngineClosedForm, MassMatrixBiasAndForcesAgreeAcrossDerivations)
   }
 }
 
-// The state Jacobian used by BDF (AD through the whole engine) against central differences of stateDerivative.
-// Only the test uses differences; 1e-6 is the truncation error of a step of 1e-5 on O(10) second derivatives.
-TEST(EngineClosedForm, StateJacobianMatchesDifferences)
+// The derivatives of the forward dynamics (BDF's Jacobian, and linearisation's df/dx and df/du: AD through the whole
+// engine) against central differences of forwardDynamics, in q, q' and u. Only the test uses differences; 1e-6 is
+// the truncation error of a step of 1e-5 on O(10) second derivatives.
+TEST(EngineClosedForm, ForwardDynamicsDerivativesMatchDifferences)
 {
   const LagrangianEngine<SpringPendulum<>> engine{SpringPendulum<>()};
-  const int n = engine.stateSize();
-  Eigen::VectorXd x(n);
-  x << 1.2, 0.5, -0.3, 0.9, 0.0, 0.0;
-  const double u[2] = {0.7, -1.5};
-  Eigen::MatrixXd jac(n, n);
-  engine.stateJacobian(0.0, x.data(), u, nullptr, jac.data());
-  const double h = 1e-5;
-  for (int c = 0; c < n; ++c)
+  const int n = engine.dof(), m = engine.inputCount();
+  Eigen::VectorXd z(2 * n + m);
+  z << 1.2, 0.5, -0.3, 0.9, 0.7, -1.5;  // q, q', u
+  const auto evaluate = [&](const Eigen::VectorXd& at)
   {
-    Eigen::VectorXd xp = x, xm = x, fp(n), fm(n);
-    xp[c] += h;
-    xm[c] -= h;
-    engine.stateDerivative(0.0, xp.data(), u, nullptr, fp.data());
-    engine.stateDerivative(0.0, xm.data(), u, nullptr, fm.data());
-    EXPECT_LE(((fp - fm) / (2 * h) - jac.col(c)).lpNorm<Eigen::Infinity>(), 1e-6) << "column " << c;
+    Eigen::VectorXd out(2 * n + 1);  // q'', Q, L
+    engine.forwardDynamics(0.0, at.data(), at.data() + n, at.data() + 2 * n, nullptr, out.data(), out.data() + n,
+                           out.data() + 2 * n);
+    return out;
+  };
+  ForwardDynamicsDerivatives d;
+  engine.forwardDynamicsDerivatives(0.0, z.data(), z.data() + n, z.data() + 2 * n, nullptr, d);
+  ASSERT_EQ(d.acceleration.cols(), 2 * n + m);
+  const double h = 1e-5;
+  for (int c = 0; c < 2 * n + m; ++c)
+  {
+    Eigen::VectorXd zp = z, zm = z;
+    zp[c] += h;
+    zm[c] -= h;
+    const Eigen::VectorXd diff = (evaluate(zp) - evaluate(zm)) / (2 * h);
+    Eigen::VectorXd ad(2 * n + 1);
+    ad << d.acceleration.col(c), d.generalized_force.col(c), d.lagrangian[c];
+    EXPECT_LE((diff - ad).lpNorm<Eigen::Infinity>(), 1e-6) << "column " << c;
+  }
+  // The input map dQ/du of the spring pendulum, r = r (sin(theta), -cos(theta)) with u = (F_x, F_y):
+  // Q_r = F_x sin(theta) - F_y cos(theta), Q_theta = r (F_x cos(theta) + F_y sin(theta)).
+  const double r = z[0], theta = z[1];
+  EXPECT_NEAR(d.generalized_force(0, 2 * n), std::sin(theta), 1e-15);
+  EXPECT_NEAR(d.generalized_force(0, 2 * n + 1), -std::cos(theta), 1e-15);
+  EXPECT_NEAR(d.generalized_force(1, 2 * n), r * std::cos(theta), 1e-15);
+  EXPECT_NEAR(d.generalized_force(1, 2 * n + 1), r * std::sin(theta), 1e-15);
+}
+
+// d2L/dq2, the one second partial the equations of motion do not use (a discrete Lagrangian's Jacobian does),
+// against the cart pendulum's closed form: L = (m_Q + m_p) x'^2 / 2 + m_p l x' theta' cos(theta) + m_p l^2 theta'^2 / 2
+// - m_p g l cos(theta), so d2L/dtheta2 = -m_p l x' theta' cos(theta) + m_p g l cos(theta) and the x row and column
+// are zero.
+TEST(EngineClosedForm, LagrangianPositionHessianMatchesClosedForm)
+{
+  const CartPendulum<> cp;
+  const LagrangianEngine<CartPendulum<>> cart(cp);
+  const Eigen::Vector2d q(0.3, 0.7), qd(-1.1, 2.3);
+  const LagrangianPartials p = cart.lagrangianPartials(q, qd, 0.0);
+  const double ml = cp.bob_mass * cp.length;
+  EXPECT_NEAR(p.d2L_dq2(1, 1), -ml * qd[0] * qd[1] * std::cos(q[1]) + ml * cp.gravity * std::cos(q[1]), 1e-13);
+  EXPECT_NEAR(p.d2L_dq2(0, 0), 0.0, 1e-15);
+  EXPECT_NEAR(p.d2L_dq2(0, 1), 0.0, 1e-15);
+  EXPECT_NEAR(p.d2L_dq2(1, 0), 0.0, 1e-15);
+  // The mass matrix is d2L/dq'2: M_x_theta = m_p l cos(theta).
+  EXPECT_NEAR(p.d2L_dqd2(0, 1), ml * std::cos(q[1]), 1e-15);
+}
+
+// A pendulum written in the Cartesian coordinates of its bob, keeping the constraint f = (x^2 + y^2 - l^2) / 2 = 0
+// instead of eliminating it: the constraint interface (f, G = df/dq, G' q' = (d2f/dq2)[q', q']) against its closed
+// form G = (x, y), G' q' = x'^2 + y'^2. A test system only: none of the notes' systems keeps a constraint yet.
+template <class P = double>
+struct CartesianPendulum
+{
+  static constexpr const char* kName = "cartesian_pendulum";
+  static constexpr int kDof = 2;
+  static constexpr int kParticles = 1;
+  static constexpr int kInputs = 0;
+  static constexpr int kConstraints = 1;
+  static constexpr int kEliminatedConstraints = 0;
+  static constexpr std::array<double, kDof> kDefaultPosition{{0.0, -1.0}};
+  static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
+  P length = P(1.0);
+  static const std::array<CoordinateInfo, kDof>& coordinates()
+  {
+    static const std::array<CoordinateInfo, kDof> c{{{"x", "m", "bob x"}, {"y", "m", "bob y"}}};
+    return c;
+  }
+  static const std::array<ParticleInfo, kParticles>& particles()
+  {
+    static const std::array<ParticleInfo, kParticles> p{{{"bob", "the bob"}}};
+    return p;
+  }
+  static const std::array<InputInfo, kInputs>& inputs()
+  {
+    static const std::array<InputInfo, kInputs> u{};
+    return u;
+  }
+  static const std::array<ParameterInfo<CartesianPendulum, P>, 1>& parameters()
+  {
+    static const std::array<ParameterInfo<CartesianPendulum, P>, 1> t{
+        {{"length", "l", "m", 1.0, ParameterDomain::kPositive, "rod length", &CartesianPendulum::length}}};
+    return t;
+  }
+  std::array<FrameInfo, 0> frames() const { return {}; }
+  std::vector<VisualInfo> visuals(double) const { return {}; }
+  std::array<P, kParticles> masses() const { return {P(1.0)}; }
+  template <class S>
+  std::array<Vec2<S>, kParticles> positions(const std::array<S, kDof>& q) const
+  {
+    return {{{q[0], q[1]}}};
+  }
+  template <class S>
+  S potential(const std::array<S, kDof>& q) const
+  {
+    return S(9.81) * q[1];
+  }
+  template <class S>
+  std::array<Vec2<S>, kParticles> appliedForces(const std::array<S, kDof>&, const std::array<S, kDof>&,
+                                                const std::array<S, kInputs>&) const
+  {
+    return {{{S(0), S(0)}}};
+  }
+  template <class S>
+  std::array<S, kConstraints> constraints(const std::array<S, kDof>& q) const
+  {
+    return {{(q[0] * q[0] + q[1] * q[1] - length * length) / 2}};
+  }
+  void validate() const { validateParameters(*this); }
+  static std::string domainViolation(const std::array<double, kDof>&) { return {}; }
+};
+
+TEST(EngineClosedForm, ConstraintsAndTheirDerivativesMatchClosedForm)
+{
+  const LagrangianEngine<CartesianPendulum<>> engine{CartesianPendulum<>()};
+  ASSERT_EQ(engine.constraintCount(), 1);
+  const double q[2] = {0.6, -0.9}, qd[2] = {1.5, -0.4};
+  double f = 0.0, g[2] = {0.0, 0.0}, gamma = 0.0;
+  engine.constraints(q, qd, &f, g, &gamma);
+  EXPECT_NEAR(f, (0.36 + 0.81 - 1.0) / 2, 1e-15);
+  EXPECT_NEAR(g[0], q[0], 1e-15);
+  EXPECT_NEAR(g[1], q[1], 1e-15);
+  EXPECT_NEAR(gamma, qd[0] * qd[0] + qd[1] * qd[1], 1e-15);
+  // The unconstrained systems keep none, and a simulation refuses a model whose constraints its ODE integrators
+  // could not hold rather than integrating the wrong equations.
+  EXPECT_EQ(LagrangianEngine<CartPendulum<>>(CartPendulum<>()).constraintCount(), 0);
+  State s{Eigen::Vector2d(0.0, -1.0), Eigen::Vector2d::Zero()};
+  try
+  {
+    Simulation sim(std::make_shared<LagrangianEngine<CartesianPendulum<>>>(CartesianPendulum<>()), IntegratorOptions{},
+                   s);
+    ADD_FAILURE() << "a constrained model was accepted by an ODE simulation";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("holonomic constraints"), std::string::npos) << e.what();
   }
 }
 

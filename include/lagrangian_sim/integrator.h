@@ -1,8 +1,11 @@
 // Integrators behind one interface: SUNDIALS CVODE (Adams or BDF) and a fixed-step classic RK4 baseline.
 //
-// An integrator advances a first-order system x' = f(t, x) to requested output times. Inputs are held constant
-// over each call to advance(); when they change, the caller calls initialize() at that boundary, so that no
-// integrator's error control or multistep history straddles a discontinuity in f.
+// An integrator advances a state vector to requested output times. Inputs are held constant over each call to
+// advance(); when they change, the caller calls initialize() at that boundary, so that no integrator's error control
+// or multistep history straddles a discontinuity. What the vector holds is the caller's (Simulation's) business:
+// each kind of integrator is built over the form it works on, an OdeSystem x' = f(t, x) for CVODE and RK4 (a DAE
+// residual for IDA and the Model itself for a variational integrator sit beside it, each with its own make function
+// here). Every integrator's own header is private to the core library; makeIntegrator is the way in.
 #pragma once
 
 #include <memory>

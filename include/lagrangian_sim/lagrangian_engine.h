@@ -39,35 +39,26 @@ template <class System>
 class LagrangianEngine final : public Model
 {
 public:
-  static constexpr int N = System::kDof;
-  static constexpr int kP = System::kParticles;
-  static constexpr int kI = System::kInputs;
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
-  using InputVector = Eigen::Matrix<double, kI, 1>;
+  /// n generalised coordinates, N particles, m holonomic constraints kept (notes' names).
+  static constexpr int kDof = System::kDof;
+  static constexpr int kParticles = System::kParticles;
+  static constexpr int kInputs = System::kInputs;
+  static constexpr int kConstraints = ConstraintCount<System>::value;
+  using Vector = Eigen::Matrix<double, kDof, 1>;
+  using Matrix = Eigen::Matrix<double, kDof, kDof>;
+  using InputVector = Eigen::Matrix<double, kInputs, 1>;
 
   /// The terms of M q'' + h = Q, and T, U, L, at one state, in scalar type B (double, or a dual for Jacobians).
   template <class B>
   struct Terms
   {
-    Mat<B, N> mass_matrix;
-    Vec<B, N> bias;
-    Vec<B, N> generalized_force;
-    Vec<B, N> acceleration;
+    Mat<B, kDof> mass_matrix;
+    Vec<B, kDof> bias;
+    Vec<B, kDof> generalized_force;
+    Vec<B, kDof> acceleration;
     B kinetic_energy;
     B potential_energy;
     B lagrangian;
-  };
-
-  /// First and second partial derivatives of L at one state (kLagrangianHessian's raw material).
-  struct LagrangianPartials
-  {
-    double lagrangian;
-    Vector dL_dq;
-    Vector dL_dqd;  ///< generalised momenta p = dL/dq'
-    Matrix d2L_dqd2;
-    Matrix d2L_dqd_dq;  ///< (j, k) = d2L / dq'_j dq_k
-    Vector d2L_dqd_dt;
   };
 
   /// Validates the system's parameters (std::invalid_argument naming the bad one).
@@ -97,11 +88,11 @@ public:
   // ---- the energies, in any scalar type ------------------------------------------------------------------------
   /// T = sum_i m_i |r_i'|^2 / 2 with r_i' = (dr_i/dq) q', the directional derivative of r_i(q) along q'.
   template <class S>
-  S kineticEnergyT(const Vec<S, N>& q, const Vec<S, N>& qd) const
+  S kineticEnergyOf(const Vec<S, kDof>& q, const Vec<S, kDof>& qd) const
   {
     using V = Dual<S, 1>;
-    Vec<V, N> qv;
-    for (int j = 0; j < N; ++j)
+    Vec<V, kDof> qv;
+    for (int j = 0; j < kDof; ++j)
     {
       qv[j] = V(q[j]);
       qv[j].d[0] = qd[j];
@@ -109,16 +100,16 @@ public:
     const auto r = system_.positions(qv);
     const auto m = system_.masses();
     S t(0.0);
-    for (int i = 0; i < kP; ++i)
+    for (int i = 0; i < kParticles; ++i)
       t += m[i] * (r[i].x.d[0] * r[i].x.d[0] + r[i].y.d[0] * r[i].y.d[0]) / 2.0;
     return t;
   }
 
   /// L = T - U, plus the system's extraLagrangian term if it has one.
   template <class S>
-  S lagrangianT(const Vec<S, N>& q, const Vec<S, N>& qd, const S& t) const
+  S lagrangianOf(const Vec<S, kDof>& q, const Vec<S, kDof>& qd, const S& t) const
   {
-    S l = kineticEnergyT(q, qd) - system_.potential(q);
+    S l = kineticEnergyOf(q, qd) - system_.potential(q);
     if constexpr (HasExtraLagrangian<System, S>::value)
       l += system_.extraLagrangian(q, qd, t);
     (void)t;
@@ -130,8 +121,8 @@ public:
   /// Flattened: the system's positions, potential and forces are inlined into one body, so that the compiler shares
   /// the work they have in common (one sincos per angle) and keeps the dual numbers in registers.
   template <class B>
-  LAGRANGIAN_SIM_FLATTEN Terms<B> evaluate(const Vec<B, N>& q, const Vec<B, N>& qd, const B& t, const Vec<B, kI>& u,
-                                           const Vec<B, N>& q_direct) const
+  LAGRANGIAN_SIM_FLATTEN Terms<B> evaluate(const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const B& t,
+                                           const Vec<B, kInputs>& u, const Vec<B, kDof>& q_direct) const
   {
     Terms<B> out;
     out.generalized_force = q_direct;
@@ -148,19 +139,19 @@ public:
     }
     else
     {
-      out.mass_matrix = zeroMat<B, N>();
-      out.bias = zeroVec<B, N>();
-      addHessianTerms([this](const auto& a, const auto& b, const auto& c) { return lagrangianT(a, b, c); }, q, qd, t,
+      out.mass_matrix = zeroMat<B, kDof>();
+      out.bias = zeroVec<B, kDof>();
+      addHessianTerms([this](const auto& a, const auto& b, const auto& c) { return lagrangianOf(a, b, c); }, q, qd, t,
                       out);
       addAppliedForces(q, qd, u, out.generalized_force);
-      out.kinetic_energy = kineticEnergyT(q, qd);
+      out.kinetic_energy = kineticEnergyOf(q, qd);
       out.potential_energy = system_.potential(q);
-      out.lagrangian = lagrangianT(q, qd, t);
+      out.lagrangian = lagrangianOf(q, qd, t);
     }
-    Vec<B, N> rhs;
-    for (int j = 0; j < N; ++j)
+    Vec<B, kDof> rhs;
+    for (int j = 0; j < kDof; ++j)
       rhs[j] = out.generalized_force[j] - out.bias[j];
-    out.acceleration = solveSymmetricPositiveDefinite<B, N>(out.mass_matrix, rhs);
+    out.acceleration = solveSymmetricPositiveDefinite<B, kDof>(out.mass_matrix, rhs);
     return out;
   }
 
@@ -172,79 +163,128 @@ public:
     return toEigen(terms.acceleration);
   }
 
-  /// L and its first and second partial derivatives, by nested dual numbers on L itself.
-  LagrangianPartials lagrangianPartials(const Vector& q, const Vector& qd, double t) const
-  {
-    const auto d = differentiate([this](const auto& a, const auto& b, const auto& c) { return lagrangianT(a, b, c); },
-                                 toArray(q), toArray(qd), t);
-    LagrangianPartials p;
-    p.lagrangian = d.lagrangian;
-    p.dL_dq = toEigen(d.dL_dq);
-    p.dL_dqd = toEigen(d.dL_dqd);
-    p.d2L_dqd2 = toEigen(d.d2L_dqd2);
-    p.d2L_dqd_dq = toEigen(d.d2L_dqd_dq);
-    p.d2L_dqd_dt = toEigen(d.d2L_dqd_dt);
-    return p;
-  }
-
   // ---- Model ------------------------------------------------------------------------------------------------------
   const SystemDescription& description() const override { return description_; }
 
-  void stateDerivative(double t, const double* x, const double* u, const double* q_direct, double* xdot) const override
+  void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                       double* qdd, double* generalized_force, double* lagrangian) const override
   {
-    Vec<double, N> q, qd, qf;
-    Vec<double, kI> ui;
-    for (int j = 0; j < N; ++j)
+    Vec<double, kDof> qa, qda, qf;
+    Vec<double, kInputs> ua;
+    for (int j = 0; j < kDof; ++j)
     {
-      q[j] = x[j];
-      qd[j] = x[N + j];
+      qa[j] = q[j];
+      qda[j] = qd[j];
       qf[j] = q_direct ? q_direct[j] : 0.0;
     }
-    for (int k = 0; k < kI; ++k)
-      ui[k] = u[k];
-    const Terms<double> terms = evaluate<double>(q, qd, t, ui, qf);
-    double power = 0.0;
-    for (int j = 0; j < N; ++j)
+    for (int k = 0; k < kInputs; ++k)
+      ua[k] = u[k];
+    const Terms<double> terms = evaluate<double>(qa, qda, t, ua, qf);
+    for (int j = 0; j < kDof; ++j)
     {
-      xdot[j] = qd[j];
-      xdot[N + j] = terms.acceleration[j];
-      power += terms.generalized_force[j] * qd[j];
+      qdd[j] = terms.acceleration[j];
+      generalized_force[j] = terms.generalized_force[j];
     }
-    xdot[2 * N] = power;
-    xdot[2 * N + 1] = terms.lagrangian;
+    *lagrangian = terms.lagrangian;
   }
 
-  void stateJacobian(double t, const double* x, const double* u, const double* q_direct,
-                     double* jacobian) const override
+  void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                                  ForwardDynamicsDerivatives& out) const override
   {
-    using B = Dual<double, 2 * N>;
-    constexpr int kSize = 2 * N + 2;
-    Vec<B, N> q, qd, qf;
-    Vec<B, kI> ui;
-    for (int j = 0; j < N; ++j)
+    constexpr int kWidth = 2 * kDof + kInputs;
+    using B = Dual<double, kWidth>;
+    Vec<B, kDof> qa, qda, qf;
+    Vec<B, kInputs> ua;
+    for (int j = 0; j < kDof; ++j)
     {
-      q[j] = B::variable(x[j], j);
-      qd[j] = B::variable(x[N + j], N + j);
+      qa[j] = B::variable(q[j], j);
+      qda[j] = B::variable(qd[j], kDof + j);
       qf[j] = B(q_direct ? q_direct[j] : 0.0);
     }
-    for (int k = 0; k < kI; ++k)
-      ui[k] = B(u[k]);
-    const Terms<B> terms = evaluate<B>(q, qd, B(t), ui, qf);
-    B power(0.0);
-    for (int j = 0; j < N; ++j)
-      power += terms.generalized_force[j] * qd[j];
-    for (int c = 0; c < kSize; ++c)
-      for (int r = 0; r < kSize; ++r)
-        jacobian[c * kSize + r] = 0.0;
-    for (int c = 0; c < 2 * N; ++c)
+    for (int k = 0; k < kInputs; ++k)
+      ua[k] = B::variable(u[k], 2 * kDof + k);
+    const Terms<B> terms = evaluate<B>(qa, qda, B(t), ua, qf);
+    out.acceleration.resize(kDof, kWidth);
+    out.generalized_force.resize(kDof, kWidth);
+    out.lagrangian.resize(kWidth);
+    for (int c = 0; c < kWidth; ++c)
     {
-      for (int j = 0; j < N; ++j)
+      for (int j = 0; j < kDof; ++j)
       {
-        jacobian[c * kSize + j] = (c == N + j) ? 1.0 : 0.0;
-        jacobian[c * kSize + N + j] = terms.acceleration[j].d[c];
+        out.acceleration(j, c) = terms.acceleration[j].d[c];
+        out.generalized_force(j, c) = terms.generalized_force[j].d[c];
       }
-      jacobian[c * kSize + 2 * N] = power.d[c];
-      jacobian[c * kSize + 2 * N + 1] = terms.lagrangian.d[c];
+      out.lagrangian[c] = terms.lagrangian.d[c];
+    }
+  }
+
+  LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const override
+  {
+    checkSize("q", q, kDof);
+    checkSize("q'", qd, kDof);
+    const auto d =
+        differentiate<true>([this](const auto& a, const auto& b, const auto& c) { return lagrangianOf(a, b, c); },
+                            toArray(q), toArray(qd), t);
+    // Straight into the dynamic types: a fixed 1 x 1 Eigen temporary assigned to a dynamic one trips GCC 12's
+    // -Warray-bounds on the vectorised copy.
+    const auto vec = [](const Vec<double, kDof>& a)
+    { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(a.data(), kDof)); };
+    const auto mat = [](const Mat<double, kDof>& a)
+    {
+      Eigen::MatrixXd m(kDof, kDof);
+      for (int i = 0; i < kDof; ++i)
+        for (int j = 0; j < kDof; ++j)
+          m(i, j) = a[i][j];
+      return m;
+    };
+    LagrangianPartials p;
+    p.lagrangian = d.lagrangian;
+    p.dL_dq = vec(d.dL_dq);
+    p.dL_dqd = vec(d.dL_dqd);
+    p.d2L_dqd_dt = vec(d.d2L_dqd_dt);
+    p.d2L_dq2 = mat(d.d2L_dq2);
+    p.d2L_dqd2 = mat(d.d2L_dqd2);
+    p.d2L_dqd_dq = mat(d.d2L_dqd_dq);
+    return p;
+  }
+
+  int constraintCount() const override { return kConstraints; }
+
+  // Two dual layers on q, as in particleTerms: the inner one along q' gives f' = G q', the outer one along each e_j
+  // gives G's columns and d/dq_j (G q'), whose contraction with q' is (d2f/dq2)[q', q'].
+  void constraints(const double* q, const double* qd, double* f, double* jacobian,
+                   double* velocity_product) const override
+  {
+    if constexpr (kConstraints > 0)
+    {
+      using In = Dual<double, 1>;
+      using Out = Dual<In, kDof>;
+      Vec<Out, kDof> qx;
+      for (int j = 0; j < kDof; ++j)
+      {
+        qx[j] = Out(In(q[j]));
+        qx[j].v.d[0] = qd ? qd[j] : 0.0;
+        qx[j].d[j] = In(1.0);
+      }
+      const std::array<Out, kConstraints> c = system_.constraints(qx);
+      for (int i = 0; i < kConstraints; ++i)
+      {
+        if (f)
+          f[i] = c[i].v.v;
+        double product = 0.0;
+        for (int j = 0; j < kDof; ++j)
+        {
+          if (jacobian)
+            jacobian[j * kConstraints + i] = c[i].d[j].v;
+          product += c[i].d[j].d[0] * (qd ? qd[j] : 0.0);
+        }
+        if (velocity_product)
+          velocity_product[i] = product;
+      }
+    }
+    else
+    {
+      (void)q, (void)qd, (void)f, (void)jacobian, (void)velocity_product;
     }
   }
 
@@ -252,8 +292,8 @@ public:
   {
     checkShape(state);
     checkInput(input);
-    Vec<double, N> qf = zeroVec<double, N>();
-    if (input.generalized.size() == N)
+    Vec<double, kDof> qf = zeroVec<double, kDof>();
+    if (input.generalized.size() == kDof)
       qf = toArray(Vector(input.generalized));
     const Terms<double> terms = evaluate<double>(toArray(Vector(state.position)), toArray(Vector(state.velocity)), t,
                                                  toArray(InputVector(input.applied)), qf);
@@ -271,18 +311,18 @@ public:
   double kineticEnergy(const State& state) const override
   {
     checkShape(state);
-    return kineticEnergyT<double>(toArray(Vector(state.position)), toArray(Vector(state.velocity)));
+    return kineticEnergyOf<double>(toArray(Vector(state.position)), toArray(Vector(state.velocity)));
   }
 
   double potentialEnergy(const Eigen::VectorXd& q) const override
   {
-    checkSize("q", q, N);
+    checkSize("q", q, kDof);
     return system_.potential(toArray(Vector(q)));
   }
 
   std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override
   {
-    checkSize("q", q, N);
+    checkSize("q", q, kDof);
     const auto r = system_.positions(toArray(Vector(q)));
     return std::vector<Vec2<double>>(r.begin(), r.end());
   }
@@ -292,22 +332,22 @@ public:
   std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
                              const double* q_direct = nullptr) const override
   {
-    Vec<double, N> qa, qda, qf = zeroVec<double, N>();
-    Vec<double, kI> ua = zeroVec<double, kI>();
-    for (int j = 0; j < N; ++j)
+    Vec<double, kDof> qa, qda, qf = zeroVec<double, kDof>();
+    Vec<double, kInputs> ua = zeroVec<double, kInputs>();
+    for (int j = 0; j < kDof; ++j)
     {
       qa[j] = q[j];
       qda[j] = qd[j];
       if (q_direct)
         qf[j] = q_direct[j];
     }
-    for (int k = 0; k < kI && u; ++k)
+    for (int k = 0; k < kInputs && u; ++k)
       ua[k] = u[k];
     const std::string outside = system_.domainViolation(qa);
     if (!outside.empty())
       return "position outside the domain: " + outside;
-    const char* names[N];
-    for (int j = 0; j < N; ++j)
+    const char* names[kDof];
+    for (int j = 0; j < kDof; ++j)
       names[j] = System::coordinates()[j].name;
     Terms<double> terms;
     try
@@ -318,13 +358,13 @@ public:
     {
       return std::string("the equations of motion are not defined here: ") + e.what();
     }
-    std::string why = massMatrixViolation<N>(terms.mass_matrix, names, kSolveDigits);
+    std::string why = massMatrixViolation<kDof>(terms.mass_matrix, names, kSolveDigits);
     if (!why.empty())
       return "the equations of motion are not defined here: " + why;
     // Numbers first, words only for a state that fails: this runs every output step.
     bool finite =
         std::isfinite(terms.kinetic_energy) && std::isfinite(terms.potential_energy) && std::isfinite(terms.lagrangian);
-    for (int j = 0; j < N; ++j)
+    for (int j = 0; j < kDof; ++j)
       finite = finite && std::isfinite(terms.bias[j]) && std::isfinite(terms.generalized_force[j]) &&
                std::isfinite(terms.acceleration[j]);
     if (finite)
@@ -341,12 +381,12 @@ public:
     {
       // An infinite Q makes every q'' NaN: name the cause.
       int j = 0;
-      while (j < N && std::isfinite(terms.generalized_force[j]))
+      while (j < kDof && std::isfinite(terms.generalized_force[j]))
         ++j;
-      if (j < N)
+      if (j < kDof)
         msg << "the generalised force Q_" << names[j] << " is " << terms.generalized_force[j] << " under the inputs";
       else
-        for (j = 0; j < N; ++j)
+        for (j = 0; j < kDof; ++j)
           if (!std::isfinite(terms.bias[j]) || !std::isfinite(terms.acceleration[j]))
           {
             msg << "the bias term h_" << names[j] << " is " << terms.bias[j] << " and the acceleration "
@@ -370,38 +410,46 @@ private:
   struct Derivatives
   {
     B lagrangian;
-    Vec<B, N> dL_dq, dL_dqd, d2L_dqd_dt;
-    Mat<B, N> d2L_dqd2, d2L_dqd_dq;
+    Vec<B, kDof> dL_dq, dL_dqd, d2L_dqd_dt;
+    Mat<B, kDof> d2L_dqd2, d2L_dqd_dq, d2L_dq2;
   };
 
-  // Nested duals: the outer layer differentiates along each q'_j (giving p_j = dL/dq'_j), the inner one along each
-  // q'_k, each q_k and t, so outer-j/inner-k entries are the second partials and the outer value's inner entries the
-  // first partials.
-  template <class F, class B>
-  Derivatives<B> differentiate(const F& lagrangian, const Vec<B, N>& q, const Vec<B, N>& qd, const B& t) const
+  // Nested duals: the outer layer differentiates along each q'_j (giving p_j = dL/dq'_j) and, with kWithPositions,
+  // along each q_j too; the inner one along each q'_k, each q_k and t. So outer-j/inner-k entries are the second
+  // partials and the outer value's inner entries the first partials. The equations of motion need only the q'
+  // rows; d2L/dq2 (for a discrete Lagrangian's Jacobians) doubles the outer layer, so it is asked for separately.
+  template <bool kWithPositions, class F, class B>
+  Derivatives<B> differentiate(const F& lagrangian, const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const B& t) const
   {
-    using In = Dual<B, 2 * N + 1>;
-    using Out = Dual<In, N>;
-    Vec<Out, N> qx, qdx;
-    for (int j = 0; j < N; ++j)
+    constexpr int kOuter = kWithPositions ? 2 * kDof : kDof;
+    using In = Dual<B, 2 * kDof + 1>;
+    using Out = Dual<In, kOuter>;
+    Vec<Out, kDof> qx, qdx;
+    for (int j = 0; j < kDof; ++j)
     {
-      qx[j] = Out(In::variable(q[j], N + j));
+      qx[j] = Out(In::variable(q[j], kDof + j));
       qdx[j] = Out(In::variable(qd[j], j));
       qdx[j].d[j] = In(B(1.0));
+      if constexpr (kWithPositions)
+        qx[j].d[kDof + j] = In(B(1.0));
     }
-    const Out tx(In::variable(t, 2 * N));
+    const Out tx(In::variable(t, 2 * kDof));
     const Out l = lagrangian(qx, qdx, tx);
     Derivatives<B> d;
     d.lagrangian = l.v.v;
-    for (int j = 0; j < N; ++j)
+    for (int j = 0; j < kDof; ++j)
     {
-      d.dL_dq[j] = l.v.d[N + j];
+      d.dL_dq[j] = l.v.d[kDof + j];
       d.dL_dqd[j] = l.d[j].v;
-      d.d2L_dqd_dt[j] = l.d[j].d[2 * N];
-      for (int k = 0; k < N; ++k)
+      d.d2L_dqd_dt[j] = l.d[j].d[2 * kDof];
+      for (int k = 0; k < kDof; ++k)
       {
         d.d2L_dqd2[j][k] = l.d[j].d[k];
-        d.d2L_dqd_dq[j][k] = l.d[j].d[N + k];
+        d.d2L_dqd_dq[j][k] = l.d[j].d[kDof + k];
+        if constexpr (kWithPositions)
+          d.d2L_dq2[j][k] = l.d[kDof + j].d[kDof + k];
+        else
+          d.d2L_dq2[j][k] = B(0.0);
       }
     }
     return d;
@@ -409,13 +457,14 @@ private:
 
   // Adds the Euler-Lagrange terms of a Lagrangian (or Lagrangian term) to M and h.
   template <class F, class B>
-  void addHessianTerms(const F& lagrangian, const Vec<B, N>& q, const Vec<B, N>& qd, const B& t, Terms<B>& out) const
+  void addHessianTerms(const F& lagrangian, const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const B& t,
+                       Terms<B>& out) const
   {
-    const Derivatives<B> d = differentiate(lagrangian, q, qd, t);
-    for (int j = 0; j < N; ++j)
+    const Derivatives<B> d = differentiate<false>(lagrangian, q, qd, t);
+    for (int j = 0; j < kDof; ++j)
     {
       B h = d.d2L_dqd_dt[j] - d.dL_dq[j];
-      for (int k = 0; k < N; ++k)
+      for (int k = 0; k < kDof; ++k)
       {
         h += d.d2L_dqd_dq[j][k] * qd[k];
         out.mass_matrix[j][k] += d.d2L_dqd2[j][k];
@@ -426,16 +475,17 @@ private:
 
   // Q_j += sum_i F_i . dr_i/dq_j, with the Jacobian from one dual evaluation of the positions.
   template <class B>
-  void addAppliedForces(const Vec<B, N>& q, const Vec<B, N>& qd, const Vec<B, kI>& u, Vec<B, N>& generalized) const
+  void addAppliedForces(const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const Vec<B, kInputs>& u,
+                        Vec<B, kDof>& generalized) const
   {
-    using D = Dual<B, N>;
-    Vec<D, N> qx;
-    for (int j = 0; j < N; ++j)
+    using D = Dual<B, kDof>;
+    Vec<D, kDof> qx;
+    for (int j = 0; j < kDof; ++j)
       qx[j] = D::variable(q[j], j);
     const auto r = system_.positions(qx);
     const auto f = system_.appliedForces(q, qd, u);
-    for (int i = 0; i < kP; ++i)
-      for (int j = 0; j < N; ++j)
+    for (int i = 0; i < kParticles; ++i)
+      for (int j = 0; j < kDof; ++j)
         generalized[j] += f[i].x * r[i].x.d[j] + f[i].y * r[i].y.d[j];
   }
 
@@ -443,12 +493,12 @@ private:
   // is r' = J q'), the outer one along e_j (so r.d[j].v = dr/dq_j and r.d[j].d[0] = d/dq_j (J q'), whose contraction
   // with q' is the velocity-product acceleration (d2r/dq2)[q', q']).
   template <class B>
-  void particleTerms(const Vec<B, N>& q, const Vec<B, N>& qd, const Vec<B, kI>& u, Terms<B>& out) const
+  void particleTerms(const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const Vec<B, kInputs>& u, Terms<B>& out) const
   {
     using In = Dual<B, 1>;
-    using Out = Dual<In, N>;
-    Vec<Out, N> qx;
-    for (int j = 0; j < N; ++j)
+    using Out = Dual<In, kDof>;
+    Vec<Out, kDof> qx;
+    for (int j = 0; j < kDof; ++j)
     {
       qx[j] = Out(In(q[j]));
       qx[j].v.d[0] = qd[j];
@@ -458,26 +508,26 @@ private:
     const auto m = system_.masses();
     const auto f = system_.appliedForces(q, qd, u);
 
-    out.mass_matrix = zeroMat<B, N>();
-    out.bias = zeroVec<B, N>();
+    out.mass_matrix = zeroMat<B, kDof>();
+    out.bias = zeroVec<B, kDof>();
     B twice_t(0.0);
-    for (int i = 0; i < kP; ++i)
+    for (int i = 0; i < kParticles; ++i)
     {
       const Out* components[2] = {&r[i].x, &r[i].y};
       const B force[2] = {f[i].x, f[i].y};
       for (int c = 0; c < 2; ++c)
       {
         const Out& rc = *components[c];
-        B jac[N];
+        B jac[kDof];
         B velocity_product(0.0);
-        for (int k = 0; k < N; ++k)
+        for (int k = 0; k < kDof; ++k)
         {
           jac[k] = rc.d[k].v;
           velocity_product += rc.d[k].d[0] * qd[k];
         }
         const B velocity = rc.v.d[0];
         twice_t += m[i] * velocity * velocity;
-        for (int j = 0; j < N; ++j)
+        for (int j = 0; j < kDof; ++j)
         {
           const B mj = m[i] * jac[j];
           out.bias[j] += mj * velocity_product;
@@ -487,19 +537,19 @@ private:
         }
       }
     }
-    for (int j = 0; j < N; ++j)
-      for (int k = j + 1; k < N; ++k)
+    for (int j = 0; j < kDof; ++j)
+      for (int k = j + 1; k < kDof; ++k)
         out.mass_matrix[j][k] = out.mass_matrix[k][j];
     out.kinetic_energy = twice_t / 2.0;
 
     // dU/dq from one first-order dual evaluation of U.
-    using D = Dual<B, N>;
-    Vec<D, N> qu;
-    for (int j = 0; j < N; ++j)
+    using D = Dual<B, kDof>;
+    Vec<D, kDof> qu;
+    for (int j = 0; j < kDof; ++j)
       qu[j] = D::variable(q[j], j);
     const D potential = system_.potential(qu);
     out.potential_energy = potential.v;
-    for (int j = 0; j < N; ++j)
+    for (int j = 0; j < kDof; ++j)
       out.bias[j] += potential.d[j];
   }
 
@@ -507,9 +557,9 @@ private:
   // where a state enters (checkState).
   static void checkShape(const State& state)
   {
-    checkSize("position", state.position, N);
-    checkSize("velocity", state.velocity, N);
-    for (int j = 0; j < N; ++j)
+    checkSize("position", state.position, kDof);
+    checkSize("velocity", state.velocity, kDof);
+    for (int j = 0; j < kDof; ++j)
     {
       checkFinite("position", j, state.position[j]);
       checkFinite("velocity", j, state.velocity[j]);
@@ -531,6 +581,13 @@ private:
     throw std::invalid_argument(msg.str());
   }
 
+  static Vec<double, kDof> toArray(const Eigen::VectorXd& v)
+  {
+    Vec<double, kDof> a;
+    for (int i = 0; i < kDof; ++i)
+      a[i] = v[i];
+    return a;
+  }
   template <int K>
   static Vec<double, K> toArray(const Eigen::Matrix<double, K, 1>& v)
   {

@@ -1,5 +1,5 @@
-// The run-time interface to a system's equations of motion: what the simulation, the integrators and the ROS node
-// need, with dynamic sizes so that one node class serves every system. LagrangianEngine<System> implements it.
+// The run-time interface to a system's mechanics: what the simulation, the integrators and the ROS node need, with
+// dynamic sizes so that one node class serves every system. LagrangianEngine<System> implements it.
 #pragma once
 
 #include <string>
@@ -63,24 +63,64 @@ struct SystemDescription
   int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }
 };
 
+/// L and its first and second partial derivatives at one (q, q', t): the raw material of a discrete Lagrangian
+/// (D1 L, D2 L and their Jacobians) and of the generalised momenta p = dL/dq'.
+struct LagrangianPartials
+{
+  double lagrangian = 0.0;
+  Eigen::VectorXd dL_dq;
+  Eigen::VectorXd dL_dqd;  ///< generalised momenta p = dL/dq'
+  Eigen::VectorXd d2L_dqd_dt;
+  Eigen::MatrixXd d2L_dq2;
+  Eigen::MatrixXd d2L_dqd2;    ///< the mass matrix M
+  Eigen::MatrixXd d2L_dqd_dq;  ///< (j, k) = d2L / dq'_j dq_k
+};
+
+/// First derivatives of the forward dynamics (q'', Q, L) at one point with respect to z = (q, q', u): columns
+/// 0..n-1 are d/dq, n..2n-1 d/dq', 2n.. d/du (n = dof()). The u columns of generalized_force are the input map dQ/du.
+/// Sized by Model::forwardDynamicsDerivatives on first use and reused after (no allocation per call).
+struct ForwardDynamicsDerivatives
+{
+  Eigen::MatrixXd acceleration;       ///< dq''/dz, n x (2n + inputCount())
+  Eigen::MatrixXd generalized_force;  ///< dQ/dz, n x (2n + inputCount())
+  Eigen::RowVectorXd lagrangian;      ///< dL/dz, 1 x (2n + inputCount())
+};
+
+/// The mechanics of a system, in the notes' terms and nothing else: M(q), h(q, q', t), Q(q, q', u), T, U, L and its
+/// partials, the positions r_i(q), and the holonomic constraints f(q) = 0 it keeps (none for a system whose
+/// coordinates eliminate them all). No state, no integrator and no state layout: Simulation builds the first-order
+/// (or, with constraints, the DAE) form its integrator needs from these. LagrangianEngine<System> implements it; a
+/// system read from a file at run time implements the same interface.
 class Model
 {
 public:
   virtual ~Model() = default;
 
   virtual const SystemDescription& description() const = 0;
+  /// n, the number of generalised coordinates (the notes' M = 2N - K_H - K_S for N particles).
   int dof() const { return description().degreesOfFreedom(); }
   int inputCount() const { return static_cast<int>(description().inputs.size()); }
-  /// Size of the first-order state x = [q, q', W, A]: W is the work done by the applied forces Q, A = integral L dt.
-  int stateSize() const { return 2 * dof() + 2; }
 
-  /// x' = [q', q'', Q . q', L] at time t. u has inputCount() entries; q_direct has dof() entries or is null.
-  /// Allocation-free: this is the integrators' hot path.
-  virtual void stateDerivative(double t, const double* x, const double* u, const double* q_direct,
-                               double* xdot) const = 0;
-  /// d x'/d x, column-major stateSize() x stateSize(), by automatic differentiation of stateDerivative.
-  virtual void stateJacobian(double t, const double* x, const double* u, const double* q_direct,
-                             double* jacobian) const = 0;
+  /// q'' = M^-1 (Q - h) at (t, q, q') under the inputs u (inputCount() entries) and the direct generalised forces
+  /// q_direct (dof() entries, or null for zero), with Q and L at the same point: one evaluation of the equations.
+  /// Allocation-free: this is the integrators' hot path. qdd and generalized_force have dof() entries.
+  virtual void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                               double* qdd, double* generalized_force, double* lagrangian) const = 0;
+  /// The same evaluation in forward-mode dual numbers seeded along (q, q', u): exact first derivatives, for the BDF
+  /// Jacobian and for linearisation (df/dx, df/du).
+  virtual void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u,
+                                          const double* q_direct, ForwardDynamicsDerivatives& out) const = 0;
+  /// L, dL/dq, dL/dq', and the second partials, by nested dual numbers on L itself.
+  virtual LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                double t) const = 0;
+
+  /// The number m of holonomic constraints f(q) = 0 the system keeps (notes, "Lagrange multipliers"); 0 when the
+  /// coordinates eliminate every constraint, as for the three systems of the notes.
+  virtual int constraintCount() const = 0;
+  /// f(q) (m entries), its Jacobian G = df/dq (column-major m x n) and G' q' = (d2f/dq2)[q', q'] (m entries), the
+  /// velocity-product term of f'' = G q'' + G' q'. Any pointer may be null when that output is not wanted.
+  virtual void constraints(const double* q, const double* qd, double* f, double* jacobian,
+                           double* velocity_product) const = 0;
 
   virtual Dynamics dynamics(const State& state, double t, const Input& input) const = 0;
   virtual double kineticEnergy(const State& state) const = 0;

@@ -1,5 +1,7 @@
 // A running system: a Model, an integrator, the current time and state, the held input, and the accumulated input
-// work and action. The Model stays a stateless description; all state lives here.
+// work and action. The Model stays a stateless description of the mechanics; all state lives here, and so does the
+// first-order form the integrator works on: x = [q, q', W, A] with x' = [q', q'', Q . q', L], the work W and the
+// action A integrated as quadratures beside the motion. No other file knows this layout.
 #pragma once
 
 #include <exception>
@@ -53,6 +55,9 @@ public:
 private:
   int dimension() const override { return 2 * n_ + 2; }
   void rhs(double t, const double* x, double* xdot) override;
+  /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: dof() entries of scratch for Q.
+  void firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
+                     double* xdot) const;
   void jacobian(double t, const double* x, double* jac) override;
   void load(const State& state);
   /// The error for an entry `value` of x' at (t, x) that is not finite or beyond kMaxDerivative:
@@ -68,6 +73,9 @@ private:
   double t_ = 0.0;
   Eigen::VectorXd x_;
   Eigen::VectorXd scratch_;
+  Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation
+  Eigen::VectorXd scratch_rhs_;             ///< q'' at a Jacobian evaluation (unused but for Q)
+  ForwardDynamicsDerivatives derivatives_;  ///< reused by every Jacobian
   Input input_;
   bool restart_ = true;
 };

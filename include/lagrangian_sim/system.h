@@ -14,8 +14,9 @@
 //   kDefaultPosition, kDefaultVelocity                        an initial state to start from, SI units
 //   validate()             throws std::invalid_argument naming a bad parameter
 //   domainViolation(q)     empty, or why q is outside the coordinates' domain
-// and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so), and
-// options(), a table of non-numeric settings.
+// and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so),
+// options(), a table of non-numeric settings, and kConstraints with constraints(q) -> std::array<S, kConstraints>,
+// the holonomic constraints f(q) = 0 the coordinates keep rather than eliminate (notes, "Lagrange multipliers").
 // Everything else (T, L, M(q), the Euler-Lagrange equations, q'') is derived by the engine.
 // Write constants as integers or ratios of integers (S(0), x / 2): the same code runs on doubles, on dual numbers and
 // on GiNaC expressions, where 0.5 would print as a float.
@@ -197,6 +198,17 @@ struct HasExtraLagrangian<System, S,
                               std::declval<const std::array<S, System::kDof>&>(),
                               std::declval<const std::array<S, System::kDof>&>(), std::declval<const S&>()))>>
     : std::true_type
+{
+};
+
+/// m, the number of holonomic constraints a system keeps: System::kConstraints, or 0 when it declares none.
+template <class System, class = void>
+struct ConstraintCount : std::integral_constant<int, 0>
+{
+};
+template <class System>
+struct ConstraintCount<System, std::void_t<decltype(System::kConstraints)>>
+    : std::integral_constant<int, System::kConstraints>
 {
 };
 

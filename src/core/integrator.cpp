@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "cvode_integrator.h"
-#include "lagrangian_sim/rk4_integrator.h"
+#include "rk4_integrator.h"
 
 namespace lagrangian_sim
 {

@@ -1,4 +1,4 @@
-#include "lagrangian_sim/rk4_integrator.h"
+#include "rk4_integrator.h"
 
 #include <cmath>
 #include <exception>

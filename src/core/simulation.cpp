@@ -12,9 +12,15 @@ Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptio
   if (!model_)
     throw std::invalid_argument("Simulation: no model");
   n_ = model_->dof();
+  if (model_->constraintCount() > 0)
+    throw std::invalid_argument(
+        "Simulation: " + model_->description().name + " keeps " + std::to_string(model_->constraintCount()) +
+        " holonomic constraints f(q) = 0, which the ODE integrators (" + integratorTypeNames() + ") cannot hold");
   model_->checkState(initial);
-  x_ = Eigen::VectorXd::Zero(2 * n_ + 2);
+  x_ = Eigen::VectorXd::Zero(dimension());
   scratch_ = x_;
+  force_ = Eigen::VectorXd::Zero(n_);
+  scratch_rhs_ = force_;
   input_ = model_->zeroInput();
   integrator_ = makeIntegrator(options_, *this);
   load(initial);
@@ -113,9 +119,24 @@ void Simulation::reset(const State& state)
   load(state);
 }
 
+void Simulation::firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
+                               double* xdot) const
+{
+  double lagrangian = 0.0;
+  model_->forwardDynamics(t, x, x + n_, u, q_direct, xdot + n_, force, &lagrangian);
+  double power = 0.0;
+  for (int j = 0; j < n_; ++j)
+  {
+    xdot[j] = x[n_ + j];
+    power += force[j] * x[n_ + j];
+  }
+  xdot[2 * n_] = power;
+  xdot[2 * n_ + 1] = lagrangian;
+}
+
 void Simulation::rhs(double t, const double* x, double* xdot)
 {
-  model_->stateDerivative(t, x, input_.applied.data(), input_.generalized.data(), xdot);
+  firstOrderRhs(t, x, input_.applied.data(), input_.generalized.data(), force_.data(), xdot);
   const int size = dimension();
   for (int i = 0; i < size; ++i)
     if (!(std::abs(xdot[i]) <= kMaxDerivative))
@@ -144,7 +165,8 @@ std::exception_ptr Simulation::nonFiniteDerivative(double t, const double* x, in
   const int size = dimension();
   Eigen::VectorXd unforced(size);
   const Input zero = model_->zeroInput();
-  model_->stateDerivative(t, x, zero.applied.data(), zero.generalized.data(), unforced.data());
+  Eigen::VectorXd force(n_);
+  firstOrderRhs(t, x, zero.applied.data(), zero.generalized.data(), force.data(), unforced.data());
   const SystemDescription& d = model_->description();
   const char* what = entry < 2 * n_ ? (entry < n_ ? "q'" : "q''") : (entry == 2 * n_ ? "the input power" : "L");
   std::ostringstream msg;
@@ -159,7 +181,29 @@ std::exception_ptr Simulation::nonFiniteDerivative(double t, const double* x, in
 
 void Simulation::jacobian(double t, const double* x, double* jac)
 {
-  model_->stateJacobian(t, x, input_.applied.data(), input_.generalized.data(), jac);
+  // d/dx of [q', q'', Q . q', L] from the model's exact derivatives of (q'', Q, L) in (q, q'); W and A appear in no
+  // right-hand side, so their columns are zero. d(Q . q')/dq' = (dQ/dq')^T q' + Q.
+  const double* u = input_.applied.data();
+  const double* q_direct = input_.generalized.data();
+  double lagrangian = 0.0;
+  model_->forwardDynamics(t, x, x + n_, u, q_direct, scratch_rhs_.data(), force_.data(), &lagrangian);
+  model_->forwardDynamicsDerivatives(t, x, x + n_, u, q_direct, derivatives_);
+  const int size = dimension();
+  Eigen::Map<Eigen::MatrixXd> J(jac, size, size);
+  J.setZero();
+  for (int c = 0; c < 2 * n_; ++c)
+  {
+    double power = c >= n_ ? force_[c - n_] : 0.0;
+    for (int j = 0; j < n_; ++j)
+    {
+      J(n_ + j, c) = derivatives_.acceleration(j, c);
+      power += derivatives_.generalized_force(j, c) * x[n_ + j];
+    }
+    if (c >= n_)
+      J(c - n_, c) = 1.0;
+    J(2 * n_, c) = power;
+    J(2 * n_ + 1, c) = derivatives_.lagrangian[c];
+  }
 }
 
 }  // namespace lagrangian_sim

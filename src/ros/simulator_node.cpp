@@ -9,16 +9,11 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
+#include "lagrangian_sim/Energy.h"
+#include "lagrangian_sim/ros/sample_messages.h"
+
 namespace lagrangian_sim
 {
-namespace
-{
-std::vector<double> toStd(const Eigen::VectorXd& v)
-{
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-}  // namespace
-
 SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /*private_nh*/,
                              std::shared_ptr<const Model> model, const NodeSettings& settings)
     : nh_(nh),
@@ -34,16 +29,20 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
   if (settings_.publish_clock)
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
 
-  services_.push_back(nh_.advertiseService("get_energy", &SimulatorNode::onGetEnergy, this));
-  services_.push_back(nh_.advertiseService("get_equations", &SimulatorNode::onGetEquations, this));
-  services_.push_back(nh_.advertiseService("reset", &SimulatorNode::onReset, this));
-  services_.push_back(nh_.advertiseService("set_state", &SimulatorNode::onSetState, this));
-  services_.push_back(nh_.advertiseService("pause", &SimulatorNode::onPause, this));
-
   if (settings_.publish_tf)
     frames_.publishStatic(sim_.state().position, stamp());
   if (settings_.marker_rate > 0.0)
     markers_ = std::make_unique<MarkerPublisher>(nh_, *model_, frames_, settings_);
+  // Last: a service may be called as soon as it is advertised, and the spinner thread serves it from run() on.
+  services_ = std::make_unique<SimulatorServices>(
+      nh_, sim_, guard_, run_, settings_, [this] { return stamp(); },
+      [this]
+      {
+        step_ = 0;
+        inputs_.clear();
+        if (markers_)
+          markers_->clearTrails();
+      });
 
   ROS_INFO("%s: %s at %.1f Hz, real-time factor %g%s, topics in '%s'", model_->description().name.c_str(),
            toString(settings_.integrator.type), settings_.publish_rate, settings_.real_time_factor,
@@ -95,7 +94,7 @@ void SimulatorNode::run()
     {
       auto lock = guard_.forLoop();
       boundary();
-      idle = paused_ || failed_;
+      idle = !run_.integrating();
     }
     ++k;
     if (!real_time && idle)
@@ -106,10 +105,8 @@ void SimulatorNode::run()
 
 void SimulatorNode::fail(const char* where, const std::string& why)
 {
-  if (failed_)
+  if (!run_.fail(why))
     return;
-  failed_ = true;
-  failure_ = why;
   ROS_ERROR(
       "%s: %s failed at t = %.6f s: %s. Paused, still publishing the last good state; call 'reset' or "
       "'set_state' to recover.",
@@ -166,16 +163,8 @@ void SimulatorNode::publishSample()
   published_ = true;
   const State s = sim_.state();
   const Dynamics d = sim_.dynamics();
-
-  sensor_msgs::JointState js;
-  js.header.stamp = now;
-  for (const auto& c : model_->description().coordinates)
-    js.name.emplace_back(c.name);
-  js.position = toStd(s.position);
-  js.velocity = toStd(s.velocity);
-  js.effort = toStd(d.generalized_force);
-  joint_states_pub_.publish(js);
-  energy_pub_.publish(energyMessage(d, now));
+  joint_states_pub_.publish(jointStateMessage(model_->description(), s, d, now));
+  energy_pub_.publish(energyMessage(sim_, d, settings_.frame_id, now));
 
   // With use_robot_state_publisher the launch files turn this off and robot_state_publisher computes the same frames
   // from the URDF.
@@ -185,7 +174,7 @@ void SimulatorNode::publishSample()
 
 void SimulatorNode::integrateStep()
 {
-  if (paused_ || failed_)
+  if (!run_.integrating())
     return;
   try
   {
@@ -214,124 +203,11 @@ void SimulatorNode::logStatus()
   for (size_t j = 0; j < coords.size(); ++j)
     line << "  " << coords[j].name << " = " << s.position[static_cast<Eigen::Index>(j)] << " " << coords[j].unit;
   line << "  E = " << model_->kineticEnergy(s) + model_->potentialEnergy(s.position) << " J";
-  if (failed_)
+  if (run_.failed())
     line << "  [integration failed]";
-  else if (paused_)
+  else if (run_.paused())
     line << "  [paused]";
   ROS_INFO("%s: %s", model_->description().name.c_str(), line.str().c_str());
-}
-
-Energy SimulatorNode::energyMessage(const Dynamics& d, const ros::Time& stamp) const
-{
-  Energy e;
-  e.header.stamp = stamp;
-  e.header.frame_id = settings_.frame_id;
-  e.kinetic = d.kinetic_energy;
-  e.potential = d.potential_energy;
-  e.total = d.kinetic_energy + d.potential_energy;
-  e.lagrangian = d.lagrangian;
-  e.input_work = sim_.inputWork();
-  e.action = sim_.action();
-  return e;
-}
-
-// ---- services ---------------------------------------------------------------------------------------------------
-bool SimulatorNode::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Response& res)
-{
-  auto lock = guard_.forCallback();
-  res.energy = energyMessage(sim_.dynamics(), stamp());
-  return true;
-}
-
-bool SimulatorNode::onGetEquations(GetEquations::Request& /*req*/, GetEquations::Response& res)
-{
-  const SystemDescription& d = model_->description();
-  Dynamics dyn;
-  {
-    auto lock = guard_.forCallback();
-    dyn = sim_.dynamics();
-  }
-  res.system = d.name;
-  for (const auto& c : d.coordinates)
-    res.coordinates.emplace_back(c.name);
-  res.degrees_of_freedom = d.degreesOfFreedom();
-  res.particles = static_cast<int>(d.particles.size());
-  res.holonomic_constraints = d.eliminated_constraints;
-  res.nonholonomic_constraints = 0;
-  for (Eigen::Index i = 0; i < dyn.mass_matrix.rows(); ++i)
-    for (Eigen::Index j = 0; j < dyn.mass_matrix.cols(); ++j)
-      res.mass_matrix.push_back(dyn.mass_matrix(i, j));
-  res.bias = toStd(dyn.bias);
-  res.generalized_force = toStd(dyn.generalized_force);
-  res.acceleration = toStd(dyn.acceleration);
-  const EquationText& eq = settings_.equations;
-  res.lagrangian = eq.lagrangian;
-  res.lagrangian_latex = eq.lagrangian_latex;
-  res.kinetic_energy = eq.kinetic_energy;
-  res.potential_energy = eq.potential_energy;
-  res.generalized_forces = eq.generalized_forces;
-  res.equations = eq.equations;
-  res.equations_latex = eq.equations_latex;
-  return true;
-}
-
-bool SimulatorNode::onReset(std_srvs::Empty::Request& /*req*/, std_srvs::Empty::Response& /*res*/)
-{
-  auto lock = guard_.forCallback();
-  sim_.reset(settings_.initial);
-  step_ = 0;
-  inputs_.clear();
-  if (markers_)
-    markers_->clearTrails();
-  if (failed_)
-    ROS_INFO("%s: recovered from the integration failure by reset", model_->description().name.c_str());
-  failed_ = false;
-  ROS_INFO("%s: reset to the initial state, t = 0", model_->description().name.c_str());
-  return true;
-}
-
-bool SimulatorNode::onSetState(SetState::Request& req, SetState::Response& res)
-{
-  const auto toEigen = [](const std::vector<double>& v)
-  { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); };
-  const State state{toEigen(req.position), toEigen(req.velocity)};  // copied before the lock is taken
-  auto lock = guard_.forCallback();
-  try
-  {
-    sim_.setState(state);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    res.success = false;
-    res.message = e.what();
-    return true;
-  }
-  if (failed_)
-    ROS_INFO("%s: recovered from the integration failure by set_state", model_->description().name.c_str());
-  failed_ = false;
-  res.success = true;
-  std::ostringstream msg;
-  msg << "state set at t = " << sim_.time() << " s";
-  res.message = msg.str();
-  return true;
-}
-
-bool SimulatorNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res)
-{
-  auto lock = guard_.forCallback();
-  std::ostringstream msg;
-  if (!req.data && failed_)
-  {
-    res.success = false;
-    res.message = "cannot resume: the integration failed (" + failure_ + "); call 'reset' or 'set_state'";
-    return true;
-  }
-  paused_ = req.data;
-  msg << (paused_ ? "paused" : "resumed") << " at t = " << sim_.time() << " s";
-  res.success = true;
-  res.message = msg.str();
-  ROS_INFO("%s: %s", model_->description().name.c_str(), res.message.c_str());
-  return true;
 }
 
 int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,

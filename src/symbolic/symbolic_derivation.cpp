@@ -1,5 +1,7 @@
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
+#include "lagrangian_sim/systems/registry.h"
+
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -363,6 +365,13 @@ EquationText SymbolicDerivation::text() const
     t.equations_latex.push_back(ordered(lhs[j], qdd, toLatex, " ") + " = " + toLatex(rhs[j]));
   }
   return t;
+}
+
+EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options)
+{
+  SymbolicOptions symbolic;
+  symbolic.options = options;
+  return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(symbolic).text(); });
 }
 
 }  // namespace lagrangian_sim

@@ -22,6 +22,7 @@
 #include "lagrangian_sim/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/run_system.h"
+#include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/systems/registry.h"
 
 namespace lagrangian_sim

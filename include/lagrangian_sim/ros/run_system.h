@@ -1,16 +1,19 @@
 // The whole main() of a system's node: read the system's physical parameters and options from its definition's
 // tables, build the engine, read the common settings, run. A bad parameter ends in one ROS_FATAL naming it and a
-// non-zero exit status.
+// non-zero exit status. The printed equations come from the symbolic library as text (equation_text.h): no GiNaC
+// header on the ROS side.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 
 #include <ros/ros.h>
 
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/simulator_node.h"
-#include "lagrangian_sim/symbolic/symbolic_derivation.h"
+#include "lagrangian_sim/symbolic/equation_text.h"
 #include "lagrangian_sim/system.h"
 
 namespace lagrangian_sim
@@ -29,8 +32,8 @@ std::shared_ptr<const Model> readModel(ParameterReader& params)
   return std::make_shared<LagrangianEngine<System>>(system);  // validates every physical parameter
 }
 
-/// SystemT is the definition's template (CartPendulum, ...): the node integrates SystemT<double> and derives the
-/// printed equations from SystemT<GiNaC::ex>, once, at start.
+/// SystemT is the definition's template (CartPendulum, ...): the node integrates SystemT<double>; the printed equations
+/// are derived once, at start, from the same definition in symbols.
 template <template <class> class SystemT>
 int runSystemNode(int argc, char** argv)
 {
@@ -49,10 +52,9 @@ int runSystemNode(int argc, char** argv)
       ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", name.c_str(), System::kName);
     // The symbolic equations of the active formulation (the same options as the simulation), in symbols.
     const auto start = ros::WallTime::now();
-    SymbolicOptions symbolic;
-    for (const auto& [name, value] : model->description().options)
-      symbolic.options[name] = value;
-    settings.equations = deriveSymbolic<SystemT>(symbolic).text();
+    std::map<std::string, std::string> options(model->description().options.begin(),
+                                               model->description().options.end());
+    settings.equations = deriveEquationText(System::kName, options);
     ROS_DEBUG("%s: symbolic derivation took %.1f ms", System::kName, (ros::WallTime::now() - start).toSec() * 1e3);
   }
   catch (const std::exception& e)

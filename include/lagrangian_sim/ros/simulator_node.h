@@ -1,7 +1,8 @@
 // The one generic simulator node: any Model, integrated in fixed output steps. It keeps the loop, the samples
-// (joint_states, energy, /clock), the services and the status line; its parts do the rest: InputHold (the input
-// topics), FramePublisher (tf), MarkerPublisher (rviz). Nothing in it is specific to a system beyond what the
-// system's definition provides.
+// (joint_states, energy, /clock) and the status line; its parts do the rest, each taking the simulation by
+// reference: InputHold (the input topics), FramePublisher (tf), MarkerPublisher (rviz), SimulatorServices (the
+// services), RunControl (running, paused or failed). Nothing in it is specific to a system beyond what the system's
+// description provides. A new topic or service is a part of its own and one line here.
 #pragma once
 
 #include <chrono>
@@ -10,19 +11,14 @@
 #include <vector>
 
 #include <ros/ros.h>
-#include <std_srvs/Empty.h>
-#include <std_srvs/SetBool.h>
 
-#include "lagrangian_sim/Energy.h"
-#include "lagrangian_sim/GetEnergy.h"
-#include "lagrangian_sim/GetEquations.h"
-#include "lagrangian_sim/SetState.h"
 #include "lagrangian_sim/model.h"
 #include "lagrangian_sim/ros/frame_publisher.h"
 #include "lagrangian_sim/ros/input_hold.h"
 #include "lagrangian_sim/ros/marker_publisher.h"
 #include "lagrangian_sim/ros/node_settings.h"
-#include "lagrangian_sim/ros/parameter_reader.h"
+#include "lagrangian_sim/ros/run_control.h"
+#include "lagrangian_sim/ros/simulator_services.h"
 #include "lagrangian_sim/ros/state_guard.h"
 #include "lagrangian_sim/simulation.h"
 
@@ -49,14 +45,7 @@ private:
   void publishSample();
   void integrateStep();
   void logStatus();
-  Energy energyMessage(const Dynamics& d, const ros::Time& stamp) const;
   ros::Time stamp() const;
-
-  bool onGetEnergy(GetEnergy::Request& req, GetEnergy::Response& res);
-  bool onGetEquations(GetEquations::Request& req, GetEquations::Response& res);
-  bool onReset(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
-  bool onSetState(SetState::Request& req, SetState::Response& res);
-  bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
 
   ros::NodeHandle nh_;
   std::shared_ptr<const Model> model_;
@@ -67,16 +56,14 @@ private:
   double dt_;      // simulated seconds per output step
   long step_ = 0;  // output steps integrated since the start or the last reset: t = step_ * dt_
 
-  bool paused_ = false;
-  bool failed_ = false;  // the integrator failed: paused until reset or set_state
-  std::string failure_;
+  RunControl run_;
   ros::Time last_stamp_;    // of the last sample published
   bool published_ = false;  // a sample has been published (last_stamp_ is meaningful)
 
   ros::Publisher joint_states_pub_, energy_pub_, clock_pub_;
-  std::vector<ros::ServiceServer> services_;
   FramePublisher frames_;
   std::unique_ptr<MarkerPublisher> markers_;  // null with marker_rate 0
+  std::unique_ptr<SimulatorServices> services_;
   std::chrono::steady_clock::time_point next_log_;
 };
 

@@ -2,6 +2,7 @@
 // GiNaC header, so the ROS glue does not need one.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,11 @@ struct EquationText
   std::vector<std::string> generalized_forces, generalized_forces_latex;  ///< Q_j
   std::vector<std::string> equations, equations_latex;                    ///< "lhs = rhs", one per coordinate
 };
+
+/// The equations of the built-in system called `system` (systems/registry.h), in symbols, in the formulation its
+/// non-numeric options select (name -> value, e.g. spring_model -> potential; unset ones take their defaults).
+/// Throws std::invalid_argument for an unknown system or option. The symbolic library implements it: callers need
+/// no GiNaC header.
+EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options = {});
 
 }  // namespace lagrangian_sim

@@ -1,4 +1,5 @@
-// Classic fixed-step fourth-order Runge-Kutta: a baseline to compare CVODE against (no error control).
+// Classic fixed-step fourth-order Runge-Kutta: a baseline to compare CVODE against (no error control). Private to
+// the core library like every integrator: users get it through makeIntegrator.
 #pragma once
 
 #include <string>

@@ -1,0 +1,37 @@
+#include "lagrangian_sim/ros/sample_messages.h"
+
+namespace lagrangian_sim
+{
+std::vector<double> toStd(const Eigen::VectorXd& v)
+{
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+Energy energyMessage(const Simulation& sim, const Dynamics& d, const std::string& frame_id, const ros::Time& stamp)
+{
+  Energy e;
+  e.header.stamp = stamp;
+  e.header.frame_id = frame_id;
+  e.kinetic = d.kinetic_energy;
+  e.potential = d.potential_energy;
+  e.total = d.kinetic_energy + d.potential_energy;
+  e.lagrangian = d.lagrangian;
+  e.input_work = sim.inputWork();
+  e.action = sim.action();
+  return e;
+}
+
+sensor_msgs::JointState jointStateMessage(const SystemDescription& description, const State& state, const Dynamics& d,
+                                          const ros::Time& stamp)
+{
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  for (const auto& c : description.coordinates)
+    js.name.emplace_back(c.name);
+  js.position = toStd(state.position);
+  js.velocity = toStd(state.velocity);
+  js.effort = toStd(d.generalized_force);
+  return js;
+}
+
+}  // namespace lagrangian_sim
