@@ -81,6 +81,7 @@ add_library(${PROJECT_NAME}_core
   src/core/integrator.cpp
   src/core/kinematics.cpp
   src/core/model.cpp
+  src/core/registry.cpp
   src/core/rk4_integrator.cpp
   src/core/simulation.cpp
   src/core/urdf_writer.cpp
@@ -109,6 +110,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/frame_publisher.cpp
   src/ros/input_hold.cpp
   src/ros/marker_publisher.cpp
+  src/ros/node_main.cpp
   src/ros/node_settings.cpp
   src/ros/parameter_reader.cpp
   src/ros/sample_messages.cpp

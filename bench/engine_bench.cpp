@@ -18,6 +18,7 @@
 #include "closed_form.h"
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/systems/registry.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
 using namespace lagrangian_sim;

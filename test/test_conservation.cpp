@@ -6,9 +6,9 @@
 
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
-#include "lagrangian_sim/systems/atwood_machine.h"
-#include "lagrangian_sim/systems/cart_pendulum.h"
-#include "lagrangian_sim/systems/spring_pendulum.h"
+#include "lagrangian_sim/systems/atwood_machine_geometry.h"
+#include "lagrangian_sim/systems/cart_pendulum_geometry.h"
+#include "lagrangian_sim/systems/spring_pendulum_geometry.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

@@ -8,6 +8,7 @@
 #include "closed_form.h"
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/systems/registry.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;
@@ -222,6 +223,7 @@ template <class P = double>
 struct CartesianPendulum
 {
   static constexpr const char* kName = "cartesian_pendulum";
+  static constexpr const char* kTitle = "Pendulum in Cartesian coordinates";
   static constexpr int kDof = 2;
   static constexpr int kParticles = 1;
   static constexpr int kInputs = 0;
@@ -229,7 +231,8 @@ struct CartesianPendulum
   static constexpr int kEliminatedConstraints = 0;
   static constexpr std::array<double, kDof> kDefaultPosition{{0.0, -1.0}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
-  P length = P(1.0);
+  P length;
+  CartesianPendulum() { applyDefaults(*this); }
   static const std::array<CoordinateInfo, kDof>& coordinates()
   {
     static const std::array<CoordinateInfo, kDof> c{{{"x", "m", "bob x"}, {"y", "m", "bob y"}}};
@@ -251,8 +254,6 @@ struct CartesianPendulum
         {{"length", "l", "m", 1.0, ParameterDomain::kPositive, "rod length", &CartesianPendulum::length}}};
     return t;
   }
-  std::array<FrameInfo, 0> frames() const { return {}; }
-  std::vector<VisualInfo> visuals(double) const { return {}; }
   std::array<P, kParticles> masses() const { return {P(1.0)}; }
   template <class S>
   std::array<Vec2<S>, kParticles> positions(const std::array<S, kDof>& q) const
@@ -279,6 +280,18 @@ struct CartesianPendulum
   static std::string domainViolation(const std::array<double, kDof>&) { return {}; }
 };
 
+}  // namespace
+
+// No frames or shapes: the test draws nothing.
+template <>
+struct lagrangian_sim::SystemGeometry<CartesianPendulum<double>>
+{
+  static std::vector<FrameInfo> frames(const CartesianPendulum<double>& /*s*/) { return {}; }
+  static std::vector<VisualInfo> visuals(const CartesianPendulum<double>& /*s*/, double /*density*/) { return {}; }
+};
+
+namespace
+{
 TEST(EngineClosedForm, ConstraintsAndTheirDerivativesMatchClosedForm)
 {
   const LagrangianEngine<CartesianPendulum<>> engine{CartesianPendulum<>()};

@@ -120,7 +120,7 @@ TEST(Frames, BadFrameTablesAreRefusedByName)
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  const FrameInfo good{"a", nullptr, 0, FrameInfo::kPrismatic, 0, {{0, 0, 0}}, {{1, 0, 0}}};
+  const FrameInfo good{"a", "", 0, FrameInfo::kPrismatic, 0, {{0, 0, 0}}, {{1, 0, 0}}};
   EXPECT_NO_THROW(frameParents("test_system", {good}, 1, 1));
   FrameInfo child{"b", "a", -1, FrameInfo::kFixed, -1, {{0, 0, 1}}, {{0, 0, 0}}};
   EXPECT_EQ(frameParents("test_system", {good, child}, 1, 1), (std::vector<int>{-1, 0}));

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <utility>
+#include <vector>
 
 #include "lagrangian_sim/dual.h"
 #include "lagrangian_sim/system.h"
@@ -30,6 +31,17 @@ struct WithGaugeTerm : System
       qv[j].d[0] = qd[j];
     }
     return gauge(qv).d[0];
+  }
+};
+
+/// The same frames and shapes as System: the gauge term changes L, not the bodies.
+template <class System, class G>
+struct SystemGeometry<WithGaugeTerm<System, G>>
+{
+  static std::vector<FrameInfo> frames(const WithGaugeTerm<System, G>& s) { return SystemGeometry<System>::frames(s); }
+  static std::vector<VisualInfo> visuals(const WithGaugeTerm<System, G>& s, double density)
+  {
+    return SystemGeometry<System>::visuals(s, density);
   }
 };
 

@@ -18,8 +18,8 @@ inline Eigen::Vector3d toVector3(const std::array<double, 3>& a)
   return Eigen::Vector3d(a[0], a[1], a[2]);
 }
 
-/// The index of the frame called `name` in `frames`, or -1 (also for a null name: the root frame).
-int frameIndex(const std::vector<FrameInfo>& frames, const char* name);
+/// The index of the frame called `name` in `frames`, or -1 (also for an empty name: the root frame).
+int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name);
 
 /// multiplier * q[coordinate] + offset (0 for a fixed joint), m or rad.
 double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q);

@@ -67,16 +67,17 @@ public:
   {
     system_.validate();
     description_.name = System::kName;
+    description_.title = System::kTitle;
     description_.coordinates.assign(System::coordinates().begin(), System::coordinates().end());
     description_.particles.assign(System::particles().begin(), System::particles().end());
     description_.inputs.assign(System::inputs().begin(), System::inputs().end());
     description_.eliminated_constraints = System::kEliminatedConstraints;
-    const auto frames = system_.frames();
-    description_.frames.assign(frames.begin(), frames.end());
+    description_.frames = SystemGeometry<System>::frames(system_);
     description_.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
     description_.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
     for (const auto& p : System::parameters())
-      description_.parameters.push_back({p.name, p.symbol, p.unit, system_.*(p.member)});
+      description_.parameters.push_back(
+          {p.name, p.symbol, p.unit, p.default_value, p.domain, p.description, system_.*(p.member)});
     if constexpr (HasOptions<System>::value)
       for (const auto& o : System::options())
         description_.options.push_back({o.name, o.get(system_)});
@@ -327,7 +328,10 @@ public:
     return std::vector<Vec2<double>>(r.begin(), r.end());
   }
 
-  std::vector<VisualInfo> visuals(double density) const override { return system_.visuals(density); }
+  std::vector<VisualInfo> visuals(double density) const override
+  {
+    return SystemGeometry<System>::visuals(system_, density);
+  }
 
   std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
                              const double* q_direct = nullptr) const override
@@ -348,7 +352,7 @@ public:
       return "position outside the domain: " + outside;
     const char* names[kDof];
     for (int j = 0; j < kDof; ++j)
-      names[j] = System::coordinates()[j].name;
+      names[j] = System::coordinates()[j].name.c_str();
     Terms<double> terms;
     try
     {

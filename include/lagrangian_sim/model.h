@@ -38,11 +38,16 @@ struct Dynamics
   double lagrangian = 0.0;            ///< L (T - U plus any extra Lagrangian term), J
 };
 
-struct NamedValue
+/// A physical parameter as data: its ROS parameter name, the notes' symbol, SI unit, default, domain, what it is,
+/// and the value the model was built with.
+struct ParameterDescription
 {
   std::string name;
   std::string symbol;
   std::string unit;
+  double default_value;
+  ParameterDomain domain;
+  std::string description;
   double value;
 };
 
@@ -50,13 +55,14 @@ struct NamedValue
 struct SystemDescription
 {
   std::string name;
+  std::string title;  ///< what the notes call it ("Pendulum on a cart")
   std::vector<CoordinateInfo> coordinates;
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
   std::vector<FrameInfo> frames;
   std::vector<double> default_position;  ///< initial q when no ~initial_position is given
   std::vector<double> default_velocity;  ///< initial q' when no ~initial_velocity is given
-  std::vector<NamedValue> parameters;
+  std::vector<ParameterDescription> parameters;
   std::vector<std::pair<std::string, std::string>> options;  ///< non-numeric settings, name and value
   int eliminated_constraints = 0;                            ///< K_H of the notes' count M = 2N - K_H - K_S
 

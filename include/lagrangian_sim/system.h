@@ -2,22 +2,22 @@
 //
 // A system is a stateless description, templated on the scalar type P of its physical parameters (double for
 // simulation, a symbol type for printed equations). It provides, in the notes' plane (e_x, e_y) with e_y up:
-//   kName, kDof (generalised coordinates), kParticles (point masses N), kInputs (applied-force inputs),
-//   kEliminatedConstraints (K_H: holonomic constraints removed by the choice of coordinates; M = 2N - K_H - K_S),
+//   kName, kTitle, kDof (generalised coordinates n), kParticles (point masses N), kInputs (applied-force inputs),
+//   kEliminatedConstraints (K_H: holonomic constraints removed by the choice of coordinates; n = 2N - K_H - K_S),
 //   coordinates(), particles(), inputs(), parameters()      metadata with names and SI units
+//   a default constructor that calls applyDefaults(*this)   the parameters' defaults come from parameters() only
 //   masses()                                                m_i of each particle, kg
 //   positions(q)           -> std::array<Vec2<S>, kParticles>     r_i(q), m
 //   potential(q)           -> S                                    U(q), J
 //   appliedForces(q, q', u)-> std::array<Vec2<S>, kParticles>     F_i, N (mapped to Q_j = sum_i F_i . dr_i/dq_j)
-//   frames()               tf frames and the URDF joints that move them (sized from the parameters)
-//   visuals(density)       rviz shapes in those frames, sized from the parameters
 //   kDefaultPosition, kDefaultVelocity                        an initial state to start from, SI units
 //   validate()             throws std::invalid_argument naming a bad parameter
 //   domainViolation(q)     empty, or why q is outside the coordinates' domain
 // and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so),
 // options(), a table of non-numeric settings, and kConstraints with constraints(q) -> std::array<S, kConstraints>,
 // the holonomic constraints f(q) = 0 the coordinates keep rather than eliminate (notes, "Lagrange multipliers").
-// Everything else (T, L, M(q), the Euler-Lagrange equations, q'') is derived by the engine.
+// Everything else (T, L, M(q), the Euler-Lagrange equations, q'') is derived by the engine. Its tf frames and rviz
+// shapes are not physics: SystemGeometry<System> holds them, in systems/<name>_geometry.h.
 // Write constants as integers or ratios of integers (S(0), x / 2): the same code runs on doubles, on dual numbers and
 // on GiNaC expressions, where 0.5 would print as a float.
 #pragma once
@@ -43,24 +43,24 @@ struct Vec2
 /// A generalised coordinate: its name in the notes, its SI unit, what it measures.
 struct CoordinateInfo
 {
-  const char* name;
-  const char* unit;
-  const char* description;
+  std::string name;
+  std::string unit;
+  std::string description;
 };
 
 /// A point mass of the system.
 struct ParticleInfo
 {
-  const char* name;
-  const char* description;
+  std::string name;
+  std::string description;
 };
 
 /// An applied-force input (a component of u in appliedForces(q, q', u)).
 struct InputInfo
 {
-  const char* name;
-  const char* unit;
-  const char* description;
+  std::string name;
+  std::string unit;
+  std::string description;
 };
 
 /// A tf frame of the system and the joint that attaches it to its parent, in URDF's terms (so that the node's tf and
@@ -78,8 +78,8 @@ struct FrameInfo
     kPrismatic,
     kRevolute,
   };
-  const char* name;
-  const char* parent;  ///< nullptr: the root frame (the node's frame_id)
+  std::string name;
+  std::string parent;  ///< empty: the root frame (the node's frame_id)
   int particle;        ///< index of the particle at the frame's origin, or -1
   Joint joint;
   int coordinate;                ///< index into q that drives the joint, -1 for a fixed joint
@@ -94,8 +94,8 @@ struct FrameInfo
   double offset = 0.0;  ///< m or rad
 };
 
-/// A shape that draws part of the system in rviz. It sits at the origin of `frame` (nullptr: the root frame) and so
-/// moves with tf; a link or spring runs from its frame's origin to the origin of `to_frame`.
+/// A shape that draws part of the system in rviz. It sits at the origin of `frame` (empty: the root frame) and so
+/// moves with tf; a link or spring runs from its frame's origin to the origin of `to_frame` (empty for other shapes).
 struct VisualInfo
 {
   enum Kind
@@ -108,14 +108,22 @@ struct VisualInfo
     kRope,  ///< from frame up over a wheel of diameter size[1] at their parent's origin, down to to_frame; size[0] =
             ///< width
   };
-  const char* name;
+  std::string name;
   Kind kind;
-  const char* frame;
-  const char* to_frame;
+  std::string frame;
+  std::string to_frame;
   std::array<double, 3> size;
   std::array<float, 4> color;  ///< RGBA, 0..1
   bool trail;                  ///< draw the path of this frame's origin (with ~trail_length)
 };
+
+/// A system's tf frames and rviz shapes, apart from its physics: systems/<name>_geometry.h specialises it for
+/// System<double> with
+///   static std::vector<FrameInfo> frames(const System&)                    sized from the parameters
+///   static std::vector<VisualInfo> visuals(const System&, double density)  bodies of their mass at `density`
+/// Declared only, so that an engine built for a system whose geometry header is not included does not compile.
+template <class System>
+struct SystemGeometry;
 
 /// The diameter of a sphere of mass m (kg) and density rho (kg/m^3), m: visual sizes follow the physical parameters.
 inline double sphereDiameter(double mass, double density)
@@ -185,6 +193,28 @@ void validateParameters(const System& system)
 {
   for (const auto& p : System::parameters())
     checkParameter(System::kName, p.name, p.symbol, p.unit, system.*(p.member), p.domain);
+}
+
+/// Sets every parameter of `system` to value(spec) and every option to option(spec) (its text): the one place a
+/// system's tables are applied, wherever the values come from (the defaults, ROS parameters, a yaml file, symbols).
+template <class System, class ValueOf, class OptionOf>
+void applyParameters(System& system, const ValueOf& value, const OptionOf& option)
+{
+  for (const auto& spec : System::parameters())
+    system.*(spec.member) = value(spec);
+  if constexpr (HasOptions<System>::value)
+    for (const auto& spec : System::options())
+      spec.set(system, option(spec));
+}
+
+/// Every parameter and option at the default its table gives: a system's default constructor.
+template <class System>
+void applyDefaults(System& system)
+{
+  using P = std::decay_t<decltype(system.*(System::parameters()[0].member))>;
+  applyParameters(
+      system, [](const auto& spec) { return P(spec.default_value); },
+      [](const auto& spec) { return std::string(spec.default_value); });
 }
 
 /// Detects an optional extraLagrangian(q, q', t) member, the hook for Lagrangians that are not T - U of particles.

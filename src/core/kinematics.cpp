@@ -8,10 +8,10 @@
 
 namespace lagrangian_sim
 {
-int frameIndex(const std::vector<FrameInfo>& frames, const char* name)
+int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name)
 {
-  for (size_t i = 0; name && i < frames.size(); ++i)
-    if (std::string(frames[i].name) == name)
+  for (size_t i = 0; !name.empty() && i < frames.size(); ++i)
+    if (frames[i].name == name)
       return static_cast<int>(i);
   return -1;
 }
@@ -44,8 +44,8 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
     if (frameIndex(frames, f.name) != static_cast<int>(i))
       fail("is defined twice");
     const int parent = frameIndex(frames, f.parent);
-    if (f.parent && (parent < 0 || parent >= static_cast<int>(i)))
-      fail(std::string("has parent '") + f.parent + "', which is not a frame defined before it");
+    if (!f.parent.empty() && (parent < 0 || parent >= static_cast<int>(i)))
+      fail("has parent '" + f.parent + "', which is not a frame defined before it");
     if (f.particle < -1 || f.particle >= particles)
       fail("names particle " + std::to_string(f.particle) + " of " + std::to_string(particles));
     if (f.origin[1] != 0.0)

@@ -108,7 +108,7 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
   out << "<?xml version=\"1.0\"?>\n"
       << "<!-- " << d.name << ", written by `rosrun lagrangian_sim robot_description " << d.name
       << "`\n     from its definition (include/lagrangian_sim/systems/" << d.name << ".h). Do not edit.\n";
-  for (const NamedValue& p : d.parameters)
+  for (const ParameterDescription& p : d.parameters)
     out << "     " << p.name << " = " << number(p.value) << " " << escaped(p.unit) << " (" << p.symbol << ")\n";
   for (const auto& [name, value] : d.options)
     out << "     " << name << " = " << value << "\n";

@@ -1,8 +1,7 @@
-// The atwood_machine simulator node: the system's definition, run by the generic simulator node.
-#include "lagrangian_sim/ros/run_system.h"
-#include "lagrangian_sim/systems/atwood_machine.h"
+// The atwood_machine simulator node: the generic simulator node running the registry's atwood_machine.
+#include "lagrangian_sim/ros/node_main.h"
 
 int main(int argc, char** argv)
 {
-  return lagrangian_sim::runSystemNode<lagrangian_sim::AtwoodMachine>(argc, argv);
+  return lagrangian_sim::runSystemNode(argc, argv, "atwood_machine");
 }

@@ -1,8 +1,7 @@
-// The cart_pendulum simulator node: the system's definition, run by the generic simulator node.
-#include "lagrangian_sim/ros/run_system.h"
-#include "lagrangian_sim/systems/cart_pendulum.h"
+// The cart_pendulum simulator node: the generic simulator node running the registry's cart_pendulum.
+#include "lagrangian_sim/ros/node_main.h"
 
 int main(int argc, char** argv)
 {
-  return lagrangian_sim::runSystemNode<lagrangian_sim::CartPendulum>(argc, argv);
+  return lagrangian_sim::runSystemNode(argc, argv, "cart_pendulum");
 }

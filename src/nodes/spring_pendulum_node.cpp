@@ -1,8 +1,7 @@
-// The spring_pendulum simulator node: the system's definition, run by the generic simulator node.
-#include "lagrangian_sim/ros/run_system.h"
-#include "lagrangian_sim/systems/spring_pendulum.h"
+// The spring_pendulum simulator node: the generic simulator node running the registry's spring_pendulum.
+#include "lagrangian_sim/ros/node_main.h"
 
 int main(int argc, char** argv)
 {
-  return lagrangian_sim::runSystemNode<lagrangian_sim::SpringPendulum>(argc, argv);
+  return lagrangian_sim::runSystemNode(argc, argv, "spring_pendulum");
 }

@@ -9,12 +9,12 @@ FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
 {
   const SystemDescription& d = model.description();
   parents_ = frameParents(d.name, frames_, model.dof(), static_cast<int>(d.particles.size()));
-  const auto prefixed = [&](const char* name)
-  { return settings.tf_prefix.empty() ? std::string(name) : settings.tf_prefix + "/" + name; };
+  const auto prefixed = [&](const std::string& name)
+  { return settings.tf_prefix.empty() ? name : settings.tf_prefix + "/" + name; };
   for (const FrameInfo& f : frames_)
   {
     names_.push_back(prefixed(f.name));
-    parent_names_.push_back(f.parent ? prefixed(f.parent) : root_);
+    parent_names_.push_back(f.parent.empty() ? root_ : prefixed(f.parent));
   }
 }
 

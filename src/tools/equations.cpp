@@ -28,15 +28,6 @@ SymbolicDerivation derive(const std::string& system, const SymbolicOptions& opti
   return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(options); });
 }
 
-std::string title(const std::string& system)
-{
-  if (system == "cart_pendulum")
-    return "Pendulum on a cart";
-  if (system == "spring_pendulum")
-    return "Spring pendulum";
-  return "Atwood's machine";
-}
-
 // One printer for both renderings: plain text (GiNaC syntax) or LaTeX (inside align*).
 struct Printer
 {
@@ -85,7 +76,7 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
   const size_t n = d.q.size();
   if (latex)
     out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n"
-        << "\\begin{document}\n\\section*{" << title(d.system) << " (\\texttt{"
+        << "\\begin{document}\n\\section*{" << d.title << " (\\texttt{"
         << [&]
     {
       std::string s = d.system;
@@ -94,7 +85,7 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
       return s;
     }() << "})}\n";
   else
-    out << title(d.system) << " (" << d.system << ")\n";
+    out << d.title << " (" << d.system << ")\n";
   if (!d.formulation.empty())
     p.text("Formulation: " + std::string(latex ? "\\texttt{" : "") +
            [&]

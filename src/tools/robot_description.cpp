@@ -13,12 +13,13 @@
 #include <iostream>
 #include <optional>
 #include <map>
+#include <memory>
+#include <utility>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
 
 #include "lagrangian_sim/urdf_writer.h"
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/systems/registry.h"
 
 using namespace lagrangian_sim;
@@ -51,48 +52,62 @@ struct Settings
   UrdfOptions urdf;
 };
 
-template <class System>
-std::string describe(const Settings& settings)
+// The values given (--config, then --param) as a ParameterSource: a parameter reads its own value and takes it,
+// so what is left after the model is built named no parameter or option of the system.
+class TextSource final : public ParameterSource
 {
-  System system;
-  std::map<std::string, std::string> left = settings.values;
-  for (const auto& spec : System::parameters())
-    if (auto it = left.find(spec.name); it != left.end())
-    {
-      system.*(spec.member) = toNumber(std::string("parameter '") + spec.name + "' (" + spec.unit + ")", it->second);
-      left.erase(it);
-    }
-  if constexpr (HasOptions<System>::value)
-    for (const auto& option : System::options())
-      if (auto it = left.find(option.name); it != left.end())
-      {
-        option.set(system, it->second);
-        left.erase(it);
-      }
-  if (!left.empty())
-    throw std::invalid_argument(std::string(System::kName) + " has no parameter '" + left.begin()->first + "'");
-  return robotDescription(LagrangianEngine<System>(system), settings.urdf);  // validates the parameters
+public:
+  explicit TextSource(std::map<std::string, std::string> values) : left_(std::move(values)) {}
+  double number(const std::string& name, double default_value, const std::string& unit) override
+  {
+    const auto it = left_.find(name);
+    if (it == left_.end())
+      return default_value;
+    const double v = toNumber("parameter '" + name + "' (" + unit + ")", it->second);
+    left_.erase(it);
+    return v;
+  }
+  std::string text(const std::string& name, const std::string& default_value) override
+  {
+    const auto it = left_.find(name);
+    if (it == left_.end())
+      return default_value;
+    const std::string v = it->second;
+    left_.erase(it);
+    return v;
+  }
+  const std::map<std::string, std::string>& left() const { return left_; }
+
+private:
+  std::map<std::string, std::string> left_;
+};
+
+std::string describe(const std::string& system, const Settings& settings)
+{
+  TextSource source(settings.values);
+  const std::shared_ptr<const Model> model = makeModel(system, source);  // validates the parameters
+  if (!source.left().empty())
+    throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
+  return robotDescription(*model, settings.urdf);
 }
 
 // The yaml's scalars that name a parameter or option of the system (the node's other settings are skipped).
-template <class System>
-void readConfig(const std::string& file, Settings& settings)
+void readConfig(const SystemDescription& description, const std::string& file, Settings& settings)
 {
   const YAML::Node root = YAML::LoadFile(file);
   if (!root.IsMap())
     throw std::invalid_argument("config '" + file + "' is not a map of parameters");
-  const auto take = [&](const char* name)
+  const auto take = [&](const std::string& name)
   {
     if (const YAML::Node n = root[name]; n && n.IsScalar())
       settings.values[name] = n.Scalar();
     else if (n)
       throw std::invalid_argument("config '" + file + "': '" + name + "' is not a single value");
   };
-  for (const auto& spec : System::parameters())
-    take(spec.name);
-  if constexpr (HasOptions<System>::value)
-    for (const auto& option : System::options())
-      take(option.name);
+  for (const auto& p : description.parameters)
+    take(p.name);
+  for (const auto& [name, value] : description.options)
+    take(name);
   if (const YAML::Node n = root["visual_density"])
     settings.urdf.visual_density = toNumber("config '" + file + "': visual_density (kg/m^3)", n.Scalar());
 }
@@ -146,21 +161,19 @@ int main(int argc, char** argv)
       settings.urdf.prefix.erase(0, 1);
     while (!settings.urdf.prefix.empty() && settings.urdf.prefix.back() == '/')
       settings.urdf.prefix.pop_back();
-    std::cout << withSystem(system,
-                            [&](auto tag)
-                            {
-                              using System = typename decltype(tag)::template Type<double>;
-                              if (!config.empty())
-                                readConfig<System>(config, settings);
-                              for (const auto& [name, text] : overrides)
-                                settings.values[name] = text;
-                              if (density)
-                                settings.urdf.visual_density = toNumber("--density (kg/m^3)", *density);
-                              const double rho = settings.urdf.visual_density;
-                              if (!(rho > 0.0) || !std::isfinite(rho))
-                                throw std::invalid_argument("visual_density must be positive and finite (kg/m^3)");
-                              return describe<System>(settings);
-                            });
+    if (!config.empty())
+    {
+      TextSource defaults({});
+      readConfig(makeModel(system, defaults)->description(), config, settings);
+    }
+    for (const auto& [name, text] : overrides)
+      settings.values[name] = text;
+    if (density)
+      settings.urdf.visual_density = toNumber("--density (kg/m^3)", *density);
+    const double rho = settings.urdf.visual_density;
+    if (!(rho > 0.0) || !std::isfinite(rho))
+      throw std::invalid_argument("visual_density must be positive and finite (kg/m^3)");
+    std::cout << describe(system, settings);
   }
   catch (const YAML::Exception& e)
   {

@@ -21,7 +21,7 @@
 
 #include "lagrangian_sim/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
-#include "lagrangian_sim/ros/run_system.h"
+#include "lagrangian_sim/ros/node_settings.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/systems/registry.h"
 
@@ -33,7 +33,7 @@ namespace rostesting
 inline std::shared_ptr<const Model> modelOfNode(const std::string& system, const std::string& node_name)
 {
   ParameterReader params{ros::NodeHandle(node_name)};
-  return withSystem(system, [&](auto tag) { return readModel<typename decltype(tag)::template Type<double>>(params); });
+  return makeModel(system, params);
 }
 
 /// The offline symbolic derivation (what the equations tool prints) for the node's system and formulation.

@@ -7,19 +7,22 @@
 
 #include <ros/node_handle.h>
 
+#include "lagrangian_sim/parameter_source.h"
+
 namespace lagrangian_sim
 {
 /// Every read records the name, so that parameters nobody reads (typos) can be reported. Errors throw
-/// std::invalid_argument with the parameter's full name, its value and what is allowed.
-class ParameterReader
+/// std::invalid_argument with the parameter's full name, its value and what is allowed. As a ParameterSource it
+/// gives a system its physical parameters and options.
+class ParameterReader final : public ParameterSource
 {
 public:
   explicit ParameterReader(const ros::NodeHandle& private_nh);
 
   /// A number (an integer is accepted as a number). unit is for messages.
-  double number(const std::string& name, double default_value, const std::string& unit);
+  double number(const std::string& name, double default_value, const std::string& unit) override;
   bool boolean(const std::string& name, bool default_value);
-  std::string text(const std::string& name, const std::string& default_value);
+  std::string text(const std::string& name, const std::string& default_value) override;
   /// A list of numbers; `size` entries are required when the parameter is set.
   std::vector<double> numbers(const std::string& name, const std::vector<double>& default_value, size_t size,
                               const std::string& unit);

@@ -33,6 +33,7 @@ struct SymbolicOptions
 struct SymbolicDerivation
 {
   std::string system;
+  std::string title;  ///< what the notes call the system
   std::string formulation;
   std::vector<std::string> particle_names;
   int particles = 0, holonomic_constraints = 0, nonholonomic_constraints = 0;
@@ -85,26 +86,28 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
   constexpr int n = System::kDof;
   SymbolicDerivation d;
   d.system = System::kName;
+  d.title = System::kTitle;
   d.particles = System::kParticles;
   d.holonomic_constraints = System::kEliminatedConstraints;
 
   System system;
-  for (const auto& p : System::parameters())
-  {
-    d.parameters.push_back(detail::makeSymbol(p.symbol));
-    d.parameter_units.push_back(p.unit);
-    d.parameter_names.push_back(p.name);
-    system.*(p.member) = d.parameters.back();
-  }
+  applyParameters(
+      system,
+      [&](const auto& p)
+      {
+        d.parameters.push_back(detail::makeSymbol(p.symbol));
+        d.parameter_units.push_back(p.unit);
+        d.parameter_names.push_back(p.name);
+        return ex(d.parameters.back());
+      },
+      [&](const auto& o)
+      {
+        const auto it = options.options.find(o.name);
+        return it == options.options.end() ? std::string(o.default_value) : it->second;
+      });
   if constexpr (HasOptions<System>::value)
-  {
     for (const auto& o : System::options())
-    {
-      const auto it = options.options.find(o.name);
-      o.set(system, it == options.options.end() ? o.default_value : it->second);
       d.formulation += (d.formulation.empty() ? "" : ", ") + std::string(o.name) + " = " + o.get(system);
-    }
-  }
   for (const auto& [name, value] : options.options)
   {
     bool known = false;

@@ -21,6 +21,7 @@ template <class P = double>
 struct AtwoodMachine
 {
   static constexpr const char* kName = "atwood_machine";
+  static constexpr const char* kTitle = "Atwood's machine";
   static constexpr int kDof = 1;
   static constexpr int kParticles = 2;
   static constexpr int kInputs = 1;
@@ -31,11 +32,14 @@ struct AtwoodMachine
   static constexpr std::array<double, kDof> kDefaultPosition{{1.5}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{-0.8}};
 
-  P mass1 = P(1.05);         ///< m_1, kg
-  P mass2 = P(1.0);          ///< m_2, kg
-  P rope_length = P(3.0);    ///< l, m
-  P gravity = P(9.81);       ///< g, m/s^2
-  P pulley_radius = P(0.1);  ///< R, m (horizontal offset of the two ropes; no effect on the motion)
+  P mass1;          ///< m_1, kg
+  P mass2;          ///< m_2, kg
+  P rope_length;    ///< l, m
+  P gravity;        ///< g, m/s^2
+  P pulley_radius;  ///< R, m (horizontal offset of the two ropes; no effect on the motion)
+
+  /// Every parameter and option at its default, from the tables below (the one place the defaults are written).
+  AtwoodMachine() { applyDefaults(*this); }
 
   static const std::array<CoordinateInfo, kDof>& coordinates()
   {
@@ -66,47 +70,6 @@ struct AtwoodMachine
          "pulley radius: horizontal offset of each rope from the axle", &AtwoodMachine::pulley_radius},
     }};
     return t;
-  }
-
-  /// pulley: fixed at the root; mass1 slides z down from x = -R; mass2 hangs at x = +R, l below the pulley, and rises
-  /// by z (a mimic of the joint z in the URDF).
-  std::array<FrameInfo, 3> frames() const
-  {
-    const double r = pulley_radius, l = rope_length;
-    return {{{"pulley", nullptr, -1, FrameInfo::kFixed, -1, {{0, 0, 0}}, {{0, 0, 0}}},
-             {"mass1", "pulley", 0, FrameInfo::kPrismatic, 0, {{-r, 0, 0}}, {{0, 0, -1}}, {{0, l}}},
-             {"mass2", "pulley", 1, FrameInfo::kPrismatic, 0, {{r, 0, -l}}, {{0, 0, 1}}, {{0, l}}}}};
-  }
-
-  /// The pulley wheel (radius R), the rope over it, and both masses (cubes of their mass at `density`).
-  std::vector<VisualInfo> visuals(double density) const
-  {
-    const double r = pulley_radius;
-    const auto cube = [&](double m) { return std::cbrt(m / density); };
-    return {
-        {"pulley",
-         VisualInfo::kCylinder,
-         "pulley",
-         nullptr,
-         {2.0 * r, 2.0 * r, 0.2 * r},
-         {0.5f, 0.5f, 0.5f, 1.0f},
-         false},
-        {"rope", VisualInfo::kRope, "mass1", "mass2", {0.01, 2.0 * r, 0.0}, {0.8f, 0.8f, 0.8f, 1.0f}, false},
-        {"mass1",
-         VisualInfo::kBox,
-         "mass1",
-         nullptr,
-         {cube(mass1), cube(mass1), cube(mass1)},
-         {0.2f, 0.4f, 0.9f, 1.0f},
-         true},
-        {"mass2",
-         VisualInfo::kBox,
-         "mass2",
-         nullptr,
-         {cube(mass2), cube(mass2), cube(mass2)},
-         {0.9f, 0.2f, 0.2f, 1.0f},
-         true},
-    };
   }
 
   std::array<P, kParticles> masses() const { return {mass1, mass2}; }

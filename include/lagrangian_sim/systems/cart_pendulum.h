@@ -18,6 +18,7 @@ template <class P = double>
 struct CartPendulum
 {
   static constexpr const char* kName = "cart_pendulum";
+  static constexpr const char* kTitle = "Pendulum on a cart";
   static constexpr int kDof = 2;
   static constexpr int kParticles = 2;
   static constexpr int kInputs = 1;
@@ -26,13 +27,14 @@ struct CartPendulum
   /// Released at rest 0.1 rad from the inverted position: it falls, then swings through the hanging position.
   static constexpr std::array<double, kDof> kDefaultPosition{{0.0, 0.1}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
-  /// The drawn rail, m: the motion is not limited to it (x is free), but the URDF gives x its ends as limits.
-  static constexpr double kRailLength = 40.0;
 
-  P cart_mass = P(1.0);  ///< m_Q, kg
-  P bob_mass = P(0.1);   ///< m_p, kg
-  P length = P(0.5);     ///< l, m
-  P gravity = P(9.81);   ///< g, m/s^2
+  P cart_mass;  ///< m_Q, kg
+  P bob_mass;   ///< m_p, kg
+  P length;     ///< l, m
+  P gravity;    ///< g, m/s^2
+
+  /// Every parameter and option at its default, from the tables below (the one place the defaults are written).
+  CartPendulum() { applyDefaults(*this); }
 
   static const std::array<CoordinateInfo, kDof>& coordinates()
   {
@@ -63,40 +65,6 @@ struct CartPendulum
          &CartPendulum::gravity},
     }};
     return t;
-  }
-
-  /// cart slides along world x; pole turns about world +y by theta at the cart (theta from the upward vertical toward
-  /// +x is right-handed about +y: it carries e_z to sin(theta) e_x + cos(theta) e_z); bob sits l up the pole.
-  std::array<FrameInfo, 3> frames() const
-  {
-    const double h = kRailLength / 2;
-    return {{{"cart", nullptr, 0, FrameInfo::kPrismatic, 0, {{0, 0, 0}}, {{1, 0, 0}}, {{-h, h}}},
-             {"pole", "cart", -1, FrameInfo::kRevolute, 1, {{0, 0, 0}}, {{0, 1, 0}}},
-             {"bob", "pole", 1, FrameInfo::kFixed, -1, {{0, 0, length}}, {{0, 0, 0}}}}};
-  }
-
-  /// Rail, cart (proportional to l), rod, bob (a sphere of the bob's mass at `density`, kg/m^3).
-  std::vector<VisualInfo> visuals(double density) const
-  {
-    const double l = length;
-    return {
-        {"rail",
-         VisualInfo::kBox,
-         nullptr,
-         nullptr,
-         {kRailLength, 0.02 * l, 0.02 * l},
-         {0.5f, 0.5f, 0.5f, 1.0f},
-         false},
-        {"cart", VisualInfo::kBox, "cart", nullptr, {0.6 * l, 0.3 * l, 0.25 * l}, {0.2f, 0.4f, 0.9f, 1.0f}, false},
-        {"rod", VisualInfo::kLink, "pole", "bob", {0.02 * l, 0.0, 0.0}, {0.8f, 0.8f, 0.8f, 1.0f}, false},
-        {"bob",
-         VisualInfo::kSphere,
-         "bob",
-         nullptr,
-         {sphereDiameter(bob_mass, density), 0.0, 0.0},
-         {0.9f, 0.2f, 0.2f, 1.0f},
-         true},
-    };
   }
 
   std::array<P, kParticles> masses() const { return {cart_mass, bob_mass}; }

@@ -1,12 +1,17 @@
-// The systems by name, for the code that is handed a name (command-line tools, tests): one place to list them.
+// The built-in systems: one entry each in BuiltInSystems, the one list the tools, the nodes and the conformance
+// tests read. A system is looked up by name (withSystem), built with its parameters from any source (makeModel), or
+// iterated over at compile time (the typed tests).
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
-#include "lagrangian_sim/systems/atwood_machine.h"
-#include "lagrangian_sim/systems/cart_pendulum.h"
-#include "lagrangian_sim/systems/spring_pendulum.h"
+#include "lagrangian_sim/model.h"
+#include "lagrangian_sim/parameter_source.h"
+#include "lagrangian_sim/systems/atwood_machine_geometry.h"
+#include "lagrangian_sim/systems/cart_pendulum_geometry.h"
+#include "lagrangian_sim/systems/spring_pendulum_geometry.h"
 
 namespace lagrangian_sim
 {
@@ -16,21 +21,68 @@ struct SystemTag
 {
   template <class P>
   using Type = SystemT<P>;
+  static constexpr const char* kName = SystemT<double>::kName;
 };
 
-constexpr const char* kSystemNames = "cart_pendulum, spring_pendulum or atwood_machine";
+/// A compile-time list of systems (SystemTags).
+template <class... Tags>
+struct SystemList
+{
+  static constexpr int kSize = sizeof...(Tags);
 
-/// f(SystemTag<...>{}) for the system called `name`; throws std::invalid_argument for an unknown one.
+  /// "cart_pendulum, spring_pendulum or atwood_machine", for messages.
+  static std::string names()
+  {
+    const char* const all[] = {Tags::kName...};
+    std::string out;
+    for (int i = 0; i < kSize; ++i)
+      out += std::string(i == 0 ? "" : i + 1 == kSize ? " or " : ", ") + all[i];
+    return out;
+  }
+
+  /// f(tag) for the system called `name`; throws std::invalid_argument for an unknown one.
+  template <class F>
+  static auto with(const std::string& name, F&& f)
+  {
+    return find<F, Tags...>(name, f);
+  }
+
+private:
+  template <class F, class Tag, class... Rest>
+  static auto find(const std::string& name, F& f) -> decltype(f(Tag{}))
+  {
+    if (name == Tag::kName)
+      return f(Tag{});
+    if constexpr (sizeof...(Rest) > 0)
+      return find<F, Rest...>(name, f);
+    else
+      throw std::invalid_argument("unknown system '" + name + "': choose " + names());
+  }
+};
+
+/// The registry: a new built-in system is one entry here (with its physics and geometry headers included above).
+using BuiltInSystems = SystemList<SystemTag<CartPendulum>, SystemTag<SpringPendulum>, SystemTag<AtwoodMachine>>;
+
+/// f(SystemTag<...>{}) for the built-in system called `name`; throws std::invalid_argument for an unknown one.
 template <class F>
 auto withSystem(const std::string& name, F&& f)
 {
-  if (name == CartPendulum<>::kName)
-    return f(SystemTag<CartPendulum>{});
-  if (name == SpringPendulum<>::kName)
-    return f(SystemTag<SpringPendulum>{});
-  if (name == AtwoodMachine<>::kName)
-    return f(SystemTag<AtwoodMachine>{});
-  throw std::invalid_argument("unknown system '" + name + "': choose " + kSystemNames);
+  return BuiltInSystems::with(name, std::forward<F>(f));
 }
+
+/// System with every parameter and option read from `source` (applyParameters; defaults from its tables).
+template <class System>
+System readSystem(ParameterSource& source)
+{
+  System system;
+  applyParameters(
+      system, [&](const auto& spec) { return source.number(spec.name, spec.default_value, spec.unit); },
+      [&](const auto& spec) { return source.text(spec.name, spec.default_value); });
+  return system;
+}
+
+/// The engine of the built-in system `name` with its parameters and options from `source`, validated. Throws
+/// std::invalid_argument naming an unknown system or a bad parameter.
+std::shared_ptr<const Model> makeModel(const std::string& name, ParameterSource& source);
 
 }  // namespace lagrangian_sim

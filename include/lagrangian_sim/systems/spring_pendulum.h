@@ -46,6 +46,7 @@ template <class P = double>
 struct SpringPendulum
 {
   static constexpr const char* kName = "spring_pendulum";
+  static constexpr const char* kTitle = "Spring pendulum";
   static constexpr int kDof = 2;
   static constexpr int kParticles = 1;
   static constexpr int kInputs = 2;
@@ -55,11 +56,14 @@ struct SpringPendulum
   static constexpr std::array<double, kDof> kDefaultPosition{{1.0, 0.5}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
 
-  P mass = P(1.0);         ///< m, kg
-  P stiffness = P(20.0);   ///< k, N/m
-  P rest_length = P(0.0);  ///< r_0, m
-  P gravity = P(9.81);     ///< g, m/s^2
-  SpringModel spring_model = SpringModel::kPotential;
+  P mass;         ///< m, kg
+  P stiffness;    ///< k, N/m
+  P rest_length;  ///< r_0, m
+  P gravity;      ///< g, m/s^2
+  SpringModel spring_model;
+
+  /// Every parameter and option at its default, from the tables below (the one place the defaults are written).
+  SpringPendulum() { applyDefaults(*this); }
 
   static const std::array<CoordinateInfo, kDof>& coordinates()
   {
@@ -93,15 +97,6 @@ struct SpringPendulum
     return t;
   }
 
-  /// spring turns about world -y by theta at the pivot (theta from the downward vertical toward +x is
-  /// counter-clockwise in the notes' plane, whose normal e_x x e_y is world -y); the bead slides r along the spring
-  /// frame's -z, which then points from the pivot to the bead.
-  std::array<FrameInfo, 2> frames() const
-  {
-    const double inf = std::numeric_limits<double>::infinity();
-    return {{{"spring", nullptr, -1, FrameInfo::kRevolute, 1, {{0, 0, 0}}, {{0, -1, 0}}},
-             {"bead", "spring", 0, FrameInfo::kPrismatic, 0, {{0, 0, 0}}, {{0, 0, -1}}, {{0, inf}}}}};
-  }
   static const std::array<OptionInfo<SpringPendulum>, 1>& options()
   {
     static const std::array<OptionInfo<SpringPendulum>, 1> o{{
@@ -111,17 +106,6 @@ struct SpringPendulum
          [](const SpringPendulum& s) { return toString(s.spring_model); }},
     }};
     return o;
-  }
-
-  /// Pivot, a zig-zag spring to the bead (its 12 coils stretch with r), the bead (a sphere of its mass at `density`).
-  std::vector<VisualInfo> visuals(double density) const
-  {
-    const double d = sphereDiameter(mass, density);
-    return {
-        {"pivot", VisualInfo::kSphere, nullptr, nullptr, {0.3 * d, 0.0, 0.0}, {0.5f, 0.5f, 0.5f, 1.0f}, false},
-        {"spring", VisualInfo::kSpring, nullptr, "bead", {0.01, 0.4 * d, 12.0}, {0.9f, 0.7f, 0.1f, 1.0f}, false},
-        {"bead", VisualInfo::kSphere, "bead", nullptr, {d, 0.0, 0.0}, {0.2f, 0.7f, 0.3f, 1.0f}, true},
-    };
   }
 
   std::array<P, kParticles> masses() const { return {mass}; }

@@ -1,0 +1,14 @@
+// The whole main() of a built-in system's node, so that each node's source is one line.
+#pragma once
+
+#include <string>
+
+namespace lagrangian_sim
+{
+/// ros::init under the system's name; the system's physical parameters and options from the private namespace
+/// (defaults from its tables, through the registry), the node's own settings, the printed equations of the active
+/// formulation (derived once, in symbols, by the symbolic library); then the node runs until shutdown. A bad
+/// parameter ends in one ROS_FATAL naming it and the exit status 1.
+int runSystemNode(int argc, char** argv, const std::string& system);
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,18 @@
+#include "lagrangian_sim/systems/registry.h"
+
+#include "lagrangian_sim/lagrangian_engine.h"
+
+namespace lagrangian_sim
+{
+std::shared_ptr<const Model> makeModel(const std::string& name, ParameterSource& source)
+{
+  return withSystem(name,
+                    [&](auto tag) -> std::shared_ptr<const Model>
+                    {
+                      using System = typename decltype(tag)::template Type<double>;
+                      // The engine validates every physical parameter.
+                      return std::make_shared<LagrangianEngine<System>>(readSystem<System>(source));
+                    });
+}
+
+}  // namespace lagrangian_sim
