@@ -162,6 +162,7 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 # ---- tests (gtest, no ROS master) --------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   set(LAGRANGIAN_SIM_GTESTS
+    test_conformance
     test_conservation
     test_dual
     test_engine_closed_form

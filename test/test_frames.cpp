@@ -1,6 +1,6 @@
-// The frames' joints (FrameInfo) against the definitions' positions r_i(q): every frame at a particle must sit at
-// that particle, for random parameters and states, to 1e-12 relative. Also: frames stay in the plane, bad frame
-// tables are refused by name, and the URDF names its joints as the coordinates.
+// Bad frame tables are refused by name, and the URDF's system-specific parts (a mimic joint, geometry sized by a
+// parameter). What every system's frames and URDF must satisfy (frame origins at r_i(q), frames in the plane, joints
+// named as the coordinates) is in test_conformance.cpp.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -19,93 +19,6 @@ using lagrangian_sim::testing::uniform;
 
 namespace
 {
-constexpr int kSamples = 1000;
-constexpr double kRelTol = 1e-12;
-const char* const kSystems[] = {"cart_pendulum", "spring_pendulum", "atwood_machine"};
-
-// A model of `name` with every physical parameter drawn from [0.1, 5] in its SI unit.
-std::unique_ptr<Model> randomModel(const std::string& name, std::mt19937_64& rng)
-{
-  return withSystem(name,
-                    [&](auto tag) -> std::unique_ptr<Model>
-                    {
-                      using System = typename decltype(tag)::template Type<double>;
-                      System system;
-                      for (const auto& spec : System::parameters())
-                        system.*(spec.member) = uniform(rng, 0.1, 5.0);
-                      return std::make_unique<LagrangianEngine<System>>(system);
-                    });
-}
-
-std::unique_ptr<Model> defaultModel(const std::string& name)
-{
-  return withSystem(name,
-                    [&](auto tag) -> std::unique_ptr<Model>
-                    {
-                      using System = typename decltype(tag)::template Type<double>;
-                      return std::make_unique<LagrangianEngine<System>>(System{});
-                    });
-}
-
-TEST(Frames, FrameOriginsAreTheParticlePositions)
-{
-  std::mt19937_64 rng(5);
-  for (const char* name : kSystems)
-  {
-    double worst = 0.0;
-    int checked = 0;
-    for (int i = 0; i < kSamples; ++i)
-    {
-      const auto model = randomModel(name, rng);
-      const SystemDescription& d = model->description();
-      Eigen::VectorXd q(model->dof());
-      for (int j = 0; j < q.size(); ++j)
-        q[j] = uniform(rng, -4.0, 4.0);
-      const std::vector<int> parents =
-          frameParents(d.name, d.frames, model->dof(), static_cast<int>(d.particles.size()));
-      const auto frames = rootTransforms(d.frames, parents, q);
-      const auto r = model->particlePositions(q);
-      for (size_t f = 0; f < d.frames.size(); ++f)
-      {
-        if (d.frames[f].particle < 0)
-          continue;
-        const Vec2<double>& ri = r[static_cast<size_t>(d.frames[f].particle)];
-        const Eigen::Vector3d expected(ri.x, 0.0, ri.y);  // the notes' e_y is world z
-        const double err = (frames[f].translation() - expected).norm() / std::max(1.0, expected.norm());
-        worst = std::max(worst, err);
-        ++checked;
-        ASSERT_LE(err, kRelTol) << name << ": frame " << d.frames[f].name << " at q = " << q.transpose();
-      }
-    }
-    EXPECT_GE(checked, kSamples) << name << ": no frame at a particle";
-    RecordProperty(std::string(name) + "_worst", std::to_string(worst));
-  }
-}
-
-TEST(Frames, EveryFrameKeepsItsYAxisAlongWorldY)
-{
-  // The markers and the URDF's visuals lie in each frame's x-z plane; that is the system's plane only if no frame
-  // tilts out of it.
-  std::mt19937_64 rng(6);
-  for (const char* name : kSystems)
-  {
-    const auto model = defaultModel(name);
-    const SystemDescription& d = model->description();
-    const auto parents = frameParents(d.name, d.frames, model->dof(), static_cast<int>(d.particles.size()));
-    for (int i = 0; i < 100; ++i)
-    {
-      Eigen::VectorXd q(model->dof());
-      for (int j = 0; j < q.size(); ++j)
-        q[j] = uniform(rng, -4.0, 4.0);
-      for (const auto& t : rootTransforms(d.frames, parents, q))
-      {
-        EXPECT_NEAR(std::abs((t.linear() * Eigen::Vector3d::UnitY()).y()), 1.0, 1e-15) << name;
-        EXPECT_EQ(t.translation().y(), 0.0) << name;
-      }
-    }
-  }
-}
-
 TEST(Frames, BadFrameTablesAreRefusedByName)
 {
   const auto expectRefused = [](const std::vector<FrameInfo>& frames, const std::string& needle)
@@ -143,31 +56,11 @@ TEST(Frames, BadFrameTablesAreRefusedByName)
   expectRefused({good, off_plane}, "frame 'b' has its origin off the plane");
 }
 
-std::vector<std::string> jointNames(const std::string& urdf)
+// The URDF's system-specific parts (every system's joints and links: test_conformance.cpp).
+TEST(Urdf, MimicJointsAndParameterSizedGeometry)
 {
-  std::vector<std::string> out;
-  const std::regex joint("<joint name=\"([^\"]+)\"");
-  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), joint); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
-  return out;
-}
-
-TEST(Urdf, JointsAreNamedAsTheCoordinatesAndLinksCarryThePrefix)
-{
-  for (const char* name : kSystems)
-  {
-    const auto model = defaultModel(name);
-    const std::string urdf = robotDescription(*model, UrdfOptions{"map", "first", 1000.0});
-    const auto joints = jointNames(urdf);
-    for (const CoordinateInfo& c : model->description().coordinates)
-      EXPECT_EQ(std::count(joints.begin(), joints.end(), c.name), 1) << name << ": joint " << c.name << "\n" << urdf;
-    for (const FrameInfo& f : model->description().frames)
-      EXPECT_NE(urdf.find(std::string("<link name=\"first/") + f.name + "\""), std::string::npos) << name;
-    EXPECT_NE(urdf.find("<link name=\"map\">"), std::string::npos) << name;
-    EXPECT_EQ(urdf.find("first/" + joints.front()), std::string::npos) << name << ": joint names are not prefixed";
-  }
   // Atwood: mass 2 follows z through a mimic joint.
-  const std::string atwood = robotDescription(*defaultModel("atwood_machine"), UrdfOptions{});
+  const std::string atwood = robotDescription(LagrangianEngine<AtwoodMachine<>>(AtwoodMachine<>()), UrdfOptions{});
   EXPECT_NE(atwood.find("<mimic joint=\"z\" multiplier=\"1\" offset=\"0\"/>"), std::string::npos) << atwood;
   // Parameters set the geometry: the bob sits l up the pole.
   CartPendulum<> long_pole;

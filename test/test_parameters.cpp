@@ -14,77 +14,13 @@
 #include "test_support.h"
 
 using namespace lagrangian_sim;
+using lagrangian_sim::testing::expectInvalid;
 using lagrangian_sim::testing::makeState;
 
 namespace
 {
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
-
-// Throws std::invalid_argument and the message contains every one of `words`.
-template <class F>
-void expectInvalid(F&& f, std::initializer_list<std::string> words)
-{
-  try
-  {
-    f();
-    ADD_FAILURE() << "no exception; expected one mentioning " << *words.begin();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    for (const auto& w : words)
-      EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << "'" << e.what() << "' does not mention " << w;
-  }
-}
-
-// For every parameter of a system: each value outside its domain is refused, naming the parameter and the value.
-template <class System>
-void expectEveryBadParameterRefused()
-{
-  for (const auto& spec : System::parameters())
-  {
-    std::vector<double> bad = {kNan, kInf, -kInf, -1.0};
-    if (spec.domain == ParameterDomain::kPositive)
-      bad.push_back(0.0);
-    for (double value : bad)
-    {
-      System s;
-      s.*(spec.member) = value;
-      std::ostringstream shown;
-      shown << value;
-      expectInvalid([&] { LagrangianEngine<System> e(s); }, {spec.name, spec.symbol, shown.str()});
-    }
-    System ok;
-    ok.*(spec.member) = spec.domain == ParameterDomain::kPositive ? 1e-3 : 0.0;
-    EXPECT_NO_THROW(LagrangianEngine<System>{ok}) << spec.name << " at the edge of its domain";
-  }
-}
-
-TEST(Parameters, CartPendulumBadParameters)
-{
-  expectEveryBadParameterRefused<CartPendulum<>>();
-}
-TEST(Parameters, SpringPendulumBadParameters)
-{
-  expectEveryBadParameterRefused<SpringPendulum<>>();
-}
-TEST(Parameters, AtwoodMachineBadParameters)
-{
-  expectEveryBadParameterRefused<AtwoodMachine<>>();
-}
-
-TEST(Parameters, DefaultsMatchTheTable)
-{
-  const CartPendulum<> c;
-  for (const auto& spec : CartPendulum<>::parameters())
-    EXPECT_EQ(c.*(spec.member), spec.default_value) << spec.name;
-  const SpringPendulum<> s;
-  for (const auto& spec : SpringPendulum<>::parameters())
-    EXPECT_EQ(s.*(spec.member), spec.default_value) << spec.name;
-  const AtwoodMachine<> a;
-  for (const auto& spec : AtwoodMachine<>::parameters())
-    EXPECT_EQ(a.*(spec.member), spec.default_value) << spec.name;
-}
 
 TEST(Parameters, SpringModelNames)
 {

@@ -6,9 +6,12 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
@@ -72,6 +75,36 @@ inline double maxDeviation(const std::vector<Eigen::VectorXd>& a, const std::vec
   for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
     worst = std::max(worst, (a[i] - b[i]).lpNorm<Eigen::Infinity>());
   return a.size() == b.size() ? worst : INFINITY;
+}
+
+/// q every 10 ms over 10 s from `initial` under `input`, with fixed-step RK4 at h = 1 ms: two runs compared this way
+/// take identical steps, so any difference between them comes from the equations themselves (an adaptive integrator
+/// would add differences at its own tolerance from diverging step choices).
+inline std::vector<Eigen::VectorXd> runFixedStep(const std::shared_ptr<const Model>& model, const State& initial,
+                                                 const Input& input)
+{
+  IntegratorOptions o;
+  o.type = IntegratorType::kRk4;
+  o.rk4_step = 1e-3;
+  Simulation sim(model, o, initial);
+  sim.setInput(input);
+  return trajectory(sim, 10.0, 0.01);
+}
+
+/// f() throws std::invalid_argument whose message contains every one of `words`.
+template <class F>
+void expectInvalid(F&& f, std::initializer_list<std::string> words)
+{
+  try
+  {
+    f();
+    ADD_FAILURE() << "no exception; expected one mentioning " << *words.begin();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    for (const auto& w : words)
+      EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << "'" << e.what() << "' does not mention " << w;
+  }
 }
 
 }  // namespace testing

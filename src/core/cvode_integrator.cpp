@@ -25,9 +25,9 @@ std::string returnFlagName(int flag)
 CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& system)
     : options_(options), system_(system), n_(system.dimension())
 {
-  options_.validate();
+  // The options were validated where they entered, by makeIntegrator (this class is private to the core library).
   if (options_.type == IntegratorType::kRk4)
-    throw std::invalid_argument("CvodeIntegrator: integrator type must be cvode_adams or cvode_bdf");
+    throw std::logic_error("CvodeIntegrator: integrator type must be cvode_adams or cvode_bdf");
   if (SUNContext_Create(nullptr, &context_) != 0)
     throw IntegrationError("cvode: SUNContext_Create failed");
   y_ = N_VNew_Serial(n_, context_);

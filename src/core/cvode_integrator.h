@@ -20,8 +20,8 @@ namespace lagrangian_sim
 class CvodeIntegrator final : public Integrator
 {
 public:
-  /// options.type must be kCvodeAdams or kCvodeBdf. Throws std::invalid_argument on bad options and IntegrationError
-  /// if SUNDIALS cannot be set up.
+  /// options: validated (makeIntegrator), with type kCvodeAdams or kCvodeBdf. Throws IntegrationError if SUNDIALS
+  /// cannot be set up.
   CvodeIntegrator(const IntegratorOptions& options, OdeSystem& system);
   ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;

@@ -6,10 +6,9 @@
 
 namespace lagrangian_sim
 {
+// step was validated where it entered, by makeIntegrator (IntegratorOptions::validate).
 Rk4Integrator::Rk4Integrator(double step, OdeSystem& system) : step_(step), system_(system)
 {
-  if (!(std::isfinite(step) && step > 0.0))
-    throw std::invalid_argument("parameter 'rk4_step' must be positive and finite (s), got " + std::to_string(step));
   const int n = system_.dimension();
   x_ = k1_ = k2_ = k3_ = k4_ = tmp_ = Eigen::VectorXd::Zero(n);
 }

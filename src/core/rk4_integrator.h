@@ -11,7 +11,8 @@ namespace lagrangian_sim
 class Rk4Integrator final : public Integrator
 {
 public:
-  /// step: the largest step, s (> 0). Each advance() takes equal steps no larger than it, landing on t_out exactly.
+  /// step: the largest step, s (> 0 and finite, as makeIntegrator has checked). Each advance() takes equal steps no
+  /// larger than it, landing on t_out exactly.
   Rk4Integrator(double step, OdeSystem& system);
 
   void initialize(double t0, const Eigen::VectorXd& x0) override;
