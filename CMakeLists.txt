@@ -98,6 +98,10 @@ add_executable(equations src/tools/equations.cpp)
 target_link_libraries(equations ${PROJECT_NAME}_symbolic)
 target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
+add_executable(system_info src/tools/system_info.cpp)
+target_link_libraries(system_info ${PROJECT_NAME}_core)
+target_compile_options(system_info PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
 # The URDF writer (robot_description) reads the node's yaml config (yaml-cpp, Debian's libyaml-cpp-dev) so that both use one parameter set.
 find_package(yaml-cpp REQUIRED)
 add_executable(robot_description src/tools/robot_description.cpp)
@@ -152,7 +156,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symboli
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS equations robot_description RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS equations robot_description system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -189,6 +193,10 @@ if(CATKIN_ENABLE_TESTING)
   # The URDFs parse (check_urdf), match the committed files, and bad parameters are refused.
   add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:robot_description> ${PROJECT_SOURCE_DIR})
   set_tests_properties(urdf_files PROPERTIES TIMEOUT 60)
+  # config/<system>.yaml and the README's parameter table are what the parameter tables give.
+  add_test(NAME generated_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_generated.sh $<TARGET_FILE:system_info>
+                                        ${PROJECT_SOURCE_DIR})
+  set_tests_properties(generated_files PROPERTIES TIMEOUT 60)
 
   # scripts/plot end to end (its own master; skipped without matplotlib)
   add_test(NAME plot_script COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_plot.py

@@ -123,6 +123,28 @@ void cvodeThroughput(benchmark::State& state, State initial, System system = Sys
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 
+// The same through the registry: the model built by name in the core library, as the node builds it.
+struct Defaults final : ParameterSource
+{
+  double number(const std::string&, double default_value, const std::string&) override { return default_value; }
+  std::string text(const std::string&, const std::string& default_value) override { return default_value; }
+};
+void cvodeThroughputRegistry(benchmark::State& state, const std::string& name, State initial)
+{
+  Defaults defaults;
+  const auto model = makeModel(name, defaults);
+  double simulated = 0.0;
+  for (auto _ : state)
+  {
+    Simulation sim(model, IntegratorOptions{}, initial);
+    for (int k = 1; k <= 20000; ++k)
+      sim.advanceTo(k * 1e-3);
+    simulated += sim.time();
+    benchmark::DoNotOptimize(sim.state().position[0]);
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
 // The symbolic derivation a node does once at start (and the equations tool per call), with its text rendering.
 template <template <class> class SystemT>
 void symbolicDerivation(benchmark::State& state)
@@ -211,6 +233,10 @@ int main(int argc, char** argv)
                                [](benchmark::State& s) {
                                  cvodeThroughput<CartPendulum<>>(s, makeState({0.0, 2.5}, {0.3, 4.0}));
                                })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cvode_adams_registry/cart_pendulum",
+                               [](benchmark::State& s)
+                               { cvodeThroughputRegistry(s, "cart_pendulum", makeState({0.0, 2.5}, {0.3, 4.0})); })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("cvode_adams/spring_pendulum",
                                [](benchmark::State& s) {

@@ -229,6 +229,7 @@ struct CartesianPendulum
   static constexpr int kInputs = 0;
   static constexpr int kConstraints = 1;
   static constexpr int kEliminatedConstraints = 0;
+  static constexpr const char* kDefaultStateDescription = "hanging at rest";
   static constexpr std::array<double, kDof> kDefaultPosition{{0.0, -1.0}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
   P length;

@@ -75,12 +75,13 @@ public:
     description_.frames = SystemGeometry<System>::frames(system_);
     description_.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
     description_.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
+    description_.default_state_description = System::kDefaultStateDescription;
     for (const auto& p : System::parameters())
       description_.parameters.push_back(
           {p.name, p.symbol, p.unit, p.default_value, p.domain, p.description, system_.*(p.member)});
     if constexpr (HasOptions<System>::value)
       for (const auto& o : System::options())
-        description_.options.push_back({o.name, o.get(system_)});
+        description_.options.push_back({o.name, o.get(system_), o.default_value, o.allowed, o.description});
   }
 
   const System& system() const { return system_; }

@@ -52,6 +52,17 @@ struct ParameterDescription
 };
 
 /// Everything about a system that is not its equations: names, units, counts, parameter values.
+/// A non-numeric setting as data: its name, the value the model was built with, its default, the values allowed
+/// (for messages and docs) and what it selects.
+struct OptionDescription
+{
+  std::string name;
+  std::string value;
+  std::string default_value;
+  std::string allowed;
+  std::string description;
+};
+
 struct SystemDescription
 {
   std::string name;
@@ -60,11 +71,12 @@ struct SystemDescription
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
   std::vector<FrameInfo> frames;
-  std::vector<double> default_position;  ///< initial q when no ~initial_position is given
-  std::vector<double> default_velocity;  ///< initial q' when no ~initial_velocity is given
+  std::vector<double> default_position;   ///< initial q when no ~initial_position is given
+  std::vector<double> default_velocity;   ///< initial q' when no ~initial_velocity is given
+  std::string default_state_description;  ///< what the default initial state does
   std::vector<ParameterDescription> parameters;
-  std::vector<std::pair<std::string, std::string>> options;  ///< non-numeric settings, name and value
-  int eliminated_constraints = 0;                            ///< K_H of the notes' count M = 2N - K_H - K_S
+  std::vector<OptionDescription> options;  ///< non-numeric settings
+  int eliminated_constraints = 0;          ///< K_H of the notes' count M = 2N - K_H - K_S
 
   int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }
 };

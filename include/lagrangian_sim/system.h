@@ -10,7 +10,7 @@
 //   positions(q)           -> std::array<Vec2<S>, kParticles>     r_i(q), m
 //   potential(q)           -> S                                    U(q), J
 //   appliedForces(q, q', u)-> std::array<Vec2<S>, kParticles>     F_i, N (mapped to Q_j = sum_i F_i . dr_i/dq_j)
-//   kDefaultPosition, kDefaultVelocity                        an initial state to start from, SI units
+//   kDefaultPosition, kDefaultVelocity, kDefaultStateDescription   an initial state (SI units) and what it does
 //   validate()             throws std::invalid_argument naming a bad parameter
 //   domainViolation(q)     empty, or why q is outside the coordinates' domain
 // and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so),
@@ -173,17 +173,26 @@ struct ParameterInfo
   P System::*member;
 };
 
+/// Whether `value` lies in `domain`: the one test, for physical parameters and for any other positive setting.
+inline bool inDomain(double value, ParameterDomain domain)
+{
+  return std::isfinite(value) && (domain == ParameterDomain::kPositive ? value > 0.0 : value >= 0.0);
+}
+/// "positive and finite" or "non-negative and finite", for messages.
+inline const char* domainText(ParameterDomain domain)
+{
+  return domain == ParameterDomain::kPositive ? "positive and finite" : "non-negative and finite";
+}
+
 /// Throws std::invalid_argument naming the parameter unless its value is in its domain.
 inline void checkParameter(const char* system, const char* name, const char* symbol, const char* unit, double value,
                            ParameterDomain domain)
 {
-  const bool ok = std::isfinite(value) && (domain == ParameterDomain::kPositive ? value > 0.0 : value >= 0.0);
-  if (ok)
+  if (inDomain(value, domain))
     return;
   std::ostringstream msg;
-  msg << system << ": parameter '" << name << "' (" << symbol << ", " << unit << ") must be "
-      << (domain == ParameterDomain::kPositive ? "positive and finite" : "non-negative and finite") << ", got "
-      << value;
+  msg << system << ": parameter '" << name << "' (" << symbol << ", " << unit << ") must be " << domainText(domain)
+      << ", got " << value;
   throw std::invalid_argument(msg.str());
 }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cvode_integrator.h"
+#include "lagrangian_sim/system.h"
 #include "rk4_integrator.h"
 
 namespace lagrangian_sim
@@ -43,10 +44,11 @@ void IntegratorOptions::validate() const
 {
   const auto positive = [](const char* name, double v, const char* unit)
   {
-    if (std::isfinite(v) && v > 0.0)
+    if (inDomain(v, ParameterDomain::kPositive))
       return;
     std::ostringstream msg;
-    msg << "parameter '" << name << "' must be positive and finite (" << unit << "), got " << v;
+    msg << "parameter '" << name << "' must be " << domainText(ParameterDomain::kPositive) << " (" << unit << "), got "
+        << v;
     throw std::invalid_argument(msg.str());
   };
   positive("rel_tol", rel_tol, "dimensionless");

@@ -110,8 +110,8 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
       << "`\n     from its definition (include/lagrangian_sim/systems/" << d.name << ".h). Do not edit.\n";
   for (const ParameterDescription& p : d.parameters)
     out << "     " << p.name << " = " << number(p.value) << " " << escaped(p.unit) << " (" << p.symbol << ")\n";
-  for (const auto& [name, value] : d.options)
-    out << "     " << name << " = " << value << "\n";
+  for (const OptionDescription& o : d.options)
+    out << "     " << o.name << " = " << o.value << "\n";
   out << "     visual_density = " << number(options.visual_density) << " kg/m^3\n"
       << "     Joints are named as the coordinates; feed robot_state_publisher the node's joint_states. Limits are\n"
       << "     the coordinates' domains, +-1e6 where there is none: the simulation does not use them. -->\n"

@@ -28,8 +28,10 @@ int runSystemNode(int argc, char** argv, const std::string& system)
       ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", name.c_str(), system.c_str());
     // The symbolic equations of the active formulation (the same options as the simulation), in symbols.
     const auto start = ros::WallTime::now();
-    const auto& options = model->description().options;
-    settings.equations = deriveEquationText(system, std::map<std::string, std::string>(options.begin(), options.end()));
+    std::map<std::string, std::string> options;
+    for (const OptionDescription& o : model->description().options)
+      options[o.name] = o.value;
+    settings.equations = deriveEquationText(system, options);
     ROS_DEBUG("%s: symbolic derivation took %.1f ms", system.c_str(), (ros::WallTime::now() - start).toSec() * 1e3);
   }
   catch (const std::exception& e)

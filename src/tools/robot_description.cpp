@@ -106,8 +106,8 @@ void readConfig(const SystemDescription& description, const std::string& file, S
   };
   for (const auto& p : description.parameters)
     take(p.name);
-  for (const auto& [name, value] : description.options)
-    take(name);
+  for (const OptionDescription& o : description.options)
+    take(o.name);
   if (const YAML::Node n = root["visual_density"])
     settings.urdf.visual_density = toNumber("config '" + file + "': visual_density (kg/m^3)", n.Scalar());
 }
@@ -171,8 +171,9 @@ int main(int argc, char** argv)
     if (density)
       settings.urdf.visual_density = toNumber("--density (kg/m^3)", *density);
     const double rho = settings.urdf.visual_density;
-    if (!(rho > 0.0) || !std::isfinite(rho))
-      throw std::invalid_argument("visual_density must be positive and finite (kg/m^3)");
+    if (!inDomain(rho, ParameterDomain::kPositive))
+      throw std::invalid_argument(std::string("visual_density must be ") + domainText(ParameterDomain::kPositive) +
+                                  " (kg/m^3)");
     std::cout << describe(system, settings);
   }
   catch (const YAML::Exception& e)

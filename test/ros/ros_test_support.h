@@ -40,8 +40,8 @@ inline std::shared_ptr<const Model> modelOfNode(const std::string& system, const
 inline SymbolicDerivation derivationOfNode(const std::string& system, const Model& model)
 {
   SymbolicOptions options;
-  for (const auto& [name, value] : model.description().options)
-    options.options[name] = value;
+  for (const OptionDescription& o : model.description().options)
+    options.options[o.name] = o.value;
   return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(options); });
 }
 

@@ -27,8 +27,10 @@ struct AtwoodMachine
   static constexpr int kInputs = 1;
   static constexpr int kEliminatedConstraints = 3;
 
-  /// Mass 1 starts halfway down, thrown upward: it rises for 3.3 s, turns 0.16 m below the pulley and falls to the
-  /// end of the rope at t = 8.2 s.
+  /// An initial state to start from, and what it does.
+  static constexpr const char* kDefaultStateDescription =
+      "mass 1 starts halfway down, thrown upward: it rises for 3.3 s, turns 0.16 m below the pulley and falls to the "
+      "end of the rope at t = 8.2 s";
   static constexpr std::array<double, kDof> kDefaultPosition{{1.5}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{-0.8}};
 

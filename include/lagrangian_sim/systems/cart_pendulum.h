@@ -24,7 +24,9 @@ struct CartPendulum
   static constexpr int kInputs = 1;
   static constexpr int kEliminatedConstraints = 2;
 
-  /// Released at rest 0.1 rad from the inverted position: it falls, then swings through the hanging position.
+  /// An initial state to start from, and what it does.
+  static constexpr const char* kDefaultStateDescription =
+      "released at rest 0.1 rad from the inverted position: it falls, then swings through the hanging position";
   static constexpr std::array<double, kDof> kDefaultPosition{{0.0, 0.1}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "lagrangian_sim/model.h"
 #include "lagrangian_sim/parameter_source.h"
@@ -39,6 +40,9 @@ struct SystemList
       out += std::string(i == 0 ? "" : i + 1 == kSize ? " or " : ", ") + all[i];
     return out;
   }
+
+  /// Their names, in the list's order.
+  static std::vector<std::string> nameList() { return {Tags::kName...}; }
 
   /// f(tag) for the system called `name`; throws std::invalid_argument for an unknown one.
   template <class F>

@@ -52,7 +52,9 @@ struct SpringPendulum
   static constexpr int kInputs = 2;
   static constexpr int kEliminatedConstraints = 0;
 
-  /// Stretched and swung out: radial and angular oscillations together.
+  /// An initial state to start from, and what it does.
+  static constexpr const char* kDefaultStateDescription =
+      "stretched and swung out: radial and angular oscillations together";
   static constexpr std::array<double, kDof> kDefaultPosition{{1.0, 0.5}};
   static constexpr std::array<double, kDof> kDefaultVelocity{{0.0, 0.0}};
 
