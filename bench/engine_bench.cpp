@@ -107,10 +107,8 @@ void closedFormAtwood(benchmark::State& state)
 }
 
 // 20 simulated seconds at 1 kHz output with no input, from a large-amplitude state.
-template <class System>
-void cvodeThroughput(benchmark::State& state, State initial, System system = System())
+void cvodeThroughput(benchmark::State& state, const std::shared_ptr<const Model>& model, const State& initial)
 {
-  const auto model = std::make_shared<LagrangianEngine<System>>(system);
   double simulated = 0.0;
   for (auto _ : state)
   {
@@ -122,6 +120,11 @@ void cvodeThroughput(benchmark::State& state, State initial, System system = Sys
   }
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
+template <class System>
+void cvodeThroughput(benchmark::State& state, const State& initial, System system = System())
+{
+  cvodeThroughput(state, std::make_shared<LagrangianEngine<System>>(system), initial);
+}
 
 // The same through the registry: the model built by name in the core library, as the node builds it.
 struct Defaults final : ParameterSource
@@ -129,20 +132,10 @@ struct Defaults final : ParameterSource
   double number(const std::string&, double default_value, const std::string&) override { return default_value; }
   std::string text(const std::string&, const std::string& default_value) override { return default_value; }
 };
-void cvodeThroughputRegistry(benchmark::State& state, const std::string& name, State initial)
+void cvodeThroughputRegistry(benchmark::State& state, const std::string& name, const State& initial)
 {
   Defaults defaults;
-  const auto model = makeModel(name, defaults);
-  double simulated = 0.0;
-  for (auto _ : state)
-  {
-    Simulation sim(model, IntegratorOptions{}, initial);
-    for (int k = 1; k <= 20000; ++k)
-      sim.advanceTo(k * 1e-3);
-    simulated += sim.time();
-    benchmark::DoNotOptimize(sim.state().position[0]);
-  }
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  cvodeThroughput(state, makeModel(name, defaults), initial);
 }
 
 // The symbolic derivation a node does once at start (and the equations tool per call), with its text rendering.
@@ -235,8 +228,9 @@ int main(int argc, char** argv)
                                })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("cvode_adams_registry/cart_pendulum",
-                               [](benchmark::State& s)
-                               { cvodeThroughputRegistry(s, "cart_pendulum", makeState({0.0, 2.5}, {0.3, 4.0})); })
+                               [](benchmark::State& s) {
+                                 cvodeThroughputRegistry(s, "cart_pendulum", makeState({0.0, 2.5}, {0.3, 4.0}));
+                               })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("cvode_adams/spring_pendulum",
                                [](benchmark::State& s) {
