@@ -127,14 +127,9 @@ void cvodeThroughput(benchmark::State& state, const State& initial, System syste
 }
 
 // The same through the registry: the model built by name in the core library, as the node builds it.
-struct Defaults final : ParameterSource
-{
-  double number(const std::string&, double default_value, const std::string&) override { return default_value; }
-  std::string text(const std::string&, const std::string& default_value) override { return default_value; }
-};
 void cvodeThroughputRegistry(benchmark::State& state, const std::string& name, const State& initial)
 {
-  Defaults defaults;
+  DefaultParameters defaults;
   cvodeThroughput(state, makeModel(name, defaults), initial);
 }
 

@@ -18,4 +18,15 @@ public:
   virtual std::string text(const std::string& name, const std::string& default_value) = 0;
 };
 
+/// Every parameter and option at its table's default.
+class DefaultParameters final : public ParameterSource
+{
+public:
+  double number(const std::string& /*name*/, double default_value, const std::string& /*unit*/) override
+  {
+    return default_value;
+  }
+  std::string text(const std::string& /*name*/, const std::string& default_value) override { return default_value; }
+};
+
 }  // namespace lagrangian_sim

@@ -163,7 +163,7 @@ int main(int argc, char** argv)
       settings.urdf.prefix.pop_back();
     if (!config.empty())
     {
-      TextSource defaults({});
+      DefaultParameters defaults;
       readConfig(makeModel(system, defaults)->description(), config, settings);
     }
     for (const auto& [name, text] : overrides)

@@ -22,18 +22,9 @@ const char* const kUsage =
     "usage: system_info SYSTEM --config | system_info --readme-table | system_info --list\n"
     "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
 
-struct Defaults final : ParameterSource
-{
-  double number(const std::string& /*name*/, double default_value, const std::string& /*unit*/) override
-  {
-    return default_value;
-  }
-  std::string text(const std::string& /*name*/, const std::string& default_value) override { return default_value; }
-};
-
 SystemDescription describe(const std::string& system)
 {
-  Defaults defaults;
+  DefaultParameters defaults;
   return makeModel(system, defaults)->description();
 }
 
