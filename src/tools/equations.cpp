@@ -1,11 +1,13 @@
 // equations: the Lagrangian derivation of a system, done symbolically from the definition the simulator integrates.
 //
-//   rosrun lagrangian_sim equations SYSTEM [--latex] [--param NAME=VALUE ...] [--spring-model MODEL] [--gauge "G(q)"]
+//   rosrun lagrangian_sim equations SYSTEM [--latex] [--param NAME=VALUE ...] [--option NAME=VALUE ...]
+//                                          [--spring-model MODEL] [--gauge "G(q)"]
 //
 // SYSTEM is cart_pendulum, spring_pendulum or atwood_machine. --param substitutes a value (by the notes' symbol, m_p,
-// or the parameter name, bob_mass); --spring-model picks the spring pendulum's formulation (potential or
-// applied_force); --gauge adds dG/dt to L, which changes L and the momenta but not the equations. --latex writes a
-// complete LaTeX document (scripts/equations_pdf turns it into a PDF). No ROS master is needed.
+// or the parameter name, bob_mass); --option sets a non-numeric option of the system by name; --spring-model picks the
+// spring pendulum's formulation (potential or applied_force); --gauge adds dG/dt to L, which changes L and the momenta
+// but not the equations. --latex writes a complete LaTeX document (scripts/equations_pdf turns it into a PDF). No ROS
+// master is needed.
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -19,8 +21,8 @@ using namespace lagrangian_sim;
 namespace
 {
 const char* const kUsage =
-    "usage: equations SYSTEM [--latex] [--param NAME=VALUE ...] [--spring-model potential|applied_force] "
-    "[--gauge \"G(q)\"]\n"
+    "usage: equations SYSTEM [--latex] [--param NAME=VALUE ...] [--option NAME=VALUE ...]\n"
+    "                        [--spring-model potential|applied_force] [--gauge \"G(q)\"]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
 
 SymbolicDerivation derive(const std::string& system, const SymbolicOptions& options)
@@ -227,7 +229,16 @@ int main(int argc, char** argv)
           throw std::invalid_argument("--param takes NAME=VALUE with a number, got '" + kv + "'");
         options.values[kv.substr(0, eq)] = v;
       }
-      else if (a == "--spring-model")
+      else if (a == "--option")
+      {
+        // Any system's non-numeric option by name (the system refuses an unknown one or a bad value).
+        const std::string kv = value("NAME=VALUE");
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw std::invalid_argument("--option takes NAME=VALUE, got '" + kv + "'");
+        options.options[kv.substr(0, eq)] = kv.substr(eq + 1);
+      }
+      else if (a == "--spring-model")  // the spring pendulum's one option, by its documented shorthand
         options.options["spring_model"] = value("potential or applied_force");
       else if (a == "--gauge")
         options.gauge = value("an expression G(q)");
