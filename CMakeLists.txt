@@ -84,6 +84,7 @@ add_library(${PROJECT_NAME}_core
   src/core/registry.cpp
   src/core/rk4_integrator.cpp
   src/core/simulation.cpp
+  src/core/stationary_point.cpp
   src/core/urdf_writer.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
@@ -97,6 +98,10 @@ target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLA
 add_executable(equations src/tools/equations.cpp)
 target_link_libraries(equations ${PROJECT_NAME}_symbolic)
 target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+add_executable(stationary_point src/tools/stationary_point.cpp)
+target_link_libraries(stationary_point ${PROJECT_NAME}_core ${GINAC_LIBRARIES})
+target_compile_options(stationary_point PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(system_info src/tools/system_info.cpp)
 target_link_libraries(system_info ${PROJECT_NAME}_core)
@@ -156,7 +161,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symboli
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS equations robot_description system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS equations robot_description stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -176,6 +181,7 @@ if(CATKIN_ENABLE_TESTING)
     test_integrators
     test_parameters
     test_state_validity
+    test_stationary_point
     test_symbolic
   )
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
@@ -197,6 +203,10 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME generated_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_generated.sh $<TARGET_FILE:system_info>
                                         ${PROJECT_SOURCE_DIR})
   set_tests_properties(generated_files PROPERTIES TIMEOUT 60)
+  # The notes' constrained optimisation on the command line, good and bad inputs.
+  add_test(NAME stationary_point_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_stationary_point.sh
+                                              $<TARGET_FILE:stationary_point>)
+  set_tests_properties(stationary_point_tool PROPERTIES TIMEOUT 60)
 
   # scripts/plot end to end (its own master; skipped without matplotlib)
   add_test(NAME plot_script COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_plot.py
