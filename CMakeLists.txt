@@ -78,6 +78,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GIN
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
   src/core/cvode_integrator.cpp
+  src/core/equilibrium.cpp
   src/core/integrator.cpp
   src/core/kinematics.cpp
   src/core/model.cpp
@@ -175,6 +176,7 @@ if(CATKIN_ENABLE_TESTING)
     test_conservation
     test_dual
     test_engine_closed_form
+    test_equilibrium
     test_exact_solutions
     test_formulations
     test_frames
