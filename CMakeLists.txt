@@ -77,6 +77,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GIN
 
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
+  src/core/constrained_dynamics.cpp
   src/core/cvode_integrator.cpp
   src/core/equilibrium.cpp
   src/core/integrator.cpp

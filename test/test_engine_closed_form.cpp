@@ -6,6 +6,7 @@
 #include <random>
 
 #include "closed_form.h"
+#include "lagrangian_sim/constrained_dynamics.h"
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
 #include "lagrangian_sim/systems/registry.h"
@@ -219,7 +220,7 @@ TEST(EngineClosedForm, LagrangianPositionHessianMatchesClosedForm)
 // A pendulum written in the Cartesian coordinates of its bob, keeping the constraint f = (x^2 + y^2 - l^2) / 2 = 0
 // instead of eliminating it: the constraint interface (f, G = df/dq, G' q' = (d2f/dq2)[q', q']) against its closed
 // form G = (x, y), G' q' = x'^2 + y'^2. A test system only: none of the notes' systems keeps a constraint yet.
-template <class P = double>
+template <class P = double, int kSign = 1>
 struct CartesianPendulum
 {
   static constexpr const char* kName = "cartesian_pendulum";
@@ -275,7 +276,7 @@ struct CartesianPendulum
   template <class S>
   std::array<S, kConstraints> constraints(const std::array<S, kDof>& q) const
   {
-    return {{(q[0] * q[0] + q[1] * q[1] - length * length) / 2}};
+    return {{S(kSign) * (q[0] * q[0] + q[1] * q[1] - length * length) / 2}};
   }
   void validate() const { validateParameters(*this); }
   static std::string domainViolation(const std::array<double, kDof>&) { return {}; }
@@ -284,11 +285,14 @@ struct CartesianPendulum
 }  // namespace
 
 // No frames or shapes: the test draws nothing.
-template <>
-struct lagrangian_sim::SystemGeometry<CartesianPendulum<double>>
+template <int kSign>
+struct lagrangian_sim::SystemGeometry<CartesianPendulum<double, kSign>>
 {
-  static std::vector<FrameInfo> frames(const CartesianPendulum<double>& /*s*/) { return {}; }
-  static std::vector<VisualInfo> visuals(const CartesianPendulum<double>& /*s*/, double /*density*/) { return {}; }
+  static std::vector<FrameInfo> frames(const CartesianPendulum<double, kSign>& /*s*/) { return {}; }
+  static std::vector<VisualInfo> visuals(const CartesianPendulum<double, kSign>& /*s*/, double /*density*/)
+  {
+    return {};
+  }
 };
 
 namespace
@@ -318,6 +322,46 @@ TEST(EngineClosedForm, ConstraintsAndTheirDerivativesMatchClosedForm)
   {
     EXPECT_NE(std::string(e.what()).find("holonomic constraints"), std::string::npos) << e.what();
   }
+}
+
+// The constrained equations of the Cartesian pendulum (m = 1 kg, l = 1 m, g = 9.81 m/s^2) against the minimal ones
+// at angle phi from the downward vertical: the bob moves on the circle with phi'' = -(g / l) sin(phi), and the rod
+// pulls it toward the pivot with the tension T = m (l phi'^2 + g cos(phi)). With f = (|r|^2 - l^2) / 2 the force
+// G^T lambda = lambda r, so lambda = -T / l. Writing the constraint as -f flips lambda and leaves q'' and the force.
+TEST(EngineClosedForm, ConstrainedDynamicsGiveTheRodTensionAndTheMinimalMotion)
+{
+  const double g = 9.81, l = 1.0;
+  const LagrangianEngine<CartesianPendulum<>> engine{CartesianPendulum<>()};
+  const LagrangianEngine<CartesianPendulum<double, -1>> flipped{CartesianPendulum<double, -1>()};
+  std::mt19937_64 rng(21);
+  for (int i = 0; i < 100; ++i)
+  {
+    const double phi = uniform(rng, -3.0, 3.0), w = uniform(rng, -4.0, 4.0);
+    const State s{Eigen::Vector2d(l * std::sin(phi), -l * std::cos(phi)),
+                  Eigen::Vector2d(l * w * std::cos(phi), l * w * std::sin(phi))};
+    const ConstrainedAcceleration c = constrainedDynamics(engine, 0.0, s, engine.zeroInput());
+    const double phi_dd = -(g / l) * std::sin(phi);
+    const Eigen::Vector2d expected = l * phi_dd * Eigen::Vector2d(std::cos(phi), std::sin(phi)) +
+                                     l * w * w * Eigen::Vector2d(-std::sin(phi), std::cos(phi));
+    ASSERT_LE((c.acceleration - expected).lpNorm<Eigen::Infinity>(), 1e-12) << "phi = " << phi;
+    const double tension = l * w * w + g * std::cos(phi);
+    ASSERT_NEAR(c.multipliers[0], -tension / l, 1e-12);
+    EXPECT_NEAR(c.residuals[0], 0.0, 1e-15);
+    EXPECT_NEAR(c.velocity_residuals[0], 0.0, 1e-15);
+    const ConstrainedAcceleration f = constrainedDynamics(flipped, 0.0, s, flipped.zeroInput());
+    ASSERT_NEAR(f.multipliers[0], -c.multipliers[0], 1e-12);
+    ASSERT_LE((f.acceleration - c.acceleration).lpNorm<Eigen::Infinity>(), 1e-12);
+    ASSERT_LE((f.constraint_force - c.constraint_force).lpNorm<Eigen::Infinity>(), 1e-12);
+  }
+  // Hanging at rest the rod carries the weight: T = m g.
+  const State rest{Eigen::Vector2d(0.0, -l), Eigen::Vector2d::Zero()};
+  EXPECT_NEAR(constrainedDynamics(engine, 0.0, rest, engine.zeroInput()).multipliers[0], -g / l, 1e-12);
+  // The unconstrained systems: lambda is empty and q'' is the minimal one.
+  const LagrangianEngine<CartPendulum<>> cart{CartPendulum<>()};
+  const State cs{Eigen::Vector2d(0.1, 0.4), Eigen::Vector2d(0.3, -1.0)};
+  const ConstrainedAcceleration none = constrainedDynamics(cart, 0.0, cs, cart.zeroInput());
+  EXPECT_EQ(none.multipliers.size(), 0);
+  EXPECT_LE((none.acceleration - cart.dynamics(cs, 0.0, cart.zeroInput()).acceleration).norm(), 1e-15);
 }
 
 }  // namespace
