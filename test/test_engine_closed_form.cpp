@@ -178,6 +178,8 @@ TEST(EngineClosedForm, ForwardDynamicsDerivativesMatchDifferences)
   ForwardDynamicsDerivatives d;
   engine.forwardDynamicsDerivatives(0.0, z.data(), z.data() + n, z.data() + 2 * n, nullptr, d);
   ASSERT_EQ(d.acceleration.cols(), 2 * n + m);
+  // The value part of the same evaluation is Q itself.
+  EXPECT_LE((d.generalized_force_value - evaluate(z).segment(n, n)).lpNorm<Eigen::Infinity>(), 1e-15);
   const double h = 1e-5;
   for (int c = 0; c < 2 * n + m; ++c)
   {

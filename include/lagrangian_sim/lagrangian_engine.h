@@ -209,6 +209,9 @@ public:
     out.acceleration.resize(kDof, kWidth);
     out.generalized_force.resize(kDof, kWidth);
     out.lagrangian.resize(kWidth);
+    out.generalized_force_value.resize(kDof);
+    for (int j = 0; j < kDof; ++j)
+      out.generalized_force_value[j] = terms.generalized_force[j].v;
     for (int c = 0; c < kWidth; ++c)
     {
       for (int j = 0; j < kDof; ++j)

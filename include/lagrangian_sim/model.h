@@ -102,6 +102,8 @@ struct ForwardDynamicsDerivatives
   Eigen::MatrixXd acceleration;       ///< dq''/dz, n x (2n + inputCount())
   Eigen::MatrixXd generalized_force;  ///< dQ/dz, n x (2n + inputCount())
   Eigen::RowVectorXd lagrangian;      ///< dL/dz, 1 x (2n + inputCount())
+  /// Q at the point itself: the value part of the same dual evaluation (d(Q . q')/dq' needs it).
+  Eigen::VectorXd generalized_force_value;
 };
 
 /// The mechanics of a system, in the notes' terms and nothing else: M(q), h(q, q', t), Q(q, q', u), T, U, L and its

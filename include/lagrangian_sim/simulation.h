@@ -74,7 +74,6 @@ private:
   Eigen::VectorXd x_;
   Eigen::VectorXd scratch_;
   Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation
-  Eigen::VectorXd scratch_rhs_;             ///< q'' at a Jacobian evaluation (unused but for Q)
   ForwardDynamicsDerivatives derivatives_;  ///< reused by every Jacobian
   Input input_;
   bool restart_ = true;

@@ -20,7 +20,6 @@ Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptio
   x_ = Eigen::VectorXd::Zero(dimension());
   scratch_ = x_;
   force_ = Eigen::VectorXd::Zero(n_);
-  scratch_rhs_ = force_;
   input_ = model_->zeroInput();
   integrator_ = makeIntegrator(options_, *this);
   load(initial);
@@ -185,15 +184,13 @@ void Simulation::jacobian(double t, const double* x, double* jac)
   // right-hand side, so their columns are zero. d(Q . q')/dq' = (dQ/dq')^T q' + Q.
   const double* u = input_.applied.data();
   const double* q_direct = input_.generalized.data();
-  double lagrangian = 0.0;
-  model_->forwardDynamics(t, x, x + n_, u, q_direct, scratch_rhs_.data(), force_.data(), &lagrangian);
   model_->forwardDynamicsDerivatives(t, x, x + n_, u, q_direct, derivatives_);
   const int size = dimension();
   Eigen::Map<Eigen::MatrixXd> J(jac, size, size);
   J.setZero();
   for (int c = 0; c < 2 * n_; ++c)
   {
-    double power = c >= n_ ? force_[c - n_] : 0.0;
+    double power = c >= n_ ? derivatives_.generalized_force_value[c - n_] : 0.0;
     for (int j = 0; j < n_; ++j)
     {
       J(n_ + j, c) = derivatives_.acceleration(j, c);
