@@ -24,7 +24,8 @@ find_package(catkin REQUIRED COMPONENTS
   visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
-# SUNDIALS 6 (Debian's libsundials-dev): CVODE on serial vectors, dense matrices and solvers, fixed-point iteration.
+# SUNDIALS 6 (Debian's libsundials-dev): CVODE and IDA on serial vectors, dense matrices and solvers, fixed-point
+# iteration.
 # Found by path so that catkin can export plain libraries to downstream packages. Its headers are used only inside
 # the core library's sources, never in installed headers.
 find_path(SUNDIALS_INCLUDE_DIRS cvode/cvode.h)
@@ -34,7 +35,7 @@ if(NOT _sundials_major MATCHES "SUNDIALS_VERSION_MAJOR 6")
   message(FATAL_ERROR "${PROJECT_NAME} needs SUNDIALS 6.x (Debian bookworm's libsundials-dev), found: ${_sundials_major}")
 endif()
 set(SUNDIALS_LIBRARIES)
-foreach(lib sundials_cvode sundials_nvecserial sundials_sunlinsoldense sundials_sunmatrixdense
+foreach(lib sundials_cvode sundials_ida sundials_nvecserial sundials_sunlinsoldense sundials_sunmatrixdense
     sundials_sunnonlinsolfixedpoint)
   find_library(${lib}_LIBRARY ${lib} REQUIRED)
   list(APPEND SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
@@ -47,8 +48,8 @@ find_library(GINAC_LIBRARY ginac REQUIRED)
 find_library(CLN_LIBRARY cln REQUIRED)
 set(GINAC_LIBRARIES ${GINAC_LIBRARY} ${CLN_LIBRARY})
 
-add_message_files(FILES Energy.msg)
-add_service_files(FILES GetEnergy.srv GetEquations.srv SetState.srv)
+add_message_files(FILES ConstraintForces.msg Energy.msg)
+add_service_files(FILES FindEquilibrium.srv GetEnergy.srv GetEquations.srv SetState.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -80,6 +81,8 @@ add_library(${PROJECT_NAME}_core
   src/core/constrained_dynamics.cpp
   src/core/cvode_integrator.cpp
   src/core/equilibrium.cpp
+  src/core/formulation.cpp
+  src/core/ida_integrator.cpp
   src/core/integrator.cpp
   src/core/kinematics.cpp
   src/core/model.cpp
@@ -175,6 +178,7 @@ if(CATKIN_ENABLE_TESTING)
   set(LAGRANGIAN_SIM_GTESTS
     test_conformance
     test_conservation
+    test_constrained_formulation
     test_dual
     test_engine_closed_form
     test_equilibrium
@@ -232,11 +236,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
   add_rostest_gtest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
   add_rostest_gtest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
+  add_rostest_gtest(test_constrained_node test/ros/cart_pendulum_constrained.test test/ros/test_constrained_node.cpp)
+  add_rostest(test/ros/spring_pendulum_constrained.test DEPENDENCIES test_constrained_node)
+  add_rostest(test/ros/atwood_machine_constrained.test DEPENDENCIES test_constrained_node)
   add_rostest_gtest(test_robot_state_publisher test/ros/robot_state_publisher.test
     test/ros/test_robot_state_publisher.cpp)
   add_dependencies(test_robot_state_publisher robot_description)
   foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances
-      test_robot_state_publisher test_fuzz)
+      test_robot_state_publisher test_fuzz test_constrained_node)
     add_dependencies(${name} ${LAGRANGIAN_SIM_SYSTEMS_NODES})
     target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
     target_include_directories(${name} PRIVATE test)

@@ -280,6 +280,17 @@ struct CartesianPendulum
   {
     return {{S(kSign) * (q[0] * q[0] + q[1] * q[1] - length * length) / 2}};
   }
+  static const std::array<ConstraintInfo, kConstraints>& constraintInfo()
+  {
+    static const std::array<ConstraintInfo, kConstraints> c{{{"rod", "|r| = l", "the rod's tension, N"}}};
+    return c;
+  }
+  // The tension pulls the bob toward the pivot.
+  static std::array<std::array<double, kDof>, kConstraints> constraintForceDirections(const std::array<double, kDof>& q)
+  {
+    const double r = std::hypot(q[0], q[1]);
+    return {{{-q[0] / r, -q[1] / r}}};
+  }
   void validate() const { validateParameters(*this); }
   static std::string domainViolation(const std::array<double, kDof>&) { return {}; }
 };
@@ -329,7 +340,8 @@ TEST(EngineClosedForm, ConstraintsAndTheirDerivativesMatchClosedForm)
 // The constrained equations of the Cartesian pendulum (m = 1 kg, l = 1 m, g = 9.81 m/s^2) against the minimal ones
 // at angle phi from the downward vertical: the bob moves on the circle with phi'' = -(g / l) sin(phi), and the rod
 // pulls it toward the pivot with the tension T = m (l phi'^2 + g cos(phi)). With f = (|r|^2 - l^2) / 2 the force
-// G^T lambda = lambda r, so lambda = -T / l. Writing the constraint as -f flips lambda and leaves q'' and the force.
+// G^T lambda = lambda r, so lambda = -T / l. Writing the constraint as -f flips lambda and leaves q'', G^T lambda and
+// the reported tension.
 TEST(EngineClosedForm, ConstrainedDynamicsGiveTheRodTensionAndTheMinimalMotion)
 {
   const double g = 9.81, l = 1.0;
@@ -354,6 +366,9 @@ TEST(EngineClosedForm, ConstrainedDynamicsGiveTheRodTensionAndTheMinimalMotion)
     ASSERT_NEAR(f.multipliers[0], -c.multipliers[0], 1e-12);
     ASSERT_LE((f.acceleration - c.acceleration).lpNorm<Eigen::Infinity>(), 1e-12);
     ASSERT_LE((f.constraint_force - c.constraint_force).lpNorm<Eigen::Infinity>(), 1e-12);
+    // The physical force, the rod's tension, is the same however the constraint is written.
+    ASSERT_NEAR(c.forces[0], tension, 1e-12);
+    ASSERT_NEAR(f.forces[0], tension, 1e-12);
   }
   // Hanging at rest the rod carries the weight: T = m g.
   const State rest{Eigen::Vector2d(0.0, -l), Eigen::Vector2d::Zero()};

@@ -17,6 +17,7 @@ struct ConstrainedAcceleration
   Eigen::VectorXd acceleration;        ///< q''
   Eigen::VectorXd multipliers;         ///< lambda (sign convention of L' = L + lambda^T f)
   Eigen::VectorXd constraint_force;    ///< G^T lambda, one entry per coordinate
+  Eigen::VectorXd forces;              ///< the physical force of each constraint (Model::constraintForces), N
   Eigen::VectorXd residuals;           ///< f(q)
   Eigen::VectorXd velocity_residuals;  ///< G q'
 };

@@ -30,17 +30,33 @@ public:
   virtual void jacobian(double t, const double* x, double* jacobian) = 0;
 };
 
+/// A differential-algebraic system F(t, y, y') = 0 in residual form, for IDA: the constrained equations of motion.
+class DaeSystem
+{
+public:
+  virtual ~DaeSystem() = default;
+  virtual int dimension() const = 0;
+  /// 1 for each entry of y whose derivative appears (differential), 0 for an algebraic one (a multiplier), which
+  /// IDA leaves out of its error test (the index-2 form needs that).
+  virtual void differentialEntries(double* id) const = 0;
+  /// F(t, y, y'). Throws like OdeSystem::rhs (std::domain_error: undefined here, a smaller step may help).
+  virtual void residual(double t, const double* y, const double* yp, double* r) = 0;
+  /// dF/dy + cj dF/dy', column-major dimension() x dimension().
+  virtual void jacobian(double t, const double* y, const double* yp, double cj, double* jacobian) = 0;
+};
+
 enum class IntegratorType
 {
   kCvodeAdams,  ///< CVODE, variable-order Adams-Moulton with fixed-point iteration (non-stiff)
   kCvodeBdf,    ///< CVODE, BDF with Newton iteration and a dense direct linear solver on the AD Jacobian (stiff)
   kRk4,         ///< classic fourth-order Runge-Kutta with a fixed step (a baseline, no error control)
+  kIda,         ///< IDA, variable-order BDF on the DAE form (the only one that holds constraints), dense AD Jacobian
 };
 
-/// "cvode_adams", "cvode_bdf" or "rk4"; throws std::invalid_argument naming the parameter otherwise.
+/// "cvode_adams", "cvode_bdf", "rk4" or "ida"; throws std::invalid_argument naming the parameter otherwise.
 IntegratorType parseIntegratorType(const std::string& name);
 const char* toString(IntegratorType type);
-/// The accepted names, for messages: "'cvode_adams', 'cvode_bdf' or 'rk4'".
+/// The accepted names, for messages: "'cvode_adams', 'cvode_bdf', 'rk4' or 'ida'".
 const char* integratorTypeNames();
 
 struct IntegratorOptions
@@ -48,10 +64,10 @@ struct IntegratorOptions
   IntegratorType type = IntegratorType::kCvodeAdams;
   // Defaults chosen by measurement: at 1e-12 the energy of every system drifts by under 1e-9 relative over 100 s
   // (1e-10 lets the spring pendulum drift 1e-7), for about 30 % more right-hand-side evaluations than at 1e-10.
-  double rel_tol = 1e-12;   ///< CVODE relative tolerance, dimensionless
-  double abs_tol = 1e-12;   ///< CVODE absolute tolerance, in the SI unit of each state entry
+  double rel_tol = 1e-12;   ///< CVODE or IDA relative tolerance, dimensionless
+  double abs_tol = 1e-12;   ///< CVODE or IDA absolute tolerance, in the SI unit of each state entry
   double rk4_step = 1e-4;   ///< RK4 step, s (shortened so that every output time is hit exactly)
-  long max_steps = 500000;  ///< CVODE internal steps allowed in one advance()
+  long max_steps = 500000;  ///< CVODE or IDA internal steps allowed in one advance()
 
   /// Throws std::invalid_argument naming the bad option.
   void validate() const;
@@ -79,7 +95,24 @@ public:
   virtual long rhsEvaluations() const = 0;
 };
 
-/// The integrator the options name, on the given system (which must outlive it).
+/// An integrator of a DaeSystem: advances (y, y') to requested output times.
+class DaeIntegrator
+{
+public:
+  virtual ~DaeIntegrator() = default;
+  /// (Re)starts at (t0, y0, y0'), which must be consistent (F = 0): the caller computes them.
+  virtual void initialize(double t0, const Eigen::VectorXd& y0, const Eigen::VectorXd& yp0) = 0;
+  /// Advances to t_out >= the current time and writes y(t_out). Throws IntegrationError; then initialize() again.
+  virtual void advance(double t_out, Eigen::VectorXd& y) = 0;
+  virtual std::string name() const = 0;
+  /// Residual evaluations since construction.
+  virtual long residualEvaluations() const = 0;
+};
+
+/// The integrator the options name, on the given system (which must outlive it). Throws std::invalid_argument for
+/// kIda, which integrates a DaeSystem (makeDaeIntegrator).
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorOptions& options, OdeSystem& system);
+/// IDA on the given system (options.type must be kIda).
+std::unique_ptr<DaeIntegrator> makeDaeIntegrator(const IntegratorOptions& options, DaeSystem& system);
 
 }  // namespace lagrangian_sim

@@ -72,9 +72,29 @@ public:
     description_.particles.assign(System::particles().begin(), System::particles().end());
     description_.inputs.assign(System::inputs().begin(), System::inputs().end());
     description_.eliminated_constraints = System::kEliminatedConstraints;
-    description_.frames = SystemGeometry<System>::frames(system_);
-    description_.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
-    description_.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
+    if constexpr (kConstraints > 0 || IsConstrainedFormulation<System>::value)
+      description_.constraints.assign(System::constraintInfo().begin(), System::constraintInfo().end());
+    if constexpr (IsConstrainedFormulation<System>::value)
+    {
+      // The minimal formulation's default state, in these coordinates (r_i and J q'); no frames or shapes of its
+      // own: a node draws and publishes the minimal formulation's.
+      description_.formulation = "constrained";
+      const LagrangianEngine<typename System::Minimal> minimal(system_);
+      const auto& q0 = System::Minimal::kDefaultPosition;
+      const auto& v0 = System::Minimal::kDefaultVelocity;
+      const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q0.data(), q0.size());
+      const Eigen::VectorXd qd = Eigen::Map<const Eigen::VectorXd>(v0.data(), v0.size());
+      for (const Vec2<double>& r : minimal.particlePositions(q))
+        description_.default_position.insert(description_.default_position.end(), {r.x, r.y});
+      const Eigen::VectorXd v = minimal.particleJacobian(q) * qd;
+      description_.default_velocity.assign(v.data(), v.data() + v.size());
+    }
+    else
+    {
+      description_.frames = SystemGeometry<System>::frames(system_);
+      description_.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
+      description_.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
+    }
     description_.default_state_description = System::kDefaultStateDescription;
     for (const auto& p : System::parameters())
       description_.parameters.push_back(
@@ -293,6 +313,121 @@ public:
     }
   }
 
+  void constraintHessians(const double* q, double* hessians) const override
+  {
+    if constexpr (kConstraints > 0)
+    {
+      using In = Dual<double, kDof>;
+      using Out = Dual<In, kDof>;
+      Vec<Out, kDof> qx;
+      for (int j = 0; j < kDof; ++j)
+      {
+        qx[j] = Out(In::variable(q[j], j));
+        qx[j].d[j] = In(1.0);
+      }
+      const std::array<Out, kConstraints> c = system_.constraints(qx);
+      for (int k = 0; k < kConstraints; ++k)
+        for (int j = 0; j < kDof; ++j)
+          for (int i = 0; i < kDof; ++i)
+            hessians[k * kDof * kDof + j * kDof + i] = c[k].d[i].d[j];
+    }
+    else
+    {
+      (void)q, (void)hessians;
+    }
+  }
+
+  void constraintForces(const double* q, const double* multipliers, double* forces) const override
+  {
+    if constexpr (kConstraints > 0)
+    {
+      Vec<double, kDof> qa;
+      for (int j = 0; j < kDof; ++j)
+        qa[j] = q[j];
+      double g[kConstraints * kDof];
+      constraints(q, nullptr, nullptr, g, nullptr);
+      const auto directions = system_.constraintForceDirections(qa);
+      for (int k = 0; k < kConstraints; ++k)
+      {
+        double along = 0.0;  // G_k . d_k
+        for (int j = 0; j < kDof; ++j)
+          along += g[j * kConstraints + k] * directions[k][j];
+        forces[k] = multipliers[k] * along;
+      }
+    }
+    else
+    {
+      (void)q, (void)multipliers, (void)forces;
+    }
+  }
+
+  void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
+                       const double* q_direct, bool with_derivatives, InverseDynamics& out) const override
+  {
+    out.residual.resize(kDof);
+    out.generalized_force.resize(kDof);
+    if (!with_derivatives)
+    {
+      Vec<double, kDof> qa, qda, qf;
+      Vec<double, kInputs> ua;
+      for (int j = 0; j < kDof; ++j)
+      {
+        qa[j] = q[j];
+        qda[j] = qd[j];
+        qf[j] = q_direct ? q_direct[j] : 0.0;
+      }
+      for (int k = 0; k < kInputs; ++k)
+        ua[k] = u[k];
+      const Terms<double> terms = evaluate<double>(qa, qda, t, ua, qf);
+      for (int j = 0; j < kDof; ++j)
+      {
+        double tau = terms.bias[j] - terms.generalized_force[j];
+        for (int k = 0; k < kDof; ++k)
+          tau += terms.mass_matrix[j][k] * qdd[k];
+        out.residual[j] = tau;
+        out.generalized_force[j] = terms.generalized_force[j];
+      }
+      out.lagrangian = terms.lagrangian;
+      return;
+    }
+    constexpr int kWidth = 2 * kDof;
+    using B = Dual<double, kWidth>;
+    Vec<B, kDof> qa, qda, qf;
+    Vec<B, kInputs> ua;
+    for (int j = 0; j < kDof; ++j)
+    {
+      qa[j] = B::variable(q[j], j);
+      qda[j] = B::variable(qd[j], kDof + j);
+      qf[j] = B(q_direct ? q_direct[j] : 0.0);
+    }
+    for (int k = 0; k < kInputs; ++k)
+      ua[k] = B(u[k]);
+    const Terms<B> terms = evaluate<B>(qa, qda, B(t), ua, qf);
+    out.mass_matrix.resize(kDof, kDof);
+    out.residual_derivatives.resize(kDof, kWidth);
+    out.generalized_force_derivatives.resize(kDof, kWidth);
+    out.lagrangian_derivatives.resize(kWidth);
+    for (int j = 0; j < kDof; ++j)
+    {
+      B tau = terms.bias[j] - terms.generalized_force[j];
+      for (int k = 0; k < kDof; ++k)
+      {
+        tau += terms.mass_matrix[j][k] * qdd[k];
+        out.mass_matrix(j, k) = terms.mass_matrix[j][k].v;
+      }
+      out.residual[j] = tau.v;
+      out.generalized_force[j] = terms.generalized_force[j].v;
+      for (int c = 0; c < kWidth; ++c)
+      {
+        out.residual_derivatives(j, c) = tau.d[c];
+        out.generalized_force_derivatives(j, c) = terms.generalized_force[j].d[c];
+      }
+    }
+    out.lagrangian = terms.lagrangian.v;
+    for (int c = 0; c < kWidth; ++c)
+      out.lagrangian_derivatives[c] = terms.lagrangian.d[c];
+  }
+
   Dynamics dynamics(const State& state, double t, const Input& input) const override
   {
     checkShape(state);
@@ -332,9 +467,33 @@ public:
     return std::vector<Vec2<double>>(r.begin(), r.end());
   }
 
+  Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override
+  {
+    checkSize("q", q, kDof);
+    using D = Dual<double, kDof>;
+    Vec<D, kDof> qx;
+    for (int j = 0; j < kDof; ++j)
+      qx[j] = D::variable(q[j], j);
+    const auto r = system_.positions(qx);
+    Eigen::MatrixXd jacobian(2 * kParticles, kDof);
+    for (int i = 0; i < kParticles; ++i)
+      for (int j = 0; j < kDof; ++j)
+      {
+        jacobian(2 * i, j) = r[i].x.d[j];
+        jacobian(2 * i + 1, j) = r[i].y.d[j];
+      }
+    return jacobian;
+  }
+
   std::vector<VisualInfo> visuals(double density) const override
   {
-    return SystemGeometry<System>::visuals(system_, density);
+    if constexpr (IsConstrainedFormulation<System>::value)
+    {
+      (void)density;
+      return {};
+    }
+    else
+      return SystemGeometry<System>::visuals(system_, density);
   }
 
   std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,

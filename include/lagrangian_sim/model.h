@@ -77,6 +77,12 @@ struct SystemDescription
   std::vector<ParameterDescription> parameters;
   std::vector<OptionDescription> options;  ///< non-numeric settings
   int eliminated_constraints = 0;          ///< K_H of the notes' count M = 2N - K_H - K_S
+  /// The holonomic constraints the coordinates keep (Model::constraints), in that order; together with the
+  /// eliminated ones they make the notes' K_H, which is the same in every formulation of a system.
+  std::vector<ConstraintInfo> constraints;
+  /// "minimal" (every constraint eliminated by the choice of coordinates) or "constrained" (the particles' Cartesian
+  /// coordinates, every constraint kept with a multiplier).
+  std::string formulation = "minimal";
 
   int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }
 };
@@ -104,6 +110,21 @@ struct ForwardDynamicsDerivatives
   Eigen::RowVectorXd lagrangian;      ///< dL/dz, 1 x (2n + inputCount())
   /// Q at the point itself: the value part of the same dual evaluation (d(Q . q')/dq' needs it).
   Eigen::VectorXd generalized_force_value;
+};
+
+/// The inverse dynamics tau = M(q) q'' + h(q, q', t) - Q(q, q', u) at a given q'' (the residual of the equations of
+/// motion), with Q and L from the same evaluation, and, when asked for, the derivatives of tau, Q and L along
+/// (q, q') (columns 0..n-1 d/dq, n..2n-1 d/dq') and d tau/dq'' = M: the residual of the constrained equations
+/// M q'' + h = Q + G^T lambda and its exact Jacobian, for the DAE integrator. Sized on first use, reused after.
+struct InverseDynamics
+{
+  Eigen::VectorXd residual;                       ///< tau, n entries
+  Eigen::VectorXd generalized_force;              ///< Q, n entries
+  double lagrangian = 0.0;                        ///< L
+  Eigen::MatrixXd mass_matrix;                    ///< d tau/dq'' = M (with derivatives only)
+  Eigen::MatrixXd residual_derivatives;           ///< d tau/d(q, q'), n x 2n (with derivatives only)
+  Eigen::MatrixXd generalized_force_derivatives;  ///< dQ/d(q, q'), n x 2n (with derivatives only)
+  Eigen::RowVectorXd lagrangian_derivatives;      ///< dL/d(q, q'), 1 x 2n (with derivatives only)
 };
 
 /// The mechanics of a system, in the notes' terms and nothing else: M(q), h(q, q', t), Q(q, q', u), T, U, L and its
@@ -141,12 +162,26 @@ public:
   /// velocity-product term of f'' = G q'' + G' q'. Any pointer may be null when that output is not wanted.
   virtual void constraints(const double* q, const double* qd, double* f, double* jacobian,
                            double* velocity_product) const = 0;
+  /// The Hessians d2f_k/dq2 of the constraints, m column-major n x n blocks one after the other (for the DAE
+  /// Jacobian: d(G^T lambda)/dq = sum_k lambda_k d2f_k/dq2).
+  virtual void constraintHessians(const double* q, double* hessians) const = 0;
+  /// The physical force of each constraint (description().constraints[k].force: the rod's tension, the rail's
+  /// normal force) under the multipliers lambda (m entries): force_k = d_k . G_k^T lambda_k, unchanged when f_k is
+  /// written as -f_k.
+  virtual void constraintForces(const double* q, const double* multipliers, double* forces) const = 0;
+
+  /// The inverse dynamics at (t, q, q', q'') under u and q_direct (null: zero), and with_derivatives, its
+  /// derivatives (see InverseDynamics).
+  virtual void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
+                               const double* q_direct, bool with_derivatives, InverseDynamics& out) const = 0;
 
   virtual Dynamics dynamics(const State& state, double t, const Input& input) const = 0;
   virtual double kineticEnergy(const State& state) const = 0;
   virtual double potentialEnergy(const Eigen::VectorXd& q) const = 0;
   /// r_i(q) of every particle, in the notes' plane (m).
   virtual std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const = 0;
+  /// dr/dq, 2N x n: rows 2i and 2i + 1 are dx_i/dq and dy_i/dq, so that the particles' velocities are J q'.
+  virtual Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const = 0;
 
   /// The system's rviz shapes, sized from its parameters; bodies are spheres or cubes of their mass at `density`.
   virtual std::vector<VisualInfo> visuals(double density) const = 0;

@@ -1,37 +1,70 @@
 // A running system: a Model, an integrator, the current time and state, the held input, and the accumulated input
 // work and action. The Model stays a stateless description of the mechanics; all state lives here, and so does the
-// first-order form the integrator works on: x = [q, q', W, A] with x' = [q', q'', Q . q', L], the work W and the
-// action A integrated as quadratures beside the motion. No other file knows this layout.
+// form the integrator works on, which no other file knows:
+//  - ODE integrators (CVODE, RK4): x = [q, q', W, A] with x' = [q', q'', Q . q', L], the work W and the action A
+//    integrated as quadratures beside the motion;
+//  - IDA, on the constrained equations M q'' + h = Q + G^T lambda, f(q) = 0 in the stabilised index-2 form of Gear,
+//    Gupta and Leimkuhler (J. Comput. Appl. Math. 12, 1985): y = [q, v, W, A, lambda, mu] with
+//      q' = v + G^T mu,  M v' + h = Q + G^T lambda,  W' = Q . v,  A' = L,  0 = G v,  0 = f(q),
+//    where mu (zero on the exact solution) keeps the motion on f = 0 and lambda on G q' = 0, so that neither drifts.
+// A Simulation built from both formulations of a system (Formulations) speaks minimal coordinates whichever it
+// integrates: state(), setState() and reset() take and give the minimal state, and constraintForces() reports the
+// multipliers and the physical constraint forces in either formulation.
 #pragma once
 
 #include <exception>
 #include <memory>
 #include <string>
 
+#include "lagrangian_sim/constrained_dynamics.h"
+#include "lagrangian_sim/formulation.h"
 #include "lagrangian_sim/integrator.h"
 #include "lagrangian_sim/model.h"
 
 namespace lagrangian_sim
 {
-class Simulation final : private OdeSystem
+class Simulation final : private OdeSystem, private DaeSystem
 {
 public:
-  /// Throws std::invalid_argument on bad options or a bad initial state (the message names the value).
+  /// `model` in its own coordinates. Throws std::invalid_argument on bad options or a bad initial state (the message
+  /// names the value), or a model with constraints and an integrator that cannot hold them (only IDA can).
   Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial);
+  /// The system of `models` integrated in the formulation `which`, from the minimal state `initial`.
+  Simulation(const Formulations& models, Formulation which, const IntegratorOptions& options, const State& initial);
 
-  const Model& model() const { return *model_; }
+  /// The model whose coordinates state(), setState() and reset() use: the minimal one when built from Formulations.
+  const Model& model() const { return *minimal_; }
+  /// The model the integrator works on (the constrained formulation's, or model()); its coordinates are those of
+  /// the inputs' generalised forces.
+  const Model& integratedModel() const { return *model_; }
+  Formulation formulation() const { return formulation_; }
   const IntegratorOptions& options() const { return options_; }
   double time() const { return t_; }
+  /// q and q' in model()'s coordinates.
   State state() const;
+  /// q and q' in integratedModel()'s coordinates.
+  State integratedState() const;
+  /// In integratedModel()'s terms.
   const Input& input() const { return input_; }
   /// Work done on the system by all applied forces Q since the start or the last reset, J. With no time-dependent
   /// Lagrangian term, E(t) - E(0) equals this (the work-energy balance).
   double inputWork() const { return x_[2 * n_]; }
   /// Integral of L dt since the start or the last reset, J s (Hamilton's action).
   double action() const { return x_[2 * n_ + 1]; }
-  /// M, h, Q, q'', T, U, L at the current state and input.
+  /// M, h, Q, q'', T, U, L of model() at state() under the inputs held (generalised forces on the Cartesian
+  /// coordinates enter as Q = J^T F).
   Dynamics dynamics() const;
-  long rhsEvaluations() const { return integrator_->rhsEvaluations(); }
+  /// The multipliers lambda, the physical forces, f(q) and G q' of the constraints of the system's constrained
+  /// formulation at the current state and inputs, in either formulation (from the minimal state mapped to Cartesian
+  /// coordinates when integrating the minimal one). Empty vectors when no constrained formulation is known.
+  ConstrainedAcceleration constraintForces() const;
+  /// The same at the minimal state `state` (model()'s coordinates) under the applied inputs of `input` (a direct
+  /// generalised force loads no constraint: see constraintForces), at the current time. Empty vectors when no
+  /// constrained formulation is known.
+  ConstrainedAcceleration constraintForcesAt(const State& state, const Input& input) const;
+  /// The constraints' names, in the order of constraintForces().
+  const std::vector<ConstraintInfo>& constraints() const;
+  long rhsEvaluations() const;
 
   /// Holds `input` from the current time on (validated: sizes, finiteness, and the current state judged under it by
   /// Model::stateViolation; std::invalid_argument otherwise, with the held input unchanged). A changed input restarts
@@ -53,8 +86,16 @@ public:
   static constexpr double kMaxDerivative = 1e100;
 
 private:
-  int dimension() const override { return 2 * n_ + 2; }
+  int dimension() const override { return 2 * n_ + 2 + (dae_ ? 2 * m_ : 0); }
   void rhs(double t, const double* x, double* xdot) override;
+  void differentialEntries(double* id) const override;
+  void residual(double t, const double* y, const double* yp, double* r) override;
+  void jacobian(double t, const double* y, const double* yp, double cj, double* jac) override;
+  /// y' consistent with y (and lambda in y) at the current time and inputs: IDA's initial values after a restart.
+  void consistentDerivative(Eigen::VectorXd& y, Eigen::VectorXd& yp) const;
+  void start();
+  /// The integrated model's state for a state in model()'s coordinates.
+  State integratedFrom(const State& state) const;
   /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: dof() entries of scratch for Q.
   void firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
                      double* xdot) const;
@@ -66,10 +107,22 @@ private:
   /// " F = 1e+308 N Q_x = 2": the non-zero entries of an input, named, for messages.
   std::string describeInputs(const Input& input) const;
 
-  std::shared_ptr<const Model> model_;
+  std::shared_ptr<const Model> model_;        ///< integrated
+  std::shared_ptr<const Model> minimal_;      ///< whose coordinates state() speaks
+  std::shared_ptr<const Model> constrained_;  ///< whose constraints constraintForces() reports (may be null)
+  Formulation formulation_ = Formulation::kMinimal;
   IntegratorOptions options_;
   int n_;
+  int m_;                ///< constraints of model_
+  bool dae_ = false;     ///< integrated by IDA
+  State minimal_state_;  ///< state() when model_ is not minimal_: updated with every change of the state
   std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<DaeIntegrator> dae_integrator_;
+  InverseDynamics inverse_;  ///< reused by every residual and DAE Jacobian
+  Eigen::MatrixXd g_;        ///< G, m x n
+  Eigen::VectorXd f_;
+  Eigen::VectorXd hessians_;
+  Eigen::VectorXd yp_;
   double t_ = 0.0;
   Eigen::VectorXd x_;
   Eigen::VectorXd scratch_;

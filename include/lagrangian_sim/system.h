@@ -15,7 +15,11 @@
 //   domainViolation(q)     empty, or why q is outside the coordinates' domain
 // and optionally extraLagrangian(q, q', t) -> S, a term added to L = T - U (any L(q, q', t) can be written so),
 // options(), a table of non-numeric settings, and kConstraints with constraints(q) -> std::array<S, kConstraints>,
-// the holonomic constraints f(q) = 0 the coordinates keep rather than eliminate (notes, "Lagrange multipliers").
+// the holonomic constraints f(q) = 0 the coordinates keep rather than eliminate (notes, "Lagrange multipliers"),
+// with constraintInfo() (their names and the force each carries) and constraintForceDirections(q) (see below).
+// A system's constrained formulation (all Cartesian coordinates of its particles, every constraint kept) derives
+// from its minimal one, sharing its parameters, particles and inputs, and names itself in the minimal one's
+// ConstrainedFormulation alias; the two must describe the same physics (test_formulations checks it).
 // Everything else (T, L, M(q), the Euler-Lagrange equations, q'') is derived by the engine. Its tf frames and rviz
 // shapes are not physics: SystemGeometry<System> holds them, in systems/<name>_geometry.h.
 // Write constants as integers or ratios of integers (S(0), x / 2): the same code runs on doubles, on dual numbers and
@@ -53,6 +57,18 @@ struct ParticleInfo
 {
   std::string name;
   std::string description;
+};
+
+/// A holonomic constraint f_k(q) = 0 a formulation keeps: its name, what it says, and the physical force that holds
+/// it (the rod's tension, the rail's normal force), which the node reports on constraint_forces. That force is
+/// force_k = d_k . (G_k^T lambda_k), the constraint's generalised force G_k^T lambda_k measured along a direction d_k
+/// in the coordinates that the system gives (constraintForceDirections): writing f_k as -f_k flips G_k and lambda_k
+/// and leaves the force as it is.
+struct ConstraintInfo
+{
+  std::string name;
+  std::string description;
+  std::string force;  ///< what constraint_forces.forces reports for it, with its sign convention
 };
 
 /// An applied-force input (a component of u in appliedForces(q, q', u)).
@@ -248,6 +264,16 @@ struct ConstraintCount : std::integral_constant<int, 0>
 template <class System>
 struct ConstraintCount<System, std::void_t<decltype(System::kConstraints)>>
     : std::integral_constant<int, System::kConstraints>
+{
+};
+
+/// Detects a constrained formulation: a system with a Minimal alias (the minimal formulation it derives from).
+template <class System, class = void>
+struct IsConstrainedFormulation : std::false_type
+{
+};
+template <class System>
+struct IsConstrainedFormulation<System, std::void_t<typename System::Minimal>> : std::true_type
 {
 };
 

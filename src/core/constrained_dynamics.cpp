@@ -31,6 +31,9 @@ ConstrainedAcceleration constrainedDynamics(const Model& model, double t, const 
     out.multipliers = lu.solve(-gamma - g * free);
   }
   out.constraint_force = g.transpose() * out.multipliers;
+  out.forces = Eigen::VectorXd::Zero(m);
+  if (m > 0)
+    model.constraintForces(state.position.data(), out.multipliers.data(), out.forces.data());
   out.acceleration = free + mass.solve(out.constraint_force);
   return out;
 }

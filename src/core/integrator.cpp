@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cvode_integrator.h"
+#include "ida_integrator.h"
 #include "lagrangian_sim/system.h"
 #include "rk4_integrator.h"
 
@@ -17,13 +18,15 @@ IntegratorType parseIntegratorType(const std::string& name)
     return IntegratorType::kCvodeBdf;
   if (name == "rk4")
     return IntegratorType::kRk4;
+  if (name == "ida")
+    return IntegratorType::kIda;
   throw std::invalid_argument(std::string("parameter 'integrator' must be ") + integratorTypeNames() + ", got '" +
                               name + "'");
 }
 
 const char* integratorTypeNames()
 {
-  return "'cvode_adams', 'cvode_bdf' or 'rk4'";
+  return "'cvode_adams', 'cvode_bdf', 'rk4' or 'ida'";
 }
 
 const char* toString(IntegratorType type)
@@ -36,6 +39,8 @@ const char* toString(IntegratorType type)
       return "cvode_bdf";
     case IntegratorType::kRk4:
       return "rk4";
+    case IntegratorType::kIda:
+      return "ida";
   }
   return "unknown";
 }
@@ -63,7 +68,18 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorOptions& options, Ode
   options.validate();
   if (options.type == IntegratorType::kRk4)
     return std::make_unique<Rk4Integrator>(options.rk4_step, system);
+  if (options.type == IntegratorType::kIda)
+    throw std::invalid_argument("integrator 'ida' integrates the DAE form of the equations, not an ODE");
   return std::make_unique<CvodeIntegrator>(options, system);
+}
+
+std::unique_ptr<DaeIntegrator> makeDaeIntegrator(const IntegratorOptions& options, DaeSystem& system)
+{
+  options.validate();
+  if (options.type != IntegratorType::kIda)
+    throw std::invalid_argument(std::string("integrator '") + toString(options.type) +
+                                "' integrates an ODE; the DAE form needs 'ida'");
+  return std::make_unique<IdaIntegrator>(options, system);
 }
 
 }  // namespace lagrangian_sim

@@ -7,38 +7,109 @@
 namespace lagrangian_sim
 {
 Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial)
-    : model_(std::move(model)), options_(options)
+    : Simulation(Formulations{model, model && model->constraintCount() > 0 ? model : nullptr}, Formulation::kMinimal,
+                 options, initial)
 {
-  if (!model_)
-    throw std::invalid_argument("Simulation: no model");
+}
+
+Simulation::Simulation(const Formulations& models, Formulation which, const IntegratorOptions& options,
+                       const State& initial)
+    : minimal_(models.minimal), constrained_(models.constrained), formulation_(which), options_(options)
+{
+  if (!minimal_ || (which == Formulation::kConstrained && !constrained_))
+    throw std::invalid_argument("Simulation: no model for the " + std::string(toString(which)) + " formulation");
+  model_ = which == Formulation::kConstrained ? constrained_ : minimal_;
   n_ = model_->dof();
-  if (model_->constraintCount() > 0)
+  m_ = model_->constraintCount();
+  dae_ = options_.type == IntegratorType::kIda;
+  if (m_ > 0 && !dae_)
     throw std::invalid_argument(
-        "Simulation: " + model_->description().name + " keeps " + std::to_string(model_->constraintCount()) +
-        " holonomic constraints f(q) = 0, which the ODE integrators (" + integratorTypeNames() + ") cannot hold");
-  model_->checkState(initial);
+        "Simulation: " + model_->description().name + " keeps " + std::to_string(m_) +
+        " holonomic constraints f(q) = 0, which the ODE integrators ('cvode_adams', 'cvode_bdf' or 'rk4') cannot hold: "
+        "use 'ida'");
+  minimal_->checkState(initial);
   x_ = Eigen::VectorXd::Zero(dimension());
   scratch_ = x_;
+  yp_ = x_;
   force_ = Eigen::VectorXd::Zero(n_);
+  g_ = Eigen::MatrixXd::Zero(m_, n_);
+  f_ = Eigen::VectorXd::Zero(m_);
+  hessians_ = Eigen::VectorXd::Zero(m_ * n_ * n_);
   input_ = model_->zeroInput();
-  integrator_ = makeIntegrator(options_, *this);
-  load(initial);
+  if (dae_)
+    dae_integrator_ = makeDaeIntegrator(options_, *this);
+  else
+    integrator_ = makeIntegrator(options_, *this);
+  minimal_state_ = initial;
+  const State start = integratedFrom(initial);
+  model_->checkState(start);
+  load(start);
+}
+
+State Simulation::integratedFrom(const State& state) const
+{
+  return model_ == minimal_ ? state : constrainedState(*minimal_, state);
 }
 
 State Simulation::state() const
 {
+  return model_ == minimal_ ? integratedState() : minimal_state_;
+}
+
+State Simulation::integratedState() const
+{
   return State{x_.head(n_), x_.segment(n_, n_)};
+}
+
+long Simulation::rhsEvaluations() const
+{
+  return integrator_ ? integrator_->rhsEvaluations() : dae_integrator_->residualEvaluations();
 }
 
 Dynamics Simulation::dynamics() const
 {
-  return model_->dynamics(state(), t_, input_);
+  if (model_ == minimal_)
+    return model_->dynamics(state(), t_, input_);
+  const State s = state();
+  return minimal_->dynamics(s, t_,
+                            Input{input_.applied, minimalGeneralizedForce(*minimal_, s.position, input_.generalized)});
+}
+
+const std::vector<ConstraintInfo>& Simulation::constraints() const
+{
+  static const std::vector<ConstraintInfo> none;
+  return constrained_ ? constrained_->description().constraints : none;
+}
+
+ConstrainedAcceleration Simulation::constraintForces() const
+{
+  if (!constrained_)
+    return constrainedDynamics(*model_, t_, integratedState(), input_);  // no constraints: empty vectors
+  if (model_ == constrained_)
+    return constrainedDynamics(*model_, t_, integratedState(), input_);
+  return constraintForcesAt(state(), input_);
+}
+
+ConstrainedAcceleration Simulation::constraintForcesAt(const State& state, const Input& input) const
+{
+  if (!constrained_)
+    return constrainedDynamics(*model_, t_, integratedFrom(state), model_->zeroInput());  // empty vectors
+  if (constrained_ == minimal_)
+    return constrainedDynamics(*minimal_, t_, state, input);
+  // From the minimal state: the same particles, moving the same way, under the same applied forces. A direct
+  // generalised force of the minimal coordinates loads no constraint when it is spread over the particles in
+  // proportion to their masses (F_i = m_i J_i M^-1 Q: then G M_p^-1 F = G J M^-1 Q = 0, since G J = 0), which is the
+  // distribution these forces assume.
+  const Input cartesian{input.applied, Eigen::VectorXd::Zero(constrained_->dof())};
+  return constrainedDynamics(*constrained_, t_, constrainedState(*minimal_, state), cartesian);
 }
 
 void Simulation::load(const State& state)
 {
   x_.head(n_) = state.position;
   x_.segment(n_, n_) = state.velocity;
+  if (dae_)
+    x_.tail(2 * m_).setZero();
   restart_ = true;
 }
 
@@ -59,6 +130,25 @@ void Simulation::setInput(const Input& input)
   restart_ = true;
 }
 
+void Simulation::start()
+{
+  if (!dae_)
+  {
+    integrator_->initialize(t_, x_);
+    return;
+  }
+  try
+  {
+    consistentDerivative(x_, yp_);
+  }
+  catch (const std::exception& e)
+  {
+    throw IntegrationError(model_->description().name + ": no consistent initial values at t = " + std::to_string(t_) +
+                           " s: " + e.what());
+  }
+  dae_integrator_->initialize(t_, x_, yp_);
+}
+
 void Simulation::advanceTo(double t)
 {
   if (!(t >= t_))
@@ -66,14 +156,17 @@ void Simulation::advanceTo(double t)
                                 std::to_string(t_) + " s");
   if (t == t_)
     return;
-  if (restart_)
-  {
-    integrator_->initialize(t_, x_);
-    restart_ = false;
-  }
   try
   {
-    integrator_->advance(t, scratch_);
+    if (restart_)
+    {
+      start();
+      restart_ = false;
+    }
+    if (dae_)
+      dae_integrator_->advance(t, scratch_);
+    else
+      integrator_->advance(t, scratch_);
   }
   catch (...)
   {
@@ -84,10 +177,22 @@ void Simulation::advanceTo(double t)
   // where no evaluation is singular but the polar description stops meaning what it says), or to where the equations
   // lose their precision: refuse that step with the same judgement as a state that is set (Model::stateViolation),
   // so that the held state is always one whose equations can be evaluated.
-  const std::string why = scratch_.allFinite()
-                              ? model_->stateViolation(t, scratch_.data(), scratch_.data() + n_, input_.applied.data(),
-                                                       input_.generalized.data())
-                              : std::string("non-finite state");
+  std::string why = scratch_.allFinite() ? model_->stateViolation(t, scratch_.data(), scratch_.data() + n_,
+                                                                  input_.applied.data(), input_.generalized.data())
+                                         : std::string("non-finite state");
+  State minimal;
+  if (why.empty() && model_ != minimal_)
+  {
+    try
+    {
+      const Eigen::VectorXd guess = minimal_state_.position + (t - t_) * minimal_state_.velocity;
+      minimal = minimalState(*minimal_, State{scratch_.head(n_), scratch_.segment(n_, n_)}, guess);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      why = e.what();
+    }
+  }
   if (!why.empty())
   {
     restart_ = true;
@@ -96,26 +201,34 @@ void Simulation::advanceTo(double t)
   }
   x_ = scratch_;
   t_ = t;
+  if (model_ != minimal_)
+    minimal_state_ = minimal;
 }
 
 void Simulation::setState(const State& state)
 {
-  model_->checkState(state);
+  minimal_->checkState(state);
+  const State integrated = integratedFrom(state);
+  model_->checkState(integrated);
   // Under the inputs held, too: a force that is fine at one state can overflow Q at another (r F at large r).
-  const std::string why = model_->stateViolation(t_, state.position.data(), state.velocity.data(),
+  const std::string why = model_->stateViolation(t_, integrated.position.data(), integrated.velocity.data(),
                                                  input_.applied.data(), input_.generalized.data());
   if (!why.empty())
     throw std::invalid_argument(model_->description().name + ": under the inputs held, " + why);
-  load(state);
+  load(integrated);  // time, work and action go on
+  minimal_state_ = state;
 }
 
 void Simulation::reset(const State& state)
 {
-  model_->checkState(state);
+  minimal_->checkState(state);
+  const State integrated = integratedFrom(state);
+  model_->checkState(integrated);
   x_.setZero();
   t_ = 0.0;
   input_ = model_->zeroInput();
-  load(state);
+  load(integrated);
+  minimal_state_ = state;
 }
 
 void Simulation::firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
@@ -201,6 +314,130 @@ void Simulation::jacobian(double t, const double* x, double* jac)
     J(2 * n_, c) = power;
     J(2 * n_ + 1, c) = derivatives_.lagrangian[c];
   }
+}
+
+void Simulation::differentialEntries(double* id) const
+{
+  const int size = dimension();
+  for (int i = 0; i < size; ++i)
+    id[i] = i < 2 * n_ + 2 ? 1.0 : 0.0;
+}
+
+void Simulation::consistentDerivative(Eigen::VectorXd& y, Eigen::VectorXd& yp) const
+{
+  // On f = 0 and G q' = 0 (the state was set from a minimal one, or is where IDA left it): q' = v, v' and lambda
+  // from the KKT system (constrainedDynamics), W' = Q . v, A' = L, and mu = 0.
+  const State s{y.head(n_), y.segment(n_, n_)};
+  const ConstrainedAcceleration c = constrainedDynamics(*model_, t_, s, input_);
+  const Dynamics d = model_->dynamics(s, t_, input_);
+  yp.setZero(dimension());
+  yp.head(n_) = s.velocity;
+  yp.segment(n_, n_) = c.acceleration;
+  yp[2 * n_] = d.generalized_force.dot(s.velocity);
+  yp[2 * n_ + 1] = d.lagrangian;
+  y.segment(2 * n_ + 2, m_) = c.multipliers;
+  y.tail(m_).setZero();
+}
+
+void Simulation::residual(double t, const double* y, const double* yp, double* r)
+{
+  const double* q = y;
+  const double* v = y + n_;
+  const double* lambda = y + 2 * n_ + 2;
+  const double* mu = lambda + m_;
+  model_->inverseDynamics(t, q, v, yp + n_, input_.applied.data(), input_.generalized.data(), false, inverse_);
+  if (m_ > 0)
+    model_->constraints(q, nullptr, f_.data(), g_.data(), nullptr);
+  double power = 0.0;
+  for (int j = 0; j < n_; ++j)
+  {
+    double rq = yp[j] - v[j], rv = inverse_.residual[j];
+    for (int k = 0; k < m_; ++k)
+    {
+      rq -= g_(k, j) * mu[k];
+      rv -= g_(k, j) * lambda[k];
+    }
+    r[j] = rq;
+    r[n_ + j] = rv;
+    power += inverse_.generalized_force[j] * v[j];
+  }
+  r[2 * n_] = yp[2 * n_] - power;
+  r[2 * n_ + 1] = yp[2 * n_ + 1] - inverse_.lagrangian;
+  for (int k = 0; k < m_; ++k)
+  {
+    double gv = 0.0;
+    for (int j = 0; j < n_; ++j)
+      gv += g_(k, j) * v[j];
+    r[2 * n_ + 2 + k] = gv;
+    r[2 * n_ + 2 + m_ + k] = f_[k];
+  }
+  const int size = dimension();
+  for (int i = 0; i < size; ++i)
+    if (!(std::abs(r[i]) <= kMaxDerivative))
+      throw std::domain_error(model_->description().name + ": the residual of the constrained equations is " +
+                              std::to_string(r[i]) + " at t = " + std::to_string(t) + " s");
+}
+
+void Simulation::jacobian(double t, const double* y, const double* yp, double cj, double* jac)
+{
+  // dF/dy + cj dF/dy' of residual() block by block, from the model's exact derivatives: d tau/d(q, v) and M by dual
+  // numbers, the constraints' Hessians for d(G^T lambda)/dq, d(G^T mu)/dq and d(G v)/dq.
+  const double* v = y + n_;
+  const double* lambda = y + 2 * n_ + 2;
+  const double* mu = lambda + m_;
+  model_->inverseDynamics(t, y, v, yp + n_, input_.applied.data(), input_.generalized.data(), true, inverse_);
+  if (m_ > 0)
+  {
+    model_->constraints(y, nullptr, nullptr, g_.data(), nullptr);
+    model_->constraintHessians(y, hessians_.data());
+  }
+  const int size = dimension();
+  const int w = 2 * n_, a = 2 * n_ + 1, l0 = 2 * n_ + 2, m0 = 2 * n_ + 2 + m_;
+  Eigen::Map<Eigen::MatrixXd> J(jac, size, size);
+  J.setZero();
+  const auto hessian = [&](int k, int i, int j) { return hessians_[k * n_ * n_ + j * n_ + i]; };
+  for (int j = 0; j < n_; ++j)
+  {
+    J(j, j) += cj;
+    J(j, n_ + j) = -1.0;
+    for (int i = 0; i < n_; ++i)
+    {
+      double dq_mu = 0.0, dq_lambda = 0.0;
+      for (int k = 0; k < m_; ++k)
+      {
+        dq_mu += mu[k] * hessian(k, j, i);
+        dq_lambda += lambda[k] * hessian(k, j, i);
+      }
+      J(j, i) -= dq_mu;
+      J(n_ + j, i) = inverse_.residual_derivatives(j, i) - dq_lambda;
+      J(n_ + j, n_ + i) = inverse_.residual_derivatives(j, n_ + i) + cj * inverse_.mass_matrix(j, i);
+    }
+    for (int k = 0; k < m_; ++k)
+    {
+      J(j, m0 + k) = -g_(k, j);
+      J(n_ + j, l0 + k) = -g_(k, j);
+    }
+  }
+  for (int i = 0; i < 2 * n_; ++i)
+  {
+    double power = i >= n_ ? inverse_.generalized_force[i - n_] : 0.0;
+    for (int j = 0; j < n_; ++j)
+      power += inverse_.generalized_force_derivatives(j, i) * v[j];
+    J(w, i) = -power;
+    J(a, i) = -inverse_.lagrangian_derivatives[i];
+  }
+  J(w, w) = cj;
+  J(a, a) = cj;
+  for (int k = 0; k < m_; ++k)
+    for (int i = 0; i < n_; ++i)
+    {
+      double d_gv = 0.0;
+      for (int j = 0; j < n_; ++j)
+        d_gv += hessian(k, j, i) * v[j];
+      J(l0 + k, i) = d_gv;
+      J(l0 + k, n_ + i) = g_(k, i);
+      J(m0 + k, i) = g_(k, i);
+    }
 }
 
 }  // namespace lagrangian_sim

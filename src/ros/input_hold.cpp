@@ -20,7 +20,9 @@ bool allFinite(const std::vector<double>& v)
 InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout)
     : sim_(sim), guard_(guard), system_(sim.model().description().name), timeout_(input_timeout)
 {
-  const Model& model = sim.model();
+  // The generalised forces act on the integrated formulation's coordinates (the particles' Cartesian ones when
+  // constrained: forces on the particles, world components).
+  const Model& model = sim.integratedModel();
   const int inputs = model.inputCount(), dof = model.dof();
   applied_.what = "force";
   applied_.value = Eigen::VectorXd::Zero(inputs);

@@ -17,21 +17,21 @@ int runSystemNode(int argc, char** argv, const std::string& system)
   ros::init(argc, argv, system);
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
-  std::shared_ptr<const Model> model;
+  Formulations models;
   NodeSettings settings;
   try
   {
     ParameterReader params(private_nh);
-    model = makeModel(system, params);
-    settings = readNodeSettings(params, *model);
+    models = makeFormulations(system, params);
+    settings = readNodeSettings(params, *models.minimal);
     for (const auto& name : params.unread())
       ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", name.c_str(), system.c_str());
     // The symbolic equations of the active formulation (the same options as the simulation), in symbols.
     const auto start = ros::WallTime::now();
     std::map<std::string, std::string> options;
-    for (const OptionDescription& o : model->description().options)
+    for (const OptionDescription& o : models.minimal->description().options)
       options[o.name] = o.value;
-    settings.equations = deriveEquationText(system, options);
+    settings.equations = deriveEquationText(system, options, settings.formulation);
     ROS_DEBUG("%s: symbolic derivation took %.1f ms", system.c_str(), (ros::WallTime::now() - start).toSec() * 1e3);
   }
   catch (const std::exception& e)
@@ -39,7 +39,7 @@ int runSystemNode(int argc, char** argv, const std::string& system)
     ROS_FATAL("%s", e.what());
     return 1;
   }
-  return runSimulatorNode(nh, private_nh, model, settings);
+  return runSimulatorNode(nh, private_nh, models, settings);
 }
 
 }  // namespace lagrangian_sim

@@ -137,7 +137,20 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
   }
   s.publish_clock = params.boolean("publish_clock", s.publish_clock);
 
-  const std::string integrator = params.text("integrator", toString(s.integrator.type));
+  const std::string formulation = params.text("formulation", toString(s.formulation));
+  try
+  {
+    s.formulation = parseFormulation(formulation);
+  }
+  catch (const std::invalid_argument&)
+  {
+    throw std::invalid_argument("parameter '" + params.fullName("formulation") +
+                                "' must be 'minimal' or 'constrained', got '" + formulation + "'");
+  }
+  // The constrained formulation is a DAE, which only IDA integrates: its default there.
+  const bool constrained = s.formulation == Formulation::kConstrained;
+  const std::string integrator =
+      params.text("integrator", constrained ? toString(IntegratorType::kIda) : toString(s.integrator.type));
   try
   {
     s.integrator.type = parseIntegratorType(integrator);
@@ -147,6 +160,10 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' must be " + integratorTypeNames() +
                                 ", got '" + integrator + "'");
   }
+  if (constrained && s.integrator.type != IntegratorType::kIda)
+    throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' is '" + integrator + "', but '" +
+                                params.fullName("formulation") +
+                                "' is 'constrained': its differential-algebraic equations need 'ida'");
 
   s.frame_id = params.text("frame_id", s.frame_id);
   if (s.frame_id.empty() || s.frame_id.front() == '/')

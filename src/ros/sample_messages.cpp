@@ -21,6 +21,21 @@ Energy energyMessage(const Simulation& sim, const Dynamics& d, const std::string
   return e;
 }
 
+ConstraintForces constraintForcesMessage(const Simulation& sim, const std::string& frame_id, const ros::Time& stamp)
+{
+  ConstraintForces m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame_id;
+  for (const ConstraintInfo& c : sim.constraints())
+    m.names.push_back(c.name);
+  const ConstrainedAcceleration c = sim.constraintForces();
+  m.multipliers = toStd(c.multipliers);
+  m.forces = toStd(c.forces);
+  m.residuals = toStd(c.residuals);
+  m.velocity_residuals = toStd(c.velocity_residuals);
+  return m;
+}
+
 sensor_msgs::JointState jointStateMessage(const SystemDescription& description, const State& state, const Dynamics& d,
                                           const ros::Time& stamp)
 {

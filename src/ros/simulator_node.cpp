@@ -9,23 +9,25 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
+#include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/Energy.h"
 #include "lagrangian_sim/ros/sample_messages.h"
 
 namespace lagrangian_sim
 {
 SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /*private_nh*/,
-                             std::shared_ptr<const Model> model, const NodeSettings& settings)
+                             const Formulations& models, const NodeSettings& settings)
     : nh_(nh),
-      model_(model),
+      model_(models.minimal),
       settings_(settings),
-      sim_(model, settings.integrator, settings.initial),
+      sim_(models, settings.formulation, settings.integrator, settings.initial),
       inputs_(nh_, sim_, guard_, settings.input_timeout),
       frames_(*model_, settings_)
 {
   dt_ = 1.0 / settings_.publish_rate;
   joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
   energy_pub_ = nh_.advertise<Energy>("energy", 10);
+  constraint_forces_pub_ = nh_.advertise<ConstraintForces>("constraint_forces", 10);
   if (settings_.publish_clock)
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
 
@@ -44,9 +46,10 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
           markers_->clearTrails();
       });
 
-  ROS_INFO("%s: %s at %.1f Hz, real-time factor %g%s, topics in '%s'", model_->description().name.c_str(),
-           toString(settings_.integrator.type), settings_.publish_rate, settings_.real_time_factor,
-           settings_.publish_clock ? ", publishing /clock" : "", nh_.getNamespace().c_str());
+  ROS_INFO("%s: %s formulation, %s at %.1f Hz, real-time factor %g%s, topics in '%s'",
+           model_->description().name.c_str(), toString(settings_.formulation), toString(settings_.integrator.type),
+           settings_.publish_rate, settings_.real_time_factor, settings_.publish_clock ? ", publishing /clock" : "",
+           nh_.getNamespace().c_str());
 }
 
 ros::Time SimulatorNode::stamp() const
@@ -165,6 +168,8 @@ void SimulatorNode::publishSample()
   const Dynamics d = sim_.dynamics();
   joint_states_pub_.publish(jointStateMessage(model_->description(), s, d, now));
   energy_pub_.publish(energyMessage(sim_, d, settings_.frame_id, now));
+  if (constraint_forces_pub_.getNumSubscribers() > 0)  // a KKT solve per sample, for listeners only
+    constraint_forces_pub_.publish(constraintForcesMessage(sim_, settings_.frame_id, now));
 
   // With use_robot_state_publisher the launch files turn this off and robot_state_publisher computes the same frames
   // from the URDF.
@@ -210,12 +215,12 @@ void SimulatorNode::logStatus()
   ROS_INFO("%s: %s", model_->description().name.c_str(), line.str().c_str());
 }
 
-int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,
+int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, const Formulations& models,
                      const NodeSettings& settings)
 {
   try
   {
-    SimulatorNode node(nh, private_nh, std::move(model), settings);
+    SimulatorNode node(nh, private_nh, models, settings);
     node.run();
   }
   catch (const std::exception& e)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lagrangian_sim/equilibrium.h"
 #include "lagrangian_sim/ros/sample_messages.h"
 
 namespace lagrangian_sim
@@ -18,6 +19,7 @@ SimulatorServices::SimulatorServices(ros::NodeHandle& nh, Simulation& sim, State
   servers_.push_back(nh.advertiseService("reset", &SimulatorServices::onReset, this));
   servers_.push_back(nh.advertiseService("set_state", &SimulatorServices::onSetState, this));
   servers_.push_back(nh.advertiseService("pause", &SimulatorServices::onPause, this));
+  servers_.push_back(nh.advertiseService("find_equilibrium", &SimulatorServices::onFindEquilibrium, this));
 }
 
 bool SimulatorServices::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Response& res)
@@ -29,18 +31,32 @@ bool SimulatorServices::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Resp
 
 bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquations::Response& res)
 {
-  const SystemDescription& d = sim_.model().description();
+  // In the constrained formulation every vector is in its Cartesian coordinates, with the multipliers.
+  const bool constrained = sim_.formulation() == Formulation::kConstrained;
+  const SystemDescription& d = constrained ? sim_.integratedModel().description() : sim_.model().description();
   Dynamics dyn;
+  ConstrainedAcceleration kkt;
   {
     auto lock = guard_.forCallback();
-    dyn = sim_.dynamics();
+    if (constrained)
+    {
+      dyn = sim_.integratedModel().dynamics(sim_.integratedState(), sim_.time(), sim_.input());
+      kkt = sim_.constraintForces();
+      dyn.acceleration = kkt.acceleration;
+    }
+    else
+      dyn = sim_.dynamics();
   }
   res.system = d.name;
+  res.formulation = toString(sim_.formulation());
+  for (const auto& c : d.constraints)
+    res.constraint_names.emplace_back(c.name);
+  res.multipliers = toStd(kkt.multipliers);
   for (const auto& c : d.coordinates)
     res.coordinates.emplace_back(c.name);
   res.degrees_of_freedom = d.degreesOfFreedom();
   res.particles = static_cast<int>(d.particles.size());
-  res.holonomic_constraints = d.eliminated_constraints;
+  res.holonomic_constraints = d.eliminated_constraints + static_cast<int>(d.constraints.size());
   res.nonholonomic_constraints = 0;
   for (Eigen::Index i = 0; i < dyn.mass_matrix.rows(); ++i)
     for (Eigen::Index j = 0; j < dyn.mass_matrix.cols(); ++j)
@@ -56,6 +72,67 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
   res.generalized_forces = eq.generalized_forces;
   res.equations = eq.equations;
   res.equations_latex = eq.equations_latex;
+  res.constraints = eq.constraints;
+  res.constraints_latex = eq.constraints_latex;
+  res.degrees_of_freedom = eq.degrees_of_freedom - static_cast<int>(eq.constraint_names.size());
+  return true;
+}
+
+bool SimulatorServices::onFindEquilibrium(FindEquilibrium::Request& req, FindEquilibrium::Response& res)
+{
+  const Model& model = sim_.model();
+  const int n = model.dof(), inputs = model.inputCount();
+  Eigen::VectorXd guess;
+  {
+    auto lock = guard_.forCallback();
+    guess = sim_.state().position;
+  }
+  const auto refuse = [&](const std::string& why)
+  {
+    res.success = false;
+    res.message = std::string(name()) + ": find_equilibrium: " + why;
+    return true;
+  };
+  if (!req.position.empty())
+  {
+    if (static_cast<int>(req.position.size()) != n)
+      return refuse("position has " + std::to_string(req.position.size()) + " entries, expected " + std::to_string(n) +
+                    " (minimal coordinates, as in joint_states)");
+    guess = Eigen::Map<const Eigen::VectorXd>(req.position.data(), n);
+  }
+  Input input = model.zeroInput();
+  if (!req.input.empty())
+  {
+    if (static_cast<int>(req.input.size()) != inputs)
+      return refuse("input has " + std::to_string(req.input.size()) + " entries, expected " + std::to_string(inputs) +
+                    " (as on the force topic)");
+    input.applied = Eigen::Map<const Eigen::VectorXd>(req.input.data(), inputs);
+  }
+  // Newton has an iteration cap and judges every state it visits: no lock is needed, the model is stateless.
+  Equilibrium e;
+  try
+  {
+    model.checkInput(input);
+    e = findEquilibrium(model, guess, input);
+  }
+  catch (const std::exception& ex)
+  {
+    return refuse(ex.what());
+  }
+  res.success = e.found;
+  res.message = e.message;
+  if (!e.found)
+    return true;
+  res.position = toStd(e.position);
+  res.potential = e.potential;
+  res.hessian_eigenvalues = toStd(e.stiffness_eigenvalues);
+  res.neutral_directions = e.neutral_directions;
+  res.classification = toString(e.kind);
+  res.stable = e.stable();
+  // The forces at rest, from the constrained formulation at the same configuration and inputs (q' = 0).
+  const ConstrainedAcceleration c = sim_.constraintForcesAt(State{e.position, Eigen::VectorXd::Zero(n)}, input);
+  res.multipliers = toStd(c.multipliers);
+  res.forces = toStd(c.forces);
   return true;
 }
 

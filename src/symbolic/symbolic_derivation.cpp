@@ -195,7 +195,7 @@ std::string toLatex(const ex& e)
 GiNaC::symtab SymbolicDerivation::symbols() const
 {
   GiNaC::symtab t;
-  for (const auto* group : {&q, &qd, &qdd, &parameters, &inputs})
+  for (const auto* group : {&q, &qd, &qdd, &parameters, &inputs, &multipliers})
     for (const auto& s : *group)
       t[s.get_name()] = s;
   return t;
@@ -314,8 +314,12 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     d.generalized_forces.push_back(simplifyTrig(q));
 
     ex lhs = simplifyTrig(d.ddt_dL_dqd[j] - d.dL_dq[j]);
+    ex constraint_force = 0;  // sum_k lambda_k df_k/dq_j
+    for (size_t k = 0; k < d.constraints.size(); ++k)
+      constraint_force += d.multipliers[k] * d.constraints[k].diff(d.q[j]);
+    constraint_force = simplifyTrig(constraint_force);
     ex factor = 1;
-    if (d.generalized_forces[j].is_zero())
+    if (d.generalized_forces[j].is_zero() && constraint_force.is_zero())
     {
       for (const auto& m : mass_symbols)
         factor *= GiNaC::pow(m, lhs.ldegree(m));
@@ -323,7 +327,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     }
     d.divided_by.push_back(factor);
     d.lhs.push_back(lhs);
-    d.rhs.push_back(d.generalized_forces[j]);
+    d.rhs.push_back(simplifyTrig(d.generalized_forces[j] + constraint_force));
   }
 
   // Numeric parameter values, substituted last so that the printed structure is the notes'.
@@ -335,7 +339,8 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
       c = mapAll(c, values);
   for (ex* e : {&d.kinetic, &d.potential, &d.gauge_term, &d.lagrangian})
     *e = mapAll(*e, values);
-  for (auto* group : {&d.dL_dqd, &d.dL_dq, &d.ddt_dL_dqd, &d.generalized_forces, &d.lhs, &d.rhs, &d.divided_by})
+  for (auto* group :
+       {&d.dL_dqd, &d.dL_dq, &d.ddt_dL_dqd, &d.generalized_forces, &d.lhs, &d.rhs, &d.divided_by, &d.constraints})
     for (auto& e : *group)
       e = mapAll(e, values);
 }
@@ -364,14 +369,29 @@ EquationText SymbolicDerivation::text() const
     t.equations.push_back(ordered(lhs[j], qdd, toText, "*") + " = " + toText(rhs[j]));
     t.equations_latex.push_back(ordered(lhs[j], qdd, toLatex, " ") + " = " + toLatex(rhs[j]));
   }
+  t.formulation_kind = formulation_kind;
+  t.constraint_names = constraint_names;
+  for (size_t k = 0; k < constraints.size(); ++k)
+  {
+    t.constraints.push_back(toText(constraints[k]) + " = 0");
+    t.constraints_latex.push_back(toLatex(constraints[k]) + " = 0");
+  }
   return t;
 }
 
-EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options)
+EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options,
+                                Formulation formulation)
 {
   SymbolicOptions symbolic;
   symbolic.options = options;
-  return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(symbolic).text(); });
+  return withSystem(system,
+                    [&](auto tag)
+                    {
+                      using Tag = decltype(tag);
+                      return formulation == Formulation::kConstrained
+                                 ? deriveSymbolic<Tag::template Constrained>(symbolic).text()
+                                 : deriveSymbolic<Tag::template Type>(symbolic).text();
+                    });
 }
 
 }  // namespace lagrangian_sim

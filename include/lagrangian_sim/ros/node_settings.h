@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lagrangian_sim/formulation.h"
 #include "lagrangian_sim/integrator.h"
 #include "lagrangian_sim/model.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
@@ -23,7 +24,8 @@ struct NodeSettings
   double publish_rate = 100.0;    ///< ~publish_rate, Hz: output steps per simulated second
   double real_time_factor = 1.0;  ///< ~real_time_factor: simulated s per wall s; 0 = as fast as possible
   bool publish_clock = false;     ///< ~publish_clock: publish /clock; stamps are then simulation time (from 0)
-  IntegratorOptions integrator;   ///< ~integrator, ~rel_tol, ~abs_tol, ~rk4_step
+  Formulation formulation = Formulation::kMinimal;  ///< ~formulation: minimal or constrained
+  IntegratorOptions integrator;  ///< ~integrator (default ida when constrained), ~rel_tol, ~abs_tol, ~rk4_step
   std::string frame_id = "world";
   std::string tf_prefix;
   bool publish_tf = true;          ///< ~publish_tf: false when robot_state_publisher broadcasts the frames instead

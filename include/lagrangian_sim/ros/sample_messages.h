@@ -8,6 +8,7 @@
 #include <ros/time.h>
 #include <sensor_msgs/JointState.h>
 
+#include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/Energy.h"
 #include "lagrangian_sim/simulation.h"
 
@@ -18,6 +19,9 @@ Energy energyMessage(const Simulation& sim, const Dynamics& d, const std::string
 /// q, q' and, as effort, the generalised forces Q, named by the coordinates.
 sensor_msgs::JointState jointStateMessage(const SystemDescription& description, const State& state, const Dynamics& d,
                                           const ros::Time& stamp);
+/// The constraints of the system's constrained formulation and their forces at the current state, in either
+/// formulation (Simulation::constraintForces).
+ConstraintForces constraintForcesMessage(const Simulation& sim, const std::string& frame_id, const ros::Time& stamp);
 std::vector<double> toStd(const Eigen::VectorXd& v);
 
 }  // namespace lagrangian_sim

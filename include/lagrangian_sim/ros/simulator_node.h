@@ -29,7 +29,9 @@ class SimulatorNode
 public:
   /// nh: the node's namespace (topics, services); private_nh: its private one. Throws std::invalid_argument on bad
   /// settings.
-  SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,
+  /// models: the system in both formulations; settings.formulation says which one is integrated. Everything a client
+  /// sees (joint_states, tf, markers, set_state) is in minimal coordinates either way.
+  SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, const Formulations& models,
                 const NodeSettings& settings);
 
   /// Runs until shutdown: wait for the next output boundary, apply the inputs received, publish the sample, integrate
@@ -60,7 +62,7 @@ private:
   ros::Time last_stamp_;    // of the last sample published
   bool published_ = false;  // a sample has been published (last_stamp_ is meaningful)
 
-  ros::Publisher joint_states_pub_, energy_pub_, clock_pub_;
+  ros::Publisher joint_states_pub_, energy_pub_, constraint_forces_pub_, clock_pub_;
   FramePublisher frames_;
   std::unique_ptr<MarkerPublisher> markers_;  // null with marker_rate 0
   std::unique_ptr<SimulatorServices> services_;
@@ -68,7 +70,7 @@ private:
 };
 
 /// Constructs the node and runs it; ROS_FATAL and a non-zero result on an error at start.
-int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, std::shared_ptr<const Model> model,
+int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, const Formulations& models,
                      const NodeSettings& settings);
 
 }  // namespace lagrangian_sim

@@ -1,6 +1,6 @@
-// The node's five services, on the simulation and the run control they are given (and share with the loop, under
-// the StateGuard): get_energy, get_equations, reset, set_state, pause. A service is one handler here and one line
-// in the constructor.
+// The node's six services, on the simulation and the run control they are given (and share with the loop, under
+// the StateGuard): get_energy, get_equations, reset, set_state, pause, find_equilibrium. A service is one handler here
+// and one line in the constructor.
 #pragma once
 
 #include <functional>
@@ -10,6 +10,7 @@
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
 
+#include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEnergy.h"
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/SetState.h"
@@ -34,6 +35,7 @@ private:
   bool onReset(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
   bool onSetState(SetState::Request& req, SetState::Response& res);
   bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  bool onFindEquilibrium(FindEquilibrium::Request& req, FindEquilibrium::Response& res);
   const char* name() const { return sim_.model().description().name.c_str(); }
 
   Simulation& sim_;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "lagrangian_sim/formulation.h"
+
 namespace lagrangian_sim
 {
 struct EquationText
@@ -24,12 +26,18 @@ struct EquationText
   std::string potential_energy, potential_energy_latex;
   std::vector<std::string> generalized_forces, generalized_forces_latex;  ///< Q_j
   std::vector<std::string> equations, equations_latex;                    ///< "lhs = rhs", one per coordinate
+  std::string formulation_kind = "minimal";                               ///< "minimal" or "constrained"
+  std::vector<std::string> constraint_names;                              ///< the constraints kept, if any
+  std::vector<std::string> constraints, constraints_latex;                ///< "f_k(q) = 0"
 };
 
 /// The equations of the built-in system called `system` (systems/registry.h), in symbols, in the formulation its
 /// non-numeric options select (name -> value, e.g. spring_model -> potential; unset ones take their defaults).
 /// Throws std::invalid_argument for an unknown system or option. The symbolic library implements it: callers need
 /// no GiNaC header.
-EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options = {});
+/// In the constrained formulation: the Cartesian coordinates, the constraints and the equations with their
+/// multipliers lambda_<constraint>.
+EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options = {},
+                                Formulation formulation = Formulation::kMinimal);
 
 }  // namespace lagrangian_sim

@@ -50,6 +50,12 @@ struct SymbolicDerivation
   std::vector<GiNaC::ex> generalized_forces;  ///< Q_j
   std::vector<GiNaC::ex> lhs, rhs;            ///< equation j: lhs_j = rhs_j (rhs_j = Q_j, or 0 when Q_j is)
   std::vector<GiNaC::ex> divided_by;          ///< a common mass factor divided out of equation j (1 if none)
+  /// The constraints the coordinates keep (the constrained formulation): f_k(q) = 0, each with its multiplier
+  /// lambda_<name>, which enters equation j as lambda_k df_k/dq_j on the right (L' = L + lambda^T f).
+  std::string formulation_kind = "minimal";  ///< "minimal" or "constrained"
+  std::vector<std::string> constraint_names;
+  std::vector<GiNaC::ex> constraints;
+  std::vector<GiNaC::symbol> multipliers;
 
   int degreesOfFreedom() const { return static_cast<int>(q.size()); }
   /// Every symbol by its plain-text name, for GiNaC's parser.
@@ -67,7 +73,7 @@ GiNaC::ex simplifyTrig(const GiNaC::ex& e);
 std::string toText(const GiNaC::ex& e);
 /// LaTeX, with \dot{x}, \cos\theta, m_{p}.
 std::string toLatex(const GiNaC::ex& e);
-/// The Euler-Lagrange part of a derivation, once positions, potential, forces and the gauge are set.
+/// The Euler-Lagrange part of a derivation, once positions, potential, forces, the gauge and any constraints are set.
 void completeDerivation(SymbolicDerivation& d, const std::vector<GiNaC::ex>& masses,
                         const std::vector<std::array<GiNaC::ex, 2>>& forces, const SymbolicOptions& options);
 
@@ -147,6 +153,20 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
   std::vector<ex> masses;
   for (const auto& m : system.masses())
     masses.push_back(m);
+  if constexpr (IsConstrainedFormulation<System>::value)
+    d.formulation_kind = "constrained";
+  if constexpr (ConstraintCount<System>::value > 0)
+  {
+    const auto f = system.constraints(q);
+    for (int k = 0; k < ConstraintCount<System>::value; ++k)
+    {
+      const std::string name = System::constraintInfo()[k].name;
+      d.constraint_names.push_back(name);
+      d.constraints.push_back(f[k]);
+      d.multipliers.push_back(detail::makeSymbol("lambda_" + name));
+    }
+  }
+  d.holonomic_constraints += ConstraintCount<System>::value;  // K_H counts those kept as well as those eliminated
   completeDerivation(d, masses, forces, options);
   return d;
 }

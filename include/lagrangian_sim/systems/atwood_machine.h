@@ -17,9 +17,15 @@
 
 namespace lagrangian_sim
 {
+template <class P>
+struct AtwoodMachineCartesian;
+
 template <class P = double>
 struct AtwoodMachine
 {
+  /// The same system in the Cartesian coordinates of its particles, with the three constraints kept.
+  using ConstrainedFormulation = AtwoodMachineCartesian<P>;
+
   static constexpr const char* kName = "atwood_machine";
   static constexpr const char* kTitle = "Atwood's machine";
   static constexpr int kDof = 1;
@@ -113,6 +119,70 @@ struct AtwoodMachine
         << " m (a mass has reached the pulley)";
     return msg.str();
   }
+};
+
+/// The constrained formulation (notes, "Lagrange multipliers"): q = (x_1, y_1, x_2, y_2), the Cartesian coordinates of
+/// the two masses (the pulley's axle at the origin), with the plumb lines x_1 = -R, x_2 = R and the rope
+/// (-y_1) + (-y_2) = l kept as constraints (K_H = 3 kept: M = 2N - K_H = 1 as before). Same parameters, particles
+/// and input.
+template <class P = double>
+struct AtwoodMachineCartesian : AtwoodMachine<P>
+{
+  using Minimal = AtwoodMachine<P>;
+  static constexpr int kDof = 4;
+  static constexpr int kConstraints = 3;
+  static constexpr int kEliminatedConstraints = 0;
+
+  static const std::array<CoordinateInfo, kDof>& coordinates()
+  {
+    static const std::array<CoordinateInfo, kDof> c{{{"x_1", "m", "mass 1, horizontal (+x)"},
+                                                     {"y_1", "m", "mass 1, height above the axle (up)"},
+                                                     {"x_2", "m", "mass 2, horizontal (+x)"},
+                                                     {"y_2", "m", "mass 2, height above the axle (up)"}}};
+    return c;
+  }
+  static const std::array<ConstraintInfo, kConstraints>& constraintInfo()
+  {
+    static const std::array<ConstraintInfo, kConstraints> c{
+        {{"mass1_plumb", "x_1 + R = 0: mass 1 hangs plumb below the left side of the wheel",
+          "the horizontal reaction on mass 1 (+x), N"},
+         {"mass2_plumb", "x_2 - R = 0: mass 2 hangs plumb below the right side of the wheel",
+          "the horizontal reaction on mass 2 (+x), N"},
+         {"rope", "-y_1 - y_2 - l = 0: the two vertical rope segments add up to l",
+          "the rope's tension, N: positive when taut"}}};
+    return c;
+  }
+
+  template <class S>
+  std::array<Vec2<S>, 2> positions(const std::array<S, kDof>& q) const
+  {
+    return {{{q[0], q[1]}, {q[2], q[3]}}};
+  }
+  // U = m_1 g y_1 + m_2 g y_2.
+  template <class S>
+  S potential(const std::array<S, kDof>& q) const
+  {
+    return this->gravity * (this->mass1 * q[1] + this->mass2 * q[3]);
+  }
+  template <class S>
+  std::array<Vec2<S>, 2> appliedForces(const std::array<S, kDof>& /*q*/, const std::array<S, kDof>& /*qd*/,
+                                       const std::array<S, 1>& u) const
+  {
+    return {{{S(0), -u[0]}, {S(0), S(0)}}};
+  }
+  template <class S>
+  std::array<S, kConstraints> constraints(const std::array<S, kDof>& q) const
+  {
+    return {{q[0] + this->pulley_radius, q[2] - this->pulley_radius, -q[1] - q[3] - this->rope_length}};
+  }
+  // The plumb lines' reactions along +x; the rope's tension as the upward pull on mass 1.
+  static std::array<std::array<double, kDof>, kConstraints> constraintForceDirections(
+      const std::array<double, kDof>& /*q*/)
+  {
+    return {{{1.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 1.0, 0.0, 0.0}}};
+  }
+  // The minimal formulation's 0 <= z <= l, with z = -y_1.
+  std::string domainViolation(const std::array<double, kDof>& q) const { return Minimal::domainViolation({{-q[1]}}); }
 };
 
 }  // namespace lagrangian_sim

@@ -14,9 +14,15 @@
 
 namespace lagrangian_sim
 {
+template <class P>
+struct CartPendulumCartesian;
+
 template <class P = double>
 struct CartPendulum
 {
+  /// The same system in the Cartesian coordinates of its particles, with both constraints kept.
+  using ConstrainedFormulation = CartPendulumCartesian<P>;
+
   static constexpr const char* kName = "cart_pendulum";
   static constexpr const char* kTitle = "Pendulum on a cart";
   static constexpr int kDof = 2;
@@ -100,6 +106,72 @@ struct CartPendulum
 
   void validate() const { validateParameters(*this); }
   static std::string domainViolation(const std::array<double, kDof>& /*q*/) { return {}; }
+};
+
+/// The constrained formulation (notes, "Lagrange multipliers"): q = (x_Q, y_Q, x_P, y_P), the Cartesian coordinates of
+/// the cart and the bob, with the rail y_Q = 0 and the rod |r_P - r_Q| = l kept as constraints (K_H = 2 kept, none
+/// eliminated: M = 2N - K_H = 2 as before). Same parameters, particles and input.
+template <class P = double>
+struct CartPendulumCartesian : CartPendulum<P>
+{
+  using Minimal = CartPendulum<P>;
+  static constexpr int kDof = 4;
+  static constexpr int kConstraints = 2;
+  static constexpr int kEliminatedConstraints = 0;
+
+  static const std::array<CoordinateInfo, kDof>& coordinates()
+  {
+    static const std::array<CoordinateInfo, kDof> c{{{"x_Q", "m", "cart position along the rail (+x)"},
+                                                     {"y_Q", "m", "cart height (up; 0 on the rail)"},
+                                                     {"x_P", "m", "bob position (+x)"},
+                                                     {"y_P", "m", "bob height (up)"}}};
+    return c;
+  }
+  static const std::array<ConstraintInfo, kConstraints>& constraintInfo()
+  {
+    static const std::array<ConstraintInfo, kConstraints> c{
+        {{"rail", "y_Q = 0: the cart stays on the rail", "the upward normal force of the rail on the cart, N"},
+         {"rod", "|r_P - r_Q| - l = 0: the rod keeps the bob at l from the pivot",
+          "the rod's tension, N: positive when it pulls the bob toward the pivot, negative in compression"}}};
+    return c;
+  }
+
+  template <class S>
+  std::array<Vec2<S>, 2> positions(const std::array<S, kDof>& q) const
+  {
+    return {{{q[0], q[1]}, {q[2], q[3]}}};
+  }
+  // U = m_Q g y_Q + m_p g y_P: the cart's weight, which the rail carries, now enters too.
+  template <class S>
+  S potential(const std::array<S, kDof>& q) const
+  {
+    return this->gravity * (this->cart_mass * q[1] + this->bob_mass * q[3]);
+  }
+  template <class S>
+  std::array<Vec2<S>, 2> appliedForces(const std::array<S, kDof>& /*q*/, const std::array<S, kDof>& /*qd*/,
+                                       const std::array<S, 1>& u) const
+  {
+    return {{{u[0], S(0)}, {S(0), S(0)}}};
+  }
+  template <class S>
+  std::array<S, kConstraints> constraints(const std::array<S, kDof>& q) const
+  {
+    using std::sqrt;
+    const S dx = q[2] - q[0], dy = q[3] - q[1];
+    return {{q[1], sqrt(dx * dx + dy * dy) - this->length}};
+  }
+  // The rail's force along +y on the cart; the rod's along the bob's line to the pivot.
+  std::array<std::array<double, kDof>, kConstraints> constraintForceDirections(const std::array<double, kDof>& q) const
+  {
+    const double dx = q[0] - q[2], dy = q[1] - q[3], rho = std::hypot(dx, dy);
+    return {{{0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, dx / rho, dy / rho}}};
+  }
+  static std::string domainViolation(const std::array<double, kDof>& q)
+  {
+    if (q[0] != q[2] || q[1] != q[3])
+      return {};
+    return "the bob is at the pivot: the rod's direction is not defined";
+  }
 };
 
 }  // namespace lagrangian_sim

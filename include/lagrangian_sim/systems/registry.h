@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lagrangian_sim/formulation.h"
 #include "lagrangian_sim/model.h"
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
@@ -22,6 +23,9 @@ struct SystemTag
 {
   template <class P>
   using Type = SystemT<P>;
+  /// Its constrained formulation (SystemT<P>::ConstrainedFormulation).
+  template <class P>
+  using Constrained = typename SystemT<P>::ConstrainedFormulation;
   static constexpr const char* kName = SystemT<double>::kName;
 };
 
@@ -88,5 +92,9 @@ System readSystem(ParameterSource& source)
 /// The engine of the built-in system `name` with its parameters and options from `source`, validated. Throws
 /// std::invalid_argument naming an unknown system or a bad parameter.
 std::shared_ptr<const Model> makeModel(const std::string& name, ParameterSource& source);
+
+/// The built-in system `name` in both its formulations (minimal and constrained), from one reading of its parameters
+/// and options; throws like makeModel.
+Formulations makeFormulations(const std::string& name, ParameterSource& source);
 
 }  // namespace lagrangian_sim

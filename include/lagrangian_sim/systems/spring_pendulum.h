@@ -42,9 +42,15 @@ inline const char* toString(SpringModel model)
   return model == SpringModel::kPotential ? "potential" : "applied_force";
 }
 
+template <class P>
+struct SpringPendulumCartesian;
+
 template <class P = double>
 struct SpringPendulum
 {
+  /// The same system in the Cartesian coordinates of the bead (no constraint to keep).
+  using ConstrainedFormulation = SpringPendulumCartesian<P>;
+
   static constexpr const char* kName = "spring_pendulum";
   static constexpr const char* kTitle = "Spring pendulum";
   static constexpr int kDof = 2;
@@ -158,6 +164,71 @@ struct SpringPendulum
     std::ostringstream msg;
     msg << "r = " << q[0] << " m: the spring pendulum needs r > 0 (the polar coordinates are singular at the pivot)";
     return msg.str();
+  }
+};
+
+/// The constrained formulation (notes, "Lagrange multipliers"): q = (x, y), the bead's Cartesian coordinates. The
+/// spring pendulum has no holonomic constraint (K_H = 0), so there is no multiplier: the method degenerates to the
+/// Euler-Lagrange equations in Cartesian coordinates. Same parameters, option, particle and inputs.
+template <class P = double>
+struct SpringPendulumCartesian : SpringPendulum<P>
+{
+  using Minimal = SpringPendulum<P>;
+  static constexpr int kConstraints = 0;
+
+  static const std::array<CoordinateInfo, 2>& coordinates()
+  {
+    static const std::array<CoordinateInfo, 2> c{
+        {{"x", "m", "bead position (+x)"}, {"y", "m", "bead height above the pivot (up)"}}};
+    return c;
+  }
+  static const std::array<ConstraintInfo, 0>& constraintInfo()
+  {
+    static const std::array<ConstraintInfo, 0> c{};
+    return c;
+  }
+
+  template <class S>
+  std::array<Vec2<S>, 1> positions(const std::array<S, 2>& q) const
+  {
+    return {{{q[0], q[1]}}};
+  }
+  // U = k (|r| - r_0)^2 / 2 + m g y, or only m g y when the spring is an applied force.
+  template <class S>
+  S potential(const std::array<S, 2>& q) const
+  {
+    using std::sqrt;
+    const S gravity_term = this->mass * this->gravity * q[1];
+    if (this->spring_model == SpringModel::kAppliedForce)
+      return gravity_term;
+    const S stretch = sqrt(q[0] * q[0] + q[1] * q[1]) - this->rest_length;
+    return this->stiffness * stretch * stretch / 2 + gravity_term;
+  }
+  // The input force, plus -k (|r| - r_0) r / |r| when the spring is an applied force.
+  template <class S>
+  std::array<Vec2<S>, 1> appliedForces(const std::array<S, 2>& q, const std::array<S, 2>& /*qd*/,
+                                       const std::array<S, 2>& u) const
+  {
+    if (this->spring_model == SpringModel::kPotential)
+      return {{{u[0], u[1]}}};
+    using std::sqrt;
+    const S r = sqrt(q[0] * q[0] + q[1] * q[1]);
+    const S pull = -this->stiffness * (r - this->rest_length) / r;
+    return {{{u[0] + pull * q[0], u[1] + pull * q[1]}}};
+  }
+  template <class S>
+  std::array<S, 0> constraints(const std::array<S, 2>& /*q*/) const
+  {
+    return {};
+  }
+  static std::array<std::array<double, 2>, 0> constraintForceDirections(const std::array<double, 2>& /*q*/)
+  {
+    return {};
+  }
+  // The minimal formulation's r > 0.
+  static std::string domainViolation(const std::array<double, 2>& q)
+  {
+    return Minimal::domainViolation({{std::hypot(q[0], q[1]), 0.0}});
   }
 };
 

@@ -1,0 +1,17 @@
+# The holonomic constraints f_k(q) = 0 of the system's constrained formulation (the particles' Cartesian
+# coordinates, every constraint kept) and the forces that hold them, with every sample, in either formulation: in the
+# minimal one from the minimal state and its accelerations (the eliminated constraints still carry force).
+#
+# Sign convention: the constrained Lagrangian is L' = L + sum_k lambda_k f_k(q), so that the equations of motion are
+# M q'' + h = Q + G^T lambda with G = df/dq, and G_k^T lambda_k is the force constraint k exerts on the particles.
+# Writing a constraint as -f_k flips lambda_k; the physical force does not change.
+Header header
+string[] names                # rail, rod (cart_pendulum); mass1_plumb, mass2_plumb, rope (atwood_machine); none
+                              # for spring_pendulum
+float64[] multipliers         # lambda_k, the raw multipliers (N for these constraints, which are lengths in m)
+float64[] forces              # the physical force of each constraint, N: rail = the rail's upward normal force on the
+                              # cart; rod = the rod's tension, positive when it pulls the bob toward the pivot,
+                              # negative in compression; rope = the rope's tension, positive when taut; massN_plumb =
+                              # the horizontal reaction on mass N (+x)
+float64[] residuals           # f_k(q), m: how far the state is off each constraint
+float64[] velocity_residuals  # the rows of G q', m/s

@@ -1,0 +1,195 @@
+// A node in the constrained formulation (~formulation: constrained, integrated by IDA) beside the minimal
+// formulation of the same system, run offline here from the node's own parameters and initial state: joint_states
+// (minimal coordinates) and constraint_forces agree sample by sample to 1e-8; find_equilibrium answers the textbook
+// equilibria; get_equations reports the Cartesian coordinates, the constraints and the unchanged counts.
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include <gtest/gtest.h>
+
+#include "lagrangian_sim/ConstraintForces.h"
+#include "lagrangian_sim/FindEquilibrium.h"
+#include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/simulation.h"
+#include "ros_test_support.h"
+
+using namespace lagrangian_sim;
+using namespace lagrangian_sim::rostesting;
+
+namespace
+{
+std::string param(const std::string& name)
+{
+  std::string value;
+  ros::NodeHandle("~").getParam(name, value);
+  return value;
+}
+
+double parameterValue(const Model& model, const std::string& name)
+{
+  for (const ParameterDescription& p : model.description().parameters)
+    if (p.name == name)
+      return p.value;
+  ADD_FAILURE() << "no parameter " << name;
+  return NAN;
+}
+
+FindEquilibrium::Response findEquilibrium(const std::string& ns, std::vector<double> position,
+                                          std::vector<double> input)
+{
+  FindEquilibrium srv;
+  srv.request.position = std::move(position);
+  srv.request.input = std::move(input);
+  EXPECT_TRUE(ros::service::call(ns + "/find_equilibrium", srv));
+  return srv.response;
+}
+
+TEST(ConstrainedNode, JointStatesAndConstraintForcesFollowTheMinimalFormulation)
+{
+  const std::string system = param("system"), ns = param("ns"), node = param("node");
+  ParameterReader params{ros::NodeHandle(node)};
+  const Formulations models = makeFormulations(system, params);
+  const NodeSettings settings = readNodeSettings(params, *models.minimal);
+  ASSERT_EQ(settings.formulation, Formulation::kConstrained);
+  ASSERT_TRUE(settings.publish_clock) << "the test matches samples by their simulated stamps";
+
+  std::mutex mutex;
+  std::map<long, sensor_msgs::JointStateConstPtr> states;
+  std::map<long, ConstraintForcesConstPtr> forces;
+  const double dt = 1.0 / settings.publish_rate;
+  const auto step = [&](const ros::Time& t) { return std::lround(t.toSec() / dt); };
+  ros::NodeHandle nh;
+  ros::Subscriber a = nh.subscribe<sensor_msgs::JointState>(ns + "/joint_states", 10000,
+                                                            [&](const sensor_msgs::JointStateConstPtr& m)
+                                                            {
+                                                              std::lock_guard<std::mutex> lock(mutex);
+                                                              states[step(m->header.stamp)] = m;
+                                                            });
+  ros::Subscriber b = nh.subscribe<ConstraintForces>(ns + "/constraint_forces", 10000,
+                                                     [&](const ConstraintForcesConstPtr& m)
+                                                     {
+                                                       std::lock_guard<std::mutex> lock(mutex);
+                                                       forces[step(m->header.stamp)] = m;
+                                                     });
+  ros::WallDuration(4.0).sleep();
+  a.shutdown();
+  b.shutdown();
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_GE(states.size(), 100u);
+  ASSERT_GE(forces.size(), 100u);
+
+  Simulation minimal(models, Formulation::kMinimal, IntegratorOptions{}, settings.initial);
+  double worst_q = 0.0, worst_f = 0.0;
+  int compared = 0;
+  for (long k = 0; k <= states.rbegin()->first; ++k)
+  {
+    minimal.advanceTo(k * dt);
+    const auto s = states.find(k);
+    const auto f = forces.find(k);
+    if (s == states.end() || f == forces.end())
+      continue;
+    ++compared;
+    worst_q = std::max(worst_q, (vec(s->second->position) - minimal.state().position).lpNorm<Eigen::Infinity>());
+    const ConstrainedAcceleration c = minimal.constraintForces();
+    ASSERT_EQ(f->second->names.size(), minimal.constraints().size());
+    ASSERT_EQ(f->second->forces.size(), static_cast<size_t>(c.forces.size()));
+    if (c.forces.size() > 0)
+    {
+      const double scale = std::max(1.0, c.forces.lpNorm<Eigen::Infinity>());
+      worst_f = std::max(worst_f, (vec(f->second->forces) - c.forces).lpNorm<Eigen::Infinity>() / scale);
+      EXPECT_LE(vec(f->second->residuals).lpNorm<Eigen::Infinity>(), 1e-10);
+      EXPECT_LE(vec(f->second->velocity_residuals).lpNorm<Eigen::Infinity>(), 1e-9);
+    }
+  }
+  EXPECT_GE(compared, 100);
+  EXPECT_LE(worst_q, 1e-8) << system;
+  EXPECT_LE(worst_f, 1e-8) << system;
+  RecordProperty("samples_compared", compared);
+  RecordProperty("worst_position_error", std::to_string(worst_q));
+}
+
+TEST(ConstrainedNode, GetEquationsReportsTheConstrainedFormulation)
+{
+  const std::string system = param("system"), ns = param("ns");
+  DefaultParameters defaults;
+  const Formulations models = makeFormulations(system, defaults);
+  GetEquations srv;
+  ASSERT_TRUE(ros::service::call(ns + "/get_equations", srv));
+  EXPECT_EQ(srv.response.formulation, "constrained");
+  EXPECT_EQ(srv.response.coordinates.size(), static_cast<size_t>(models.constrained->dof()));
+  EXPECT_EQ(srv.response.constraint_names.size(), static_cast<size_t>(models.constrained->constraintCount()));
+  EXPECT_EQ(srv.response.constraints.size(), srv.response.constraint_names.size());
+  EXPECT_EQ(srv.response.multipliers.size(), srv.response.constraint_names.size());
+  // The notes' count does not depend on the formulation.
+  EXPECT_EQ(srv.response.degrees_of_freedom, models.minimal->dof());
+  EXPECT_EQ(srv.response.holonomic_constraints, models.minimal->description().eliminated_constraints);
+  EXPECT_EQ(srv.response.equations.size(), srv.response.coordinates.size());
+}
+
+TEST(ConstrainedNode, FindEquilibriumAnswersTheTextbookEquilibria)
+{
+  const std::string system = param("system"), ns = param("ns"), node = param("node");
+  ParameterReader params{ros::NodeHandle(node)};
+  const Formulations models = makeFormulations(system, params);
+  const Model& m = *models.minimal;
+  const double g = parameterValue(m, "gravity");
+  if (system == "cart_pendulum")
+  {
+    const double m_q = parameterValue(m, "cart_mass"), m_p = parameterValue(m, "bob_mass");
+    const auto hanging = findEquilibrium(ns, {0.3, 2.8}, {});
+    ASSERT_TRUE(hanging.success) << hanging.message;
+    EXPECT_NEAR(hanging.position[1], M_PI, 1e-10);
+    EXPECT_EQ(hanging.classification, "minimum");
+    EXPECT_EQ(hanging.neutral_directions, 1);
+    EXPECT_TRUE(hanging.stable);
+    ASSERT_EQ(hanging.forces.size(), 2u);
+    EXPECT_NEAR(hanging.forces[0], (m_q + m_p) * g, 1e-9);  // rail
+    EXPECT_NEAR(hanging.forces[1], m_p * g, 1e-9);          // rod
+    const auto upright = findEquilibrium(ns, {0.0, 0.2}, {});
+    ASSERT_TRUE(upright.success) << upright.message;
+    EXPECT_NEAR(upright.position[1], 0.0, 1e-10);
+    EXPECT_EQ(upright.classification, "maximum");
+    EXPECT_EQ(upright.neutral_directions, 1);
+    EXPECT_FALSE(upright.stable);
+    EXPECT_NEAR(upright.forces[1], -m_p * g, 1e-9);  // the rod in compression
+  }
+  else if (system == "spring_pendulum")
+  {
+    const double mass = parameterValue(m, "mass"), k = parameterValue(m, "stiffness"),
+                 r0 = parameterValue(m, "rest_length");
+    const auto rest = findEquilibrium(ns, {1.0, 0.3}, {});
+    ASSERT_TRUE(rest.success) << rest.message;
+    EXPECT_NEAR(rest.position[0], r0 + mass * g / k, 1e-10);
+    EXPECT_NEAR(rest.position[1], 0.0, 1e-10);
+    EXPECT_EQ(rest.classification, "minimum");
+    EXPECT_TRUE(rest.forces.empty());
+    const double push = 2.0;
+    const auto tilted = findEquilibrium(ns, {1.0, 0.3}, {push, 0.0});
+    ASSERT_TRUE(tilted.success) << tilted.message;
+    EXPECT_NEAR(std::tan(tilted.position[1]), push / (mass * g), 1e-10);
+  }
+  else
+  {
+    const double m1 = parameterValue(m, "mass1"), m2 = parameterValue(m, "mass2");
+    const auto none = findEquilibrium(ns, {1.5}, {});
+    EXPECT_FALSE(none.success);
+    EXPECT_FALSE(none.message.empty());
+    const auto balanced = findEquilibrium(ns, {1.5}, {(m2 - m1) * g});
+    ASSERT_TRUE(balanced.success) << balanced.message;
+    EXPECT_EQ(balanced.classification, "degenerate");
+    ASSERT_EQ(balanced.forces.size(), 3u);
+    EXPECT_NEAR(balanced.forces[2], m2 * g, 1e-9);  // the rope holds mass 2 at rest
+  }
+  // A guess of the wrong size is refused with a message, not a crash.
+  const auto wrong = findEquilibrium(ns, {1.0, 2.0, 3.0}, {});
+  EXPECT_FALSE(wrong.success);
+  EXPECT_NE(wrong.message.find("entries"), std::string::npos) << wrong.message;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return runRosTests(argc, argv, "constrained_node_test", 2);
+}
