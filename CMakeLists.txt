@@ -91,6 +91,7 @@ add_library(${PROJECT_NAME}_core
   src/core/simulation.cpp
   src/core/stationary_point.cpp
   src/core/urdf_writer.cpp
+  src/core/variational_integrator.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
@@ -190,6 +191,7 @@ if(CATKIN_ENABLE_TESTING)
     test_state_validity
     test_stationary_point
     test_symbolic
+    test_variational
   )
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
     catkin_add_gtest(${name} test/${name}.cpp)
@@ -232,6 +234,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/spring_pendulum_interface.test DEPENDENCIES test_node_interface)
   add_rostest(test/ros/atwood_machine_interface.test DEPENDENCIES test_node_interface)
   add_rostest_gtest(test_force_injection test/ros/force_injection.test test/ros/test_force_injection.cpp)
+  add_rostest(test/ros/force_injection_variational.test DEPENDENCIES test_force_injection)
   add_rostest_gtest(test_node_services test/ros/node_services.test test/ros/test_node_services.cpp)
   add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
   add_rostest_gtest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)

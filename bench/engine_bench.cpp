@@ -106,13 +106,15 @@ void closedFormAtwood(benchmark::State& state)
   }
 }
 
-// 20 simulated seconds at 1 kHz output with no input, from a large-amplitude state.
-void cvodeThroughput(benchmark::State& state, const std::shared_ptr<const Model>& model, const State& initial)
+// 20 simulated seconds at 1 kHz output with no input, from a large-amplitude state, in the formulation and with the
+// integrator given (CVODE Adams on the minimal formulation by default).
+void throughput(benchmark::State& state, const Formulations& models, const State& initial,
+                Formulation formulation = Formulation::kMinimal, const IntegratorOptions& options = {})
 {
   double simulated = 0.0;
   for (auto _ : state)
   {
-    Simulation sim(model, IntegratorOptions{}, initial);
+    Simulation sim(models, formulation, options, initial);
     for (int k = 1; k <= 20000; ++k)
       sim.advanceTo(k * 1e-3);
     simulated += sim.time();
@@ -120,10 +122,53 @@ void cvodeThroughput(benchmark::State& state, const std::shared_ptr<const Model>
   }
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
+void cvodeThroughput(benchmark::State& state, const std::shared_ptr<const Model>& model, const State& initial)
+{
+  throughput(state, Formulations{model, nullptr}, initial);
+}
 template <class System>
 void cvodeThroughput(benchmark::State& state, const State& initial, System system = System())
 {
   cvodeThroughput(state, std::make_shared<LagrangianEngine<System>>(system), initial);
+}
+
+/// Both formulations of `system`, with the same parameters.
+template <class System>
+Formulations formulationsOf(const System& system)
+{
+  typename System::ConstrainedFormulation constrained;
+  static_cast<System&>(constrained) = system;
+  return {std::make_shared<LagrangianEngine<System>>(system),
+          std::make_shared<LagrangianEngine<typename System::ConstrainedFormulation>>(constrained)};
+}
+
+IntegratorOptions ida()
+{
+  IntegratorOptions o;
+  o.type = IntegratorType::kIda;
+  return o;
+}
+IntegratorOptions variational(long order)
+{
+  IntegratorOptions o;
+  o.type = IntegratorType::kVariational;
+  o.variational_order = order;
+  return o;
+}
+
+// IDA on the constrained formulation, and the variational integrator of each order at its default 1 ms step.
+template <class System>
+void otherIntegrators(const char* name, const State& initial, System system = System())
+{
+  const Formulations models = formulationsOf(system);
+  benchmark::RegisterBenchmark((std::string("ida_constrained/") + name).c_str(), [=](benchmark::State& s)
+                               { throughput(s, models, initial, Formulation::kConstrained, ida()); })
+      ->Unit(benchmark::kMillisecond);
+  for (long order : {2L, 4L})
+    benchmark::RegisterBenchmark((std::string("variational") + std::to_string(order) + "/" + name).c_str(),
+                                 [=](benchmark::State& s)
+                                 { throughput(s, models, initial, Formulation::kMinimal, variational(order)); })
+        ->Unit(benchmark::kMillisecond);
 }
 
 // The same through the registry: the model built by name in the core library, as the node builds it.
@@ -180,6 +225,19 @@ public:
       std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.0f | %.1f |\n", system, closed, fast, fast / closed,
                   hess, hess / closed, get(rate_, "cvode_adams/" + s),
                   get(time_, "symbolic/" + s));  // reported in ms, its unit
+    }
+  }
+
+  void printIntegrators() const
+  {
+    std::printf(
+        "\n| system | CVODE Adams, minimal | IDA, constrained | variational, order 2 | variational, order 4 |\n"
+        "|---|---|---|---|---|\n");
+    for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
+    {
+      const std::string s(system);
+      std::printf("| %s | %.0f | %.0f | %.0f | %.0f |\n", system, get(rate_, "cvode_adams/" + s),
+                  get(rate_, "ida_constrained/" + s), get(rate_, "variational2/" + s), get(rate_, "variational4/" + s));
     }
   }
 
@@ -241,6 +299,14 @@ int main(int argc, char** argv)
                                })
       ->Unit(benchmark::kMillisecond);
 
+  otherIntegrators<CartPendulum<>>("cart_pendulum", makeState({0.0, 2.5}, {0.3, 4.0}));
+  otherIntegrators<SpringPendulum<>>("spring_pendulum", makeState({0.8, 0.9}, {0.0, 1.0}));
+  {
+    AtwoodMachine<> long_rope;
+    long_rope.rope_length = 1e4;
+    otherIntegrators<AtwoodMachine<>>("atwood_machine", makeState({0.5}, {0.0}), long_rope);
+  }
+
   benchmark::RegisterBenchmark("symbolic/cart_pendulum", symbolicDerivation<CartPendulum>)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("symbolic/spring_pendulum", symbolicDerivation<SpringPendulum>)
@@ -254,6 +320,7 @@ int main(int argc, char** argv)
   TableReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.printTable();
+  reporter.printIntegrators();
   benchmark::Shutdown();
   return 0;
 }

@@ -1,11 +1,14 @@
 #!/usr/bin/python3
-"""Energy and coordinate plots of one run of a system (called by scripts/plot, which sets up and builds first).
+"""Energy, coordinate and constraint-force plots of one run of a system (called by scripts/plot, which sets up and
+builds first).
 
-    scripts/plot SYSTEM [SECONDS] [OUT.png]
+    scripts/plot SYSTEM [SECONDS] [OUT.png] [--formulation minimal|constrained]
 
 Runs the node on its own master and its own /clock at 10x real time, pushes it with a known force from about
 t = 1 s to t = 2 s, records `energy` and `joint_states`, and writes a PNG: T, U, E = T + U and the input work W
-against time (E - W stays at E(0): the work-energy balance), and each coordinate against time.
+against time (E - W stays at E(0): the work-energy balance), each coordinate against time, and, for a system with
+constraints, the constraint forces of `constraint_forces` (the rod's tension and the rail's normal force, the rope's
+tension) against time. --formulation constrained runs the node in the constrained formulation (IDA).
 
 Not as fast as possible: at real_time_factor 0 the node outruns a Python recorder (it keeps about 1 % of the
 samples) and moves ~10 simulated seconds during one service call, so a push could not be placed. At 10x every sample
@@ -32,7 +35,7 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 from std_srvs.srv import Empty, SetBool  # noqa: E402
 
-from lagrangian_sim.msg import Energy  # noqa: E402
+from lagrangian_sim.msg import ConstraintForces, Energy  # noqa: E402
 
 TITLES = {"cart_pendulum": "Pendulum on a cart", "spring_pendulum": "Spring pendulum",
           "atwood_machine": "Atwood's machine"}
@@ -43,10 +46,25 @@ PUSH = {"cart_pendulum": (Float64, Float64(data=0.5), "0.5 N on the cart along +
         "atwood_machine": (Float64, Float64(data=0.5), "0.5 N down on mass 1")}
 
 
+# The constraints each system keeps in its constrained formulation, as constraint_forces names them; the plumb lines
+# of Atwood's machine carry no force and are left out of the plot.
+CONSTRAINTS = {"cart_pendulum": ["rail", "rod"], "spring_pendulum": [], "atwood_machine": ["rope"]}
+FORCE_LABELS = {"rail": "rail: normal force on the cart", "rod": "rod: tension (+ pulling the bob to the pivot)",
+                "rope": "rope: tension"}
+
+
 def main():
-    system = sys.argv[1] if len(sys.argv) > 1 else "cart_pendulum"
-    seconds = float(sys.argv[2]) if len(sys.argv) > 2 else 10.0
-    out = sys.argv[3] if len(sys.argv) > 3 else "%s_energy.png" % system
+    args = list(sys.argv[1:])
+    formulation = "minimal"
+    if "--formulation" in args:
+        i = args.index("--formulation")
+        if i + 1 >= len(args) or args[i + 1] not in ("minimal", "constrained"):
+            sys.exit("scripts/plot: --formulation takes 'minimal' or 'constrained'")
+        formulation = args[i + 1]
+        del args[i:i + 2]
+    system = args[0] if len(args) > 0 else "cart_pendulum"
+    seconds = float(args[1]) if len(args) > 1 else 10.0
+    out = args[2] if len(args) > 2 else "%s_energy.png" % system
     if system not in TITLES:
         sys.exit("scripts/plot: unknown system '%s'; choose one of %s" % (system, ", ".join(TITLES)))
     if not seconds > 2.0:
@@ -61,9 +79,10 @@ def main():
         rospy.init_node("plot", anonymous=True, disable_signals=True)
         node = subprocess.Popen([os.path.join(libexec, system + "_node"), "__ns:=/plot", "__name:=simulator",
                                  "_publish_clock:=true", "_real_time_factor:=10.0", "_publish_rate:=100.0",
-                                 "_log_period:=0.0"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                 "_log_period:=0.0", "_formulation:=" + formulation],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         lock = threading.Lock()
-        energy, states = {}, {}
+        energy, states, forces = {}, {}, {}
         recording = threading.Event()
         done = threading.Event()
         msg_type, push, push_text = PUSH[system]
@@ -74,6 +93,11 @@ def main():
             if recording.is_set():
                 with lock:
                     energy[m.header.stamp.to_sec()] = m
+
+        def on_forces(m):
+            if recording.is_set():
+                with lock:
+                    forces[m.header.stamp.to_sec()] = m
 
         def on_state(m):
             if not recording.is_set():
@@ -92,6 +116,7 @@ def main():
 
         rospy.Subscriber("/plot/energy", Energy, on_energy, queue_size=100000, tcp_nodelay=True)
         rospy.Subscriber("/plot/joint_states", JointState, on_state, queue_size=100000, tcp_nodelay=True)
+        rospy.Subscriber("/plot/constraint_forces", ConstraintForces, on_forces, queue_size=100000, tcp_nodelay=True)
         rospy.wait_for_service("/plot/pause", timeout=10.0)
         pause = rospy.ServiceProxy("/plot/pause", SetBool)
         reset = rospy.ServiceProxy("/plot/reset", Empty)
@@ -121,11 +146,18 @@ def main():
             st = sorted(states)
             e = [energy[t] for t in et]
             s = [states[t] for t in st]
+            ft = sorted(forces)
+            f = [forces[t] for t in ft]
         names = list(s[0].name)
+        plotted = CONSTRAINTS[system]
+        if plotted and not f:
+            sys.exit("scripts/plot: no constraint_forces received")
         pushed = [t for t, m in zip(st, s) if any(abs(q) > 0.0 for q in m.effort)]
         span = (pushed[0], pushed[-1] + 0.01) if pushed else (1.0, 2.0)
-        fig, axes = plt.subplots(1 + len(names), 1, figsize=(11, 3.0 + 2.0 * len(names)), sharex=True,
-                                 gridspec_kw={"height_ratios": [2] + [1] * len(names)})
+        rows = 1 + len(names) + (1 if plotted else 0)
+        fig, axes = plt.subplots(rows, 1, figsize=(11, 3.0 + 2.0 * (rows - 1)), sharex=True,
+                                 gridspec_kw={"height_ratios": [2] + [2 if plotted and r == rows - 1 else 1
+                                                                       for r in range(1, rows)]})
         ax = axes[0]
         # Changes since t = 0: U's zero is arbitrary (Atwood's is -30 J), and E - E(0) = W is the balance to see.
         u0, e0 = e[0].potential, e[0].total
@@ -137,7 +169,7 @@ def main():
         ax.axvspan(*span, color="0.9", zorder=0, label="push: %s, t = %.2f to %.2f s" % ((push_text,) + span))
         ax.set_ylabel("energy (J)")
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-        title = "%s: energies and coordinates (%d samples, simulation time)" % (TITLES[system], len(s))
+        title = "%s (%d samples, simulation time, %s formulation)" % (TITLES[system], len(s), formulation)
         if stopped_at is not None:
             title += "\nthe node stopped at t = %.2f s (it left its domain or the integrator failed)" % stopped_at
         ax.set_title(title)
@@ -147,6 +179,15 @@ def main():
             axes[1 + j].set_ylabel("%s (%s)" % (name, UNITS.get(name, "")))
             axes[1 + j].axvspan(*span, color="0.9", zorder=0)
             axes[1 + j].grid(alpha=0.3)
+        if plotted:
+            ax = axes[-1]
+            for k, name in enumerate(plotted):
+                i = list(f[0].names).index(name)
+                ax.plot(ft, [m.forces[i] for m in f], color="C%d" % (8 + k), label=FORCE_LABELS[name])
+            ax.axvspan(*span, color="0.9", zorder=0)
+            ax.set_ylabel("constraint force (N)")
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+            ax.grid(alpha=0.3)
         axes[-1].set_xlabel("t (s)")
         fig.tight_layout()
         fig.savefig(out, dpi=80)

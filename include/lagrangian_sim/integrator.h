@@ -47,16 +47,18 @@ public:
 
 enum class IntegratorType
 {
-  kCvodeAdams,  ///< CVODE, variable-order Adams-Moulton with fixed-point iteration (non-stiff)
-  kCvodeBdf,    ///< CVODE, BDF with Newton iteration and a dense direct linear solver on the AD Jacobian (stiff)
-  kRk4,         ///< classic fourth-order Runge-Kutta with a fixed step (a baseline, no error control)
-  kIda,         ///< IDA, variable-order BDF on the DAE form (the only one that holds constraints), dense AD Jacobian
+  kCvodeAdams,   ///< CVODE, variable-order Adams-Moulton with fixed-point iteration (non-stiff)
+  kCvodeBdf,     ///< CVODE, BDF with Newton iteration and a dense direct linear solver on the AD Jacobian (stiff)
+  kRk4,          ///< classic fourth-order Runge-Kutta with a fixed step (a baseline, no error control)
+  kIda,          ///< IDA, variable-order BDF on the DAE form (the only one that holds constraints), dense AD Jacobian
+  kVariational,  ///< the discrete Euler-Lagrange equations of the midpoint rule (order 2) or its triple jump (4)
 };
 
-/// "cvode_adams", "cvode_bdf", "rk4" or "ida"; throws std::invalid_argument naming the parameter otherwise.
+/// "cvode_adams", "cvode_bdf", "rk4", "ida" or "variational"; throws std::invalid_argument naming the parameter
+/// otherwise.
 IntegratorType parseIntegratorType(const std::string& name);
 const char* toString(IntegratorType type);
-/// The accepted names, for messages: "'cvode_adams', 'cvode_bdf', 'rk4' or 'ida'".
+/// The accepted names, for messages: "'cvode_adams', 'cvode_bdf', 'rk4', 'ida' or 'variational'".
 const char* integratorTypeNames();
 
 struct IntegratorOptions
@@ -64,10 +66,12 @@ struct IntegratorOptions
   IntegratorType type = IntegratorType::kCvodeAdams;
   // Defaults chosen by measurement: at 1e-12 the energy of every system drifts by under 1e-9 relative over 100 s
   // (1e-10 lets the spring pendulum drift 1e-7), for about 30 % more right-hand-side evaluations than at 1e-10.
-  double rel_tol = 1e-12;   ///< CVODE or IDA relative tolerance, dimensionless
-  double abs_tol = 1e-12;   ///< CVODE or IDA absolute tolerance, in the SI unit of each state entry
-  double rk4_step = 1e-4;   ///< RK4 step, s (shortened so that every output time is hit exactly)
-  long max_steps = 500000;  ///< CVODE or IDA internal steps allowed in one advance()
+  double rel_tol = 1e-12;          ///< CVODE or IDA relative tolerance, dimensionless
+  double abs_tol = 1e-12;          ///< CVODE or IDA absolute tolerance, in the SI unit of each state entry
+  double rk4_step = 1e-4;          ///< RK4 step, s (shortened so that every output time is hit exactly)
+  long max_steps = 500000;         ///< CVODE or IDA internal steps allowed in one advance()
+  double variational_step = 1e-3;  ///< largest variational step, s (each output step is split into equal ones)
+  long variational_order = 2;      ///< 2 (midpoint rule) or 4 (Yoshida's triple jump of it)
 
   /// Throws std::invalid_argument naming the bad option.
   void validate() const;

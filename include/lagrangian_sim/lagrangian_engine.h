@@ -191,17 +191,7 @@ public:
   void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
                        double* qdd, double* generalized_force, double* lagrangian) const override
   {
-    Vec<double, kDof> qa, qda, qf;
-    Vec<double, kInputs> ua;
-    for (int j = 0; j < kDof; ++j)
-    {
-      qa[j] = q[j];
-      qda[j] = qd[j];
-      qf[j] = q_direct ? q_direct[j] : 0.0;
-    }
-    for (int k = 0; k < kInputs; ++k)
-      ua[k] = u[k];
-    const Terms<double> terms = evaluate<double>(qa, qda, t, ua, qf);
+    const Terms<double> terms = evaluateAt(t, q, qd, u, q_direct);
     for (int j = 0; j < kDof; ++j)
     {
       qdd[j] = terms.acceleration[j];
@@ -368,17 +358,7 @@ public:
     out.generalized_force.resize(kDof);
     if (!with_derivatives)
     {
-      Vec<double, kDof> qa, qda, qf;
-      Vec<double, kInputs> ua;
-      for (int j = 0; j < kDof; ++j)
-      {
-        qa[j] = q[j];
-        qda[j] = qd[j];
-        qf[j] = q_direct ? q_direct[j] : 0.0;
-      }
-      for (int k = 0; k < kInputs; ++k)
-        ua[k] = u[k];
-      const Terms<double> terms = evaluate<double>(qa, qda, t, ua, qf);
+      const Terms<double> terms = evaluateAt(t, q, qd, u, q_direct);
       for (int j = 0; j < kDof; ++j)
       {
         double tau = terms.bias[j] - terms.generalized_force[j];
@@ -573,6 +553,22 @@ public:
   }
 
 private:
+  // evaluate() on the Model interface's raw arguments (q_direct null: zero).
+  Terms<double> evaluateAt(double t, const double* q, const double* qd, const double* u, const double* q_direct) const
+  {
+    Vec<double, kDof> qa, qda, qf;
+    Vec<double, kInputs> ua;
+    for (int j = 0; j < kDof; ++j)
+    {
+      qa[j] = q[j];
+      qda[j] = qd[j];
+      qf[j] = q_direct ? q_direct[j] : 0.0;
+    }
+    for (int k = 0; k < kInputs; ++k)
+      ua[k] = u[k];
+    return evaluate<double>(qa, qda, t, ua, qf);
+  }
+
   template <class B>
   struct Derivatives
   {

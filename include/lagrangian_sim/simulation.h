@@ -6,7 +6,9 @@
 //  - IDA, on the constrained equations M q'' + h = Q + G^T lambda, f(q) = 0 in the stabilised index-2 form of Gear,
 //    Gupta and Leimkuhler (J. Comput. Appl. Math. 12, 1985): y = [q, v, W, A, lambda, mu] with
 //      q' = v + G^T mu,  M v' + h = Q + G^T lambda,  W' = Q . v,  A' = L,  0 = G v,  0 = f(q),
-//    where mu (zero on the exact solution) keeps the motion on f = 0 and lambda on G q' = 0, so that neither drifts.
+//    where mu (zero on the exact solution) keeps the motion on f = 0 and lambda on G q' = 0, so that neither drifts;
+//  - the variational integrator, on (q, p) with p = dL/dq' (the discrete Euler-Lagrange equations): x holds q and
+//    the q' consistent with p, and W and A the discrete work and the discrete action sum_k L_d.
 // A Simulation built from both formulations of a system (Formulations) speaks minimal coordinates whichever it
 // integrates: state(), setState() and reset() take and give the minimal state, and constraintForces() reports the
 // multipliers and the physical constraint forces in either formulation.
@@ -23,9 +25,12 @@
 
 namespace lagrangian_sim
 {
+class VariationalIntegrator;
+
 class Simulation final : private OdeSystem, private DaeSystem
 {
 public:
+  ~Simulation() override;
   /// `model` in its own coordinates. Throws std::invalid_argument on bad options or a bad initial state (the message
   /// names the value), or a model with constraints and an integrator that cannot hold them (only IDA can).
   Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial);
@@ -118,8 +123,11 @@ private:
   State minimal_state_;  ///< state() when model_ is not minimal_: updated with every change of the state
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<DaeIntegrator> dae_integrator_;
-  InverseDynamics inverse_;  ///< reused by every residual and DAE Jacobian
-  Eigen::MatrixXd g_;        ///< G, m x n
+  std::unique_ptr<VariationalIntegrator> variational_;
+  Eigen::VectorXd momentum_;          ///< p = dL/dq', the variational integrator's state beside q
+  Eigen::VectorXd pending_momentum_;  ///< p at the end of a step not yet accepted
+  InverseDynamics inverse_;           ///< reused by every residual and DAE Jacobian
+  Eigen::MatrixXd g_;                 ///< G, m x n
   Eigen::VectorXd f_;
   Eigen::VectorXd hessians_;
   Eigen::VectorXd yp_;

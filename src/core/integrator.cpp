@@ -20,13 +20,15 @@ IntegratorType parseIntegratorType(const std::string& name)
     return IntegratorType::kRk4;
   if (name == "ida")
     return IntegratorType::kIda;
+  if (name == "variational")
+    return IntegratorType::kVariational;
   throw std::invalid_argument(std::string("parameter 'integrator' must be ") + integratorTypeNames() + ", got '" +
                               name + "'");
 }
 
 const char* integratorTypeNames()
 {
-  return "'cvode_adams', 'cvode_bdf', 'rk4' or 'ida'";
+  return "'cvode_adams', 'cvode_bdf', 'rk4', 'ida' or 'variational'";
 }
 
 const char* toString(IntegratorType type)
@@ -41,6 +43,8 @@ const char* toString(IntegratorType type)
       return "rk4";
     case IntegratorType::kIda:
       return "ida";
+    case IntegratorType::kVariational:
+      return "variational";
   }
   return "unknown";
 }
@@ -59,6 +63,10 @@ void IntegratorOptions::validate() const
   positive("rel_tol", rel_tol, "dimensionless");
   positive("abs_tol", abs_tol, "SI units of the state");
   positive("rk4_step", rk4_step, "s");
+  positive("variational_step", variational_step, "s");
+  if (variational_order != 2 && variational_order != 4)
+    throw std::invalid_argument("parameter 'variational_order' must be 2 or 4, got " +
+                                std::to_string(variational_order));
   if (max_steps <= 0)
     throw std::invalid_argument("parameter 'max_steps' must be positive, got " + std::to_string(max_steps));
 }
@@ -70,6 +78,8 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorOptions& options, Ode
     return std::make_unique<Rk4Integrator>(options.rk4_step, system);
   if (options.type == IntegratorType::kIda)
     throw std::invalid_argument("integrator 'ida' integrates the DAE form of the equations, not an ODE");
+  if (options.type == IntegratorType::kVariational)
+    throw std::invalid_argument("integrator 'variational' discretises the action, not an ODE: Simulation builds it");
   return std::make_unique<CvodeIntegrator>(options, system);
 }
 

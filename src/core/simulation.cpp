@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "variational_integrator.h"
+
 namespace lagrangian_sim
 {
 Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial)
@@ -36,7 +38,15 @@ Simulation::Simulation(const Formulations& models, Formulation which, const Inte
   f_ = Eigen::VectorXd::Zero(m_);
   hessians_ = Eigen::VectorXd::Zero(m_ * n_ * n_);
   input_ = model_->zeroInput();
-  if (dae_)
+  if (options_.type == IntegratorType::kVariational)
+  {
+    options_.validate();
+    if (m_ > 0)
+      throw std::invalid_argument("Simulation: integrator 'variational' does not hold the constraints of " +
+                                  model_->description().name + "'s constrained formulation yet: use 'ida'");
+    variational_ = std::make_unique<VariationalIntegrator>(options_, *model_);
+  }
+  else if (dae_)
     dae_integrator_ = makeDaeIntegrator(options_, *this);
   else
     integrator_ = makeIntegrator(options_, *this);
@@ -61,8 +71,12 @@ State Simulation::integratedState() const
   return State{x_.head(n_), x_.segment(n_, n_)};
 }
 
+Simulation::~Simulation() = default;
+
 long Simulation::rhsEvaluations() const
 {
+  if (variational_)
+    return variational_->evaluations();
   return integrator_ ? integrator_->rhsEvaluations() : dae_integrator_->residualEvaluations();
 }
 
@@ -110,6 +124,8 @@ void Simulation::load(const State& state)
   x_.segment(n_, n_) = state.velocity;
   if (dae_)
     x_.tail(2 * m_).setZero();
+  if (variational_)
+    momentum_ = variational_->momentum(state.position, state.velocity, t_);
   restart_ = true;
 }
 
@@ -132,6 +148,8 @@ void Simulation::setInput(const Input& input)
 
 void Simulation::start()
 {
+  if (variational_)
+    return;  // a one-step method: nothing to restart
   if (!dae_)
   {
     integrator_->initialize(t_, x_);
@@ -163,7 +181,18 @@ void Simulation::advanceTo(double t)
       start();
       restart_ = false;
     }
-    if (dae_)
+    if (variational_)
+    {
+      Eigen::VectorXd q = x_.head(n_), p = momentum_;
+      double work = x_[2 * n_], action = x_[2 * n_ + 1];
+      variational_->advance(t_, t, input_, q, p, work, action);
+      scratch_.head(n_) = q;
+      scratch_.segment(n_, n_) = variational_->velocity(q, p, t, x_.segment(n_, n_));
+      scratch_[2 * n_] = work;
+      scratch_[2 * n_ + 1] = action;
+      pending_momentum_ = p;
+    }
+    else if (dae_)
       dae_integrator_->advance(t, scratch_);
     else
       integrator_->advance(t, scratch_);
@@ -201,6 +230,8 @@ void Simulation::advanceTo(double t)
   }
   x_ = scratch_;
   t_ = t;
+  if (variational_)
+    momentum_ = pending_momentum_;
   if (model_ != minimal_)
     minimal_state_ = minimal;
 }

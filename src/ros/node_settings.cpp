@@ -63,6 +63,10 @@ const std::vector<NumberSetting>& numberSettings()
       {"abs_tol", "(SI units of the state)", 1e-20, 1.0, nullptr, "CVODE absolute tolerance", nullptr,
        &IntegratorOptions::abs_tol},
       {"rk4_step", "s", 1e-6, 1.0, nullptr, "largest RK4 step", nullptr, &IntegratorOptions::rk4_step},
+      {"variational_step", "s", 1e-6, 1.0, nullptr, "largest variational step", nullptr,
+       &IntegratorOptions::variational_step},
+      {"variational_order", "(2 or 4)", 2, 4, nullptr, "order of the variational integrator", nullptr, nullptr,
+       &IntegratorOptions::variational_order},
       // CVODE's internal steps allowed in one output step. Bounded, so that a state or input that would need
       // millions of steps (a velocity of 1e50 rad/s is finite, and its energy too) fails that output step in tens of
       // milliseconds, as an integration failure, instead of holding the loop for seconds. A smooth system at the
@@ -111,6 +115,8 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     std::string allowed = spec.violation(value);
     if (allowed.empty() && spec.count && std::floor(value) != value)
       allowed = "a whole number";
+    if (allowed.empty() && spec.count == &IntegratorOptions::variational_order && value != 2.0 && value != 4.0)
+      allowed = "2 or 4";
     if (!allowed.empty())
     {
       std::ostringstream msg;

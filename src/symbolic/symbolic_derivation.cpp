@@ -317,7 +317,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     ex constraint_force = 0;  // sum_k lambda_k df_k/dq_j
     for (size_t k = 0; k < d.constraints.size(); ++k)
       constraint_force += d.multipliers[k] * d.constraints[k].diff(d.q[j]);
-    constraint_force = simplifyTrig(constraint_force);
+    // Not expanded: lambda_rod (x_P - x_Q) / sqrt((x_P - x_Q)^2 + (y_P - y_Q)^2) reads as the rod's direction.
     ex factor = 1;
     if (d.generalized_forces[j].is_zero() && constraint_force.is_zero())
     {
@@ -327,7 +327,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     }
     d.divided_by.push_back(factor);
     d.lhs.push_back(lhs);
-    d.rhs.push_back(simplifyTrig(d.generalized_forces[j] + constraint_force));
+    d.rhs.push_back(d.generalized_forces[j] + constraint_force);
   }
 
   // Numeric parameter values, substituted last so that the printed structure is the notes'.

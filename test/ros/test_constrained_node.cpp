@@ -1,12 +1,15 @@
 // A node in the constrained formulation (~formulation: constrained, integrated by IDA) beside the minimal
 // formulation of the same system, run offline here from the node's own parameters and initial state: joint_states
-// (minimal coordinates) and constraint_forces agree sample by sample to 1e-8; find_equilibrium answers the textbook
-// equilibria; get_equations reports the Cartesian coordinates, the constraints and the unchanged counts.
+// (minimal coordinates) and constraint_forces agree sample by sample to 1e-8, through a push on the force topic
+// that the offline run applies at the output step where the node's joint_states show it; find_equilibrium answers the
+// textbook equilibria; get_equations reports the Cartesian coordinates, the constraints and the unchanged counts.
 #include <cmath>
 #include <map>
 #include <mutex>
 
+#include <geometry_msgs/Vector3.h>
 #include <gtest/gtest.h>
+#include <std_msgs/Float64.h>
 
 #include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/FindEquilibrium.h"
@@ -72,7 +75,30 @@ TEST(ConstrainedNode, JointStatesAndConstraintForcesFollowTheMinimalFormulation)
                                                        std::lock_guard<std::mutex> lock(mutex);
                                                        forces[step(m->header.stamp)] = m;
                                                      });
-  ros::WallDuration(4.0).sleep();
+  // A push from about 1.5 s to 3 s (wall): a small force for each system's force topic.
+  const double push = system == "atwood_machine" ? -0.05 : 0.5;
+  ros::Publisher force = models.minimal->inputCount() == 1 ? nh.advertise<std_msgs::Float64>(ns + "/force", 1)
+                                                           : nh.advertise<geometry_msgs::Vector3>(ns + "/force", 1);
+  const auto send = [&](double value)
+  {
+    if (models.minimal->inputCount() == 1)
+    {
+      std_msgs::Float64 m;
+      m.data = value;
+      force.publish(m);
+    }
+    else
+    {
+      geometry_msgs::Vector3 m;
+      m.x = value;
+      force.publish(m);
+    }
+  };
+  ros::WallDuration(1.5).sleep();
+  send(push);
+  ros::WallDuration(1.5).sleep();
+  send(0.0);
+  ros::WallDuration(1.5).sleep();
   a.shutdown();
   b.shutdown();
   std::lock_guard<std::mutex> lock(mutex);
@@ -80,14 +106,26 @@ TEST(ConstrainedNode, JointStatesAndConstraintForcesFollowTheMinimalFormulation)
   ASSERT_GE(forces.size(), 100u);
 
   Simulation minimal(models, Formulation::kMinimal, IntegratorOptions{}, settings.initial);
+  Eigen::VectorXd pushed = Eigen::VectorXd::Zero(models.minimal->inputCount());
+  pushed[0] = push;
   double worst_q = 0.0, worst_f = 0.0;
-  int compared = 0;
+  int compared = 0, pushed_steps = 0;
   for (long k = 0; k <= states.rbegin()->first; ++k)
   {
     minimal.advanceTo(k * dt);
     const auto s = states.find(k);
     const auto f = forces.find(k);
-    if (s == states.end() || f == forces.end())
+    if (s == states.end())
+    {
+      ASSERT_LT(k, states.begin()->first) << "a gap in joint_states at step " << k;  // before the recording: fine
+      continue;
+    }
+    // The node applies an input at an output boundary and publishes that sample with its Q as effort: from this
+    // step on, the same input here.
+    const bool on = vec(s->second->effort).lpNorm<Eigen::Infinity>() > 0.0;
+    minimal.setInput(Input{on ? pushed : Eigen::VectorXd::Zero(pushed.size()), Eigen::VectorXd()});
+    pushed_steps += on ? 1 : 0;
+    if (f == forces.end())
       continue;
     ++compared;
     worst_q = std::max(worst_q, (vec(s->second->position) - minimal.state().position).lpNorm<Eigen::Infinity>());
@@ -103,6 +141,7 @@ TEST(ConstrainedNode, JointStatesAndConstraintForcesFollowTheMinimalFormulation)
     }
   }
   EXPECT_GE(compared, 100);
+  EXPECT_GE(pushed_steps, 50) << "the push was not seen in joint_states";
   EXPECT_LE(worst_q, 1e-8) << system;
   EXPECT_LE(worst_f, 1e-8) << system;
   RecordProperty("samples_compared", compared);
