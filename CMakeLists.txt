@@ -89,6 +89,7 @@ add_library(${PROJECT_NAME}_core
   src/core/registry.cpp
   src/core/rk4_integrator.cpp
   src/core/simulation.cpp
+  src/core/stationary_path.cpp
   src/core/stationary_point.cpp
   src/core/urdf_writer.cpp
   src/core/variational_integrator.cpp
@@ -108,6 +109,10 @@ target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 add_executable(stationary_point src/tools/stationary_point.cpp)
 target_link_libraries(stationary_point ${PROJECT_NAME}_core ${GINAC_LIBRARIES})
 target_compile_options(stationary_point PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+add_executable(stationary_path src/tools/stationary_path.cpp)
+target_link_libraries(stationary_path ${PROJECT_NAME}_core)
+target_compile_options(stationary_path PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(system_info src/tools/system_info.cpp)
 target_link_libraries(system_info ${PROJECT_NAME}_core)
@@ -147,7 +152,12 @@ foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   target_compile_options(${system}_node PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 endforeach()
 
-# ---- benchmarks (Google Benchmark; built, never run as tests) --------------------------------------------------
+# ---- benchmarks (built, never run as tests) ---------------------------------------------------------------------
+# Accuracy against cost of every integrator (bench/accuracy_cost.py runs it and plots).
+add_executable(${PROJECT_NAME}_accuracy_cost bench/accuracy_cost.cpp)
+target_link_libraries(${PROJECT_NAME}_accuracy_cost ${PROJECT_NAME}_core)
+target_compile_options(${PROJECT_NAME}_accuracy_cost PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+# Google Benchmark:
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_bench bench/engine_bench.cpp)
@@ -167,7 +177,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symboli
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS equations robot_description stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS equations robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -189,6 +199,7 @@ if(CATKIN_ENABLE_TESTING)
     test_integrators
     test_parameters
     test_state_validity
+    test_stationary_path
     test_stationary_point
     test_symbolic
     test_variational
@@ -216,6 +227,9 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME stationary_point_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_stationary_point.sh
                                               $<TARGET_FILE:stationary_point>)
   set_tests_properties(stationary_point_tool PROPERTIES TIMEOUT 60)
+  add_test(NAME stationary_path_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_stationary_path.sh
+                                              $<TARGET_FILE:stationary_path>)
+  set_tests_properties(stationary_path_tool PROPERTIES TIMEOUT 60)
 
   # scripts/plot end to end (its own master; skipped without matplotlib)
   add_test(NAME plot_script COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_plot.py

@@ -5,44 +5,8 @@
 #   test/check_stationary_point.sh STATIONARY_POINT_TOOL
 set -uo pipefail
 tool="$1"
-status=0
-fail() {
-  echo "FAIL: $*"
-  status=1
-}
-# expect NAME "ARGS..." LINE...: the yaml output of the tool on ARGS contains every LINE.
-expect() {
-  local name="$1" out
-  shift
-  local -a args
-  eval "args=($1)"
-  shift
-  if ! out="$("$tool" "${args[@]}" --format yaml 2>&1)"; then
-    fail "$name: exit status $?: $out"
-    return
-  fi
-  local missing=0
-  for line in "$@"; do
-    grep -qxF -- "$line" <<<"$out" || { fail "$name: no line '$line' in:
-$out"; missing=1; }
-  done
-  [ "$missing" -eq 1 ] || echo "ok: $name"
-}
-# refuse NAME "ARGS..." WORDS: exit status 2 and a message containing WORDS.
-refuse() {
-  local name="$1" out code
-  local -a args
-  eval "args=($2)"
-  out="$("$tool" "${args[@]}" 2>&1)"
-  code=$?
-  if [ "$code" -ne 2 ]; then
-    fail "$name: exit status $code, expected 2: $out"
-  elif ! grep -qF -- "$3" <<<"$out"; then
-    fail "$name: the message does not say '$3': $out"
-  else
-    echo "ok: $name refused: $(head -n1 <<<"$out")"
-  fi
-}
+# shellcheck source=test/tool_checks.sh
+source "$(dirname "$0")/tool_checks.sh"
 
 expect "the notes' example" '--cost "x^2 + y^2" --constraint "y - 2*x - 1"' \
   "  x: -0.4" "  y: 0.2" "multipliers: [-0.4]" "cost: 0.2" "classification: minimum" \

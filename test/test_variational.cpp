@@ -256,6 +256,33 @@ TEST(Variational, DiscreteActionIsStationaryOnItsPaths)
   }
 }
 
+// The discrete action sum_k L_d agrees with the integral of L along the true path (CVODE's quadrature at 1e-13) to
+// the order of the method: the error falls by 4 when h halves.
+TEST(Variational, DiscreteActionConvergesToTheActionIntegral)
+{
+  IntegratorOptions reference;
+  reference.rel_tol = reference.abs_tol = 1e-13;
+  for (const Case& c : cases())
+  {
+    const auto m = model(c.system);
+    Simulation exact(m, reference, c.initial);
+    exact.advanceTo(1.0);
+    double previous = 0.0;
+    for (double h : {0.01, 0.005})
+    {
+      Simulation sim(m, variational(2, h), c.initial);
+      sim.advanceTo(1.0);
+      const double error = std::abs(sim.action() - exact.action());
+      EXPECT_LE(error, 1e-3 * std::max(1.0, std::abs(exact.action()))) << c.system;
+      if (previous > 1e-13)
+      {
+        EXPECT_NEAR(std::log2(previous / error), 2.0, 0.3) << c.system;
+      }
+      previous = error;
+    }
+  }
+}
+
 TEST(Variational, OptionsAreValidated)
 {
   const auto m = model("cart_pendulum");

@@ -37,32 +37,14 @@ void VariationalIntegrator::midpointStep(double t, double h, const Input& input,
 {
   const double tm = t + h / 2;
   Eigen::VectorXd q1 = q + h * last_velocity_;
-  LagrangianPartials l;
-  Eigen::VectorXd residual(n_);
-  Eigen::MatrixXd jacobian(n_, n_);
-  const auto evaluate = [&](bool with_jacobian)
-  {
-    const Eigen::VectorXd mid = (q + q1) / 2, v = (q1 - q) / h;
-    l = model_.lagrangianPartials(mid, v, tm);
-    model_.forwardDynamicsDerivatives(tm, mid.data(), v.data(), input.applied.data(), input.generalized.data(),
-                                      derivatives_);
-    ++evaluations_;
-    const Eigen::VectorXd& force = derivatives_.generalized_force_value;
-    residual = l.dL_dqd - (h / 2) * (l.dL_dq + force) - p;
-    if (!with_jacobian)
-      return;
-    // d/dq_k+1 of a function of the midpoint and (q_k+1 - q_k) / h: (1/2) d/dq + (1/h) d/dq'.
-    const Eigen::MatrixXd dq_force = derivatives_.generalized_force.leftCols(n_);
-    const Eigen::MatrixXd dqd_force = derivatives_.generalized_force.middleCols(n_, n_);
-    jacobian = l.d2L_dqd_dq / 2 + l.d2L_dqd2 / h -
-               (h / 2) * (l.d2L_dq2 / 2 + l.d2L_dqd_dq.transpose() / h + dq_force / 2 + dqd_force / h);
-  };
   bool converged = false;
   double step_norm = 0.0;
   for (int i = 0; i < kMaxIterations && !converged; ++i)
   {
-    evaluate(true);
-    const Eigen::VectorXd step = jacobian.partialPivLu().solve(residual);
+    model_.discreteStepTerms(tm, h, q.data(), q1.data(), input.applied.data(), input.generalized.data(), true, terms_);
+    ++evaluations_;
+    residual_ = terms_.momentum - (h / 2) * terms_.force - p;
+    const Eigen::VectorXd step = terms_.residual_jacobian.partialPivLu().solve(residual_);
     if (!step.allFinite())
       break;
     q1 -= step;
@@ -79,14 +61,13 @@ void VariationalIntegrator::midpointStep(double t, double h, const Input& input,
         << ")";
     throw IntegrationError(msg.str());
   }
-  evaluate(false);
-  const Eigen::VectorXd& force = derivatives_.generalized_force_value;
+  model_.discreteStepTerms(tm, h, q.data(), q1.data(), input.applied.data(), input.generalized.data(), false, terms_);
   // p_k+1 = D2 L_d + F_d^+ = p_k + h (dL/dq + Q) at the solution (the two momentum equations added). Written so, a
   // cyclic coordinate's momentum does not change by a single bit, and the momenta do not pick up the rounding of
   // dL/dq' at q_k+1 (amplified by 1 / h through the velocity (q_k+1 - q_k) / h).
-  p += h * (l.dL_dq + force);
-  work += force.dot(q1 - q);
-  action += h * l.lagrangian;
+  p += h * terms_.force;
+  work += terms_.generalized_force.dot(q1 - q);
+  action += h * terms_.lagrangian;
   last_velocity_ = (q1 - q) / h;
   q = q1;
 }

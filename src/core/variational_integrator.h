@@ -6,11 +6,11 @@
 // Lagrange-d'Alembert principle), gives the position-momentum form of the discrete Euler-Lagrange equations
 //   p_k   = -D1 L_d - F_d^- = dL/dq' - (h / 2) (dL/dq + Q),   solved for q_k+1 by Newton's method,
 //   p_k+1 =  D2 L_d + F_d^+ = dL/dq' + (h / 2) (dL/dq + Q) = p_k + h (dL/dq + Q),   explicit,
-// all at the midpoint. The map (q_k, p_k) -> (q_k+1, p_k+1) is symplectic and preserves the momentum of a cyclic
-// coordinate exactly (to Newton's tolerance); its energy error stays bounded. Order 2; order 4 by Yoshida's
-// symmetric triple jump (Phys. Lett. A 150, 1990) of three midpoint steps of h / (2 - 2^(1/3)), -2^(1/3) h /
-// (2 - 2^(1/3)) and h / (2 - 2^(1/3)). The Jacobian of the Newton step is exact, from the model's second partials of
-// L and its derivatives of Q (dual numbers). Private to the core library; Simulation uses it.
+// all at the midpoint (Model::discreteStepTerms: one evaluation in nested first-order duals per Newton iteration).
+// The map (q_k, p_k) -> (q_k+1, p_k+1) is symplectic and keeps the momentum of a cyclic coordinate exactly; its
+// energy error stays bounded. Order 2; order 4 by Yoshida's symmetric triple jump (Phys. Lett. A 150, 1990) of three
+// midpoint steps of h / (2 - 2^(1/3)), -2^(1/3) h / (2 - 2^(1/3)) and h / (2 - 2^(1/3)). The Jacobian of the Newton
+// step is exact (dual numbers along q_k+1). Private to the core library; Simulation uses it.
 #pragma once
 
 #include <Eigen/Dense>
@@ -50,7 +50,8 @@ private:
   const Model& model_;
   int n_;
   long evaluations_ = 0;
-  ForwardDynamicsDerivatives derivatives_;
+  DiscreteStepTerms terms_;  ///< reused by every Newton iteration
+  Eigen::VectorXd residual_;
   Eigen::VectorXd last_velocity_;  ///< (q_k+1 - q_k) / h of the last step: the next step's initial guess
 };
 

@@ -31,60 +31,15 @@ const char* const kUsage =
     "[--density RHO]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
 
-double toNumber(const std::string& what, const std::string& text)
-{
-  try
-  {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size())
-      return v;
-  }
-  catch (const std::exception&)
-  {
-  }
-  throw std::invalid_argument(what + " is '" + text + "', expected a number");
-}
-
 struct Settings
 {
   std::map<std::string, std::string> values;  // parameter or option name -> text, from --config then --param
   UrdfOptions urdf;
 };
 
-// The values given (--config, then --param) as a ParameterSource: a parameter reads its own value and takes it,
-// so what is left after the model is built named no parameter or option of the system.
-class TextSource final : public ParameterSource
-{
-public:
-  explicit TextSource(std::map<std::string, std::string> values) : left_(std::move(values)) {}
-  double number(const std::string& name, double default_value, const std::string& unit) override
-  {
-    const auto it = left_.find(name);
-    if (it == left_.end())
-      return default_value;
-    const double v = toNumber("parameter '" + name + "' (" + unit + ")", it->second);
-    left_.erase(it);
-    return v;
-  }
-  std::string text(const std::string& name, const std::string& default_value) override
-  {
-    const auto it = left_.find(name);
-    if (it == left_.end())
-      return default_value;
-    const std::string v = it->second;
-    left_.erase(it);
-    return v;
-  }
-  const std::map<std::string, std::string>& left() const { return left_; }
-
-private:
-  std::map<std::string, std::string> left_;
-};
-
 std::string describe(const std::string& system, const Settings& settings)
 {
-  TextSource source(settings.values);
+  TextParameters source(settings.values);
   const std::shared_ptr<const Model> model = makeModel(system, source);  // validates the parameters
   if (!source.left().empty())
     throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
@@ -109,7 +64,7 @@ void readConfig(const SystemDescription& description, const std::string& file, S
   for (const OptionDescription& o : description.options)
     take(o.name);
   if (const YAML::Node n = root["visual_density"])
-    settings.urdf.visual_density = toNumber("config '" + file + "': visual_density (kg/m^3)", n.Scalar());
+    settings.urdf.visual_density = parseNumber("config '" + file + "': visual_density (kg/m^3)", n.Scalar());
 }
 }  // namespace
 
@@ -139,13 +94,7 @@ int main(int argc, char** argv)
       if (arg == "--config")
         config = value();
       else if (arg == "--param")
-      {
-        const std::string p = value();
-        const size_t eq = p.find('=');
-        if (eq == std::string::npos || eq == 0)
-          throw std::invalid_argument("--param '" + p + "': expected NAME=VALUE");
-        overrides[p.substr(0, eq)] = p.substr(eq + 1);
-      }
+        addAssignment(arg, value(), overrides);
       else if (arg == "--root")
         settings.urdf.root = value();
       else if (arg == "--prefix")
@@ -169,7 +118,7 @@ int main(int argc, char** argv)
     for (const auto& [name, text] : overrides)
       settings.values[name] = text;
     if (density)
-      settings.urdf.visual_density = toNumber("--density (kg/m^3)", *density);
+      settings.urdf.visual_density = parseNumber("--density (kg/m^3)", *density);
     const double rho = settings.urdf.visual_density;
     if (!inDomain(rho, ParameterDomain::kPositive))
       throw std::invalid_argument(std::string("visual_density must be ") + domainText(ParameterDomain::kPositive) +
