@@ -157,6 +157,7 @@ endforeach()
 add_executable(${PROJECT_NAME}_accuracy_cost bench/accuracy_cost.cpp)
 target_link_libraries(${PROJECT_NAME}_accuracy_cost ${PROJECT_NAME}_core)
 target_compile_options(${PROJECT_NAME}_accuracy_cost PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+install(TARGETS ${PROJECT_NAME}_accuracy_cost RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # Google Benchmark:
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
