@@ -1,12 +1,12 @@
-// A known piecewise-constant force, published to a node running as fast as possible on its own /clock: the recorded
+// A known piecewise-constant force, published to a node running on its own /clock: the recorded
 // trajectory equals the engine's offline integration of the same input schedule to 1e-8 (the node and the offline
 // run use the same integrator, tolerances and boundaries, so they differ only by rounding).
 //
-// At real_time_factor 0 the node outruns any subscriber, so some samples are dropped in transport; the comparison
-// uses those received. The force is switched while the node is paused, so the step at which it changes is known
-// exactly: the paused step's sample went out with the old force (a paused node under simulated time publishes no
-// second sample with the same stamp), get_equations shows when the node holds the new one, and the integration from
-// the paused step on uses it.
+// The node runs at real time: at real_time_factor 0 it outruns the subscriber, and a loaded machine received 28 of
+// 300 samples. Any sample dropped in transport is skipped; the comparison uses those received. The force is switched
+// while the node is paused, so the step at which it changes is known exactly: the paused step's sample went out with
+// the old force (a paused node under simulated time publishes no second sample with the same stamp), get_equations
+// shows when the node holds the new one, and the integration from the paused step on uses it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,7 +38,7 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
   const auto model = modelOfNode("cart_pendulum", node);
   const NodeSettings settings = settingsOfNode(*model, node);
   ASSERT_TRUE(settings.publish_clock);
-  ASSERT_EQ(settings.real_time_factor, 0.0);
+  ASSERT_GT(settings.real_time_factor, 0.0);
   const double dt = 1.0 / settings.publish_rate;
 
   ros::NodeHandle nh;
