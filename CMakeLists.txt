@@ -49,12 +49,12 @@ find_library(CLN_LIBRARY cln REQUIRED)
 set(GINAC_LIBRARIES ${GINAC_LIBRARY} ${CLN_LIBRARY})
 
 add_message_files(FILES ConstraintForces.msg Energy.msg)
-add_service_files(FILES FindEquilibrium.srv GetEnergy.srv GetEquations.srv SetState.srv)
+add_service_files(FILES FindEquilibrium.srv GetEnergy.srv GetEquations.srv Linearize.srv SetState.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
+  LIBRARIES ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
   CATKIN_DEPENDS geometry_msgs message_runtime roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros
     visualization_msgs
   DEPENDS EIGEN3 GINAC SUNDIALS
@@ -85,6 +85,7 @@ add_library(${PROJECT_NAME}_core
   src/core/ida_integrator.cpp
   src/core/integrator.cpp
   src/core/kinematics.cpp
+  src/core/linearization.cpp
   src/core/model.cpp
   src/core/registry.cpp
   src/core/rk4_integrator.cpp
@@ -97,6 +98,10 @@ add_library(${PROJECT_NAME}_core
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
+# ---- control: the Riccati equation and the LQR gain (Eigen only; the controller node's library) -------------------
+add_library(${PROJECT_NAME}_control src/control/lqr.cpp)
+target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
 add_library(${PROJECT_NAME}_symbolic src/symbolic/symbolic_derivation.cpp)
 target_link_libraries(${PROJECT_NAME}_symbolic ${GINAC_LIBRARIES})
@@ -105,6 +110,10 @@ target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLA
 add_executable(equations src/tools/equations.cpp)
 target_link_libraries(equations ${PROJECT_NAME}_symbolic)
 target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
+add_executable(linearize src/tools/linearize.cpp)
+target_link_libraries(linearize ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
+target_compile_options(linearize PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(stationary_point src/tools/stationary_point.cpp)
 target_link_libraries(stationary_point ${PROJECT_NAME}_core ${GINAC_LIBRARIES})
@@ -171,14 +180,14 @@ else()
 endif()
 
 # ---- install ---------------------------------------------------------------------------------------------------
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
+install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS equations robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS equations linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -198,6 +207,8 @@ if(CATKIN_ENABLE_TESTING)
     test_formulations
     test_frames
     test_integrators
+    test_linearization
+    test_lqr
     test_parameters
     test_state_validity
     test_stationary_path
@@ -211,6 +222,8 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()
+  target_link_libraries(test_lqr ${PROJECT_NAME}_control)
+  target_include_directories(test_variational PRIVATE src/core)  # the Gauss-Legendre tableau, private to the core
   # The plain gtests alone (scripts/test builds and runs them again under the sanitizers).
   add_custom_target(engine_gtests)
   add_dependencies(engine_gtests ${LAGRANGIAN_SIM_GTESTS})
@@ -228,6 +241,8 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME stationary_point_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_stationary_point.sh
                                               $<TARGET_FILE:stationary_point>)
   set_tests_properties(stationary_point_tool PROPERTIES TIMEOUT 60)
+  add_test(NAME linearize_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_linearize.sh $<TARGET_FILE:linearize>)
+  set_tests_properties(linearize_tool PROPERTIES TIMEOUT 60)
   add_test(NAME stationary_path_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_stationary_path.sh
                                               $<TARGET_FILE:stationary_path>)
   set_tests_properties(stationary_path_tool PROPERTIES TIMEOUT 60)
@@ -249,6 +264,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/spring_pendulum_interface.test DEPENDENCIES test_node_interface)
   add_rostest(test/ros/atwood_machine_interface.test DEPENDENCIES test_node_interface)
   add_rostest_gtest(test_force_injection test/ros/force_injection.test test/ros/test_force_injection.cpp)
+  add_rostest(test/ros/force_injection_constrained_variational.test DEPENDENCIES test_force_injection)
   add_rostest(test/ros/force_injection_variational.test DEPENDENCIES test_force_injection)
   add_rostest_gtest(test_node_services test/ros/node_services.test test/ros/test_node_services.cpp)
   add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
@@ -267,4 +283,6 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()
+  target_link_libraries(test_lqr ${PROJECT_NAME}_control)
+  target_include_directories(test_variational PRIVATE src/core)  # the Gauss-Legendre tableau, private to the core
 endif()

@@ -53,9 +53,10 @@ std::vector<Setting> settings()
     std::snprintf(label, sizeof label, "h %.0e", h);
     out.push_back({"rk4", label, o});
   }
-  for (long order : {2L, 4L})
-    for (double h :
-         order == 2 ? std::vector<double>{1e-2, 3e-3, 1e-3, 3e-4} : std::vector<double>{1e-2, 5e-3, 2e-3, 1e-3})
+  const std::map<long, std::vector<double>> steps{
+      {2, {1e-2, 3e-3, 1e-3, 3e-4}}, {4, {1e-2, 5e-3, 2e-3, 1e-3}}, {6, {1e-2, 5e-3, 2.5e-3}}, {8, {1e-2, 5e-3}}};
+  for (const auto& [order, hs] : steps)
+    for (double h : hs)
     {
       IntegratorOptions o;
       o.type = IntegratorType::kVariational;

@@ -20,8 +20,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 STYLE = {"cvode_adams": ("C0", "o", "CVODE Adams (tol 1e-6 .. 1e-12)"),
          "cvode_bdf": ("C1", "s", "CVODE BDF (tol 1e-6 .. 1e-12)"),
          "rk4": ("C2", "^", "RK4 (h 1e-2 .. 3e-4)"),
-         "variational2": ("C3", "D", "variational, order 2 (h 1e-2 .. 3e-4)"),
-         "variational4": ("C4", "v", "variational, order 4 (h 1e-2 .. 1e-3)")}
+         "variational2": ("C3", "D", "variational, order 2: midpoint (h 1e-2 .. 3e-4)"),
+         "variational4": ("C4", "v", "variational, order 4: Gauss-Legendre (h 1e-2 .. 1e-3)"),
+         "variational6": ("C5", "P", "variational, order 6 (h 1e-2 .. 2.5e-3)"),
+         "variational8": ("C6", "X", "variational, order 8 (h 1e-2, 5e-3)")}
 
 
 def main():

@@ -156,7 +156,8 @@ IntegratorOptions variational(long order)
   return o;
 }
 
-// IDA on the constrained formulation, and the variational integrator of each order at its default 1 ms step.
+// IDA on the constrained formulation, the variational integrator of orders 2, 4 and 6 at its default 1 ms step, and
+// its constrained (RATTLE) step of order 2.
 template <class System>
 void otherIntegrators(const char* name, const State& initial, System system = System())
 {
@@ -164,11 +165,14 @@ void otherIntegrators(const char* name, const State& initial, System system = Sy
   benchmark::RegisterBenchmark((std::string("ida_constrained/") + name).c_str(), [=](benchmark::State& s)
                                { throughput(s, models, initial, Formulation::kConstrained, ida()); })
       ->Unit(benchmark::kMillisecond);
-  for (long order : {2L, 4L})
+  for (long order : {2L, 4L, 6L})
     benchmark::RegisterBenchmark((std::string("variational") + std::to_string(order) + "/" + name).c_str(),
                                  [=](benchmark::State& s)
                                  { throughput(s, models, initial, Formulation::kMinimal, variational(order)); })
         ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark((std::string("variational2_constrained/") + name).c_str(), [=](benchmark::State& s)
+                               { throughput(s, models, initial, Formulation::kConstrained, variational(2)); })
+      ->Unit(benchmark::kMillisecond);
 }
 
 // The same through the registry: the model built by name in the core library, as the node builds it.
@@ -231,13 +235,15 @@ public:
   void printIntegrators() const
   {
     std::printf(
-        "\n| system | CVODE Adams, minimal | IDA, constrained | variational, order 2 | variational, order 4 |\n"
-        "|---|---|---|---|---|\n");
+        "\n| system | CVODE Adams, minimal | IDA, constrained | variational, order 2 | order 4 | order 6 "
+        "| variational, constrained (RATTLE) |\n"
+        "|---|---|---|---|---|---|---|\n");
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     {
       const std::string s(system);
-      std::printf("| %s | %.0f | %.0f | %.0f | %.0f |\n", system, get(rate_, "cvode_adams/" + s),
-                  get(rate_, "ida_constrained/" + s), get(rate_, "variational2/" + s), get(rate_, "variational4/" + s));
+      std::printf("| %s | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |\n", system, get(rate_, "cvode_adams/" + s),
+                  get(rate_, "ida_constrained/" + s), get(rate_, "variational2/" + s), get(rate_, "variational4/" + s),
+                  get(rate_, "variational6/" + s), get(rate_, "variational2_constrained/" + s));
     }
   }
 

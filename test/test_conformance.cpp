@@ -275,6 +275,39 @@ TYPED_TEST(Conformance, BothDerivationsGiveTheSameTrajectory)
             kTrajectoryTol);
 }
 
+// The variational integrator's terms (p = dL/dq', dL/dq + Q, L and their Jacobians along (q, q')): the particle
+// kinematics' shortcut equals differentiating L itself, to rounding.
+TYPED_TEST(Conformance, BothDerivationsGiveTheSameMomentumTerms)
+{
+  using Data = typename TestFixture::Data;
+  const TypeParam p = Data::motionSystem();
+  const State s = Data::derivationState();
+  const Input u = Data::derivationInput();
+  const LagrangianEngine<TypeParam> fast(p, Derivation::kParticleKinematics),
+      general(p, Derivation::kLagrangianHessian);
+  const Eigen::VectorXd q_direct = u.generalized.size() ? u.generalized : Eigen::VectorXd::Zero(fast.dof());
+  for (bool with_derivatives : {false, true})
+  {
+    MomentumTerms a, b;
+    fast.momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(), with_derivatives,
+                       a);
+    general.momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(),
+                          with_derivatives, b);
+    const auto close = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& y)
+    { return (x - y).lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + y.lpNorm<Eigen::Infinity>()); };
+    EXPECT_TRUE(close(a.momentum, b.momentum)) << a.momentum.transpose() << " vs " << b.momentum.transpose();
+    EXPECT_TRUE(close(a.force, b.force)) << a.force.transpose() << " vs " << b.force.transpose();
+    EXPECT_TRUE(close(a.generalized_force, b.generalized_force));
+    EXPECT_NEAR(a.lagrangian, b.lagrangian, 1e-12 * (1.0 + std::abs(b.lagrangian)));
+    if (with_derivatives)
+    {
+      EXPECT_TRUE(close(a.momentum_jacobian, b.momentum_jacobian)) << a.momentum_jacobian << "\nvs\n"
+                                                                   << b.momentum_jacobian;
+      EXPECT_TRUE(close(a.force_jacobian, b.force_jacobian)) << a.force_jacobian << "\nvs\n" << b.force_jacobian;
+    }
+  }
+}
+
 TYPED_TEST(Conformance, EveryBadParameterIsRefusedByName)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();

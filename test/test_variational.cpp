@@ -1,8 +1,10 @@
 // The variational integrator (Marsden and West 2001) against the properties of a discretised Hamilton's principle:
-// its order (2 for the midpoint rule, 4 for the triple jump), a bounded energy error over 10^6 steps with no secular
-// drift, the cart's cyclic momentum p_x kept to Newton's tolerance at every step, Atwood's constant acceleration
-// exactly, the work-energy balance to the order of the method under a force, and the discrete action stationary on
-// the paths it produces (and not on others).
+// its order (2s for the Gauss-Legendre Galerkin discrete Lagrangian of s stages, the midpoint rule for s = 1), a
+// bounded energy error over 10^6 steps with no secular drift, the cart's cyclic momentum p_x kept to Newton's
+// tolerance at every step, Atwood's constant acceleration exactly, the work-energy balance to the order of the method
+// under a force, and the discrete action stationary on the paths it produces (and not on others). The constrained
+// formulation's RATTLE step: the constraints held at every step, its order 2 and 4, its energy bounded, the cart's
+// momentum kept, and its constraint forces those of IDA.
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -12,6 +14,7 @@
 
 #include "lagrangian_sim/systems/registry.h"
 #include "test_support.h"
+#include "variational_integrator.h"
 
 using namespace lagrangian_sim;
 using namespace lagrangian_sim::testing;
@@ -72,7 +75,7 @@ TEST(Variational, ConvergesAtItsOrder)
       continue;  // exact at every step (below)
     const auto m = model(c.system);
     const Eigen::VectorXd exact = endPoint(m, reference, c.initial);
-    for (const auto& [order, h] : {std::make_pair(2, 0.01), std::make_pair(4, 0.02)})
+    for (const auto& [order, h] : {std::make_pair(2, 0.01), std::make_pair(4, 0.01), std::make_pair(6, 0.05)})
     {
       const double e1 = (endPoint(m, variational(order, h), c.initial) - exact).lpNorm<Eigen::Infinity>();
       const double e2 = (endPoint(m, variational(order, h / 2), c.initial) - exact).lpNorm<Eigen::Infinity>();
@@ -80,6 +83,35 @@ TEST(Variational, ConvergesAtItsOrder)
       EXPECT_NEAR(observed, order, 0.2) << c.system << " order " << order << ": e(h) = " << e1 << ", e(h/2) = " << e2;
       RecordProperty(c.system + "_order" + std::to_string(order), sci(observed));
     }
+  }
+}
+
+// The s-stage tableau: s = 2 and 3 against their closed forms; for every s the quadrature exact to degree 2s - 1,
+// and b_i a_ij + b_j a_ji = b_i b_j, the condition under which the partitioned Runge-Kutta method with the same a for
+// positions and momenta is symplectic (Sanz-Serna, BIT 28, 1988), which the Galerkin construction guarantees.
+TEST(Variational, GaussLegendreCoefficients)
+{
+  const double r3 = std::sqrt(3.0), r15 = std::sqrt(15.0);
+  const GaussLegendre two = gaussLegendre(2);
+  Eigen::Matrix2d a2;
+  a2 << 0.25, 0.25 - r3 / 6, 0.25 + r3 / 6, 0.25;
+  EXPECT_LE((two.c - Eigen::Vector2d(0.5 - r3 / 6, 0.5 + r3 / 6)).lpNorm<Eigen::Infinity>(), 1e-15);
+  EXPECT_LE((two.b - Eigen::Vector2d(0.5, 0.5)).lpNorm<Eigen::Infinity>(), 1e-15);
+  EXPECT_LE((two.a - a2).lpNorm<Eigen::Infinity>(), 1e-15);
+  const GaussLegendre three = gaussLegendre(3);
+  Eigen::Matrix3d a3;
+  a3 << 5.0 / 36, 2.0 / 9 - r15 / 15, 5.0 / 36 - r15 / 30, 5.0 / 36 + r15 / 24, 2.0 / 9, 5.0 / 36 - r15 / 24,
+      5.0 / 36 + r15 / 30, 2.0 / 9 + r15 / 15, 5.0 / 36;
+  EXPECT_LE((three.b - Eigen::Vector3d(5.0 / 18, 4.0 / 9, 5.0 / 18)).lpNorm<Eigen::Infinity>(), 1e-15);
+  EXPECT_LE((three.a - a3).lpNorm<Eigen::Infinity>(), 2e-15);
+  for (int s = 1; s <= 4; ++s)
+  {
+    const GaussLegendre g = gaussLegendre(s);
+    for (int k = 0; k < 2 * s; ++k)
+      EXPECT_NEAR(g.b.dot(g.c.array().pow(k).matrix()), 1.0 / (k + 1), 1e-15) << "s = " << s << ", degree " << k;
+    for (int i = 0; i < s; ++i)
+      for (int j = 0; j < s; ++j)
+        EXPECT_NEAR(g.b[i] * g.a(i, j) + g.b[j] * g.a(j, i), g.b[i] * g.b[j], 1e-15) << "s = " << s;
   }
 }
 
@@ -283,10 +315,135 @@ TEST(Variational, DiscreteActionConvergesToTheActionIntegral)
   }
 }
 
+// ---- the constrained formulation: RATTLE -------------------------------------------------------------------------
+
+Simulation constrainedSimulation(const std::string& system, const IntegratorOptions& o, const State& initial)
+{
+  DefaultParameters defaults;
+  return Simulation(makeFormulations(system, defaults), Formulation::kConstrained, o, initial);
+}
+
+// f(q_k) = 0 and G q'_k = 0 at every step, to Newton's tolerance (measured: 4.4e-16 m and 1.7e-16 m/s), where IDA
+// holds them to its error test (3e-12 m).
+TEST(Variational, ConstrainedStepHoldsTheConstraints)
+{
+  for (const Case& c : cases())
+  {
+    if (c.system == "spring_pendulum")
+      continue;  // no constraint: the Gauss-Legendre step
+    for (int order : {2, 4})
+    {
+      Simulation sim = constrainedSimulation(c.system, variational(order, 1e-3), c.initial);
+      double position = 0.0, velocity = 0.0;
+      for (int k = 1; k <= 300; ++k)  // 3 s: Atwood's masses stay off the pulley
+      {
+        sim.advanceTo(0.01 * k);
+        const ConstrainedAcceleration a = sim.constraintForces();
+        position = std::max(position, a.residuals.lpNorm<Eigen::Infinity>());
+        velocity = std::max(velocity, a.velocity_residuals.lpNorm<Eigen::Infinity>());
+      }
+      EXPECT_LE(position, 1e-13) << c.system << " order " << order;
+      EXPECT_LE(velocity, 1e-12) << c.system << " order " << order;
+      RecordProperty(c.system + "_order" + std::to_string(order) + "_constraint", sci(position));
+      RecordProperty(c.system + "_order" + std::to_string(order) + "_velocity_constraint", sci(velocity));
+    }
+  }
+}
+
+// Mapped back to minimal coordinates, the constrained step converges to the minimal formulation's exact path (CVODE
+// at 1e-13) at order 2, and its triple jump at order 4.
+TEST(Variational, ConstrainedStepConvergesAtItsOrder)
+{
+  IntegratorOptions reference;
+  reference.rel_tol = reference.abs_tol = 1e-13;
+  const Case c = cases()[0];
+  const Eigen::VectorXd exact = endPoint(model(c.system), reference, c.initial);
+  for (const auto& [order, h] : {std::make_pair(2, 0.01), std::make_pair(4, 0.01)})
+  {
+    double e[2];
+    for (int i = 0; i < 2; ++i)
+    {
+      Simulation sim = constrainedSimulation(c.system, variational(order, h / (1 << i)), c.initial);
+      sim.advanceTo(1.0);
+      e[i] = (sim.state().position - exact).lpNorm<Eigen::Infinity>();
+    }
+    const double observed = std::log2(e[0] / e[1]);
+    EXPECT_NEAR(observed, order, 0.2) << "order " << order << ": e(h) = " << e[0] << ", e(h/2) = " << e[1];
+    RecordProperty("cart_constrained_order" + std::to_string(order), sci(observed));
+  }
+}
+
+// Symplectic on the constraint manifold: no energy drift over 10^5 steps of 10 ms, and the cart's horizontal
+// momentum m_Q x_Q' + m_P x_P' kept to rounding (the rod's impulses cancel in it; the rail's is vertical).
+TEST(Variational, ConstrainedStepKeepsEnergyAndMomentum)
+{
+  const long steps = std::getenv("LAGRANGIAN_SIM_SANITIZED") ? 10000 : 100000;
+  DefaultParameters defaults;
+  const Formulations models = makeFormulations("cart_pendulum", defaults);
+  const double h = 0.01;
+  Simulation sim(models, Formulation::kConstrained, variational(2, h), makeState({0.0, 2.5}, {0.3, 0.0}));
+  const auto momentum = [&]
+  {
+    const State s = sim.integratedState();
+    const Eigen::VectorXd p = models.constrained->lagrangianPartials(s.position, s.velocity, sim.time()).dL_dqd;
+    return p[0] + p[2];
+  };
+  const double p0 = momentum();
+  const double e0 = totalEnergy(sim);
+  const long tenth = steps / 10;
+  double first = 0.0, last = 0.0, drift = 0.0;
+  for (long k = 1; k <= steps; ++k)
+  {
+    sim.advanceTo(h * static_cast<double>(k));
+    const double e = std::abs(totalEnergy(sim) - e0);
+    if (k <= tenth)
+      first = std::max(first, e);
+    else if (k > steps - tenth)
+      last = std::max(last, e);
+    drift = std::max(drift, std::abs(momentum() - p0));
+  }
+  EXPECT_LE(last, 1.5 * first);
+  EXPECT_LE(first, 1e-2 * std::abs(e0) + 1e-3);
+  EXPECT_LE(drift, 1e-13);  // measured 6.2e-15
+  RecordProperty("energy_first_tenth", sci(first));
+  RecordProperty("energy_last_tenth", sci(last));
+  RecordProperty("momentum_error", sci(drift));
+}
+
+// The constraint forces (the rod's tension, the rail's normal force, the rope's tension) along the RATTLE path are
+// those of IDA's along its own, to the order-4 method's error at 1 ms.
+TEST(Variational, ConstrainedStepConstraintForcesMatchIda)
+{
+  IntegratorOptions ida;
+  ida.type = IntegratorType::kIda;
+  for (const Case& c : cases())
+  {
+    if (c.system == "spring_pendulum")
+      continue;
+    Simulation rattle = constrainedSimulation(c.system, variational(4, 1e-3), c.initial);
+    Simulation dae = constrainedSimulation(c.system, ida, c.initial);
+    double worst = 0.0, largest = 0.0;
+    for (int k = 1; k <= 300; ++k)
+    {
+      rattle.advanceTo(0.01 * k);
+      dae.advanceTo(0.01 * k);
+      const Eigen::VectorXd f = rattle.constraintForces().forces, g = dae.constraintForces().forces;
+      worst = std::max(worst, (f - g).lpNorm<Eigen::Infinity>());
+      largest = std::max(largest, g.lpNorm<Eigen::Infinity>());
+    }
+    EXPECT_LE(worst, 1e-8 * largest) << c.system;
+    RecordProperty(c.system + "_force_difference", sci(worst / largest));
+  }
+}
+
 TEST(Variational, OptionsAreValidated)
 {
   const auto m = model("cart_pendulum");
   EXPECT_THROW(Simulation(m, variational(3, 0.01), makeState({0.0, 2.5}, {0.0, 0.0})), std::invalid_argument);
+  EXPECT_THROW(Simulation(m, variational(10, 0.01), makeState({0.0, 2.5}, {0.0, 0.0})), std::invalid_argument);
+  EXPECT_THROW(constrainedSimulation("cart_pendulum", variational(6, 0.01), makeState({0.0, 2.5}, {0.0, 0.0})),
+               std::invalid_argument);
+  EXPECT_NO_THROW(constrainedSimulation("spring_pendulum", variational(6, 0.01), makeState({1.0, 0.5}, {0.0, 0.0})));
   EXPECT_THROW(Simulation(m, variational(2, 0.0), makeState({0.0, 2.5}, {0.0, 0.0})), std::invalid_argument);
   EXPECT_EQ(parseIntegratorType("variational"), IntegratorType::kVariational);
 }

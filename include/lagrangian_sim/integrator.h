@@ -51,7 +51,7 @@ enum class IntegratorType
   kCvodeBdf,     ///< CVODE, BDF with Newton iteration and a dense direct linear solver on the AD Jacobian (stiff)
   kRk4,          ///< classic fourth-order Runge-Kutta with a fixed step (a baseline, no error control)
   kIda,          ///< IDA, variable-order BDF on the DAE form (the only one that holds constraints), dense AD Jacobian
-  kVariational,  ///< the discrete Euler-Lagrange equations of the midpoint rule (order 2) or its triple jump (4)
+  kVariational,  ///< the discrete Euler-Lagrange equations of a Galerkin discrete Lagrangian (orders 2 to 8)
 };
 
 /// "cvode_adams", "cvode_bdf", "rk4", "ida" or "variational"; throws std::invalid_argument naming the parameter
@@ -71,7 +71,7 @@ struct IntegratorOptions
   double rk4_step = 1e-4;          ///< RK4 step, s (shortened so that every output time is hit exactly)
   long max_steps = 500000;         ///< CVODE or IDA internal steps allowed in one advance()
   double variational_step = 1e-3;  ///< largest variational step, s (each output step is split into equal ones)
-  long variational_order = 2;      ///< 2 (midpoint rule) or 4 (Yoshida's triple jump of it)
+  long variational_order = 2;      ///< 2 (midpoint rule), 4, 6 or 8 (Gauss-Legendre Galerkin, order / 2 stages)
 
   /// Throws std::invalid_argument naming the bad option.
   void validate() const;

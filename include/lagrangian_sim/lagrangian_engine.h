@@ -248,6 +248,21 @@ public:
       stepTerms<double>(t, h, q0, q1, u, q_direct, out);
   }
 
+  void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                     bool with_derivatives, MomentumTerms& out) const override
+  {
+    out.momentum.resize(kDof);
+    out.force.resize(kDof);
+    out.generalized_force.resize(kDof);
+    if (with_derivatives)
+    {
+      using B = Dual<double, 2 * kDof>;  // along (q, q')
+      pointTerms<B>(t, q, qd, u, q_direct, out);
+    }
+    else
+      pointTerms<double>(t, q, qd, u, q_direct, out);
+  }
+
   LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const override
   {
     checkSize("q", q, kDof);
@@ -689,6 +704,117 @@ private:
       out.lagrangian = l.v.v;
   }
 
+  // dL/dq', dL/dq + Q and L at (t, q, q'): an inner dual layer along (q, q') gives L's gradient; B = double for the
+  // values, or a dual along (q, q') for their Jacobians.
+  template <class B>
+  void pointTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                  MomentumTerms& out) const
+  {
+    Vec<B, kDof> qb, vb, momentum, force, generalized;
+    Vec<B, kInputs> ub;
+    for (int j = 0; j < kDof; ++j)
+    {
+      qb[j] = B(q[j]);
+      vb[j] = B(qd[j]);
+      if constexpr (!std::is_same_v<B, double>)
+      {
+        qb[j].d[j] = 1.0;
+        vb[j].d[kDof + j] = 1.0;
+      }
+      generalized[j] = B(q_direct ? q_direct[j] : 0.0);
+    }
+    for (int k = 0; k < kInputs; ++k)
+      ub[k] = B(u[k]);
+    B lagrangian;
+    if (derivation_ == Derivation::kParticleKinematics && !HasExtraLagrangian<System, B>::value)
+      lagrangian = particleMomentumTerms(qb, vb, ub, momentum, force, generalized);
+    else
+    {
+      using In = Dual<B, 2 * kDof>;
+      Vec<In, kDof> qx, vx;
+      for (int j = 0; j < kDof; ++j)
+      {
+        qx[j] = In(qb[j]);
+        qx[j].d[j] = B(1.0);
+        vx[j] = In(vb[j]);
+        vx[j].d[kDof + j] = B(1.0);
+      }
+      const In l = lagrangianOf(qx, vx, In(B(t)));
+      addAppliedForces(qb, vb, ub, generalized);
+      for (int j = 0; j < kDof; ++j)
+      {
+        momentum[j] = l.d[kDof + j];
+        force[j] = l.d[j] + generalized[j];
+      }
+      lagrangian = l.v;
+    }
+    if constexpr (std::is_same_v<B, double>)
+    {
+      for (int j = 0; j < kDof; ++j)
+      {
+        out.momentum[j] = momentum[j];
+        out.force[j] = force[j];
+        out.generalized_force[j] = generalized[j];
+      }
+      out.lagrangian = lagrangian;
+    }
+    else
+    {
+      out.momentum_jacobian.resize(kDof, 2 * kDof);
+      out.force_jacobian.resize(kDof, 2 * kDof);
+      for (int j = 0; j < kDof; ++j)
+      {
+        out.momentum[j] = momentum[j].v;
+        out.force[j] = force[j].v;
+        out.generalized_force[j] = generalized[j].v;
+        for (int c = 0; c < 2 * kDof; ++c)
+        {
+          out.momentum_jacobian(j, c) = momentum[j].d[c];
+          out.force_jacobian(j, c) = force[j].d[c];
+        }
+      }
+      out.lagrangian = lagrangian.v;
+    }
+  }
+
+  // The same for L = sum_i m_i |r_i'|^2 / 2 - U from the one evaluation of the positions that particleTerms makes:
+  // with r_i' = J_i q' (the inner dual layer) and d(r_i')/dq_j (the outer one), p_j = sum_i m_i r_i' . dr_i/dq_j and
+  // dT/dq_j = sum_i m_i r_i' . d(r_i')/dq_j. Adds Q to `generalized`, returns L.
+  template <class B>
+  B particleMomentumTerms(const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const Vec<B, kInputs>& u,
+                          Vec<B, kDof>& momentum, Vec<B, kDof>& force, Vec<B, kDof>& generalized) const
+  {
+    using Out = Dual<Dual<B, 1>, kDof>;
+    for (int j = 0; j < kDof; ++j)
+      momentum[j] = force[j] = B(0.0);
+    const auto r = positionsWithDerivatives(q, qd);
+    const auto m = system_.masses();
+    const auto f = system_.appliedForces(q, qd, u);
+    B twice_t(0.0);
+    for (int i = 0; i < kParticles; ++i)
+    {
+      const Out* components[2] = {&r[i].x, &r[i].y};
+      const B applied[2] = {f[i].x, f[i].y};
+      for (int c = 0; c < 2; ++c)
+      {
+        const Out& rc = *components[c];
+        const B velocity = rc.v.d[0];
+        const B weighted = m[i] * velocity;
+        twice_t += weighted * velocity;
+        for (int j = 0; j < kDof; ++j)
+        {
+          momentum[j] += weighted * rc.d[j].v;
+          force[j] += weighted * rc.d[j].d[0];
+          generalized[j] += applied[c] * rc.d[j].v;
+        }
+      }
+    }
+    const Dual<B, kDof> potential = potentialWithGradient(q);
+    for (int j = 0; j < kDof; ++j)
+      force[j] += generalized[j] - potential.d[j];
+    return twice_t / 2.0 - potential.v;
+  }
+
   // Adds the Euler-Lagrange terms of a Lagrangian (or Lagrangian term) to M and h.
   template <class F, class B>
   void addHessianTerms(const F& lagrangian, const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const B& t,
@@ -723,11 +849,10 @@ private:
         generalized[j] += f[i].x * r[i].x.d[j] + f[i].y * r[i].y.d[j];
   }
 
-  // The particle-kinematics derivation. Each q_j carries two derivative layers: the inner one along q' (so r.v.d[0]
-  // is r' = J q'), the outer one along e_j (so r.d[j].v = dr/dq_j and r.d[j].d[0] = d/dq_j (J q'), whose contraction
-  // with q' is the velocity-product acceleration (d2r/dq2)[q', q']).
+  // r_i(q) with two derivative layers on each q_j: the inner one along q' (r.v.d[0] = r' = J q'), the outer one along
+  // e_j (r.d[j].v = dr/dq_j, r.d[j].d[0] = d/dq_j (J q')).
   template <class B>
-  void particleTerms(const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const Vec<B, kInputs>& u, Terms<B>& out) const
+  auto positionsWithDerivatives(const Vec<B, kDof>& q, const Vec<B, kDof>& qd) const
   {
     using In = Dual<B, 1>;
     using Out = Dual<In, kDof>;
@@ -738,7 +863,28 @@ private:
       qx[j].v.d[0] = qd[j];
       qx[j].d[j] = In(B(1.0));
     }
-    const auto r = system_.positions(qx);
+    return system_.positions(qx);
+  }
+
+  // U and dU/dq from one first-order dual evaluation.
+  template <class B>
+  Dual<B, kDof> potentialWithGradient(const Vec<B, kDof>& q) const
+  {
+    using D = Dual<B, kDof>;
+    Vec<D, kDof> qu;
+    for (int j = 0; j < kDof; ++j)
+      qu[j] = D::variable(q[j], j);
+    return system_.potential(qu);
+  }
+
+  // The particle-kinematics derivation. Each q_j carries two derivative layers: the inner one along q' (so r.v.d[0]
+  // is r' = J q'), the outer one along e_j (so r.d[j].v = dr/dq_j and r.d[j].d[0] = d/dq_j (J q'), whose contraction
+  // with q' is the velocity-product acceleration (d2r/dq2)[q', q']).
+  template <class B>
+  void particleTerms(const Vec<B, kDof>& q, const Vec<B, kDof>& qd, const Vec<B, kInputs>& u, Terms<B>& out) const
+  {
+    using Out = Dual<Dual<B, 1>, kDof>;
+    const auto r = positionsWithDerivatives(q, qd);
     const auto m = system_.masses();
     const auto f = system_.appliedForces(q, qd, u);
 
@@ -776,12 +922,7 @@ private:
         out.mass_matrix[j][k] = out.mass_matrix[k][j];
     out.kinetic_energy = twice_t / 2.0;
 
-    // dU/dq from one first-order dual evaluation of U.
-    using D = Dual<B, kDof>;
-    Vec<D, kDof> qu;
-    for (int j = 0; j < kDof; ++j)
-      qu[j] = D::variable(q[j], j);
-    const D potential = system_.potential(qu);
+    const Dual<B, kDof> potential = potentialWithGradient(q);
     out.potential_energy = potential.v;
     for (int j = 0; j < kDof; ++j)
       out.bias[j] += potential.d[j];

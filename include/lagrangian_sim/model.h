@@ -140,6 +140,18 @@ struct DiscreteStepTerms
   Eigen::MatrixXd residual_jacobian;  ///< d/dq_k+1 of dL/dq' - (h / 2) (dL/dq + Q), n x n (with derivatives only)
 };
 
+/// The terms of the discrete Euler-Lagrange equations at one point (t, q, q') of a step (a quadrature node of a
+/// Galerkin discrete Lagrangian): the momentum and its rate, and with derivatives their Jacobians.
+struct MomentumTerms
+{
+  Eigen::VectorXd momentum;           ///< p = dL/dq'
+  Eigen::VectorXd force;              ///< p' = dL/dq + Q (the Euler-Lagrange equations with generalised forces)
+  Eigen::VectorXd generalized_force;  ///< Q
+  double lagrangian = 0.0;            ///< L
+  Eigen::MatrixXd momentum_jacobian;  ///< d(dL/dq') / d(q, q'), n x 2n (with derivatives only)
+  Eigen::MatrixXd force_jacobian;     ///< d(dL/dq + Q) / d(q, q'), n x 2n (with derivatives only)
+};
+
 /// The mechanics of a system, in the notes' terms and nothing else: M(q), h(q, q', t), Q(q, q', u), T, U, L and its
 /// partials, the positions r_i(q), and the holonomic constraints f(q) = 0 it keeps (none for a system whose
 /// coordinates eliminate them all). No state, no integrator and no state layout: Simulation builds the first-order
@@ -168,6 +180,10 @@ public:
   /// only with_derivatives. Allocation-free after the first call with `out`.
   virtual void discreteStepTerms(double t, double h, const double* q0, const double* q1, const double* u,
                                  const double* q_direct, bool with_derivatives, DiscreteStepTerms& out) const = 0;
+  /// The momentum terms at (t, q, q') under u and q_direct (null: zero); the Jacobians only with_derivatives.
+  /// Allocation-free after the first call with `out`.
+  virtual void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                             bool with_derivatives, MomentumTerms& out) const = 0;
   /// L, dL/dq, dL/dq', and the second partials, by nested dual numbers on L itself.
   virtual LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                                 double t) const = 0;
@@ -219,5 +235,10 @@ public:
   /// An input of the right sizes, all zero.
   Input zeroInput() const;
 };
+
+/// The velocity q' with dL/dq'(q, q', t) = p: Newton's method on the momenta from `guess`, the Legendre transform
+/// backwards (one iteration for L = T - U, where p is linear in q'; linear convergence for any other L regular in q').
+Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
+                                   const Eigen::VectorXd& guess);
 
 }  // namespace lagrangian_sim

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace lagrangian_sim
 {
@@ -46,6 +48,20 @@ inline double parseNumber(const std::string& what, const std::string& text)
   {
   }
   throw std::invalid_argument(what + " is '" + text + "', expected a number");
+}
+
+/// "a,b,c" as numbers (a command-line list such as --from 0,3.14); throws std::invalid_argument naming `what` on an
+/// empty list or an entry that is not a number.
+inline std::vector<double> parseNumberList(const std::string& what, const std::string& text)
+{
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    out.push_back(parseNumber(what, item));
+  if (out.empty())
+    throw std::invalid_argument(what + " is empty");
+  return out;
 }
 
 /// Adds "NAME=VALUE" (a --param argument) to `values`; throws std::invalid_argument naming it otherwise.

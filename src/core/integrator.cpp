@@ -64,8 +64,8 @@ void IntegratorOptions::validate() const
   positive("abs_tol", abs_tol, "SI units of the state");
   positive("rk4_step", rk4_step, "s");
   positive("variational_step", variational_step, "s");
-  if (variational_order != 2 && variational_order != 4)
-    throw std::invalid_argument("parameter 'variational_order' must be 2 or 4, got " +
+  if (variational_order < 2 || variational_order > 8 || variational_order % 2 != 0)
+    throw std::invalid_argument("parameter 'variational_order' must be 2, 4, 6 or 8, got " +
                                 std::to_string(variational_order));
   if (max_steps <= 0)
     throw std::invalid_argument("parameter 'max_steps' must be positive, got " + std::to_string(max_steps));

@@ -42,4 +42,24 @@ Input Model::zeroInput() const
   return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};
 }
 
+Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
+                                   const Eigen::VectorXd& guess)
+{
+  // Simplified Newton on d2L/dq'2 at the guess: exact in one step for L = T - U, linear convergence otherwise.
+  Eigen::VectorXd v = guess;
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(model.inputCount());  // p does not depend on the inputs
+  MomentumTerms terms;
+  model.momentumTerms(t, q.data(), v.data(), u.data(), nullptr, true, terms);
+  const Eigen::LDLT<Eigen::MatrixXd> mass(terms.momentum_jacobian.rightCols(model.dof()));
+  for (int i = 0; i < 50; ++i)
+  {
+    const Eigen::VectorXd step = mass.solve(terms.momentum - p);
+    v -= step;
+    if (step.lpNorm<Eigen::Infinity>() <= 1e-15 * (1.0 + v.lpNorm<Eigen::Infinity>()))
+      break;
+    model.momentumTerms(t, q.data(), v.data(), u.data(), nullptr, false, terms);
+  }
+  return v;
+}
+
 }  // namespace lagrangian_sim

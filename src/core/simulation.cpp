@@ -24,11 +24,11 @@ Simulation::Simulation(const Formulations& models, Formulation which, const Inte
   n_ = model_->dof();
   m_ = model_->constraintCount();
   dae_ = options_.type == IntegratorType::kIda;
-  if (m_ > 0 && !dae_)
+  if (m_ > 0 && !dae_ && options_.type != IntegratorType::kVariational)
     throw std::invalid_argument(
         "Simulation: " + model_->description().name + " keeps " + std::to_string(m_) +
         " holonomic constraints f(q) = 0, which the ODE integrators ('cvode_adams', 'cvode_bdf' or 'rk4') cannot hold: "
-        "use 'ida'");
+        "use 'ida' or 'variational'");
   minimal_->checkState(initial);
   x_ = Eigen::VectorXd::Zero(dimension());
   scratch_ = x_;
@@ -41,9 +41,6 @@ Simulation::Simulation(const Formulations& models, Formulation which, const Inte
   if (options_.type == IntegratorType::kVariational)
   {
     options_.validate();
-    if (m_ > 0)
-      throw std::invalid_argument("Simulation: integrator 'variational' does not hold the constraints of " +
-                                  model_->description().name + "'s constrained formulation yet: use 'ida'");
     variational_ = std::make_unique<VariationalIntegrator>(options_, *model_);
   }
   else if (dae_)
@@ -97,9 +94,7 @@ const std::vector<ConstraintInfo>& Simulation::constraints() const
 
 ConstrainedAcceleration Simulation::constraintForces() const
 {
-  if (!constrained_)
-    return constrainedDynamics(*model_, t_, integratedState(), input_);  // no constraints: empty vectors
-  if (model_ == constrained_)
+  if (!constrained_ || model_ == constrained_)  // no constraints (empty vectors), or the integrated ones
     return constrainedDynamics(*model_, t_, integratedState(), input_);
   return constraintForcesAt(state(), input_);
 }
@@ -125,7 +120,10 @@ void Simulation::load(const State& state)
   if (dae_)
     x_.tail(2 * m_).setZero();
   if (variational_)
+  {
     momentum_ = variational_->momentum(state.position, state.velocity, t_);
+    variational_->restart();
+  }
   restart_ = true;
 }
 
@@ -185,7 +183,7 @@ void Simulation::advanceTo(double t)
     {
       Eigen::VectorXd q = x_.head(n_), p = momentum_;
       double work = x_[2 * n_], action = x_[2 * n_ + 1];
-      variational_->advance(t_, t, input_, q, p, work, action);
+      variational_->advance(t_, t, input_, x_.segment(n_, n_), q, p, work, action);
       scratch_.head(n_) = q;
       scratch_.segment(n_, n_) = variational_->velocity(q, p, t, x_.segment(n_, n_));
       scratch_[2 * n_] = work;

@@ -45,20 +45,6 @@ Interval interval(const Model& model, const Eigen::VectorXd& a, const Eigen::Vec
   return out;
 }
 
-Eigen::VectorXd velocityFor(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& p,
-                            const Eigen::VectorXd& guess)
-{
-  Eigen::VectorXd v = guess;
-  for (int i = 0; i < 50; ++i)
-  {
-    const LagrangianPartials l = model.lagrangianPartials(q, v, 0.0);
-    const Eigen::VectorXd step = l.d2L_dqd2.ldlt().solve(l.dL_dqd - p);
-    v -= step;
-    if (step.lpNorm<Eigen::Infinity>() <= 1e-15 * (1.0 + v.lpNorm<Eigen::Infinity>()))
-      break;
-  }
-  return v;
-}
 }  // namespace
 
 double discreteAction(const Model& model, const std::vector<Eigen::VectorXd>& path, double h)
@@ -205,9 +191,9 @@ StationaryPath findStationaryPath(const Model& model, const Eigen::VectorXd& q0,
     for (int i = 0; i < unknowns; ++i)
       out.negative_eigenvalues += ldlt.vectorD()[i] < 0.0 ? 1 : 0;
   const Eigen::VectorXd v_guess = (out.path[1] - out.path[0]) / h;
-  out.initial_velocity = velocityFor(model, q0, intervals.front().momentum_left, v_guess);
+  out.initial_velocity = velocityOfMomentum(model, q0, intervals.front().momentum_left, 0.0, v_guess);
   out.final_velocity =
-      velocityFor(model, q1, intervals.back().momentum_right, (out.path[steps] - out.path[steps - 1]) / h);
+      velocityOfMomentum(model, q1, intervals.back().momentum_right, 0.0, (out.path[steps] - out.path[steps - 1]) / h);
   std::ostringstream msg;
   if (out.converged)
     msg << "stationary path after " << out.iterations << " Newton iterations, residual " << out.residual << "; "

@@ -1,14 +1,59 @@
 #include "variational_integrator.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace lagrangian_sim
 {
-VariationalIntegrator::VariationalIntegrator(const IntegratorOptions& options, const Model& model)
-    : options_(options), model_(model), n_(model.dof())
+GaussLegendre gaussLegendre(int stages)
 {
-  last_velocity_ = Eigen::VectorXd::Zero(n_);
+  // Golub and Welsch (Math. Comp. 23, 1969): the nodes are the eigenvalues of the Jacobi matrix of the Legendre
+  // polynomials, the weights the squared first components of its normalised eigenvectors; mapped from [-1, 1].
+  Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(stages, stages);
+  for (int k = 1; k < stages; ++k)
+    jacobi(k, k - 1) = jacobi(k - 1, k) = k / std::sqrt(4.0 * k * k - 1.0);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(jacobi);
+  GaussLegendre g;
+  g.c = (eigen.eigenvalues().array() + 1.0) / 2.0;
+  g.b = eigen.eigenvectors().row(0).transpose().array().square();
+  // a_ij: sum_j a_ij c_j^m = c_i^(m+1) / (m + 1) for m < s (the stage quadratures exact for degree s - 1).
+  Eigen::MatrixXd powers(stages, stages), integrals(stages, stages);
+  for (int m = 0; m < stages; ++m)
+    for (int i = 0; i < stages; ++i)
+    {
+      powers(m, i) = std::pow(g.c[i], m);
+      integrals(m, i) = std::pow(g.c[i], m + 1) / (m + 1);
+    }
+  g.a = powers.fullPivLu().solve(integrals).transpose();
+  return g;
+}
+
+VariationalIntegrator::VariationalIntegrator(const IntegratorOptions& options, const Model& model)
+    : options_(options),
+      model_(model),
+      n_(model.dof()),
+      // The constrained step is the midpoint one (one stage), composed for order 4.
+      s_(model.constraintCount() > 0 ? 1 : static_cast<int>(options.variational_order / 2)),
+      m_(model.constraintCount())
+{
+  if (m_ > 0 && options.variational_order > 4)
+    throw std::invalid_argument("parameter 'variational_order' must be 2 or 4 for " + model.description().name +
+                                "'s constrained formulation (RATTLE and its triple jump), got " +
+                                std::to_string(options.variational_order));
+  g_start_ = g_end_ = Eigen::MatrixXd::Zero(m_, n_);
+  f_end_ = multipliers_ = end_multipliers_ = Eigen::VectorXd::Zero(m_);
+  tableau_ = gaussLegendre(s_);
+  stages_.resize(s_);
+  stage_velocities_ = Eigen::VectorXd::Zero(s_ * n_);
+  previous_stage_velocities_ = stage_velocities_;
+  stage_position_ = Eigen::VectorXd::Zero(n_);
+  residual_ = correction_ = stage_velocities_;
+  jacobian_ = Eigen::MatrixXd::Zero(s_ * n_, s_ * n_);
+  lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(s_ * n_);
+  seed_velocity_ = Eigen::VectorXd::Zero(n_);
 }
 
 Eigen::VectorXd VariationalIntegrator::momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const
@@ -19,61 +64,234 @@ Eigen::VectorXd VariationalIntegrator::momentum(const Eigen::VectorXd& q, const 
 Eigen::VectorXd VariationalIntegrator::velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
                                                 const Eigen::VectorXd& guess) const
 {
-  // p = dL/dq' is linear in q' for L = T - U (one iteration); any L that is regular in q' converges quadratically.
-  Eigen::VectorXd v = guess;
-  for (int i = 0; i < kMaxIterations; ++i)
-  {
-    const LagrangianPartials l = model_.lagrangianPartials(q, v, t);
-    const Eigen::VectorXd step = l.d2L_dqd2.ldlt().solve(l.dL_dqd - p);
-    v -= step;
-    if (step.lpNorm<Eigen::Infinity>() <= 1e-15 * (1.0 + v.lpNorm<Eigen::Infinity>()))
-      break;
-  }
-  return v;
+  return velocityOfMomentum(model_, q, p, t, guess);
 }
 
-void VariationalIntegrator::midpointStep(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p,
-                                         double& work, double& action)
+void VariationalIntegrator::evaluateStages(double t, double h, const Input& input, const Eigen::VectorXd& q,
+                                           bool with_derivatives)
 {
-  const double tm = t + h / 2;
-  Eigen::VectorXd q1 = q + h * last_velocity_;
-  bool converged = false;
-  double step_norm = 0.0;
-  for (int i = 0; i < kMaxIterations && !converged; ++i)
+  for (int i = 0; i < s_; ++i)
   {
-    model_.discreteStepTerms(tm, h, q.data(), q1.data(), input.applied.data(), input.generalized.data(), true, terms_);
-    ++evaluations_;
-    residual_ = terms_.momentum - (h / 2) * terms_.force - p;
-    const Eigen::VectorXd step = terms_.residual_jacobian.partialPivLu().solve(residual_);
-    if (!step.allFinite())
-      break;
-    q1 -= step;
-    step_norm = step.lpNorm<Eigen::Infinity>();
-    // Newton converges quadratically on the exact Jacobian: after a correction of 1e-12 the error left is of order
-    // 1e-24, far below rounding.
-    converged = step_norm <= 1e-12 * (1.0 + q1.lpNorm<Eigen::Infinity>());
+    stage_position_ = q;
+    for (int j = 0; j < s_; ++j)
+      stage_position_ += (h * tableau_.a(i, j)) * stage_velocities_.segment(j * n_, n_);
+    model_.momentumTerms(t + tableau_.c[i] * h, stage_position_.data(), stage_velocities_.data() + i * n_,
+                         input.applied.data(), input.generalized.data(), with_derivatives, stages_[i]);
   }
-  if (!converged || !q1.allFinite())
-  {
-    std::ostringstream msg;
-    msg << model_.description().name << ": the variational integrator's Newton iteration did not converge in "
-        << kMaxIterations << " iterations at t = " << t << " s (step " << h << " s, last correction " << step_norm
-        << ")";
-    throw IntegrationError(msg.str());
-  }
-  model_.discreteStepTerms(tm, h, q.data(), q1.data(), input.applied.data(), input.generalized.data(), false, terms_);
-  // p_k+1 = D2 L_d + F_d^+ = p_k + h (dL/dq + Q) at the solution (the two momentum equations added). Written so, a
-  // cyclic coordinate's momentum does not change by a single bit, and the momenta do not pick up the rounding of
-  // dL/dq' at q_k+1 (amplified by 1 / h through the velocity (q_k+1 - q_k) / h).
-  p += h * terms_.force;
-  work += terms_.generalized_force.dot(q1 - q);
-  action += h * terms_.lagrangian;
-  last_velocity_ = (q1 - q) / h;
-  q = q1;
+  evaluations_ += s_;
+  if (with_derivatives)
+    jacobian_evaluations_ += s_;
 }
 
-void VariationalIntegrator::advance(double t, double t_out, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p,
-                                    double& work, double& action)
+void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p,
+                                 double& work, double& action)
+{
+  const auto& a = tableau_.a;
+  const auto& c = tableau_.c;
+  // Seed: the previous step's stage velocities are its velocity polynomial (degree s - 1) at its nodes; extrapolated
+  // to this step's nodes they are accurate to O(h^s). Without a previous step, the current velocity.
+  if (have_history_)
+    for (int i = 0; i < s_; ++i)
+    {
+      const double tau = 1.0 + c[i] * h / previous_step_;
+      stage_velocities_.segment(i * n_, n_).setZero();
+      for (int j = 0; j < s_; ++j)
+      {
+        double lagrange = 1.0;
+        for (int m = 0; m < s_; ++m)
+          if (m != j)
+            lagrange *= (tau - c[m]) / (c[j] - c[m]);
+        stage_velocities_.segment(i * n_, n_) += lagrange * previous_stage_velocities_.segment(j * n_, n_);
+      }
+    }
+  else
+    for (int i = 0; i < s_; ++i)
+      stage_velocities_.segment(i * n_, n_) = seed_velocity_;
+
+  const double scale = 1.0 + q.lpNorm<Eigen::Infinity>();
+  bool converged = false, refresh = true;
+  double change = 0.0, previous_change = std::numeric_limits<double>::infinity();
+  for (int it = 0; it < kMaxIterations && !converged; ++it)
+  {
+    evaluateStages(t, h, input, q, refresh);
+    if (refresh)
+    {
+      // d/dV_j of dL/dq'(Q_i, V_i) - h sum_l a_il f(Q_l, V_l), f = dL/dq + Q, with dQ_i/dV_j = h a_ij.
+      for (int i = 0; i < s_; ++i)
+        for (int j = 0; j < s_; ++j)
+        {
+          auto block = jacobian_.block(i * n_, j * n_, n_, n_);
+          block = (h * a(i, j)) * stages_[i].momentum_jacobian.leftCols(n_) -
+                  (h * a(i, j)) * stages_[j].force_jacobian.rightCols(n_);
+          if (i == j)
+            block += stages_[i].momentum_jacobian.rightCols(n_);
+          for (int l = 0; l < s_; ++l)
+            block -= (h * h * a(i, l) * a(l, j)) * stages_[l].force_jacobian.leftCols(n_);
+        }
+      lu_.compute(jacobian_);
+      refresh = false;
+    }
+    for (int i = 0; i < s_; ++i)
+    {
+      auto r = residual_.segment(i * n_, n_);
+      r = stages_[i].momentum - p;
+      for (int j = 0; j < s_; ++j)
+        r -= (h * a(i, j)) * stages_[j].force;
+    }
+    correction_ = lu_.solve(residual_);
+    if (!correction_.allFinite())
+      break;
+    stage_velocities_ -= correction_;
+    // The change of the step's positions, relative.
+    change = h * correction_.lpNorm<Eigen::Infinity>() / scale;
+    converged = VariationalIntegrator::converged(it, change, previous_change);
+    // A simplified-Newton Jacobian that no longer contracts fast is refreshed.
+    refresh = it > 0 && change > 0.1 * previous_change;
+    previous_change = change;
+  }
+  if (!converged || !stage_velocities_.allFinite())
+    notConverged(t, h, change);
+  evaluateStages(t, h, input, q, false);
+  // q_k+1 = q_k + h sum b_i V_i and p_k+1 = p_k + h sum b_i (dL/dq + Q)_i. Written so, a cyclic coordinate's
+  // momentum does not change by a single bit, and the momenta do not pick up the rounding of dL/dq' at q_k+1
+  // (amplified by 1 / h through the velocities).
+  for (int i = 0; i < s_; ++i)
+  {
+    const double w = h * tableau_.b[i];
+    const auto v = stage_velocities_.segment(i * n_, n_);
+    q += w * v;
+    p += w * stages_[i].force;
+    work += w * stages_[i].generalized_force.dot(v);
+    action += w * stages_[i].lagrangian;
+  }
+  previous_stage_velocities_ = stage_velocities_;
+  previous_step_ = h;
+  have_history_ = true;
+}
+
+bool VariationalIntegrator::converged(int iteration, double change, double previous_change)
+{
+  if (change <= 1e-15)
+    return true;
+  if (iteration == 0)
+    return false;
+  // Newton's corrections contract by theta per iteration, so what is left after this one is about
+  // theta / (1 - theta) times it (Hairer and Wanner, "Solving ODEs II", IV.8); or the iteration stalled at rounding.
+  const double theta = change / previous_change;
+  return (theta < 0.5 && theta / (1.0 - theta) * change <= 1e-15) || (change <= 1e-14 && theta >= 0.5);
+}
+
+void VariationalIntegrator::notConverged(double t, double h, double change) const
+{
+  std::ostringstream msg;
+  msg << model_.description().name << ": the variational integrator's Newton iteration did not converge in "
+      << kMaxIterations << " iterations at t = " << t << " s (step " << h << " s, last relative correction " << change
+      << ")";
+  throw IntegrationError(msg.str());
+}
+
+void VariationalIntegrator::constrainedStep(double t, double h, const Input& input, Eigen::VectorXd& q,
+                                            Eigen::VectorXd& p, double& work, double& action)
+{
+  // Unknowns: V = (q_k+1 - q_k) / h and lambda, seeded with the last step's.
+  Eigen::VectorXd& v = stage_velocities_;
+  if (have_history_)
+  {
+    v = previous_stage_velocities_;
+    multipliers_ = end_multipliers_;
+  }
+  else
+  {
+    v = seed_velocity_;
+    multipliers_.setZero();
+  }
+  model_.constraints(q.data(), nullptr, nullptr, g_start_.data(), nullptr);
+  const int size = n_ + m_;
+  Eigen::MatrixXd jacobian(size, size);
+  Eigen::VectorXd residual(size), correction(size);
+  const double tm = t + h / 2;
+  const double scale = 1.0 + q.lpNorm<Eigen::Infinity>();
+  MomentumTerms& mid = stages_[0];
+  bool done = false;
+  double change = 0.0, previous_change = 0.0;
+  // The first block row: dL/dq' - (h / 2)(dL/dq + Q) - (h / 2) G(q_k)^T lambda - p_k at the midpoint
+  // q_k + (h / 2) V; the second: f(q_k + h V) / h, whose derivative along V is G(q_k+1). Full Newton: the
+  // constraint's Jacobian changes with V.
+  for (int it = 0; it < kMaxIterations && !done; ++it)
+  {
+    stage_position_ = q + (h / 2) * v;
+    model_.momentumTerms(tm, stage_position_.data(), v.data(), input.applied.data(), input.generalized.data(), true,
+                         mid);
+    evaluations_ += 1;
+    jacobian_evaluations_ += 1;
+    const Eigen::VectorXd end = q + h * v;
+    model_.constraints(end.data(), nullptr, f_end_.data(), g_end_.data(), nullptr);
+    residual.head(n_) = mid.momentum - (h / 2) * mid.force - (h / 2) * (g_start_.transpose() * multipliers_) - p;
+    residual.tail(m_) = f_end_ / h;
+    jacobian.topLeftCorner(n_, n_) =
+        (h / 2) * mid.momentum_jacobian.leftCols(n_) + mid.momentum_jacobian.rightCols(n_) -
+        (h * h / 4) * mid.force_jacobian.leftCols(n_) - (h / 2) * mid.force_jacobian.rightCols(n_);
+    jacobian.topRightCorner(n_, m_) = -(h / 2) * g_start_.transpose();
+    jacobian.bottomLeftCorner(m_, n_) = g_end_;
+    jacobian.bottomRightCorner(m_, m_).setZero();
+    correction = jacobian.partialPivLu().solve(residual);
+    if (!correction.allFinite())
+      break;
+    v -= correction.head(n_);
+    multipliers_ -= correction.tail(m_);
+    change = std::abs(h) * correction.head(n_).lpNorm<Eigen::Infinity>() / scale;
+    done = converged(it, change, previous_change);
+    previous_change = change;
+  }
+  if (!done || !v.allFinite() || !multipliers_.allFinite())
+    notConverged(t, h, change);
+  stage_position_ = q + (h / 2) * v;
+  model_.momentumTerms(tm, stage_position_.data(), v.data(), input.applied.data(), input.generalized.data(), false,
+                       mid);
+  evaluations_ += 1;
+  const Eigen::VectorXd q1 = q + h * v;
+  // p_k+1 before the end impulse; then mu, with G(q_k+1) q'_k+1 = 0 for the velocity of p_k+1: Newton on
+  // dL/dq'(q_k+1, q') - p - (h / 2) G(q_k+1)^T mu = 0, G(q_k+1) q' = 0 (linear in q' for L = T - U: one iteration).
+  const Eigen::VectorXd before = p + h * mid.force + (h / 2) * (g_start_.transpose() * multipliers_);
+  model_.constraints(q1.data(), nullptr, nullptr, g_end_.data(), nullptr);
+  Eigen::VectorXd end_velocity = v;
+  end_multipliers_ = multipliers_;
+  done = false;
+  previous_change = 0.0;
+  for (int it = 0; it < kMaxIterations && !done; ++it)
+  {
+    model_.momentumTerms(t + h, q1.data(), end_velocity.data(), input.applied.data(), input.generalized.data(), true,
+                         end_terms_);
+    evaluations_ += 1;
+    jacobian_evaluations_ += 1;
+    residual.head(n_) = end_terms_.momentum - before - (h / 2) * (g_end_.transpose() * end_multipliers_);
+    residual.tail(m_) = g_end_ * end_velocity;
+    jacobian.topLeftCorner(n_, n_) = end_terms_.momentum_jacobian.rightCols(n_);
+    jacobian.topRightCorner(n_, m_) = -(h / 2) * g_end_.transpose();
+    jacobian.bottomLeftCorner(m_, n_) = g_end_;
+    jacobian.bottomRightCorner(m_, m_).setZero();
+    correction = jacobian.partialPivLu().solve(residual);
+    if (!correction.allFinite())
+      break;
+    end_velocity -= correction.head(n_);
+    end_multipliers_ -= correction.tail(m_);
+    change = std::abs(h) * correction.head(n_).lpNorm<Eigen::Infinity>() / scale;
+    done = converged(it, change, previous_change);
+    previous_change = change;
+  }
+  if (!done || !end_velocity.allFinite())
+    notConverged(t, h, change);
+  p = before + (h / 2) * (g_end_.transpose() * end_multipliers_);
+  work += h * mid.generalized_force.dot(v);
+  action += h * mid.lagrangian;
+  q = q1;
+  previous_stage_velocities_ = end_velocity;
+  previous_step_ = h;
+  have_history_ = true;
+}
+
+void VariationalIntegrator::advance(double t, double t_out, const Input& input, const Eigen::VectorXd& velocity,
+                                    Eigen::VectorXd& q, Eigen::VectorXd& p, double& work, double& action)
 {
   if (!(t_out >= t))
     throw IntegrationError("variational: cannot advance backwards in time");
@@ -81,30 +299,38 @@ void VariationalIntegrator::advance(double t, double t_out, const Input& input, 
     return;
   const long steps = std::max(1L, static_cast<long>(std::ceil((t_out - t) / options_.variational_step - 1e-9)));
   const double h = (t_out - t) / static_cast<double>(steps);
-  // Yoshida's triple jump: a symmetric composition of three midpoint steps, order 4.
-  const double cbrt2 = std::cbrt(2.0);
-  const double outer = 1.0 / (2.0 - cbrt2), inner = -cbrt2 / (2.0 - cbrt2);
   Eigen::VectorXd q_new = q, p_new = p;
   double work_new = work, action_new = action;
-  const Eigen::VectorXd saved_velocity = last_velocity_;
+  const bool had_history = have_history_;
+  const Eigen::VectorXd saved_velocities = previous_stage_velocities_;
+  const double saved_step = previous_step_;
+  seed_velocity_ = velocity;
   try
   {
+    // Yoshida's triple jump for the constrained step of order 4: steps of h / (2 - 2^(1/3)),
+    // -2^(1/3) h / (2 - 2^(1/3)) and h / (2 - 2^(1/3)).
+    const double cbrt2 = std::cbrt(2.0);
+    const double outer = 1.0 / (2.0 - cbrt2), inner = -cbrt2 / (2.0 - cbrt2);
     for (long k = 0; k < steps; ++k)
     {
       const double tk = t + static_cast<double>(k) * h;
-      if (options_.variational_order == 4)
+      if (m_ == 0)
+        step(tk, h, input, q_new, p_new, work_new, action_new);
+      else if (options_.variational_order == 4)
       {
-        midpointStep(tk, outer * h, input, q_new, p_new, work_new, action_new);
-        midpointStep(tk + outer * h, inner * h, input, q_new, p_new, work_new, action_new);
-        midpointStep(tk + (outer + inner) * h, outer * h, input, q_new, p_new, work_new, action_new);
+        constrainedStep(tk, outer * h, input, q_new, p_new, work_new, action_new);
+        constrainedStep(tk + outer * h, inner * h, input, q_new, p_new, work_new, action_new);
+        constrainedStep(tk + (outer + inner) * h, outer * h, input, q_new, p_new, work_new, action_new);
       }
       else
-        midpointStep(tk, h, input, q_new, p_new, work_new, action_new);
+        constrainedStep(tk, h, input, q_new, p_new, work_new, action_new);
     }
   }
   catch (...)
   {
-    last_velocity_ = saved_velocity;
+    have_history_ = had_history;
+    previous_stage_velocities_ = saved_velocities;
+    previous_step_ = saved_step;
     throw;
   }
   q = q_new;

@@ -1,17 +1,32 @@
 // A variational integrator (Marsden and West, "Discrete mechanics and variational integrators", Acta Numerica 10,
-// 2001): Hamilton's principle discretised instead of the Euler-Lagrange equations. The discrete Lagrangian of the
-// midpoint rule,
-//   L_d(q_k, q_k+1) = h L((q_k + q_k+1) / 2, (q_k+1 - q_k) / h, t_k + h / 2),
-// with the midpoint discrete forces F_d^-(q_k, q_k+1) = F_d^+(q_k, q_k+1) = (h / 2) Q(midpoint) (the discrete
-// Lagrange-d'Alembert principle), gives the position-momentum form of the discrete Euler-Lagrange equations
-//   p_k   = -D1 L_d - F_d^- = dL/dq' - (h / 2) (dL/dq + Q),   solved for q_k+1 by Newton's method,
-//   p_k+1 =  D2 L_d + F_d^+ = dL/dq' + (h / 2) (dL/dq + Q) = p_k + h (dL/dq + Q),   explicit,
-// all at the midpoint (Model::discreteStepTerms: one evaluation in nested first-order duals per Newton iteration).
-// The map (q_k, p_k) -> (q_k+1, p_k+1) is symplectic and keeps the momentum of a cyclic coordinate exactly; its
-// energy error stays bounded. Order 2; order 4 by Yoshida's symmetric triple jump (Phys. Lett. A 150, 1990) of three
-// midpoint steps of h / (2 - 2^(1/3)), -2^(1/3) h / (2 - 2^(1/3)) and h / (2 - 2^(1/3)). The Jacobian of the Newton
-// step is exact (dual numbers along q_k+1). Private to the core library; Simulation uses it.
+// 2001): Hamilton's principle discretised instead of the Euler-Lagrange equations. The discrete Lagrangian is the
+// Galerkin one of M&W section 2.6.6: q(t) a polynomial of degree s on each step, the action integral of L taken by
+// s-point Gauss-Legendre quadrature,
+//   L_d(q_k, q_k+1) = h sum_i b_i L(Q_i, V_i, t_k + c_i h),   Q_i = q_k + h sum_j a_ij V_j,
+// with the discrete Lagrange-d'Alembert forces taken by the same quadrature. Its discrete Euler-Lagrange equations in
+// position-momentum form are the symplectic partitioned Runge-Kutta method of Gauss's coefficients (M&W theorem
+// 2.6.1): for the stage velocities V_i,
+//   dL/dq'(Q_i, V_i) = p_k + h sum_j a_ij (dL/dq + Q)(Q_j, V_j),          solved by Newton's method,
+//   q_k+1 = q_k + h sum_i b_i V_i,   p_k+1 = p_k + h sum_i b_i (dL/dq + Q)(Q_i, V_i),   explicit.
+// Order 2s. With s = 1 this is the midpoint rule, L_d = h L((q_k + q_k+1) / 2, (q_k+1 - q_k) / h). The map
+// (q_k, p_k) -> (q_k+1, p_k+1) is symplectic, keeps the momentum of a cyclic coordinate exactly (its dL/dq is zero
+// to the bit), and its energy error stays bounded. The Newton Jacobian is exact (Model::momentumTerms: dual numbers
+// along (q, q')); it is kept from iteration to iteration while the iteration contracts fast (simplified Newton) and
+// refreshed when it does not. (Kept from step to step as well, it saved 9 % of the time and left 1e-12 J of energy
+// error where a fresh one leaves 2e-14 J: not worth it.)
+//
+// A model that keeps holonomic constraints f(q) = 0 (the constrained formulation) takes the constrained discrete
+// Euler-Lagrange equations of the midpoint L_d instead (M&W section 3.5; RATTLE, Andersen 1983, in its variational
+// form): with G = df/dq and the multipliers' impulses split between the ends of the step,
+//   p_k = dL/dq' - (h / 2)(dL/dq + Q) - (h / 2) G(q_k)^T lambda,   f(q_k+1) = 0,      Newton on (q_k+1, lambda),
+//   p_k+1 = p_k + h (dL/dq + Q) + (h / 2) G(q_k)^T lambda + (h / 2) G(q_k+1)^T mu,   G(q_k+1) q'_k+1 = 0,
+// the second solved for mu with q'_k+1 the velocity of p_k+1. Both constraints hold to Newton's tolerance at every
+// step. The scheme is symmetric and symplectic on the constraint manifold: order 2, and order 4 by Yoshida's triple
+// jump of it (Phys. Lett. A 150, 1990).
+// Private to the core library; Simulation uses it.
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -20,39 +35,73 @@
 
 namespace lagrangian_sim
 {
+/// The s-stage Gauss-Legendre coefficients on [0, 1]: nodes c (ascending), weights b, and a_ij = the integral from 0
+/// to c_i of the j-th Lagrange polynomial on the nodes (the collocation method of order 2s).
+struct GaussLegendre
+{
+  Eigen::VectorXd c, b;
+  Eigen::MatrixXd a;
+};
+GaussLegendre gaussLegendre(int stages);
+
 class VariationalIntegrator
 {
 public:
-  /// options: validated (variational_order 2 or 4, variational_step > 0).
+  /// options: validated (variational_order 2, 4, 6 or 8: s = order / 2 stages; variational_step > 0). With
+  /// constraints, orders 2 and 4 only (std::invalid_argument otherwise).
   VariationalIntegrator(const IntegratorOptions& options, const Model& model);
 
   /// Advances (q, p) from t to t_out >= t in equal steps of at most variational_step, under `input` held,
-  /// accumulating the work of Q (midpoint rule) and the discrete action sum_k L_d. Throws IntegrationError, naming
-  /// the time, when Newton's method does not converge; q, p, work and action are then unchanged.
-  void advance(double t, double t_out, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p, double& work,
-               double& action);
+  /// accumulating the work of Q and the discrete action sum_k L_d (both by the quadrature of L_d). `velocity` (q' at
+  /// t) seeds Newton's method when there is no previous step to extrapolate. Throws IntegrationError, naming the
+  /// time, when Newton's method does not converge; q, p, work and action are then unchanged.
+  void advance(double t, double t_out, const Input& input, const Eigen::VectorXd& velocity, Eigen::VectorXd& q,
+               Eigen::VectorXd& p, double& work, double& action);
+  /// Forget the previous step (after the state was set): the next step starts Newton's method from `velocity`.
+  void restart() { have_history_ = false; }
   /// p = dL/dq' at (q, q', t): the discrete state of a continuous one.
   Eigen::VectorXd momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const;
   /// The q' with dL/dq'(q, q', t) = p (Newton on the momenta, from `guess`): the velocity the node publishes.
   Eigen::VectorXd velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
                            const Eigen::VectorXd& guess) const;
-  /// Newton iterations since construction (each evaluates L's partials and Q's derivatives once).
+  /// Evaluations of the stage terms since construction (each one stage's L gradient and Q; with Jacobian or not).
   long evaluations() const { return evaluations_; }
+  /// Of those, the evaluations with the Jacobian (one per stage at every Newton Jacobian).
+  long jacobianEvaluations() const { return jacobian_evaluations_; }
 
   static constexpr int kMaxIterations = 50;
 
 private:
-  /// One midpoint step of size h (negative inside the fourth-order composition) from (t, q, p).
-  void midpointStep(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p, double& work,
-                    double& action);
+  /// One step of size h from (t, q, p).
+  void step(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p, double& work,
+            double& action);
+  /// One constrained (RATTLE) step of size h (negative inside the fourth-order composition) from (t, q, p).
+  void constrainedStep(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p, double& work,
+                       double& action);
+  /// Every stage's terms at the stage velocities V_ (with their Jacobians, or not).
+  void evaluateStages(double t, double h, const Input& input, const Eigen::VectorXd& q, bool with_derivatives);
+  /// Whether Newton's method has converged after a relative correction `change` (the previous one before it).
+  static bool converged(int iteration, double change, double previous_change);
+  [[noreturn]] void notConverged(double t, double h, double change) const;
 
   IntegratorOptions options_;
   const Model& model_;
-  int n_;
-  long evaluations_ = 0;
-  DiscreteStepTerms terms_;  ///< reused by every Newton iteration
-  Eigen::VectorXd residual_;
-  Eigen::VectorXd last_velocity_;  ///< (q_k+1 - q_k) / h of the last step: the next step's initial guess
+  int n_, s_, m_;
+  GaussLegendre tableau_;
+  long evaluations_ = 0, jacobian_evaluations_ = 0;
+  std::vector<MomentumTerms> stages_;
+  Eigen::VectorXd stage_velocities_;  ///< V_1, ..., V_s, stacked (s n)
+  Eigen::VectorXd stage_position_, residual_, correction_;
+  Eigen::MatrixXd jacobian_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  bool have_history_ = false;
+  Eigen::VectorXd seed_velocity_;
+  Eigen::VectorXd previous_stage_velocities_;  ///< the last step's V_i: extrapolated to seed the next one
+  double previous_step_ = 0.0;
+  // The constrained step's: G(q_k), f and G at q_k+1, and the multipliers of the last step (the next one's seed).
+  Eigen::MatrixXd g_start_, g_end_;
+  Eigen::VectorXd f_end_, multipliers_, end_multipliers_;
+  MomentumTerms end_terms_;
 };
 
 }  // namespace lagrangian_sim

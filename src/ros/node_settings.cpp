@@ -65,7 +65,7 @@ const std::vector<NumberSetting>& numberSettings()
       {"rk4_step", "s", 1e-6, 1.0, nullptr, "largest RK4 step", nullptr, &IntegratorOptions::rk4_step},
       {"variational_step", "s", 1e-6, 1.0, nullptr, "largest variational step", nullptr,
        &IntegratorOptions::variational_step},
-      {"variational_order", "(2 or 4)", 2, 4, nullptr, "order of the variational integrator", nullptr, nullptr,
+      {"variational_order", "(2, 4, 6 or 8)", 2, 8, nullptr, "order of the variational integrator", nullptr, nullptr,
        &IntegratorOptions::variational_order},
       // CVODE's internal steps allowed in one output step. Bounded, so that a state or input that would need
       // millions of steps (a velocity of 1e50 rad/s is finite, and its energy too) fails that output step in tens of
@@ -115,8 +115,8 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     std::string allowed = spec.violation(value);
     if (allowed.empty() && spec.count && std::floor(value) != value)
       allowed = "a whole number";
-    if (allowed.empty() && spec.count == &IntegratorOptions::variational_order && value != 2.0 && value != 4.0)
-      allowed = "2 or 4";
+    if (allowed.empty() && spec.count == &IntegratorOptions::variational_order && std::fmod(value, 2.0) != 0.0)
+      allowed = "2, 4, 6 or 8";
     if (!allowed.empty())
     {
       std::ostringstream msg;
@@ -153,7 +153,8 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     throw std::invalid_argument("parameter '" + params.fullName("formulation") +
                                 "' must be 'minimal' or 'constrained', got '" + formulation + "'");
   }
-  // The constrained formulation is a DAE, which only IDA integrates: its default there.
+  // The constrained formulation is a DAE, which IDA integrates (its default) and the variational integrator's RATTLE
+  // step (orders 2 and 4).
   const bool constrained = s.formulation == Formulation::kConstrained;
   const std::string integrator =
       params.text("integrator", constrained ? toString(IntegratorType::kIda) : toString(s.integrator.type));
@@ -166,10 +167,15 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' must be " + integratorTypeNames() +
                                 ", got '" + integrator + "'");
   }
-  if (constrained && s.integrator.type != IntegratorType::kIda)
+  if (constrained && s.integrator.type != IntegratorType::kIda && s.integrator.type != IntegratorType::kVariational)
     throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' is '" + integrator + "', but '" +
                                 params.fullName("formulation") +
-                                "' is 'constrained': its differential-algebraic equations need 'ida'");
+                                "' is 'constrained': its differential-algebraic equations need 'ida' or 'variational'");
+  if (constrained && s.integrator.type == IntegratorType::kVariational && s.integrator.variational_order > 4)
+    throw std::invalid_argument("parameter '" + params.fullName("variational_order") + "' is " +
+                                std::to_string(s.integrator.variational_order) + ", but '" +
+                                params.fullName("formulation") +
+                                "' is 'constrained': its RATTLE step has orders 2 and 4");
 
   s.frame_id = params.text("frame_id", s.frame_id);
   if (s.frame_id.empty() || s.frame_id.front() == '/')

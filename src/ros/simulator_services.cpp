@@ -1,10 +1,13 @@
 #include "lagrangian_sim/ros/simulator_services.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "lagrangian_sim/equilibrium.h"
+#include "lagrangian_sim/formulation.h"
+#include "lagrangian_sim/linearization.h"
 #include "lagrangian_sim/ros/sample_messages.h"
 
 namespace lagrangian_sim
@@ -20,6 +23,7 @@ SimulatorServices::SimulatorServices(ros::NodeHandle& nh, Simulation& sim, State
   servers_.push_back(nh.advertiseService("set_state", &SimulatorServices::onSetState, this));
   servers_.push_back(nh.advertiseService("pause", &SimulatorServices::onPause, this));
   servers_.push_back(nh.advertiseService("find_equilibrium", &SimulatorServices::onFindEquilibrium, this));
+  servers_.push_back(nh.advertiseService("linearize", &SimulatorServices::onLinearize, this));
 }
 
 bool SimulatorServices::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Response& res)
@@ -133,6 +137,81 @@ bool SimulatorServices::onFindEquilibrium(FindEquilibrium::Request& req, FindEqu
   const ConstrainedAcceleration c = sim_.constraintForcesAt(State{e.position, Eigen::VectorXd::Zero(n)}, input);
   res.multipliers = toStd(c.multipliers);
   res.forces = toStd(c.forces);
+  return true;
+}
+
+bool SimulatorServices::onLinearize(Linearize::Request& req, Linearize::Response& res)
+{
+  const Model& model = sim_.model();  // minimal: the coordinates of joint_states, in every formulation
+  const int n = model.dof(), m = model.inputCount();
+  State state;
+  Input input;
+  double t;
+  {
+    auto lock = guard_.forCallback();
+    state = sim_.state();
+    t = sim_.time();
+    input = sim_.input();
+  }
+  if (sim_.formulation() == Formulation::kConstrained)  // the held generalised forces, in minimal coordinates
+    input.generalized = minimalGeneralizedForce(model, state.position, input.generalized);
+  const auto refuse = [&](const std::string& why)
+  {
+    res.success = false;
+    res.message = std::string(name()) + ": linearize: " + why;
+    return true;
+  };
+  const auto take = [&](const std::vector<double>& from, const char* what, int expected, const std::string& layout,
+                        Eigen::VectorXd& to)
+  {
+    if (from.empty())
+      return std::string();
+    if (static_cast<int>(from.size()) != expected)
+      return std::string(what) + " has " + std::to_string(from.size()) + " entries, expected " +
+             std::to_string(expected) + " (" + layout + ")";
+    to = Eigen::Map<const Eigen::VectorXd>(from.data(), expected);
+    return std::string();
+  };
+  Eigen::VectorXd u(m + n);
+  u << input.applied, input.generalized;
+  for (const std::string& why :
+       {take(req.position, "position", n, "minimal coordinates, as in joint_states", state.position),
+        take(req.velocity, "velocity", n, "minimal coordinates, as in joint_states", state.velocity),
+        take(req.input, "input", m + n, "the force topic's components, then one generalised force per coordinate", u)})
+    if (!why.empty())
+      return refuse(why);
+  input.applied = u.head(m);
+  input.generalized = u.tail(n);
+  Linearization lin;
+  try
+  {
+    lin = linearize(model, t, state, input);  // the model is stateless: no lock
+  }
+  catch (const std::invalid_argument& e)
+  {
+    return refuse(e.what());
+  }
+  res.success = true;
+  res.state_names = lin.state_names;
+  res.input_names = lin.input_names;
+  for (Eigen::Index i = 0; i < lin.a.rows(); ++i)
+  {
+    for (Eigen::Index j = 0; j < lin.a.cols(); ++j)
+      res.a.push_back(lin.a(i, j));
+    for (Eigen::Index j = 0; j < lin.b.cols(); ++j)
+      res.b.push_back(lin.b(i, j));
+  }
+  int unstable = 0;
+  for (Eigen::Index i = 0; i < lin.eigenvalues.size(); ++i)
+  {
+    res.eigenvalues_real.push_back(lin.eigenvalues[i].real());
+    res.eigenvalues_imag.push_back(lin.eigenvalues[i].imag());
+    unstable += lin.eigenvalues[i].real() > 1e-9 * (1.0 + std::abs(lin.eigenvalues[i])) ? 1 : 0;
+  }
+  std::ostringstream msg;
+  msg << "A is " << 2 * n << " x " << 2 * n << ", B " << 2 * n << " x " << m + n << "; " << unstable
+      << " pole(s) in the right half-plane";
+  res.message = msg.str();
   return true;
 }
 

@@ -379,6 +379,97 @@ EquationText SymbolicDerivation::text() const
   return t;
 }
 
+namespace
+{
+LinearizationText linearizationText(const SymbolicDerivation& d, const std::map<std::string, double>& at)
+{
+  const int n = d.degreesOfFreedom(), m = static_cast<int>(d.inputs.size());
+  GiNaC::exmap values;
+  std::map<std::string, double> unused = at;
+  for (int j = 0; j < n; ++j)
+    for (const GiNaC::symbol& s : {d.q[j], d.qd[j]})
+      if (const auto it = unused.find(s.get_name()); it != unused.end())
+      {
+        // A whole number exactly (theta = 0 prints as the textbook's matrices, not as 0.0 in floating point).
+        const double v = it->second;
+        values[s] = v == std::round(v) && std::abs(v) < 1e15 ? GiNaC::numeric(static_cast<long>(v)) : GiNaC::numeric(v);
+        unused.erase(it);
+      }
+  if (!unused.empty())
+    throw std::invalid_argument(d.system + " has no coordinate or rate '" + unused.begin()->first + "'");
+  // Equation j reads M_j q'' + b_j = 0 with its common mass factor divided out: the true mass matrix's row j is
+  // divided_by_j M_j, so dq''/dQ_k = (M^-1)_jk / divided_by_k.
+  const std::vector<std::vector<ex>> mass = d.massMatrix();
+  const std::vector<ex> rest = d.remainder();
+  GiNaC::matrix mm(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k)
+      mm(j, k) = mass[j][k];
+  const GiNaC::matrix inverse = mm.inverse();
+  std::vector<ex> qdd(n);
+  for (int j = 0; j < n; ++j)
+  {
+    qdd[j] = 0;
+    for (int k = 0; k < n; ++k)
+      qdd[j] -= inverse(j, k) * rest[k];
+  }
+  const auto tidy = [&](const ex& e)
+  {
+    const ex n = GiNaC::normal(simplifyTrig(e.subs(values)));
+    try
+    {
+      return GiNaC::factor(n);  // polynomials and rational functions of the parameters: the textbook's form
+    }
+    catch (const std::exception&)
+    {
+      return n;  // factor needs rational coefficients and no functions (sin, cos) of the symbols
+    }
+  };
+  LinearizationText out;
+  for (int j = 0; j < n; ++j)
+    out.state_names.push_back(d.q[j].get_name());
+  for (int j = 0; j < n; ++j)
+    out.state_names.push_back(d.qd[j].get_name());
+  for (const auto& u : d.inputs)
+    out.input_names.push_back(u.get_name());
+  for (int j = 0; j < n; ++j)
+    out.input_names.push_back("Q_" + d.q[j].get_name());
+  const auto add = [](std::vector<std::vector<std::string>>& text, std::vector<std::vector<std::string>>& latex,
+                      const std::vector<ex>& row)
+  {
+    text.emplace_back();
+    latex.emplace_back();
+    for (const ex& e : row)
+    {
+      text.back().push_back(toText(e));
+      latex.back().push_back(toLatex(e));
+    }
+  };
+  for (int i = 0; i < 2 * n; ++i)
+  {
+    std::vector<ex> a_row, b_row;
+    for (int c = 0; c < 2 * n; ++c)
+      a_row.push_back(i < n ? ex(c == n + i ? 1 : 0) : tidy(qdd[i - n].diff(c < n ? d.q[c] : d.qd[c - n])));
+    for (int c = 0; c < m + n; ++c)
+      b_row.push_back(i < n   ? ex(0)
+                      : c < m ? tidy(qdd[i - n].diff(d.inputs[c]))
+                              : tidy(inverse(i - n, c - m) / d.divided_by[c - m]));
+    add(out.a, out.a_latex, a_row);
+    add(out.b, out.b_latex, b_row);
+  }
+  return out;
+}
+}  // namespace
+
+LinearizationText deriveLinearizationText(const std::string& system, const std::map<std::string, std::string>& options,
+                                          const std::map<std::string, double>& at)
+{
+  SymbolicOptions symbolic;
+  symbolic.options = options;
+  return withSystem(
+      system, [&](auto tag) { return linearizationText(deriveSymbolic<decltype(tag)::template Type>(symbolic), at); });
+}
+
 EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options,
                                 Formulation formulation)
 {

@@ -21,6 +21,7 @@
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/stationary_path.h"
 #include "lagrangian_sim/systems/registry.h"
+#include "tool_main.h"
 
 using namespace lagrangian_sim;
 
@@ -30,18 +31,6 @@ const char* const kUsage =
     "usage: stationary_path SYSTEM --from Q0 --to Q1 --time T [--steps N] [--param NAME=VALUE ...]\n"
     "                       [--guess straight|FILE] [--csv OUT.csv] [--format text|yaml] [--max-iterations K]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine; Q0, Q1: minimal coordinates, comma-separated\n";
-
-std::vector<double> parseList(const std::string& what, const std::string& text)
-{
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    out.push_back(parseNumber(what, item));
-  if (out.empty())
-    throw std::invalid_argument(what + " is empty");
-  return out;
-}
 
 Eigen::VectorXd toVector(const std::vector<double>& v)
 {
@@ -63,7 +52,7 @@ std::vector<Eigen::VectorXd> readGuess(const std::string& file, int n)
   {
     if (line.empty())
       continue;
-    const std::vector<double> values = parseList("--guess '" + file + "' line " + std::to_string(row), line);
+    const std::vector<double> values = parseNumberList("--guess '" + file + "' line " + std::to_string(row), line);
     if (static_cast<int>(values.size()) != n + 1)
       throw std::invalid_argument("--guess '" + file + "' line " + std::to_string(row) + " has " +
                                   std::to_string(values.size()) + " values, expected t and " + std::to_string(n) +
@@ -97,12 +86,7 @@ int run(int argc, char** argv)
   for (int i = 2; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    const auto value = [&]() -> std::string
-    {
-      if (i + 1 >= argc)
-        throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
+    const auto value = [&] { return flagValue(argc, argv, i); };
     if (arg == "--from")
       from = value(), have_from = true;
     else if (arg == "--to")
@@ -146,7 +130,7 @@ int run(int argc, char** argv)
   if (!source.left().empty())
     throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
   const int n = model->dof();
-  const Eigen::VectorXd q0 = toVector(parseList("--from", from)), q1 = toVector(parseList("--to", to));
+  const Eigen::VectorXd q0 = toVector(parseNumberList("--from", from)), q1 = toVector(parseNumberList("--to", to));
   const SystemDescription& d = model->description();
   std::string names;
   for (const auto& c : d.coordinates)
@@ -206,13 +190,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    return run(argc, argv);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "stationary_path: " << e.what() << "\n";
-    return 2;
-  }
+  return toolMain("stationary_path", [&] { return run(argc, argv); });
 }

@@ -134,6 +134,8 @@ TEST(BadParameters, IntegratorOptionsUseTheFullName)
               {"'/full_integrator/integrator'", "cvode_adams"});
   expectFatal("atwood_machine_node", "full_rel_tol", "rel_tol", 0.0, {"'/full_rel_tol/rel_tol'"});
   expectFatal("atwood_machine_node", "full_rk4_step", "rk4_step", -1.0, {"'/full_rk4_step/rk4_step'"});
+  expectFatal("atwood_machine_node", "odd_order", "variational_order", 3,
+              {"'/odd_order/variational_order'", "2, 4, 6 or 8"});
 }
 
 // A start state where the equations are undefined (r^2 underflows) or the energy is infinite is refused by name.

@@ -2,7 +2,8 @@
 // formulation of the same system, run offline here from the node's own parameters and initial state: joint_states
 // (minimal coordinates) and constraint_forces agree sample by sample to 1e-8, through a push on the force topic
 // that the offline run applies at the output step where the node's joint_states show it; find_equilibrium answers the
-// textbook equilibria; get_equations reports the Cartesian coordinates, the constraints and the unchanged counts.
+// textbook equilibria; get_equations reports the Cartesian coordinates, the constraints and the unchanged counts;
+// linearize answers in minimal coordinates.
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -14,6 +15,9 @@
 #include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/Linearize.h"
+#include "lagrangian_sim/linearization.h"
+#include "lagrangian_sim/ros/sample_messages.h"
 #include "lagrangian_sim/simulation.h"
 #include "ros_test_support.h"
 
@@ -164,6 +168,58 @@ TEST(ConstrainedNode, GetEquationsReportsTheConstrainedFormulation)
   EXPECT_EQ(srv.response.degrees_of_freedom, models.minimal->dof());
   EXPECT_EQ(srv.response.holonomic_constraints, models.minimal->description().eliminated_constraints);
   EXPECT_EQ(srv.response.equations.size(), srv.response.coordinates.size());
+}
+
+// linearize answers in the minimal coordinates of joint_states in the constrained formulation too: the same A and B
+// as the offline linearisation of the minimal formulation at a state and input given, an empty request linearises
+// at the current state, and a request of the wrong size is refused by name.
+TEST(ConstrainedNode, LinearizeAnswersInMinimalCoordinates)
+{
+  const std::string system = param("system"), ns = param("ns"), node = param("node");
+  ParameterReader params{ros::NodeHandle(node)};
+  const Formulations models = makeFormulations(system, params);
+  const Model& m = *models.minimal;
+  const int n = m.dof(), k = m.inputCount();
+  State s{Eigen::Map<const Eigen::VectorXd>(m.description().default_position.data(), n), Eigen::VectorXd(n)};
+  for (int j = 0; j < n; ++j)
+  {
+    s.position[j] += 0.05 * (j + 1);
+    s.velocity[j] = 0.3 - 0.2 * j;
+  }
+  Input u = m.zeroInput();
+  u.applied.setConstant(0.7);
+  u.generalized.setConstant(-0.2);
+  Linearize srv;
+  srv.request.position = toStd(s.position);
+  srv.request.velocity = toStd(s.velocity);
+  Eigen::VectorXd all(k + n);
+  all << u.applied, u.generalized;
+  srv.request.input = toStd(all);
+  ASSERT_TRUE(ros::service::call(ns + "/linearize", srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const Linearization offline = linearize(m, 0.0, s, u);
+  ASSERT_EQ(srv.response.a.size(), static_cast<size_t>(4 * n * n));
+  ASSERT_EQ(srv.response.b.size(), static_cast<size_t>(2 * n * (k + n)));
+  for (int i = 0; i < 2 * n; ++i)
+  {
+    for (int j = 0; j < 2 * n; ++j)
+      EXPECT_NEAR(srv.response.a[i * 2 * n + j], offline.a(i, j), 1e-12 * (1.0 + std::abs(offline.a(i, j))));
+    for (int j = 0; j < k + n; ++j)
+      EXPECT_NEAR(srv.response.b[i * (k + n) + j], offline.b(i, j), 1e-12 * (1.0 + std::abs(offline.b(i, j))));
+  }
+  EXPECT_EQ(srv.response.state_names, offline.state_names);
+  EXPECT_EQ(srv.response.input_names, offline.input_names);
+  EXPECT_EQ(srv.response.eigenvalues_real.size(), static_cast<size_t>(2 * n));
+
+  Linearize now;
+  ASSERT_TRUE(ros::service::call(ns + "/linearize", now));
+  EXPECT_TRUE(now.response.success) << now.response.message;
+  Linearize bad;
+  bad.request.input = {1.0};
+  ASSERT_TRUE(ros::service::call(ns + "/linearize", bad));
+  EXPECT_FALSE(bad.response.success);
+  EXPECT_NE(bad.response.message.find("input has 1 entries, expected " + std::to_string(k + n)), std::string::npos)
+      << bad.response.message;
 }
 
 TEST(ConstrainedNode, FindEquilibriumAnswersTheTextbookEquilibria)

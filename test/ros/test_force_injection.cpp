@@ -35,8 +35,9 @@ struct Sample
 TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
 {
   const std::string ns = "/cart_pendulum", node = "/cart_pendulum/simulator";
-  const auto model = modelOfNode("cart_pendulum", node);
-  const NodeSettings settings = settingsOfNode(*model, node);
+  ParameterReader params{ros::NodeHandle(node)};
+  const Formulations models = makeFormulations("cart_pendulum", params);
+  const NodeSettings settings = settingsOfNode(*models.minimal, node);
   ASSERT_TRUE(settings.publish_clock);
   ASSERT_GT(settings.real_time_factor, 0.0);
   const double dt = 1.0 / settings.publish_rate;
@@ -117,8 +118,8 @@ TEST(ForceInjection, TrajectoryMatchesOfflineIntegration)
   for (const auto& [k, s] : samples)
     ASSERT_EQ(s.effort[0], k <= switch_step ? 2.0 : -1.5) << "step " << k;
 
-  // Offline: the same model, integrator, initial state and schedule, advanced to the same boundaries.
-  Simulation offline(model, settings.integrator, settings.initial);
+  // Offline: the same model, formulation, integrator, initial state and schedule, advanced to the same boundaries.
+  Simulation offline(models, settings.formulation, settings.integrator, settings.initial);
   const long n = samples.rbegin()->first;
   double worst = 0.0;
   for (long k = 0; k <= n; ++k)

@@ -1,6 +1,6 @@
-// The node's six services, on the simulation and the run control they are given (and share with the loop, under
-// the StateGuard): get_energy, get_equations, reset, set_state, pause, find_equilibrium. A service is one handler here
-// and one line in the constructor.
+// The node's seven services, on the simulation and the run control they are given (and share with the loop, under
+// the StateGuard): get_energy, get_equations, reset, set_state, pause, find_equilibrium, linearize. A service is one
+// handler here and one line in the constructor.
 #pragma once
 
 #include <functional>
@@ -13,6 +13,7 @@
 #include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEnergy.h"
 #include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/Linearize.h"
 #include "lagrangian_sim/SetState.h"
 #include "lagrangian_sim/ros/node_settings.h"
 #include "lagrangian_sim/ros/run_control.h"
@@ -36,6 +37,7 @@ private:
   bool onSetState(SetState::Request& req, SetState::Response& res);
   bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   bool onFindEquilibrium(FindEquilibrium::Request& req, FindEquilibrium::Response& res);
+  bool onLinearize(Linearize::Request& req, Linearize::Response& res);
   const char* name() const { return sim_.model().description().name.c_str(); }
 
   Simulation& sim_;

@@ -40,4 +40,18 @@ struct EquationText
 EquationText deriveEquationText(const std::string& system, const std::map<std::string, std::string>& options = {},
                                 Formulation formulation = Formulation::kMinimal);
 
+/// A and B of x' = f(x, u) (see linearization.h) in the notes' symbols, row by row, as text and LaTeX.
+struct LinearizationText
+{
+  std::vector<std::string> state_names, input_names;
+  std::vector<std::vector<std::string>> a, b, a_latex, b_latex;
+};
+
+/// The linearisation of the built-in system `system` from its symbolic equations: q'' = -M^-1 b solved in symbols
+/// and differentiated. The coordinates and rates named in `at` (x, theta, x_dot, ...) are given those values before
+/// simplifying (theta = 0: the textbook's upright A and B); the others stay symbols. Throws std::invalid_argument for
+/// an unknown system, option or name in `at`.
+LinearizationText deriveLinearizationText(const std::string& system, const std::map<std::string, std::string>& options,
+                                          const std::map<std::string, double>& at);
+
 }  // namespace lagrangian_sim
