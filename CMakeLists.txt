@@ -48,7 +48,7 @@ find_library(GINAC_LIBRARY ginac REQUIRED)
 find_library(CLN_LIBRARY cln REQUIRED)
 set(GINAC_LIBRARIES ${GINAC_LIBRARY} ${CLN_LIBRARY})
 
-add_message_files(FILES ConstraintForces.msg Energy.msg)
+add_message_files(FILES ConstraintForces.msg ControllerStatus.msg Energy.msg)
 add_service_files(FILES FindEquilibrium.srv GetEnergy.srv GetEquations.srv Linearize.srv SetState.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -99,7 +99,7 @@ target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- control: the Riccati equation and the LQR gain (Eigen only; the controller node's library) -------------------
-add_library(${PROJECT_NAME}_control src/control/lqr.cpp)
+add_library(${PROJECT_NAME}_control src/control/cart_pendulum_controller.cpp src/control/lqr.cpp)
 target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
@@ -161,6 +161,12 @@ foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   target_compile_options(${system}_node PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 endforeach()
 
+# ---- the cart pendulum's controller: a client of the simulator, on the control library, Eigen and roscpp only ------
+add_executable(cart_pendulum_controller src/nodes/cart_pendulum_controller.cpp src/ros/parameter_reader.cpp)
+add_dependencies(cart_pendulum_controller ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+target_link_libraries(cart_pendulum_controller ${PROJECT_NAME}_control ${catkin_LIBRARIES})
+target_compile_options(cart_pendulum_controller PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
 # ---- benchmarks (built, never run as tests) ---------------------------------------------------------------------
 # Accuracy against cost of every integrator (bench/accuracy_cost.py runs it and plots).
 add_executable(${PROJECT_NAME}_accuracy_cost bench/accuracy_cost.cpp)
@@ -187,7 +193,7 @@ install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS equations linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS cart_pendulum_controller equations linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -197,6 +203,7 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 # ---- tests (gtest, no ROS master) --------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   set(LAGRANGIAN_SIM_GTESTS
+    test_cart_pendulum_controller
     test_conformance
     test_conservation
     test_constrained_formulation
@@ -222,6 +229,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()
+  target_link_libraries(test_cart_pendulum_controller ${PROJECT_NAME}_control)
   target_link_libraries(test_lqr ${PROJECT_NAME}_control)
   target_include_directories(test_variational PRIVATE src/core)  # the Gauss-Legendre tableau, private to the core
   # The plain gtests alone (scripts/test builds and runs them again under the sanitizers).
@@ -276,13 +284,17 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_robot_state_publisher test/ros/robot_state_publisher.test
     test/ros/test_robot_state_publisher.cpp)
   add_dependencies(test_robot_state_publisher robot_description)
+  add_rostest_gtest(test_controller test/ros/controller_balance.test test/ros/test_controller.cpp)
+  add_rostest(test/ros/controller_swing_up.test DEPENDENCIES test_controller)
+  add_dependencies(test_controller cart_pendulum_controller)
   foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances
-      test_robot_state_publisher test_fuzz test_constrained_node)
+      test_robot_state_publisher test_fuzz test_constrained_node test_controller)
     add_dependencies(${name} ${LAGRANGIAN_SIM_SYSTEMS_NODES})
     target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   endforeach()
+  target_link_libraries(test_cart_pendulum_controller ${PROJECT_NAME}_control)
   target_link_libraries(test_lqr ${PROJECT_NAME}_control)
   target_include_directories(test_variational PRIVATE src/core)  # the Gauss-Legendre tableau, private to the core
 endif()

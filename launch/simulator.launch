@@ -11,7 +11,7 @@
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s (1e-3 to 1e3); 0 = as fast as possible"/>
   <arg name="publish_clock" default="false" doc="publish /clock and stamp with simulation time (from 0)"/>
   <arg name="formulation" default="minimal" doc="minimal, or constrained: Cartesian coordinates with Lagrange multipliers"/>
-  <arg name="integrator" default="$(eval 'ida' if formulation == 'constrained' else 'cvode_adams')" doc="cvode_adams, cvode_bdf, rk4 or ida (the only one for formulation constrained)"/>
+  <arg name="integrator" default="$(eval 'ida' if formulation == 'constrained' else 'cvode_adams')" doc="cvode_adams, cvode_bdf, rk4, ida or variational (ida or variational for formulation constrained)"/>
   <arg name="rel_tol" default="1e-12" doc="CVODE or IDA relative tolerance"/>
   <arg name="abs_tol" default="1e-12" doc="CVODE or IDA absolute tolerance, SI units of the state"/>
   <arg name="frame_id" default="world" doc="parent tf frame of the system"/>

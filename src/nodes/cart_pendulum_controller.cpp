@@ -1,0 +1,194 @@
+// cart_pendulum_controller: a client of the cart_pendulum simulator, like any user's controller. It linearises the
+// simulator at the upright equilibrium through its linearize service (again after the simulator's time goes back,
+// i.e. after a reset, when its parameters may have changed), computes the LQR gain, and sends one force per
+// joint_states sample: LQR within the capture region, energy pumping (or nothing, in balance mode) outside it.
+// Relative names: run it in the simulator's namespace. Wall-clock staleness of joint_states is reported.
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64.h>
+
+#include "lagrangian_sim/ControllerStatus.h"
+#include "lagrangian_sim/Linearize.h"
+#include "lagrangian_sim/control/cart_pendulum_controller.h"
+#include "lagrangian_sim/ros/parameter_reader.h"
+
+namespace lagrangian_sim
+{
+namespace
+{
+class ControllerNode
+{
+public:
+  ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : nh_(nh)
+  {
+    ParameterReader params(private_nh);
+    const auto weights = params.numbers("q_weights", {10.0, 100.0, 1.0, 1.0}, 4, "(x, theta, x_dot, theta_dot)");
+    settings_.q_weights = Eigen::Vector4d(weights[0], weights[1], weights[2], weights[3]);
+    settings_.r_weight = params.number("r_weight", settings_.r_weight, "1/N^2");
+    settings_.max_force = params.number("max_force", settings_.max_force, "N");
+    const std::string mode = params.text("mode", toString(settings_.mode));
+    try
+    {
+      settings_.mode = parseControlMode(mode);
+    }
+    catch (const std::invalid_argument&)
+    {
+      throw std::invalid_argument("parameter '" + params.fullName("mode") + "' must be 'balance' or 'swing_up', got '" +
+                                  mode + "'");
+    }
+    settings_.capture_angle = params.number("capture_angle", settings_.capture_angle, "rad");
+    settings_.capture_rate = params.number("capture_rate", settings_.capture_rate, "rad/s");
+    settings_.swing_gain = params.number("swing_gain", settings_.swing_gain, "(m/s^2)/J");
+    settings_.centering_gain = params.number("centering_gain", settings_.centering_gain, "1/s");
+    stale_timeout_ = params.number("stale_timeout", 0.5, "wall s");
+    if (!(stale_timeout_ > 0.0) || !std::isfinite(stale_timeout_))
+      throw std::invalid_argument("parameter '" + params.fullName("stale_timeout") + "' must be positive, got " +
+                                  std::to_string(stale_timeout_));
+    for (const auto& name : params.unread())
+      ROS_WARN("cart_pendulum_controller: parameter '%s' is set but not used", name.c_str());
+    names_ = params.fullName("");
+    configure();  // the settings are judged with the plant, where the LQR is solved
+    force_ = nh_.advertise<std_msgs::Float64>("force", 1);
+    status_ = nh_.advertise<ControllerStatus>("controller_status", 10);
+    states_ = nh_.subscribe("joint_states", 1, &ControllerNode::onState, this, ros::TransportHints().tcpNoDelay());
+    watchdog_ = nh_.createWallTimer(ros::WallDuration(stale_timeout_ / 5), &ControllerNode::onWatchdog, this);
+    ROS_INFO("cart_pendulum_controller: mode %s, LQR gain K = [%g, %g, %g, %g], |F| <= %g N", toString(settings_.mode),
+             controller_->gain()[0], controller_->gain()[1], controller_->gain()[2], controller_->gain()[3],
+             settings_.max_force);
+  }
+
+private:
+  // linearize at rest upright, with no input: A and B's force column.
+  void configure()
+  {
+    const std::string service = nh_.resolveName("linearize");
+    while (ros::ok() && !ros::service::waitForService(service, ros::Duration(5.0)))
+      ROS_INFO("cart_pendulum_controller: waiting for the simulator's service %s", service.c_str());
+    Linearize srv;
+    srv.request.position = {0.0, 0.0};
+    srv.request.velocity = {0.0, 0.0};
+    srv.request.input = {0.0, 0.0, 0.0};
+    if (!ros::service::call(service, srv))
+      throw std::runtime_error("the call to " + service + " failed");
+    if (!srv.response.success)
+      throw std::runtime_error(service + ": " + srv.response.message);
+    if (srv.response.a.size() != 16 || srv.response.b.size() != 12)
+      throw std::runtime_error(service + " is not a cart pendulum's: A has " + std::to_string(srv.response.a.size()) +
+                               " entries and B " + std::to_string(srv.response.b.size()) + ", expected 16 and 12");
+    Eigen::MatrixXd a(4, 4);
+    Eigen::VectorXd b(4);
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+        a(i, j) = srv.response.a[i * 4 + j];
+      b[i] = srv.response.b[i * 3];  // the force column
+    }
+    try
+    {
+      controller_ = std::make_unique<CartPendulumController>(settings_, a, b);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw std::invalid_argument("parameters of " + names_ + ": " + e.what());
+    }
+  }
+
+  void onState(const sensor_msgs::JointStateConstPtr& msg)
+  {
+    last_state_ = ros::WallTime::now();
+    if (stale_)
+    {
+      stale_ = false;
+      ROS_INFO("cart_pendulum_controller: joint_states resumed; publishing force again");
+    }
+    if (msg->position.size() != 2 || msg->velocity.size() != 2)
+    {
+      ROS_WARN_THROTTLE(5.0,
+                        "cart_pendulum_controller: joint_states with %zu positions and %zu velocities ignored: "
+                        "expected the cart pendulum's 2 (x, theta)",
+                        msg->position.size(), msg->velocity.size());
+      return;
+    }
+    if (msg->header.stamp < last_stamp_)
+    {
+      ROS_INFO("cart_pendulum_controller: the simulator's time went back (a reset): linearising again");
+      try
+      {
+        configure();
+      }
+      catch (const std::exception& e)
+      {
+        ROS_ERROR("cart_pendulum_controller: %s; keeping the previous gain", e.what());
+      }
+      controller_->restart();
+    }
+    last_stamp_ = msg->header.stamp;
+    const Eigen::Vector4d x(msg->position[0], msg->position[1], msg->velocity[0], msg->velocity[1]);
+    const CartPendulumController::Command c = controller_->update(x);
+    if (c.action == ControlAction::kIdle && !said_idle_)
+      ROS_WARN(
+          "cart_pendulum_controller: theta = %.3f rad, theta' = %.3f rad/s is outside the capture region "
+          "(|theta| < %g rad, |theta'| < %g rad/s) and swing-up is off (~mode balance): sending zero force",
+          std::atan2(std::sin(x[1]), std::cos(x[1])), x[3], settings_.capture_angle, settings_.capture_rate);
+    said_idle_ = c.action == ControlAction::kIdle;
+    std_msgs::Float64 f;
+    f.data = c.force;
+    force_.publish(f);
+    ControllerStatus s;
+    s.header.stamp = msg->header.stamp;
+    s.mode = toString(settings_.mode);
+    s.action = toString(c.action);
+    s.force = c.force;
+    s.saturated = c.saturated;
+    s.theta = std::atan2(std::sin(x[1]), std::cos(x[1]));
+    s.energy_error = c.energy_error;
+    status_.publish(s);
+  }
+
+  void onWatchdog(const ros::WallTimerEvent&)
+  {
+    if (!stale_ && !last_state_.isZero() && (ros::WallTime::now() - last_state_).toSec() > stale_timeout_)
+    {
+      stale_ = true;
+      ROS_WARN(
+          "cart_pendulum_controller: no joint_states for %g wall s (~stale_timeout): no force is sent until "
+          "they resume",
+          stale_timeout_);
+    }
+  }
+
+  ros::NodeHandle nh_;
+  CartPendulumControllerSettings settings_;
+  std::unique_ptr<CartPendulumController> controller_;
+  double stale_timeout_ = 0.5;
+  std::string names_;
+  ros::Publisher force_, status_;
+  ros::Subscriber states_;
+  ros::WallTimer watchdog_;
+  ros::WallTime last_state_;
+  ros::Time last_stamp_;
+  bool stale_ = false, said_idle_ = false;
+};
+}  // namespace
+}  // namespace lagrangian_sim
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "cart_pendulum_controller");
+  ros::NodeHandle nh, private_nh("~");
+  try
+  {
+    lagrangian_sim::ControllerNode node(nh, private_nh);
+    ros::spin();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("cart_pendulum_controller: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

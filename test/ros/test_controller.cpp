@@ -1,0 +1,188 @@
+// cart_pendulum_controller in closed loop with the simulator over the topics, on the simulator's clock:
+//   balance: from 0.2 rad, |theta| < 0.01 rad within 5 s and held for 10 s more with |x| < 1 m; then a push on
+//     generalized_force (0.2 N m on theta for 0.1 s) is rejected: |theta| < 0.01 rad again within 5 s;
+//   swing_up: from hanging 0.05 rad off, upright (|theta| < 0.05 rad, held for 5 s) within 20 s;
+// and in both, no force on the force topic beyond max_force (5 N), and controller_status with every force.
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/Float64MultiArray.h>
+
+#include "lagrangian_sim/ControllerStatus.h"
+#include "ros_test_support.h"
+
+using namespace lagrangian_sim::rostesting;
+
+namespace
+{
+struct Sample
+{
+  double t, x, theta;
+};
+
+class ClosedLoop
+{
+public:
+  ClosedLoop()
+  {
+    states_ = nh_.subscribe<sensor_msgs::JointState>(
+        "/cart_pendulum/joint_states", 1000,
+        [this](const sensor_msgs::JointStateConstPtr& m)
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          samples_.push_back({m->header.stamp.toSec(), m->position[0],
+                              std::atan2(std::sin(m->position[1]), std::cos(m->position[1]))});
+        });
+    forces_ = nh_.subscribe<std_msgs::Float64>("/cart_pendulum/force", 1000,
+                                               [this](const std_msgs::Float64ConstPtr& m)
+                                               {
+                                                 std::lock_guard<std::mutex> lock(mutex_);
+                                                 max_force_ = std::max(max_force_, std::abs(m->data));
+                                                 ++forces_received_;
+                                               });
+    status_ = nh_.subscribe<lagrangian_sim::ControllerStatus>("/cart_pendulum/controller_status", 1000,
+                                                              [this](const lagrangian_sim::ControllerStatusConstPtr& m)
+                                                              {
+                                                                std::lock_guard<std::mutex> lock(mutex_);
+                                                                ++statuses_;
+                                                                last_action_ = m->action;
+                                                              });
+    push_ = nh_.advertise<std_msgs::Float64MultiArray>("/cart_pendulum/generalized_force", 1);
+  }
+
+  // Waits (wall time bounded) until the simulator's time reaches t.
+  bool waitFor(double t, double wall_limit = 120.0)
+  {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_limit);
+    while (ros::WallTime::now() < deadline)
+    {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!samples_.empty() && samples_.back().t >= t)
+          return true;
+      }
+      ros::WallDuration(0.01).sleep();
+    }
+    return false;
+  }
+
+  void push(double q_theta)
+  {
+    while (push_.getNumSubscribers() == 0)
+      ros::WallDuration(0.01).sleep();
+    std_msgs::Float64MultiArray m;
+    m.data = {0.0, q_theta};
+    push_.publish(m);
+  }
+
+  // The first time from which |theta| < tolerance holds for every sample up to `until`, in [from, until]; -1 if none.
+  double settledAt(double from, double until, double tolerance)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    double settled = -1.0;
+    for (const Sample& s : samples_)
+    {
+      if (s.t < from || s.t > until)
+        continue;
+      if (std::abs(s.theta) < tolerance)
+      {
+        if (settled < 0.0)
+          settled = s.t;
+      }
+      else
+        settled = -1.0;
+    }
+    return settled;
+  }
+
+  double maxCart(double from, double until)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    double worst = 0.0;
+    for (const Sample& s : samples_)
+      if (s.t >= from && s.t <= until)
+        worst = std::max(worst, std::abs(s.x));
+    return worst;
+  }
+
+  double maxForce()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return max_force_;
+  }
+  long statuses()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return statuses_;
+  }
+  long forces()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return forces_received_;
+  }
+
+private:
+  ros::NodeHandle nh_;
+  ros::Subscriber states_, forces_, status_;
+  ros::Publisher push_;
+  std::mutex mutex_;
+  std::vector<Sample> samples_;
+  double max_force_ = 0.0;
+  long forces_received_ = 0, statuses_ = 0;
+  std::string last_action_;
+};
+
+std::string scenario()
+{
+  std::string s;
+  ros::NodeHandle("~").getParam("scenario", s);
+  return s;
+}
+
+TEST(Controller, ClosedLoop)
+{
+  ClosedLoop loop;
+  if (scenario() == "balance")
+  {
+    ASSERT_TRUE(loop.waitFor(15.0));
+    const double settled = loop.settledAt(0.0, 15.0, 0.01);
+    EXPECT_GE(settled, 0.0) << "never within 0.01 rad and held to t = 15 s";
+    EXPECT_LE(settled, 5.0);
+    EXPECT_LE(loop.maxCart(0.0, 15.0), 1.0);
+    loop.push(0.2);
+    ASSERT_TRUE(loop.waitFor(15.1));
+    loop.push(0.0);
+    ASSERT_TRUE(loop.waitFor(22.0));
+    const double recovered = loop.settledAt(15.0, 22.0, 0.01);
+    EXPECT_GE(recovered, 15.0) << "not recovered from the push by t = 22 s";
+    EXPECT_LE(recovered, 20.1);
+    RecordProperty("settled_at", std::to_string(settled));
+    RecordProperty("recovered_at", std::to_string(recovered));
+  }
+  else
+  {
+    ASSERT_EQ(scenario(), "swing_up");
+    ASSERT_TRUE(loop.waitFor(25.0));
+    const double upright = loop.settledAt(0.0, 25.0, 0.05);
+    EXPECT_GE(upright, 0.0) << "not upright and held to t = 25 s";
+    EXPECT_LE(upright, 20.0);
+    RecordProperty("upright_at", std::to_string(upright));
+  }
+  EXPECT_LE(loop.maxForce(), 5.0 + 1e-12);
+  EXPECT_GT(loop.forces(), 100);
+  EXPECT_GT(loop.statuses(), 100);
+  RecordProperty("max_force", std::to_string(loop.maxForce()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return runRosTests(argc, argv, "controller_test", 4);
+}
