@@ -8,6 +8,8 @@
      Target: >= 500.
   3. A flood of 10,000 force messages per second for 10 s at 100 Hz real time: the joint_states rate during the
      flood and the node's resident memory before and after.
+  4. The closed loop with cart_pendulum_controller at 100 Hz and 1 kHz, real time: from a joint_states sample to the
+     sample where the force computed from it is applied (p50, p99). Target: p99 below one period at 1 kHz.
 
 Run: scripts/bench (or, with the package's devel space sourced, /usr/bin/python3 bench/node_bench.py [SYSTEM]).
 It starts its own master on port 11399 and stops everything it started.
@@ -23,19 +25,24 @@ PORT = 11399
 os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % PORT
 
 import rospy  # noqa: E402  (after ROS_MASTER_URI)
+from lagrangian_sim.msg import ControllerStatus  # noqa: E402
 from lagrangian_sim.srv import GetEnergy  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 
 
-def node_executable(system):
+def executable(name):
     out = subprocess.run(["catkin_find", "--without-underlays", "--libexec", "lagrangian_sim"],
                          capture_output=True, text=True, check=True).stdout.split()
     for d in out:
-        path = os.path.join(d, system + "_node")
+        path = os.path.join(d, name)
         if os.access(path, os.X_OK):
             return path
-    sys.exit("node_bench: %s_node not found; build first and source the devel space" % system)
+    sys.exit("node_bench: %s not found; build first and source the devel space" % name)
+
+
+def node_executable(system):
+    return executable(system + "_node")
 
 
 def cpu_seconds(pid):
@@ -192,6 +199,55 @@ def flood(system, seconds=10.0, rate=10000.0):
         node.stop()
 
 
+def closed_loop_latency(rate, seconds=10.0):
+    """cart_pendulum_controller balancing the cart pendulum at real time: from a joint_states sample to the first
+    sample whose applied force (effort[0], the held F) is the one the controller computed from it (controller_status
+    carries the stamp of the sample it answered). One publish period means the force acted from the very next step."""
+    ns = "bench_loop%d" % int(rate)
+    rospy.set_param("/%s/simulator/initial_position" % ns, [0.0, 0.1])
+    node = Node("cart_pendulum", ns, {"publish_rate": rate, "log_period": 0.0})
+    node_args = [executable("cart_pendulum_controller"), "__ns:=/" + ns, "__name:=controller", "_mode:=balance"]
+    lock = threading.Lock()
+    applied = []   # (stamp, effort[0])
+    answered = []  # (stamp of the sample answered, force)
+
+    def on_state(m):
+        with lock:
+            applied.append((m.header.stamp.to_sec(), m.effort[0]))
+
+    def on_status(m):
+        with lock:
+            answered.append((m.header.stamp.to_sec(), m.force))
+    subs = [rospy.Subscriber("/%s/joint_states" % ns, JointState, on_state, queue_size=100000, tcp_nodelay=True),
+            rospy.Subscriber("/%s/controller_status" % ns, ControllerStatus, on_status, queue_size=100000,
+                             tcp_nodelay=True)]
+    controller = subprocess.Popen(node_args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        wait_for("/%s/controller_status" % ns, ControllerStatus, timeout=30.0)
+        time.sleep(seconds)
+        with lock:
+            states, statuses = list(applied), list(answered)
+    finally:
+        controller.send_signal(signal.SIGINT)
+        controller.wait(5)
+        node.stop()
+        for sub in subs:
+            sub.unregister()
+    latencies = []
+    j = 0
+    for stamp, force in statuses:
+        while j < len(states) and states[j][0] <= stamp:
+            j += 1
+        for k in range(j, min(j + 50, len(states))):
+            if states[k][1] == force:
+                latencies.append(1e3 * (states[k][0] - stamp))
+                break
+    period = 1e3 / rate
+    return {"p50": percentile(latencies, 50), "p99": percentile(latencies, 99), "period": period,
+            "next_step": sum(1 for x in latencies if x < 1.5 * period) / max(1, len(latencies)),
+            "samples": len(latencies)}
+
+
 def main():
     system = sys.argv[1] if len(sys.argv) > 1 else "cart_pendulum"
     core = subprocess.Popen(["rosmaster", "--core", "-p", str(PORT)], stdout=subprocess.DEVNULL,
@@ -203,6 +259,7 @@ def main():
         fast = as_fast_as_possible(system)
         fl = flood(system)
         st = start_up(system)
+        loops = [closed_loop_latency(r) for r in (100.0, 1000.0)] if system == "cart_pendulum" else []
         print("\n%s, %s" % (system, time.strftime("%Y-%m-%d")))
         print("| measurement | result | target |\n|---|---|---|")
         print("| real time, publish_rate 1000: rate | %.2f Hz (%+.3f %%) | within 0.5 %% |"
@@ -215,6 +272,11 @@ def main():
               % (fl["sent_rate"], fl["rate"]))
         print("| node resident memory before / after the flood | %d / %d KiB | no growth |" % (fl["rss0"], fl["rss1"]))
         print("| start-up: process start to first joint_states (median of 5) | %.0f ms | < 1 s |" % (1e3 * st))
+        for loop in loops:
+            print("| closed loop at %.0f Hz (cart_pendulum_controller): sample to force applied, p50 / p99; applied "
+                  "at the next step | %.2f / %.2f ms; %.1f %% of %d | p99 < %.0f ms at 1 kHz |"
+                  % (1e3 / loop["period"], loop["p50"], loop["p99"], 100.0 * loop["next_step"], loop["samples"],
+                     loop["period"]))
     finally:
         rospy.signal_shutdown("done")
         core.send_signal(signal.SIGINT)

@@ -37,6 +37,8 @@
       <param name="max_force" type="double" value="$(arg max_force)"/>
       <param name="capture_angle" type="double" value="$(arg capture_angle)"/>
       <param name="capture_rate" type="double" value="$(arg capture_rate)"/>
+      <!-- The simulator starts before the controller is ready: start it over once the controller is. -->
+      <param name="reset_on_start" type="bool" value="true"/>
     </node>
   </group>
 </launch>

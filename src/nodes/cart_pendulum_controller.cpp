@@ -2,7 +2,8 @@
 // simulator at the upright equilibrium through its linearize service (again after the simulator's time goes back,
 // i.e. after a reset, when its parameters may have changed), computes the LQR gain, and sends one force per
 // joint_states sample: LQR within the capture region, energy pumping (or nothing, in balance mode) outside it.
-// Relative names: run it in the simulator's namespace. Wall-clock staleness of joint_states is reported.
+// Relative names: run it in the simulator's namespace. Wall-clock staleness of joint_states is reported. With
+// ~reset_on_start it resets the simulator once it is ready, so that a run starts with the controller in the loop.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
+#include <std_srvs/Empty.h>
 
 #include "lagrangian_sim/ControllerStatus.h"
 #include "lagrangian_sim/Linearize.h"
@@ -44,6 +46,7 @@ public:
     settings_.capture_rate = params.number("capture_rate", settings_.capture_rate, "rad/s");
     settings_.swing_gain = params.number("swing_gain", settings_.swing_gain, "(m/s^2)/J");
     settings_.centering_gain = params.number("centering_gain", settings_.centering_gain, "1/s");
+    const bool reset_on_start = params.boolean("reset_on_start", false);
     stale_timeout_ = params.number("stale_timeout", 0.5, "wall s");
     if (!(stale_timeout_ > 0.0) || !std::isfinite(stale_timeout_))
       throw std::invalid_argument("parameter '" + params.fullName("stale_timeout") + "' must be positive, got " +
@@ -56,6 +59,22 @@ public:
     status_ = nh_.advertise<ControllerStatus>("controller_status", 10);
     states_ = nh_.subscribe("joint_states", 1, &ControllerNode::onState, this, ros::TransportHints().tcpNoDelay());
     watchdog_ = nh_.createWallTimer(ros::WallDuration(stale_timeout_ / 5), &ControllerNode::onWatchdog, this);
+    if (reset_on_start)
+    {
+      // The simulator ran while this node started (a pendulum 0.2 rad from upright falls out of reach in 0.3 s):
+      // start it over from its initial state with the controller in the loop, once the simulator is connected to
+      // the force topic (a force published before that is lost).
+      const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+      while (ros::ok() && (force_.getNumSubscribers() == 0 || states_.getNumPublishers() == 0) &&
+             ros::WallTime::now() < deadline)
+        ros::WallDuration(0.01).sleep();
+      const std::string reset = nh_.resolveName("reset");
+      std_srvs::Empty srv;
+      if (!ros::service::call(reset, srv))
+        throw std::runtime_error("~reset_on_start: the call to " + reset + " failed");
+      own_reset_ = true;
+      ROS_INFO("cart_pendulum_controller: reset the simulator to start with the controller in the loop");
+    }
     ROS_INFO("cart_pendulum_controller: mode %s, LQR gain K = [%g, %g, %g, %g], |F| <= %g N", toString(settings_.mode),
              controller_->gain()[0], controller_->gain()[1], controller_->gain()[2], controller_->gain()[3],
              settings_.max_force);
@@ -113,7 +132,9 @@ private:
                         msg->position.size(), msg->velocity.size());
       return;
     }
-    if (msg->header.stamp < last_stamp_)
+    if (msg->header.stamp < last_stamp_ && own_reset_)
+      own_reset_ = false;  // the reset this node asked for at start: the same simulator, the same parameters
+    else if (msg->header.stamp < last_stamp_)
     {
       ROS_INFO("cart_pendulum_controller: the simulator's time went back (a reset): linearising again");
       try
@@ -171,7 +192,7 @@ private:
   ros::WallTimer watchdog_;
   ros::WallTime last_state_;
   ros::Time last_stamp_;
-  bool stale_ = false, said_idle_ = false;
+  bool stale_ = false, said_idle_ = false, own_reset_ = false;
 };
 }  // namespace
 }  // namespace lagrangian_sim
