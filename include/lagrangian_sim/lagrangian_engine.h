@@ -233,21 +233,6 @@ public:
     }
   }
 
-  void discreteStepTerms(double t, double h, const double* q0, const double* q1, const double* u,
-                         const double* q_direct, bool with_derivatives, DiscreteStepTerms& out) const override
-  {
-    out.momentum.resize(kDof);
-    out.force.resize(kDof);
-    out.generalized_force.resize(kDof);
-    if (with_derivatives)
-    {
-      using B = Dual<double, kDof>;  // along q_k+1
-      stepTerms<B>(t, h, q0, q1, u, q_direct, out);
-    }
-    else
-      stepTerms<double>(t, h, q0, q1, u, q_direct, out);
-  }
-
   void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
                      bool with_derivatives, MomentumTerms& out) const override
   {
@@ -646,62 +631,6 @@ private:
       }
     }
     return d;
-  }
-
-  // The midpoint step terms in scalar B (double, or a dual along q_k+1): dL/dq and dL/dq' from one inner first-order
-  // dual layer along (q, q'), Q from the applied forces at the midpoint.
-  template <class B>
-  void stepTerms(double t, double h, const double* q0, const double* q1, const double* u, const double* q_direct,
-                 DiscreteStepTerms& out) const
-  {
-    using In = Dual<B, 2 * kDof>;
-    Vec<B, kDof> mid, vel, qf;
-    Vec<B, kInputs> ub;
-    Vec<In, kDof> qx, vx;
-    for (int j = 0; j < kDof; ++j)
-    {
-      B end(q1[j]);
-      if constexpr (!std::is_same_v<B, double>)
-        end.d[j] = 1.0;
-      mid[j] = (B(q0[j]) + end) / 2.0;
-      vel[j] = (end - B(q0[j])) / h;
-      qf[j] = B(q_direct ? q_direct[j] : 0.0);
-      qx[j] = In(mid[j]);
-      qx[j].d[j] = B(1.0);
-      vx[j] = In(vel[j]);
-      vx[j].d[kDof + j] = B(1.0);
-    }
-    for (int k = 0; k < kInputs; ++k)
-      ub[k] = B(u[k]);
-    const In l = lagrangianOf(qx, vx, In(B(t)));
-    Vec<B, kDof> force = qf;
-    addAppliedForces(mid, vel, ub, force);
-    for (int j = 0; j < kDof; ++j)
-    {
-      const B momentum = l.d[kDof + j];
-      const B total = l.d[j] + force[j];
-      const B residual = momentum - (h / 2) * total;
-      if constexpr (std::is_same_v<B, double>)
-      {
-        out.momentum[j] = momentum;
-        out.force[j] = total;
-        out.generalized_force[j] = force[j];
-      }
-      else
-      {
-        out.momentum[j] = momentum.v;
-        out.force[j] = total.v;
-        out.generalized_force[j] = force[j].v;
-        out.residual_jacobian.resize(kDof, kDof);
-        for (int k = 0; k < kDof; ++k)
-          out.residual_jacobian(j, k) = residual.d[k];
-      }
-      (void)residual;
-    }
-    if constexpr (std::is_same_v<B, double>)
-      out.lagrangian = l.v;
-    else
-      out.lagrangian = l.v.v;
   }
 
   // dL/dq', dL/dq + Q and L at (t, q, q'): an inner dual layer along (q, q') gives L's gradient; B = double for the

@@ -127,19 +127,6 @@ struct InverseDynamics
   Eigen::RowVectorXd lagrangian_derivatives;      ///< dL/d(q, q'), 1 x 2n (with derivatives only)
 };
 
-/// The terms of one midpoint step of the variational integrator from q_k to q_k+1 with step h: at the midpoint
-/// m = (q_k + q_k+1) / 2, v = (q_k+1 - q_k) / h and time t, the momenta dL/dq', the force term dL/dq + Q, Q itself
-/// and L, and the Jacobian in q_k+1 of the discrete Euler-Lagrange residual dL/dq' - (h / 2) (dL/dq + Q). From one
-/// evaluation in nested first-order dual numbers (the outer layer along q_k+1, the inner one along (q, q')).
-struct DiscreteStepTerms
-{
-  Eigen::VectorXd momentum;           ///< dL/dq' at the midpoint
-  Eigen::VectorXd force;              ///< dL/dq + Q at the midpoint
-  Eigen::VectorXd generalized_force;  ///< Q at the midpoint
-  double lagrangian = 0.0;            ///< L at the midpoint
-  Eigen::MatrixXd residual_jacobian;  ///< d/dq_k+1 of dL/dq' - (h / 2) (dL/dq + Q), n x n (with derivatives only)
-};
-
 /// The terms of the discrete Euler-Lagrange equations at one point (t, q, q') of a step (a quadrature node of a
 /// Galerkin discrete Lagrangian): the momentum and its rate, and with derivatives their Jacobians.
 struct MomentumTerms
@@ -176,10 +163,6 @@ public:
   /// Jacobian and for linearisation (df/dx, df/du).
   virtual void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u,
                                           const double* q_direct, ForwardDynamicsDerivatives& out) const = 0;
-  /// The midpoint step terms from q0 to q1 (see DiscreteStepTerms) under u and q_direct (null: zero); the Jacobian
-  /// only with_derivatives. Allocation-free after the first call with `out`.
-  virtual void discreteStepTerms(double t, double h, const double* q0, const double* q1, const double* u,
-                                 const double* q_direct, bool with_derivatives, DiscreteStepTerms& out) const = 0;
   /// The momentum terms at (t, q, q') under u and q_direct (null: zero); the Jacobians only with_derivatives.
   /// Allocation-free after the first call with `out`.
   virtual void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,

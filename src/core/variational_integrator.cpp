@@ -44,6 +44,9 @@ VariationalIntegrator::VariationalIntegrator(const IntegratorOptions& options, c
                                 "'s constrained formulation (RATTLE and its triple jump), got " +
                                 std::to_string(options.variational_order));
   g_start_ = g_end_ = Eigen::MatrixXd::Zero(m_, n_);
+  kkt_ = Eigen::MatrixXd::Zero(n_ + m_, n_ + m_);
+  kkt_residual_ = kkt_correction_ = Eigen::VectorXd::Zero(n_ + m_);
+  end_position_ = end_velocity_ = Eigen::VectorXd::Zero(n_);
   f_end_ = multipliers_ = end_multipliers_ = Eigen::VectorXd::Zero(m_);
   tableau_ = gaussLegendre(s_);
   stages_.resize(s_);
@@ -206,9 +209,10 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
     multipliers_.setZero();
   }
   model_.constraints(q.data(), nullptr, nullptr, g_start_.data(), nullptr);
-  const int size = n_ + m_;
-  Eigen::MatrixXd jacobian(size, size);
-  Eigen::VectorXd residual(size), correction(size);
+  // Both Newton iterations solve a saddle-point system [[J, -(h/2) G^T], [G, 0]] of size n + m (members: no
+  // allocation per step).
+  Eigen::MatrixXd& jacobian = kkt_;
+  Eigen::VectorXd &residual = kkt_residual_, &correction = kkt_correction_;
   const double tm = t + h / 2;
   const double scale = 1.0 + q.lpNorm<Eigen::Infinity>();
   MomentumTerms& mid = stages_[0];
@@ -224,8 +228,8 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
                          mid);
     evaluations_ += 1;
     jacobian_evaluations_ += 1;
-    const Eigen::VectorXd end = q + h * v;
-    model_.constraints(end.data(), nullptr, f_end_.data(), g_end_.data(), nullptr);
+    end_position_ = q + h * v;
+    model_.constraints(end_position_.data(), nullptr, f_end_.data(), g_end_.data(), nullptr);
     residual.head(n_) = mid.momentum - (h / 2) * mid.force - (h / 2) * (g_start_.transpose() * multipliers_) - p;
     residual.tail(m_) = f_end_ / h;
     jacobian.topLeftCorner(n_, n_) =
@@ -249,12 +253,14 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
   model_.momentumTerms(tm, stage_position_.data(), v.data(), input.applied.data(), input.generalized.data(), false,
                        mid);
   evaluations_ += 1;
-  const Eigen::VectorXd q1 = q + h * v;
+  end_position_ = q + h * v;
+  const Eigen::VectorXd& q1 = end_position_;
   // p_k+1 before the end impulse; then mu, with G(q_k+1) q'_k+1 = 0 for the velocity of p_k+1: Newton on
   // dL/dq'(q_k+1, q') - p - (h / 2) G(q_k+1)^T mu = 0, G(q_k+1) q' = 0 (linear in q' for L = T - U: one iteration).
-  const Eigen::VectorXd before = p + h * mid.force + (h / 2) * (g_start_.transpose() * multipliers_);
+  p = p + h * mid.force + (h / 2) * (g_start_.transpose() * multipliers_);  // before the end impulse
   model_.constraints(q1.data(), nullptr, nullptr, g_end_.data(), nullptr);
-  Eigen::VectorXd end_velocity = v;
+  Eigen::VectorXd& end_velocity = end_velocity_;
+  end_velocity = v;
   end_multipliers_ = multipliers_;
   done = false;
   previous_change = 0.0;
@@ -264,7 +270,7 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
                          end_terms_);
     evaluations_ += 1;
     jacobian_evaluations_ += 1;
-    residual.head(n_) = end_terms_.momentum - before - (h / 2) * (g_end_.transpose() * end_multipliers_);
+    residual.head(n_) = end_terms_.momentum - p - (h / 2) * (g_end_.transpose() * end_multipliers_);
     residual.tail(m_) = g_end_ * end_velocity;
     jacobian.topLeftCorner(n_, n_) = end_terms_.momentum_jacobian.rightCols(n_);
     jacobian.topRightCorner(n_, m_) = -(h / 2) * g_end_.transpose();
@@ -281,7 +287,7 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
   }
   if (!done || !end_velocity.allFinite())
     notConverged(t, h, change);
-  p = before + (h / 2) * (g_end_.transpose() * end_multipliers_);
+  p = p + (h / 2) * (g_end_.transpose() * end_multipliers_);
   work += h * mid.generalized_force.dot(v);
   action += h * mid.lagrangian;
   q = q1;

@@ -101,6 +101,8 @@ private:
   // The constrained step's: G(q_k), f and G at q_k+1, and the multipliers of the last step (the next one's seed).
   Eigen::MatrixXd g_start_, g_end_;
   Eigen::VectorXd f_end_, multipliers_, end_multipliers_;
+  Eigen::MatrixXd kkt_;
+  Eigen::VectorXd kkt_residual_, kkt_correction_, end_position_, end_velocity_;
   MomentumTerms end_terms_;
 };
 
