@@ -1,5 +1,6 @@
 #include "variational_integrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -51,7 +52,8 @@ VariationalIntegrator::VariationalIntegrator(const IntegratorOptions& options, c
   tableau_ = gaussLegendre(s_);
   stages_.resize(s_);
   stage_velocities_ = Eigen::VectorXd::Zero(s_ * n_);
-  previous_stage_velocities_ = stage_velocities_;
+  previous_stage_velocities_ = older_stage_velocities_ = stage_velocities_;
+  seed_times_.assign(2 * s_, 0.0);
   stage_position_ = Eigen::VectorXd::Zero(n_);
   residual_ = correction_ = stage_velocities_;
   jacobian_ = Eigen::MatrixXd::Zero(s_ * n_, s_ * n_);
@@ -91,29 +93,38 @@ void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::
 {
   const auto& a = tableau_.a;
   const auto& c = tableau_.c;
-  // Seed: the previous step's stage velocities are its velocity polynomial (degree s - 1) at its nodes; extrapolated
-  // to this step's nodes they are accurate to O(h^s). Without a previous step, the current velocity.
+  // Seed: the stage velocities of the last two steps (the previous one's alone after a restart), interpolated in
+  // time and extrapolated to this step's nodes.
   if (have_history_)
+  {
+    const int known = have_older_ ? 2 * s_ : s_;
+    for (int j = 0; j < s_; ++j)
+    {
+      seed_times_[j] = (c[j] - 1.0) * previous_step_;
+      seed_times_[s_ + j] = -previous_step_ + (c[j] - 1.0) * older_step_;
+    }
     for (int i = 0; i < s_; ++i)
     {
-      const double tau = 1.0 + c[i] * h / previous_step_;
-      stage_velocities_.segment(i * n_, n_).setZero();
-      for (int j = 0; j < s_; ++j)
+      auto v = stage_velocities_.segment(i * n_, n_);
+      v.setZero();
+      for (int j = 0; j < known; ++j)
       {
         double lagrange = 1.0;
-        for (int m = 0; m < s_; ++m)
+        for (int m = 0; m < known; ++m)
           if (m != j)
-            lagrange *= (tau - c[m]) / (c[j] - c[m]);
-        stage_velocities_.segment(i * n_, n_) += lagrange * previous_stage_velocities_.segment(j * n_, n_);
+            lagrange *= (c[i] * h - seed_times_[m]) / (seed_times_[j] - seed_times_[m]);
+        v += lagrange * (j < s_ ? previous_stage_velocities_.segment(j * n_, n_)
+                                : older_stage_velocities_.segment((j - s_) * n_, n_));
       }
     }
+  }
   else
     for (int i = 0; i < s_; ++i)
       stage_velocities_.segment(i * n_, n_) = seed_velocity_;
 
-  const double scale = 1.0 + q.lpNorm<Eigen::Infinity>();
-  bool converged = false, refresh = true;
-  double change = 0.0, previous_change = std::numeric_limits<double>::infinity();
+  const double scale = 1.0 + stage_velocities_.lpNorm<Eigen::Infinity>();
+  bool converged = false, refresh = !jacobian_current_ || std::abs(h - jacobian_step_) > 0.01 * h;
+  double change = 0.0, previous_change = std::numeric_limits<double>::infinity(), slowest = 0.0;
   for (int it = 0; it < kMaxIterations && !converged; ++it)
   {
     evaluateStages(t, h, input, q, refresh);
@@ -132,7 +143,12 @@ void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::
             block -= (h * h * a(i, l) * a(l, j)) * stages_[l].force_jacobian.leftCols(n_);
         }
       lu_.compute(jacobian_);
+      // Applied as an explicit inverse: a product of size s n is cheaper than two triangular solves of dynamic size,
+      // and simplified Newton needs no backward-stable solve (the residual is what converges).
+      jacobian_inverse_ = lu_.inverse();
       refresh = false;
+      jacobian_current_ = true;
+      jacobian_step_ = h;
     }
     for (int i = 0; i < s_; ++i)
     {
@@ -141,19 +157,23 @@ void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::
       for (int j = 0; j < s_; ++j)
         r -= (h * a(i, j)) * stages_[j].force;
     }
-    correction_ = lu_.solve(residual_);
+    correction_.noalias() = jacobian_inverse_ * residual_;
     if (!correction_.allFinite())
       break;
     stage_velocities_ -= correction_;
-    // The change of the step's positions, relative.
-    change = h * correction_.lpNorm<Eigen::Infinity>() / scale;
+    // The correction of the stage velocities, relative to them.
+    change = correction_.lpNorm<Eigen::Infinity>() / scale;
     converged = VariationalIntegrator::converged(it, change, previous_change);
+    if (it > 0 && change > 1e-14)  // above rounding: the contraction of the iteration
+      slowest = std::max(slowest, change / previous_change);
     // A simplified-Newton Jacobian that no longer contracts fast is refreshed.
     refresh = it > 0 && change > 0.1 * previous_change;
     previous_change = change;
   }
   if (!converged || !stage_velocities_.allFinite())
     notConverged(t, h, change);
+  // Kept for the next step while it contracted fast; refreshed at its first slow iteration otherwise.
+  jacobian_current_ = slowest <= kReuseContraction;
   evaluateStages(t, h, input, q, false);
   // q_k+1 = q_k + h sum b_i V_i and p_k+1 = p_k + h sum b_i (dL/dq + Q)_i. Written so, a cyclic coordinate's
   // momentum does not change by a single bit, and the momenta do not pick up the rounding of dL/dq' at q_k+1
@@ -167,8 +187,11 @@ void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::
     work += w * stages_[i].generalized_force.dot(v);
     action += w * stages_[i].lagrangian;
   }
+  older_stage_velocities_.swap(previous_stage_velocities_);
   previous_stage_velocities_ = stage_velocities_;
+  older_step_ = previous_step_;
   previous_step_ = h;
+  have_older_ = have_history_;
   have_history_ = true;
 }
 
@@ -307,9 +330,9 @@ void VariationalIntegrator::advance(double t, double t_out, const Input& input, 
   const double h = (t_out - t) / static_cast<double>(steps);
   Eigen::VectorXd q_new = q, p_new = p;
   double work_new = work, action_new = action;
-  const bool had_history = have_history_;
-  const Eigen::VectorXd saved_velocities = previous_stage_velocities_;
-  const double saved_step = previous_step_;
+  const bool had_history = have_history_, had_older = have_older_;
+  const Eigen::VectorXd saved_velocities = previous_stage_velocities_, saved_older = older_stage_velocities_;
+  const double saved_step = previous_step_, saved_older_step = older_step_;
   seed_velocity_ = velocity;
   try
   {
@@ -335,8 +358,11 @@ void VariationalIntegrator::advance(double t, double t_out, const Input& input, 
   catch (...)
   {
     have_history_ = had_history;
+    have_older_ = had_older;
     previous_stage_velocities_ = saved_velocities;
+    older_stage_velocities_ = saved_older;
     previous_step_ = saved_step;
+    older_step_ = saved_older_step;
     throw;
   }
   q = q_new;

@@ -11,9 +11,12 @@
 // Order 2s. With s = 1 this is the midpoint rule, L_d = h L((q_k + q_k+1) / 2, (q_k+1 - q_k) / h). The map
 // (q_k, p_k) -> (q_k+1, p_k+1) is symplectic, keeps the momentum of a cyclic coordinate exactly (its dL/dq is zero
 // to the bit), and its energy error stays bounded. The Newton Jacobian is exact (Model::momentumTerms: dual numbers
-// along (q, q')); it is kept from iteration to iteration while the iteration contracts fast (simplified Newton) and
-// refreshed when it does not. (Kept from step to step as well, it saved 9 % of the time and left 1e-12 J of energy
-// error where a fresh one leaves 2e-14 J: not worth it.)
+// along (q, q')); it is kept from iteration to iteration and from step to step while the iteration contracts by a
+// factor 0.01 or better (simplified Newton, as RADAU5 keeps its Jacobian: Hairer and Wanner, "Solving ODEs II",
+// IV.8), and refreshed when it does not. Newton starts from the stage velocities of the last two steps, extrapolated
+// (one iteration fewer than from the last step's alone), and stops when the correction of the stage velocities is
+// near rounding relative to them (relative to the positions, a cart far along its rail loosened the tolerance on
+// the velocities and the energy error grew).
 //
 // A model that keeps holonomic constraints f(q) = 0 (the constrained formulation) takes the constrained discrete
 // Euler-Lagrange equations of the midpoint L_d instead (M&W section 3.5; RATTLE, Andersen 1983, in its variational
@@ -58,7 +61,11 @@ public:
   void advance(double t, double t_out, const Input& input, const Eigen::VectorXd& velocity, Eigen::VectorXd& q,
                Eigen::VectorXd& p, double& work, double& action);
   /// Forget the previous step (after the state was set): the next step starts Newton's method from `velocity`.
-  void restart() { have_history_ = false; }
+  void restart()
+  {
+    have_history_ = have_older_ = false;
+    jacobian_current_ = false;
+  }
   /// p = dL/dq' at (q, q', t): the discrete state of a continuous one.
   Eigen::VectorXd momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const;
   /// The q' with dL/dq'(q, q', t) = p (Newton on the momenta, from `guess`): the velocity the node publishes.
@@ -70,6 +77,8 @@ public:
   long jacobianEvaluations() const { return jacobian_evaluations_; }
 
   static constexpr int kMaxIterations = 50;
+  /// A Newton Jacobian is kept for the next step when no iteration of this one contracted by less than this.
+  static constexpr double kReuseContraction = 0.01;
 
 private:
   /// One step of size h from (t, q, p).
@@ -94,10 +103,17 @@ private:
   Eigen::VectorXd stage_position_, residual_, correction_;
   Eigen::MatrixXd jacobian_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::MatrixXd jacobian_inverse_;
   bool have_history_ = false;
+  bool jacobian_current_ = false;  ///< lu_ holds a stage Jacobian for steps of jacobian_step_ (reused across steps)
+  double jacobian_step_ = 0.0;
   Eigen::VectorXd seed_velocity_;
   Eigen::VectorXd previous_stage_velocities_;  ///< the last step's V_i: extrapolated to seed the next one
   double previous_step_ = 0.0;
+  bool have_older_ = false;  ///< the step before the previous one is known too
+  Eigen::VectorXd older_stage_velocities_;
+  double older_step_ = 0.0;
+  std::vector<double> seed_times_;  ///< the times of the known stage velocities, relative to the step's start
   // The constrained step's: G(q_k), f and G at q_k+1, and the multipliers of the last step (the next one's seed).
   Eigen::MatrixXd g_start_, g_end_;
   Eigen::VectorXd f_end_, multipliers_, end_multipliers_;
