@@ -199,13 +199,16 @@ def flood(system, seconds=10.0, rate=10000.0):
         node.stop()
 
 
-def closed_loop_latency(rate, seconds=10.0):
-    """cart_pendulum_controller balancing the cart pendulum at real time: from a joint_states sample to the first
-    sample whose applied force (effort[0], the held F) is the one the controller computed from it (controller_status
-    carries the stamp of the sample it answered). One publish period means the force acted from the very next step."""
-    ns = "bench_loop%d" % int(rate)
+def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_factor=1.0):
+    """cart_pendulum_controller balancing the cart pendulum: from a joint_states sample to the first sample whose
+    applied force (effort[0], the held F) is the one the controller computed from it (controller_status carries the
+    stamp of the sample it answered). One publish period means the force acted from the very next step. At
+    real_time_factor 0 the stamps are simulated time (publish_clock), and the speed is simulated s per wall s."""
+    ns = "bench_loop%d_%d" % (int(rate), int(1e3 * lockstep_timeout))
     rospy.set_param("/%s/simulator/initial_position" % ns, [0.0, 0.1])
-    node = Node("cart_pendulum", ns, {"publish_rate": rate, "log_period": 0.0})
+    node = Node("cart_pendulum", ns, {"publish_rate": rate, "log_period": 0.0, "lockstep_timeout": lockstep_timeout,
+                                      "real_time_factor": real_time_factor,
+                                      "publish_clock": "true" if real_time_factor == 0.0 else "false"})
     node_args = [executable("cart_pendulum_controller"), "__ns:=/" + ns, "__name:=controller", "_mode:=balance"]
     lock = threading.Lock()
     applied = []   # (stamp, effort[0])
@@ -233,6 +236,7 @@ def closed_loop_latency(rate, seconds=10.0):
         node.stop()
         for sub in subs:
             sub.unregister()
+    speed = (states[-1][0] - states[0][0]) / seconds if len(states) > 1 else 0.0
     latencies = []
     j = 0
     for stamp, force in statuses:
@@ -245,7 +249,8 @@ def closed_loop_latency(rate, seconds=10.0):
     period = 1e3 / rate
     return {"p50": percentile(latencies, 50), "p99": percentile(latencies, 99), "period": period,
             "next_step": sum(1 for x in latencies if x < 1.5 * period) / max(1, len(latencies)),
-            "samples": len(latencies)}
+            "samples": len(latencies), "speed": speed, "lockstep": lockstep_timeout,
+            "real_time_factor": real_time_factor}
 
 
 def main():
@@ -259,7 +264,11 @@ def main():
         fast = as_fast_as_possible(system)
         fl = flood(system)
         st = start_up(system)
-        loops = [closed_loop_latency(r) for r in (100.0, 1000.0)] if system == "cart_pendulum" else []
+        loops = []
+        if system == "cart_pendulum":
+            loops = [closed_loop_latency(r) for r in (100.0, 1000.0)]
+            loops += [closed_loop_latency(r, lockstep_timeout=0.1) for r in (100.0, 1000.0)]
+            loops.append(closed_loop_latency(100.0, seconds=5.0, lockstep_timeout=0.1, real_time_factor=0.0))
         print("\n%s, %s" % (system, time.strftime("%Y-%m-%d")))
         print("| measurement | result | target |\n|---|---|---|")
         print("| real time, publish_rate 1000: rate | %.2f Hz (%+.3f %%) | within 0.5 %% |"
@@ -273,10 +282,14 @@ def main():
         print("| node resident memory before / after the flood | %d / %d KiB | no growth |" % (fl["rss0"], fl["rss1"]))
         print("| start-up: process start to first joint_states (median of 5) | %.0f ms | < 1 s |" % (1e3 * st))
         for loop in loops:
-            print("| closed loop at %.0f Hz (cart_pendulum_controller): sample to force applied, p50 / p99; applied "
-                  "at the next step | %.2f / %.2f ms; %.1f %% of %d | p99 < %.0f ms at 1 kHz |"
-                  % (1e3 / loop["period"], loop["p50"], loop["p99"], 100.0 * loop["next_step"], loop["samples"],
-                     loop["period"]))
+            mode = ("real_time_factor 0 (%.0f simulated s per wall s)" % loop["speed"]
+                    if loop["real_time_factor"] == 0.0 else "real time")
+            if loop["lockstep"] > 0.0:
+                mode += ", lockstep"
+            print("| closed loop at %.0f Hz, %s (cart_pendulum_controller): sample to force applied, p50 / p99; "
+                  "applied at the next step | %.2f / %.2f ms; %.1f %% of %d | p99 < %.0f ms at 1 kHz |"
+                  % (1e3 / loop["period"], mode, loop["p50"], loop["p99"], 100.0 * loop["next_step"],
+                     loop["samples"], loop["period"]))
     finally:
         rospy.signal_shutdown("done")
         core.send_signal(signal.SIGINT)

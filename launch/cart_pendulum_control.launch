@@ -13,6 +13,7 @@
   <arg name="max_force" default="5.0" doc="the force is saturated at this, N"/>
   <arg name="capture_angle" default="0.35" doc="LQR takes over within |theta| below this, rad"/>
   <arg name="capture_rate" default="3.0" doc="... and |theta'| below this, rad/s"/>
+  <arg name="lockstep_timeout" default="0.1" doc="the simulator waits after each sample up to this long (wall s) for the controller's force, so that it acts from the very next step at any real_time_factor (0 included); 0 = no lockstep"/>
   <arg name="log_period" default="1.0" doc="wall s between the simulator's status lines; 0 = silent"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="start rviz"/>
@@ -22,6 +23,7 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="publish_clock" value="$(arg publish_clock)"/>
+    <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="log_period" value="$(arg log_period)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="rviz" value="$(arg rviz)"/>

@@ -87,6 +87,28 @@ void InputHold::hold(Channel& c, const Eigen::VectorXd& v, const char* why_not)
   c.value = v;
   c.since = sim_.time();
   c.timed_out = false;
+  ++received_;
+  arrived_.notify_all();
+}
+
+bool InputHold::hasPublishers() const
+{
+  return applied_.subscriber.getNumPublishers() + generalized_.subscriber.getNumPublishers() > 0;
+}
+
+bool InputHold::waitForInput(std::unique_lock<std::mutex>& lock, long received,
+                             std::chrono::steady_clock::duration timeout)
+{
+  // In slices, so that shutdown is noticed (nothing notifies then).
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (received_ == received && ros::ok())
+  {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline)
+      return false;
+    arrived_.wait_until(lock, std::min(deadline, now + std::chrono::milliseconds(100)));
+  }
+  return received_ != received;
 }
 
 void InputHold::expire(Channel& c, double now)
@@ -125,6 +147,9 @@ void InputHold::clear()
     c->since = 0.0;
     c->timed_out = false;
   }
+  // A reset ends a lockstep wait: the answer to a sample from before it is not awaited.
+  ++received_;
+  arrived_.notify_all();
 }
 
 }  // namespace lagrangian_sim

@@ -75,6 +75,9 @@ const std::vector<NumberSetting>& numberSettings()
        nullptr, &IntegratorOptions::max_steps},
       {"input_timeout", "s (simulated)", 0.0, 1e6, "hold the last input forever",
        "an input older than this falls back to zero", &NodeSettings::input_timeout},
+      // Lockstep: a controller that answers every sample closes the loop at any real_time_factor, 0 included.
+      {"lockstep_timeout", "s (wall)", 1e-3, 60.0, "no lockstep",
+       "after each sample, wait up to this long for the input that answers it", &NodeSettings::lockstep_timeout},
       {"log_period", "s (wall)", 0.0, 1e6, "silent", "period of the INFO status line", &NodeSettings::log_period},
       {"marker_rate", "Hz (wall)", 0.0, 1e3, "no markers", "rate of the markers topic", &NodeSettings::marker_rate},
       {"trail_length", "s (simulated)", 0.0, 600.0, "no trails", "path drawn behind the bodies",

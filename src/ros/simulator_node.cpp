@@ -46,10 +46,10 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
           markers_->clearTrails();
       });
 
-  ROS_INFO("%s: %s formulation, %s at %.1f Hz, real-time factor %g%s, topics in '%s'",
+  ROS_INFO("%s: %s formulation, %s at %.1f Hz, real-time factor %g%s%s, topics in '%s'",
            model_->description().name.c_str(), toString(settings_.formulation), toString(settings_.integrator.type),
            settings_.publish_rate, settings_.real_time_factor, settings_.publish_clock ? ", publishing /clock" : "",
-           nh_.getNamespace().c_str());
+           settings_.lockstep_timeout > 0.0 ? ", in lockstep with its inputs" : "", nh_.getNamespace().c_str());
 }
 
 ros::Time SimulatorNode::stamp() const
@@ -96,7 +96,7 @@ void SimulatorNode::run()
     bool idle;
     {
       auto lock = guard_.forLoop();
-      boundary();
+      boundary(lock);
       idle = !run_.integrating();
     }
     ++k;
@@ -116,10 +116,11 @@ void SimulatorNode::fail(const char* where, const std::string& why)
       model_->description().name.c_str(), where, sim_.time(), why.c_str());
 }
 
-void SimulatorNode::boundary()
+void SimulatorNode::boundary(std::unique_lock<std::mutex>& lock)
 {
   // Nothing that fails here may end the node: whatever throws is handled as an integration failure is (paused, the
   // last good state kept and published, reset or set_state recover).
+  const long received = inputs_.received();
   try
   {
     inputs_.apply();
@@ -135,6 +136,8 @@ void SimulatorNode::boundary()
   {
     fail("publishing", e.what());
   }
+  if (settings_.lockstep_timeout > 0.0 && run_.integrating() && !awaitInput(lock, received))
+    return;  // a reset or set_state came in while waiting: publish that state first
   integrateStep();
   try
   {
@@ -144,6 +147,35 @@ void SimulatorNode::boundary()
   {
     fail("logging", e.what());
   }
+}
+
+bool SimulatorNode::awaitInput(std::unique_lock<std::mutex>& lock, long received)
+{
+  // Only while something publishes inputs: alone, or before its controller connects, the node runs freely.
+  if (!inputs_.hasPublishers())
+    return true;
+  const long step = step_;
+  const double t = sim_.time();
+  if (!inputs_.waitForInput(lock, received, clockDuration(settings_.lockstep_timeout)) && ros::ok())
+  {
+    ++lockstep_misses_;
+    ROS_WARN_THROTTLE(5.0,
+                      "%s: lockstep: no input within %g s (lockstep_timeout) of the sample at t = %.6f s; stepping "
+                      "on with the input held (%ld samples unanswered so far)",
+                      model_->description().name.c_str(), settings_.lockstep_timeout, t, lockstep_misses_);
+  }
+  if (step_ != step || sim_.time() != t || !run_.integrating())
+    return false;
+  try
+  {
+    inputs_.apply();
+  }
+  catch (const std::exception& e)
+  {
+    fail("applying the inputs", e.what());
+    return false;
+  }
+  return true;
 }
 
 void SimulatorNode::publishSample()

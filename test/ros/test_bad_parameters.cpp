@@ -121,6 +121,10 @@ TEST(BadParameters, TimingParametersOutsideTheirRanges)
   expectFatal("atwood_machine_node", "long_log", "log_period", 1.0e300, {"/long_log/log_period", "1e+06"});
   expectFatal("atwood_machine_node", "fast_markers", "marker_rate", 1.0e9, {"/fast_markers/marker_rate", "1000"});
   expectFatal("cart_pendulum_node", "tiny_step", "rk4_step", 1.0e-300, {"/tiny_step/rk4_step", "1e-06"});
+  expectFatal("cart_pendulum_node", "long_lockstep", "lockstep_timeout", 1.0e3,
+              {"/long_lockstep/lockstep_timeout", "no lockstep", "60"});
+  expectFatal("cart_pendulum_node", "negative_lockstep", "lockstep_timeout", -0.1,
+              {"/negative_lockstep/lockstep_timeout"});
   // Each in range, but 10^4 Hz at 1000 x real time is 10^7 output steps per wall second.
   ros::param::set("/too_fast/publish_rate", 1.0e4);
   expectFatal("cart_pendulum_node", "too_fast", "real_time_factor", 1.0e3,

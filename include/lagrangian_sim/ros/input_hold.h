@@ -2,9 +2,12 @@
 // geometry_msgs/Vector3 in the world x-z plane for a planar force, std_msgs/Float64MultiArray otherwise), and
 // `generalized_force` (one value per coordinate). Each message is validated as it arrives and held (zero-order
 // hold) until the next output boundary hands it to the simulation; after input_timeout simulated seconds without a
-// message an input falls back to zero.
+// message an input falls back to zero. In lockstep the loop waits, after each sample, for the input that answers it.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -25,8 +28,15 @@ public:
   /// At a boundary, with the guard held: applies input_timeout and hands the held inputs to the simulation. Inputs
   /// the simulation refuses (a Q that overflows at this state) are dropped for the ones it had, with a warning.
   void apply();
-  /// Back to zero inputs (reset), with the guard held.
+  /// Back to zero inputs (reset), with the guard held; ends a wait for input.
   void clear();
+  /// Input messages accepted (and resets) so far, with the guard held.
+  long received() const { return received_; }
+  /// Whether any node publishes to the input topics.
+  bool hasPublishers() const;
+  /// With the guard held by `lock`: releases it until a message after the first `received` ones is accepted, or
+  /// until `timeout` (wall) has passed, or ROS shuts down; true if one was.
+  bool waitForInput(std::unique_lock<std::mutex>& lock, long received, std::chrono::steady_clock::duration timeout);
 
 private:
   struct Channel
@@ -48,6 +58,8 @@ private:
   const std::string system_;
   const double timeout_;
   Channel applied_, generalized_;
+  long received_ = 0;
+  std::condition_variable arrived_;
 };
 
 }  // namespace lagrangian_sim

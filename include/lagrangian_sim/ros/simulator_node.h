@@ -43,7 +43,12 @@ public:
 private:
   /// Pauses the node after a failure in the integrate or publish path, keeping the last good state; logged once.
   void fail(const char* where, const std::string& why);
-  void boundary();
+  /// One output boundary, with the guard held by `lock` (released only while waiting in lockstep).
+  void boundary(std::unique_lock<std::mutex>& lock);
+  /// In lockstep, with the guard held: waits for the input answering the sample just published (received: the
+  /// count before it), then applies it. Whether the state is still the one the sample showed (no reset or set_state
+  /// came in meanwhile).
+  bool awaitInput(std::unique_lock<std::mutex>& lock, long received);
   void publishSample();
   void integrateStep();
   void logStatus();
@@ -67,6 +72,7 @@ private:
   std::unique_ptr<MarkerPublisher> markers_;  // null with marker_rate 0
   std::unique_ptr<SimulatorServices> services_;
   std::chrono::steady_clock::time_point next_log_;
+  long lockstep_misses_ = 0;  // samples not answered within lockstep_timeout
 };
 
 /// Constructs the node and runs it; ROS_FATAL and a non-zero result on an error at start.
