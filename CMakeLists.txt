@@ -81,6 +81,7 @@ add_library(${PROJECT_NAME}_core
   src/core/constrained_dynamics.cpp
   src/core/cvode_integrator.cpp
   src/core/equilibrium.cpp
+  src/core/expression_program.cpp
   src/core/formulation.cpp
   src/core/ida_integrator.cpp
   src/core/integrator.cpp
@@ -103,8 +104,8 @@ add_library(${PROJECT_NAME}_control src/control/cart_pendulum_controller.cpp src
 target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
-add_library(${PROJECT_NAME}_symbolic src/symbolic/symbolic_derivation.cpp)
-target_link_libraries(${PROJECT_NAME}_symbolic ${GINAC_LIBRARIES})
+add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/symbolic_derivation.cpp)
+target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(equations src/tools/equations.cpp)
@@ -211,6 +212,7 @@ if(CATKIN_ENABLE_TESTING)
     test_engine_closed_form
     test_equilibrium
     test_exact_solutions
+    test_expression_compiler
     test_formulations
     test_frames
     test_integrators

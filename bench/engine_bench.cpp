@@ -19,6 +19,7 @@
 #include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
 #include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
 using namespace lagrangian_sim;
@@ -102,6 +103,91 @@ void closedFormAtwood(benchmark::State& state)
   for (auto _ : state)
   {
     benchmark::DoNotOptimize(closed_form::atwoodMachine(p, kAtwoodSamples.u[i][0]));
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+// q'' from the system's symbolic equations M q'' + b = 0 compiled into one straight-line program (parameters folded
+// in as constants), then solved: the fast path a system given as data would take.
+struct SymbolicEquations
+{
+  std::vector<GiNaC::symbol> inputs;  ///< q, q', u
+  std::vector<GiNaC::ex> outputs;     ///< M row-major, then b
+};
+
+template <template <class> class SystemT>
+SymbolicEquations symbolicEquations(const char* name)
+{
+  DefaultParameters defaults;
+  SymbolicOptions options;
+  const std::shared_ptr<const Model> model = makeModel(name, defaults);
+  for (const auto& p : model->description().parameters)
+    options.values[p.name] = p.default_value;
+  const SymbolicDerivation d = deriveSymbolic<SystemT>(options);
+  std::vector<GiNaC::symbol> inputs;
+  for (const auto* group : {&d.q, &d.qd, &d.inputs})
+    inputs.insert(inputs.end(), group->begin(), group->end());
+  std::vector<GiNaC::ex> outputs;
+  for (const auto& row : d.massMatrix())
+    outputs.insert(outputs.end(), row.begin(), row.end());
+  for (const GiNaC::ex& b : d.remainder())
+    outputs.push_back(b);
+  return {inputs, outputs};
+}
+
+// The same equations evaluated by GiNaC itself (substitution and evalf), as a system given as data would be without
+// the compiler.
+template <int N, int I>
+void ginacAcceleration(benchmark::State& state, const std::vector<GiNaC::ex>& equations,
+                       const std::vector<GiNaC::symbol>& inputs, const Samples<N, I>& s)
+{
+  int i = 0;
+  for (auto _ : state)
+  {
+    GiNaC::exmap at;
+    for (int j = 0; j < N; ++j)
+    {
+      at[inputs[j]] = s.q[i][j];
+      at[inputs[N + j]] = s.qd[i][j];
+    }
+    for (int k = 0; k < I; ++k)
+      at[inputs[2 * N + k]] = s.u[i][k];
+    double out[N * N + N];
+    for (int k = 0; k < N * N + N; ++k)
+      out[k] = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(equations[k].subs(at))).to_double();
+    benchmark::DoNotOptimize(out);
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+template <int N, int I>
+void compiledAcceleration(benchmark::State& state, const ExpressionProgram& program, const Samples<N, I>& s)
+{
+  std::vector<double> in(static_cast<std::size_t>(program.inputCount())),
+      out(static_cast<std::size_t>(program.outputCount())),
+      registers(static_cast<std::size_t>(program.registerCount()));
+  int i = 0;
+  for (auto _ : state)
+  {
+    for (int j = 0; j < N; ++j)
+    {
+      in[j] = s.q[i][j];
+      in[N + j] = s.qd[i][j];
+    }
+    for (int k = 0; k < I; ++k)
+      in[2 * N + k] = s.u[i][k];
+    program.evaluate(in.data(), out.data(), registers.data());
+    Eigen::Matrix<double, N, 1> qdd;
+    if constexpr (N == 1)
+      qdd[0] = -out[1] / out[0];
+    else
+    {
+      // Cramer's rule on the row-major 2 x 2 M.
+      const double det = out[0] * out[3] - out[1] * out[2];
+      qdd[0] = (-out[4] * out[3] + out[5] * out[1]) / det;
+      qdd[1] = (-out[5] * out[0] + out[4] * out[2]) / det;
+    }
+    benchmark::DoNotOptimize(qdd);
     i = (i + 1) & (kStates - 1);
   }
 }
@@ -218,17 +304,19 @@ public:
   {
     std::printf(
         "\n| system | closed form (ns) | engine, particle kinematics (ns) | ratio | engine, Lagrangian Hessian (ns) "
-        "| ratio | CVODE Adams, 1 kHz output (simulated s / wall s) | symbolic derivation (ms) |\n"
-        "|---|---|---|---|---|---|---|---|\n");
+        "| ratio | compiled symbolic equations (ns) | ratio | the same by GiNaC's evalf (ns) "
+        "| CVODE Adams, 1 kHz output (simulated s / wall s) | symbolic derivation (ms) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     {
       const std::string s(system);
       const double closed = get(time_, "closed_form/" + s);
       const double fast = get(time_, "engine_particle/" + s);
       const double hess = get(time_, "engine_hessian/" + s);
-      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.0f | %.1f |\n", system, closed, fast, fast / closed,
-                  hess, hess / closed, get(rate_, "cvode_adams/" + s),
-                  get(time_, "symbolic/" + s));  // reported in ms, its unit
+      const double compiled = get(time_, "compiled/" + s);
+      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.0f | %.0f | %.1f |\n", system, closed,
+                  fast, fast / closed, hess, hess / closed, compiled, compiled / closed, get(time_, "ginac/" + s),
+                  get(rate_, "cvode_adams/" + s), get(time_, "symbolic/" + s));  // reported in ms, its unit
     }
   }
 
@@ -267,6 +355,16 @@ int main(int argc, char** argv)
   benchmark::RegisterBenchmark(
       "engine_hessian/cart_pendulum",
       [](benchmark::State& s) { engineAcceleration<CartPendulum<>>(s, Derivation::kLagrangianHessian, kCartSamples); });
+  static const SymbolicEquations cart_eq = symbolicEquations<CartPendulum>("cart_pendulum");
+  static const SymbolicEquations spring_eq = symbolicEquations<SpringPendulum>("spring_pendulum");
+  static const SymbolicEquations atwood_eq = symbolicEquations<AtwoodMachine>("atwood_machine");
+  static const ExpressionProgram cart = compileExpressions(cart_eq.outputs, cart_eq.inputs);
+  static const ExpressionProgram spring = compileExpressions(spring_eq.outputs, spring_eq.inputs);
+  static const ExpressionProgram atwood = compileExpressions(atwood_eq.outputs, atwood_eq.inputs);
+  benchmark::RegisterBenchmark("compiled/cart_pendulum",
+                               [](benchmark::State& s) { compiledAcceleration(s, cart, kCartSamples); });
+  benchmark::RegisterBenchmark("ginac/cart_pendulum", [](benchmark::State& s)
+                               { ginacAcceleration(s, cart_eq.outputs, cart_eq.inputs, kCartSamples); });
   benchmark::RegisterBenchmark("closed_form/spring_pendulum", closedFormSpring);
   benchmark::RegisterBenchmark(
       "engine_particle/spring_pendulum", [](benchmark::State& s)
@@ -274,7 +372,15 @@ int main(int argc, char** argv)
   benchmark::RegisterBenchmark(
       "engine_hessian/spring_pendulum", [](benchmark::State& s)
       { engineAcceleration<SpringPendulum<>>(s, Derivation::kLagrangianHessian, kSpringSamples); });
+  benchmark::RegisterBenchmark("compiled/spring_pendulum",
+                               [](benchmark::State& s) { compiledAcceleration(s, spring, kSpringSamples); });
+  benchmark::RegisterBenchmark("ginac/spring_pendulum", [](benchmark::State& s)
+                               { ginacAcceleration(s, spring_eq.outputs, spring_eq.inputs, kSpringSamples); });
   benchmark::RegisterBenchmark("closed_form/atwood_machine", closedFormAtwood);
+  benchmark::RegisterBenchmark("compiled/atwood_machine",
+                               [](benchmark::State& s) { compiledAcceleration(s, atwood, kAtwoodSamples); });
+  benchmark::RegisterBenchmark("ginac/atwood_machine", [](benchmark::State& s)
+                               { ginacAcceleration(s, atwood_eq.outputs, atwood_eq.inputs, kAtwoodSamples); });
   benchmark::RegisterBenchmark(
       "engine_particle/atwood_machine", [](benchmark::State& s)
       { engineAcceleration<AtwoodMachine<>>(s, Derivation::kParticleKinematics, kAtwoodSamples); });

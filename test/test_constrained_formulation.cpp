@@ -351,4 +351,37 @@ TEST(ConstrainedFormulation, SetStateResetAndIntegratorChoice)
   EXPECT_THROW(parseFormulation("cartesian"), std::invalid_argument);
 }
 
+// Mass 1 reaching the pulley ends the constrained run as it ends the minimal one: an integration failure naming the
+// domain, the last good state kept (the node then pauses with that message). The default machine (m_1 > m_2) from
+// rest 0.3 m below the pulley, pulled up by 20 N: z = 0 within 0.2 s.
+TEST(ConstrainedFormulation, MassReachingThePulleyStopsTheRun)
+{
+  DefaultParameters defaults;
+  const Formulations models = makeFormulations("atwood_machine", defaults);
+  for (const IntegratorType type : {IntegratorType::kIda, IntegratorType::kVariational})
+  {
+    IntegratorOptions options = ida();
+    options.type = type;
+    Simulation sim(models, Formulation::kConstrained, options, makeState({0.3}, {0.0}));
+    sim.setInput(Input{vector({-20.0}), Eigen::VectorXd::Zero(4)});  // F > 0 pulls mass 1 down
+    bool failed = false;
+    for (int k = 1; k <= 100 && !failed; ++k)
+    {
+      const State before = sim.state();
+      try
+      {
+        sim.advanceTo(0.01 * k);
+      }
+      catch (const IntegrationError& e)
+      {
+        failed = true;
+        EXPECT_NE(std::string(e.what()).find("0 <= z <= l"), std::string::npos) << e.what();
+        EXPECT_EQ(sim.state().position, before.position) << "the last good state is kept";
+        EXPECT_GE(sim.state().position[0], 0.0);
+      }
+    }
+    EXPECT_TRUE(failed) << toString(type) << ": mass 1 was pulled through the pulley without a failure";
+  }
+}
+
 }  // namespace

@@ -137,7 +137,7 @@ void SimulatorNode::boundary(std::unique_lock<std::mutex>& lock)
     fail("publishing", e.what());
   }
   if (settings_.lockstep_timeout > 0.0 && run_.integrating() && !awaitInput(lock, received))
-    return;  // a reset or set_state came in while waiting: publish that state first
+    return;  // a reset came in while waiting: publish its state first
   integrateStep();
   try
   {

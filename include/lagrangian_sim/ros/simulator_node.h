@@ -46,8 +46,7 @@ private:
   /// One output boundary, with the guard held by `lock` (released only while waiting in lockstep).
   void boundary(std::unique_lock<std::mutex>& lock);
   /// In lockstep, with the guard held: waits for the input answering the sample just published (received: the
-  /// count before it), then applies it. Whether the state is still the one the sample showed (no reset or set_state
-  /// came in meanwhile).
+  /// count before it), then applies it. Whether the step should go on (no reset came in meanwhile).
   bool awaitInput(std::unique_lock<std::mutex>& lock, long received);
   void publishSample();
   void integrateStep();

@@ -1,0 +1,222 @@
+#include "lagrangian_sim/symbolic/expression_compiler.h"
+
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace lagrangian_sim
+{
+namespace
+{
+using GiNaC::ex;
+using Op = ExpressionProgram::Op;
+using Instruction = ExpressionProgram::Instruction;
+
+std::string text(const ex& e)
+{
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+
+class Compiler
+{
+public:
+  explicit Compiler(const std::vector<GiNaC::symbol>& inputs) : inputs_(static_cast<int>(inputs.size()))
+  {
+    for (std::size_t k = 0; k < inputs.size(); ++k)
+      if (!memo_.emplace(inputs[k], static_cast<int>(k)).second)
+        throw std::invalid_argument("compileExpressions: the input '" + text(inputs[k]) + "' is given twice");
+  }
+
+  int compile(const ex& e)
+  {
+    const auto found = memo_.find(e);
+    if (found != memo_.end())
+      return found->second;
+    const int r = compileNew(e);
+    memo_.emplace(e, r);
+    return r;
+  }
+
+  ExpressionProgram program(std::vector<int> outputs) &&
+  {
+    return ExpressionProgram(inputs_, std::move(code_), std::move(outputs));
+  }
+
+private:
+  int emit(Op op, int a = 0, int b = 0, double value = 0.0)
+  {
+    code_.push_back(Instruction{op, a, b, value});
+    return inputs_ + static_cast<int>(code_.size()) - 1;
+  }
+
+  int constant(double v)
+  {
+    const auto found = constants_.find(v);
+    if (found != constants_.end())
+      return found->second;
+    return constants_.emplace(v, emit(Op::kConstant, 0, 0, v)).first->second;
+  }
+
+  static double real(const ex& e)
+  {
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    if (!n.is_real())
+      throw std::invalid_argument("compileExpressions: the complex number " + text(e) + " has no real value");
+    return n.to_double();
+  }
+
+  int compileNew(const ex& e)
+  {
+    if (GiNaC::is_a<GiNaC::symbol>(e))
+      throw std::invalid_argument("compileExpressions: the symbol '" + text(e) + "' is not an input");
+    if (GiNaC::is_a<GiNaC::numeric>(e))
+      return constant(real(e));
+    if (GiNaC::is_a<GiNaC::add>(e))
+      return compileSum(e);
+    if (GiNaC::is_a<GiNaC::mul>(e))
+      return compileProduct(e);
+    if (GiNaC::is_a<GiNaC::power>(e))
+      return compilePower(e.op(0), e.op(1));
+    if (GiNaC::is_a<GiNaC::function>(e))
+      return compileFunction(e);
+    throw std::invalid_argument("compileExpressions: cannot compile '" + text(e) + "'");
+  }
+
+  // The numeric coefficient of a term (c in c * rest), and the rest.
+  static std::pair<double, ex> split(const ex& term)
+  {
+    if (GiNaC::is_a<GiNaC::mul>(term))
+    {
+      const ex c = term.op(term.nops() - 1);  // GiNaC keeps a product's numeric coefficient last
+      if (GiNaC::is_a<GiNaC::numeric>(c))
+        return {real(c), term / c};
+    }
+    return {1.0, term};
+  }
+
+  int compileSum(const ex& e)
+  {
+    double offset = 0.0;
+    int sum = -1;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+    {
+      const ex& t = e.op(i);
+      if (GiNaC::is_a<GiNaC::numeric>(t))
+      {
+        offset += real(t);
+        continue;
+      }
+      const auto [c, rest] = split(t);
+      // a - b for a negative coefficient; |c| b shared with every other use of it.
+      const int term = c == 1.0 || c == -1.0 ? compile(rest) : compile(std::abs(c) * rest);
+      if (sum < 0)
+        sum = c < 0.0 ? emit(Op::kScale, term, 0, -1.0) : term;
+      else
+        sum = emit(c < 0.0 ? Op::kSubtract : Op::kAdd, sum, term);
+    }
+    if (sum < 0)
+      return constant(offset);
+    return offset == 0.0 ? sum : emit(Op::kOffset, sum, 0, offset);
+  }
+
+  int compileProduct(const ex& e)
+  {
+    double coefficient = 1.0;
+    int numerator = -1, denominator = -1;
+    const auto times = [&](int& product, int factor)
+    { product = product < 0 ? factor : emit(Op::kMultiply, product, factor); };
+    for (std::size_t i = 0; i < e.nops(); ++i)
+    {
+      const ex& f = e.op(i);
+      if (GiNaC::is_a<GiNaC::numeric>(f))
+        coefficient *= real(f);
+      else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) && real(f.op(1)) < 0.0)
+        times(denominator, compile(GiNaC::pow(f.op(0), -f.op(1))));
+      else
+        times(numerator, compile(f));
+    }
+    int r = numerator;
+    if (denominator >= 0)
+    {
+      if (numerator < 0)
+      {
+        r = emit(Op::kDivide, constant(coefficient), denominator);
+        coefficient = 1.0;
+      }
+      else
+        r = emit(Op::kDivide, numerator, denominator);
+    }
+    if (r < 0)
+      return constant(coefficient);
+    return coefficient == 1.0 ? r : emit(Op::kScale, r, 0, coefficient);
+  }
+
+  int compilePower(const ex& basis, const ex& exponent)
+  {
+    if (!GiNaC::is_a<GiNaC::numeric>(exponent))
+      return compile(GiNaC::exp(exponent * GiNaC::log(basis)));
+    const GiNaC::numeric& k = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (k.is_integer())
+    {
+      const long n = k.to_long();
+      if (n == 0)
+        return constant(1.0);
+      if (n < 0)
+        return emit(Op::kDivide, constant(1.0), compile(GiNaC::pow(basis, -n)));
+      if (n == 1)
+        return compile(basis);
+      if (n % 2 == 0)
+        return emit(Op::kSquare, compile(GiNaC::pow(basis, n / 2)));
+      return emit(Op::kMultiply, compile(GiNaC::pow(basis, n - 1)), compile(basis));
+    }
+    if (k == GiNaC::numeric(1, 2))
+      return emit(Op::kSqrt, compile(basis));
+    if (k == GiNaC::numeric(-1, 2))
+      return emit(Op::kDivide, constant(1.0), compile(GiNaC::sqrt(basis)));
+    return emit(Op::kPower, compile(basis), 0, real(exponent));
+  }
+
+  int compileFunction(const ex& e)
+  {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const ex& argument = e.op(0);
+    if (name == "sin" || name == "cos")
+    {
+      const int a = compile(argument);
+      const int s = emit(Op::kSinCos, a);
+      const int c = emit(Op::kCosOfPrevious);
+      memo_.emplace(GiNaC::sin(argument), s);
+      memo_.emplace(GiNaC::cos(argument), c);
+      return name == "sin" ? s : c;
+    }
+    static const std::map<std::string, Op> unary{
+        {"tan", Op::kTan}, {"exp", Op::kExp}, {"log", Op::kLog}, {"abs", Op::kAbs}};
+    const auto op = unary.find(name);
+    if (op == unary.end() || e.nops() != 1)
+      throw std::invalid_argument("compileExpressions: the function '" + name +
+                                  "' is not one it compiles (sin, cos, tan, exp, log, abs, and powers)");
+    return emit(op->second, compile(argument));
+  }
+
+  int inputs_;
+  std::map<ex, int, GiNaC::ex_is_less> memo_;
+  std::map<double, int> constants_;
+  std::vector<Instruction> code_;
+};
+}  // namespace
+
+ExpressionProgram compileExpressions(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs)
+{
+  Compiler compiler(inputs);
+  std::vector<int> registers;
+  registers.reserve(outputs.size());
+  for (const ex& e : outputs)
+    registers.push_back(compiler.compile(e));
+  return std::move(compiler).program(std::move(registers));
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,170 @@
+// The expression compiler: programs agree with GiNaC's own evaluation of the expressions, share what they should,
+// refuse what they cannot compile by name; and each built-in system's equations of motion, derived symbolically and
+// compiled, give the engine's q'' at random states.
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "lagrangian_sim/symbolic/expression_compiler.h"
+#include "lagrangian_sim/symbolic/symbolic_derivation.h"
+#include "lagrangian_sim/systems/registry.h"
+#include "test_support.h"
+
+using namespace lagrangian_sim;
+using namespace lagrangian_sim::testing;
+
+namespace
+{
+std::vector<double> run(const ExpressionProgram& p, const std::vector<double>& in)
+{
+  std::vector<double> out(static_cast<std::size_t>(p.outputCount())),
+      registers(static_cast<std::size_t>(p.registerCount()));
+  p.evaluate(in.data(), out.data(), registers.data());
+  return out;
+}
+
+int count(const ExpressionProgram& p, ExpressionProgram::Op op)
+{
+  int n = 0;
+  for (const auto& i : p.instructions())
+    n += i.op == op ? 1 : 0;
+  return n;
+}
+
+TEST(ExpressionCompiler, AgreesWithGiNaCsEvaluation)
+{
+  const GiNaC::symbol x("x"), y("y"), z("z");
+  const std::vector<GiNaC::ex> outputs{x * y + GiNaC::pow(GiNaC::sin(x), 2) + GiNaC::cos(x),
+                                       2 * x - 3 * y / z,
+                                       GiNaC::pow(x + 1, -2),
+                                       GiNaC::sqrt(x) - 1 / GiNaC::sqrt(z),
+                                       GiNaC::pow(x, GiNaC::numeric(5, 2)),
+                                       GiNaC::exp(x) * GiNaC::log(y) + GiNaC::tan(z) - GiNaC::abs(y - 4),
+                                       GiNaC::pow(y, 7) - GiNaC::pow(y, 4),
+                                       GiNaC::pow(x, y),
+                                       GiNaC::ex(GiNaC::numeric(-7, 4)),
+                                       -x};
+  const ExpressionProgram p = compileExpressions(outputs, {x, y, z});
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 100; ++k)
+  {
+    const std::vector<double> in{uniform(rng, 0.1, 3.0), uniform(rng, 0.1, 3.0), uniform(rng, 0.1, 1.5)};
+    const std::vector<double> out = run(p, in);
+    const GiNaC::exmap at{{x, in[0]}, {y, in[1]}, {z, in[2]}};
+    for (std::size_t j = 0; j < outputs.size(); ++j)
+    {
+      const double expected = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(outputs[j].subs(at))).to_double();
+      EXPECT_NEAR(out[j], expected, 1e-13 * (1.0 + std::abs(expected)))
+          << outputs[j] << " at " << in[0] << ", " << in[1];
+    }
+  }
+}
+
+TEST(ExpressionCompiler, SharesSubexpressionsAndSineCosinePairs)
+{
+  const GiNaC::symbol q("q"), r("r");
+  // sin(q) and cos(q) in several outputs: one pair; (r^2)^2 and r^2: one square each; q r twice: once.
+  const ExpressionProgram p = compileExpressions({GiNaC::sin(q) * GiNaC::pow(r, 4), GiNaC::cos(q) * q * r,
+                                                  GiNaC::pow(r, 2) + GiNaC::cos(q), q * r * GiNaC::sin(q)},
+                                                 {q, r});
+  EXPECT_EQ(count(p, ExpressionProgram::Op::kSinCos), 1) << p.listing();
+  EXPECT_EQ(count(p, ExpressionProgram::Op::kSquare), 2) << p.listing();
+  const std::vector<double> out = run(p, {0.3, 1.7});
+  EXPECT_NEAR(out[0], std::sin(0.3) * std::pow(1.7, 4), 1e-14);
+  EXPECT_NEAR(out[3], 0.3 * 1.7 * std::sin(0.3), 1e-15);
+}
+
+TEST(ExpressionCompiler, RefusesWhatItCannotCompileByName)
+{
+  const GiNaC::symbol x("x"), unknown("omega");
+  expectInvalid([&] { compileExpressions({x * unknown}, {x}); }, {"omega", "not an input"});
+  expectInvalid([&] { compileExpressions({GiNaC::atan(x)}, {x}); }, {"atan", "sin, cos"});
+  expectInvalid([&] { compileExpressions({x * GiNaC::I}, {x}); }, {"complex"});
+  expectInvalid([&] { compileExpressions({x}, {x, x}); }, {"'x'", "twice"});
+}
+
+// M q'' + b = 0 from the symbolic derivation (lhs - rhs of the Euler-Lagrange equations), compiled with q, q', u and
+// the parameters as inputs, solved for q'' and compared with the engine.
+template <template <class> class SystemT>
+void expectEngineAccelerations(const char* name)
+{
+  const SymbolicDerivation d = deriveSymbolic<SystemT>();
+  const int n = d.degreesOfFreedom();
+  std::vector<GiNaC::symbol> inputs;
+  for (const auto* group : {&d.q, &d.qd, &d.inputs, &d.parameters})
+    inputs.insert(inputs.end(), group->begin(), group->end());
+  std::vector<GiNaC::ex> outputs;
+  const auto m = d.massMatrix();
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k)
+      outputs.push_back(m[j][k]);
+  for (const GiNaC::ex& b : d.remainder())
+    outputs.push_back(b);
+  const ExpressionProgram p = compileExpressions(outputs, inputs);
+
+  DefaultParameters defaults;
+  const std::shared_ptr<const Model> model = makeModel(name, defaults);
+  const SystemDescription& description = model->description();
+  std::vector<double> parameters;
+  for (const GiNaC::symbol& s : d.parameters)
+  {
+    bool found = false;
+    for (const auto& info : description.parameters)
+      if (s.get_name() == info.symbol)
+      {
+        parameters.push_back(info.default_value);
+        found = true;
+      }
+    ASSERT_TRUE(found) << s.get_name();
+  }
+  std::mt19937_64 rng(11);
+  const int inputs_n = model->inputCount();
+  double worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};  // about the default state, inside every system's domain
+    for (int j = 0; j < n; ++j)
+    {
+      s.position[j] = description.default_position[static_cast<std::size_t>(j)] + uniform(rng, -0.5, 0.5);
+      s.velocity[j] = uniform(rng, -3.0, 3.0);
+    }
+    Eigen::VectorXd u(inputs_n);
+    for (int k = 0; k < inputs_n; ++k)
+      u[k] = uniform(rng, -2.0, 2.0);
+    std::vector<double> in(s.position.data(), s.position.data() + n);
+    in.insert(in.end(), s.velocity.data(), s.velocity.data() + n);
+    in.insert(in.end(), u.data(), u.data() + inputs_n);
+    in.insert(in.end(), parameters.begin(), parameters.end());
+    const std::vector<double> out = run(p, in);
+    // Row-major, and not symmetric where an equation had a common mass factor divided out.
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> mass(out.data(), n,
+                                                                                                        n);
+    const Eigen::Map<const Eigen::VectorXd> b(out.data() + n * n, n);
+    const Eigen::VectorXd compiled = mass.partialPivLu().solve(-b);
+    Eigen::VectorXd engine(n), q_force(n);
+    double lagrangian = 0.0;
+    model->forwardDynamics(0.0, s.position.data(), s.velocity.data(), u.data(), nullptr, engine.data(), q_force.data(),
+                           &lagrangian);
+    worst = std::max(worst, (compiled - engine).lpNorm<Eigen::Infinity>() / (1.0 + engine.lpNorm<Eigen::Infinity>()));
+  }
+  EXPECT_LE(worst, 1e-12) << name;
+  ::testing::Test::RecordProperty(std::string(name) + "_worst_relative",
+                                  [&]
+                                  {
+                                    char buffer[32];
+                                    std::snprintf(buffer, sizeof buffer, "%.2e", worst);
+                                    return std::string(buffer);
+                                  }());
+  ::testing::Test::RecordProperty(std::string(name) + "_instructions", std::to_string(p.instructions().size()));
+}
+
+TEST(ExpressionCompiler, BuiltInSystemsEquationsGiveTheEnginesAccelerations)
+{
+  expectEngineAccelerations<CartPendulum>("cart_pendulum");
+  expectEngineAccelerations<SpringPendulum>("spring_pendulum");
+  expectEngineAccelerations<AtwoodMachine>("atwood_machine");
+}
+
+}  // namespace
