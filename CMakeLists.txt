@@ -104,8 +104,12 @@ add_library(${PROJECT_NAME}_control src/control/cart_pendulum_controller.cpp src
 target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
-add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/symbolic_derivation.cpp)
-target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES})
+# yaml-cpp (Debian's libyaml-cpp-dev): system files, and the node's yaml config for the URDF writer (robot_description).
+find_package(yaml-cpp REQUIRED)
+add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/symbolic_derivation.cpp
+                                     src/symbolic/system_file.cpp)
+target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(equations src/tools/equations.cpp)
@@ -128,8 +132,7 @@ add_executable(system_info src/tools/system_info.cpp)
 target_link_libraries(system_info ${PROJECT_NAME}_core)
 target_compile_options(system_info PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
-# The URDF writer (robot_description) reads the node's yaml config (yaml-cpp, Debian's libyaml-cpp-dev) so that both use one parameter set.
-find_package(yaml-cpp REQUIRED)
+# The URDF writer (robot_description) reads the node's yaml config, so that both use one parameter set.
 add_executable(robot_description src/tools/robot_description.cpp)
 target_include_directories(robot_description SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(robot_description ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
@@ -197,7 +200,7 @@ endforeach()
 install(TARGETS cart_pendulum_controller equations linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch systems urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # scripts/ holds the developer commands (setup, build, test, run, ...) of a source checkout: not installed.
 #catkin_lint: ignore uninstalled_script
 
@@ -223,6 +226,7 @@ if(CATKIN_ENABLE_TESTING)
     test_stationary_path
     test_stationary_point
     test_symbolic
+    test_system_file
     test_variational
   )
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
@@ -239,6 +243,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(engine_gtests ${LAGRANGIAN_SIM_GTESTS})
   add_dependencies(test_symbolic equations)
   target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
+  add_dependencies(test_system_file equations)
+  target_compile_definitions(test_system_file PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
 
   # The URDFs parse (check_urdf), match the committed files, and bad parameters are refused.
   add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:robot_description> ${PROJECT_SOURCE_DIR})

@@ -41,8 +41,8 @@
   <!-- use_robot_state_publisher:=true and rviz:=true in the launch files -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
-  <!-- the robot_description tool reads the node's yaml config -->
-  <build_depend>yaml-cpp</build_depend>
+  <!-- system files (the symbolic library) and the robot_description tool's reading of the node's yaml config -->
+  <depend>yaml-cpp</depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

@@ -228,7 +228,8 @@ std::vector<ex> SymbolicDerivation::remainder() const
 }
 
 void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
-                        const std::vector<std::array<ex, 2>>& forces, const SymbolicOptions& options)
+                        const std::vector<std::array<ex, 2>>& forces, const SymbolicOptions& options,
+                        const std::vector<ex>& direct)
 {
   const size_t n = d.q.size();
 
@@ -307,7 +308,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     d.dL_dq.push_back(simplifyTrig(d.lagrangian.diff(d.q[j])));
     d.ddt_dL_dqd.push_back(simplifyTrig(rate));
 
-    ex q = 0;
+    ex q = j < direct.size() ? direct[j] : ex(0);
     for (size_t i = 0; i < forces.size(); ++i)
       for (int c = 0; c < 2; ++c)
         q += forces[i][c] * d.positions[i][c].diff(d.q[j]);

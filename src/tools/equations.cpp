@@ -3,7 +3,8 @@
 //   rosrun lagrangian_sim equations SYSTEM [--latex] [--param NAME=VALUE ...] [--option NAME=VALUE ...]
 //                                          [--spring-model MODEL] [--gauge "G(q)"]
 //
-// SYSTEM is cart_pendulum, spring_pendulum or atwood_machine. --param substitutes a value (by the notes' symbol, m_p,
+// SYSTEM is cart_pendulum, spring_pendulum or atwood_machine, or a system file (FILE.yaml, see the README's "Your
+// own system"; its options are its parameters). --param substitutes a value (by the notes' symbol, m_p,
 // or the parameter name, bob_mass); --option sets a non-numeric option of the system by name; --spring-model picks the
 // spring pendulum's formulation (potential or applied_force); --gauge adds dG/dt to L, which changes L and the momenta
 // but not the equations. --latex writes a complete LaTeX document (scripts/equations_pdf turns it into a PDF). No ROS
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
+#include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
 
 using namespace lagrangian_sim;
@@ -23,10 +25,16 @@ namespace
 const char* const kUsage =
     "usage: equations SYSTEM [--latex] [--param NAME=VALUE ...] [--option NAME=VALUE ...]\n"
     "                        [--spring-model potential|applied_force] [--gauge \"G(q)\"]\n"
-    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
+    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine, or a system file FILE.yaml\n";
 
 SymbolicDerivation derive(const std::string& system, const SymbolicOptions& options)
 {
+  if (isSystemFilePath(system))
+  {
+    if (!options.options.empty())
+      throw std::invalid_argument("a system file has no options (--option, --spring-model): " + system);
+    return readSystemFile(system, options).derivation;
+  }
   return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(options); });
 }
 

@@ -74,8 +74,10 @@ std::string toText(const GiNaC::ex& e);
 /// LaTeX, with \dot{x}, \cos\theta, m_{p}.
 std::string toLatex(const GiNaC::ex& e);
 /// The Euler-Lagrange part of a derivation, once positions, potential, forces, the gauge and any constraints are set.
+/// `direct`: generalised forces given as such, one per coordinate (none: zero), added to Q_j = sum_i F_i . dr_i/dq_j.
 void completeDerivation(SymbolicDerivation& d, const std::vector<GiNaC::ex>& masses,
-                        const std::vector<std::array<GiNaC::ex, 2>>& forces, const SymbolicOptions& options);
+                        const std::vector<std::array<GiNaC::ex, 2>>& forces, const SymbolicOptions& options,
+                        const std::vector<GiNaC::ex>& direct = {});
 
 namespace detail
 {

@@ -1,0 +1,403 @@
+#include "lagrangian_sim/symbolic/system_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+#include <yaml-cpp/yaml.h>
+
+namespace lagrangian_sim
+{
+namespace
+{
+using GiNaC::ex;
+
+// Where a node is, and what went wrong there: "<source>:<line>:<column>: <what>" (1-based, as editors count).
+class Reader
+{
+public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const
+  {
+    const YAML::Mark m = at.Mark();
+    std::ostringstream msg;
+    msg << source_;
+    if (m.line >= 0)
+      msg << ":" << m.line + 1 << ":" << m.column + 1;
+    msg << ": " << what;
+    throw std::invalid_argument(msg.str());
+  }
+
+  // The keys of a mapping, each one of `allowed`.
+  void keys(const YAML::Node& map, const std::string& what, const std::vector<std::string>& allowed) const
+  {
+    if (!map.IsMap())
+      fail(map, what + " must be a mapping");
+    for (const auto& kv : map)
+    {
+      const std::string key = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      {
+        std::string list;
+        for (const auto& a : allowed)
+          list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, "unknown key '" + key + "' in " + what + " (known: " + list + ")");
+      }
+    }
+  }
+
+  std::string text(const YAML::Node& n, const std::string& what) const
+  {
+    if (!n.IsScalar())
+      fail(n, what + " must be a single value");
+    return n.as<std::string>();
+  }
+
+  double number(const YAML::Node& n, const std::string& what) const
+  {
+    const std::string t = text(n, what);
+    std::size_t used = 0;
+    double v = 0.0;
+    try
+    {
+      v = std::stod(t, &used);
+    }
+    catch (const std::exception&)
+    {
+      used = 0;
+    }
+    if (used == 0 || used != t.size() || !std::isfinite(v))
+      fail(n, what + " must be a finite number, got '" + t + "'");
+    return v;
+  }
+
+  std::string name(const YAML::Node& n, const std::string& what) const
+  {
+    static const std::regex identifier("[A-Za-z][A-Za-z0-9_]*");
+    const std::string t = text(n, what);
+    if (!std::regex_match(t, identifier))
+      fail(n, what + " '" + t + "' must be a name: a letter, then letters, digits or '_'");
+    return t;
+  }
+
+  std::vector<double> numbers(const YAML::Node& n, const std::string& what, std::size_t size) const
+  {
+    if (!n.IsSequence() || n.size() != size)
+      fail(n, what + " must be a list of " + std::to_string(size) + " numbers (one per coordinate)");
+    std::vector<double> v;
+    for (std::size_t i = 0; i < size; ++i)
+      v.push_back(number(n[i], what + "[" + std::to_string(i) + "]"));
+    return v;
+  }
+
+  // An expression over the symbols in `known` (the ones its key may use), by GiNaC's parser.
+  ex expression(const YAML::Node& n, const std::string& what, const GiNaC::symtab& known) const
+  {
+    const std::string t = text(n, what);
+    ex e;
+    GiNaC::symtab table = known;
+    try
+    {
+      GiNaC::parser reader(table, false);  // unknown names become new symbols, found and named below
+      e = reader(t);
+    }
+    catch (const std::exception& err)
+    {
+      fail(n, what + " '" + t + "' does not parse: " + err.what());
+    }
+    std::set<std::string> unknown;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::symbol>(*it) && !known.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()))
+        unknown.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+    if (!unknown.empty())
+    {
+      const std::string first = *unknown.begin();
+      if (first == "t")
+        fail(n, what + " '" + t + "' uses explicit time t, which system files do not describe yet");
+      std::string list;
+      for (const auto& [k, _] : known)
+        list += (list.empty() ? "" : ", ") + k;
+      fail(n, what + " '" + t + "' uses the unknown symbol '" + first + "' (known here: " + list + ")");
+    }
+    return e;
+  }
+
+private:
+  std::string source_;
+};
+
+struct Parameter
+{
+  std::string name, symbol, unit, description;
+  double value = 0.0, min = -std::numeric_limits<double>::infinity();
+};
+}  // namespace
+
+bool isSystemFilePath(const std::string& argument)
+{
+  const auto ends = [&](const std::string& suffix)
+  {
+    return argument.size() > suffix.size() &&
+           argument.compare(argument.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return ends(".yaml") || ends(".yml");
+}
+
+SystemFile readSystemFile(const std::string& path, const SymbolicOptions& options)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::invalid_argument(path + ": cannot be read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseSystemFile(text.str(), path, options);
+}
+
+SystemFile parseSystemFile(const std::string& text, const std::string& source, const SymbolicOptions& options)
+{
+  const Reader r(source);
+  YAML::Node root;
+  try
+  {
+    root = YAML::Load(text);
+  }
+  catch (const YAML::ParserException& e)
+  {
+    std::ostringstream msg;
+    msg << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax: " << e.msg;
+    throw std::invalid_argument(msg.str());
+  }
+  if (!root.IsMap())
+    r.fail(root, "a system file is a mapping with name, parameters, coordinates, particles, potential and inputs");
+  for (const char* later : {"lagrangian", "constraints", "links"})
+    if (root[later])
+      r.fail(root[later], std::string("'") + later + "' is not described by system files yet");
+  if (root["dimension"] && r.number(root["dimension"], "dimension") != 2.0)
+    r.fail(root["dimension"], "only planar systems (dimension: 2, the notes' plane) are described by files yet");
+  r.keys(root, "the system file",
+         {"name", "description", "dimension", "parameters", "coordinates", "particles", "potential", "inputs",
+          "initial_position", "initial_velocity"});
+  for (const char* required : {"name", "coordinates", "particles"})
+    if (!root[required])
+      r.fail(root, std::string("the key '") + required + "' is missing");
+
+  SystemFile f;
+  SymbolicDerivation& d = f.derivation;
+  d.system = r.name(root["name"], "name");
+  f.description = root["description"] ? r.text(root["description"], "description") : "";
+  d.title = f.description.empty() ? d.system : f.description;
+
+  // Every name once, across parameters (by symbol), coordinates, their rates, inputs and particles.
+  std::map<std::string, YAML::Node> names;
+  const auto claim = [&](const std::string& name, const YAML::Node& at)
+  {
+    if (!names.emplace(name, at).second)
+      r.fail(at, "the name '" + name + "' is used twice");
+  };
+
+  std::vector<Parameter> parameters;
+  if (root["parameters"])
+  {
+    if (!root["parameters"].IsMap())
+      r.fail(root["parameters"], "parameters must be a mapping of name: value or name: {value, unit, ...}");
+    for (const auto& kv : root["parameters"])
+    {
+      Parameter p;
+      p.name = r.name(kv.first, "a parameter's name");
+      const std::string what = "parameter '" + p.name + "'";
+      p.symbol = p.name;
+      if (kv.second.IsMap())
+      {
+        r.keys(kv.second, what, {"value", "unit", "symbol", "min", "description"});
+        if (!kv.second["value"])
+          r.fail(kv.second, what + " has no value");
+        p.value = r.number(kv.second["value"], what + ": value");
+        if (kv.second["unit"])
+          p.unit = r.text(kv.second["unit"], what + ": unit");
+        if (kv.second["symbol"])
+          p.symbol = r.name(kv.second["symbol"], what + ": symbol");
+        if (kv.second["min"])
+          p.min = r.number(kv.second["min"], what + ": min");
+        if (kv.second["description"])
+          p.description = r.text(kv.second["description"], what + ": description");
+      }
+      else
+        p.value = r.number(kv.second, what);
+      if (p.value < p.min)
+      {
+        std::ostringstream msg;
+        msg << what << " is " << p.value << ", below its min " << p.min;
+        r.fail(kv.second, msg.str());
+      }
+      claim(p.symbol, kv.first);
+      parameters.push_back(p);
+    }
+  }
+
+  const YAML::Node coordinates = root["coordinates"];
+  if (!coordinates.IsSequence() || coordinates.size() == 0)
+    r.fail(coordinates, "coordinates must be a list of {name, unit, domain}");
+  for (std::size_t j = 0; j < coordinates.size(); ++j)
+  {
+    const std::string what = "coordinate " + std::to_string(j + 1);
+    r.keys(coordinates[j], what, {"name", "unit", "domain"});
+    if (!coordinates[j]["name"])
+      r.fail(coordinates[j], what + " has no name");
+    const std::string name = r.name(coordinates[j]["name"], what + ": name");
+    claim(name, coordinates[j]["name"]);
+    claim(name + "_dot", coordinates[j]["name"]);
+    std::array<double, 2> domain{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    if (coordinates[j]["domain"])
+    {
+      const YAML::Node dn = coordinates[j]["domain"];
+      if (!dn.IsSequence() || dn.size() != 2)
+        r.fail(dn, "coordinate '" + name + "': domain must be [lo, hi]");
+      domain = {r.number(dn[0], "domain"), r.number(dn[1], "domain")};
+      if (!(domain[0] < domain[1]))
+        r.fail(dn, "coordinate '" + name + "': domain [lo, hi] needs lo < hi");
+    }
+    f.domains.push_back(domain);
+    d.q.push_back(detail::makeSymbol(name));
+    d.qd.push_back(detail::makeSymbol(name + "_dot"));
+    d.qdd.push_back(detail::makeSymbol(name + "_ddot"));
+  }
+  const std::size_t n = d.q.size();
+
+  // The symbols each kind of expression may use.
+  GiNaC::symtab of_parameters, of_positions, of_forces;
+  for (const Parameter& p : parameters)
+  {
+    d.parameters.push_back(detail::makeSymbol(p.symbol));
+    d.parameter_units.push_back(p.unit);
+    d.parameter_names.push_back(p.name);
+    f.parameter_values.push_back(p.value);
+    of_parameters[p.symbol] = d.parameters.back();
+  }
+  of_positions = of_parameters;
+  for (const auto& s : d.q)
+    of_positions[s.get_name()] = s;
+  of_forces = of_positions;
+  for (const auto& s : d.qd)
+    of_forces[s.get_name()] = s;
+
+  const YAML::Node inputs = root["inputs"];
+  if (inputs && !inputs.IsSequence())
+    r.fail(inputs, "inputs must be a list of {name, particle, force} or {name, generalized_force}");
+  if (inputs)
+    for (std::size_t k = 0; k < inputs.size(); ++k)
+    {
+      const std::string what = "input " + std::to_string(k + 1);
+      r.keys(inputs[k], what, {"name", "particle", "force", "generalized_force", "unit", "description"});
+      if (!inputs[k]["name"])
+        r.fail(inputs[k], what + " has no name");
+      const std::string name = r.name(inputs[k]["name"], what + ": name");
+      claim(name, inputs[k]["name"]);
+      d.inputs.push_back(detail::makeSymbol(name));
+      of_forces[name] = d.inputs.back();
+    }
+
+  const YAML::Node particles = root["particles"];
+  if (!particles.IsSequence() || particles.size() == 0)
+    r.fail(particles, "particles must be a list of {name, mass, position}");
+  std::vector<ex> masses;
+  std::map<std::string, std::size_t> particle_index;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+  {
+    const std::string what = "particle " + std::to_string(i + 1);
+    r.keys(particles[i], what, {"name", "mass", "position"});
+    for (const char* key : {"name", "mass", "position"})
+      if (!particles[i][key])
+        r.fail(particles[i], what + " has no " + key);
+    const std::string name = r.name(particles[i]["name"], what + ": name");
+    claim(name, particles[i]["name"]);
+    particle_index[name] = i;
+    d.particle_names.push_back(name);
+    masses.push_back(r.expression(particles[i]["mass"], "particle '" + name + "': mass", of_parameters));
+    const YAML::Node position = particles[i]["position"];
+    if (!position.IsSequence() || position.size() != 2)
+      r.fail(position, "particle '" + name + "': position must be [x, y] (the notes' plane, e_y up)");
+    d.positions.push_back({r.expression(position[0], "particle '" + name + "': position x", of_positions),
+                           r.expression(position[1], "particle '" + name + "': position y", of_positions)});
+  }
+  d.particles = static_cast<int>(particles.size());
+  if (n > 2 * particles.size())
+    r.fail(coordinates, std::to_string(n) + " coordinates for " + std::to_string(particles.size()) +
+                            " particle(s) in the plane: at most 2N = " + std::to_string(2 * particles.size()));
+  d.holonomic_constraints = static_cast<int>(2 * particles.size() - n);  // eliminated by the choice of coordinates
+
+  d.potential = root["potential"] ? r.expression(root["potential"], "potential", of_positions) : ex(0);
+
+  std::vector<std::array<ex, 2>> forces(particles.size(), {ex(0), ex(0)});
+  std::vector<ex> direct(n, ex(0));
+  if (inputs)
+    for (std::size_t k = 0; k < inputs.size(); ++k)
+    {
+      const YAML::Node in = inputs[k];
+      const std::string what = "input '" + d.inputs[k].get_name() + "'";
+      if (in["generalized_force"] && !in["force"] && !in["particle"])
+      {
+        const YAML::Node g = in["generalized_force"];
+        if (!g.IsSequence() || g.size() != n)
+          r.fail(g, what + ": generalized_force must list " + std::to_string(n) + " components (one per coordinate)");
+        for (std::size_t j = 0; j < n; ++j)
+          direct[j] += r.expression(g[j], what + ": generalized_force[" + std::to_string(j) + "]", of_forces);
+      }
+      else if (in["particle"] && in["force"] && !in["generalized_force"])
+      {
+        const std::string particle = r.text(in["particle"], what + ": particle");
+        const auto it = particle_index.find(particle);
+        if (it == particle_index.end())
+          r.fail(in["particle"], what + ": no particle is named '" + particle + "'");
+        const YAML::Node fv = in["force"];
+        if (!fv.IsSequence() || fv.size() != 2)
+          r.fail(fv, what + ": force must be [F_x, F_y] (world components in the notes' plane)");
+        for (int c = 0; c < 2; ++c)
+          forces[it->second][c] += r.expression(fv[c], what + ": force", of_forces);
+      }
+      else
+        r.fail(in, what + " needs either particle and force, or generalized_force");
+    }
+
+  f.initial_position = root["initial_position"] ? r.numbers(root["initial_position"], "initial_position", n)
+                                                : std::vector<double>(n, 0.0);
+  f.initial_velocity = root["initial_velocity"] ? r.numbers(root["initial_velocity"], "initial_velocity", n)
+                                                : std::vector<double>(n, 0.0);
+  for (std::size_t j = 0; j < n; ++j)
+    if (!(f.initial_position[j] >= f.domains[j][0] && f.initial_position[j] <= f.domains[j][1]))
+      r.fail(root["initial_position"], "initial_position: " + d.q[j].get_name() + " is outside its domain");
+
+  completeDerivation(d, masses, forces, options, direct);
+
+  // The coordinates must determine the particles: M(q0) nonsingular (with the file's parameter values).
+  GiNaC::exmap at;
+  for (std::size_t i = 0; i < d.parameters.size(); ++i)
+    at[d.parameters[i]] = f.parameter_values[i];
+  for (std::size_t j = 0; j < n; ++j)
+    at[d.q[j]] = f.initial_position[j];
+  const auto mass = d.massMatrix();
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const ex v = GiNaC::evalf(mass[j][k].subs(at));
+      if (!GiNaC::is_a<GiNaC::numeric>(v))
+        r.fail(root, "the mass matrix does not evaluate to numbers at the initial state");
+      m(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k)) = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
+  const Eigen::VectorXd sv = svd.singularValues();
+  if (!(sv.minCoeff() > 1e-12 * sv.maxCoeff()))
+    r.fail(coordinates,
+           "the mass matrix is singular at the initial state: the coordinates do not determine the "
+           "particles' positions there (or a particle has no mass)");
+  return f;
+}
+
+}  // namespace lagrangian_sim
