@@ -234,6 +234,11 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${name} ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${GTEST_MAIN_LIBRARIES})
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+    if(${PROJECT_NAME}_SANITIZE)
+      # The test sources unoptimised (three times faster to build instrumented; ASan's reports only get better), the
+      # libraries they exercise at the build type's -O1, where the tests spend their time.
+      target_compile_options(${name} PRIVATE -O0)
+    endif()
   endforeach()
   target_link_libraries(test_cart_pendulum_controller ${PROJECT_NAME}_control)
   target_link_libraries(test_lqr ${PROJECT_NAME}_control)
@@ -302,6 +307,11 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
     target_include_directories(${name} PRIVATE test)
     target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+    if(${PROJECT_NAME}_SANITIZE)
+      # The test sources unoptimised (three times faster to build instrumented; ASan's reports only get better), the
+      # libraries they exercise at the build type's -O1, where the tests spend their time.
+      target_compile_options(${name} PRIVATE -O0)
+    endif()
   endforeach()
   target_link_libraries(test_cart_pendulum_controller ${PROJECT_NAME}_control)
   target_link_libraries(test_lqr ${PROJECT_NAME}_control)
