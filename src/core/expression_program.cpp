@@ -6,6 +6,20 @@
 
 namespace lagrangian_sim
 {
+namespace
+{
+using Op = ExpressionProgram::Op;
+// The registers an instruction reads: a (all but a constant and the cosine of a pair), and b (the binary ones).
+bool readsA(Op op)
+{
+  return op != Op::kConstant && op != Op::kCosOfPrevious;
+}
+bool readsB(Op op)
+{
+  return op == Op::kAdd || op == Op::kSubtract || op == Op::kMultiply || op == Op::kDivide;
+}
+}  // namespace
+
 ExpressionProgram::ExpressionProgram(int inputs, std::vector<Instruction> instructions, std::vector<int> outputs)
     : inputs_(inputs), instructions_(std::move(instructions)), outputs_(std::move(outputs))
 {
@@ -14,9 +28,7 @@ ExpressionProgram::ExpressionProgram(int inputs, std::vector<Instruction> instru
   {
     const int self = inputs_ + static_cast<int>(i);
     const Instruction& in = instructions_[i];
-    const bool binary = in.op == Op::kAdd || in.op == Op::kSubtract || in.op == Op::kMultiply || in.op == Op::kDivide;
-    const bool reads = in.op != Op::kConstant && in.op != Op::kCosOfPrevious;
-    if ((reads && (in.a < 0 || in.a >= self)) || (binary && (in.b < 0 || in.b >= self)))
+    if ((readsA(in.op) && (in.a < 0 || in.a >= self)) || (readsB(in.op) && (in.b < 0 || in.b >= self)))
       throw std::invalid_argument("ExpressionProgram: instruction " + std::to_string(i) +
                                   " reads a register that is not written before it");
     if (in.op == Op::kSinCos && (i + 1 >= instructions_.size() || instructions_[i + 1].op != Op::kCosOfPrevious))
@@ -109,9 +121,9 @@ std::string ExpressionProgram::listing() const
     out << "r" << inputs_ + static_cast<int>(i) << " = " << names[static_cast<int>(in.op)];
     if (in.op == Op::kConstant || in.op == Op::kScale || in.op == Op::kOffset || in.op == Op::kPower)
       out << " " << in.value;
-    if (in.op != Op::kConstant && in.op != Op::kCosOfPrevious)
+    if (readsA(in.op))
       out << " r" << in.a;
-    if (in.op == Op::kAdd || in.op == Op::kSubtract || in.op == Op::kMultiply || in.op == Op::kDivide)
+    if (readsB(in.op))
       out << " r" << in.b;
     out << "\n";
   }

@@ -12,6 +12,8 @@
 #include <Eigen/Dense>
 #include <yaml-cpp/yaml.h>
 
+#include "lagrangian_sim/parameter_source.h"
+
 namespace lagrangian_sim
 {
 namespace
@@ -63,18 +65,17 @@ public:
   double number(const YAML::Node& n, const std::string& what) const
   {
     const std::string t = text(n, what);
-    std::size_t used = 0;
     double v = 0.0;
     try
     {
-      v = std::stod(t, &used);
+      v = parseNumber(what, t);
     }
-    catch (const std::exception&)
+    catch (const std::invalid_argument& e)
     {
-      used = 0;
+      fail(n, e.what());
     }
-    if (used == 0 || used != t.size() || !std::isfinite(v))
-      fail(n, what + " must be a finite number, got '" + t + "'");
+    if (!std::isfinite(v))
+      fail(n, what + " must be finite, got '" + t + "'");
     return v;
   }
 
