@@ -185,7 +185,8 @@ void Simulation::advanceTo(double t)
       double work = x_[2 * n_], action = x_[2 * n_ + 1];
       variational_->advance(t_, t, input_, x_.segment(n_, n_), q, p, work, action);
       scratch_.head(n_) = q;
-      scratch_.segment(n_, n_) = variational_->velocity(q, p, t, x_.segment(n_, n_));
+      scratch_.segment(n_, n_) = x_.segment(n_, n_);  // Newton's guess
+      variational_->velocity(q, p, t, scratch_.segment(n_, n_));
       scratch_[2 * n_] = work;
       scratch_[2 * n_ + 1] = action;
       pending_momentum_ = p;

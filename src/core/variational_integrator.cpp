@@ -1,6 +1,8 @@
 #include "variational_integrator.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -52,13 +54,17 @@ VariationalIntegrator::VariationalIntegrator(const IntegratorOptions& options, c
   tableau_ = gaussLegendre(s_);
   stages_.resize(s_);
   stage_velocities_ = Eigen::VectorXd::Zero(s_ * n_);
-  previous_stage_velocities_ = older_stage_velocities_ = stage_velocities_;
+  previous_stage_velocities_ = older_stage_velocities_ = predicted_velocities_ = stage_velocities_;
+  biases_ = Eigen::MatrixXd::Zero(s_ * n_, kBiasHistory);
   seed_times_.assign(2 * s_, 0.0);
+  weights_ = Eigen::MatrixXd::Zero(s_, 2 * s_);
   stage_position_ = Eigen::VectorXd::Zero(n_);
   residual_ = correction_ = stage_velocities_;
   jacobian_ = Eigen::MatrixXd::Zero(s_ * n_, s_ * n_);
   lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(s_ * n_);
-  seed_velocity_ = Eigen::VectorXd::Zero(n_);
+  seed_velocity_ = velocity_step_ = Eigen::VectorXd::Zero(n_);
+  zero_input_ = Eigen::VectorXd::Zero(model.inputCount());  // p does not depend on the inputs
+  velocity_mass_ = Eigen::LDLT<Eigen::MatrixXd>(n_);
 }
 
 Eigen::VectorXd VariationalIntegrator::momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const
@@ -66,64 +72,125 @@ Eigen::VectorXd VariationalIntegrator::momentum(const Eigen::VectorXd& q, const 
   return model_.lagrangianPartials(q, qd, t).dL_dqd;
 }
 
-Eigen::VectorXd VariationalIntegrator::velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
-                                                const Eigen::VectorXd& guess) const
+void VariationalIntegrator::velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
+                                     Eigen::Ref<Eigen::VectorXd> v)
 {
-  return velocityOfMomentum(model_, q, p, t, guess);
+  // velocityOfMomentum's simplified Newton on d2L/dq'2 (exact in one step for L = T - U), on members: the node asks
+  // for it at every output.
+  model_.momentumTerms(t, q.data(), v.data(), zero_input_.data(), nullptr, true, velocity_terms_);
+  velocity_mass_.compute(velocity_terms_.momentum_jacobian.rightCols(n_));
+  for (int i = 0; i < kMaxIterations; ++i)
+  {
+    velocity_step_ = velocity_terms_.momentum - p;
+    velocity_mass_.solveInPlace(velocity_step_);
+    v -= velocity_step_;
+    if (!(velocity_step_.lpNorm<Eigen::Infinity>() > 1e-15 * (1.0 + v.lpNorm<Eigen::Infinity>())))
+      return;
+    model_.momentumTerms(t, q.data(), v.data(), zero_input_.data(), nullptr, false, velocity_terms_);
+  }
 }
 
 void VariationalIntegrator::evaluateStages(double t, double h, const Input& input, const Eigen::VectorXd& q,
                                            bool with_derivatives)
 {
+  // Plain loops: n and s are a handful, where Eigen's dynamic-size expressions cost more than the arithmetic.
+  const double* v = stage_velocities_.data();
+  double* x = stage_position_.data();
   for (int i = 0; i < s_; ++i)
   {
-    stage_position_ = q;
+    for (int k = 0; k < n_; ++k)
+      x[k] = q[k];
     for (int j = 0; j < s_; ++j)
-      stage_position_ += (h * tableau_.a(i, j)) * stage_velocities_.segment(j * n_, n_);
-    model_.momentumTerms(t + tableau_.c[i] * h, stage_position_.data(), stage_velocities_.data() + i * n_,
-                         input.applied.data(), input.generalized.data(), with_derivatives, stages_[i]);
+    {
+      const double w = h * tableau_.a(i, j);
+      for (int k = 0; k < n_; ++k)
+        x[k] += w * v[j * n_ + k];
+    }
+    model_.momentumTerms(t + tableau_.c[i] * h, x, v + i * n_, input.applied.data(), input.generalized.data(),
+                         with_derivatives, stages_[i]);
   }
   evaluations_ += s_;
   if (with_derivatives)
     jacobian_evaluations_ += s_;
 }
 
-void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p,
-                                 double& work, double& action)
+void VariationalIntegrator::predict(double h)
 {
-  const auto& a = tableau_.a;
-  const auto& c = tableau_.c;
-  // Seed: the stage velocities of the last two steps (the previous one's alone after a restart), interpolated in
-  // time and extrapolated to this step's nodes.
-  if (have_history_)
+  const int sn = s_ * n_;
+  double* v = stage_velocities_.data();
+  if (!have_history_)
   {
-    const int known = have_older_ ? 2 * s_ : s_;
+    for (int i = 0; i < s_; ++i)
+      for (int k = 0; k < n_; ++k)
+        v[i * n_ + k] = seed_velocity_[k];
+    return;
+  }
+  // The stage velocities of the last two steps (the previous one's alone after a restart), interpolated in time and
+  // extrapolated to this step's nodes by Lagrange's polynomial; its weights change only with the steps.
+  const int known = have_older_ ? 2 * s_ : s_;
+  if (known != weights_known_ || h != weights_h_ || previous_step_ != weights_previous_ ||
+      older_step_ != weights_older_)
+  {
+    const auto& c = tableau_.c;
     for (int j = 0; j < s_; ++j)
     {
       seed_times_[j] = (c[j] - 1.0) * previous_step_;
       seed_times_[s_ + j] = -previous_step_ + (c[j] - 1.0) * older_step_;
     }
     for (int i = 0; i < s_; ++i)
-    {
-      auto v = stage_velocities_.segment(i * n_, n_);
-      v.setZero();
       for (int j = 0; j < known; ++j)
       {
         double lagrange = 1.0;
         for (int m = 0; m < known; ++m)
           if (m != j)
             lagrange *= (c[i] * h - seed_times_[m]) / (seed_times_[j] - seed_times_[m]);
-        v += lagrange * (j < s_ ? previous_stage_velocities_.segment(j * n_, n_)
-                                : older_stage_velocities_.segment((j - s_) * n_, n_));
+        weights_(i, j) = lagrange;
       }
-    }
+    weights_known_ = known;
+    weights_h_ = h;
+    weights_previous_ = previous_step_;
+    weights_older_ = older_step_;
   }
-  else
-    for (int i = 0; i < s_; ++i)
-      stage_velocities_.segment(i * n_, n_) = seed_velocity_;
+  const double* previous = previous_stage_velocities_.data();
+  const double* older = older_stage_velocities_.data();
+  for (int i = 0; i < s_; ++i)
+    for (int k = 0; k < n_; ++k)
+    {
+      double sum = 0.0;
+      for (int j = 0; j < known; ++j)
+        sum += weights_(i, j) * (j < s_ ? previous[j * n_ + k] : older[(j - s_) * n_ + k]);
+      v[i * n_ + k] = sum;
+    }
+  // The extrapolation's own error varies slowly from step to step (the stage values carry an O(h^(s+1)) error of
+  // their own, not smooth across the stages of one step): that of the last two steps, extrapolated, is added. From
+  // 3e-7 to 2e-11 relative on the cart pendulum at order 4 and 2 ms, one or two Newton iterations fewer.
+  for (int k = 0; k < sn; ++k)
+    predicted_velocities_[k] = v[k];
+  // Polynomial extrapolation in the step index: the binomial coefficients of the count's backward differences.
+  static constexpr double kCoefficients[kBiasHistory][kBiasHistory] = {
+      {1, 0, 0, 0}, {2, -1, 0, 0}, {3, -3, 1, 0}, {4, -6, 4, -1}};
+  if (bias_count_ > 0 && std::abs(h - previous_step_) <= 1e-9 * h)
+    for (int m = 0; m < bias_count_; ++m)
+    {
+      const double w = kCoefficients[bias_count_ - 1][m];
+      const double* b = biases_.data() + m * sn;
+      for (int k = 0; k < sn; ++k)
+        v[k] += w * b[k];
+    }
+}
 
+void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p,
+                                 double& work, double& action)
+{
+  const auto& a = tableau_.a;
+  const int sn = s_ * n_;
+  const bool same_step = std::abs(h - previous_step_) <= 1e-9 * h;
+  predict(h);
   const double scale = 1.0 + stage_velocities_.lpNorm<Eigen::Infinity>();
-  bool converged = false, refresh = !jacobian_current_ || std::abs(h - jacobian_step_) > 0.01 * h;
+  // A kept Jacobian is refreshed after kMaxJacobianAge steps even when every step converged at once: the first
+  // correction is the error estimate that accepts a step, and it is only as good as the Jacobian.
+  bool converged = false,
+       refresh = !jacobian_current_ || std::abs(h - jacobian_step_) > 0.01 * h || ++jacobian_age_ > kMaxJacobianAge;
   double change = 0.0, previous_change = std::numeric_limits<double>::infinity(), slowest = 0.0;
   for (int it = 0; it < kMaxIterations && !converged; ++it)
   {
@@ -149,46 +216,76 @@ void VariationalIntegrator::step(double t, double h, const Input& input, Eigen::
       refresh = false;
       jacobian_current_ = true;
       jacobian_step_ = h;
+      jacobian_age_ = 0;
     }
+    double* r = residual_.data();
     for (int i = 0; i < s_; ++i)
+      for (int k = 0; k < n_; ++k)
+      {
+        double sum = stages_[i].momentum[k] - p[k];
+        for (int j = 0; j < s_; ++j)
+          sum -= h * a(i, j) * stages_[j].force[k];
+        r[i * n_ + k] = sum;
+      }
+    double largest = 0.0;
+    bool finite = true;
+    for (int k = 0; k < sn; ++k)
     {
-      auto r = residual_.segment(i * n_, n_);
-      r = stages_[i].momentum - p;
-      for (int j = 0; j < s_; ++j)
-        r -= (h * a(i, j)) * stages_[j].force;
+      double sum = 0.0;
+      for (int l = 0; l < sn; ++l)
+        sum += jacobian_inverse_(k, l) * r[l];
+      correction_[k] = sum;
+      largest = std::max(largest, std::abs(sum));
+      finite = finite && std::isfinite(sum);
     }
-    correction_.noalias() = jacobian_inverse_ * residual_;
-    if (!correction_.allFinite())
+    if (!finite)
       break;
-    stage_velocities_ -= correction_;
-    // The correction of the stage velocities, relative to them.
-    change = correction_.lpNorm<Eigen::Infinity>() / scale;
-    converged = VariationalIntegrator::converged(it, change, previous_change);
-    if (it > 0 && change > 1e-14)  // above rounding: the contraction of the iteration
-      slowest = std::max(slowest, change / previous_change);
+    // The correction of the stage velocities, relative to them: with an exact or a slowly aging Jacobian, the error
+    // of the iterate the terms were just evaluated at. Below the tolerance the step is taken with that iterate and
+    // those terms (no evaluation after the last correction); the remaining error is near rounding.
+    change = largest / scale;
+    const double theta = it > 0 ? change / previous_change : 0.0;
+    if (change <= kTolerance || (change <= 10 * kTolerance && theta >= 0.5))  // converged, or stalled at rounding
+    {
+      converged = true;
+      break;
+    }
+    for (int k = 0; k < sn; ++k)
+      stage_velocities_[k] -= correction_[k];
+    if (it > 0)
+      slowest = std::max(slowest, theta);
     // A simplified-Newton Jacobian that no longer contracts fast is refreshed.
-    refresh = it > 0 && change > 0.1 * previous_change;
+    refresh = it > 0 && theta > 0.1;
     previous_change = change;
   }
   if (!converged || !stage_velocities_.allFinite())
     notConverged(t, h, change);
   // Kept for the next step while it contracted fast; refreshed at its first slow iteration otherwise.
   jacobian_current_ = slowest <= kReuseContraction;
-  evaluateStages(t, h, input, q, false);
+  // The history keeps the iterate improved by its last correction (the step itself is taken with the iterate its
+  // terms were evaluated at).
+  bias_count_ = !have_history_ ? 0 : same_step ? std::min(bias_count_ + 1, kBiasHistory) : 1;
+  for (int m = kBiasHistory - 1; m > 0; --m)
+    biases_.col(m) = biases_.col(m - 1);
+  for (int k = 0; k < sn; ++k)
+    biases_(k, 0) = stage_velocities_[k] - correction_[k] - predicted_velocities_[k];
   // q_k+1 = q_k + h sum b_i V_i and p_k+1 = p_k + h sum b_i (dL/dq + Q)_i. Written so, a cyclic coordinate's
   // momentum does not change by a single bit, and the momenta do not pick up the rounding of dL/dq' at q_k+1
   // (amplified by 1 / h through the velocities).
   for (int i = 0; i < s_; ++i)
   {
     const double w = h * tableau_.b[i];
-    const auto v = stage_velocities_.segment(i * n_, n_);
-    q += w * v;
-    p += w * stages_[i].force;
-    work += w * stages_[i].generalized_force.dot(v);
+    const double* v = stage_velocities_.data() + i * n_;
+    for (int k = 0; k < n_; ++k)
+    {
+      q[k] += w * v[k];
+      p[k] += w * stages_[i].force[k];
+      work += w * stages_[i].generalized_force[k] * v[k];
+    }
     action += w * stages_[i].lagrangian;
   }
   older_stage_velocities_.swap(previous_stage_velocities_);
-  previous_stage_velocities_ = stage_velocities_;
+  previous_stage_velocities_ = stage_velocities_ - correction_;
   older_step_ = previous_step_;
   previous_step_ = h;
   have_older_ = have_history_;
@@ -328,10 +425,23 @@ void VariationalIntegrator::advance(double t, double t_out, const Input& input, 
     return;
   const long steps = std::max(1L, static_cast<long>(std::ceil((t_out - t) / options_.variational_step - 1e-9)));
   const double h = (t_out - t) / static_cast<double>(steps);
-  Eigen::VectorXd q_new = q, p_new = p;
+  // Stepped on copies (members: no allocation per call), so that a failed step leaves the state as it was.
+  q_new_ = q;
+  p_new_ = p;
+  Eigen::VectorXd &q_new = q_new_, &p_new = p_new_;
   double work_new = work, action_new = action;
+  // A step in the input bends the path: the bias the last step's extrapolation had is no guide after it.
+  const auto same = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return a.size() == b.size() && a == b; };
+  if (!same(input.applied, last_input_.applied) || !same(input.generalized, last_input_.generalized))
+  {
+    bias_count_ = 0;
+    last_input_ = input;
+  }
   const bool had_history = have_history_, had_older = have_older_;
-  const Eigen::VectorXd saved_velocities = previous_stage_velocities_, saved_older = older_stage_velocities_;
+  const int bias_count = bias_count_;
+  saved_velocities_ = previous_stage_velocities_;
+  saved_older_ = older_stage_velocities_;
+  saved_biases_ = biases_;
   const double saved_step = previous_step_, saved_older_step = older_step_;
   seed_velocity_ = velocity;
   try
@@ -359,8 +469,10 @@ void VariationalIntegrator::advance(double t, double t_out, const Input& input, 
   {
     have_history_ = had_history;
     have_older_ = had_older;
-    previous_stage_velocities_ = saved_velocities;
-    older_stage_velocities_ = saved_older;
+    bias_count_ = bias_count;
+    biases_ = saved_biases_;
+    previous_stage_velocities_ = saved_velocities_;
+    older_stage_velocities_ = saved_older_;
     previous_step_ = saved_step;
     older_step_ = saved_older_step;
     throw;

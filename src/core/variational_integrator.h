@@ -12,11 +12,13 @@
 // (q_k, p_k) -> (q_k+1, p_k+1) is symplectic, keeps the momentum of a cyclic coordinate exactly (its dL/dq is zero
 // to the bit), and its energy error stays bounded. The Newton Jacobian is exact (Model::momentumTerms: dual numbers
 // along (q, q')); it is kept from iteration to iteration and from step to step while the iteration contracts by a
-// factor 0.01 or better (simplified Newton, as RADAU5 keeps its Jacobian: Hairer and Wanner, "Solving ODEs II",
-// IV.8), and refreshed when it does not. Newton starts from the stage velocities of the last two steps, extrapolated
-// (one iteration fewer than from the last step's alone), and stops when the correction of the stage velocities is
-// near rounding relative to them (relative to the positions, a cart far along its rail loosened the tolerance on
-// the velocities and the energy error grew).
+// factor 0.003 or better, and for at most 100 steps (simplified Newton, as RADAU5 keeps its Jacobian: Hairer and
+// Wanner, "Solving ODEs II", IV.8). Newton starts from a predictor: the stage velocities of the last two steps
+// extrapolated to this step's nodes, plus the error that extrapolation made in the last four steps, itself
+// extrapolated (it varies smoothly from step to step; on the cart pendulum at order 4 and 2 ms it takes the first
+// correction from 3e-7 to 1e-14 relative). A step is accepted when the Newton correction of the iterate its terms
+// were evaluated at is below 1e-13 relative to the stage velocities: that correction is the iterate's error with a
+// good Jacobian, so most steps take one evaluation per stage and no Jacobian.
 //
 // A model that keeps holonomic constraints f(q) = 0 (the constrained formulation) takes the constrained discrete
 // Euler-Lagrange equations of the midpoint L_d instead (M&W section 3.5; RATTLE, Andersen 1983, in its variational
@@ -64,13 +66,14 @@ public:
   void restart()
   {
     have_history_ = have_older_ = false;
+    bias_count_ = 0;
     jacobian_current_ = false;
   }
   /// p = dL/dq' at (q, q', t): the discrete state of a continuous one.
   Eigen::VectorXd momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const;
-  /// The q' with dL/dq'(q, q', t) = p (Newton on the momenta, from `guess`): the velocity the node publishes.
-  Eigen::VectorXd velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
-                           const Eigen::VectorXd& guess) const;
+  /// The q' with dL/dq'(q, q', t) = p (velocityOfMomentum, without allocation), from the guess in v: the velocity
+  /// the node publishes.
+  void velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t, Eigen::Ref<Eigen::VectorXd> v);
   /// Evaluations of the stage terms since construction (each one stage's L gradient and Q; with Jacobian or not).
   long evaluations() const { return evaluations_; }
   /// Of those, the evaluations with the Jacobian (one per stage at every Newton Jacobian).
@@ -78,7 +81,13 @@ public:
 
   static constexpr int kMaxIterations = 50;
   /// A Newton Jacobian is kept for the next step when no iteration of this one contracted by less than this.
-  static constexpr double kReuseContraction = 0.01;
+  static constexpr double kReuseContraction = 0.003;
+  /// Steps a kept Jacobian serves at most.
+  static constexpr int kMaxJacobianAge = 100;
+  /// How many steps' extrapolation errors are extrapolated in turn (polynomially, degree kBiasHistory - 1).
+  static constexpr int kBiasHistory = 4;
+  /// Newton's method stops when the correction of the stage velocities is below this, relative to 1 + |V|.
+  static constexpr double kTolerance = 1e-13;
 
 private:
   /// One step of size h from (t, q, p).
@@ -87,6 +96,9 @@ private:
   /// One constrained (RATTLE) step of size h (negative inside the fourth-order composition) from (t, q, p).
   void constrainedStep(double t, double h, const Input& input, Eigen::VectorXd& q, Eigen::VectorXd& p, double& work,
                        double& action);
+  /// Newton's starting point for a step of size h: the stage velocities of the last steps extrapolated, corrected
+  /// by the extrapolation's own error in the last steps (seed_velocity_ when there is no last step).
+  void predict(double h);
   /// Every stage's terms at the stage velocities V_ (with their Jacobians, or not).
   void evaluateStages(double t, double h, const Input& input, const Eigen::VectorXd& q, bool with_derivatives);
   /// Whether Newton's method has converged after a relative correction `change` (the previous one before it).
@@ -107,6 +119,7 @@ private:
   bool have_history_ = false;
   bool jacobian_current_ = false;  ///< lu_ holds a stage Jacobian for steps of jacobian_step_ (reused across steps)
   double jacobian_step_ = 0.0;
+  int jacobian_age_ = 0;  ///< steps since the Jacobian was computed
   Eigen::VectorXd seed_velocity_;
   Eigen::VectorXd previous_stage_velocities_;  ///< the last step's V_i: extrapolated to seed the next one
   double previous_step_ = 0.0;
@@ -114,6 +127,19 @@ private:
   Eigen::VectorXd older_stage_velocities_;
   double older_step_ = 0.0;
   std::vector<double> seed_times_;  ///< the times of the known stage velocities, relative to the step's start
+  Eigen::MatrixXd weights_;         ///< the extrapolation's weights (s x 2s), for the steps below
+  int weights_known_ = 0;
+  double weights_h_ = 0.0, weights_previous_ = 0.0, weights_older_ = 0.0;
+  Eigen::VectorXd predicted_velocities_;  ///< this step's extrapolated V_i, before the bias
+  /// The extrapolation's error (converged V_i less extrapolated) in the last steps, newest first: s n x
+  /// kBiasHistory, bias_count_ of them known (steps of one size, under one input).
+  Eigen::MatrixXd biases_, saved_biases_;
+  int bias_count_ = 0;
+  Eigen::VectorXd q_new_, p_new_, saved_velocities_, saved_older_;  ///< advance's
+  Input last_input_;  ///< the input of the last advance: a change of it makes the biases no guide
+  Eigen::VectorXd zero_input_, velocity_step_;  ///< velocity()'s
+  MomentumTerms velocity_terms_;
+  Eigen::LDLT<Eigen::MatrixXd> velocity_mass_;
   // The constrained step's: G(q_k), f and G at q_k+1, and the multipliers of the last step (the next one's seed).
   Eigen::MatrixXd g_start_, g_end_;
   Eigen::VectorXd f_end_, multipliers_, end_multipliers_;
