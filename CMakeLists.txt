@@ -81,6 +81,7 @@ add_library(${PROJECT_NAME}_core
   src/core/constrained_dynamics.cpp
   src/core/cvode_integrator.cpp
   src/core/equilibrium.cpp
+  src/core/compiled_model.cpp
   src/core/expression_program.cpp
   src/core/formulation.cpp
   src/core/ida_integrator.cpp
@@ -125,7 +126,7 @@ target_link_libraries(stationary_point ${PROJECT_NAME}_core ${GINAC_LIBRARIES})
 target_compile_options(stationary_point PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(stationary_path src/tools/stationary_path.cpp)
-target_link_libraries(stationary_path ${PROJECT_NAME}_core)
+target_link_libraries(stationary_path ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
 target_compile_options(stationary_path PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(system_info src/tools/system_info.cpp)
@@ -135,7 +136,7 @@ target_compile_options(system_info PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 # The URDF writer (robot_description) reads the node's yaml config, so that both use one parameter set.
 add_executable(robot_description src/tools/robot_description.cpp)
 target_include_directories(robot_description SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(robot_description ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+target_link_libraries(robot_description ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${YAML_CPP_LIBRARIES})
 target_compile_options(robot_description PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
@@ -165,6 +166,13 @@ foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   target_compile_options(${system}_node PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 endforeach()
 
+# The generic node: any system described by a file (systems/*.yaml).
+add_executable(lagrangian_node src/nodes/lagrangian_node.cpp)
+add_dependencies(lagrangian_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+target_link_libraries(lagrangian_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_compile_options(lagrangian_node PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+list(APPEND LAGRANGIAN_SIM_SYSTEMS_NODES lagrangian_node)
+
 # ---- the cart pendulum's controller: a client of the simulator, on the control library, Eigen and roscpp only ------
 add_executable(cart_pendulum_controller src/nodes/cart_pendulum_controller.cpp src/ros/parameter_reader.cpp)
 add_dependencies(cart_pendulum_controller ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
@@ -181,6 +189,7 @@ install(TARGETS ${PROJECT_NAME}_accuracy_cost RUNTIME DESTINATION ${CATKIN_PACKA
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_bench bench/engine_bench.cpp)
+  target_compile_definitions(${PROJECT_NAME}_bench PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic benchmark::benchmark)
   target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
   target_compile_options(${PROJECT_NAME}_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
@@ -197,7 +206,7 @@ install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS cart_pendulum_controller equations linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS cart_pendulum_controller lagrangian_node equations linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch systems urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -292,6 +301,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
   add_rostest_gtest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
   add_rostest_gtest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
+  add_rostest_gtest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
   add_rostest_gtest(test_constrained_node test/ros/cart_pendulum_constrained.test test/ros/test_constrained_node.cpp)
   add_rostest(test/ros/spring_pendulum_constrained.test DEPENDENCIES test_constrained_node)
   add_rostest(test/ros/atwood_machine_constrained.test DEPENDENCIES test_constrained_node)
@@ -302,7 +312,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/controller_swing_up.test DEPENDENCIES test_controller)
   add_dependencies(test_controller cart_pendulum_controller)
   foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances
-      test_robot_state_publisher test_fuzz test_constrained_node test_controller)
+      test_robot_state_publisher test_fuzz test_constrained_node test_controller test_system_file_node)
     add_dependencies(${name} ${LAGRANGIAN_SIM_SYSTEMS_NODES})
     target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
     target_include_directories(${name} PRIVATE test)

@@ -21,6 +21,7 @@
 #include "lagrangian_sim/systems/registry.h"
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
+#include "lagrangian_sim/symbolic/system_file.h"
 
 using namespace lagrangian_sim;
 
@@ -268,6 +269,36 @@ void cvodeThroughputRegistry(benchmark::State& state, const std::string& name, c
   cvodeThroughput(state, makeModel(name, defaults), initial);
 }
 
+// q'' of a system read from its file (systems/<name>.yaml): the compiled model the generic node runs, with its
+// Cholesky solve of M q'' = -b, on the same states as the engine and the closed form.
+template <class Samples>
+void fileAcceleration(benchmark::State& state, const CompiledModel& model, const Samples& s)
+{
+  Eigen::VectorXd qdd(model.dof()), force(model.dof());
+  double lagrangian = 0.0;
+  int i = 0;
+  for (auto _ : state)
+  {
+    model.forwardDynamics(0.0, s.q[i].data(), s.qd[i].data(), s.u[i].data(), nullptr, qdd.data(), force.data(),
+                          &lagrangian);
+    benchmark::DoNotOptimize(qdd.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+std::shared_ptr<const CompiledModel> fileModel(const char* name)
+{
+  return compileSystemModel(readSystemFile(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/systems/" + name + ".yaml"));
+}
+
+// A system file's start-up: read, validate, derive and compile (what the generic node does before it runs).
+void fileStartup(benchmark::State& state, const char* name)
+{
+  for (auto _ : state)
+    benchmark::DoNotOptimize(fileModel(name));
+}
+
 // The symbolic derivation a node does once at start (and the equations tool per call), with its text rendering.
 template <template <class> class SystemT>
 void symbolicDerivation(benchmark::State& state)
@@ -304,9 +335,10 @@ public:
   {
     std::printf(
         "\n| system | closed form (ns) | engine, particle kinematics (ns) | ratio | engine, Lagrangian Hessian (ns) "
-        "| ratio | compiled symbolic equations (ns) | ratio | the same by GiNaC's evalf (ns) "
-        "| CVODE Adams, 1 kHz output (simulated s / wall s) | symbolic derivation (ms) |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "| ratio | compiled symbolic equations (ns) | ratio | system file's model (ns) | ratio "
+        "| the same by GiNaC's evalf (ns) | CVODE Adams, 1 kHz output (simulated s / wall s) "
+        "| symbolic derivation (ms) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     {
       const std::string s(system);
@@ -314,10 +346,16 @@ public:
       const double fast = get(time_, "engine_particle/" + s);
       const double hess = get(time_, "engine_hessian/" + s);
       const double compiled = get(time_, "compiled/" + s);
-      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.0f | %.0f | %.1f |\n", system, closed,
-                  fast, fast / closed, hess, hess / closed, compiled, compiled / closed, get(time_, "ginac/" + s),
-                  get(rate_, "cvode_adams/" + s), get(time_, "symbolic/" + s));  // reported in ms, its unit
+      const double file = get(time_, "file/" + s);
+      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.0f | %.0f | %.1f |\n",
+                  system, closed, fast, fast / closed, hess, hess / closed, compiled, compiled / closed, file,
+                  file / closed, get(time_, "ginac/" + s), get(rate_, "cvode_adams/" + s),
+                  get(time_, "symbolic/" + s));  // reported in ms, its unit
     }
+    std::printf("\nA system file's start-up (read, validate, derive, compile), ms:");
+    for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine", "double_pendulum"})
+      std::printf(" %s %.1f;", system, get(time_, std::string("file_startup/") + system));
+    std::printf("\n");
   }
 
   void printIntegrators() const
@@ -365,7 +403,14 @@ int main(int argc, char** argv)
                                [](benchmark::State& s) { compiledAcceleration(s, cart, kCartSamples); });
   benchmark::RegisterBenchmark("ginac/cart_pendulum", [](benchmark::State& s)
                                { ginacAcceleration(s, cart_eq.outputs, cart_eq.inputs, kCartSamples); });
+  static const auto cart_file = fileModel("cart_pendulum");
+  static const auto spring_file = fileModel("spring_pendulum");
+  static const auto atwood_file = fileModel("atwood_machine");
+  benchmark::RegisterBenchmark("file/cart_pendulum",
+                               [](benchmark::State& s) { fileAcceleration(s, *cart_file, kCartSamples); });
   benchmark::RegisterBenchmark("closed_form/spring_pendulum", closedFormSpring);
+  benchmark::RegisterBenchmark("file/spring_pendulum",
+                               [](benchmark::State& s) { fileAcceleration(s, *spring_file, kSpringSamples); });
   benchmark::RegisterBenchmark(
       "engine_particle/spring_pendulum", [](benchmark::State& s)
       { engineAcceleration<SpringPendulum<>>(s, Derivation::kParticleKinematics, kSpringSamples); });
@@ -377,6 +422,12 @@ int main(int argc, char** argv)
   benchmark::RegisterBenchmark("ginac/spring_pendulum", [](benchmark::State& s)
                                { ginacAcceleration(s, spring_eq.outputs, spring_eq.inputs, kSpringSamples); });
   benchmark::RegisterBenchmark("closed_form/atwood_machine", closedFormAtwood);
+  benchmark::RegisterBenchmark("file/atwood_machine",
+                               [](benchmark::State& s) { fileAcceleration(s, *atwood_file, kAtwoodSamples); });
+  for (const char* name : {"cart_pendulum", "spring_pendulum", "atwood_machine", "double_pendulum"})
+    benchmark::RegisterBenchmark((std::string("file_startup/") + name).c_str(),
+                                 [name](benchmark::State& s) { fileStartup(s, name); })
+        ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("compiled/atwood_machine",
                                [](benchmark::State& s) { compiledAcceleration(s, atwood, kAtwoodSamples); });
   benchmark::RegisterBenchmark("ginac/atwood_machine", [](benchmark::State& s)

@@ -168,3 +168,46 @@ TEST(ExpressionCompiler, BuiltInSystemsEquationsGiveTheEnginesAccelerations)
 }
 
 }  // namespace
+
+// GiNaC orders a sum's terms and a product's factors by hash values, which follow the order in which the process
+// created its symbols; the compiler takes operands in an order of its own, so that the same expressions give the
+// same program (and the same rounding) in every process: the generic node and an offline run of one system file
+// agree bit for bit. Built twice with the symbols created in opposite orders: GiNaC's order differs, the programs
+// do not. (GiNaC may also write a sum in a product with the opposite sign, a - d as -(d - a): exact in floating
+// point, so not tested here.)
+TEST(ExpressionCompiler, TheProgramDoesNotDependOnSymbolCreationOrder)
+{
+  const auto build = [](bool reversed)
+  {
+    std::vector<GiNaC::symbol> s;
+    for (const char* name : {"a", "b", "c", "d"})
+      s.push_back(GiNaC::symbol(name));
+    if (reversed)
+    {
+      std::vector<GiNaC::symbol> r;
+      for (const char* name : {"d", "c", "b", "a"})
+        r.push_back(GiNaC::symbol(name));
+      s = {r[3], r[2], r[1], r[0]};
+    }
+    const GiNaC::symbol &a = s[0], &b = s[1], &c = s[2], &d = s[3];
+    const GiNaC::ex e = a * GiNaC::sin(b) + b * c - 3 * a * c * GiNaC::cos(b) + GiNaC::pow(a, 2) * d + c * d / a +
+                        (a + b + c + d) * (a + 2 * d) * c;
+    std::ostringstream text;
+    text << e;
+    return std::make_pair(text.str(), compileExpressions({e}, s).listing());
+  };
+  std::vector<std::pair<std::string, std::string>> forward, backward;
+  for (int i = 0; i < 4; ++i)
+  {
+    forward.push_back(build(false));
+    backward.push_back(build(true));
+  }
+  bool ginac_differs = false;
+  for (int i = 0; i < 4; ++i)
+  {
+    ginac_differs = ginac_differs || forward[i].first != backward[i].first;
+    EXPECT_EQ(forward[i].second, backward[i].second);
+    EXPECT_EQ(forward[i].second, forward[0].second);
+  }
+  EXPECT_TRUE(ginac_differs) << "GiNaC printed the same order both ways: the test no longer shows what it guards";
+}

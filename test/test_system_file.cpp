@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "lagrangian_sim/simulation.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
 #include "test_support.h"
@@ -52,6 +54,17 @@ TEST(SystemFile, BuiltInSystemsAsFilesGiveTheirEquations)
 //       = tau1 / l1 + push cos(th1),
 //   l2 th2'' + l1 cos(th1 - th2) th1'' - l1 sin(th1 - th2) th1'^2 + g sin(th2) = push cos(th2) / m2,
 // compared as q'' at random states (the file's M q'' + b = 0 solved), to 1e-12.
+Eigen::Vector2d doublePendulumAcceleration(double th1, double th2, double w1, double w2, double tau, double push)
+{
+  const double m1 = 1.0, m2 = 1.0, l1 = 1.0, l2 = 0.7, g = 9.81;  // the file's values
+  Eigen::Matrix2d mc;
+  mc << (m1 + m2) * l1, m2 * l2 * std::cos(th1 - th2), l1 * std::cos(th1 - th2), l2;
+  const Eigen::Vector2d rhs(
+      tau / l1 + push * std::cos(th1) - m2 * l2 * std::sin(th1 - th2) * w2 * w2 - (m1 + m2) * g * std::sin(th1),
+      push * std::cos(th2) / m2 + l1 * std::sin(th1 - th2) * w1 * w1 - g * std::sin(th2));
+  return mc.partialPivLu().solve(rhs);
+}
+
 TEST(SystemFile, DoublePendulumMatchesItsClosedForm)
 {
   const SystemFile f = readSystemFile(file("double_pendulum.yaml"));
@@ -59,7 +72,6 @@ TEST(SystemFile, DoublePendulumMatchesItsClosedForm)
   ASSERT_EQ(d.degreesOfFreedom(), 2);
   ASSERT_EQ(d.inputs.size(), 2u);
   EXPECT_EQ(d.holonomic_constraints, 2);  // 2N - M = 4 - 2
-  const double m1 = 1.0, m2 = 1.0, l1 = 1.0, l2 = 0.7, g = 9.81;
   const auto mass = d.massMatrix();
   const auto rest = d.remainder();
   std::mt19937_64 rng(5);
@@ -83,12 +95,7 @@ TEST(SystemFile, DoublePendulumMatchesItsClosedForm)
         m(j, k) = value(mass[j][k]);
     }
     const Eigen::Vector2d from_file = m.partialPivLu().solve(-b);
-    Eigen::Matrix2d mc;
-    mc << (m1 + m2) * l1, m2 * l2 * std::cos(th1 - th2), l1 * std::cos(th1 - th2), l2;
-    const Eigen::Vector2d rhs(
-        tau / l1 + push * std::cos(th1) - m2 * l2 * std::sin(th1 - th2) * w2 * w2 - (m1 + m2) * g * std::sin(th1),
-        push * std::cos(th2) / m2 + l1 * std::sin(th1 - th2) * w1 * w1 - g * std::sin(th2));
-    const Eigen::Vector2d closed = mc.partialPivLu().solve(rhs);
+    const Eigen::Vector2d closed = doublePendulumAcceleration(th1, th2, w1, w2, tau, push);
     worst = std::max(worst, (from_file - closed).lpNorm<Eigen::Infinity>() / (1.0 + closed.lpNorm<Eigen::Infinity>()));
   }
   EXPECT_LE(worst, 1e-12);
@@ -180,3 +187,149 @@ TEST(SystemFile, ParametersCanBeGivenValues)
 }
 
 }  // namespace
+
+// The compiled model of each built-in system's file against the built-in engine (which derives the same physics by
+// dual numbers from the C++ definition): q'', Q, L, T, U, the momentum terms and every Jacobian the integrators use,
+// at 1,000 random states and inputs. q'', Q, T, U and the momenta to 1e-12 relative to their scale; the derivatives
+// to 1e-10 (they come from two different differentiations, symbolic and forward-mode).
+struct Sampler
+{
+  const char* system;
+  const char* file;
+  std::function<Eigen::VectorXd(std::mt19937_64&)> position;
+};
+
+TEST(SystemFile, CompiledModelsAreTheBuiltInSystems)
+{
+  const std::vector<Sampler> samplers{
+      {"cart_pendulum", "cart_pendulum.yaml",
+       [](std::mt19937_64& r) {
+         return vector({uniform(r, -5, 5), uniform(r, -6, 6)});
+       }},
+      {"spring_pendulum", "spring_pendulum.yaml",
+       [](std::mt19937_64& r) {
+         return vector({uniform(r, 0.1, 3), uniform(r, -6, 6)});
+       }},
+      {"atwood_machine", "atwood_machine.yaml", [](std::mt19937_64& r) { return vector({uniform(r, 0.1, 1.9)}); }}};
+  for (const Sampler& s : samplers)
+  {
+    SCOPED_TRACE(s.system);
+    TextParameters defaults({});
+    const std::shared_ptr<const Model> built_in = makeModel(s.system, defaults);
+    const std::shared_ptr<const CompiledModel> compiled = compileSystemModel(readSystemFile(file(s.file)));
+    const int n = built_in->dof(), k = built_in->inputCount();
+    ASSERT_EQ(compiled->dof(), n);
+    ASSERT_EQ(compiled->inputCount(), k);
+    std::mt19937_64 rng(11);
+    double worst = 0.0, worst_derivative = 0.0;
+    // NaN-propagating: an undefined value must fail the test, not vanish in std::max.
+    const auto compare = [](double& w, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
+    {
+      const double e = (a - b).lpNorm<Eigen::Infinity>() / (1.0 + b.lpNorm<Eigen::Infinity>());
+      w = (std::isnan(e) || e > w) ? e : w;
+    };
+    for (int trial = 0; trial < 1000; ++trial)
+    {
+      const Eigen::VectorXd q = s.position(rng);
+      Eigen::VectorXd qd(n), u(k), direct(n);
+      for (int j = 0; j < n; ++j)
+      {
+        qd[j] = uniform(rng, -4, 4);
+        direct[j] = uniform(rng, -2, 2);
+      }
+      for (int j = 0; j < k; ++j)
+        u[j] = uniform(rng, -3, 3);
+      Eigen::VectorXd qdd_a(n), qdd_b(n), force_a(n), force_b(n);
+      double l_a = 0.0, l_b = 0.0;
+      compiled->forwardDynamics(0.0, q.data(), qd.data(), u.data(), direct.data(), qdd_a.data(), force_a.data(), &l_a);
+      built_in->forwardDynamics(0.0, q.data(), qd.data(), u.data(), direct.data(), qdd_b.data(), force_b.data(), &l_b);
+      compare(worst, qdd_a, qdd_b);
+      compare(worst, force_a, force_b);
+      compare(worst, Eigen::VectorXd::Constant(1, l_a), Eigen::VectorXd::Constant(1, l_b));
+      const State x{q, qd};
+      compare(worst, Eigen::VectorXd::Constant(1, compiled->kineticEnergy(x)),
+              Eigen::VectorXd::Constant(1, built_in->kineticEnergy(x)));
+      compare(worst, Eigen::VectorXd::Constant(1, compiled->potentialEnergy(q)),
+              Eigen::VectorXd::Constant(1, built_in->potentialEnergy(q)));
+
+      MomentumTerms ma, mb;
+      compiled->momentumTerms(0.0, q.data(), qd.data(), u.data(), direct.data(), true, ma);
+      built_in->momentumTerms(0.0, q.data(), qd.data(), u.data(), direct.data(), true, mb);
+      compare(worst, ma.momentum, mb.momentum);
+      compare(worst, ma.force, mb.force);
+      compare(worst, ma.generalized_force, mb.generalized_force);
+      compare(worst_derivative, ma.momentum_jacobian, mb.momentum_jacobian);
+      compare(worst_derivative, ma.force_jacobian, mb.force_jacobian);
+
+      ForwardDynamicsDerivatives da, db;
+      compiled->forwardDynamicsDerivatives(0.0, q.data(), qd.data(), u.data(), direct.data(), da);
+      built_in->forwardDynamicsDerivatives(0.0, q.data(), qd.data(), u.data(), direct.data(), db);
+      compare(worst_derivative, da.acceleration, db.acceleration);
+      compare(worst_derivative, da.generalized_force, db.generalized_force);
+      compare(worst_derivative, da.lagrangian, db.lagrangian);
+
+      InverseDynamics ia, ib;
+      compiled->inverseDynamics(0.0, q.data(), qd.data(), qdd_b.data(), u.data(), direct.data(), true, ia);
+      built_in->inverseDynamics(0.0, q.data(), qd.data(), qdd_b.data(), u.data(), direct.data(), true, ib);
+      compare(worst, ia.residual, ib.residual);
+      compare(worst_derivative, ia.mass_matrix, ib.mass_matrix);
+      compare(worst_derivative, ia.residual_derivatives, ib.residual_derivatives);
+
+      const LagrangianPartials pa = compiled->lagrangianPartials(q, qd, 0.0),
+                               pb = built_in->lagrangianPartials(q, qd, 0.0);
+      compare(worst_derivative, pa.d2L_dq2, pb.d2L_dq2);
+      compare(worst_derivative, pa.d2L_dqd2, pb.d2L_dqd2);
+      compare(worst_derivative, pa.d2L_dqd_dq, pb.d2L_dqd_dq);
+
+      const auto ra = compiled->particlePositions(q), rb = built_in->particlePositions(q);
+      ASSERT_EQ(ra.size(), rb.size());
+      for (std::size_t i = 0; i < ra.size(); ++i)
+        compare(worst, vector({ra[i].x, ra[i].y}), vector({rb[i].x, rb[i].y}));
+      compare(worst_derivative, compiled->particleJacobian(q), built_in->particleJacobian(q));
+      EXPECT_EQ(compiled->stateViolation(0.0, q.data(), qd.data(), u.data()), "");
+    }
+    EXPECT_LE(worst, 1e-12);
+    EXPECT_LE(worst_derivative, 1e-10);
+  }
+}
+
+// The double pendulum from its file: q'' against the closed form above at random states (1e-12), and its energy
+// kept over 100 s with no input (CVODE Adams at the default 1e-12: |E - E0| <= 1e-8 J), as a Simulation runs it.
+TEST(SystemFile, DoublePendulumRunsAsAModel)
+{
+  const std::shared_ptr<const CompiledModel> model = compileSystemModel(readSystemFile(file("double_pendulum.yaml")));
+  std::mt19937_64 rng(6);
+  double worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const double th1 = uniform(rng, -3, 3), th2 = uniform(rng, -3, 3), w1 = uniform(rng, -4, 4),
+                 w2 = uniform(rng, -4, 4), tau = uniform(rng, -2, 2), push = uniform(rng, -2, 2);
+    const double q[2] = {th1, th2}, qd[2] = {w1, w2}, u[2] = {tau, push};
+    Eigen::Vector2d qdd, force;
+    double l = 0.0;
+    model->forwardDynamics(0.0, q, qd, u, nullptr, qdd.data(), force.data(), &l);
+    const Eigen::Vector2d closed = doublePendulumAcceleration(th1, th2, w1, w2, tau, push);
+    worst = std::max(worst, (qdd - closed).lpNorm<Eigen::Infinity>() / (1.0 + closed.lpNorm<Eigen::Infinity>()));
+  }
+  EXPECT_LE(worst, 1e-12);
+
+  const State initial{vector({1.0, 0.5}), vector({0.0, 0.0})};
+  Simulation sim(model, IntegratorOptions{}, initial);
+  const double e0 = totalEnergy(sim);
+  double drift = 0.0;
+  for (int i = 1; i <= 1000; ++i)
+  {
+    sim.advanceTo(0.1 * i);
+    drift = std::max(drift, std::abs(totalEnergy(sim) - e0));
+  }
+  EXPECT_LE(drift, 1e-8);
+  EXPECT_GT(std::abs(sim.state().position[1] - 0.5), 1e-3);  // it moved
+}
+
+// A parameter given a value below its file's min is refused by name when the model is compiled.
+TEST(SystemFile, CompiledModelChecksParameterValues)
+{
+  SystemFile f = readSystemFile(file("double_pendulum.yaml"));
+  f.parameter_values[0] = -1.0;
+  expectInvalid([&] { compileSystemModel(f); }, {"double_pendulum", "parameter 'm1'", "at least 0", "-1"});
+}

@@ -24,8 +24,10 @@ int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name);
 /// multiplier * q[coordinate] + offset (0 for a fixed joint), m or rad.
 double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q);
 
-/// The frame in its parent at q: the joint origin, then the joint's slide or turn.
-Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q);
+/// The frame in its parent at q: the joint origin, then the joint's slide or turn; a kParticle frame at its
+/// particle's position in `positions` (the model's particlePositions(q); std::invalid_argument without them).
+Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
+                                 const std::vector<Vec2<double>>* positions = nullptr);
 
 /// The index of each frame's parent, -1 for the root frame. Throws std::invalid_argument naming the frame if its
 /// parent is unknown or listed after it, if a name repeats, or if its joint does not fit the plane (see FrameInfo).
@@ -33,6 +35,9 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
 
 /// Every frame in the root frame at q; `parents` from frameParents.
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
-                                              const Eigen::VectorXd& q);
+                                              const Eigen::VectorXd& q,
+                                              const std::vector<Vec2<double>>* positions = nullptr);
+/// Whether any frame is a kParticle one (so that its transforms need the particles' positions).
+bool hasParticleFrames(const std::vector<FrameInfo>& frames);
 
 }  // namespace lagrangian_sim

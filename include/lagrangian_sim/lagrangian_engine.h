@@ -71,6 +71,7 @@ public:
     description_.coordinates.assign(System::coordinates().begin(), System::coordinates().end());
     description_.particles.assign(System::particles().begin(), System::particles().end());
     description_.inputs.assign(System::inputs().begin(), System::inputs().end());
+    description_.inputs_are_planar_force = kInputs == 2;  // the built-in systems' two inputs are F_x and F_y
     description_.eliminated_constraints = System::kEliminatedConstraints;
     if constexpr (kConstraints > 0 || IsConstrainedFormulation<System>::value)
       description_.constraints.assign(System::constraintInfo().begin(), System::constraintInfo().end());

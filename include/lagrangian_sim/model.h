@@ -70,6 +70,9 @@ struct SystemDescription
   std::vector<CoordinateInfo> coordinates;
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
+  /// Two inputs that are one force's components in the notes' plane (x, y), which the node takes as a
+  /// geometry_msgs/Vector3 (x, z); otherwise several inputs come as one Float64MultiArray in this order.
+  bool inputs_are_planar_force = false;
   std::vector<FrameInfo> frames;
   std::vector<double> default_position;   ///< initial q when no ~initial_position is given
   std::vector<double> default_velocity;   ///< initial q' when no ~initial_velocity is given

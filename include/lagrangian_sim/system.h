@@ -93,6 +93,9 @@ struct FrameInfo
     kFixed,
     kPrismatic,
     kRevolute,
+    /// At its particle's r_i(q) itself, in the root frame's axes (parent: the root): a system file's particles,
+    /// whose positions are any functions of q and so no chain of one-coordinate joints (and no URDF).
+    kParticle,
   };
   std::string name;
   std::string parent;  ///< empty: the root frame (the node's frame_id)
@@ -174,6 +177,7 @@ enum class ParameterDomain
 {
   kPositive,     ///< > 0 and finite (masses, lengths, stiffnesses)
   kNonNegative,  ///< >= 0 and finite (rest lengths, gravity)
+  kFinite,       ///< any finite value (a system file's parameter with no min)
 };
 
 /// A physical parameter: its ROS parameter name, the notes' symbol, SI unit, default, domain and the member it sets.
@@ -192,12 +196,16 @@ struct ParameterInfo
 /// Whether `value` lies in `domain`: the one test, for physical parameters and for any other positive setting.
 inline bool inDomain(double value, ParameterDomain domain)
 {
-  return std::isfinite(value) && (domain == ParameterDomain::kPositive ? value > 0.0 : value >= 0.0);
+  return std::isfinite(value) && (domain == ParameterDomain::kPositive      ? value > 0.0
+                                  : domain == ParameterDomain::kNonNegative ? value >= 0.0
+                                                                            : true);
 }
 /// "positive and finite" or "non-negative and finite", for messages.
 inline const char* domainText(ParameterDomain domain)
 {
-  return domain == ParameterDomain::kPositive ? "positive and finite" : "non-negative and finite";
+  return domain == ParameterDomain::kPositive      ? "positive and finite"
+         : domain == ParameterDomain::kNonNegative ? "non-negative and finite"
+                                                   : "finite";
 }
 
 /// Throws std::invalid_argument naming the parameter unless its value is in its domain.

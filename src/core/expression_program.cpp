@@ -78,9 +78,9 @@ void ExpressionProgram::evaluate(const double* inputs, double* outputs, double* 
         w[i] = r[in.a] * r[in.a];
         break;
       case Op::kSinCos:
-        // The pair from one argument (the compiler pairs sin(a) and cos(a)): GCC makes the two one sincos call.
-        w[i] = std::sin(r[in.a]);
-        w[i + 1] = std::cos(r[in.a]);
+        // The pair from one argument (the compiler pairs sin(a) and cos(a)): one call for both (glibc's sincos;
+        // GCC does not merge std::sin and std::cos here).
+        ::sincos(r[in.a], &w[i], &w[i + 1]);
         ++i;
         break;
       case Op::kCosOfPrevious:

@@ -18,12 +18,24 @@ int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name)
 
 double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
 {
-  return frame.joint == FrameInfo::kFixed ? 0.0 : frame.multiplier * q[frame.coordinate] + frame.offset;
+  return frame.joint == FrameInfo::kFixed || frame.joint == FrameInfo::kParticle
+             ? 0.0
+             : frame.multiplier * q[frame.coordinate] + frame.offset;
 }
 
-Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q)
+Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
+                                 const std::vector<Vec2<double>>* positions)
 {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  if (frame.joint == FrameInfo::kParticle)
+  {
+    if (!positions || frame.particle < 0 || frame.particle >= static_cast<int>(positions->size()))
+      throw std::invalid_argument("frame '" + frame.name + "' is at its particle's position, which was not given");
+    // The notes' plane (e_x, e_y up) is the world x-z plane.
+    const Vec2<double>& r = (*positions)[static_cast<size_t>(frame.particle)];
+    t.translation() = Eigen::Vector3d(r.x, 0.0, r.y);
+    return t;
+  }
   t.translation() = toVector3(frame.origin);
   const double value = jointValue(frame, q);
   if (frame.joint == FrameInfo::kPrismatic)
@@ -50,7 +62,9 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
       fail("names particle " + std::to_string(f.particle) + " of " + std::to_string(particles));
     if (f.origin[1] != 0.0)
       fail("has its origin off the plane y = 0");
-    if (f.joint != FrameInfo::kFixed)
+    if (f.joint == FrameInfo::kParticle && (f.particle < 0 || !f.parent.empty()))
+      fail("is at a particle's position, so it needs a particle and the root frame as its parent");
+    if (f.joint != FrameInfo::kFixed && f.joint != FrameInfo::kParticle)
     {
       if (f.coordinate < 0 || f.coordinate >= dof)
         fail("is driven by coordinate " + std::to_string(f.coordinate) + " of " + std::to_string(dof));
@@ -67,16 +81,24 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
 }
 
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
-                                              const Eigen::VectorXd& q)
+                                              const Eigen::VectorXd& q, const std::vector<Vec2<double>>* positions)
 {
   std::vector<Eigen::Isometry3d> out;
   out.reserve(frames.size());
   for (size_t i = 0; i < frames.size(); ++i)
   {
-    const Eigen::Isometry3d local = jointTransform(frames[i], q);
+    const Eigen::Isometry3d local = jointTransform(frames[i], q, positions);
     out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
   }
   return out;
+}
+
+bool hasParticleFrames(const std::vector<FrameInfo>& frames)
+{
+  for (const FrameInfo& f : frames)
+    if (f.joint == FrameInfo::kParticle)
+      return true;
+  return false;
 }
 
 }  // namespace lagrangian_sim

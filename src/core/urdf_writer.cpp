@@ -96,6 +96,11 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
   const SystemDescription& d = model.description();
   const std::vector<FrameInfo>& frames = d.frames;
   frameParents(d.name, frames, d.degreesOfFreedom(), static_cast<int>(d.particles.size()));
+  if (hasParticleFrames(frames))
+    throw std::invalid_argument(d.name +
+                                ": its particles move as r_i(q) written in a system file, which no chain of "
+                                "one-coordinate URDF joints reproduces; there is no URDF for it (its tf frames come "
+                                "from the node itself)");
   const std::vector<VisualInfo> visuals = model.visuals(options.visual_density);
   const auto link = [&](int frame)
   {

@@ -5,8 +5,9 @@
 namespace lagrangian_sim
 {
 FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
-    : frames_(model.description().frames), root_(settings.frame_id)
+    : model_(model), frames_(model.description().frames), root_(settings.frame_id)
 {
+  particle_frames_ = hasParticleFrames(frames_);
   const SystemDescription& d = model.description();
   parents_ = frameParents(d.name, frames_, model.dof(), static_cast<int>(d.particles.size()));
   const auto prefixed = [&](const std::string& name)
@@ -25,14 +26,18 @@ const std::string& FramePublisher::name(int frame) const
 
 std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q) const
 {
-  return rootTransforms(frames_, parents_, q);
+  if (!particle_frames_)
+    return rootTransforms(frames_, parents_, q);
+  const std::vector<Vec2<double>> positions = model_.particlePositions(q);
+  return rootTransforms(frames_, parents_, q, &positions);
 }
 
 geometry_msgs::TransformStamped FramePublisher::transform(size_t frame, const Eigen::VectorXd& q,
-                                                          const ros::Time& stamp) const
+                                                          const ros::Time& stamp,
+                                                          const std::vector<Vec2<double>>* positions) const
 {
   // The frame in its parent, joint by joint, as robot_state_publisher computes it from the URDF.
-  const Eigen::Isometry3d local = jointTransform(frames_[frame], q);
+  const Eigen::Isometry3d local = jointTransform(frames_[frame], q, positions);
   const Eigen::Quaterniond rotation(local.linear());
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
@@ -62,9 +67,12 @@ void FramePublisher::publish(const Eigen::VectorXd& q, const ros::Time& stamp)
 {
   // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
   std::vector<geometry_msgs::TransformStamped> moving;
+  std::vector<Vec2<double>> positions;
+  if (particle_frames_)
+    positions = model_.particlePositions(q);
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)
-      moving.push_back(transform(i, q, stamp));
+      moving.push_back(transform(i, q, stamp, particle_frames_ ? &positions : nullptr));
   tf_.sendTransform(moving);
 }
 

@@ -38,7 +38,7 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
         [this](const std_msgs::Float64ConstPtr& m)
         { hold(applied_, Eigen::VectorXd::Constant(1, m->data), "a non-finite force"); },
         ros::VoidConstPtr(), hints);
-  else if (inputs == 2)
+  else if (inputs == 2 && model.description().inputs_are_planar_force)
     // World x and z are the notes' e_x and e_y; y is out of the plane and has no effect, but a non-finite one is a
     // bad message like any other.
     applied_.subscriber = nh.subscribe<geometry_msgs::Vector3>(
@@ -49,7 +49,7 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
                "a non-finite force");
         },
         ros::VoidConstPtr(), hints);
-  else if (inputs > 2)
+  else if (inputs >= 2)
     applied_.subscriber = nh.subscribe<std_msgs::Float64MultiArray>(
         "force", 1, [this](const std_msgs::Float64MultiArrayConstPtr& m) { holdArray(applied_, m->data, "input"); },
         ros::VoidConstPtr(), hints);

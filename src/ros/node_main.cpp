@@ -1,20 +1,32 @@
 #include "lagrangian_sim/ros/node_main.h"
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
+#include <regex>
+#include <sstream>
 
 #include <ros/ros.h>
 
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/simulator_node.h"
 #include "lagrangian_sim/symbolic/equation_text.h"
+#include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
 
 namespace lagrangian_sim
 {
-int runSystemNode(int argc, char** argv, const std::string& system)
+namespace
 {
-  ros::init(argc, argv, system);
+// ros::init under `name`, then `configure` builds the models and settings from the private parameters (and names
+// the system for the typo warning); a failure there is one ROS_FATAL and the exit status 1. Then the node runs.
+int runNode(int argc, char** argv, const std::string& name,
+            const std::function<std::string(ParameterReader&, Formulations&, NodeSettings&)>& configure)
+{
+  ros::init(argc, argv, name);
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
   Formulations models;
@@ -22,17 +34,9 @@ int runSystemNode(int argc, char** argv, const std::string& system)
   try
   {
     ParameterReader params(private_nh);
-    models = makeFormulations(system, params);
-    settings = readNodeSettings(params, *models.minimal);
-    for (const auto& name : params.unread())
-      ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", name.c_str(), system.c_str());
-    // The symbolic equations of the active formulation (the same options as the simulation), in symbols.
-    const auto start = ros::WallTime::now();
-    std::map<std::string, std::string> options;
-    for (const OptionDescription& o : models.minimal->description().options)
-      options[o.name] = o.value;
-    settings.equations = deriveEquationText(system, options, settings.formulation);
-    ROS_DEBUG("%s: symbolic derivation took %.1f ms", system.c_str(), (ros::WallTime::now() - start).toSec() * 1e3);
+    const std::string system = configure(params, models, settings);
+    for (const auto& unread : params.unread())
+      ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", unread.c_str(), system.c_str());
   }
   catch (const std::exception& e)
   {
@@ -40,6 +44,105 @@ int runSystemNode(int argc, char** argv, const std::string& system)
     return 1;
   }
   return runSimulatorNode(nh, private_nh, models, settings);
+}
+}  // namespace
+
+int runSystemNode(int argc, char** argv, const std::string& system)
+{
+  return runNode(argc, argv, system,
+                 [&](ParameterReader& params, Formulations& models, NodeSettings& settings)
+                 {
+                   models = makeFormulations(system, params);
+                   settings = readNodeSettings(params, *models.minimal);
+                   // The symbolic equations of the active formulation (the same options as the simulation), in
+                   // symbols.
+                   const auto start = ros::WallTime::now();
+                   std::map<std::string, std::string> options;
+                   for (const OptionDescription& o : models.minimal->description().options)
+                     options[o.name] = o.value;
+                   settings.equations = deriveEquationText(system, options, settings.formulation);
+                   ROS_DEBUG("%s: symbolic derivation took %.1f ms", system.c_str(),
+                             (ros::WallTime::now() - start).toSec() * 1e3);
+                   return system;
+                 });
+}
+
+std::string resolvePackageUrl(const std::string& url)
+{
+  const std::string scheme = "package://";
+  if (url.compare(0, scheme.size(), scheme) != 0)
+    return url;
+  const std::string rest = url.substr(scheme.size());
+  const std::size_t slash = rest.find('/');
+  const std::string package = rest.substr(0, slash), path = slash == std::string::npos ? "" : rest.substr(slash);
+  const auto split = [](const char* v)
+  {
+    std::vector<std::string> out;
+    std::stringstream in(v ? v : "");
+    for (std::string item; std::getline(in, item, ':');)
+      if (!item.empty())
+        out.push_back(item);
+    return out;
+  };
+  // The package a directory holds: the <name> of its package.xml, as rospack reads it.
+  const auto holds = [&](const std::filesystem::path& dir)
+  {
+    std::ifstream in(dir / "package.xml");
+    if (!in)
+      return false;
+    std::stringstream text;
+    text << in.rdbuf();
+    static const std::regex name_tag("<name>\\s*([^<\\s]+)\\s*</name>");
+    std::smatch m;
+    const std::string xml = text.str();
+    return std::regex_search(xml, m, name_tag) && m[1] == package;
+  };
+  // Along ROS_PACKAGE_PATH (an entry itself or the directories in it), then under <prefix>/share of every
+  // CMAKE_PREFIX_PATH entry.
+  std::error_code ec;
+  for (const std::string& entry : split(std::getenv("ROS_PACKAGE_PATH")))
+  {
+    if (holds(entry))
+      return entry + path;
+    for (const auto& sub : std::filesystem::directory_iterator(entry, ec))
+      if (sub.is_directory(ec) && holds(sub.path()))
+        return sub.path().string() + path;
+  }
+  for (const std::string& prefix : split(std::getenv("CMAKE_PREFIX_PATH")))
+    if (holds(std::filesystem::path(prefix) / "share" / package))
+      return prefix + "/share/" + package + path;
+  throw std::invalid_argument("the package '" + package + "' of " + url +
+                              " is not found along ROS_PACKAGE_PATH or CMAKE_PREFIX_PATH");
+}
+
+int runSystemFileNode(int argc, char** argv)
+{
+  return runNode(argc, argv, "lagrangian_node",
+                 [](ParameterReader& params, Formulations& models, NodeSettings& settings)
+                 {
+                   const std::string url = params.text("system_file", "");
+                   if (url.empty())
+                     throw std::invalid_argument("parameter '" + params.fullName("system_file") +
+                                                 "' is required: the path (or package:// URL) of a system file, "
+                                                 "such as package://lagrangian_sim/systems/double_pendulum.yaml");
+                   const auto start = ros::WallTime::now();
+                   SystemFile file;
+                   try
+                   {
+                     file = readSystemFile(resolvePackageUrl(url));
+                   }
+                   catch (const std::invalid_argument& e)
+                   {
+                     throw std::invalid_argument("parameter '" + params.fullName("system_file") + "': " + e.what());
+                   }
+                   readParameterValues(file, params);
+                   models.minimal = compileSystemModel(file);
+                   settings = readNodeSettings(params, *models.minimal);
+                   settings.equations = file.derivation.text();
+                   ROS_INFO("%s: %s read, derived and compiled in %.1f ms", file.derivation.system.c_str(), url.c_str(),
+                            (ros::WallTime::now() - start).toSec() * 1e3);
+                   return file.derivation.system;
+                 });
 }
 
 }  // namespace lagrangian_sim

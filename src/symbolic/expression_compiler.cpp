@@ -1,5 +1,6 @@
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -86,6 +87,50 @@ private:
     throw std::invalid_argument("compileExpressions: cannot compile '" + text(e) + "'");
   }
 
+  // A key of e that does not depend on GiNaC's order of a sum's terms or a product's factors, which follows hash
+  // values and so the order in which a process created its symbols: operands are taken in this key's order, so
+  // that the same expressions compile to the same program, and round the same, in every process (the node and an
+  // offline run of the same file agree bit for bit).
+  const std::string& key(const ex& e)
+  {
+    const auto found = keys_.find(e);
+    if (found != keys_.end())
+      return found->second;
+    std::string k;
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e))
+    {
+      std::vector<std::string> parts;
+      for (std::size_t i = 0; i < e.nops(); ++i)
+        parts.push_back(key(e.op(i)));
+      std::sort(parts.begin(), parts.end());
+      k = GiNaC::is_a<GiNaC::add>(e) ? "+(" : "*(";
+      for (const std::string& part : parts)
+        k += part + ",";
+      k += ")";
+    }
+    else if (e.nops() > 0 && !GiNaC::is_a<GiNaC::symbol>(e) && !GiNaC::is_a<GiNaC::numeric>(e))
+    {
+      k = GiNaC::is_a<GiNaC::power>(e) ? std::string("^") : GiNaC::ex_to<GiNaC::basic>(e).class_name();
+      if (GiNaC::is_a<GiNaC::function>(e))
+        k = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      k += "(";
+      for (std::size_t i = 0; i < e.nops(); ++i)
+        k += key(e.op(i)) + ",";
+      k += ")";
+    }
+    else
+      k = text(e);
+    return keys_.emplace(e, std::move(k)).first->second;
+  }
+
+  // e's operands in key order.
+  std::vector<ex> ordered(const ex& e)
+  {
+    std::vector<ex> out(e.begin(), e.end());
+    std::stable_sort(out.begin(), out.end(), [&](const ex& a, const ex& b) { return key(a) < key(b); });
+    return out;
+  }
+
   // The numeric coefficient of a term (c in c * rest), and the rest.
   static std::pair<double, ex> split(const ex& term)
   {
@@ -102,9 +147,8 @@ private:
   {
     double offset = 0.0;
     int sum = -1;
-    for (std::size_t i = 0; i < e.nops(); ++i)
+    for (const ex& t : ordered(e))
     {
-      const ex& t = e.op(i);
       if (GiNaC::is_a<GiNaC::numeric>(t))
       {
         offset += real(t);
@@ -129,9 +173,8 @@ private:
     int numerator = -1, denominator = -1;
     const auto times = [&](int& product, int factor)
     { product = product < 0 ? factor : emit(Op::kMultiply, product, factor); };
-    for (std::size_t i = 0; i < e.nops(); ++i)
+    for (const ex& f : ordered(e))
     {
-      const ex& f = e.op(i);
       if (GiNaC::is_a<GiNaC::numeric>(f))
         coefficient *= real(f);
       else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) && real(f.op(1)) < 0.0)
@@ -204,6 +247,7 @@ private:
 
   int inputs_;
   std::map<ex, int, GiNaC::ex_is_less> memo_;
+  std::map<ex, std::string, GiNaC::ex_is_less> keys_;
   std::map<double, int> constants_;
   std::vector<Instruction> code_;
 };

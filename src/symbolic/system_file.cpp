@@ -1,5 +1,8 @@
 #include "lagrangian_sim/symbolic/system_file.h"
 
+#include "lagrangian_sim/symbolic/expression_compiler.h"
+#include "lagrangian_sim/systems/registry.h"
+
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -248,10 +251,12 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   for (std::size_t j = 0; j < coordinates.size(); ++j)
   {
     const std::string what = "coordinate " + std::to_string(j + 1);
-    r.keys(coordinates[j], what, {"name", "unit", "domain"});
+    r.keys(coordinates[j], what, {"name", "unit", "domain", "description"});
     if (!coordinates[j]["name"])
       r.fail(coordinates[j], what + " has no name");
     const std::string name = r.name(coordinates[j]["name"], what + ": name");
+    f.coordinates.push_back({name, coordinates[j]["unit"] ? r.text(coordinates[j]["unit"], what + ": unit") : "",
+                             coordinates[j]["description"] ? r.text(coordinates[j]["description"], what) : ""});
     claim(name, coordinates[j]["name"]);
     claim(name + "_dot", coordinates[j]["name"]);
     std::array<double, 2> domain{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -279,6 +284,12 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     d.parameter_units.push_back(p.unit);
     d.parameter_names.push_back(p.name);
     f.parameter_values.push_back(p.value);
+    f.parameters.push_back({p.name, p.symbol, p.unit, p.value,
+                            p.min > 0.0    ? ParameterDomain::kPositive
+                            : p.min == 0.0 ? ParameterDomain::kNonNegative
+                                           : ParameterDomain::kFinite,
+                            p.description, p.value});
+    f.parameter_mins.push_back(p.min);
     of_parameters[p.symbol] = d.parameters.back();
   }
   of_positions = of_parameters;
@@ -301,6 +312,8 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
       const std::string name = r.name(inputs[k]["name"], what + ": name");
       claim(name, inputs[k]["name"]);
       d.inputs.push_back(detail::makeSymbol(name));
+      f.inputs.push_back({name, inputs[k]["unit"] ? r.text(inputs[k]["unit"], what + ": unit") : "",
+                          inputs[k]["description"] ? r.text(inputs[k]["description"], what + ": description") : ""});
       of_forces[name] = d.inputs.back();
     }
 
@@ -312,7 +325,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   for (std::size_t i = 0; i < particles.size(); ++i)
   {
     const std::string what = "particle " + std::to_string(i + 1);
-    r.keys(particles[i], what, {"name", "mass", "position"});
+    r.keys(particles[i], what, {"name", "mass", "position", "description"});
     for (const char* key : {"name", "mass", "position"})
       if (!particles[i][key])
         r.fail(particles[i], what + " has no " + key);
@@ -320,6 +333,8 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     claim(name, particles[i]["name"]);
     particle_index[name] = i;
     d.particle_names.push_back(name);
+    f.particles.push_back(
+        {name, particles[i]["description"] ? r.text(particles[i]["description"], what + ": description") : ""});
     masses.push_back(r.expression(particles[i]["mass"], "particle '" + name + "': mass", of_parameters));
     const YAML::Node position = particles[i]["position"];
     if (!position.IsSequence() || position.size() != 2)
@@ -375,6 +390,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
       r.fail(root["initial_position"], "initial_position: " + d.q[j].get_name() + " is outside its domain");
 
   completeDerivation(d, masses, forces, options, direct);
+  f.masses = masses;
 
   // The coordinates must determine the particles: M(q0) nonsingular (with the file's parameter values).
   GiNaC::exmap at;
@@ -399,6 +415,139 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
            "the mass matrix is singular at the initial state: the coordinates do not determine the "
            "particles' positions there (or a particle has no mass)");
   return f;
+}
+
+std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
+{
+  const SymbolicDerivation& d = f.derivation;
+  const std::size_t n = d.q.size();
+  CompiledSystem c;
+  SystemDescription& desc = c.description;
+  desc.name = d.system;
+  desc.title = d.title;
+  desc.coordinates = f.coordinates;
+  desc.particles = f.particles;
+  desc.inputs = f.inputs;
+  desc.default_position = f.initial_position;
+  desc.default_velocity = f.initial_velocity;
+  desc.default_state_description = "the file's initial state";
+  desc.eliminated_constraints = d.holonomic_constraints;
+  desc.parameters = f.parameters;
+  c.domains = f.domains;
+  // A tf frame at each particle's r_i(q): positions written as any functions of q are no joint chain.
+  for (std::size_t i = 0; i < f.particles.size(); ++i)
+    desc.frames.push_back(
+        {f.particles[i].name, "", static_cast<int>(i), FrameInfo::kParticle, -1, {{0, 0, 0}}, {{0, 0, 0}}});
+
+  GiNaC::exmap at;
+  for (std::size_t i = 0; i < d.parameters.size(); ++i)
+  {
+    const double v = f.parameter_values[i];
+    if (!std::isfinite(v) || v < f.parameter_mins[i])
+    {
+      std::ostringstream msg;
+      msg << d.system << ": parameter '" << f.parameters[i].name << "' must be finite and at least "
+          << f.parameter_mins[i] << ", got " << v;
+      throw std::invalid_argument(msg.str());
+    }
+    at[d.parameters[i]] = v;
+    desc.parameters[i].value = v;
+  }
+  const auto value = [&](const ex& e) { return e.subs(at); };
+  for (const ex& m : f.masses)
+  {
+    const ex v = GiNaC::evalf(value(m));
+    c.masses.push_back(GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : 0.0);
+  }
+
+  // z = (q, q', u): every program's inputs.
+  std::vector<GiNaC::symbol> z;
+  for (const auto* group : {&d.q, &d.qd, &d.inputs})
+    z.insert(z.end(), group->begin(), group->end());
+  std::vector<ex> p(n), dl_dq(n), q_force(n);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    p[j] = value(d.dL_dqd[j]);
+    dl_dq[j] = value(d.dL_dq[j]);
+    q_force[j] = value(d.generalized_forces[j]);
+  }
+  const ex lagrangian = value(d.lagrangian);
+  // M = d2L/dq'2 and b = h - Q with h = (dp/dq) q' - dL/dq, from L itself: not from the printed equations, which
+  // may be divided by a common mass.
+  std::vector<ex> mass(n * n), b(n);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    ex h = -dl_dq[j];
+    for (std::size_t l = 0; l < n; ++l)
+    {
+      mass[j * n + l] = p[j].diff(d.qd[l]);
+      h += p[j].diff(d.q[l]) * d.qd[l];
+    }
+    b[j] = h - q_force[j];
+  }
+
+  std::vector<ex> terms = mass;
+  terms.insert(terms.end(), b.begin(), b.end());
+  terms.insert(terms.end(), q_force.begin(), q_force.end());
+  terms.push_back(value(d.kinetic));
+  terms.push_back(value(d.potential));
+  terms.push_back(lagrangian);
+  c.terms = compileExpressions(terms, z);
+
+  std::vector<ex> terms_derivatives;
+  for (std::size_t j = 0; j < n * n; ++j)
+    for (std::size_t l = 0; l < n; ++l)
+      terms_derivatives.push_back(mass[j].diff(d.q[l]));
+  for (const std::vector<ex>* group : {&b, &q_force})
+    for (const ex& e : *group)
+      for (const auto& s : z)
+        terms_derivatives.push_back(e.diff(s));
+  for (const auto& s : z)
+    terms_derivatives.push_back(lagrangian.diff(s));
+  c.terms_derivatives = compileExpressions(terms_derivatives, z);
+
+  std::vector<ex> momentum = p;
+  momentum.insert(momentum.end(), dl_dq.begin(), dl_dq.end());
+  momentum.insert(momentum.end(), q_force.begin(), q_force.end());
+  momentum.push_back(lagrangian);
+  c.momentum = compileExpressions(momentum, z);
+
+  std::vector<ex> momentum_derivatives;
+  for (const std::vector<ex>* group : {&p, &dl_dq, &q_force})
+    for (const ex& e : *group)
+    {
+      for (const auto& s : d.q)
+        momentum_derivatives.push_back(e.diff(s));
+      for (const auto& s : d.qd)
+        momentum_derivatives.push_back(e.diff(s));
+    }
+  c.momentum_derivatives = compileExpressions(momentum_derivatives, z);
+
+  std::vector<ex> kinematics;
+  for (const auto& r : d.positions)
+    for (const ex& e : r)
+      kinematics.push_back(value(e));
+  for (const auto& r : d.positions)
+    for (const ex& e : r)
+      for (const auto& s : d.q)
+        kinematics.push_back(value(e).diff(s));
+  c.kinematics = compileExpressions(kinematics, z);
+  return std::make_shared<const CompiledModel>(std::move(c));
+}
+
+void readParameterValues(SystemFile& f, ParameterSource& source)
+{
+  for (std::size_t i = 0; i < f.parameters.size(); ++i)
+    f.parameter_values[i] = source.number(f.parameters[i].name, f.parameter_values[i], f.parameters[i].unit);
+}
+
+std::shared_ptr<const Model> makeToolModel(const std::string& system, ParameterSource& source)
+{
+  if (!isSystemFilePath(system))
+    return makeModel(system, source);
+  SystemFile f = readSystemFile(system);
+  readParameterValues(f, source);
+  return compileSystemModel(f);
 }
 
 }  // namespace lagrangian_sim

@@ -19,6 +19,7 @@
 #include "lagrangian_sim/linearization.h"
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/symbolic/equation_text.h"
+#include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
 #include "tool_main.h"
 
@@ -29,7 +30,8 @@ namespace
 const char* const kUsage =
     "usage: linearize SYSTEM [--position Q] [--velocity V] [--input U] [--param NAME=VALUE ...]\n"
     "                 [--format text|yaml] [--symbolic]\n"
-    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine; Q, V: minimal coordinates and rates, comma-separated\n"
+    "  SYSTEM: cart_pendulum, spring_pendulum, atwood_machine or a system file FILE.yaml; Q, V: minimal coordinates "
+    "and rates, comma-separated\n"
     "  (default: the default position, at rest); U: the force topic's components, then one generalised force per\n"
     "  coordinate (default: zero)\n";
 
@@ -99,7 +101,7 @@ int run(int argc, char** argv)
   }
 
   TextParameters source(params);
-  const std::shared_ptr<const Model> model = makeModel(system, source);  // unknown system, bad parameter
+  const std::shared_ptr<const Model> model = makeToolModel(system, source);  // unknown system, bad file or parameter
   if (!source.left().empty())
     throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
   const SystemDescription& d = model->description();
@@ -130,6 +132,9 @@ int run(int argc, char** argv)
     inputs.push_back("Q_" + c);
   read(input, "--input", m + n, names(inputs), u);
 
+  if (symbolic && isSystemFilePath(system))
+    throw std::invalid_argument("--symbolic takes a built-in system; for a system file, `equations " + system +
+                                "` prints its equations");
   if (symbolic)
   {
     std::map<std::string, std::string> options;

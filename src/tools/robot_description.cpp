@@ -19,6 +19,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/urdf_writer.h"
 #include "lagrangian_sim/systems/registry.h"
 
@@ -40,7 +41,7 @@ struct Settings
 std::string describe(const std::string& system, const Settings& settings)
 {
   TextParameters source(settings.values);
-  const std::shared_ptr<const Model> model = makeModel(system, source);  // validates the parameters
+  const std::shared_ptr<const Model> model = makeToolModel(system, source);  // validates the parameters
   if (!source.left().empty())
     throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
   return robotDescription(*model, settings.urdf);
@@ -113,7 +114,7 @@ int main(int argc, char** argv)
     if (!config.empty())
     {
       DefaultParameters defaults;
-      readConfig(makeModel(system, defaults)->description(), config, settings);
+      readConfig(makeToolModel(system, defaults)->description(), config, settings);
     }
     for (const auto& [name, text] : overrides)
       settings.values[name] = text;

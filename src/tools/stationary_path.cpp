@@ -20,6 +20,7 @@
 
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/stationary_path.h"
+#include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
 #include "tool_main.h"
 
@@ -30,7 +31,8 @@ namespace
 const char* const kUsage =
     "usage: stationary_path SYSTEM --from Q0 --to Q1 --time T [--steps N] [--param NAME=VALUE ...]\n"
     "                       [--guess straight|FILE] [--csv OUT.csv] [--format text|yaml] [--max-iterations K]\n"
-    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine; Q0, Q1: minimal coordinates, comma-separated\n";
+    "  SYSTEM: cart_pendulum, spring_pendulum, atwood_machine or a system file FILE.yaml; Q0, Q1: minimal coordinates, "
+    "comma-separated\n";
 
 Eigen::VectorXd toVector(const std::vector<double>& v)
 {
@@ -126,7 +128,7 @@ int run(int argc, char** argv)
     throw std::invalid_argument(std::string("--from, --to and --time are required\n") + kUsage);
 
   TextParameters source(params);
-  const std::shared_ptr<const Model> model = makeModel(system, source);  // unknown system, bad parameter
+  const std::shared_ptr<const Model> model = makeToolModel(system, source);  // unknown system, bad file or parameter
   if (!source.left().empty())
     throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
   const int n = model->dof();

@@ -57,6 +57,8 @@ const char* domainSign(ParameterDomain domain, bool unicode)
 {
   if (domain == ParameterDomain::kPositive)
     return "> 0";
+  if (domain == ParameterDomain::kFinite)
+    return "finite";
   return unicode ? "≥ 0" : ">= 0";
 }
 

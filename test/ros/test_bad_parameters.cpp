@@ -142,6 +142,21 @@ TEST(BadParameters, IntegratorOptionsUseTheFullName)
               {"'/odd_order/variational_order'", "2, 4, 6 or 8"});
 }
 
+// lagrangian_node: no file, a file that is not there or does not parse, and a file's parameter below its min, each
+// refused by the parameter's full name (the file's own messages keep their file:line:column).
+TEST(BadParameters, SystemFileNode)
+{
+  expectFatal("lagrangian_node", "no_file", "system_file", std::string(""), {"'/no_file/system_file'", "required"});
+  expectFatal("lagrangian_node", "missing_file", "system_file", std::string("/nonexistent/system.yaml"),
+              {"'/missing_file/system_file'", "/nonexistent/system.yaml", "cannot be read"});
+  expectFatal("lagrangian_node", "no_package", "system_file", std::string("package://no_such_package/s.yaml"),
+              {"'/no_package/system_file'", "no_such_package", "not found"});
+  ros::param::set("/light_bob/system_file", std::string("package://lagrangian_sim/systems/double_pendulum.yaml"));
+  expectFatal("lagrangian_node", "light_bob", "m2", -1.0, {"parameter 'm2'", "at least 0", "-1"});
+  ros::param::set("/typo_file/system_file", std::string("package://lagrangian_sim/systems/double_pendulum.yaml"));
+  expectFatal("lagrangian_node", "typo_file", "integrator", std::string("euler"), {"'/typo_file/integrator'"});
+}
+
 // A start state where the equations are undefined (r^2 underflows) or the energy is infinite is refused by name.
 TEST(BadParameters, InitialStateWhereTheEquationsAreUndefined)
 {

@@ -37,9 +37,12 @@ public:
   const std::vector<FrameInfo>& frames() const { return frames_; }
 
 private:
-  geometry_msgs::TransformStamped transform(size_t frame, const Eigen::VectorXd& q, const ros::Time& stamp) const;
+  geometry_msgs::TransformStamped transform(size_t frame, const Eigen::VectorXd& q, const ros::Time& stamp,
+                                            const std::vector<Vec2<double>>* positions = nullptr) const;
 
+  const Model& model_;
   const std::vector<FrameInfo>& frames_;
+  bool particle_frames_ = false;  ///< some frame sits at its particle's r_i(q) (a system file's)
   std::string root_;
   std::vector<int> parents_;
   std::vector<std::string> names_, parent_names_;

@@ -11,4 +11,14 @@ namespace lagrangian_sim
 /// parameter ends in one ROS_FATAL naming it and the exit status 1.
 int runSystemNode(int argc, char** argv, const std::string& system);
 
+/// The generic node, lagrangian_node: the system described by the file in ~system_file (a path, or
+/// package://<package>/<path> resolved along ROS_PACKAGE_PATH and CMAKE_PREFIX_PATH), read, validated, derived and
+/// compiled once (compileSystemModel); the file's parameters overridable as private parameters by name; then the
+/// same node as the built-in systems'. A bad file or parameter ends in one ROS_FATAL and the exit status 1.
+int runSystemFileNode(int argc, char** argv);
+
+/// The path of `url` (package://<package>/<path>, or a plain path returned as it is); throws std::invalid_argument
+/// naming the package when it is not found.
+std::string resolvePackageUrl(const std::string& url);
+
 }  // namespace lagrangian_sim

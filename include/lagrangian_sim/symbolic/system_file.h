@@ -5,9 +5,12 @@
 // Everything is validated before anything is derived, with the file, line and column in every message.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "lagrangian_sim/compiled_model.h"
+#include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
 namespace lagrangian_sim
@@ -20,6 +23,14 @@ struct SystemFile
   std::vector<double> initial_velocity;
   std::vector<std::array<double, 2>> domains;  ///< each coordinate's [lo, hi] (+-inf when the file gives none)
   std::string description;
+  /// As data, for the model's description: name, symbol, unit, the file's value as default and value, domain
+  /// (positive, non-negative or finite, from min), description; and each one's min (-inf when the file gives none).
+  std::vector<ParameterDescription> parameters;
+  std::vector<double> parameter_mins;
+  std::vector<CoordinateInfo> coordinates;
+  std::vector<ParticleInfo> particles;
+  std::vector<InputInfo> inputs;
+  std::vector<GiNaC::ex> masses;  ///< m_i, in the parameters' symbols
 };
 
 /// Reads, validates and derives the system in `path`. Throws std::invalid_argument "<path>:<line>:<column>: ..." on
@@ -30,6 +41,20 @@ struct SystemFile
 SystemFile readSystemFile(const std::string& path, const SymbolicOptions& options = {});
 /// The same from the file's text; `source` names it in messages.
 SystemFile parseSystemFile(const std::string& text, const std::string& source, const SymbolicOptions& options = {});
+
+/// The system as a Model that the core's integrators run: T, U, L, M(q), h, Q and the partials the integrators
+/// need, differentiated symbolically and compiled once (compileExpressions) at the parameters' values in
+/// f.parameter_values (a caller may set them, each checked against its min here). Throws std::invalid_argument naming
+/// a parameter below its min or an expression that does not compile.
+std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f);
+
+/// f.parameter_values from `source` (a node's private parameters, a tool's --param), the file's values as defaults;
+/// compileSystemModel checks them.
+void readParameterValues(SystemFile& f, ParameterSource& source);
+
+/// The model a command-line tool names: a system file (isSystemFilePath; its parameters from `source`, the file's
+/// values as defaults) or a built-in system (makeModel). Throws std::invalid_argument like those.
+std::shared_ptr<const Model> makeToolModel(const std::string& system, ParameterSource& source);
 
 /// Whether a command-line argument names a system file rather than a built-in system (it ends in .yaml or .yml).
 bool isSystemFilePath(const std::string& argument);

@@ -1,0 +1,80 @@
+// A Model whose equations are compiled expressions (ExpressionProgram), not C++: the run-time form of a system read
+// from a file. The symbolic library derives and differentiates the expressions once (compileSystemModel in
+// symbolic/system_file.h); this class, plain C++ in the core, evaluates them without GiNaC and without allocation
+// (scratch registers per thread), so that every integrator, the node and the tools run a file's system as they run
+// a built-in one.
+//
+// Every program reads z = (q, q', u) (2n + inputCount() registers) and writes, in this order:
+//   terms:                M (n x n, row-major), b = h - Q (the Euler-Lagrange equations are M q'' + b = q_direct),
+//                         Q, T, U, L
+//   terms_derivatives:    dM_jk/dq_l (index (j n + k) n + l), db/dz, dQ/dz, dL/dz (row-major, 2n + inputCount()
+//                         columns)
+//   momentum:             p = dL/dq', dL/dq, Q, L
+//   momentum_derivatives: dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q') (row-major, 2n columns)
+//   kinematics:           r_i (x, y per particle), dr/dq (2N x n, row-major)
+// Time does not enter (a file's system is scleronomic for now).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lagrangian_sim/expression_program.h"
+#include "lagrangian_sim/model.h"
+
+namespace lagrangian_sim
+{
+struct CompiledSystem
+{
+  SystemDescription description;
+  std::vector<double> masses;                  ///< m_i, kg (for the markers)
+  std::vector<std::array<double, 2>> domains;  ///< each coordinate's [lo, hi]
+  ExpressionProgram terms, terms_derivatives, momentum, momentum_derivatives, kinematics;
+};
+
+class CompiledModel final : public Model
+{
+public:
+  /// Throws std::invalid_argument when a program's sizes do not match the description.
+  explicit CompiledModel(CompiledSystem system);
+
+  const SystemDescription& description() const override { return system_.description; }
+  void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                       double* qdd, double* generalized_force, double* lagrangian) const override;
+  void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                                  ForwardDynamicsDerivatives& out) const override;
+  void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                     bool with_derivatives, MomentumTerms& out) const override;
+  LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const override;
+  int constraintCount() const override { return 0; }
+  void constraints(const double*, const double*, double*, double*, double*) const override {}
+  void constraintHessians(const double*, double*) const override {}
+  void constraintForces(const double*, const double*, double*) const override {}
+  void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
+                       const double* q_direct, bool with_derivatives, InverseDynamics& out) const override;
+  Dynamics dynamics(const State& state, double t, const Input& input) const override;
+  double kineticEnergy(const State& state) const override;
+  double potentialEnergy(const Eigen::VectorXd& q) const override;
+  std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
+  Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
+  /// A sphere per particle (of its mass at `density`) at the particle's frame.
+  std::vector<VisualInfo> visuals(double density) const override;
+  std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
+                             const double* q_direct = nullptr) const override;
+  void checkState(const State& state) const override;
+
+  const CompiledSystem& system() const { return system_; }
+
+private:
+  /// Runs `program` at z = (q, q', u) (null q' or u: zero) into this thread's output buffer `slot` (0 or 1).
+  const double* run(const ExpressionProgram& program, const double* q, const double* qd, const double* u,
+                    int slot) const;
+  /// q'' from the terms program's outputs: M q'' = q_direct - b (Cholesky; false if M is not positive definite).
+  bool solveAcceleration(const double* terms, const double* q_direct, double* qdd) const;
+
+  CompiledSystem system_;
+  int n_, inputs_, particles_, width_;
+};
+
+}  // namespace lagrangian_sim

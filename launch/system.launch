@@ -1,0 +1,50 @@
+<?xml version="1.0"?>
+<!-- The simulator of the system described by a file (see the README's "Your own system"): lagrangian_node with
+     ~system_file, in the namespace /$(arg ns). The file's parameters are the defaults; config:=FILE.yaml loads
+     overrides (and any node setting) into the node's private namespace. rviz:=true starts rviz with
+     config/system.rviz (a sphere per particle, tf). There is no URDF for a file's system: its particles move as
+     r_i(q), which no chain of one-coordinate joints reproduces, so the node broadcasts their frames itself.
+       roslaunch lagrangian_sim system.launch file:=$(rospack find lagrangian_sim)/systems/double_pendulum.yaml -->
+<launch>
+  <arg name="file" default="$(find lagrangian_sim)/systems/double_pendulum.yaml" doc="the system file: a path or package:// URL"/>
+  <arg name="ns" default="system" doc="namespace of the node's topics and services"/>
+  <arg name="config" default="" doc="a YAML file of private parameters (the file's parameters, initial state, settings); empty: none"/>
+  <arg name="publish_rate" default="100.0" doc="output steps per simulated second, Hz (0.1 to 1e4)"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s (1e-3 to 1e3); 0 = as fast as possible"/>
+  <arg name="publish_clock" default="false" doc="publish /clock and stamp with simulation time (from 0)"/>
+  <arg name="integrator" default="cvode_adams" doc="cvode_adams, cvode_bdf, rk4 or variational"/>
+  <arg name="rel_tol" default="1e-12" doc="CVODE relative tolerance"/>
+  <arg name="abs_tol" default="1e-12" doc="CVODE absolute tolerance, SI units of the state"/>
+  <arg name="frame_id" default="world" doc="parent tf frame of the system"/>
+  <arg name="tf_prefix" default="" doc="prefix of the system's tf frames (for several instances)"/>
+  <arg name="input_timeout" default="0.0" doc="simulated s after which an input falls back to zero (up to 1e6); 0 = never"/>
+  <arg name="lockstep_timeout" default="0.0" doc="wall s to wait after each sample for the input answering it (1e-3 to 60), while anything publishes inputs; 0 = no lockstep"/>
+  <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
+  <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
+  <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
+  <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz_config"/>
+  <arg name="rviz_config" default="$(find lagrangian_sim)/config/system.rviz" doc="rviz display config"/>
+
+  <group ns="$(arg ns)">
+    <node pkg="lagrangian_sim" type="lagrangian_node" name="simulator" output="$(arg output)" required="true">
+      <param name="system_file" type="str" value="$(arg file)"/>
+      <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
+      <param name="publish_rate" type="double" value="$(arg publish_rate)"/>
+      <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
+      <param name="publish_clock" type="bool" value="$(arg publish_clock)"/>
+      <param name="integrator" type="str" value="$(arg integrator)"/>
+      <param name="rel_tol" type="double" value="$(arg rel_tol)"/>
+      <param name="abs_tol" type="double" value="$(arg abs_tol)"/>
+      <param name="frame_id" type="str" value="$(arg frame_id)"/>
+      <param name="tf_prefix" type="str" value="$(arg tf_prefix)"/>
+      <param name="input_timeout" type="double" value="$(arg input_timeout)"/>
+      <param name="lockstep_timeout" type="double" value="$(arg lockstep_timeout)"/>
+      <param name="log_period" type="double" value="$(arg log_period)"/>
+      <param name="marker_rate" type="double" value="$(arg marker_rate)"/>
+      <param name="trail_length" type="double" value="$(arg trail_length)"/>
+    </node>
+    <!-- In the system's namespace, so that the config's relative topic names (markers) resolve to this instance. -->
+    <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  </group>
+</launch>

@@ -1,0 +1,419 @@
+#include "lagrangian_sim/compiled_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+namespace
+{
+// Per-thread scratch: the programs are shared (one model serves the node's threads), their registers are not.
+struct Scratch
+{
+  std::vector<double> inputs, registers;
+  std::vector<double> outputs[2];
+};
+Scratch& scratch()
+{
+  thread_local Scratch s;
+  return s;
+}
+
+}  // namespace
+
+CompiledModel::CompiledModel(CompiledSystem system)
+    : system_(std::move(system)),
+      n_(system_.description.degreesOfFreedom()),
+      inputs_(static_cast<int>(system_.description.inputs.size())),
+      particles_(static_cast<int>(system_.description.particles.size())),
+      width_(2 * n_ + inputs_)
+{
+  const auto expect = [&](const ExpressionProgram& p, const char* name, int outputs)
+  {
+    if (p.inputCount() != width_ || p.outputCount() != outputs)
+      throw std::invalid_argument(system_.description.name + ": the compiled program '" + name + "' reads " +
+                                  std::to_string(p.inputCount()) + " values and writes " +
+                                  std::to_string(p.outputCount()) + ", expected " + std::to_string(width_) + " and " +
+                                  std::to_string(outputs));
+  };
+  expect(system_.terms, "terms", n_ * n_ + 2 * n_ + 3);
+  expect(system_.terms_derivatives, "terms_derivatives", n_ * n_ * n_ + (2 * n_ + 1) * width_);
+  expect(system_.momentum, "momentum", 3 * n_ + 1);
+  expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
+  expect(system_.kinematics, "kinematics", 2 * particles_ * (1 + n_));
+  if (static_cast<int>(system_.domains.size()) != n_ || static_cast<int>(system_.masses.size()) != particles_)
+    throw std::invalid_argument(system_.description.name + ": domains or masses of the wrong size");
+}
+
+const double* CompiledModel::run(const ExpressionProgram& program, const double* q, const double* qd, const double* u,
+                                 int slot) const
+{
+  Scratch& s = scratch();
+  s.inputs.resize(static_cast<std::size_t>(width_));
+  for (int j = 0; j < n_; ++j)
+  {
+    s.inputs[j] = q[j];
+    s.inputs[n_ + j] = qd ? qd[j] : 0.0;
+  }
+  for (int k = 0; k < inputs_; ++k)
+    s.inputs[2 * n_ + k] = u ? u[k] : 0.0;
+  if (s.registers.size() < static_cast<std::size_t>(program.registerCount()))
+    s.registers.resize(program.registerCount());
+  std::vector<double>& out = s.outputs[slot];
+  if (out.size() < static_cast<std::size_t>(program.outputCount()))
+    out.resize(program.outputCount());
+  program.evaluate(s.inputs.data(), out.data(), s.registers.data());
+  return out.data();
+}
+
+bool CompiledModel::solveAcceleration(const double* terms, const double* q_direct, double* qdd) const
+{
+  const double* b = terms + n_ * n_;
+  if (n_ == 1)
+  {
+    qdd[0] = ((q_direct ? q_direct[0] : 0.0) - b[0]) / terms[0];
+    return terms[0] > 0.0;
+  }
+  if (n_ == 2)  // Cramer's rule: one division, where Cholesky's chain of a root and four divisions is latency-bound
+  {
+    const double r0 = (q_direct ? q_direct[0] : 0.0) - b[0], r1 = (q_direct ? q_direct[1] : 0.0) - b[1];
+    const double det = terms[0] * terms[3] - terms[1] * terms[2];
+    const double inv = 1.0 / det;
+    qdd[0] = (terms[3] * r0 - terms[1] * r1) * inv;
+    qdd[1] = (terms[0] * r1 - terms[2] * r0) * inv;
+    return terms[0] > 0.0 && det > 0.0;
+  }
+  // Cholesky of the symmetric M (n is a handful: on the stack up to 8 coordinates), then two triangular solves.
+  constexpr int kStack = 64;
+  double stack[kStack];
+  std::vector<double> heap;
+  double* l = stack;
+  if (n_ * n_ > kStack)
+  {
+    heap.resize(n_ * n_);
+    l = heap.data();
+  }
+  std::copy(terms, terms + n_ * n_, l);
+  for (int j = 0; j < n_; ++j)
+  {
+    double d = l[j * n_ + j];
+    for (int k = 0; k < j; ++k)
+      d -= l[j * n_ + k] * l[j * n_ + k];
+    if (!(d > 0.0))
+      return false;
+    d = std::sqrt(d);
+    l[j * n_ + j] = d;
+    for (int i = j + 1; i < n_; ++i)
+    {
+      double s = l[i * n_ + j];
+      for (int k = 0; k < j; ++k)
+        s -= l[i * n_ + k] * l[j * n_ + k];
+      l[i * n_ + j] = s / d;
+    }
+  }
+  for (int i = 0; i < n_; ++i)
+  {
+    double s = (q_direct ? q_direct[i] : 0.0) - b[i];
+    for (int k = 0; k < i; ++k)
+      s -= l[i * n_ + k] * qdd[k];
+    qdd[i] = s / l[i * n_ + i];
+  }
+  for (int i = n_ - 1; i >= 0; --i)
+  {
+    double s = qdd[i];
+    for (int k = i + 1; k < n_; ++k)
+      s -= l[k * n_ + i] * qdd[k];
+    qdd[i] = s / l[i * n_ + i];
+  }
+  return true;
+}
+
+void CompiledModel::forwardDynamics(double, const double* q, const double* qd, const double* u, const double* q_direct,
+                                    double* qdd, double* generalized_force, double* lagrangian) const
+{
+  const double* terms = run(system_.terms, q, qd, u, 0);
+  if (!solveAcceleration(terms, q_direct, qdd))
+    std::fill(qdd, qdd + n_, std::numeric_limits<double>::quiet_NaN());
+  const double* force = terms + n_ * n_ + n_;
+  for (int j = 0; j < n_; ++j)
+    generalized_force[j] = force[j] + (q_direct ? q_direct[j] : 0.0);
+  *lagrangian = terms[n_ * n_ + 2 * n_ + 2];
+}
+
+void CompiledModel::forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u,
+                                               const double* q_direct, ForwardDynamicsDerivatives& out) const
+{
+  // q'' = M^-1 (q_direct - b): dq''/dz = M^-1 (-db/dz - (dM/dz) q''), with M a function of q alone.
+  out.acceleration.resize(n_, width_);
+  out.generalized_force.resize(n_, width_);
+  out.lagrangian.resize(width_);
+  out.generalized_force_value.resize(n_);
+  Eigen::VectorXd qdd(n_);
+  double lagrangian = 0.0;
+  forwardDynamics(t, q, qd, u, q_direct, qdd.data(), out.generalized_force_value.data(), &lagrangian);
+  const double* terms = scratch().outputs[0].data();
+  Eigen::MatrixXd m(n_, n_);
+  for (int j = 0; j < n_; ++j)
+    for (int k = 0; k < n_; ++k)
+      m(j, k) = terms[j * n_ + k];
+  const double* d = run(system_.terms_derivatives, q, qd, u, 1);
+  const double* db = d + n_ * n_ * n_;
+  const double* dq = db + n_ * width_;
+  const double* dl = dq + n_ * width_;
+  Eigen::MatrixXd rhs(n_, width_);
+  for (int j = 0; j < n_; ++j)
+    for (int c = 0; c < width_; ++c)
+    {
+      double s = -db[j * width_ + c];
+      if (c < n_)
+        for (int k = 0; k < n_; ++k)
+          s -= d[(j * n_ + k) * n_ + c] * qdd[k];
+      rhs(j, c) = s;
+      out.generalized_force(j, c) = dq[j * width_ + c];
+    }
+  out.acceleration = m.llt().solve(rhs);
+  for (int c = 0; c < width_; ++c)
+    out.lagrangian[c] = dl[c];
+}
+
+void CompiledModel::momentumTerms(double, const double* q, const double* qd, const double* u, const double* q_direct,
+                                  bool with_derivatives, MomentumTerms& out) const
+{
+  out.momentum.resize(n_);
+  out.force.resize(n_);
+  out.generalized_force.resize(n_);
+  const double* m = run(system_.momentum, q, qd, u, 0);
+  for (int j = 0; j < n_; ++j)
+  {
+    out.momentum[j] = m[j];
+    out.generalized_force[j] = m[2 * n_ + j] + (q_direct ? q_direct[j] : 0.0);
+    out.force[j] = m[n_ + j] + out.generalized_force[j];
+  }
+  out.lagrangian = m[3 * n_];
+  if (!with_derivatives)
+    return;
+  out.momentum_jacobian.resize(n_, 2 * n_);
+  out.force_jacobian.resize(n_, 2 * n_);
+  const double* d = run(system_.momentum_derivatives, q, qd, u, 1);
+  const int block = 2 * n_ * n_;
+  for (int j = 0; j < n_; ++j)
+    for (int c = 0; c < 2 * n_; ++c)
+    {
+      out.momentum_jacobian(j, c) = d[j * 2 * n_ + c];
+      out.force_jacobian(j, c) = d[block + j * 2 * n_ + c] + d[2 * block + j * 2 * n_ + c];
+    }
+}
+
+LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double) const
+{
+  if (q.size() != n_ || qd.size() != n_)
+    throw std::invalid_argument(system_.description.name + ": lagrangianPartials needs " + std::to_string(n_) +
+                                " coordinates and velocities");
+  LagrangianPartials out;
+  const double* m = run(system_.momentum, q.data(), qd.data(), nullptr, 0);
+  out.lagrangian = m[3 * n_];
+  out.dL_dqd = Eigen::Map<const Eigen::VectorXd>(m, n_);
+  out.dL_dq = Eigen::Map<const Eigen::VectorXd>(m + n_, n_);
+  out.d2L_dqd_dt = Eigen::VectorXd::Zero(n_);
+  const double* d = run(system_.momentum_derivatives, q.data(), qd.data(), nullptr, 1);
+  const int block = 2 * n_ * n_;
+  out.d2L_dq2.resize(n_, n_);
+  out.d2L_dqd2.resize(n_, n_);
+  out.d2L_dqd_dq.resize(n_, n_);
+  for (int j = 0; j < n_; ++j)
+    for (int k = 0; k < n_; ++k)
+    {
+      out.d2L_dqd_dq(j, k) = d[j * 2 * n_ + k];
+      out.d2L_dqd2(j, k) = d[j * 2 * n_ + n_ + k];
+      out.d2L_dq2(j, k) = d[block + j * 2 * n_ + k];
+    }
+  return out;
+}
+
+void CompiledModel::inverseDynamics(double, const double* q, const double* qd, const double* qdd, const double* u,
+                                    const double* q_direct, bool with_derivatives, InverseDynamics& out) const
+{
+  // tau = M q'' + b - q_direct (b = h - Q), with Q = Q(q, q', u) + q_direct reported.
+  out.residual.resize(n_);
+  out.generalized_force.resize(n_);
+  const double* terms = run(system_.terms, q, qd, u, 0);
+  for (int j = 0; j < n_; ++j)
+  {
+    double s = terms[n_ * n_ + j] - (q_direct ? q_direct[j] : 0.0);
+    for (int k = 0; k < n_; ++k)
+      s += terms[j * n_ + k] * qdd[k];
+    out.residual[j] = s;
+    out.generalized_force[j] = terms[n_ * n_ + n_ + j] + (q_direct ? q_direct[j] : 0.0);
+  }
+  out.lagrangian = terms[n_ * n_ + 2 * n_ + 2];
+  if (!with_derivatives)
+    return;
+  out.mass_matrix.resize(n_, n_);
+  for (int j = 0; j < n_; ++j)
+    for (int k = 0; k < n_; ++k)
+      out.mass_matrix(j, k) = terms[j * n_ + k];
+  out.residual_derivatives.resize(n_, 2 * n_);
+  out.generalized_force_derivatives.resize(n_, 2 * n_);
+  out.lagrangian_derivatives.resize(2 * n_);
+  const double* d = run(system_.terms_derivatives, q, qd, u, 1);
+  const double* db = d + n_ * n_ * n_;
+  const double* dq = db + n_ * width_;
+  const double* dl = dq + n_ * width_;
+  for (int j = 0; j < n_; ++j)
+    for (int c = 0; c < 2 * n_; ++c)
+    {
+      double s = db[j * width_ + c];
+      if (c < n_)
+        for (int k = 0; k < n_; ++k)
+          s += d[(j * n_ + k) * n_ + c] * qdd[k];
+      out.residual_derivatives(j, c) = s;
+      out.generalized_force_derivatives(j, c) = dq[j * width_ + c];
+    }
+  for (int c = 0; c < 2 * n_; ++c)
+    out.lagrangian_derivatives[c] = dl[c];
+}
+
+Dynamics CompiledModel::dynamics(const State& state, double, const Input& input) const
+{
+  Model::checkInput(input);
+  Dynamics out;
+  const double* u = input.applied.size() ? input.applied.data() : nullptr;
+  const double* direct = input.generalized.size() ? input.generalized.data() : nullptr;
+  const double* terms = run(system_.terms, state.position.data(), state.velocity.data(), u, 0);
+  out.mass_matrix.resize(n_, n_);
+  out.bias.resize(n_);
+  out.generalized_force.resize(n_);
+  out.acceleration.resize(n_);
+  for (int j = 0; j < n_; ++j)
+  {
+    for (int k = 0; k < n_; ++k)
+      out.mass_matrix(j, k) = terms[j * n_ + k];
+    const double q = terms[n_ * n_ + n_ + j];
+    out.bias[j] = terms[n_ * n_ + j] + q;  // h = b + Q
+    out.generalized_force[j] = q + (direct ? direct[j] : 0.0);
+  }
+  out.kinetic_energy = terms[n_ * n_ + 2 * n_];
+  out.potential_energy = terms[n_ * n_ + 2 * n_ + 1];
+  out.lagrangian = terms[n_ * n_ + 2 * n_ + 2];
+  if (!solveAcceleration(terms, direct, out.acceleration.data()))
+    out.acceleration.setConstant(std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
+double CompiledModel::kineticEnergy(const State& state) const
+{
+  return run(system_.terms, state.position.data(), state.velocity.data(), nullptr, 0)[n_ * n_ + 2 * n_];
+}
+
+double CompiledModel::potentialEnergy(const Eigen::VectorXd& q) const
+{
+  return run(system_.terms, q.data(), nullptr, nullptr, 0)[n_ * n_ + 2 * n_ + 1];
+}
+
+std::vector<Vec2<double>> CompiledModel::particlePositions(const Eigen::VectorXd& q) const
+{
+  const double* k = run(system_.kinematics, q.data(), nullptr, nullptr, 0);
+  std::vector<Vec2<double>> out(particles_);
+  for (int i = 0; i < particles_; ++i)
+    out[i] = {k[2 * i], k[2 * i + 1]};
+  return out;
+}
+
+Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
+{
+  const double* k = run(system_.kinematics, q.data(), nullptr, nullptr, 0) + 2 * particles_;
+  Eigen::MatrixXd j(2 * particles_, n_);
+  for (int r = 0; r < 2 * particles_; ++r)
+    for (int c = 0; c < n_; ++c)
+      j(r, c) = k[r * n_ + c];
+  return j;
+}
+
+std::vector<VisualInfo> CompiledModel::visuals(double density) const
+{
+  std::vector<VisualInfo> out;
+  for (int i = 0; i < particles_; ++i)
+  {
+    VisualInfo v;
+    v.name = system_.description.particles[i].name;
+    v.kind = VisualInfo::kSphere;
+    v.frame = system_.description.particles[i].name;
+    const double d = system_.masses[i] > 0.0 ? sphereDiameter(system_.masses[i], density) : 0.02;
+    v.size = {d, d, d};
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::string CompiledModel::stateViolation(double, const double* q, const double* qd, const double* u,
+                                          const double* q_direct) const
+{
+  const auto& coordinates = system_.description.coordinates;
+  for (int j = 0; j < n_; ++j)
+    if (!(q[j] >= system_.domains[j][0] && q[j] <= system_.domains[j][1]))
+    {
+      std::ostringstream msg;
+      msg << "position outside the domain: " << coordinates[j].name << " = " << q[j] << " " << coordinates[j].unit
+          << " is outside [" << system_.domains[j][0] << ", " << system_.domains[j][1] << "]";
+      return msg.str();
+    }
+  const double* terms = run(system_.terms, q, qd, u, 0);
+  // The Jacobi-scaled mass matrix S = D^-1/2 M D^-1/2 must be positive definite with cond(S) eps <= 10^-digits, as
+  // for the built-in systems (massMatrixViolation): unit-free, so metres and radians do not decide it.
+  Eigen::MatrixXd m(n_, n_);
+  bool finite = true;
+  for (int j = 0; j < n_; ++j)
+    for (int k = 0; k < n_; ++k)
+    {
+      m(j, k) = terms[j * n_ + k];
+      finite = finite && std::isfinite(m(j, k));
+    }
+  if (!finite)
+    return "the equations of motion are not defined here: the mass matrix is not finite";
+  for (int j = 0; j < n_; ++j)
+    if (!(m(j, j) >= std::numeric_limits<double>::min()))
+      return "the equations of motion are not defined here: the mass matrix's diagonal entry for " +
+             coordinates[j].name + " is not positive (the coordinates do not determine the particles here)";
+  const Eigen::VectorXd scale = m.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd s = scale.asDiagonal() * m * scale.asDiagonal();
+  const Eigen::VectorXd eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s, Eigen::EigenvaluesOnly).eigenvalues();
+  const double lo = eigenvalues.minCoeff(), hi = eigenvalues.maxCoeff();
+  if (!(lo > 0.0) || hi / lo * std::numeric_limits<double>::epsilon() > std::pow(10.0, -kSolveDigits))
+  {
+    std::ostringstream msg;
+    msg << "the equations of motion are not defined here: the mass matrix is singular or too ill-conditioned to solve "
+           "for q'' (the coordinates do not determine the particles here; scaled eigenvalues "
+        << lo << " to " << hi << ")";
+    return msg.str();
+  }
+  std::vector<double> qdd(n_);
+  if (!solveAcceleration(terms, q_direct, qdd.data()))
+    return "the equations of motion are not defined here: the mass matrix is not positive definite";
+  bool ok = true;
+  for (int i = n_ * n_; i < n_ * n_ + 2 * n_ + 3; ++i)
+    ok = ok && std::isfinite(terms[i]);
+  for (int j = 0; j < n_; ++j)
+    ok = ok && std::isfinite(qdd[j]) && (!q_direct || std::isfinite(q_direct[j]));
+  if (!ok)
+    return "the equations of motion are not defined here: T, U, L, h, Q or q'' is not finite";
+  return {};
+}
+
+void CompiledModel::checkState(const State& state) const
+{
+  const std::string& name = system_.description.name;
+  if (state.position.size() != n_ || state.velocity.size() != n_)
+    throw std::invalid_argument(name + ": a state needs " + std::to_string(n_) + " coordinates and " +
+                                std::to_string(n_) + " velocities");
+  if (!state.position.allFinite() || !state.velocity.allFinite())
+    throw std::invalid_argument(name + ": the state has a non-finite entry");
+  const std::string why = stateViolation(0.0, state.position.data(), state.velocity.data());
+  if (!why.empty())
+    throw std::invalid_argument(name + ": " + why);
+}
+
+}  // namespace lagrangian_sim

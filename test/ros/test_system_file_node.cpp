@@ -1,0 +1,221 @@
+// The generic node (lagrangian_node) on a system file: its interface names come from the file (joint_states with
+// the file's coordinates, a tf frame per particle at r_i(q)), a parameter given as a private parameter overrides the
+// file's value, and its trajectory under an input schedule (published on `force`, one Float64MultiArray in the
+// file's input order) equals the offline engine's integration of the same compiled model, bit for bit: the node and
+// the offline run take the same steps on the same equations. The schedule is switched while the node is paused, so
+// the step at which it changes is known exactly (as in test_force_injection).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64MultiArray.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/ros/node_main.h"
+#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/system_file.h"
+#include "ros_test_support.h"
+
+using namespace lagrangian_sim;
+using namespace lagrangian_sim::rostesting;
+
+namespace
+{
+const std::string kNs = "/double_pendulum", kNode = "/double_pendulum/simulator";
+
+// The node's model, rebuilt here the way the node builds it: the file its ~system_file names, with the private
+// parameters over the file's values.
+std::shared_ptr<const CompiledModel> modelOfFileNode()
+{
+  ParameterReader params{ros::NodeHandle(kNode)};
+  SystemFile file = readSystemFile(resolvePackageUrl(params.text("system_file", "")));
+  readParameterValues(file, params);
+  return compileSystemModel(file);
+}
+
+struct Sample
+{
+  Eigen::VectorXd q, qd;
+};
+
+TEST(SystemFileNode, NamesAndFramesComeFromTheFile)
+{
+  const auto model = modelOfFileNode();
+  const auto js = waitFor<sensor_msgs::JointState>(kNs + "/joint_states");
+  ASSERT_TRUE(js);
+  EXPECT_EQ(js->name, (std::vector<std::string>{"theta1", "theta2"}));
+  // The overridden mass is the node's: M_11 = (m1 + m2) l1^2 = 2.5 at any state.
+  const auto eq = call<GetEquations>(kNs + "/get_equations");
+  ASSERT_EQ(eq.response.mass_matrix.size(), 4u);
+  EXPECT_NEAR(eq.response.mass_matrix[0], 2.5, 1e-12);
+  EXPECT_EQ(eq.response.system, "double_pendulum");
+  EXPECT_FALSE(eq.response.equations.empty());
+  // tf: bob1 and bob2 under world at r_i(q) of the joint state with the same stamp (x, z = the notes' x, y).
+  std::mutex mutex;
+  std::map<std::pair<std::string, ros::Time>, geometry_msgs::TransformStamped> frames;
+  std::map<ros::Time, Eigen::VectorXd> positions;
+  ros::NodeHandle nh;
+  const auto tf_sub = nh.subscribe<tf2_msgs::TFMessage>("/tf", 1000,
+                                                        [&](const tf2_msgs::TFMessageConstPtr& m)
+                                                        {
+                                                          std::lock_guard<std::mutex> lock(mutex);
+                                                          for (const auto& t : m->transforms)
+                                                            frames[{t.child_frame_id, t.header.stamp}] = t;
+                                                        });
+  const auto js_sub = nh.subscribe<sensor_msgs::JointState>(kNs + "/joint_states", 1000,
+                                                            [&](const sensor_msgs::JointStateConstPtr& m)
+                                                            {
+                                                              std::lock_guard<std::mutex> lock(mutex);
+                                                              positions[m->header.stamp] = vec(m->position);
+                                                            });
+  int matched = 0;
+  for (const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+       matched < 20 && ros::WallTime::now() < deadline;)
+  {
+    ros::WallDuration(0.05).sleep();
+    std::lock_guard<std::mutex> lock(mutex);
+    matched = 0;
+    for (const auto& [stamp, q] : positions)
+      matched += frames.count({"bob1", stamp}) && frames.count({"bob2", stamp});
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_GE(matched, 20) << "joint states and tf frames with the same stamps";
+  double worst = 0.0;
+  for (const auto& [stamp, q] : positions)
+  {
+    if (!frames.count({"bob1", stamp}) || !frames.count({"bob2", stamp}))
+      continue;
+    const auto r = model->particlePositions(q);
+    for (const auto& [name, i] : std::map<std::string, int>{{"bob1", 0}, {"bob2", 1}})
+    {
+      const auto& t = frames[{name, stamp}];
+      EXPECT_EQ(t.header.frame_id, "world");
+      worst = std::max({worst, std::abs(t.transform.translation.x - r[i].x), std::abs(t.transform.translation.y),
+                        std::abs(t.transform.translation.z - r[i].y)});
+    }
+  }
+  EXPECT_LE(worst, 1e-12);
+}
+
+TEST(SystemFileNode, TrajectoryMatchesOfflineIntegrationBitForBit)
+{
+  const auto model = modelOfFileNode();
+  const NodeSettings settings = settingsOfNode(*model, kNode);
+  ASSERT_TRUE(settings.publish_clock);
+  const double dt = 1.0 / settings.publish_rate;
+
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::map<long, Sample> samples;
+  bool recording = false;
+  const auto sub = nh.subscribe<sensor_msgs::JointState>(
+      kNs + "/joint_states", 100000,
+      [&](const sensor_msgs::JointStateConstPtr& m)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (recording)
+          samples[std::lround(m->header.stamp.toSec() / dt)] = Sample{vec(m->position), vec(m->velocity)};
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  const auto pub = nh.advertise<std_msgs::Float64MultiArray>(kNs + "/force", 10);
+  while (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0)
+    ros::Duration(0.05).sleep();
+  const auto latest = [&]
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    return samples.empty() ? -1L : samples.rbegin()->first;
+  };
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  const auto waitUntil = [&](double t)
+  {
+    while (latest() * dt < t && ros::WallTime::now() < deadline)
+      ros::WallDuration(0.001).sleep();
+    return latest() * dt >= t;
+  };
+  const auto publish = [&](double tau1, double push)
+  {
+    std_msgs::Float64MultiArray m;
+    m.data = {tau1, push};
+    pub.publish(m);
+  };
+  // get_equations evaluates Q at the node's state and held input: Q_theta1 = tau1 + push l1 cos(theta1), with l1 = 1
+  // and theta1 that of the paused step (its sample is the last one received).
+  const auto holds = [&](double tau1, double push, double theta1)
+  {
+    while (ros::WallTime::now() < deadline)
+    {
+      const auto eq = call<GetEquations>(kNs + "/get_equations");
+      if (eq.response.generalized_force.size() == 2 &&
+          std::abs(eq.response.generalized_force[0] - (tau1 + push * std::cos(theta1))) < 1e-12)
+        return true;
+      ros::WallDuration(0.002).sleep();
+    }
+    return false;
+  };
+
+  setPaused(kNs, true);
+  call<std_srvs::Empty>(kNs + "/reset");
+  ros::WallDuration(0.3).sleep();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    recording = true;
+  }
+  publish(0.5, 0.0);
+  ASSERT_TRUE(holds(0.5, 0.0, 0.0));
+  setPaused(kNs, false);
+  ASSERT_TRUE(waitUntil(1.0));
+  setPaused(kNs, true);
+  ros::WallDuration(0.1).sleep();
+  const long switch_step = latest();
+  double theta1 = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    theta1 = samples.rbegin()->second.q[0];
+  }
+  publish(-0.3, 1.0);
+  ASSERT_TRUE(holds(-0.3, 1.0, theta1));
+  setPaused(kNs, false);
+  ASSERT_TRUE(waitUntil(2.5)) << "the node did not reach t = 2.5 s";
+  setPaused(kNs, true);
+  ros::WallDuration(0.2).sleep();
+
+  std::lock_guard<std::mutex> lock(mutex);
+  Simulation offline(model, settings.integrator, settings.initial);
+  const long n = samples.rbegin()->first;
+  double worst = 0.0;
+  long compared = 0, first_deviation = -1;
+  for (long k = 0; k <= n; ++k)
+  {
+    const bool first = k < switch_step;
+    Eigen::VectorXd u(2);
+    u << (first ? 0.5 : -0.3), (first ? 0.0 : 1.0);
+    offline.setInput(Input{u, Eigen::VectorXd()});
+    const auto it = samples.find(k);
+    if (it != samples.end())
+    {
+      const double d = std::max((it->second.q - offline.state().position).lpNorm<Eigen::Infinity>(),
+                                (it->second.qd - offline.state().velocity).lpNorm<Eigen::Infinity>());
+      if (d > 0 && first_deviation < 0)
+        first_deviation = k;
+      worst = std::max(worst, d);
+      ++compared;
+    }
+    offline.advanceTo(static_cast<double>(k + 1) * dt);
+  }
+  EXPECT_GE(compared, 30) << "too few samples received to compare";
+  EXPECT_EQ(worst, 0.0) << compared << " of " << n + 1 << " samples, input switched at t = " << switch_step * dt
+                        << " s, first deviation at step " << first_deviation;
+  EXPECT_GT(std::abs(samples.rbegin()->second.q[1] - settings.initial.position[1]), 1e-3);  // it moved
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return runRosTests(argc, argv, "system_file_node_test", 2);
+}
