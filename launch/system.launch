@@ -20,7 +20,7 @@
   <arg name="input_timeout" default="0.0" doc="simulated s after which an input falls back to zero (up to 1e6); 0 = never"/>
   <arg name="lockstep_timeout" default="0.0" doc="wall s to wait after each sample for the input answering it (1e-3 to 60), while anything publishes inputs; 0 = no lockstep"/>
   <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
-  <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
+  <arg name="marker_rate" default="100.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none. 100, not the built-in systems' 30: a rod between particles is redrawn only with the markers, and at 30 Hz its far end lags the frames"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="rviz" default="false" doc="start rviz with rviz_config"/>

@@ -17,5 +17,8 @@ potential: m1*g*(-l1*cos(theta1)) + m2*g*(-l1*cos(theta1) - l2*cos(theta2))
 inputs:
   - {name: tau1, generalized_force: [tau1, 0], unit: N m, description: torque at the pivot}
   - {name: push, particle: bob2, force: [push, 0], unit: N, description: horizontal push on bob 2}
+links:                 # rods drawn in rviz: particle to particle, or from the pivot (origin)
+  - [origin, bob1]
+  - [bob1, bob2]
 initial_position: [1.0, 0.5]
 initial_velocity: [0.0, 0.0]

@@ -140,6 +140,9 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
   bad(std::string(kGood) + "initial_position: [0, 1]\n", {"initial_position", "list of 1 numbers"});
   bad(std::string(kGood) + "constraints: [x]\n", {"'constraints' is not described by system files yet"});
   bad(std::string(kGood) + "dimension: 3\n", {"only planar systems"});
+  bad(std::string(kGood) + "links:\n  - [p, q]\n", {"bad.yaml:11:", "link 1", "no particle is named 'q'"});
+  bad(std::string(kGood) + "links:\n  - [p, p]\n", {"link 1 joins 'p' to itself"});
+  bad(std::string(kGood) + "links:\n  - [p]\n", {"link 1 must be [a, b]"});
   bad(std::string(kGood) + "inputs:\n  - {name: F, particle: q, force: [F, 0]}\n",
       {"input 'F'", "no particle is named 'q'"});
   bad(std::string(kGood) + "inputs:\n  - {name: F, generalized_force: [F, 0]}\n",
@@ -332,4 +335,44 @@ TEST(SystemFile, CompiledModelChecksParameterValues)
   SystemFile f = readSystemFile(file("double_pendulum.yaml"));
   f.parameter_values[0] = -1.0;
   expectInvalid([&] { compileSystemModel(f); }, {"double_pendulum", "parameter 'm1'", "at least 0", "-1"});
+}
+
+// The pendulum on a spring-mounted cart from its file against its closed form, written out here:
+//   (M + m) x'' + m l cos(th) th'' - m l sin(th) th'^2 + k x = F,   m l cos(th) x'' + m l^2 th'' + m g l sin(th) = 0,
+// as q'' at random states (1e-12); its links drawn as rods (origin to cart, cart to bob) beside a sphere per
+// particle, which trails.
+TEST(SystemFile, SpringCartPendulumMatchesItsClosedForm)
+{
+  const std::shared_ptr<const CompiledModel> model =
+      compileSystemModel(readSystemFile(file("spring_cart_pendulum.yaml")));
+  const double cm = 1.0, m = 0.5, l = 0.8, k = 10.0, g = 9.81;
+  std::mt19937_64 rng(7);
+  double worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const double x = uniform(rng, -2, 2), th = uniform(rng, -3, 3), v = uniform(rng, -3, 3), w = uniform(rng, -4, 4),
+                 f = uniform(rng, -5, 5);
+    const double q[2] = {x, th}, qd[2] = {v, w}, u[1] = {f};
+    Eigen::Vector2d qdd, force;
+    double lagrangian = 0.0;
+    model->forwardDynamics(0.0, q, qd, u, nullptr, qdd.data(), force.data(), &lagrangian);
+    Eigen::Matrix2d mc;
+    mc << cm + m, m * l * std::cos(th), m * l * std::cos(th), m * l * l;
+    const Eigen::Vector2d rhs(f + m * l * std::sin(th) * w * w - k * x, -m * g * l * std::sin(th));
+    const Eigen::Vector2d closed = mc.partialPivLu().solve(rhs);
+    worst = std::max(worst, (qdd - closed).lpNorm<Eigen::Infinity>() / (1.0 + closed.lpNorm<Eigen::Infinity>()));
+  }
+  EXPECT_LE(worst, 1e-12);
+  const std::vector<VisualInfo> visuals = model->visuals(1000.0);
+  ASSERT_EQ(visuals.size(), 4u);
+  EXPECT_EQ(visuals[0].kind, VisualInfo::kLink);
+  EXPECT_EQ(visuals[0].frame, "");
+  EXPECT_EQ(visuals[0].to_frame, "cart");
+  EXPECT_EQ(visuals[1].frame, "cart");
+  EXPECT_EQ(visuals[1].to_frame, "bob");
+  EXPECT_EQ(visuals[3].kind, VisualInfo::kSphere);
+  EXPECT_EQ(visuals[3].frame, "bob");
+  EXPECT_NEAR(visuals[3].size[0], sphereDiameter(0.5, 1000.0), 1e-15);
+  EXPECT_TRUE(visuals[3].trail);
+  EXPECT_EQ(visuals[3].color[3], 1.0f);
 }

@@ -28,8 +28,9 @@ namespace lagrangian_sim
 struct CompiledSystem
 {
   SystemDescription description;
-  std::vector<double> masses;                  ///< m_i, kg (for the markers)
-  std::vector<std::array<double, 2>> domains;  ///< each coordinate's [lo, hi]
+  std::vector<double> masses;                     ///< m_i, kg (for the markers)
+  std::vector<std::array<double, 2>> domains;     ///< each coordinate's [lo, hi]
+  std::vector<std::array<std::string, 2>> links;  ///< rods drawn between particles (by name; empty: the origin)
   ExpressionProgram terms, terms_derivatives, momentum, momentum_derivatives, kinematics;
 };
 
@@ -58,7 +59,7 @@ public:
   double potentialEnergy(const Eigen::VectorXd& q) const override;
   std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
   Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
-  /// A sphere per particle (of its mass at `density`) at the particle's frame.
+  /// A sphere per particle (of its mass at `density`, with a trail) at the particle's frame, and a rod per link.
   std::vector<VisualInfo> visuals(double density) const override;
   std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
                              const double* q_direct = nullptr) const override;

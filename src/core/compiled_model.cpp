@@ -334,16 +334,27 @@ Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
 
 std::vector<VisualInfo> CompiledModel::visuals(double density) const
 {
+  // A few distinct colours, in the particles' order.
+  static constexpr std::array<std::array<float, 4>, 4> kColors{
+      {{0.9f, 0.2f, 0.2f, 1.0f}, {0.2f, 0.4f, 0.9f, 1.0f}, {0.2f, 0.7f, 0.3f, 1.0f}, {0.9f, 0.7f, 0.1f, 1.0f}}};
+  // Sized from the largest particle, so that a rod stays visible beside it.
+  double largest = 0.0;
+  for (double m : system_.masses)
+    largest = std::max(largest, m > 0.0 ? sphereDiameter(m, density) : 0.0);
   std::vector<VisualInfo> out;
+  for (const auto& link : system_.links)
+    out.push_back({"link_" + (link[0].empty() ? std::string("origin") : link[0]) + "_" + link[1],
+                   VisualInfo::kLink,
+                   link[0],
+                   link[1],
+                   {0.1 * (largest > 0.0 ? largest : 0.1), 0.0, 0.0},
+                   {0.8f, 0.8f, 0.8f, 1.0f},
+                   false});
   for (int i = 0; i < particles_; ++i)
   {
-    VisualInfo v;
-    v.name = system_.description.particles[i].name;
-    v.kind = VisualInfo::kSphere;
-    v.frame = system_.description.particles[i].name;
     const double d = system_.masses[i] > 0.0 ? sphereDiameter(system_.masses[i], density) : 0.02;
-    v.size = {d, d, d};
-    out.push_back(v);
+    const std::string& name = system_.description.particles[i].name;
+    out.push_back({name, VisualInfo::kSphere, name, "", {d, 0.0, 0.0}, kColors[i % kColors.size()], true});
   }
   return out;
 }

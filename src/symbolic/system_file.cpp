@@ -180,14 +180,14 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   }
   if (!root.IsMap())
     r.fail(root, "a system file is a mapping with name, parameters, coordinates, particles, potential and inputs");
-  for (const char* later : {"lagrangian", "constraints", "links"})
+  for (const char* later : {"lagrangian", "constraints"})
     if (root[later])
       r.fail(root[later], std::string("'") + later + "' is not described by system files yet");
   if (root["dimension"] && r.number(root["dimension"], "dimension") != 2.0)
     r.fail(root["dimension"], "only planar systems (dimension: 2, the notes' plane) are described by files yet");
   r.keys(root, "the system file",
          {"name", "description", "dimension", "parameters", "coordinates", "particles", "potential", "inputs",
-          "initial_position", "initial_velocity"});
+          "initial_position", "initial_velocity", "links"});
   for (const char* required : {"name", "coordinates", "particles"})
     if (!root[required])
       r.fail(root, std::string("the key '") + required + "' is missing");
@@ -381,6 +381,33 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
         r.fail(in, what + " needs either particle and force, or generalized_force");
     }
 
+  // Rods drawn between particles, or from the origin O (the node's frame_id): drawing only, no physics.
+  if (const YAML::Node links = root["links"])
+  {
+    if (!links.IsSequence())
+      r.fail(links, "links must be a list of [a, b] pairs of particle names (or origin)");
+    for (std::size_t l = 0; l < links.size(); ++l)
+    {
+      const YAML::Node pair = links[l];
+      if (!pair.IsSequence() || pair.size() != 2)
+        r.fail(pair, "link " + std::to_string(l + 1) + " must be [a, b]: two particle names, or origin for O");
+      std::array<std::string, 2> ends;
+      for (int e = 0; e < 2; ++e)
+      {
+        const std::string name = r.text(pair[e], "link " + std::to_string(l + 1));
+        if (particle_index.count(name))
+          ends[e] = name;
+        else if (name != "origin")
+          r.fail(pair[e], "link " + std::to_string(l + 1) + ": no particle is named '" + name +
+                              "' (a link joins particles, or a particle and origin)");
+      }
+      if (ends[0] == ends[1])
+        r.fail(pair,
+               "link " + std::to_string(l + 1) + " joins '" + (ends[0].empty() ? "origin" : ends[0]) + "' to itself");
+      f.links.push_back(ends);
+    }
+  }
+
   f.initial_position = root["initial_position"] ? r.numbers(root["initial_position"], "initial_position", n)
                                                 : std::vector<double>(n, 0.0);
   f.initial_velocity = root["initial_velocity"] ? r.numbers(root["initial_velocity"], "initial_velocity", n)
@@ -434,6 +461,7 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
   desc.eliminated_constraints = d.holonomic_constraints;
   desc.parameters = f.parameters;
   c.domains = f.domains;
+  c.links = f.links;
   // A tf frame at each particle's r_i(q): positions written as any functions of q are no joint chain.
   for (std::size_t i = 0; i < f.particles.size(); ++i)
     desc.frames.push_back(

@@ -31,6 +31,8 @@ struct SystemFile
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
   std::vector<GiNaC::ex> masses;  ///< m_i, in the parameters' symbols
+  /// Rods drawn between two particles (by name; empty for the origin O): the markers, not the physics.
+  std::vector<std::array<std::string, 2>> links;
 };
 
 /// Reads, validates and derives the system in `path`. Throws std::invalid_argument "<path>:<line>:<column>: ..." on
