@@ -78,10 +78,10 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GIN
 
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
+  src/core/compiled_model.cpp
   src/core/constrained_dynamics.cpp
   src/core/cvode_integrator.cpp
   src/core/equilibrium.cpp
-  src/core/compiled_model.cpp
   src/core/expression_program.cpp
   src/core/formulation.cpp
   src/core/ida_integrator.cpp
@@ -206,7 +206,7 @@ install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
   install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-install(TARGETS cart_pendulum_controller lagrangian_node equations linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS cart_pendulum_controller equations lagrangian_node linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch systems urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -376,3 +376,83 @@ TEST(SystemFile, SpringCartPendulumMatchesItsClosedForm)
   EXPECT_TRUE(visuals[3].trail);
   EXPECT_EQ(visuals[3].color[3], 1.0f);
 }
+
+// `lagrangian:` adds any L(q, q') to T - U. A charge q_e in a uniform magnetic field B along e_z, in the symmetric
+// gauge: L = m |r'|^2 / 2 + (q_e B / 2)(x y' - y x'); the Lorentz force gives x'' = w y' + F_x / m, y'' = -w x' + F_y
+// / m with w = q_e B / m, and the energy T + U = m |r'|^2 / 2 is kept (the term is linear in the velocities). The
+// notes' non-uniqueness: the cart pendulum's file plus dG/dt for G = x sin(theta), written out, moves as the
+// built-in cart pendulum (q'' to 1e-12), and a file with L alone (no particles) is a system too.
+TEST(SystemFile, LagrangianTermsFromTheFile)
+{
+  const char* const magnetic = R"(name: charge_in_field
+parameters: {m: {value: 2.0, unit: kg, min: 0}, q_e: 0.5, B: 3.0}
+coordinates: [{name: x, unit: m}, {name: y, unit: m}]
+particles: [{name: charge, mass: m, position: [x, y]}]
+lagrangian: q_e*B/2*(x*y_dot - y*x_dot)
+inputs: [{name: F_x, particle: charge, force: [F_x, 0]}, {name: F_y, particle: charge, force: [0, F_y]}]
+initial_velocity: [1.0, 0.0]
+)";
+  const std::shared_ptr<const CompiledModel> model = compileSystemModel(parseSystemFile(magnetic, "magnetic.yaml"));
+  const double w = 0.5 * 3.0 / 2.0;
+  std::mt19937_64 rng(8);
+  double worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const double q[2] = {uniform(rng, -3, 3), uniform(rng, -3, 3)}, qd[2] = {uniform(rng, -3, 3), uniform(rng, -3, 3)},
+                 u[2] = {uniform(rng, -2, 2), uniform(rng, -2, 2)};
+    Eigen::Vector2d qdd, force;
+    double lagrangian = 0.0;
+    model->forwardDynamics(0.0, q, qd, u, nullptr, qdd.data(), force.data(), &lagrangian);
+    const Eigen::Vector2d closed(w * qd[1] + u[0] / 2.0, -w * qd[0] + u[1] / 2.0);
+    worst = std::max(worst, (qdd - closed).lpNorm<Eigen::Infinity>() / (1.0 + closed.lpNorm<Eigen::Infinity>()));
+  }
+  EXPECT_LE(worst, 1e-12);
+  // The circle of radius |v| / w, the energy kept (CVODE at its defaults over 10 s, 1e-9 J).
+  Simulation sim(model, IntegratorOptions{}, State{vector({0.0, 0.0}), vector({1.0, 0.0})});
+  const double e0 = totalEnergy(sim);
+  EXPECT_NEAR(e0, 1.0, 1e-15);
+  double drift = 0.0, radius = 0.0;
+  for (int i = 1; i <= 1000; ++i)
+  {
+    sim.advanceTo(0.01 * i);
+    drift = std::max(drift, std::abs(totalEnergy(sim) - e0));
+    // Centre (0, -1 / w): the Lorentz force turns the charge clockwise from (0, 0) moving along +x.
+    radius = std::max(radius, std::abs((sim.state().position - vector({0.0, -1.0 / w})).norm() - 1.0 / w));
+  }
+  EXPECT_LE(drift, 1e-9);
+  EXPECT_LE(radius, 1e-9);
+
+  // L + dG/dt, G = x sin(theta): the same motion.
+  std::ifstream in(file("cart_pendulum.yaml"));
+  const std::string cart((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto gauged_model = compileSystemModel(
+      parseSystemFile(cart + "lagrangian: x_dot*sin(theta) + x*cos(theta)*theta_dot\n", "gauged.yaml"));
+  TextParameters defaults({});
+  const std::shared_ptr<const Model> built_in = makeModel("cart_pendulum", defaults);
+  worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const double q[2] = {uniform(rng, -3, 3), uniform(rng, -6, 6)}, qd[2] = {uniform(rng, -3, 3), uniform(rng, -4, 4)},
+                 u[1] = {uniform(rng, -2, 2)};
+    Eigen::Vector2d a, b, fa, fb;
+    double la = 0.0, lb = 0.0;
+    gauged_model->forwardDynamics(0.0, q, qd, u, nullptr, a.data(), fa.data(), &la);
+    built_in->forwardDynamics(0.0, q, qd, u, nullptr, b.data(), fb.data(), &lb);
+    worst = std::max(worst, (a - b).lpNorm<Eigen::Infinity>() / (1.0 + b.lpNorm<Eigen::Infinity>()));
+  }
+  EXPECT_LE(worst, 1e-12);
+
+  // L alone: a harmonic oscillator, L = x_dot^2 / 2 - 4 x^2 / 2 (w = 2), with its energy function as T + U.
+  const auto alone = compileSystemModel(parseSystemFile(
+      "name: oscillator\ncoordinates: [{name: x, unit: m}]\nlagrangian: x_dot^2/2 - 2*x^2\n", "alone.yaml"));
+  EXPECT_EQ(alone->description().particles.size(), 0u);
+  const double q[1] = {0.3}, qd[1] = {0.5};
+  double qdd = 0.0, force = 0.0, l = 0.0;
+  alone->forwardDynamics(0.0, q, qd, nullptr, nullptr, &qdd, &force, &l);
+  EXPECT_NEAR(qdd, -4.0 * 0.3, 1e-15);
+  EXPECT_NEAR(alone->kineticEnergy(State{vector({0.3}), vector({0.5})}), 0.5 * 0.25 + 2 * 0.09, 1e-15);
+  expectInvalid([] { parseSystemFile("name: nothing\ncoordinates: [{name: x}]\n", "nothing.yaml"); },
+                {"'particles' is missing", "lagrangian"});
+  expectInvalid([] { parseSystemFile("name: bad\ncoordinates: [{name: x}]\nlagrangian: x_dot^2 + z\n", "bad.yaml"); },
+                {"bad.yaml:3:", "lagrangian", "unknown symbol 'z'"});
+}

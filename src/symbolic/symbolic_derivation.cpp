@@ -290,7 +290,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
   for (size_t j = 0; j < n; ++j)
     gauge_rate += gauge.diff(d.q[j]) * d.qd[j];
   d.gauge_term = simplifyTrig(gauge_rate);
-  d.lagrangian = simplifyTrig(d.kinetic - d.potential + d.gauge_term);
+  d.lagrangian = simplifyTrig(d.kinetic - d.potential + d.gauge_term + d.extra_lagrangian);
 
   // Masses, for the one simplification the notes make: dividing a homogeneous equation by a common mass factor.
   std::vector<GiNaC::symbol> mass_symbols;

@@ -180,17 +180,19 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   }
   if (!root.IsMap())
     r.fail(root, "a system file is a mapping with name, parameters, coordinates, particles, potential and inputs");
-  for (const char* later : {"lagrangian", "constraints"})
+  for (const char* later : {"constraints"})
     if (root[later])
       r.fail(root[later], std::string("'") + later + "' is not described by system files yet");
   if (root["dimension"] && r.number(root["dimension"], "dimension") != 2.0)
     r.fail(root["dimension"], "only planar systems (dimension: 2, the notes' plane) are described by files yet");
   r.keys(root, "the system file",
          {"name", "description", "dimension", "parameters", "coordinates", "particles", "potential", "inputs",
-          "initial_position", "initial_velocity", "links"});
-  for (const char* required : {"name", "coordinates", "particles"})
+          "initial_position", "initial_velocity", "links", "lagrangian"});
+  for (const char* required : {"name", "coordinates"})
     if (!root[required])
       r.fail(root, std::string("the key '") + required + "' is missing");
+  if (!root["particles"] && !root["lagrangian"])
+    r.fail(root, "the key 'particles' is missing (or give the Lagrangian itself as 'lagrangian')");
 
   SystemFile f;
   SymbolicDerivation& d = f.derivation;
@@ -317,8 +319,8 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
       of_forces[name] = d.inputs.back();
     }
 
-  const YAML::Node particles = root["particles"];
-  if (!particles.IsSequence() || particles.size() == 0)
+  const YAML::Node particles = root["particles"] ? root["particles"] : YAML::Node(YAML::NodeType::Sequence);
+  if (!particles.IsSequence() || (particles.size() == 0 && !root["lagrangian"]))
     r.fail(particles, "particles must be a list of {name, mass, position}");
   std::vector<ex> masses;
   std::map<std::string, std::size_t> particle_index;
@@ -343,12 +345,22 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
                            r.expression(position[1], "particle '" + name + "': position y", of_positions)});
   }
   d.particles = static_cast<int>(particles.size());
-  if (n > 2 * particles.size())
+  if (particles.size() > 0 && n > 2 * particles.size())
     r.fail(coordinates, std::to_string(n) + " coordinates for " + std::to_string(particles.size()) +
                             " particle(s) in the plane: at most 2N = " + std::to_string(2 * particles.size()));
-  d.holonomic_constraints = static_cast<int>(2 * particles.size() - n);  // eliminated by the choice of coordinates
+  // Eliminated by the choice of coordinates (none counted for a Lagrangian given without particles).
+  d.holonomic_constraints = particles.size() > 0 ? static_cast<int>(2 * particles.size() - n) : 0;
 
   d.potential = root["potential"] ? r.expression(root["potential"], "potential", of_positions) : ex(0);
+  // Any L(q, q') written directly (velocities as <coordinate>_dot), added to T - U of the particles: the notes'
+  // non-uniqueness (L + dG/dt), velocity-dependent Lagrangians (a charge in a magnetic field), or all of L.
+  if (root["lagrangian"])
+  {
+    GiNaC::symtab of_lagrangian = of_positions;
+    for (const auto& s : d.qd)
+      of_lagrangian[s.get_name()] = s;
+    d.extra_lagrangian = r.expression(root["lagrangian"], "lagrangian", of_lagrangian);
+  }
 
   std::vector<std::array<ex, 2>> forces(particles.size(), {ex(0), ex(0)});
   std::vector<ex> direct(n, ex(0));
@@ -517,7 +529,13 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
   std::vector<ex> terms = mass;
   terms.insert(terms.end(), b.begin(), b.end());
   terms.insert(terms.end(), q_force.begin(), q_force.end());
-  terms.push_back(value(d.kinetic));
+  // T as the energy function h = sum_j p_j q_j' - L less U: the particles' T for L = T - U (and for any term of L
+  // linear in q', a gauge's dG/dt or a magnetic one, which h does not see), and what makes T + U the conserved
+  // Jacobi integral when the file writes more of L itself.
+  ex energy_function = -lagrangian;
+  for (std::size_t j = 0; j < n; ++j)
+    energy_function += p[j] * d.qd[j];
+  terms.push_back(energy_function - value(d.potential));
   terms.push_back(value(d.potential));
   terms.push_back(lagrangian);
   c.terms = compileExpressions(terms, z);

@@ -46,6 +46,8 @@ struct SymbolicDerivation
 
   std::vector<std::array<GiNaC::ex, 2>> positions, velocities;  ///< r_i, r_i' in (e_x, e_y)
   GiNaC::ex kinetic, potential, gauge_term, lagrangian;         ///< T, U, dG/dt (0 without a gauge), L
+  /// A term added to L as given (a system file's `lagrangian:`, any function of q and q'): L = T - U + dG/dt + it.
+  GiNaC::ex extra_lagrangian = 0;
   std::vector<GiNaC::ex> dL_dqd, dL_dq, ddt_dL_dqd;
   std::vector<GiNaC::ex> generalized_forces;  ///< Q_j
   std::vector<GiNaC::ex> lhs, rhs;            ///< equation j: lhs_j = rhs_j (rhs_j = Q_j, or 0 when Q_j is)
