@@ -64,7 +64,6 @@ VariationalIntegrator::VariationalIntegrator(const IntegratorOptions& options, c
   lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(s_ * n_);
   seed_velocity_ = velocity_step_ = Eigen::VectorXd::Zero(n_);
   zero_input_ = Eigen::VectorXd::Zero(model.inputCount());  // p does not depend on the inputs
-  velocity_mass_ = Eigen::LDLT<Eigen::MatrixXd>(n_);
 }
 
 Eigen::VectorXd VariationalIntegrator::momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const

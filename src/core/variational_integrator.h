@@ -139,7 +139,7 @@ private:
   Input last_input_;  ///< the input of the last advance: a change of it makes the biases no guide
   Eigen::VectorXd zero_input_, velocity_step_;  ///< velocity()'s
   MomentumTerms velocity_terms_;
-  Eigen::LDLT<Eigen::MatrixXd> velocity_mass_;
+  Eigen::LDLT<Eigen::MatrixXd> velocity_mass_;  ///< sized by its first compute (LDLT(size) leaves its state undefined)
   // The constrained step's: G(q_k), f and G at q_k+1, and the multipliers of the last step (the next one's seed).
   Eigen::MatrixXd g_start_, g_end_;
   Eigen::VectorXd f_end_, multipliers_, end_multipliers_;

@@ -70,9 +70,11 @@ public:
         ros::WallDuration(0.01).sleep();
       const std::string reset = nh_.resolveName("reset");
       std_srvs::Empty srv;
+      reset_called_ = ros::Time::now();
       if (!ros::service::call(reset, srv))
         throw std::runtime_error("~reset_on_start: the call to " + reset + " failed");
       own_reset_ = true;
+      own_reset_done_ = ros::WallTime::now();
       ROS_INFO("cart_pendulum_controller: reset the simulator to start with the controller in the loop");
     }
     ROS_INFO("cart_pendulum_controller: mode %s, LQR gain K = [%g, %g, %g, %g], |F| <= %g N", toString(settings_.mode),
@@ -132,8 +134,21 @@ private:
                         msg->position.size(), msg->velocity.size());
       return;
     }
-    if (msg->header.stamp < last_stamp_ && own_reset_)
-      own_reset_ = false;  // the reset this node asked for at start: the same simulator, the same parameters
+    if (own_reset_)
+    {
+      // After its own reset this node answers no sample from before it. One may still be queued (it did not spin
+      // while it called reset) or in flight; answered, it would count in lockstep as the answer to the first sample
+      // after the reset, and every later answer would act one sample late. A sample is from after the reset when
+      // the simulator's time went back, or is 0 (the reset state under /clock), or is stamped after the call
+      // (wall-clock stamps); after ~stale_timeout the filter ends whatever comes.
+      const bool after = msg->header.stamp < last_stamp_ || msg->header.stamp.isZero() ||
+                         (!ros::Time::isSimTime() && msg->header.stamp >= reset_called_) ||
+                         (ros::WallTime::now() - own_reset_done_).toSec() > stale_timeout_;
+      last_stamp_ = msg->header.stamp;
+      if (!after)
+        return;
+      own_reset_ = false;  // the same simulator, the same parameters: nothing to linearise again
+    }
     else if (msg->header.stamp < last_stamp_)
     {
       ROS_INFO("cart_pendulum_controller: the simulator's time went back (a reset): linearising again");
@@ -191,7 +206,8 @@ private:
   ros::Subscriber states_;
   ros::WallTimer watchdog_;
   ros::WallTime last_state_;
-  ros::Time last_stamp_;
+  ros::Time last_stamp_, reset_called_;
+  ros::WallTime own_reset_done_;
   bool stale_ = false, said_idle_ = false, own_reset_ = false;
 };
 }  // namespace
