@@ -65,8 +65,6 @@ public:
                              const double* q_direct = nullptr) const override;
   void checkState(const State& state) const override;
 
-  const CompiledSystem& system() const { return system_; }
-
 private:
   /// Runs `program` at z = (q, q', u) (null q' or u: zero) into this thread's output buffer `slot` (0 or 1).
   const double* run(const ExpressionProgram& program, const double* q, const double* qd, const double* u,
