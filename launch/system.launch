@@ -2,8 +2,9 @@
 <!-- The simulator of the system described by a file (see the README's "Your own system"): lagrangian_node with
      ~system_file, in the namespace /$(arg ns). The file's parameters are the defaults; config:=FILE.yaml loads
      overrides (and any node setting) into the node's private namespace. rviz:=true starts rviz with
-     config/system.rviz (a sphere per particle, tf). There is no URDF for a file's system: its particles move as
-     r_i(q), which no chain of one-coordinate joints reproduces, so the node broadcasts their frames itself.
+     config/system.rviz (a sphere per particle, tf). The node broadcasts the particles' frames itself: they move as
+     r_i(q, t), which no chain of one-coordinate joints reproduces. robot_description is set all the same, a link per
+     particle on a floating joint (robot_state_publisher skips those), for rviz's RobotModel and other readers.
        roslaunch lagrangian_sim system.launch file:=$(rospack find lagrangian_sim)/systems/double_pendulum.yaml -->
 <launch>
   <arg name="file" default="$(find lagrangian_sim)/systems/double_pendulum.yaml" doc="the system file: a path or package:// URL"/>
@@ -12,7 +13,7 @@
   <arg name="publish_rate" default="100.0" doc="output steps per simulated second, Hz (0.1 to 1e4)"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s (1e-3 to 1e3); 0 = as fast as possible"/>
   <arg name="publish_clock" default="false" doc="publish /clock and stamp with simulation time (from 0)"/>
-  <arg name="integrator" default="cvode_adams" doc="cvode_adams, cvode_bdf, rk4 or variational"/>
+  <arg name="integrator" default="" doc="cvode_adams, cvode_bdf, rk4, ida or variational; empty: ida for a file with constraints, otherwise cvode_adams"/>
   <arg name="rel_tol" default="1e-12" doc="CVODE relative tolerance"/>
   <arg name="abs_tol" default="1e-12" doc="CVODE absolute tolerance, SI units of the state"/>
   <arg name="frame_id" default="world" doc="parent tf frame of the system"/>
@@ -33,7 +34,7 @@
       <param name="publish_rate" type="double" value="$(arg publish_rate)"/>
       <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
       <param name="publish_clock" type="bool" value="$(arg publish_clock)"/>
-      <param name="integrator" type="str" value="$(arg integrator)"/>
+      <param if="$(eval integrator != '')" name="integrator" type="str" value="$(arg integrator)"/>
       <param name="rel_tol" type="double" value="$(arg rel_tol)"/>
       <param name="abs_tol" type="double" value="$(arg abs_tol)"/>
       <param name="frame_id" type="str" value="$(arg frame_id)"/>
@@ -44,6 +45,8 @@
       <param name="marker_rate" type="double" value="$(arg marker_rate)"/>
       <param name="trail_length" type="double" value="$(arg trail_length)"/>
     </node>
+    <param name="robot_description"
+           command="rosrun lagrangian_sim robot_description '$(arg file)' --config '$(arg config)' --root '$(arg frame_id)' --prefix '$(arg tf_prefix)'"/>
     <!-- In the system's namespace, so that the config's relative topic names (markers) resolve to this instance. -->
     <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
   </group>

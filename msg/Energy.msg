@@ -4,5 +4,7 @@ float64 kinetic     # T, J
 float64 potential   # U, J (the U in L = T - U)
 float64 total       # E = T + U, J
 float64 lagrangian  # L, J
+float64 jacobi_integral  # h = p . q' - L, J: conserved whenever L has no explicit t (T + U unless positions or L
+                         # depend on t, or a system file adds velocity terms to L)
 float64 input_work  # work done by the applied forces Q since the start or the last reset, J
 float64 action      # integral of L dt since the start or the last reset, J s

@@ -32,6 +32,23 @@ for system in atwood_machine cart_pendulum spring_pendulum; do
   "$tool" "$system" --prefix second --root map >"$work/prefixed.urdf" && check_urdf "$work/prefixed.urdf" >/dev/null ||
     fail "$system: the URDF with --prefix second --root map does not parse"
 done
+# System files: a link per particle on a floating joint from the root (the node broadcasts those frames).
+for file in double_pendulum rotating_hoop; do
+  out="$work/$file.urdf"
+  "$tool" "$src/systems/$file.yaml" >"$out" || fail "$file.yaml: the robot_description tool exited $?"
+  if check_urdf "$out" >"$work/check.log" 2>&1 && grep -q "Successfully Parsed XML" "$work/check.log"; then
+    echo "ok: $file.yaml: check_urdf parses it: $(grep -c 'type="floating"' "$out") floating joints"
+  else
+    cat "$work/check.log"
+    fail "$file.yaml: check_urdf rejects the generated URDF"
+  fi
+done
+[ "$(grep -c 'type="floating"' "$work/double_pendulum.urdf")" = 2 ] || fail "double_pendulum.yaml: not 2 floating joints"
+grep -q '<joint name="bob2_floating" type="floating">' "$work/double_pendulum.urdf" ||
+  fail "double_pendulum.yaml: no floating joint named bob2_floating"
+# bob2 starts at (l1 sin 1 + l2 sin 0.5, -l1 cos 1 - l2 cos 0.5) in the notes' plane: world (x, 0, y).
+grep -q 'origin xyz="1.1770688[0-9]* 0 -1.1546100[0-9]*"' "$work/double_pendulum.urdf" ||
+  fail "double_pendulum.yaml: bob2's joint is not at its initial position"
 if check_urdf "$src/urdf/all_systems_layout.urdf" >/dev/null 2>&1; then
   echo "ok: urdf/all_systems_layout.urdf parses"
 else

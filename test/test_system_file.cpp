@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -12,6 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include "lagrangian_sim/equilibrium.h"
+#include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/linearization.h"
 #include "lagrangian_sim/simulation.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
@@ -129,7 +133,7 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
   bad("name: [unclosed\n", {"bad.yaml:", "YAML syntax"});
   bad(with("potential: m*g*x", "potential: m*g*x +"), {"bad.yaml:9:", "potential", "does not parse"});
   bad(with("potential: m*g*x", "potential: m*g*omega*x"), {"bad.yaml:9:", "unknown symbol 'omega'", "known here", "m"});
-  bad(with("potential: m*g*x", "potential: m*g*x*t"), {"explicit time t"});
+  bad(with("mass: m,", "mass: m*t,"), {"'t'", "unknown symbol", "mass"});
   bad(with("{name: p, mass: m", "{name: x, mass: m"), {"bad.yaml:8:", "'x' is used twice"});
   bad(with("position: [x, 0]", "position: [x]"), {"bad.yaml:8:", "position must be [x, y]"});
   bad(with("value: 2.0, unit: kg, min: 0", "value: -2.0, unit: kg, min: 0"), {"bad.yaml:3:", "'m'", "below its min"});
@@ -138,8 +142,10 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
   bad(with("potential:", "kinetic: 0\npotential:"), {"bad.yaml:9:", "unknown key 'kinetic'"});
   bad(with("name: bead", "name: 3bead"), {"'3bead'", "must be a name"});
   bad(std::string(kGood) + "initial_position: [0, 1]\n", {"initial_position", "list of 1 numbers"});
-  bad(std::string(kGood) + "constraints: [x]\n", {"'constraints' is not described by system files yet"});
-  bad(std::string(kGood) + "dimension: 3\n", {"only planar systems"});
+  bad(std::string(kGood) + "constraints: [x]\n", {"bad.yaml:10:", "constraint 1 must be a mapping"});
+  bad(std::string(kGood) + "dimension: 4\n", {"bad.yaml:10:", "dimension must be 2", "or 3"});
+  bad(std::string(kGood) + "dimension: 3\n", {"bad.yaml:8:", "position must be [x, y, z]"});
+  bad(with("position: [x, 0]", "position: [x, 0, 0]"), {"bad.yaml:8:", "position must be [x, y]"});
   bad(std::string(kGood) + "links:\n  - [p, q]\n", {"bad.yaml:11:", "link 1", "no particle is named 'q'"});
   bad(std::string(kGood) + "links:\n  - [p, p]\n", {"link 1 joins 'p' to itself"});
   bad(std::string(kGood) + "links:\n  - [p]\n", {"link 1 must be [a, b]"});
@@ -455,4 +461,266 @@ initial_velocity: [1.0, 0.0]
                 {"'particles' is missing", "lagrangian"});
   expectInvalid([] { parseSystemFile("name: bad\ncoordinates: [{name: x}]\nlagrangian: x_dot^2 + z\n", "bad.yaml"); },
                 {"bad.yaml:3:", "lagrangian", "unknown symbol 'z'"});
+}
+
+namespace
+{
+// The bead on the rotating hoop's file with the hoop turning at `omega`.
+std::shared_ptr<const CompiledModel> hoop(double omega)
+{
+  SystemFile f = readSystemFile(file("rotating_hoop.yaml"));
+  for (std::size_t i = 0; i < f.parameters.size(); ++i)
+    if (f.parameters[i].name == "omega")
+      f.parameter_values[i] = omega;
+  return compileSystemModel(f);
+}
+}  // namespace
+
+// The bead on a hoop turned at the fixed rate omega about its vertical diameter (a rheonomic system in space): its
+// file against the closed form written here,
+//   m R^2 th'' = m R^2 omega^2 sin(th) cos(th) - m g R sin(th) + tau,
+// at random states and times (1e-12), and the bead at r(th, t) on the turning hoop (1e-15 m). The Euler-Lagrange
+// equations do not contain t (sin^2 + cos^2 of omega t), and the equations the derivation prints say so.
+TEST(SystemFile, RotatingHoopMatchesItsClosedForm)
+{
+  const double m = 0.1, R = 0.5, g = 9.81, omega = 6.0;
+  const auto model = hoop(omega);
+  EXPECT_EQ(model->description().particles.size(), 1u);
+  EXPECT_EQ(model->description().eliminated_constraints, 2);  // 3N - n: the bead stays on the turning hoop
+  std::mt19937_64 rng(11);
+  double worst = 0.0, worst_position = 0.0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const double th = uniform(rng, -3, 3), w = uniform(rng, -10, 10), tau = uniform(rng, -1, 1),
+                 t = uniform(rng, 0, 100);
+    const double q[1] = {th}, qd[1] = {w}, u[1] = {tau};
+    double qdd = 0.0, force = 0.0, l = 0.0;
+    model->forwardDynamics(t, q, qd, u, nullptr, &qdd, &force, &l);
+    const double closed = omega * omega * std::sin(th) * std::cos(th) - g / R * std::sin(th) + tau / (m * R * R);
+    worst = std::max(worst, std::abs(qdd - closed) / (1.0 + std::abs(closed)));
+    const Eigen::Vector3d r = model->particlePositionsInSpace(vector({th}), t)[0];
+    const Eigen::Vector3d expected(R * std::sin(th) * std::cos(omega * t), -R * std::cos(th),
+                                   -R * std::sin(th) * std::sin(omega * t));
+    worst_position = std::max(worst_position, (r - expected).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_LE(worst_position, 1e-15);
+
+  // Its tf frame: the notes' (x, y, z) at world (x, -z, y), e_y up along world z and e_z = e_x x e_y along -y.
+  const auto& frames = model->description().frames;
+  const std::vector<int> parents = frameParents("rotating_hoop", frames, 1, 1);
+  const Eigen::VectorXd q = vector({0.7});
+  const std::vector<Eigen::Vector3d> r = model->particlePositionsInSpace(q, 0.1);
+  const Eigen::Vector3d world = rootTransforms(frames, parents, q, &r)[0].translation();
+  EXPECT_NEAR((world - Eigen::Vector3d(r[0].x(), -r[0].z(), r[0].y())).norm(), 0.0, 1e-15);
+  // The hoop turns right-handed about e_y, world z: by omega t = 0.6 its far side has come round to world +y.
+  EXPECT_NEAR(world.y(), 0.5 * std::sin(0.7) * std::sin(0.6), 1e-15);
+
+  const SymbolicDerivation d = readSystemFile(file("rotating_hoop.yaml")).derivation;
+  EXPECT_EQ(d.dimension, 3);
+  ASSERT_EQ(d.lhs.size(), 1u);
+  EXPECT_FALSE(d.lhs[0].has(timeSymbol())) << toText(d.lhs[0]);
+  EXPECT_TRUE(d.positions[0][2].has(timeSymbol()));
+}
+
+// The equilibrium away from the bottom exists exactly when omega^2 > g / R, at cos(th*) = g / (R omega^2), and is
+// stable (stiffness m R^2 omega^2 sin^2 th* > 0) while the bottom is then unstable. Below the threshold, Newton's
+// method from the same guess finds only the bottom (or the top): there is no other.
+TEST(SystemFile, RotatingHoopEquilibriumAwayFromTheBottom)
+{
+  const double R = 0.5, g = 9.81, critical = std::sqrt(g / R);
+  for (const double ratio : {0.5, 0.9, 0.99, 1.01, 1.1, 1.5, 3.0})
+  {
+    const double omega = ratio * critical;
+    const auto model = hoop(omega);
+    const Equilibrium e = findEquilibrium(*model, vector({1.2}), model->zeroInput());
+    ASSERT_TRUE(e.found) << "omega = " << omega << ": " << e.message;
+    const double th = e.position[0];
+    if (ratio > 1.0)
+    {
+      EXPECT_NEAR(std::cos(th), g / (R * omega * omega), 1e-12) << "omega = " << omega;
+      EXPECT_GT(std::abs(std::sin(th)), 1e-3);
+      EXPECT_TRUE(e.stable()) << "omega = " << omega;
+      const Equilibrium bottom = findEquilibrium(*model, vector({0.0}), model->zeroInput());
+      ASSERT_TRUE(bottom.found);
+      EXPECT_NEAR(bottom.position[0], 0.0, 1e-15);
+      EXPECT_FALSE(bottom.stable()) << "omega = " << omega;
+    }
+    else
+    {
+      EXPECT_LE(std::abs(std::sin(th)), 1e-12) << "omega = " << omega << ": found th = " << th;
+    }
+  }
+}
+
+// The motor turning the hoop does work on the bead, so T + U changes; the Jacobi integral
+// h = p th' - L = m R^2 (th'^2 - omega^2 sin^2 th) / 2 - m g R cos th is conserved (L has no explicit t), to 1e-8 J
+// over 100 s, and is that closed form.
+TEST(SystemFile, RotatingHoopConservesItsJacobiIntegral)
+{
+  const double m = 0.1, R = 0.5, g = 9.81, omega = 6.0;
+  const auto model = hoop(omega);
+  Simulation sim(model, IntegratorOptions{}, State{vector({0.3}), vector({0.0})});
+  const double h0 = sim.dynamics().jacobi_integral;
+  const auto closed = [&](const State& s)
+  {
+    const double th = s.position[0], w = s.velocity[0];
+    return 0.5 * m * R * R * (w * w - omega * omega * std::sin(th) * std::sin(th)) - m * g * R * std::cos(th);
+  };
+  EXPECT_NEAR(h0, closed(sim.state()), 1e-15);
+  double drift = 0.0, e_lo = 1e300, e_hi = -1e300, th_hi = 0.0;
+  for (int i = 1; i <= 1000; ++i)
+  {
+    sim.advanceTo(0.1 * i);
+    const Dynamics d = sim.dynamics();
+    drift = std::max(drift, std::abs(d.jacobi_integral - h0));
+    e_lo = std::min(e_lo, d.kinetic_energy + d.potential_energy);
+    e_hi = std::max(e_hi, d.kinetic_energy + d.potential_energy);
+    th_hi = std::max(th_hi, sim.state().position[0]);
+    EXPECT_NEAR(d.jacobi_integral, closed(sim.state()), 1e-12);
+  }
+  EXPECT_LE(drift, 1e-8);
+  EXPECT_GT(e_hi - e_lo, 0.05);  // T + U is not conserved: the motor's work
+  // It climbs past the off-bottom equilibrium (cos th* = 0.545, th* = 0.994) and comes back: an oscillation about it.
+  EXPECT_GT(th_hi, std::acos(g / (R * omega * omega)));
+}
+
+// A pendulum in its bob's Cartesian coordinates with the rod kept as a constraint (systems/cartesian_pendulum.yaml),
+// integrated by IDA, against the same pendulum in its angle from a file with no constraint (CVODE): the bob's position
+// to 1e-9 m over 5 s, the rod's reported force against the tension m (g cos th + l th'^2) to 1e-8 N, f(q) held to
+// 1e-11 m and the energy to 1e-9 J (measured: 7e-11, 6e-10, 7e-13, 2e-10). The printed equations carry the multiplier
+// lambda_rod.
+TEST(SystemFile, ConstraintsAreKeptWithMultipliers)
+{
+  const double m = 1.0, l = 1.0, g = 9.81;
+  const SystemFile cartesian = readSystemFile(file("cartesian_pendulum.yaml"));
+  EXPECT_EQ(cartesian.derivation.holonomic_constraints, 1);  // 2N - n + the kept one
+  EXPECT_NE(toText(cartesian.derivation.rhs[0]).find("lambda_rod"), std::string::npos);
+  const auto model = compileSystemModel(cartesian);
+  ASSERT_EQ(model->constraintCount(), 1);
+  EXPECT_EQ(model->description().formulation, "constrained");
+  const std::string angle =
+      "name: angle_pendulum\nparameters: {m: 1.0, l: 1.0, g: 9.81}\n"
+      "coordinates: [{name: th}]\n"
+      "particles: [{name: bob, mass: m, position: [l*sin(th), -l*cos(th)]}]\n"
+      "potential: -m*g*l*cos(th)\ninitial_position: [0.5]\n";
+  const auto minimal = compileSystemModel(parseSystemFile(angle, "angle.yaml"));
+
+  IntegratorOptions dae;
+  dae.type = IntegratorType::kIda;
+  Simulation constrained(model, dae, State{vector({l * std::sin(0.5), -l * std::cos(0.5)}), vector({0.0, 0.0})});
+  Simulation reference(minimal, IntegratorOptions{}, State{vector({0.5}), vector({0.0})});
+  const double e0 = totalEnergy(constrained);
+  double position = 0.0, tension = 0.0, residual = 0.0, energy = 0.0;
+  for (int i = 1; i <= 50; ++i)
+  {
+    constrained.advanceTo(0.1 * i);
+    reference.advanceTo(0.1 * i);
+    const double th = reference.state().position[0], w = reference.state().velocity[0];
+    const Eigen::Vector2d bob = constrained.state().position;
+    position = std::max(position, (bob - Eigen::Vector2d(l * std::sin(th), -l * std::cos(th))).norm());
+    const ConstrainedAcceleration c = constrained.constraintForces();
+    ASSERT_EQ(c.forces.size(), 1);
+    tension = std::max(tension, std::abs(c.forces[0] - m * (g * std::cos(th) + l * w * w)));
+    residual = std::max(residual, std::abs(c.residuals[0]));
+    energy = std::max(energy, std::abs(totalEnergy(constrained) - e0));
+  }
+  EXPECT_LE(position, 1e-9);
+  EXPECT_LE(tension, 1e-8);
+  EXPECT_LE(residual, 1e-11);
+  EXPECT_LE(energy, 1e-9);
+  EXPECT_GT(std::abs(reference.state().position[0] - 0.5), 1e-2);  // it swung
+
+  // The ODE integrators cannot hold a constraint; a state off it, or moving off it, is refused by the constraint's
+  // name.
+  expectInvalid(
+      [&] {
+        Simulation(model, IntegratorOptions{}, State{vector({0.0, -1.0}), vector({0.0, 0.0})});
+      },
+      {"cartesian_pendulum", "holonomic constraints", "'ida' or 'variational'"});
+  expectInvalid(
+      [&] {
+        model->checkState(State{vector({0.0, -1.1}), vector({0.0, 0.0})});
+      },
+      {"off the constraint 'rod'", "f = "});
+  expectInvalid(
+      [&] {
+        model->checkState(State{vector({0.0, -1.0}), vector({0.0, 0.5})});
+      },
+      {"velocity leaves the constraint 'rod'"});
+
+  // A file's constraint errors, by name and place.
+  std::ifstream in(file("cartesian_pendulum.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto bad = [&](const std::string& from, const std::string& to, std::initializer_list<std::string> words)
+  {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    std::string changed = text;
+    changed.replace(at, from.size(), to);
+    expectInvalid([&] { parseSystemFile(changed, "bad.yaml"); }, words);
+  };
+  bad("[0.479425538604203,", "[0.48,", {"bad.yaml:24:", "initial_position is off the constraint 'rod'", "f = "});
+  bad("initial_velocity: [0.0, 0.0]", "initial_velocity: [0.0, 1.0]",
+      {"bad.yaml:25:", "initial_velocity leaves the constraint 'rod'"});
+  bad("f: (l^2", "f: x_dot + (l^2", {"bad.yaml:19:", "constraint 'rod': f", "unknown symbol 'x_dot'"});
+  bad("{name: rod, f:", "{name: rod}\n  - {name: rod2, f:", {"bad.yaml:19:", "constraint 1 has no f"});
+  bad("constraints:           # f(q) = 0, each kept with its multiplier lambda_<name>\n",
+      "constraints:\n  - {name: x_is_y, f: x - y}\n", {"2 constraints on 2 coordinates leave no freedom"});
+  bad("{name: rod, f:", "{name: bob, f:", {"bad.yaml:19:", "'bob' is used twice"});
+}
+
+// The variational integrator's RATTLE step runs a file's constraints too (order 2, 1 ms steps: f held to 1e-10, the
+// energy to 1e-5 J over 5 s), and the services that need minimal coordinates refuse a constrained file by name.
+TEST(SystemFile, ConstrainedFilesRunVariationallyAndRefuseMinimalAlgorithms)
+{
+  const auto model = compileSystemModel(readSystemFile(file("cartesian_pendulum.yaml")));
+  IntegratorOptions rattle;
+  rattle.type = IntegratorType::kVariational;
+  rattle.variational_order = 2;
+  rattle.variational_step = 1e-3;
+  const State start{vector({std::sin(0.5), -std::cos(0.5)}), vector({0.0, 0.0})};
+  Simulation sim(model, rattle, start);
+  const double e0 = totalEnergy(sim);
+  double residual = 0.0, energy = 0.0;
+  for (int i = 1; i <= 50; ++i)
+  {
+    sim.advanceTo(0.1 * i);
+    residual = std::max(residual, std::abs(sim.constraintForces().residuals[0]));
+    energy = std::max(energy, std::abs(totalEnergy(sim) - e0));
+  }
+  EXPECT_LE(residual, 1e-10);
+  EXPECT_LE(energy, 1e-5);
+  EXPECT_GT(energy, 0.0);
+  expectInvalid([&] { findEquilibrium(*model, start.position, model->zeroInput()); },
+                {"cartesian_pendulum keeps 1 constraint", "stationary_point"});
+  expectInvalid([&] { linearize(*model, 0.0, start, model->zeroInput()); },
+                {"cartesian_pendulum keeps 1 constraint", "minimal coordinates"});
+}
+
+// Every example in systems/ reads, compiles and runs for 2 s from its own initial state (IDA for one with
+// constraints, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L) to 1e-7 J.
+TEST(SystemFile, EveryExampleFileRuns)
+{
+  const std::string dir = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/systems";
+  int examples = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+  {
+    if (entry.path().extension() != ".yaml")
+      continue;
+    ++examples;
+    SCOPED_TRACE(entry.path().string());
+    const SystemFile f = readSystemFile(entry.path().string());
+    const auto model = compileSystemModel(f);
+    IntegratorOptions options;
+    if (model->constraintCount() > 0)
+      options.type = IntegratorType::kIda;
+    const State start{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), model->dof()),
+                      Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), model->dof())};
+    Simulation sim(model, options, start);
+    const double h0 = sim.dynamics().jacobi_integral;
+    sim.advanceTo(2.0);
+    EXPECT_NEAR(sim.dynamics().jacobi_integral, h0, 1e-7);
+  }
+  EXPECT_EQ(examples, 7);
 }

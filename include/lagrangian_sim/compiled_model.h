@@ -4,15 +4,17 @@
 // (scratch registers per thread), so that every integrator, the node and the tools run a file's system as they run
 // a built-in one.
 //
-// Every program reads z = (q, q', u) (2n + inputCount() registers) and writes, in this order:
+// Every program reads (z, t) with z = (q, q', u) (2n + inputCount() + 1 registers; t last, so that a system whose
+// positions or L depend on time is run like any other) and writes, in this order:
 //   terms:                M (n x n, row-major), b = h - Q (the Euler-Lagrange equations are M q'' + b = q_direct),
-//                         Q, T, U, L
+//                         Q, T, U, L, the Jacobi integral p . q' - L
 //   terms_derivatives:    dM_jk/dq_l (index (j n + k) n + l), db/dz, dQ/dz, dL/dz (row-major, 2n + inputCount()
 //                         columns)
-//   momentum:             p = dL/dq', dL/dq, Q, L
+//   momentum:             p = dL/dq', dL/dq, Q, L, dp/dt
 //   momentum_derivatives: dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q') (row-major, 2n columns)
-//   kinematics:           r_i (x, y per particle), dr/dq (2N x n, row-major)
-// Time does not enter (a file's system is scleronomic for now).
+//   kinematics:           r_i (d = dimension components per particle), dr/dq (d N x n, row-major)
+//   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m), d2f_k/dq2 (m blocks n x n)
+//                         (empty without constraints)
 #pragma once
 
 #include <array>
@@ -31,7 +33,8 @@ struct CompiledSystem
   std::vector<double> masses;                     ///< m_i, kg (for the markers)
   std::vector<std::array<double, 2>> domains;     ///< each coordinate's [lo, hi]
   std::vector<std::array<std::string, 2>> links;  ///< rods drawn between particles (by name; empty: the origin)
-  ExpressionProgram terms, terms_derivatives, momentum, momentum_derivatives, kinematics;
+  int dimension = 2;                              ///< 2: the notes' plane; 3: space (e_z = e_x x e_y)
+  ExpressionProgram terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints;
 };
 
 class CompiledModel final : public Model
@@ -48,17 +51,23 @@ public:
   void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
                      bool with_derivatives, MomentumTerms& out) const override;
   LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const override;
-  int constraintCount() const override { return 0; }
-  void constraints(const double*, const double*, double*, double*, double*) const override {}
-  void constraintHessians(const double*, double*) const override {}
-  void constraintForces(const double*, const double*, double*) const override {}
+  int constraintCount() const override { return constraints_; }
+  void constraints(const double* q, const double* qd, double* f, double* jacobian,
+                   double* velocity_product) const override;
+  void constraintHessians(const double* q, double* hessians) const override;
+  /// lambda_k |grad f_k|: each constraint's generalised force G_k^T lambda_k along its unit normal (positive towards
+  /// f_k > 0), a force in N where the coordinates are a particle's Cartesian ones.
+  void constraintForces(const double* q, const double* multipliers, double* forces) const override;
   void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
                        const double* q_direct, bool with_derivatives, InverseDynamics& out) const override;
   Dynamics dynamics(const State& state, double t, const Input& input) const override;
   double kineticEnergy(const State& state) const override;
   double potentialEnergy(const Eigen::VectorXd& q) const override;
+  /// (x, y) at t = 0 (for a spatial system, the projection onto the notes' plane): particlePositionsInSpace has r_i.
   std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
+  /// dr/dq at t = 0, dimension * N rows (x, y and, in space, z of each particle in turn).
   Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
+  std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const override;
   /// A sphere per particle (of its mass at `density`, with a trail) at the particle's frame, and a rod per link.
   std::vector<VisualInfo> visuals(double density) const override;
   std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
@@ -66,14 +75,14 @@ public:
   void checkState(const State& state) const override;
 
 private:
-  /// Runs `program` at z = (q, q', u) (null q' or u: zero) into this thread's output buffer `slot` (0 or 1).
-  const double* run(const ExpressionProgram& program, const double* q, const double* qd, const double* u,
+  /// Runs `program` at (z, t), z = (q, q', u) (null q' or u: zero), into this thread's output buffer `slot` (0 or 1).
+  const double* run(const ExpressionProgram& program, double t, const double* q, const double* qd, const double* u,
                     int slot) const;
   /// q'' from the terms program's outputs: M q'' = q_direct - b (Cholesky; false if M is not positive definite).
   bool solveAcceleration(const double* terms, const double* q_direct, double* qdd) const;
 
   CompiledSystem system_;
-  int n_, inputs_, particles_, width_;
+  int n_, inputs_, particles_, width_, constraints_;
 };
 
 }  // namespace lagrangian_sim

@@ -441,6 +441,22 @@ public:
     d.kinetic_energy = terms.kinetic_energy;
     d.potential_energy = terms.potential_energy;
     d.lagrangian = terms.lagrangian;
+    // h = p . q' - L: T + U for L = T - U (T quadratic in q'); from the momenta when the system adds to L.
+    d.jacobi_integral = d.kinetic_energy + d.potential_energy;
+    if constexpr (HasExtraLagrangian<System, double>::value)
+    {
+      // p . q' = d/de L(q, q' (1 + e)) at e = 0: one dual number along q' itself.
+      using D = Dual<double, 1>;
+      Vec<D, kDof> qa, qda;
+      for (int j = 0; j < kDof; ++j)
+      {
+        qa[j] = D(state.position[j]);
+        qda[j] = D(state.velocity[j]);
+        qda[j].d[0] = state.velocity[j];
+      }
+      const D l = lagrangianOf(qa, qda, D(t));
+      d.jacobi_integral = l.d[0] - l.v;
+    }
     return d;
   }
 

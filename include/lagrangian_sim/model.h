@@ -36,6 +36,10 @@ struct Dynamics
   double kinetic_energy = 0.0;        ///< T, J
   double potential_energy = 0.0;      ///< U, J
   double lagrangian = 0.0;            ///< L (T - U plus any extra Lagrangian term), J
+  /// The energy function (Jacobi integral) h = p . q' - L, J: conserved whenever L has no explicit t, even where
+  /// T + U is not (a bead on a hoop driven round at a fixed rate); T + U itself for L = T - U with time-independent
+  /// positions.
+  double jacobi_integral = 0.0;
 };
 
 /// A physical parameter as data: its ROS parameter name, the notes' symbol, SI unit, default, domain, what it is,
@@ -195,12 +199,17 @@ public:
                                const double* q_direct, bool with_derivatives, InverseDynamics& out) const = 0;
 
   virtual Dynamics dynamics(const State& state, double t, const Input& input) const = 0;
+  /// T and U at t = 0 (dynamics() has them at any t, for a system file whose positions depend on time).
   virtual double kineticEnergy(const State& state) const = 0;
   virtual double potentialEnergy(const Eigen::VectorXd& q) const = 0;
   /// r_i(q) of every particle, in the notes' plane (m).
   virtual std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const = 0;
   /// dr/dq, 2N x n: rows 2i and 2i + 1 are dx_i/dq and dy_i/dq, so that the particles' velocities are J q'.
   virtual Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const = 0;
+  /// r_i(q, t) in space, in the notes' axes completed by e_z = e_x x e_y (z = 0 for a planar system), m: where each
+  /// particle's tf frame goes. The planar particlePositions(q) by default; a system file's own (it may be spatial,
+  /// `dimension: 3`, or rheonomic, with t in r_i).
+  virtual std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const;
 
   /// The system's rviz shapes, sized from its parameters; bodies are spheres or cubes of their mass at `density`.
   virtual std::vector<VisualInfo> visuals(double density) const = 0;

@@ -19,7 +19,9 @@ struct UrdfOptions
 /// A URDF of the system: one link per frame, with the joints of FrameInfo named as the coordinates (prismatic, or
 /// continuous for an unbounded angle; URDF's revolute joints must have limits) and the rigid shapes of visuals() as
 /// link visuals. A spring or rope changes shape as the system moves, which a URDF cannot describe: the markers draw
-/// those. robot_state_publisher fed with the node's joint_states then gives the node's frames.
+/// those. robot_state_publisher fed with the node's joint_states then gives the node's frames. A system file's
+/// particles (FrameInfo::kParticle) hang from the root by floating joints at their initial positions, which
+/// robot_state_publisher skips: the node broadcasts those frames itself.
 std::string robotDescription(const Model& model, const UrdfOptions& options);
 
 }  // namespace lagrangian_sim

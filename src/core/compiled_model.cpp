@@ -11,6 +11,9 @@ namespace lagrangian_sim
 namespace
 {
 // Per-thread scratch: the programs are shared (one model serves the node's threads), their registers are not.
+// How closely a state must keep a system file's constraints (relative to the terms of f and G q').
+constexpr double kOnConstraint = 1e-6;
+
 struct Scratch
 {
   std::vector<double> inputs, registers;
@@ -29,30 +32,35 @@ CompiledModel::CompiledModel(CompiledSystem system)
       n_(system_.description.degreesOfFreedom()),
       inputs_(static_cast<int>(system_.description.inputs.size())),
       particles_(static_cast<int>(system_.description.particles.size())),
-      width_(2 * n_ + inputs_)
+      width_(2 * n_ + inputs_),
+      constraints_(static_cast<int>(system_.description.constraints.size()))
 {
   const auto expect = [&](const ExpressionProgram& p, const char* name, int outputs)
   {
-    if (p.inputCount() != width_ || p.outputCount() != outputs)
+    if (p.inputCount() != width_ + 1 || p.outputCount() != outputs)
       throw std::invalid_argument(system_.description.name + ": the compiled program '" + name + "' reads " +
                                   std::to_string(p.inputCount()) + " values and writes " +
-                                  std::to_string(p.outputCount()) + ", expected " + std::to_string(width_) + " and " +
-                                  std::to_string(outputs));
+                                  std::to_string(p.outputCount()) + ", expected " + std::to_string(width_ + 1) +
+                                  " and " + std::to_string(outputs));
   };
-  expect(system_.terms, "terms", n_ * n_ + 2 * n_ + 3);
+  expect(system_.terms, "terms", n_ * n_ + 2 * n_ + 4);
   expect(system_.terms_derivatives, "terms_derivatives", n_ * n_ * n_ + (2 * n_ + 1) * width_);
-  expect(system_.momentum, "momentum", 3 * n_ + 1);
+  expect(system_.momentum, "momentum", 4 * n_ + 1);
   expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
-  expect(system_.kinematics, "kinematics", 2 * particles_ * (1 + n_));
-  if (static_cast<int>(system_.domains.size()) != n_ || static_cast<int>(system_.masses.size()) != particles_)
-    throw std::invalid_argument(system_.description.name + ": domains or masses of the wrong size");
+  expect(system_.kinematics, "kinematics", system_.dimension * particles_ * (1 + n_));
+  if (constraints_ > 0)
+    expect(system_.constraints, "constraints", constraints_ * (2 + n_ + n_ * n_));
+  if (static_cast<int>(system_.domains.size()) != n_ || static_cast<int>(system_.masses.size()) != particles_ ||
+      (system_.dimension != 2 && system_.dimension != 3))
+    throw std::invalid_argument(system_.description.name + ": domains, masses or dimension of the wrong size");
 }
 
-const double* CompiledModel::run(const ExpressionProgram& program, const double* q, const double* qd, const double* u,
-                                 int slot) const
+const double* CompiledModel::run(const ExpressionProgram& program, double t, const double* q, const double* qd,
+                                 const double* u, int slot) const
 {
   Scratch& s = scratch();
-  s.inputs.resize(static_cast<std::size_t>(width_));
+  s.inputs.resize(static_cast<std::size_t>(width_ + 1));
+  s.inputs[width_] = t;
   for (int j = 0; j < n_; ++j)
   {
     s.inputs[j] = q[j];
@@ -131,10 +139,11 @@ bool CompiledModel::solveAcceleration(const double* terms, const double* q_direc
   return true;
 }
 
-void CompiledModel::forwardDynamics(double, const double* q, const double* qd, const double* u, const double* q_direct,
-                                    double* qdd, double* generalized_force, double* lagrangian) const
+void CompiledModel::forwardDynamics(double t, const double* q, const double* qd, const double* u,
+                                    const double* q_direct, double* qdd, double* generalized_force,
+                                    double* lagrangian) const
 {
-  const double* terms = run(system_.terms, q, qd, u, 0);
+  const double* terms = run(system_.terms, t, q, qd, u, 0);
   if (!solveAcceleration(terms, q_direct, qdd))
     std::fill(qdd, qdd + n_, std::numeric_limits<double>::quiet_NaN());
   const double* force = terms + n_ * n_ + n_;
@@ -159,7 +168,7 @@ void CompiledModel::forwardDynamicsDerivatives(double t, const double* q, const 
   for (int j = 0; j < n_; ++j)
     for (int k = 0; k < n_; ++k)
       m(j, k) = terms[j * n_ + k];
-  const double* d = run(system_.terms_derivatives, q, qd, u, 1);
+  const double* d = run(system_.terms_derivatives, t, q, qd, u, 1);
   const double* db = d + n_ * n_ * n_;
   const double* dq = db + n_ * width_;
   const double* dl = dq + n_ * width_;
@@ -179,13 +188,13 @@ void CompiledModel::forwardDynamicsDerivatives(double t, const double* q, const 
     out.lagrangian[c] = dl[c];
 }
 
-void CompiledModel::momentumTerms(double, const double* q, const double* qd, const double* u, const double* q_direct,
+void CompiledModel::momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
                                   bool with_derivatives, MomentumTerms& out) const
 {
   out.momentum.resize(n_);
   out.force.resize(n_);
   out.generalized_force.resize(n_);
-  const double* m = run(system_.momentum, q, qd, u, 0);
+  const double* m = run(system_.momentum, t, q, qd, u, 0);
   for (int j = 0; j < n_; ++j)
   {
     out.momentum[j] = m[j];
@@ -197,7 +206,7 @@ void CompiledModel::momentumTerms(double, const double* q, const double* qd, con
     return;
   out.momentum_jacobian.resize(n_, 2 * n_);
   out.force_jacobian.resize(n_, 2 * n_);
-  const double* d = run(system_.momentum_derivatives, q, qd, u, 1);
+  const double* d = run(system_.momentum_derivatives, t, q, qd, u, 1);
   const int block = 2 * n_ * n_;
   for (int j = 0; j < n_; ++j)
     for (int c = 0; c < 2 * n_; ++c)
@@ -207,18 +216,61 @@ void CompiledModel::momentumTerms(double, const double* q, const double* qd, con
     }
 }
 
-LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double) const
+void CompiledModel::constraints(const double* q, const double* qd, double* f, double* jacobian,
+                                double* velocity_product) const
+{
+  if (constraints_ == 0)
+    return;
+  const int m = constraints_;
+  const double* c = run(system_.constraints, 0.0, q, qd, nullptr, 1);
+  for (int k = 0; k < m; ++k)
+  {
+    if (f)
+      f[k] = c[k];
+    if (jacobian)
+      for (int j = 0; j < n_; ++j)
+        jacobian[j * m + k] = c[m + k * n_ + j];  // column-major m x n
+    if (velocity_product)
+      velocity_product[k] = qd ? c[m + m * n_ + k] : 0.0;
+  }
+}
+
+void CompiledModel::constraintHessians(const double* q, double* hessians) const
+{
+  if (constraints_ == 0)
+    return;
+  const double* c = run(system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_ * (2 + n_);
+  // Symmetric blocks: row- and column-major agree.
+  std::copy(c, c + constraints_ * n_ * n_, hessians);
+}
+
+void CompiledModel::constraintForces(const double* q, const double* multipliers, double* forces) const
+{
+  if (constraints_ == 0)
+    return;
+  const double* c = run(system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_;
+  for (int k = 0; k < constraints_; ++k)
+  {
+    double norm = 0.0;
+    for (int j = 0; j < n_; ++j)
+      norm += c[k * n_ + j] * c[k * n_ + j];
+    forces[k] = multipliers[k] * std::sqrt(norm);
+  }
+}
+
+LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                     double t) const
 {
   if (q.size() != n_ || qd.size() != n_)
     throw std::invalid_argument(system_.description.name + ": lagrangianPartials needs " + std::to_string(n_) +
                                 " coordinates and velocities");
   LagrangianPartials out;
-  const double* m = run(system_.momentum, q.data(), qd.data(), nullptr, 0);
+  const double* m = run(system_.momentum, t, q.data(), qd.data(), nullptr, 0);
   out.lagrangian = m[3 * n_];
   out.dL_dqd = Eigen::Map<const Eigen::VectorXd>(m, n_);
   out.dL_dq = Eigen::Map<const Eigen::VectorXd>(m + n_, n_);
-  out.d2L_dqd_dt = Eigen::VectorXd::Zero(n_);
-  const double* d = run(system_.momentum_derivatives, q.data(), qd.data(), nullptr, 1);
+  out.d2L_dqd_dt = Eigen::Map<const Eigen::VectorXd>(m + 3 * n_ + 1, n_);
+  const double* d = run(system_.momentum_derivatives, t, q.data(), qd.data(), nullptr, 1);
   const int block = 2 * n_ * n_;
   out.d2L_dq2.resize(n_, n_);
   out.d2L_dqd2.resize(n_, n_);
@@ -233,13 +285,13 @@ LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, c
   return out;
 }
 
-void CompiledModel::inverseDynamics(double, const double* q, const double* qd, const double* qdd, const double* u,
+void CompiledModel::inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
                                     const double* q_direct, bool with_derivatives, InverseDynamics& out) const
 {
   // tau = M q'' + b - q_direct (b = h - Q), with Q = Q(q, q', u) + q_direct reported.
   out.residual.resize(n_);
   out.generalized_force.resize(n_);
-  const double* terms = run(system_.terms, q, qd, u, 0);
+  const double* terms = run(system_.terms, t, q, qd, u, 0);
   for (int j = 0; j < n_; ++j)
   {
     double s = terms[n_ * n_ + j] - (q_direct ? q_direct[j] : 0.0);
@@ -258,7 +310,7 @@ void CompiledModel::inverseDynamics(double, const double* q, const double* qd, c
   out.residual_derivatives.resize(n_, 2 * n_);
   out.generalized_force_derivatives.resize(n_, 2 * n_);
   out.lagrangian_derivatives.resize(2 * n_);
-  const double* d = run(system_.terms_derivatives, q, qd, u, 1);
+  const double* d = run(system_.terms_derivatives, t, q, qd, u, 1);
   const double* db = d + n_ * n_ * n_;
   const double* dq = db + n_ * width_;
   const double* dl = dq + n_ * width_;
@@ -276,13 +328,13 @@ void CompiledModel::inverseDynamics(double, const double* q, const double* qd, c
     out.lagrangian_derivatives[c] = dl[c];
 }
 
-Dynamics CompiledModel::dynamics(const State& state, double, const Input& input) const
+Dynamics CompiledModel::dynamics(const State& state, double t, const Input& input) const
 {
   Model::checkInput(input);
   Dynamics out;
   const double* u = input.applied.size() ? input.applied.data() : nullptr;
   const double* direct = input.generalized.size() ? input.generalized.data() : nullptr;
-  const double* terms = run(system_.terms, state.position.data(), state.velocity.data(), u, 0);
+  const double* terms = run(system_.terms, t, state.position.data(), state.velocity.data(), u, 0);
   out.mass_matrix.resize(n_, n_);
   out.bias.resize(n_);
   out.generalized_force.resize(n_);
@@ -298,6 +350,7 @@ Dynamics CompiledModel::dynamics(const State& state, double, const Input& input)
   out.kinetic_energy = terms[n_ * n_ + 2 * n_];
   out.potential_energy = terms[n_ * n_ + 2 * n_ + 1];
   out.lagrangian = terms[n_ * n_ + 2 * n_ + 2];
+  out.jacobi_integral = terms[n_ * n_ + 2 * n_ + 3];
   if (!solveAcceleration(terms, direct, out.acceleration.data()))
     out.acceleration.setConstant(std::numeric_limits<double>::quiet_NaN());
   return out;
@@ -305,28 +358,40 @@ Dynamics CompiledModel::dynamics(const State& state, double, const Input& input)
 
 double CompiledModel::kineticEnergy(const State& state) const
 {
-  return run(system_.terms, state.position.data(), state.velocity.data(), nullptr, 0)[n_ * n_ + 2 * n_];
+  return run(system_.terms, 0.0, state.position.data(), state.velocity.data(), nullptr, 0)[n_ * n_ + 2 * n_];
 }
 
 double CompiledModel::potentialEnergy(const Eigen::VectorXd& q) const
 {
-  return run(system_.terms, q.data(), nullptr, nullptr, 0)[n_ * n_ + 2 * n_ + 1];
+  return run(system_.terms, 0.0, q.data(), nullptr, nullptr, 0)[n_ * n_ + 2 * n_ + 1];
 }
 
 std::vector<Vec2<double>> CompiledModel::particlePositions(const Eigen::VectorXd& q) const
 {
-  const double* k = run(system_.kinematics, q.data(), nullptr, nullptr, 0);
+  const int dim = system_.dimension;
+  const double* k = run(system_.kinematics, 0.0, q.data(), nullptr, nullptr, 0);
   std::vector<Vec2<double>> out(particles_);
   for (int i = 0; i < particles_; ++i)
-    out[i] = {k[2 * i], k[2 * i + 1]};
+    out[i] = {k[dim * i], k[dim * i + 1]};
+  return out;
+}
+
+std::vector<Eigen::Vector3d> CompiledModel::particlePositionsInSpace(const Eigen::VectorXd& q, double t) const
+{
+  const int dim = system_.dimension;
+  const double* k = run(system_.kinematics, t, q.data(), nullptr, nullptr, 0);
+  std::vector<Eigen::Vector3d> out(particles_);
+  for (int i = 0; i < particles_; ++i)
+    out[i] = {k[dim * i], k[dim * i + 1], dim == 3 ? k[dim * i + 2] : 0.0};
   return out;
 }
 
 Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
 {
-  const double* k = run(system_.kinematics, q.data(), nullptr, nullptr, 0) + 2 * particles_;
-  Eigen::MatrixXd j(2 * particles_, n_);
-  for (int r = 0; r < 2 * particles_; ++r)
+  const int rows = system_.dimension * particles_;
+  const double* k = run(system_.kinematics, 0.0, q.data(), nullptr, nullptr, 0) + rows;
+  Eigen::MatrixXd j(rows, n_);
+  for (int r = 0; r < rows; ++r)
     for (int c = 0; c < n_; ++c)
       j(r, c) = k[r * n_ + c];
   return j;
@@ -359,7 +424,7 @@ std::vector<VisualInfo> CompiledModel::visuals(double density) const
   return out;
 }
 
-std::string CompiledModel::stateViolation(double, const double* q, const double* qd, const double* u,
+std::string CompiledModel::stateViolation(double t, const double* q, const double* qd, const double* u,
                                           const double* q_direct) const
 {
   const auto& coordinates = system_.description.coordinates;
@@ -371,7 +436,37 @@ std::string CompiledModel::stateViolation(double, const double* q, const double*
           << " is outside [" << system_.domains[j][0] << ", " << system_.domains[j][1] << "]";
       return msg.str();
     }
-  const double* terms = run(system_.terms, q, qd, u, 0);
+  // On the kept constraints, moving along them (1e-6 relative: what set_state accepts; the integrators hold them far
+  // closer).
+  if (constraints_ > 0)
+  {
+    const int m = constraints_;
+    const double* c = run(system_.constraints, t, q, qd, nullptr, 1);
+    for (int k = 0; k < m; ++k)
+    {
+      double scale = 0.0, rate = 0.0, rate_scale = 0.0;
+      for (int j = 0; j < n_; ++j)
+      {
+        const double g = c[m + k * n_ + j];
+        scale += std::abs(g * q[j]);
+        rate += g * (qd ? qd[j] : 0.0);
+        rate_scale += std::abs(g * (qd ? qd[j] : 0.0));
+      }
+      const std::string& name = system_.description.constraints[k].name;
+      std::ostringstream msg;
+      if (!(std::abs(c[k]) <= kOnConstraint * std::max(1.0, scale)))
+      {
+        msg << "the position is off the constraint '" << name << "': f = " << c[k] << ", not 0";
+        return msg.str();
+      }
+      if (!(std::abs(rate) <= kOnConstraint * std::max(1.0, rate_scale)))
+      {
+        msg << "the velocity leaves the constraint '" << name << "': G q' = " << rate << ", not 0";
+        return msg.str();
+      }
+    }
+  }
+  const double* terms = run(system_.terms, t, q, qd, u, 0);
   // The Jacobi-scaled mass matrix S = D^-1/2 M D^-1/2 must be positive definite with cond(S) eps <= 10^-digits, as
   // for the built-in systems (massMatrixViolation): unit-free, so metres and radians do not decide it.
   Eigen::MatrixXd m(n_, n_);
@@ -405,7 +500,7 @@ std::string CompiledModel::stateViolation(double, const double* q, const double*
   if (!solveAcceleration(terms, q_direct, qdd.data()))
     return "the equations of motion are not defined here: the mass matrix is not positive definite";
   bool ok = true;
-  for (int i = n_ * n_; i < n_ * n_ + 2 * n_ + 3; ++i)
+  for (int i = n_ * n_; i < n_ * n_ + 2 * n_ + 4; ++i)
     ok = ok && std::isfinite(terms[i]);
   for (int j = 0; j < n_; ++j)
     ok = ok && std::isfinite(qdd[j]) && (!q_direct || std::isfinite(q_direct[j]));

@@ -39,6 +39,10 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
                             const EquilibriumOptions& options)
 {
   const int n = model.dof();
+  if (model.constraintCount() > 0)  // q''(q, 0) = 0 would ignore the constraint forces
+    throw std::invalid_argument(model.description().name + " keeps " + std::to_string(model.constraintCount()) +
+                                " constraint(s) f(q) = 0 in its coordinates: its equilibria are stationary points of "
+                                "U on f(q) = 0 (the stationary_point tool), not found here in its coordinates");
   model.checkInput(input);
   const Input u{input.applied, input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n)};
   if (guess.size() != n)

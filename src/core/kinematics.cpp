@@ -24,16 +24,16 @@ double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
 }
 
 Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
-                                 const std::vector<Vec2<double>>* positions)
+                                 const std::vector<Eigen::Vector3d>* positions)
 {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   if (frame.joint == FrameInfo::kParticle)
   {
     if (!positions || frame.particle < 0 || frame.particle >= static_cast<int>(positions->size()))
       throw std::invalid_argument("frame '" + frame.name + "' is at its particle's position, which was not given");
-    // The notes' plane (e_x, e_y up) is the world x-z plane.
-    const Vec2<double>& r = (*positions)[static_cast<size_t>(frame.particle)];
-    t.translation() = Eigen::Vector3d(r.x, 0.0, r.y);
+    // The notes' plane (e_x, e_y up) is the world x-z plane; e_z = e_x x e_y is then world -y (right-handed).
+    const Eigen::Vector3d& r = (*positions)[static_cast<size_t>(frame.particle)];
+    t.translation() = Eigen::Vector3d(r.x(), -r.z(), r.y());
     return t;
   }
   t.translation() = toVector3(frame.origin);
@@ -81,7 +81,7 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
 }
 
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
-                                              const Eigen::VectorXd& q, const std::vector<Vec2<double>>* positions)
+                                              const Eigen::VectorXd& q, const std::vector<Eigen::Vector3d>* positions)
 {
   std::vector<Eigen::Isometry3d> out;
   out.reserve(frames.size());

@@ -8,6 +8,9 @@ namespace lagrangian_sim
 {
 Linearization linearize(const Model& model, double t, const State& state, const Input& input)
 {
+  if (model.constraintCount() > 0)  // x' = A x + B u in redundant coordinates would ignore the constraint forces
+    throw std::invalid_argument(model.description().name + " keeps " + std::to_string(model.constraintCount()) +
+                                " constraint(s) f(q) = 0 in its coordinates: linearisation needs minimal coordinates");
   model.checkState(state);
   model.checkInput(input);
   const int n = model.dof(), m = model.inputCount();

@@ -37,6 +37,14 @@ void Model::checkInput(const Input& input) const
               [&](int i) { return std::string("Q_") + d.coordinates[i].name; });
 }
 
+std::vector<Eigen::Vector3d> Model::particlePositionsInSpace(const Eigen::VectorXd& q, double) const
+{
+  std::vector<Eigen::Vector3d> out;
+  for (const Vec2<double>& r : particlePositions(q))
+    out.emplace_back(r.x, r.y, 0.0);
+  return out;
+}
+
 Input Model::zeroInput() const
 {
   return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};

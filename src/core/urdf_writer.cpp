@@ -96,11 +96,15 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
   const SystemDescription& d = model.description();
   const std::vector<FrameInfo>& frames = d.frames;
   frameParents(d.name, frames, d.degreesOfFreedom(), static_cast<int>(d.particles.size()));
-  if (hasParticleFrames(frames))
-    throw std::invalid_argument(d.name +
-                                ": its particles move as r_i(q) written in a system file, which no chain of "
-                                "one-coordinate URDF joints reproduces; there is no URDF for it (its tf frames come "
-                                "from the node itself)");
+  // A system file's particles move as any r_i(q, t), which no chain of one-coordinate joints reproduces: each hangs
+  // from the root by a floating joint, at its initial position. robot_state_publisher skips floating joints, and the
+  // node broadcasts those frames itself.
+  const bool particles = hasParticleFrames(frames);
+  const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(d.default_position.data(),
+                                                               static_cast<Eigen::Index>(d.default_position.size()));
+  std::vector<Eigen::Vector3d> initial;
+  if (particles)
+    initial = model.particlePositionsInSpace(q0, 0.0);
   const std::vector<VisualInfo> visuals = model.visuals(options.visual_density);
   const auto link = [&](int frame)
   {
@@ -112,15 +116,23 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n"
       << "<!-- " << d.name << ", written by `rosrun lagrangian_sim robot_description " << d.name
-      << "`\n     from its definition (include/lagrangian_sim/systems/" << d.name << ".h). Do not edit.\n";
+      << (particles ? ".yaml" : "") << "`\n     from its "
+      << (particles ? std::string("system file") : "definition (include/lagrangian_sim/systems/" + d.name + ".h)")
+      << ". Do not edit.\n";
   for (const ParameterDescription& p : d.parameters)
     out << "     " << p.name << " = " << number(p.value) << " " << escaped(p.unit) << " (" << p.symbol << ")\n";
   for (const OptionDescription& o : d.options)
     out << "     " << o.name << " = " << o.value << "\n";
-  out << "     visual_density = " << number(options.visual_density) << " kg/m^3\n"
-      << "     Joints are named as the coordinates; feed robot_state_publisher the node's joint_states. Limits are\n"
-      << "     the coordinates' domains, +-1e6 where there is none: the simulation does not use them. -->\n"
-      << "<robot name=\"" << d.name << "\">\n";
+  out << "     visual_density = " << number(options.visual_density) << " kg/m^3\n";
+  if (particles)
+    out << "     Each particle is a link on a floating joint from the root, placed at its initial position:\n"
+        << "     its r_i(q, t) is no chain of one-coordinate joints, so lagrangian_node broadcasts the particles'\n"
+        << "     frames on tf itself and robot_state_publisher, which skips floating joints, adds none. For rviz's\n"
+        << "     RobotModel and other readers of links; rods between particles change length: markers draw them. -->\n";
+  else
+    out << "     Joints are named as the coordinates; feed robot_state_publisher the node's joint_states. Limits are\n"
+        << "     the coordinates' domains, +-1e6 where there is none: the simulation does not use them. -->\n";
+  out << "<robot name=\"" << d.name << "\">\n";
   out << "  <link name=\"" << options.root << "\">\n";
   linkVisuals(out, frames, visuals, -1);
   out << "  </link>\n";
@@ -133,6 +145,16 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
     linkVisuals(out, frames, visuals, frame);
     out << "  </link>\n";
 
+    if (f.joint == FrameInfo::kParticle)
+    {
+      const Eigen::Vector3d r = jointTransform(f, q0, &initial).translation();  // where the node's tf puts it
+      out << "  <joint name=\"" << f.name << "_floating\" type=\"floating\">\n"
+          << "    <parent link=\"" << link(-1) << "\"/>\n"
+          << "    <child link=\"" << link(frame) << "\"/>\n"
+          << "    <origin xyz=\"" << triple(r.x(), r.y(), r.z()) << "\" rpy=\"0 0 0\"/>\n"
+          << "  </joint>\n";
+      continue;
+    }
     std::string joint = std::string(f.name) + "_joint", mimic;
     if (f.joint != FrameInfo::kFixed)
     {

@@ -24,17 +24,17 @@ const std::string& FramePublisher::name(int frame) const
   return frame < 0 ? root_ : names_[static_cast<size_t>(frame)];
 }
 
-std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q) const
+std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q, double t) const
 {
   if (!particle_frames_)
     return rootTransforms(frames_, parents_, q);
-  const std::vector<Vec2<double>> positions = model_.particlePositions(q);
+  const std::vector<Eigen::Vector3d> positions = model_.particlePositionsInSpace(q, t);
   return rootTransforms(frames_, parents_, q, &positions);
 }
 
 geometry_msgs::TransformStamped FramePublisher::transform(size_t frame, const Eigen::VectorXd& q,
                                                           const ros::Time& stamp,
-                                                          const std::vector<Vec2<double>>* positions) const
+                                                          const std::vector<Eigen::Vector3d>* positions) const
 {
   // The frame in its parent, joint by joint, as robot_state_publisher computes it from the URDF.
   const Eigen::Isometry3d local = jointTransform(frames_[frame], q, positions);
@@ -63,13 +63,13 @@ void FramePublisher::publishStatic(const Eigen::VectorXd& q, const ros::Time& st
     tf_static_.sendTransform(fixed);
 }
 
-void FramePublisher::publish(const Eigen::VectorXd& q, const ros::Time& stamp)
+void FramePublisher::publish(const Eigen::VectorXd& q, double t, const ros::Time& stamp)
 {
   // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
   std::vector<geometry_msgs::TransformStamped> moving;
-  std::vector<Vec2<double>> positions;
+  std::vector<Eigen::Vector3d> positions;
   if (particle_frames_)
-    positions = model_.particlePositions(q);
+    positions = model_.particlePositionsInSpace(q, t);
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)
       moving.push_back(transform(i, q, stamp, particle_frames_ ? &positions : nullptr));

@@ -26,7 +26,7 @@ MarkerPublisher::MarkerPublisher(ros::NodeHandle& nh, const Model& model, const 
   trails_.resize(visuals_.size());
   // The status text goes just above the system as it starts, sized with it: L is the farthest frame from the root.
   double top = 0.0, extent = 0.2;
-  for (const Eigen::Isometry3d& t : frames_.inRoot(settings.initial.position))
+  for (const Eigen::Isometry3d& t : frames_.inRoot(settings.initial.position, 0.0))
   {
     top = std::max(top, t.translation().z());
     extent = std::max(extent, t.translation().norm());
@@ -45,7 +45,7 @@ void MarkerPublisher::record(double t, const Eigen::VectorXd& q)
 {
   if (visuals_.empty() || trail_length_ <= 0.0)
     return;
-  const std::vector<Eigen::Isometry3d> frames = frames_.inRoot(q);
+  const std::vector<Eigen::Isometry3d> frames = frames_.inRoot(q, t);
   for (size_t v = 0; v < visuals_.size(); ++v)
   {
     if (!visuals_[v].trail || visual_frame_[v] < 0)
@@ -73,7 +73,7 @@ void MarkerPublisher::publishIfDue(const ros::Time& now, double t, const State& 
   if (markers_pub_.getNumSubscribers() == 0)
     return;
 
-  const std::vector<Eigen::Isometry3d> frames = frames_.inRoot(state.position);
+  const std::vector<Eigen::Isometry3d> frames = frames_.inRoot(state.position, t);
   const auto point = [](const Eigen::Vector3d& a)
   {
     geometry_msgs::Point p;
@@ -196,10 +196,12 @@ void MarkerPublisher::publishIfDue(const ros::Time& now, double t, const State& 
     text.pose.position.z = text_z_;
     text.scale.z = text_height_;
     text.color.r = text.color.g = text.color.b = text.color.a = 1.0f;
+    // T + U at t (T may depend on t, for a system file's rheonomic positions); the inputs do not enter either.
+    const Dynamics d = model_.dynamics(state, t, model_.zeroInput());
+    const double energy = d.kinetic_energy + d.potential_energy;
     std::ostringstream line;
     line.precision(4);
-    line << std::fixed << "t = " << t
-         << " s   E = " << model_.kineticEnergy(state) + model_.potentialEnergy(state.position) << " J";
+    line << std::fixed << "t = " << t << " s   E = " << energy << " J";
     text.text = line.str();
     array.markers.push_back(text);
   }

@@ -67,54 +67,6 @@ int runSystemNode(int argc, char** argv, const std::string& system)
                  });
 }
 
-std::string resolvePackageUrl(const std::string& url)
-{
-  const std::string scheme = "package://";
-  if (url.compare(0, scheme.size(), scheme) != 0)
-    return url;
-  const std::string rest = url.substr(scheme.size());
-  const std::size_t slash = rest.find('/');
-  const std::string package = rest.substr(0, slash), path = slash == std::string::npos ? "" : rest.substr(slash);
-  const auto split = [](const char* v)
-  {
-    std::vector<std::string> out;
-    std::stringstream in(v ? v : "");
-    for (std::string item; std::getline(in, item, ':');)
-      if (!item.empty())
-        out.push_back(item);
-    return out;
-  };
-  // The package a directory holds: the <name> of its package.xml, as rospack reads it.
-  const auto holds = [&](const std::filesystem::path& dir)
-  {
-    std::ifstream in(dir / "package.xml");
-    if (!in)
-      return false;
-    std::stringstream text;
-    text << in.rdbuf();
-    static const std::regex name_tag("<name>\\s*([^<\\s]+)\\s*</name>");
-    std::smatch m;
-    const std::string xml = text.str();
-    return std::regex_search(xml, m, name_tag) && m[1] == package;
-  };
-  // Along ROS_PACKAGE_PATH (an entry itself or the directories in it), then under <prefix>/share of every
-  // CMAKE_PREFIX_PATH entry.
-  std::error_code ec;
-  for (const std::string& entry : split(std::getenv("ROS_PACKAGE_PATH")))
-  {
-    if (holds(entry))
-      return entry + path;
-    for (const auto& sub : std::filesystem::directory_iterator(entry, ec))
-      if (sub.is_directory(ec) && holds(sub.path()))
-        return sub.path().string() + path;
-  }
-  for (const std::string& prefix : split(std::getenv("CMAKE_PREFIX_PATH")))
-    if (holds(std::filesystem::path(prefix) / "share" / package))
-      return prefix + "/share/" + package + path;
-  throw std::invalid_argument("the package '" + package + "' of " + url +
-                              " is not found along ROS_PACKAGE_PATH or CMAKE_PREFIX_PATH");
-}
-
 int runSystemFileNode(int argc, char** argv)
 {
   return runNode(argc, argv, "lagrangian_node",
@@ -129,7 +81,7 @@ int runSystemFileNode(int argc, char** argv)
                    SystemFile file;
                    try
                    {
-                     file = readSystemFile(resolvePackageUrl(url));
+                     file = readSystemFile(url);
                    }
                    catch (const std::invalid_argument& e)
                    {
@@ -137,6 +89,9 @@ int runSystemFileNode(int argc, char** argv)
                    }
                    readParameterValues(file, params);
                    models.minimal = compileSystemModel(file);
+                   // A file's constraints are kept in its own coordinates: one model, integrated as a DAE.
+                   if (models.minimal->constraintCount() > 0)
+                     models.constrained = models.minimal;
                    settings = readNodeSettings(params, *models.minimal);
                    settings.equations = file.derivation.text();
                    ROS_INFO("%s: %s read, derived and compiled in %.1f ms", file.derivation.system.c_str(), url.c_str(),

@@ -157,8 +157,8 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
                                 "' must be 'minimal' or 'constrained', got '" + formulation + "'");
   }
   // The constrained formulation is a DAE, which IDA integrates (its default) and the variational integrator's RATTLE
-  // step (orders 2 and 4).
-  const bool constrained = s.formulation == Formulation::kConstrained;
+  // step (orders 2 and 4); so is a system file that keeps constraints in its own coordinates.
+  const bool constrained = s.formulation == Formulation::kConstrained || model.constraintCount() > 0;
   const std::string integrator =
       params.text("integrator", constrained ? toString(IntegratorType::kIda) : toString(s.integrator.type));
   try
@@ -170,15 +170,18 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
     throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' must be " + integratorTypeNames() +
                                 ", got '" + integrator + "'");
   }
+  // Why the equations are a DAE, for the messages below.
+  const std::string kept = s.formulation == Formulation::kConstrained
+                               ? "'" + params.fullName("formulation") + "' is 'constrained'"
+                               : d.name + " keeps " + std::to_string(model.constraintCount()) +
+                                     " holonomic constraint(s) in its coordinates";
   if (constrained && s.integrator.type != IntegratorType::kIda && s.integrator.type != IntegratorType::kVariational)
-    throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' is '" + integrator + "', but '" +
-                                params.fullName("formulation") +
-                                "' is 'constrained': its differential-algebraic equations need 'ida' or 'variational'");
+    throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' is '" + integrator + "', but " +
+                                kept + ": its differential-algebraic equations need 'ida' or 'variational'");
   if (constrained && s.integrator.type == IntegratorType::kVariational && s.integrator.variational_order > 4)
     throw std::invalid_argument("parameter '" + params.fullName("variational_order") + "' is " +
-                                std::to_string(s.integrator.variational_order) + ", but '" +
-                                params.fullName("formulation") +
-                                "' is 'constrained': its RATTLE step has orders 2 and 4");
+                                std::to_string(s.integrator.variational_order) + ", but " + kept +
+                                ": its RATTLE step has orders 2 and 4");
 
   s.frame_id = params.text("frame_id", s.frame_id);
   if (s.frame_id.empty() || s.frame_id.front() == '/')

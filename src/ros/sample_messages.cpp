@@ -16,6 +16,7 @@ Energy energyMessage(const Simulation& sim, const Dynamics& d, const std::string
   e.potential = d.potential_energy;
   e.total = d.kinetic_energy + d.potential_energy;
   e.lagrangian = d.lagrangian;
+  e.jacobi_integral = d.jacobi_integral;
   e.input_work = sim.inputWork();
   e.action = sim.action();
   return e;

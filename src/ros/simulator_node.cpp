@@ -206,7 +206,7 @@ void SimulatorNode::publishSample()
   // With use_robot_state_publisher the launch files turn this off and robot_state_publisher computes the same frames
   // from the URDF.
   if (settings_.publish_tf)
-    frames_.publish(s.position, now);
+    frames_.publish(s.position, sim_.time(), now);
 }
 
 void SimulatorNode::integrateStep()
@@ -239,7 +239,8 @@ void SimulatorNode::logStatus()
   const auto& coords = model_->description().coordinates;
   for (size_t j = 0; j < coords.size(); ++j)
     line << "  " << coords[j].name << " = " << s.position[static_cast<Eigen::Index>(j)] << " " << coords[j].unit;
-  line << "  E = " << model_->kineticEnergy(s) + model_->potentialEnergy(s.position) << " J";
+  const Dynamics d = sim_.dynamics();
+  line << "  E = " << d.kinetic_energy + d.potential_energy << " J";
   if (run_.failed())
     line << "  [integration failed]";
   else if (run_.paused())

@@ -228,10 +228,11 @@ std::vector<ex> SymbolicDerivation::remainder() const
 }
 
 void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
-                        const std::vector<std::array<ex, 2>>& forces, const SymbolicOptions& options,
+                        const std::vector<std::array<ex, 3>>& forces, const SymbolicOptions& options,
                         const std::vector<ex>& direct)
 {
   const size_t n = d.q.size();
+  const GiNaC::symbol t = timeSymbol();
 
   // Numeric values for parameters, by symbol or by parameter name.
   GiNaC::exmap values;
@@ -269,20 +270,20 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     }
   }
 
-  // Velocities r_i' = sum_j dr_i/dq_j q_j' and T = sum_i m_i |r_i'|^2 / 2.
+  // Velocities r_i' = sum_j dr_i/dq_j q_j' + dr_i/dt and T = sum_i m_i |r_i'|^2 / 2.
   ex kinetic = 0;
   for (size_t i = 0; i < d.positions.size(); ++i)
   {
-    std::array<ex, 2> v;
-    for (int c = 0; c < 2; ++c)
+    std::array<ex, 3> v;
+    for (int c = 0; c < 3; ++c)
     {
-      ex s = 0;
+      ex s = d.positions[i][c].diff(t);
       for (size_t j = 0; j < n; ++j)
         s += d.positions[i][c].diff(d.q[j]) * d.qd[j];
       v[c] = simplifyTrig(s);
     }
     d.velocities.push_back(v);
-    kinetic += masses[i] * (v[0] * v[0] + v[1] * v[1]) / 2;
+    kinetic += masses[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) / 2;
   }
   d.kinetic = simplifyTrig(kinetic);
   d.potential = simplifyTrig(d.potential);
@@ -301,7 +302,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
   for (size_t j = 0; j < n; ++j)
   {
     const ex p = simplifyTrig(d.lagrangian.diff(d.qd[j]));
-    ex rate = 0;
+    ex rate = p.diff(t);
     for (size_t k = 0; k < n; ++k)
       rate += p.diff(d.q[k]) * d.qd[k] + p.diff(d.qd[k]) * d.qdd[k];
     d.dL_dqd.push_back(p);
@@ -310,7 +311,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
 
     ex q = j < direct.size() ? direct[j] : ex(0);
     for (size_t i = 0; i < forces.size(); ++i)
-      for (int c = 0; c < 2; ++c)
+      for (int c = 0; c < 3; ++c)
         q += forces[i][c] * d.positions[i][c].diff(d.q[j]);
     d.generalized_forces.push_back(simplifyTrig(q));
 

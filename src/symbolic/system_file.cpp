@@ -4,6 +4,8 @@
 #include "lagrangian_sim/systems/registry.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -123,8 +125,6 @@ public:
     if (!unknown.empty())
     {
       const std::string first = *unknown.begin();
-      if (first == "t")
-        fail(n, what + " '" + t + "' uses explicit time t, which system files do not describe yet");
       std::string list;
       for (const auto& [k, _] : known)
         list += (list.empty() ? "" : ", ") + k;
@@ -136,6 +136,9 @@ public:
 private:
   std::string source_;
 };
+
+// How closely a constrained initial state must satisfy f(q0) = 0 and G q0' = 0, relative to the terms' size.
+constexpr double kConstraintTolerance = 1e-9;
 
 struct Parameter
 {
@@ -154,9 +157,57 @@ bool isSystemFilePath(const std::string& argument)
   return ends(".yaml") || ends(".yml");
 }
 
+std::string resolvePackageUrl(const std::string& url)
+{
+  const std::string scheme = "package://";
+  if (url.compare(0, scheme.size(), scheme) != 0)
+    return url;
+  const std::string rest = url.substr(scheme.size());
+  const std::size_t slash = rest.find('/');
+  const std::string package = rest.substr(0, slash), path = slash == std::string::npos ? "" : rest.substr(slash);
+  const auto split = [](const char* v)
+  {
+    std::vector<std::string> out;
+    std::stringstream in(v ? v : "");
+    for (std::string item; std::getline(in, item, ':');)
+      if (!item.empty())
+        out.push_back(item);
+    return out;
+  };
+  // The package a directory holds: the <name> of its package.xml, as rospack reads it.
+  const auto holds = [&](const std::filesystem::path& dir)
+  {
+    std::ifstream in(dir / "package.xml");
+    if (!in)
+      return false;
+    std::stringstream text;
+    text << in.rdbuf();
+    static const std::regex name_tag("<name>\\s*([^<\\s]+)\\s*</name>");
+    std::smatch m;
+    const std::string xml = text.str();
+    return std::regex_search(xml, m, name_tag) && m[1] == package;
+  };
+  // Along ROS_PACKAGE_PATH (an entry itself or the directories in it), then under <prefix>/share of every
+  // CMAKE_PREFIX_PATH entry.
+  std::error_code ec;
+  for (const std::string& entry : split(std::getenv("ROS_PACKAGE_PATH")))
+  {
+    if (holds(entry))
+      return entry + path;
+    for (const auto& sub : std::filesystem::directory_iterator(entry, ec))
+      if (sub.is_directory(ec) && holds(sub.path()))
+        return sub.path().string() + path;
+  }
+  for (const std::string& prefix : split(std::getenv("CMAKE_PREFIX_PATH")))
+    if (holds(std::filesystem::path(prefix) / "share" / package))
+      return prefix + "/share/" + package + path;
+  throw std::invalid_argument("the package '" + package + "' of " + url +
+                              " is not found along ROS_PACKAGE_PATH or CMAKE_PREFIX_PATH");
+}
+
 SystemFile readSystemFile(const std::string& path, const SymbolicOptions& options)
 {
-  std::ifstream in(path);
+  std::ifstream in(resolvePackageUrl(path));
   if (!in)
     throw std::invalid_argument(path + ": cannot be read");
   std::stringstream text;
@@ -180,14 +231,9 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   }
   if (!root.IsMap())
     r.fail(root, "a system file is a mapping with name, parameters, coordinates, particles, potential and inputs");
-  for (const char* later : {"constraints"})
-    if (root[later])
-      r.fail(root[later], std::string("'") + later + "' is not described by system files yet");
-  if (root["dimension"] && r.number(root["dimension"], "dimension") != 2.0)
-    r.fail(root["dimension"], "only planar systems (dimension: 2, the notes' plane) are described by files yet");
   r.keys(root, "the system file",
          {"name", "description", "dimension", "parameters", "coordinates", "particles", "potential", "inputs",
-          "initial_position", "initial_velocity", "links", "lagrangian"});
+          "initial_position", "initial_velocity", "links", "lagrangian", "constraints"});
   for (const char* required : {"name", "coordinates"})
     if (!root[required])
       r.fail(root, std::string("the key '") + required + "' is missing");
@@ -197,6 +243,15 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   SystemFile f;
   SymbolicDerivation& d = f.derivation;
   d.system = r.name(root["name"], "name");
+  if (root["dimension"])
+  {
+    const double dimension = r.number(root["dimension"], "dimension");
+    if (dimension != 2.0 && dimension != 3.0)
+      r.fail(root["dimension"], "dimension must be 2 (the notes' plane, the default) or 3 (space, e_z = e_x x e_y)");
+    d.dimension = static_cast<int>(dimension);
+  }
+  const auto dim = static_cast<std::size_t>(d.dimension);
+  const std::string components = dim == 2 ? "[x, y] (the notes' plane, e_y up)" : "[x, y, z] (e_y up, e_z = e_x x e_y)";
   f.description = root["description"] ? r.text(root["description"], "description") : "";
   d.title = f.description.empty() ? d.system : f.description;
 
@@ -294,7 +349,10 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     f.parameter_mins.push_back(p.min);
     of_parameters[p.symbol] = d.parameters.back();
   }
+  // Time t may enter everything but the masses and parameters: positions r_i(q, t) of a rheonomic system, U(q, t),
+  // L(q, q', t), forces.
   of_positions = of_parameters;
+  of_positions["t"] = timeSymbol();
   for (const auto& s : d.q)
     of_positions[s.get_name()] = s;
   of_forces = of_positions;
@@ -339,17 +397,22 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
         {name, particles[i]["description"] ? r.text(particles[i]["description"], what + ": description") : ""});
     masses.push_back(r.expression(particles[i]["mass"], "particle '" + name + "': mass", of_parameters));
     const YAML::Node position = particles[i]["position"];
-    if (!position.IsSequence() || position.size() != 2)
-      r.fail(position, "particle '" + name + "': position must be [x, y] (the notes' plane, e_y up)");
-    d.positions.push_back({r.expression(position[0], "particle '" + name + "': position x", of_positions),
-                           r.expression(position[1], "particle '" + name + "': position y", of_positions)});
+    if (!position.IsSequence() || position.size() != dim)
+      r.fail(position, "particle '" + name + "': position must be " + components);
+    std::array<ex, 3> ri{ex(0), ex(0), ex(0)};
+    for (std::size_t c = 0; c < dim; ++c)
+      ri[c] =
+          r.expression(position[c], "particle '" + name + "': position " + std::string(1, char('x' + c)), of_positions);
+    d.positions.push_back(ri);
   }
   d.particles = static_cast<int>(particles.size());
-  if (particles.size() > 0 && n > 2 * particles.size())
-    r.fail(coordinates, std::to_string(n) + " coordinates for " + std::to_string(particles.size()) +
-                            " particle(s) in the plane: at most 2N = " + std::to_string(2 * particles.size()));
-  // Eliminated by the choice of coordinates (none counted for a Lagrangian given without particles).
-  d.holonomic_constraints = particles.size() > 0 ? static_cast<int>(2 * particles.size() - n) : 0;
+  if (particles.size() > 0 && n > dim * particles.size())
+    r.fail(coordinates, std::to_string(n) + " coordinates for " + std::to_string(particles.size()) + " particle(s) " +
+                            (dim == 2 ? "in the plane: at most 2N = " : "in space: at most 3N = ") +
+                            std::to_string(dim * particles.size()));
+  // Eliminated by the choice of coordinates (none counted for a Lagrangian given without particles): the notes'
+  // count n = 2N - K_H in the plane, 3N - K_H in space.
+  d.holonomic_constraints = particles.size() > 0 ? static_cast<int>(dim * particles.size() - n) : 0;
 
   d.potential = root["potential"] ? r.expression(root["potential"], "potential", of_positions) : ex(0);
   // Any L(q, q') written directly (velocities as <coordinate>_dot), added to T - U of the particles: the notes'
@@ -362,7 +425,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     d.extra_lagrangian = r.expression(root["lagrangian"], "lagrangian", of_lagrangian);
   }
 
-  std::vector<std::array<ex, 2>> forces(particles.size(), {ex(0), ex(0)});
+  std::vector<std::array<ex, 3>> forces(particles.size(), {ex(0), ex(0), ex(0)});
   std::vector<ex> direct(n, ex(0));
   if (inputs)
     for (std::size_t k = 0; k < inputs.size(); ++k)
@@ -384,14 +447,48 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
         if (it == particle_index.end())
           r.fail(in["particle"], what + ": no particle is named '" + particle + "'");
         const YAML::Node fv = in["force"];
-        if (!fv.IsSequence() || fv.size() != 2)
-          r.fail(fv, what + ": force must be [F_x, F_y] (world components in the notes' plane)");
-        for (int c = 0; c < 2; ++c)
+        if (!fv.IsSequence() || fv.size() != dim)
+          r.fail(fv, what + ": force must be " +
+                         (dim == 2 ? "[F_x, F_y] (world components in the notes' plane)"
+                                   : "[F_x, F_y, F_z] (world components, e_y up)"));
+        for (std::size_t c = 0; c < dim; ++c)
           forces[it->second][c] += r.expression(fv[c], what + ": force", of_forces);
       }
       else
         r.fail(in, what + " needs either particle and force, or generalized_force");
     }
+
+  // Holonomic constraints f_k(q) = 0 the coordinates keep (notes, "Lagrange multipliers"): each with its multiplier
+  // lambda_<name>, entering equation j as lambda_k df_k/dq_j (L' = L + lambda^T f).
+  if (const YAML::Node constraints = root["constraints"])
+  {
+    if (!constraints.IsSequence())
+      r.fail(constraints, "constraints must be a list of {name, f, description} (f(q) = 0)");
+    for (std::size_t k = 0; k < constraints.size(); ++k)
+    {
+      const std::string what = "constraint " + std::to_string(k + 1);
+      r.keys(constraints[k], what, {"name", "f", "description"});
+      for (const char* key : {"name", "f"})
+        if (!constraints[k][key])
+          r.fail(constraints[k], what + " has no " + key);
+      const std::string name = r.name(constraints[k]["name"], what + ": name");
+      claim(name, constraints[k]["name"]);
+      claim("lambda_" + name, constraints[k]["name"]);
+      GiNaC::symtab of_coordinates = of_parameters;
+      for (const auto& s : d.q)
+        of_coordinates[s.get_name()] = s;
+      d.constraint_names.push_back(name);
+      d.constraints.push_back(r.expression(constraints[k]["f"], "constraint '" + name + "': f", of_coordinates));
+      d.multipliers.push_back(detail::makeSymbol("lambda_" + name));
+      f.constraint_descriptions.push_back(
+          constraints[k]["description"] ? r.text(constraints[k]["description"], what + ": description") : "");
+    }
+    if (d.constraints.size() >= n)
+      r.fail(constraints, std::to_string(d.constraints.size()) + " constraints on " + std::to_string(n) +
+                              " coordinates leave no freedom: at most " + std::to_string(n - 1));
+    d.formulation_kind = "constrained";
+    d.holonomic_constraints += static_cast<int>(d.constraints.size());  // K_H counts the kept ones too
+  }
 
   // Rods drawn between particles, or from the origin O (the node's frame_id): drawing only, no physics.
   if (const YAML::Node links = root["links"])
@@ -437,6 +534,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     at[d.parameters[i]] = f.parameter_values[i];
   for (std::size_t j = 0; j < n; ++j)
     at[d.q[j]] = f.initial_position[j];
+  at[timeSymbol()] = 0;
   const auto mass = d.massMatrix();
   Eigen::MatrixXd m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   for (std::size_t j = 0; j < n; ++j)
@@ -453,6 +551,39 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     r.fail(coordinates,
            "the mass matrix is singular at the initial state: the coordinates do not determine the "
            "particles' positions there (or a particle has no mass)");
+
+  // A constrained initial state must lie on the constraints, its velocity along them: f(q0) = 0, G q0' = 0.
+  for (std::size_t k = 0; k < d.constraints.size(); ++k)
+  {
+    const auto number = [&](const ex& e)
+    {
+      const ex v = GiNaC::evalf(e.subs(at));
+      return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double()
+                                            : std::numeric_limits<double>::quiet_NaN();
+    };
+    double value = number(d.constraints[k]), rate = 0.0, scale = 0.0, rate_scale = 0.0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double g = number(d.constraints[k].diff(d.q[j]));
+      rate += g * f.initial_velocity[j];
+      scale += std::abs(g * f.initial_position[j]);
+      rate_scale += std::abs(g * f.initial_velocity[j]);
+    }
+    const YAML::Node at_node = root["initial_position"] ? root["initial_position"] : root;
+    std::ostringstream msg;
+    if (!(std::abs(value) <= kConstraintTolerance * std::max(1.0, scale)))
+    {
+      msg << "initial_position is off the constraint '" << d.constraint_names[k] << "': f = " << value
+          << " (a constrained system starts on its constraints, f(q) = 0)";
+      r.fail(at_node, msg.str());
+    }
+    if (!(std::abs(rate) <= kConstraintTolerance * std::max(1.0, rate_scale)))
+    {
+      msg << "initial_velocity leaves the constraint '" << d.constraint_names[k] << "': df/dt = G q' = " << rate
+          << " (a constrained system moves along its constraints, G q' = 0)";
+      r.fail(root["initial_velocity"] ? root["initial_velocity"] : root, msg.str());
+    }
+  }
   return f;
 }
 
@@ -474,6 +605,7 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
   desc.parameters = f.parameters;
   c.domains = f.domains;
   c.links = f.links;
+  c.dimension = d.dimension;
   // A tf frame at each particle's r_i(q): positions written as any functions of q are no joint chain.
   for (std::size_t i = 0; i < f.particles.size(); ++i)
     desc.frames.push_back(
@@ -500,10 +632,13 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
     c.masses.push_back(GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : 0.0);
   }
 
-  // z = (q, q', u): every program's inputs.
+  // z = (q, q', u): the derivatives' variables; every program reads (z, t).
+  const GiNaC::symbol t = timeSymbol();
   std::vector<GiNaC::symbol> z;
   for (const auto* group : {&d.q, &d.qd, &d.inputs})
     z.insert(z.end(), group->begin(), group->end());
+  std::vector<GiNaC::symbol> zt = z;
+  zt.push_back(t);
   std::vector<ex> p(n), dl_dq(n), q_force(n);
   for (std::size_t j = 0; j < n; ++j)
   {
@@ -512,12 +647,13 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
     q_force[j] = value(d.generalized_forces[j]);
   }
   const ex lagrangian = value(d.lagrangian);
-  // M = d2L/dq'2 and b = h - Q with h = (dp/dq) q' - dL/dq, from L itself: not from the printed equations, which
-  // may be divided by a common mass.
-  std::vector<ex> mass(n * n), b(n);
+  // M = d2L/dq'2 and b = h - Q with h = (dp/dq) q' + dp/dt - dL/dq, from L itself: not from the printed equations,
+  // which may be divided by a common mass.
+  std::vector<ex> mass(n * n), b(n), dp_dt(n);
   for (std::size_t j = 0; j < n; ++j)
   {
-    ex h = -dl_dq[j];
+    dp_dt[j] = p[j].diff(t);
+    ex h = dp_dt[j] - dl_dq[j];
     for (std::size_t l = 0; l < n; ++l)
     {
       mass[j * n + l] = p[j].diff(d.qd[l]);
@@ -529,16 +665,18 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
   std::vector<ex> terms = mass;
   terms.insert(terms.end(), b.begin(), b.end());
   terms.insert(terms.end(), q_force.begin(), q_force.end());
-  // T as the energy function h = sum_j p_j q_j' - L less U: the particles' T for L = T - U (and for any term of L
-  // linear in q', a gauge's dG/dt or a magnetic one, which h does not see), and what makes T + U the conserved
-  // Jacobi integral when the file writes more of L itself.
+  // The Jacobi integral h = sum_j p_j q_j' - L, conserved whenever L has no explicit t. T is the particles' own
+  // kinetic energy; when the file writes L (or part of it) itself, T is h - U, so that T + U is that conserved h
+  // (the particles' T for L = T - U plus any term linear in q', a gauge's dG/dt or a magnetic one, which h does not
+  // see).
   ex energy_function = -lagrangian;
   for (std::size_t j = 0; j < n; ++j)
     energy_function += p[j] * d.qd[j];
-  terms.push_back(energy_function - value(d.potential));
+  terms.push_back(d.extra_lagrangian.is_zero() ? value(d.kinetic) : energy_function - value(d.potential));
   terms.push_back(value(d.potential));
   terms.push_back(lagrangian);
-  c.terms = compileExpressions(terms, z);
+  terms.push_back(energy_function);
+  c.terms = compileExpressions(terms, zt);
 
   std::vector<ex> terms_derivatives;
   for (std::size_t j = 0; j < n * n; ++j)
@@ -550,13 +688,14 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
         terms_derivatives.push_back(e.diff(s));
   for (const auto& s : z)
     terms_derivatives.push_back(lagrangian.diff(s));
-  c.terms_derivatives = compileExpressions(terms_derivatives, z);
+  c.terms_derivatives = compileExpressions(terms_derivatives, zt);
 
   std::vector<ex> momentum = p;
   momentum.insert(momentum.end(), dl_dq.begin(), dl_dq.end());
   momentum.insert(momentum.end(), q_force.begin(), q_force.end());
   momentum.push_back(lagrangian);
-  c.momentum = compileExpressions(momentum, z);
+  momentum.insert(momentum.end(), dp_dt.begin(), dp_dt.end());
+  c.momentum = compileExpressions(momentum, zt);
 
   std::vector<ex> momentum_derivatives;
   for (const std::vector<ex>* group : {&p, &dl_dq, &q_force})
@@ -567,17 +706,49 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
       for (const auto& s : d.qd)
         momentum_derivatives.push_back(e.diff(s));
     }
-  c.momentum_derivatives = compileExpressions(momentum_derivatives, z);
+  c.momentum_derivatives = compileExpressions(momentum_derivatives, zt);
 
   std::vector<ex> kinematics;
+  const auto dim = static_cast<std::size_t>(d.dimension);
   for (const auto& r : d.positions)
-    for (const ex& e : r)
-      kinematics.push_back(value(e));
+    for (std::size_t k = 0; k < dim; ++k)
+      kinematics.push_back(value(r[k]));
   for (const auto& r : d.positions)
-    for (const ex& e : r)
+    for (std::size_t k = 0; k < dim; ++k)
       for (const auto& s : d.q)
-        kinematics.push_back(value(e).diff(s));
-  c.kinematics = compileExpressions(kinematics, z);
+        kinematics.push_back(value(r[k]).diff(s));
+  c.kinematics = compileExpressions(kinematics, zt);
+
+  // The kept constraints: f, G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] and the Hessians d2f_k/dq2.
+  const std::size_t m = d.constraints.size();
+  if (m > 0)
+  {
+    desc.formulation = "constrained";
+    for (std::size_t k = 0; k < m; ++k)
+      desc.constraints.push_back(
+          {d.constraint_names[k], f.constraint_descriptions[k],
+           "lambda |grad f|: the constraint's generalised force along grad f (positive towards f > 0; N where the "
+           "coordinates are a particle's Cartesian ones)"});
+    std::vector<ex> fk(m), jacobian, product(m, ex(0)), hessians;
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      fk[k] = value(d.constraints[k]);
+      for (std::size_t j = 0; j < n; ++j)
+        jacobian.push_back(fk[k].diff(d.q[j]));
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          const ex h = fk[k].diff(d.q[j]).diff(d.q[i]);
+          hessians.push_back(h);
+          product[k] += h * d.qd[j] * d.qd[i];
+        }
+    }
+    std::vector<ex> constraints = fk;
+    constraints.insert(constraints.end(), jacobian.begin(), jacobian.end());
+    constraints.insert(constraints.end(), product.begin(), product.end());
+    constraints.insert(constraints.end(), hessians.begin(), hessians.end());
+    c.constraints = compileExpressions(constraints, zt);
+  }
   return std::make_shared<const CompiledModel>(std::move(c));
 }
 

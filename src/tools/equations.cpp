@@ -122,18 +122,24 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
   if (latex)
     dof << "Generalised coordinates $q = (" << qs << ")$; $N = " << d.particles
         << "$ particles, $K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints
-        << "$: $M = 2N - K_H - K_S = " << d.degreesOfFreedom() << "$.";
+        << "$: $M = " << d.dimension << "N - K_H - K_S = " << d.degreesOfFreedom() << "$.";
   else
     dof << "Generalised coordinates q = (" << qs << "); N = " << d.particles
         << " particles, K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints
-        << ": M = 2N - K_H - K_S = " << d.degreesOfFreedom();
+        << ": M = " << d.dimension << "N - K_H - K_S = " << d.degreesOfFreedom();
   p.heading("Degrees of freedom");
   p.text(dof.str());
 
-  const auto vector = [&](const std::array<GiNaC::ex, 2>& v)
+  const auto vector = [&](const std::array<GiNaC::ex, 3>& v)
   {
-    return latex ? "\\left(" + p.ex(v[0]) + "\\right) \\hat{e}_x + \\left(" + p.ex(v[1]) + "\\right) \\hat{e}_y"
-                 : "(" + p.ex(v[0]) + ") e_x + (" + p.ex(v[1]) + ") e_y";
+    std::string out;
+    for (int c = 0; c < d.dimension; ++c)
+    {
+      const std::string axis(1, static_cast<char>('x' + c));
+      out += (c ? " + " : "") +
+             (latex ? "\\left(" + p.ex(v[c]) + "\\right) \\hat{e}_" + axis : "(" + p.ex(v[c]) + ") e_" + axis);
+    }
+    return out;
   };
   const auto sub = [&](const std::string& base, const std::string& index)
   { return latex ? base + "_{\\mathrm{" + index + "}}" : base + "_" + index; };

@@ -30,7 +30,8 @@ namespace
 const char* const kUsage =
     "usage: robot_description SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX] "
     "[--density RHO]\n"
-    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
+    "  SYSTEM: cart_pendulum, spring_pendulum, atwood_machine, or a system file (FILE.yaml: a link per particle on a "
+    "floating joint)\n";
 
 struct Settings
 {

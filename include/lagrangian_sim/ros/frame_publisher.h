@@ -25,24 +25,24 @@ public:
 
   /// The fixed joints, on tf_static.
   void publishStatic(const Eigen::VectorXd& q, const ros::Time& stamp);
-  /// The moving joints at q, on tf.
-  void publish(const Eigen::VectorXd& q, const ros::Time& stamp);
+  /// The moving joints at q and simulated time t (a system file's positions may depend on it), on tf.
+  void publish(const Eigen::VectorXd& q, double t, const ros::Time& stamp);
 
   /// The tf name of frame `frame`, or the root frame's (frame_id) for -1.
   const std::string& name(int frame) const;
   /// The index of frame `frame`'s parent, -1 for the root.
   int parent(int frame) const { return frame < 0 ? -1 : parents_[static_cast<size_t>(frame)]; }
-  /// Every frame in the root frame at q.
-  std::vector<Eigen::Isometry3d> inRoot(const Eigen::VectorXd& q) const;
+  /// Every frame in the root frame at q and t.
+  std::vector<Eigen::Isometry3d> inRoot(const Eigen::VectorXd& q, double t) const;
   const std::vector<FrameInfo>& frames() const { return frames_; }
 
 private:
   geometry_msgs::TransformStamped transform(size_t frame, const Eigen::VectorXd& q, const ros::Time& stamp,
-                                            const std::vector<Vec2<double>>* positions = nullptr) const;
+                                            const std::vector<Eigen::Vector3d>* positions = nullptr) const;
 
   const Model& model_;
   const std::vector<FrameInfo>& frames_;
-  bool particle_frames_ = false;  ///< some frame sits at its particle's r_i(q) (a system file's)
+  bool particle_frames_ = false;  ///< some frame sits at its particle's r_i(q, t) (a system file's)
   std::string root_;
   std::vector<int> parents_;
   std::vector<std::string> names_, parent_names_;

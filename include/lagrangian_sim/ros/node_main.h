@@ -17,8 +17,4 @@ int runSystemNode(int argc, char** argv, const std::string& system);
 /// same node as the built-in systems'. A bad file or parameter ends in one ROS_FATAL and the exit status 1.
 int runSystemFileNode(int argc, char** argv);
 
-/// The path of `url` (package://<package>/<path>, or a plain path returned as it is); throws std::invalid_argument
-/// naming the package when it is not found.
-std::string resolvePackageUrl(const std::string& url);
-
 }  // namespace lagrangian_sim

@@ -2,7 +2,8 @@
 // definition is instantiated with GiNaC::ex as its scalar, so r_i(q), U and F_i come from the very code that is
 // simulated, and the printed equations cannot disagree with the motion.
 //
-// In the notes' order: coordinates and the DOF count; positions r_i(q); velocities r_i' = sum_j dr_i/dq_j q_j';
+// In the notes' order: coordinates and the DOF count; positions r_i(q, t); velocities
+// r_i' = sum_j dr_i/dq_j q_j' + dr_i/dt;
 // T = sum_i m_i |r_i'|^2 / 2; U; L = T - U (+ dG/dt with a gauge term G(q)); dL/dq_j', dL/dq_j, d/dt dL/dq_j';
 // Q_j = sum_i F_i . dr_i/dq_j; and the Euler-Lagrange equations d/dt(dL/dq_j') - dL/dq_j = Q_j (docs/errata.md items 4,
 // 9).
@@ -44,9 +45,13 @@ struct SymbolicDerivation
   std::vector<std::string> parameter_names;  ///< ROS parameter name of each (bob_mass, ...)
   std::vector<GiNaC::symbol> inputs;         ///< F, or F_x, F_y
 
-  std::vector<std::array<GiNaC::ex, 2>> positions, velocities;  ///< r_i, r_i' in (e_x, e_y)
-  GiNaC::ex kinetic, potential, gauge_term, lagrangian;         ///< T, U, dG/dt (0 without a gauge), L
-  /// A term added to L as given (a system file's `lagrangian:`, any function of q and q'): L = T - U + dG/dt + it.
+  /// 2 for the notes' plane, 3 for a spatial system (a system file's `dimension: 3`), in which case e_z = e_x x e_y.
+  int dimension = 2;
+  /// r_i, r_i' in (e_x, e_y, e_z) (the e_z components zero in the plane); they may depend on time t (a rheonomic
+  /// system: a system file's bead on a spinning hoop), the symbol named "t".
+  std::vector<std::array<GiNaC::ex, 3>> positions, velocities;
+  GiNaC::ex kinetic, potential, gauge_term, lagrangian;  ///< T, U, dG/dt (0 without a gauge), L
+  /// A term added to L as given (a system file's `lagrangian:`, any function of q, q' and t): L = T - U + dG/dt + it.
   GiNaC::ex extra_lagrangian = 0;
   std::vector<GiNaC::ex> dL_dqd, dL_dq, ddt_dL_dqd;
   std::vector<GiNaC::ex> generalized_forces;  ///< Q_j
@@ -77,8 +82,9 @@ std::string toText(const GiNaC::ex& e);
 std::string toLatex(const GiNaC::ex& e);
 /// The Euler-Lagrange part of a derivation, once positions, potential, forces, the gauge and any constraints are set.
 /// `direct`: generalised forces given as such, one per coordinate (none: zero), added to Q_j = sum_i F_i . dr_i/dq_j.
+/// Time t (timeSymbol()) may appear anywhere; d/dt dL/dq_j' then has its explicit part d2L/dq_j'dt.
 void completeDerivation(SymbolicDerivation& d, const std::vector<GiNaC::ex>& masses,
-                        const std::vector<std::array<GiNaC::ex, 2>>& forces, const SymbolicOptions& options,
+                        const std::vector<std::array<GiNaC::ex, 3>>& forces, const SymbolicOptions& options,
                         const std::vector<GiNaC::ex>& direct = {});
 
 namespace detail
@@ -86,6 +92,12 @@ namespace detail
 /// The one symbol of that name, with its LaTeX form: "theta" -> \theta, "m_p" -> m_{p}, "x_dot" -> \dot{x}.
 GiNaC::symbol makeSymbol(const std::string& name);
 }  // namespace detail
+
+/// Time t, the one symbol named "t".
+inline GiNaC::symbol timeSymbol()
+{
+  return detail::makeSymbol("t");
+}
 
 /// The derivation of System (a template over its scalar, CartPendulum, ...) with the given options.
 template <template <class> class SystemT>
@@ -149,11 +161,11 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
     u[k] = d.inputs[k];
 
   for (const auto& r : system.positions(q))
-    d.positions.push_back({r.x, r.y});
+    d.positions.push_back({r.x, r.y, 0});
   d.potential = system.potential(q);
-  std::vector<std::array<ex, 2>> forces;
+  std::vector<std::array<ex, 3>> forces;
   for (const auto& f : system.appliedForces(q, qd, u))
-    forces.push_back({f.x, f.y});
+    forces.push_back({f.x, f.y, 0});
   std::vector<ex> masses;
   for (const auto& m : system.masses())
     masses.push_back(m);

@@ -1,6 +1,7 @@
 // A system described in a YAML file, in the notes' terms (the README's "Your own system" lists every key): its
-// parameters, coordinates, particles with their masses and positions r_i(q), the potential U(q), and inputs, each a
-// force on a particle (world components in the notes' plane, e_y up) or generalised forces. The expressions are read
+// parameters, coordinates, particles with their masses and positions r_i(q, t) (in the notes' plane, e_y up, or in
+// space), the potential U(q, t), any further L(q, q', t), inputs (each a force on a particle in world components, or
+// generalised forces) and holonomic constraints f(q) = 0 kept with multipliers. The expressions are read
 // by GiNaC's parser, and the derivation is the one the built-in systems' equations come from (completeDerivation).
 // Everything is validated before anything is derived, with the file, line and column in every message.
 #pragma once
@@ -33,13 +34,20 @@ struct SystemFile
   std::vector<GiNaC::ex> masses;  ///< m_i, in the parameters' symbols
   /// Rods drawn between two particles (by name; empty for the origin O): the markers, not the physics.
   std::vector<std::array<std::string, 2>> links;
+  /// What each of derivation.constraints is (the file's `description`, or empty).
+  std::vector<std::string> constraint_descriptions;
 };
 
-/// Reads, validates and derives the system in `path`. Throws std::invalid_argument "<path>:<line>:<column>: ..." on
-/// a YAML syntax error, a missing or unknown key, an expression that does not parse (naming its key), an unknown
-/// symbol (naming it and the known ones), a duplicate name, a wrong number of components, a parameter below its
-/// min, or a mass matrix that is singular at the initial state; and for what files do not describe yet (a direct
-/// `lagrangian`, `constraints`, explicit time `t`, `dimension: 3`).
+/// The file a `package://<package>/<path>` URL names, found as rospack finds packages (along ROS_PACKAGE_PATH, then
+/// <prefix>/share/<package> of CMAKE_PREFIX_PATH) without ROS; any other text as it is. Throws std::invalid_argument
+/// when the package is not found.
+std::string resolvePackageUrl(const std::string& url);
+
+/// Reads, validates and derives the system in `path` (a path or package:// URL). Throws std::invalid_argument
+/// "<path>:<line>:<column>: ..." on a YAML syntax error, a missing or unknown key, an expression that does not parse
+/// (naming its key), an unknown symbol (naming it and the known ones), a duplicate name, a wrong number of components,
+/// a parameter below its min, a mass matrix that is singular at the initial state, or a constrained initial state off
+/// its constraints (f(q0) = 0 and G q0' = 0 to 1e-9 relative).
 SystemFile readSystemFile(const std::string& path, const SymbolicOptions& options = {});
 /// The same from the file's text; `source` names it in messages.
 SystemFile parseSystemFile(const std::string& text, const std::string& source, const SymbolicOptions& options = {});
