@@ -6,8 +6,9 @@
 //
 // Every program reads (z, t) with z = (q, q', u) (2n + inputCount() + 1 registers; t last, so that a system whose
 // positions or L depend on time is run like any other) and writes, in this order:
-//   terms:                M (n x n, row-major), b = h - Q (the Euler-Lagrange equations are M q'' + b = q_direct),
-//                         Q, T, U, L, the Jacobi integral p . q' - L
+//   equations:            M (n x n, row-major), b = h - Q (the Euler-Lagrange equations are M q'' + b = q_direct),
+//                         Q, L: the integrators' hot path, nothing more
+//   terms:                the same M, b, Q, then T, U, L, the Jacobi integral p . q' - L (for the samples)
 //   terms_derivatives:    dM_jk/dq_l (index (j n + k) n + l), db/dz, dQ/dz, dL/dz (row-major, 2n + inputCount()
 //                         columns)
 //   momentum:             p = dL/dq', dL/dq, Q, L, dp/dt
@@ -34,7 +35,7 @@ struct CompiledSystem
   std::vector<std::array<double, 2>> domains;     ///< each coordinate's [lo, hi]
   std::vector<std::array<std::string, 2>> links;  ///< rods drawn between particles (by name; empty: the origin)
   int dimension = 2;                              ///< 2: the notes' plane; 3: space (e_z = e_x x e_y)
-  ExpressionProgram terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints;
+  ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints;
 };
 
 class CompiledModel final : public Model

@@ -43,6 +43,7 @@ CompiledModel::CompiledModel(CompiledSystem system)
                                   std::to_string(p.outputCount()) + ", expected " + std::to_string(width_ + 1) +
                                   " and " + std::to_string(outputs));
   };
+  expect(system_.equations, "equations", n_ * n_ + 2 * n_ + 1);
   expect(system_.terms, "terms", n_ * n_ + 2 * n_ + 4);
   expect(system_.terms_derivatives, "terms_derivatives", n_ * n_ * n_ + (2 * n_ + 1) * width_);
   expect(system_.momentum, "momentum", 4 * n_ + 1);
@@ -143,13 +144,13 @@ void CompiledModel::forwardDynamics(double t, const double* q, const double* qd,
                                     const double* q_direct, double* qdd, double* generalized_force,
                                     double* lagrangian) const
 {
-  const double* terms = run(system_.terms, t, q, qd, u, 0);
+  const double* terms = run(system_.equations, t, q, qd, u, 0);
   if (!solveAcceleration(terms, q_direct, qdd))
     std::fill(qdd, qdd + n_, std::numeric_limits<double>::quiet_NaN());
   const double* force = terms + n_ * n_ + n_;
   for (int j = 0; j < n_; ++j)
     generalized_force[j] = force[j] + (q_direct ? q_direct[j] : 0.0);
-  *lagrangian = terms[n_ * n_ + 2 * n_ + 2];
+  *lagrangian = terms[n_ * n_ + 2 * n_];
 }
 
 void CompiledModel::forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u,
@@ -291,7 +292,7 @@ void CompiledModel::inverseDynamics(double t, const double* q, const double* qd,
   // tau = M q'' + b - q_direct (b = h - Q), with Q = Q(q, q', u) + q_direct reported.
   out.residual.resize(n_);
   out.generalized_force.resize(n_);
-  const double* terms = run(system_.terms, t, q, qd, u, 0);
+  const double* terms = run(system_.equations, t, q, qd, u, 0);
   for (int j = 0; j < n_; ++j)
   {
     double s = terms[n_ * n_ + j] - (q_direct ? q_direct[j] : 0.0);
@@ -300,7 +301,7 @@ void CompiledModel::inverseDynamics(double t, const double* q, const double* qd,
     out.residual[j] = s;
     out.generalized_force[j] = terms[n_ * n_ + n_ + j] + (q_direct ? q_direct[j] : 0.0);
   }
-  out.lagrangian = terms[n_ * n_ + 2 * n_ + 2];
+  out.lagrangian = terms[n_ * n_ + 2 * n_];
   if (!with_derivatives)
     return;
   out.mass_matrix.resize(n_, n_);

@@ -665,6 +665,9 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
   std::vector<ex> terms = mass;
   terms.insert(terms.end(), b.begin(), b.end());
   terms.insert(terms.end(), q_force.begin(), q_force.end());
+  std::vector<ex> equations = terms;
+  equations.push_back(lagrangian);
+  c.equations = compileExpressions(equations, zt);
   // The Jacobi integral h = sum_j p_j q_j' - L, conserved whenever L has no explicit t. T is the particles' own
   // kinetic energy; when the file writes L (or part of it) itself, T is h - U, so that T + U is that conserved h
   // (the particles' T for L = T - U plus any term linear in q', a gauge's dG/dt or a magnetic one, which h does not
