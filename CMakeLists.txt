@@ -98,6 +98,9 @@ add_library(${PROJECT_NAME}_core
   src/core/variational_integrator.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
+# The fused instructions (a * b + c) round as the two they replace: no contraction into a hardware FMA, whatever
+# -march a user builds with.
+set_source_files_properties(src/core/expression_program.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- control: the Riccati equation and the LQR gain (Eigen only; the controller node's library) -------------------

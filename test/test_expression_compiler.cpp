@@ -211,3 +211,58 @@ TEST(ExpressionCompiler, TheProgramDoesNotDependOnSymbolCreationOrder)
   }
   EXPECT_TRUE(ginac_differs) << "GiNaC printed the same order both ways: the test no longer shows what it guards";
 }
+
+// Fusing each product (or scaled value) that one sum or difference reads into it (a * b + c, c - a * b, v a + c,
+// ...) gives the same outputs to the bit as the unfused program, in fewer instructions, for the equations of every
+// built-in system at 1,000 random points, and for a handmade set covering every fused form.
+TEST(ExpressionCompiler, FusedProductsGiveTheSameBits)
+{
+  const GiNaC::symbol x("x"), y("y"), z("z");
+  const std::vector<GiNaC::ex> forms{x * y + z,
+                                     z - x * y,
+                                     x * y - z,
+                                     3 * x + z,
+                                     z - 3 * x,
+                                     3 * x - z,
+                                     x * y + x * z + y * z + 2 * x - 5 * y,
+                                     GiNaC::sin(x) * y - GiNaC::cos(x) * z};
+  const ExpressionProgram plain = compileExpressions(forms, {x, y, z}, false),
+                          fused = compileExpressions(forms, {x, y, z});
+  EXPECT_LT(fused.instructions().size(), plain.instructions().size()) << fused.listing();
+  int fused_instructions = 0;
+  for (const auto op : {ExpressionProgram::Op::kMultiplyAdd, ExpressionProgram::Op::kSubtractProduct,
+                        ExpressionProgram::Op::kMultiplySubtract, ExpressionProgram::Op::kScaleAdd,
+                        ExpressionProgram::Op::kScaleSubtract})
+    fused_instructions += count(fused, op);
+  EXPECT_GE(fused_instructions, 6) << fused.listing();
+  EXPECT_GE(count(fused, ExpressionProgram::Op::kMultiplyAdd), 1) << fused.listing();
+  EXPECT_GE(count(fused, ExpressionProgram::Op::kScaleAdd), 1) << fused.listing();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> value(-10.0, 10.0);
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const std::vector<double> in{value(rng), value(rng), value(rng)};
+    EXPECT_EQ(run(plain, in), run(fused, in));
+  }
+  for (const SymbolicDerivation& d :
+       {deriveSymbolic<CartPendulum>(), deriveSymbolic<SpringPendulum>(), deriveSymbolic<AtwoodMachine>()})
+  {
+    std::vector<GiNaC::symbol> inputs;
+    for (const auto* group : {&d.q, &d.qd, &d.inputs, &d.parameters})
+      inputs.insert(inputs.end(), group->begin(), group->end());
+    std::vector<GiNaC::ex> outputs;
+    for (const auto& row : d.massMatrix())
+      outputs.insert(outputs.end(), row.begin(), row.end());
+    for (const GiNaC::ex& b : d.remainder())
+      outputs.push_back(b);
+    const ExpressionProgram a = compileExpressions(outputs, inputs, false), b = compileExpressions(outputs, inputs);
+    EXPECT_LT(b.instructions().size(), a.instructions().size()) << d.system;
+    for (int trial = 0; trial < 1000; ++trial)
+    {
+      std::vector<double> in(inputs.size());
+      for (double& v : in)
+        v = value(rng) / 5.0 + 2.5;  // positive: the spring pendulum's r and every parameter
+      ASSERT_EQ(run(a, in), run(b, in)) << d.system;
+    }
+  }
+}

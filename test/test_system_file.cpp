@@ -134,6 +134,7 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
   bad(with("potential: m*g*x", "potential: m*g*x +"), {"bad.yaml:9:", "potential", "does not parse"});
   bad(with("potential: m*g*x", "potential: m*g*omega*x"), {"bad.yaml:9:", "unknown symbol 'omega'", "known here", "m"});
   bad(with("mass: m,", "mass: m*t,"), {"'t'", "unknown symbol", "mass"});
+  bad(with("{name: p, mass: m", "{name: t, mass: m"), {"bad.yaml:8:", "the name 't' is time"});
   bad(with("{name: p, mass: m", "{name: x, mass: m"), {"bad.yaml:8:", "'x' is used twice"});
   bad(with("position: [x, 0]", "position: [x]"), {"bad.yaml:8:", "position must be [x, y]"});
   bad(with("value: 2.0, unit: kg, min: 0", "value: -2.0, unit: kg, min: 0"), {"bad.yaml:3:", "'m'", "below its min"});

@@ -31,12 +31,20 @@ public:
     kTan,
     kAbs,
     kPower,  ///< a^value (a non-integer exponent)
+    // Fused from a product used once, in a sum (fuseProducts): one dispatch where there were two. Each rounds the
+    // product and then the sum, exactly as the two instructions did (not a hardware fused multiply-add).
+    kMultiplyAdd,       ///< a * b + c
+    kMultiplySubtract,  ///< a * b - c
+    kSubtractProduct,   ///< c - a * b
+    kScaleAdd,          ///< value * a + c
+    kScaleSubtract,     ///< c - value * a
   };
   struct Instruction
   {
     Op op;
     int a = 0, b = 0;
     double value = 0.0;
+    int c = 0;  ///< the third operand of the fused instructions
   };
 
   ExpressionProgram() = default;
@@ -50,6 +58,11 @@ public:
   /// outputs[k] = output k at `inputs`; `registers` has registerCount() entries (the caller's, so that one program
   /// serves several threads).
   void evaluate(const double* inputs, double* outputs, double* registers) const;
+  /// The same with the inputs already in registers 0 to inputCount() - 1 (no copy).
+  void evaluateInPlace(double* registers, double* outputs) const;
+  /// The same program with every product (or scaled value) that only one sum or difference uses fused into it
+  /// (kMultiplyAdd and the rest), the instructions renumbered: the same outputs to the bit, fewer dispatches.
+  ExpressionProgram fuseProducts() const;
   /// The program as text, one instruction per line (for tests and for the curious).
   std::string listing() const;
 

@@ -16,12 +16,14 @@ constexpr double kOnConstraint = 1e-6;
 
 struct Scratch
 {
-  std::vector<double> inputs, registers;
+  std::vector<double> registers;
   std::vector<double> outputs[2];
 };
 Scratch& scratch()
 {
-  thread_local Scratch s;
+  // initial-exec: a thread pointer offset, not a __tls_get_addr call per evaluation (a tenth of Atwood's q'' in
+  // perf); the library is linked, not dlopen'ed, and the few bytes fit glibc's static TLS reserve if it ever is.
+  static thread_local Scratch s __attribute__((tls_model("initial-exec")));
   return s;
 }
 
@@ -60,21 +62,22 @@ const double* CompiledModel::run(const ExpressionProgram& program, double t, con
                                  const double* u, int slot) const
 {
   Scratch& s = scratch();
-  s.inputs.resize(static_cast<std::size_t>(width_ + 1));
-  s.inputs[width_] = t;
-  for (int j = 0; j < n_; ++j)
-  {
-    s.inputs[j] = q[j];
-    s.inputs[n_ + j] = qd ? qd[j] : 0.0;
-  }
-  for (int k = 0; k < inputs_; ++k)
-    s.inputs[2 * n_ + k] = u ? u[k] : 0.0;
   if (s.registers.size() < static_cast<std::size_t>(program.registerCount()))
     s.registers.resize(program.registerCount());
   std::vector<double>& out = s.outputs[slot];
   if (out.size() < static_cast<std::size_t>(program.outputCount()))
     out.resize(program.outputCount());
-  program.evaluate(s.inputs.data(), out.data(), s.registers.data());
+  // (z, t) straight into the input registers.
+  double* r = s.registers.data();
+  for (int j = 0; j < n_; ++j)
+  {
+    r[j] = q[j];
+    r[n_ + j] = qd ? qd[j] : 0.0;
+  }
+  for (int k = 0; k < inputs_; ++k)
+    r[2 * n_ + k] = u ? u[k] : 0.0;
+  r[width_] = t;
+  program.evaluateInPlace(r, out.data());
   return out.data();
 }
 

@@ -253,14 +253,16 @@ private:
 };
 }  // namespace
 
-ExpressionProgram compileExpressions(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs)
+ExpressionProgram compileExpressions(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs,
+                                     bool fuse)
 {
   Compiler compiler(inputs);
   std::vector<int> registers;
   registers.reserve(outputs.size());
   for (const ex& e : outputs)
     registers.push_back(compiler.compile(e));
-  return std::move(compiler).program(std::move(registers));
+  const ExpressionProgram program = std::move(compiler).program(std::move(registers));
+  return fuse ? program.fuseProducts() : program;
 }
 
 }  // namespace lagrangian_sim

@@ -259,6 +259,8 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   std::map<std::string, YAML::Node> names;
   const auto claim = [&](const std::string& name, const YAML::Node& at)
   {
+    if (name == "t")
+      r.fail(at, "the name 't' is time, which positions, U, L and forces may use: name this something else");
     if (!names.emplace(name, at).second)
       r.fail(at, "the name '" + name + "' is used twice");
   };

@@ -87,6 +87,13 @@ void compareSystem(const std::string& system, tf2_ros::Buffer& buffer, Broadcast
   const SystemDescription& d = model->description();
   const auto parents = frameParents(d.name, d.frames, model->dof(), static_cast<int>(d.particles.size()));
   std::mt19937_64 rng(std::hash<std::string>()(system));
+  // Both broadcasters connected to this listener first: tf sent before the connection is lost, and a joint state
+  // stamped before it would have no transform to look up (seen once under load: 'cart' missing for 5 s).
+  for (const FrameInfo& f : d.frames)
+  {
+    ASSERT_TRUE(buffer.canTransform("world", f.name, ros::Time(0), ros::Duration(20.0))) << f.name;
+    ASSERT_TRUE(buffer.canTransform("world", "reference/" + f.name, ros::Time(0), ros::Duration(20.0))) << f.name;
+  }
   setPaused(rsp_ns, true);
   setPaused(node_ns, true);
   double worst_translation = 0.0, worst_rotation = 0.0;

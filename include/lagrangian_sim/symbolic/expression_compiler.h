@@ -16,9 +16,12 @@ namespace lagrangian_sim
 /// - sin(a) and cos(a) are one sine-cosine pair, whichever of the two appears;
 /// - integer powers by repeated squaring (x^4 = (x^2)^2, sharing x^2), a product's negative powers as one division,
 ///   x^(1/2) as a square root, numeric coefficients and terms as one scale or offset;
-/// - a difference where GiNaC keeps a negative coefficient (a - b, not a + (-1) b).
+/// - a difference where GiNaC keeps a negative coefficient (a - b, not a + (-1) b);
+/// - with `fuse`, each product or scaled value that only one sum or difference reads folded into it
+///   (ExpressionProgram::fuseProducts: the same outputs to the bit, fewer dispatches).
 /// Throws std::invalid_argument naming what it cannot compile: a symbol that is not an input, a function other
 /// than sin, cos, tan, exp, log and abs, a complex number.
-ExpressionProgram compileExpressions(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
+ExpressionProgram compileExpressions(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs,
+                                     bool fuse = true);
 
 }  // namespace lagrangian_sim
