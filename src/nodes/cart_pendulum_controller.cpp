@@ -6,8 +6,10 @@
 // ~reset_on_start it resets the simulator once it is ready, so that a run starts with the controller in the loop.
 #include <cmath>
 #include <memory>
+#include <set>
 #include <string>
 
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
@@ -55,20 +57,39 @@ public:
       ROS_WARN("cart_pendulum_controller: parameter '%s' is set but not used", name.c_str());
     names_ = params.fullName("");
     configure();  // the settings are judged with the plant, where the LQR is solved
-    force_ = nh_.advertise<std_msgs::Float64>("force", 1);
+    // Who connects to the force topic is recorded on a queue of its own, served while the constructor waits below
+    // (the global queue is not served before ros::spin: a joint_states sample handled then would be answered).
+    ros::AdvertiseOptions force_options = ros::AdvertiseOptions::create<std_msgs::Float64>(
+        "force", 1, [this](const ros::SingleSubscriberPublisher& s) { force_readers_.insert(s.getSubscriberName()); },
+        ros::SubscriberStatusCallback(), ros::VoidConstPtr(), &connections_);
+    force_ = nh_.advertise(force_options);
     status_ = nh_.advertise<ControllerStatus>("controller_status", 10);
     states_ = nh_.subscribe("joint_states", 1, &ControllerNode::onState, this, ros::TransportHints().tcpNoDelay());
     watchdog_ = nh_.createWallTimer(ros::WallDuration(stale_timeout_ / 5), &ControllerNode::onWatchdog, this);
     if (reset_on_start)
     {
       // The simulator ran while this node started (a pendulum 0.2 rad from upright falls out of reach in 0.3 s):
-      // start it over from its initial state with the controller in the loop, once the simulator is connected to
-      // the force topic (a force published before that is lost).
-      const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
-      while (ros::ok() && (force_.getNumSubscribers() == 0 || states_.getNumPublishers() == 0) &&
-             ros::WallTime::now() < deadline)
-        ros::WallDuration(0.01).sleep();
+      // start it over from its initial state with the controller in the loop, once the simulator itself is connected
+      // to the force topic. Any subscriber would not do: another reader of the topic (rostopic echo, a test)
+      // connected first, the simulator would run on without the controller, and out of lockstep, until its own
+      // connection came (a force published before that is lost).
       const std::string reset = nh_.resolveName("reset");
+      const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+      std::string simulator;
+      while (ros::ok() && ros::WallTime::now() < deadline)
+      {
+        connections_.callAvailable();
+        if (simulator.empty())
+          simulator = serviceProvider(reset);
+        if (!simulator.empty() && force_readers_.count(simulator) && states_.getNumPublishers() > 0)
+          break;
+        ros::WallDuration(0.01).sleep();
+      }
+      if (simulator.empty() || !force_readers_.count(simulator))
+        ROS_WARN(
+            "cart_pendulum_controller: ~reset_on_start: the node providing %s (%s) is not connected to %s "
+            "after 10 s; resetting it anyway",
+            reset.c_str(), simulator.empty() ? "none found" : simulator.c_str(), force_.getTopic().c_str());
       std_srvs::Empty srv;
       reset_called_ = ros::Time::now();
       if (!ros::service::call(reset, srv))
@@ -77,12 +98,27 @@ public:
       own_reset_done_ = ros::WallTime::now();
       ROS_INFO("cart_pendulum_controller: reset the simulator to start with the controller in the loop");
     }
+    connections_.disable();  // served no more: later connections are not recorded
     ROS_INFO("cart_pendulum_controller: mode %s, LQR gain K = [%g, %g, %g, %g], |F| <= %g N", toString(settings_.mode),
              controller_->gain()[0], controller_->gain()[1], controller_->gain()[2], controller_->gain()[3],
              settings_.max_force);
   }
 
 private:
+  // The node providing `service`, from the master's system state ("" if none, or the master does not answer).
+  static std::string serviceProvider(const std::string& service)
+  {
+    XmlRpc::XmlRpcValue args, result, payload;
+    args[0] = ros::this_node::getName();
+    if (!ros::master::execute("getSystemState", args, result, payload, false) || payload.size() < 3)
+      return "";
+    XmlRpc::XmlRpcValue& services = payload[2];  // [[name, [node, ...]], ...]
+    for (int i = 0; i < services.size(); ++i)
+      if (static_cast<std::string>(services[i][0]) == service && services[i][1].size() > 0)
+        return static_cast<std::string>(services[i][1][0]);
+    return "";
+  }
+
   // linearize at rest upright, with no input: A and B's force column.
   void configure()
   {
@@ -202,6 +238,8 @@ private:
   std::unique_ptr<CartPendulumController> controller_;
   double stale_timeout_ = 0.5;
   std::string names_;
+  ros::CallbackQueue connections_;       // the force topic's connections, served while starting
+  std::set<std::string> force_readers_;  // the nodes connected to the force topic (while starting)
   ros::Publisher force_, status_;
   ros::Subscriber states_;
   ros::WallTimer watchdog_;
