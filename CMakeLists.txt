@@ -89,6 +89,7 @@ add_library(${PROJECT_NAME}_core
   src/core/kinematics.cpp
   src/core/linearization.cpp
   src/core/model.cpp
+  src/core/native_program.cpp
   src/core/registry.cpp
   src/core/rk4_integrator.cpp
   src/core/simulation.cpp
@@ -101,6 +102,17 @@ target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 # The fused instructions (a * b + c) round as the two they replace: no contraction into a hardware FMA, whatever
 # -march a user builds with.
 set_source_files_properties(src/core/expression_program.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The integrators' hot path (forwardDynamics) inlines the program's run and the solve for q'': nothing in the library
+# is meant to be interposed, and -fPIC alone keeps every call to an exported function through the PLT.
+set_source_files_properties(src/core/compiled_model.cpp PROPERTIES COMPILE_OPTIONS -fno-semantic-interposition)
+# The programs as x86-64 machine code (Xbyak, headers only: a build dependency); elsewhere they are interpreted.
+include(CheckIncludeFileCXX)
+check_include_file_cxx(xbyak/xbyak.h LAGRANGIAN_SIM_XBYAK_FOUND)
+if(LAGRANGIAN_SIM_XBYAK_FOUND AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set_source_files_properties(src/core/native_program.cpp PROPERTIES COMPILE_DEFINITIONS LAGRANGIAN_SIM_HAVE_XBYAK=1)
+else()
+  message(STATUS "${PROJECT_NAME}: no Xbyak (libxbyak-dev) or not x86-64: compiled expressions are interpreted")
+endif()
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- control: the Riccati equation and the LQR gain (Eigen only; the controller node's library) -------------------

@@ -43,6 +43,8 @@
   <exec_depend>rviz</exec_depend>
   <!-- system files (the symbolic library) and the robot_description tool's reading of the node's yaml config -->
   <depend>yaml-cpp</depend>
+  <!-- the compiled expressions as x86-64 machine code (an assembler in headers; interpreted without it) -->
+  <build_depend>xbyak</build_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

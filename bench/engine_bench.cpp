@@ -128,12 +128,7 @@ SymbolicEquations symbolicEquations(const char* name)
   std::vector<GiNaC::symbol> inputs;
   for (const auto* group : {&d.q, &d.qd, &d.inputs})
     inputs.insert(inputs.end(), group->begin(), group->end());
-  std::vector<GiNaC::ex> outputs;
-  for (const auto& row : d.massMatrix())
-    outputs.insert(outputs.end(), row.begin(), row.end());
-  for (const GiNaC::ex& b : d.remainder())
-    outputs.push_back(b);
-  return {inputs, outputs};
+  return {inputs, d.equationsOfMotion()};
 }
 
 // The same equations evaluated by GiNaC itself (substitution and evalf), as a system given as data would be without

@@ -12,6 +12,7 @@ eigen: {debian: [libeigen3-dev]}
 sundials: {debian: [libsundials-dev]}
 ginac: {debian: [libginac-dev]}
 yaml-cpp: {debian: [libyaml-cpp-dev]}
+xbyak: {debian: [libxbyak-dev]}
 benchmark: {debian: [libbenchmark-dev]}
 message_generation: {debian: [ros-message-generation, python3-genmsg, python3-gencpp, python3-genpy]}
 message_runtime: {debian: [ros-message-runtime]}

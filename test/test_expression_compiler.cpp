@@ -2,7 +2,9 @@
 // refuse what they cannot compile by name; and each built-in system's equations of motion, derived symbolically and
 // compiled, give the engine's q'' at random states.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -23,6 +25,20 @@ std::vector<double> run(const ExpressionProgram& p, const std::vector<double>& i
       registers(static_cast<std::size_t>(p.registerCount()));
   p.evaluate(in.data(), out.data(), registers.data());
   return out;
+}
+
+// The inputs of a compiled program of a system's equations of motion: q, q', u and the parameters.
+std::vector<GiNaC::symbol> equationInputs(const SymbolicDerivation& d)
+{
+  std::vector<GiNaC::symbol> inputs;
+  for (const auto* group : {&d.q, &d.qd, &d.inputs, &d.parameters})
+    inputs.insert(inputs.end(), group->begin(), group->end());
+  return inputs;
+}
+
+std::vector<SymbolicDerivation> builtInDerivations()
+{
+  return {deriveSymbolic<CartPendulum>(), deriveSymbolic<SpringPendulum>(), deriveSymbolic<AtwoodMachine>()};
 }
 
 int count(const ExpressionProgram& p, ExpressionProgram::Op op)
@@ -92,17 +108,8 @@ void expectEngineAccelerations(const char* name)
 {
   const SymbolicDerivation d = deriveSymbolic<SystemT>();
   const int n = d.degreesOfFreedom();
-  std::vector<GiNaC::symbol> inputs;
-  for (const auto* group : {&d.q, &d.qd, &d.inputs, &d.parameters})
-    inputs.insert(inputs.end(), group->begin(), group->end());
-  std::vector<GiNaC::ex> outputs;
-  const auto m = d.massMatrix();
-  for (int j = 0; j < n; ++j)
-    for (int k = 0; k < n; ++k)
-      outputs.push_back(m[j][k]);
-  for (const GiNaC::ex& b : d.remainder())
-    outputs.push_back(b);
-  const ExpressionProgram p = compileExpressions(outputs, inputs);
+  const std::vector<GiNaC::symbol> inputs = equationInputs(d);
+  const ExpressionProgram p = compileExpressions(d.equationsOfMotion(), inputs);
 
   DefaultParameters defaults;
   const std::shared_ptr<const Model> model = makeModel(name, defaults);
@@ -218,13 +225,15 @@ TEST(ExpressionCompiler, TheProgramDoesNotDependOnSymbolCreationOrder)
 TEST(ExpressionCompiler, FusedProductsGiveTheSameBits)
 {
   const GiNaC::symbol x("x"), y("y"), z("z");
+  // Each product in one sum only (one that several outputs share is computed once, not fused): a sum's negative
+  // first term is subtracted from a positive one, not negated and added.
   const std::vector<GiNaC::ex> forms{x * y + z,
-                                     z - x * y,
-                                     x * y - z,
+                                     z - x * z,
+                                     y * z - x,
                                      3 * x + z,
-                                     z - 3 * x,
-                                     3 * x - z,
-                                     x * y + x * z + y * z + 2 * x - 5 * y,
+                                     z - 4 * y,
+                                     5 * z - x,
+                                     x * x * y + x * y * z + 2 * y * y - 7 * x,
                                      GiNaC::sin(x) * y - GiNaC::cos(x) * z};
   const ExpressionProgram plain = compileExpressions(forms, {x, y, z}, false),
                           fused = compileExpressions(forms, {x, y, z});
@@ -235,8 +244,10 @@ TEST(ExpressionCompiler, FusedProductsGiveTheSameBits)
                         ExpressionProgram::Op::kScaleSubtract})
     fused_instructions += count(fused, op);
   EXPECT_GE(fused_instructions, 6) << fused.listing();
-  EXPECT_GE(count(fused, ExpressionProgram::Op::kMultiplyAdd), 1) << fused.listing();
-  EXPECT_GE(count(fused, ExpressionProgram::Op::kScaleAdd), 1) << fused.listing();
+  for (const auto op : {ExpressionProgram::Op::kMultiplyAdd, ExpressionProgram::Op::kSubtractProduct,
+                        ExpressionProgram::Op::kMultiplySubtract, ExpressionProgram::Op::kScaleAdd,
+                        ExpressionProgram::Op::kScaleSubtract})
+    EXPECT_GE(count(fused, op), 1) << fused.listing();
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> value(-10.0, 10.0);
   for (int trial = 0; trial < 1000; ++trial)
@@ -244,17 +255,10 @@ TEST(ExpressionCompiler, FusedProductsGiveTheSameBits)
     const std::vector<double> in{value(rng), value(rng), value(rng)};
     EXPECT_EQ(run(plain, in), run(fused, in));
   }
-  for (const SymbolicDerivation& d :
-       {deriveSymbolic<CartPendulum>(), deriveSymbolic<SpringPendulum>(), deriveSymbolic<AtwoodMachine>()})
+  for (const SymbolicDerivation& d : builtInDerivations())
   {
-    std::vector<GiNaC::symbol> inputs;
-    for (const auto* group : {&d.q, &d.qd, &d.inputs, &d.parameters})
-      inputs.insert(inputs.end(), group->begin(), group->end());
-    std::vector<GiNaC::ex> outputs;
-    for (const auto& row : d.massMatrix())
-      outputs.insert(outputs.end(), row.begin(), row.end());
-    for (const GiNaC::ex& b : d.remainder())
-      outputs.push_back(b);
+    const std::vector<GiNaC::symbol> inputs = equationInputs(d);
+    const std::vector<GiNaC::ex> outputs = d.equationsOfMotion();
     const ExpressionProgram a = compileExpressions(outputs, inputs, false), b = compileExpressions(outputs, inputs);
     EXPECT_LT(b.instructions().size(), a.instructions().size()) << d.system;
     for (int trial = 0; trial < 1000; ++trial)
@@ -263,6 +267,98 @@ TEST(ExpressionCompiler, FusedProductsGiveTheSameBits)
       for (double& v : in)
         v = value(rng) / 5.0 + 2.5;  // positive: the spring pendulum's r and every parameter
       ASSERT_EQ(run(a, in), run(b, in)) << d.system;
+    }
+  }
+}
+
+// The machine code (NativeProgram, where this build has it) gives the interpreter's outputs to the bit: for a set
+// covering every instruction, the built-in systems' equations, and random programs of 400 instructions over 12
+// inputs (more values alive than there are xmm registers to hold them, each read again far from where it was made).
+TEST(ExpressionCompiler, NativeCodeGivesTheInterpretersBits)
+{
+  const auto bits = [](const ExpressionProgram& p, const std::vector<double>& in, bool native)
+  {
+    std::vector<double> registers(static_cast<std::size_t>(p.registerCount())),
+        out(static_cast<std::size_t>(p.outputCount()));
+    std::copy(in.begin(), in.end(), registers.begin());
+    if (native)
+      p.evaluateInPlace(registers.data(), out.data());
+    else
+      p.interpret(registers.data(), out.data());
+    std::vector<std::uint64_t> b(out.size());
+    std::memcpy(b.data(), out.data(), out.size() * sizeof(double));  // NaN and -0 compared as bits too
+    return b;
+  };
+  std::printf("machine code: %s\n", NativeProgram::supported() ? "yes (x86-64, Xbyak)" : "no: interpreted");
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> value(-4.0, 4.0);
+  std::vector<std::pair<std::string, ExpressionProgram>> programs;
+
+  const GiNaC::symbol x("x"), y("y"), z("z");
+  programs.emplace_back(
+      "every instruction",
+      compileExpressions({x * y + z, x - y, x / y, 3 * x, x + 2.5, x * x, GiNaC::sin(x) * GiNaC::cos(x) + y,
+                          GiNaC::sqrt(GiNaC::abs(z)), GiNaC::exp(y), GiNaC::log(GiNaC::abs(x) + 1), GiNaC::tan(z),
+                          GiNaC::pow(GiNaC::abs(y) + 1, GiNaC::numeric(5, 2)), z - x * y, x * y - z, z - 3 * y,
+                          2 * z + x, GiNaC::ex(7), GiNaC::sqrt(x)},  // sqrt of a negative x: NaN
+                         {x, y, z}));
+  for (const SymbolicDerivation& d : builtInDerivations())
+  {
+    const std::vector<GiNaC::symbol> inputs = equationInputs(d);
+    const std::vector<GiNaC::ex> outputs = d.equationsOfMotion();
+    programs.emplace_back(d.system, compileExpressions(outputs, inputs));
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    std::vector<GiNaC::symbol> inputs;
+    std::vector<GiNaC::ex> values;
+    for (int i = 0; i < 12; ++i)
+    {
+      inputs.emplace_back("x" + std::to_string(i));
+      values.push_back(inputs.back());
+    }
+    std::uniform_int_distribution<int> pick_op(0, 6);
+    for (int i = 0; i < 400; ++i)
+    {
+      std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
+      const GiNaC::ex a = values[pick(rng)], b = values[pick(rng)];
+      switch (pick_op(rng))
+      {
+        case 0:
+          values.push_back(a + b);
+          break;
+        case 1:
+          values.push_back(a - 2 * b);
+          break;
+        case 2:
+          values.push_back(a * b);
+          break;
+        case 3:
+          values.push_back(GiNaC::sin(a) + b);
+          break;
+        case 4:
+          values.push_back(a / (b * b + 1));
+          break;
+        case 5:
+          values.push_back(GiNaC::cos(a) * b - a);
+          break;
+        default:
+          values.push_back(0.5 * a + 3);
+      }
+    }
+    std::vector<GiNaC::ex> outputs(values.end() - 40, values.end());
+    programs.emplace_back("random " + std::to_string(k), compileExpressions(outputs, inputs));
+    EXPECT_GT(programs.back().second.instructions().size(), 100u);
+  }
+  for (const auto& [name, p] : programs)
+  {
+    EXPECT_EQ(p.native(), NativeProgram::supported()) << name;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+      std::vector<double> in(static_cast<std::size_t>(p.inputCount()));
+      for (double& v : in)
+        v = value(rng);
+      ASSERT_EQ(bits(p, in, true), bits(p, in, false)) << name << "\n" << p.listing();
     }
   }
 }

@@ -1,12 +1,16 @@
 // A straight-line program over a register array: the run-time form of expressions derived symbolically (compiled by
 // compileExpressions in the symbolic library), evaluated without GiNaC and without allocation. Registers 0 to
 // inputs - 1 hold the inputs; instruction i writes register inputs + i (a sine-cosine pair writes two); the outputs
-// are registers. Plain C++, in the core.
+// are registers. Evaluated as x86-64 machine code where the build has it (NativeProgram, made once with the
+// program), else interpreted; both give the same bits. Plain C++, in the core.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "lagrangian_sim/native_program.h"
 
 namespace lagrangian_sim
 {
@@ -54,12 +58,24 @@ public:
   int outputCount() const { return static_cast<int>(outputs_.size()); }
   int registerCount() const { return inputs_ + static_cast<int>(instructions_.size()); }
   const std::vector<Instruction>& instructions() const { return instructions_; }
+  const std::vector<int>& outputs() const { return outputs_; }
 
   /// outputs[k] = output k at `inputs`; `registers` has registerCount() entries (the caller's, so that one program
   /// serves several threads).
   void evaluate(const double* inputs, double* outputs, double* registers) const;
-  /// The same with the inputs already in registers 0 to inputCount() - 1 (no copy).
-  void evaluateInPlace(double* registers, double* outputs) const;
+  /// The same with the inputs already in registers 0 to inputCount() - 1 (no copy): the program's machine code
+  /// where this build and system have it (NativeProgram, translated when the program is made), else interpret().
+  void evaluateInPlace(double* registers, double* outputs) const
+  {
+    if (native_function_)
+      native_function_(registers, outputs);
+    else
+      interpret(registers, outputs);
+  }
+  /// The same by the interpreter, one dispatch per instruction (the bits of the machine code).
+  void interpret(double* registers, double* outputs) const;
+  /// Whether evaluate() runs machine code.
+  bool native() const { return native_function_ != nullptr; }
   /// The same program with every product (or scaled value) that only one sum or difference uses fused into it
   /// (kMultiplyAdd and the rest), the instructions renumbered: the same outputs to the bit, fewer dispatches.
   ExpressionProgram fuseProducts() const;
@@ -70,6 +86,8 @@ private:
   int inputs_ = 0;
   std::vector<Instruction> instructions_;
   std::vector<int> outputs_;
+  std::shared_ptr<const NativeProgram> native_;  // shared by the copies: immutable once made
+  NativeProgram::Function native_function_ = nullptr;
 };
 
 }  // namespace lagrangian_sim

@@ -10,10 +10,10 @@ namespace lagrangian_sim
 {
 namespace
 {
-// Per-thread scratch: the programs are shared (one model serves the node's threads), their registers are not.
 // How closely a state must keep a system file's constraints (relative to the terms of f and G q').
 constexpr double kOnConstraint = 1e-6;
 
+// Per-thread scratch: the programs are shared (one model serves the node's threads), their registers are not.
 struct Scratch
 {
   std::vector<double> registers;
@@ -25,6 +25,55 @@ Scratch& scratch()
   // perf); the library is linked, not dlopen'ed, and the few bytes fit glibc's static TLS reserve if it ever is.
   static thread_local Scratch s __attribute__((tls_model("initial-exec")));
   return s;
+}
+
+// M q'' = q_direct - b for n > 2: Cholesky of the symmetric M (n is a handful: on the stack up to 8 coordinates),
+// then two triangular solves. Apart, so that the small systems' path does not carry its stack frame.
+__attribute__((noinline)) bool solveByCholesky(int n, const double* terms, const double* b, const double* q_direct,
+                                               double* qdd)
+{
+  constexpr int kStack = 64;
+  double stack[kStack];
+  std::vector<double> heap;
+  double* l = stack;
+  if (n * n > kStack)
+  {
+    heap.resize(n * n);
+    l = heap.data();
+  }
+  std::copy(terms, terms + n * n, l);
+  for (int j = 0; j < n; ++j)
+  {
+    double d = l[j * n + j];
+    for (int k = 0; k < j; ++k)
+      d -= l[j * n + k] * l[j * n + k];
+    if (!(d > 0.0))
+      return false;
+    d = std::sqrt(d);
+    l[j * n + j] = d;
+    for (int i = j + 1; i < n; ++i)
+    {
+      double s = l[i * n + j];
+      for (int k = 0; k < j; ++k)
+        s -= l[i * n + k] * l[j * n + k];
+      l[i * n + j] = s / d;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    double s = (q_direct ? q_direct[i] : 0.0) - b[i];
+    for (int k = 0; k < i; ++k)
+      s -= l[i * n + k] * qdd[k];
+    qdd[i] = s / l[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; --i)
+  {
+    double s = qdd[i];
+    for (int k = i + 1; k < n; ++k)
+      s -= l[k * n + i] * qdd[k];
+    qdd[i] = s / l[i * n + i];
+  }
+  return true;
 }
 
 }  // namespace
@@ -58,8 +107,9 @@ CompiledModel::CompiledModel(CompiledSystem system)
     throw std::invalid_argument(system_.description.name + ": domains, masses or dimension of the wrong size");
 }
 
-const double* CompiledModel::run(const ExpressionProgram& program, double t, const double* q, const double* qd,
-                                 const double* u, int slot) const
+__attribute__((always_inline)) inline const double* CompiledModel::run(const ExpressionProgram& program, double t,
+                                                                       const double* q, const double* qd,
+                                                                       const double* u, int slot) const
 {
   Scratch& s = scratch();
   if (s.registers.size() < static_cast<std::size_t>(program.registerCount()))
@@ -81,7 +131,8 @@ const double* CompiledModel::run(const ExpressionProgram& program, double t, con
   return out.data();
 }
 
-bool CompiledModel::solveAcceleration(const double* terms, const double* q_direct, double* qdd) const
+__attribute__((always_inline)) inline bool CompiledModel::solveAcceleration(const double* terms, const double* q_direct,
+                                                                            double* qdd) const
 {
   const double* b = terms + n_ * n_;
   if (n_ == 1)
@@ -98,49 +149,7 @@ bool CompiledModel::solveAcceleration(const double* terms, const double* q_direc
     qdd[1] = (terms[0] * r1 - terms[2] * r0) * inv;
     return terms[0] > 0.0 && det > 0.0;
   }
-  // Cholesky of the symmetric M (n is a handful: on the stack up to 8 coordinates), then two triangular solves.
-  constexpr int kStack = 64;
-  double stack[kStack];
-  std::vector<double> heap;
-  double* l = stack;
-  if (n_ * n_ > kStack)
-  {
-    heap.resize(n_ * n_);
-    l = heap.data();
-  }
-  std::copy(terms, terms + n_ * n_, l);
-  for (int j = 0; j < n_; ++j)
-  {
-    double d = l[j * n_ + j];
-    for (int k = 0; k < j; ++k)
-      d -= l[j * n_ + k] * l[j * n_ + k];
-    if (!(d > 0.0))
-      return false;
-    d = std::sqrt(d);
-    l[j * n_ + j] = d;
-    for (int i = j + 1; i < n_; ++i)
-    {
-      double s = l[i * n_ + j];
-      for (int k = 0; k < j; ++k)
-        s -= l[i * n_ + k] * l[j * n_ + k];
-      l[i * n_ + j] = s / d;
-    }
-  }
-  for (int i = 0; i < n_; ++i)
-  {
-    double s = (q_direct ? q_direct[i] : 0.0) - b[i];
-    for (int k = 0; k < i; ++k)
-      s -= l[i * n_ + k] * qdd[k];
-    qdd[i] = s / l[i * n_ + i];
-  }
-  for (int i = n_ - 1; i >= 0; --i)
-  {
-    double s = qdd[i];
-    for (int k = i + 1; k < n_; ++k)
-      s -= l[k * n_ + i] * qdd[k];
-    qdd[i] = s / l[i * n_ + i];
-  }
-  return true;
+  return solveByCholesky(n_, terms, b, q_direct, qdd);
 }
 
 void CompiledModel::forwardDynamics(double t, const double* q, const double* qd, const double* u,
@@ -151,8 +160,11 @@ void CompiledModel::forwardDynamics(double t, const double* q, const double* qd,
   if (!solveAcceleration(terms, q_direct, qdd))
     std::fill(qdd, qdd + n_, std::numeric_limits<double>::quiet_NaN());
   const double* force = terms + n_ * n_ + n_;
-  for (int j = 0; j < n_; ++j)
-    generalized_force[j] = force[j] + (q_direct ? q_direct[j] : 0.0);
+  if (q_direct)
+    for (int j = 0; j < n_; ++j)
+      generalized_force[j] = force[j] + q_direct[j];
+  else
+    std::copy(force, force + n_, generalized_force);
   *lagrangian = terms[n_ * n_ + 2 * n_];
 }
 

@@ -50,6 +50,8 @@ ExpressionProgram::ExpressionProgram(int inputs, std::vector<Instruction> instru
   for (int r : outputs_)
     if (r < 0 || r >= registerCount())
       throw std::invalid_argument("ExpressionProgram: an output register out of range");
+  native_ = NativeProgram::translate(*this);
+  native_function_ = native_ ? native_->function() : nullptr;
 }
 
 void ExpressionProgram::evaluate(const double* inputs, double* outputs, double* registers) const
@@ -59,7 +61,7 @@ void ExpressionProgram::evaluate(const double* inputs, double* outputs, double* 
   evaluateInPlace(registers, outputs);
 }
 
-void ExpressionProgram::evaluateInPlace(double* registers, double* outputs) const
+void ExpressionProgram::interpret(double* registers, double* outputs) const
 {
   double* r = registers;
   double* w = r + inputs_;

@@ -146,7 +146,7 @@ private:
   int compileSum(const ex& e)
   {
     double offset = 0.0;
-    int sum = -1;
+    std::vector<std::pair<bool, int>> terms;  // (negative, |c| b's register)
     for (const ex& t : ordered(e))
     {
       if (GiNaC::is_a<GiNaC::numeric>(t))
@@ -156,14 +156,19 @@ private:
       }
       const auto [c, rest] = split(t);
       // a - b for a negative coefficient; |c| b shared with every other use of it.
-      const int term = c == 1.0 || c == -1.0 ? compile(rest) : compile(std::abs(c) * rest);
-      if (sum < 0)
-        sum = c < 0.0 ? emit(Op::kScale, term, 0, -1.0) : term;
-      else
-        sum = emit(c < 0.0 ? Op::kSubtract : Op::kAdd, sum, term);
+      terms.emplace_back(c < 0.0, c == 1.0 || c == -1.0 ? compile(rest) : compile(std::abs(c) * rest));
     }
-    if (sum < 0)
+    if (terms.empty())
       return constant(offset);
+    // From the first positive term, so that a negative one before it is subtracted, not negated and added (the same
+    // bits where it is the second: -a + b is b - a); negated only when every term is negative.
+    std::size_t first = 0;
+    while (first < terms.size() && terms[first].first)
+      ++first;
+    int sum = first < terms.size() ? terms[first].second : emit(Op::kScale, terms[first = 0].second, 0, -1.0);
+    for (std::size_t k = 0; k < terms.size(); ++k)
+      if (k != first)
+        sum = emit(terms[k].first ? Op::kSubtract : Op::kAdd, sum, terms[k].second);
     return offset == 0.0 ? sum : emit(Op::kOffset, sum, 0, offset);
   }
 

@@ -214,6 +214,16 @@ std::vector<std::vector<ex>> SymbolicDerivation::massMatrix() const
   return m;
 }
 
+std::vector<ex> SymbolicDerivation::equationsOfMotion() const
+{
+  std::vector<ex> outputs;
+  for (const auto& row : massMatrix())
+    outputs.insert(outputs.end(), row.begin(), row.end());
+  const std::vector<ex> b = remainder();
+  outputs.insert(outputs.end(), b.begin(), b.end());
+  return outputs;
+}
+
 std::vector<ex> SymbolicDerivation::remainder() const
 {
   std::vector<ex> b;

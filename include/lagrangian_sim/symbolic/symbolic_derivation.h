@@ -70,6 +70,8 @@ struct SymbolicDerivation
   /// The mass matrix and the rest of the equations: lhs - rhs = sum_k M_jk q_k'' + b_j.
   std::vector<std::vector<GiNaC::ex>> massMatrix() const;
   std::vector<GiNaC::ex> remainder() const;
+  /// M row-major, then b: the outputs a compiled program of the equations of motion M q'' + b = 0 writes.
+  std::vector<GiNaC::ex> equationsOfMotion() const;
   /// The text forms (plain and LaTeX) of everything a user asks for.
   EquationText text() const;
 };
