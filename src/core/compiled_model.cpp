@@ -76,6 +76,59 @@ __attribute__((noinline)) bool solveByCholesky(int n, const double* terms, const
   return true;
 }
 
+// M q'' = q_direct - b for N = 1 (one division) and N = 2 (Cramer's rule: one division, where Cholesky's chain of a
+// root and four divisions is latency-bound); false if M is not positive definite.
+template <int N>
+bool solveSmall(const double* terms, const double* q_direct, double* qdd);
+template <>
+inline bool solveSmall<1>(const double* terms, const double* q_direct, double* qdd)
+{
+  qdd[0] = ((q_direct ? q_direct[0] : 0.0) - terms[1]) / terms[0];
+  return terms[0] > 0.0;
+}
+template <>
+inline bool solveSmall<2>(const double* terms, const double* q_direct, double* qdd)
+{
+  const double* b = terms + 4;
+  const double r0 = (q_direct ? q_direct[0] : 0.0) - b[0], r1 = (q_direct ? q_direct[1] : 0.0) - b[1];
+  const double det = terms[0] * terms[3] - terms[1] * terms[2];
+  const double inv = 1.0 / det;
+  qdd[0] = (terms[3] * r0 - terms[1] * r1) * inv;
+  qdd[1] = (terms[0] * r1 - terms[2] * r0) * inv;
+  return terms[0] > 0.0 && det > 0.0;
+}
+
+// The integrators' hot path with the number of coordinates N known to the compiler: (z, t) into the registers, the
+// equations program, the solve, in one straight piece (measured: a third of Atwood's q'' was the general path's
+// loops and branches around the same work). The outputs land in the scratch's slot 0, as run() puts them.
+template <int N>
+void forwardDynamicsOf(const ExpressionProgram& p, int inputs, double t, const double* q, const double* qd,
+                       const double* u, const double* q_direct, double* qdd, double* generalized_force,
+                       double* lagrangian)
+{
+  Scratch& s = scratch();
+  if (s.registers.size() < static_cast<std::size_t>(p.registerCount()))
+    s.registers.resize(p.registerCount());
+  if (s.outputs[0].size() < static_cast<std::size_t>(p.outputCount()))
+    s.outputs[0].resize(p.outputCount());
+  double* r = s.registers.data();
+  for (int j = 0; j < N; ++j)
+  {
+    r[j] = q[j];
+    r[N + j] = qd[j];
+  }
+  for (int k = 0; k < inputs; ++k)
+    r[2 * N + k] = u ? u[k] : 0.0;
+  r[2 * N + inputs] = t;
+  double* terms = s.outputs[0].data();
+  p.evaluateInPlace(r, terms);
+  if (!solveSmall<N>(terms, q_direct, qdd))
+    std::fill(qdd, qdd + N, std::numeric_limits<double>::quiet_NaN());
+  for (int j = 0; j < N; ++j)
+    generalized_force[j] = terms[N * N + N + j] + (q_direct ? q_direct[j] : 0.0);
+  *lagrangian = terms[N * N + 2 * N];
+}
+
 }  // namespace
 
 CompiledModel::CompiledModel(CompiledSystem system)
@@ -134,37 +187,27 @@ __attribute__((always_inline)) inline const double* CompiledModel::run(const Exp
 __attribute__((always_inline)) inline bool CompiledModel::solveAcceleration(const double* terms, const double* q_direct,
                                                                             double* qdd) const
 {
-  const double* b = terms + n_ * n_;
   if (n_ == 1)
-  {
-    qdd[0] = ((q_direct ? q_direct[0] : 0.0) - b[0]) / terms[0];
-    return terms[0] > 0.0;
-  }
-  if (n_ == 2)  // Cramer's rule: one division, where Cholesky's chain of a root and four divisions is latency-bound
-  {
-    const double r0 = (q_direct ? q_direct[0] : 0.0) - b[0], r1 = (q_direct ? q_direct[1] : 0.0) - b[1];
-    const double det = terms[0] * terms[3] - terms[1] * terms[2];
-    const double inv = 1.0 / det;
-    qdd[0] = (terms[3] * r0 - terms[1] * r1) * inv;
-    qdd[1] = (terms[0] * r1 - terms[2] * r0) * inv;
-    return terms[0] > 0.0 && det > 0.0;
-  }
-  return solveByCholesky(n_, terms, b, q_direct, qdd);
+    return solveSmall<1>(terms, q_direct, qdd);
+  if (n_ == 2)
+    return solveSmall<2>(terms, q_direct, qdd);
+  return solveByCholesky(n_, terms, terms + n_ * n_, q_direct, qdd);
 }
 
 void CompiledModel::forwardDynamics(double t, const double* q, const double* qd, const double* u,
                                     const double* q_direct, double* qdd, double* generalized_force,
                                     double* lagrangian) const
 {
+  if (n_ == 1)
+    return forwardDynamicsOf<1>(system_.equations, inputs_, t, q, qd, u, q_direct, qdd, generalized_force, lagrangian);
+  if (n_ == 2)
+    return forwardDynamicsOf<2>(system_.equations, inputs_, t, q, qd, u, q_direct, qdd, generalized_force, lagrangian);
   const double* terms = run(system_.equations, t, q, qd, u, 0);
   if (!solveAcceleration(terms, q_direct, qdd))
     std::fill(qdd, qdd + n_, std::numeric_limits<double>::quiet_NaN());
   const double* force = terms + n_ * n_ + n_;
-  if (q_direct)
-    for (int j = 0; j < n_; ++j)
-      generalized_force[j] = force[j] + q_direct[j];
-  else
-    std::copy(force, force + n_, generalized_force);
+  for (int j = 0; j < n_; ++j)
+    generalized_force[j] = force[j] + (q_direct ? q_direct[j] : 0.0);
   *lagrangian = terms[n_ * n_ + 2 * n_];
 }
 

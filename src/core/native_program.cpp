@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
+#include <memory>
 
 #define XBYAK_NO_OP_NAMES
 #include <xbyak/xbyak.h>
@@ -34,8 +36,8 @@ class Translation final : public NativeProgram, private Xbyak::CodeGenerator
 {
 public:
   explicit Translation(const ExpressionProgram& p)
-      // Bounded above: the longest instruction (a scaled difference: a 64-bit constant, three loads, a multiply, two
-      // moves, a subtraction and a store) is under 72 bytes, an output's copy under 24.
+      // Bounded above: the longest instruction (the absolute value: a load, a 64-bit mask, two moves, an and and a
+      // store) is under 64 bytes with its constant in the pool, an output's copy under 24.
       : Xbyak::CodeGenerator(96 * (p.instructions().size() + p.outputCount()) + 256, Xbyak::DontSetProtectRWE)
   {
     using namespace Xbyak::util;
@@ -55,8 +57,7 @@ public:
         case Op::kConstant:
         {
           const Xbyak::Xmm d = result({});
-          mov(rax, bitsOf(in.value));
-          movq(d, rax);
+          movsd(d, constant(in.value));
           keep(d, self);
           continue;
         }
@@ -85,11 +86,11 @@ public:
         {
           const Xbyak::Xmm a = value(in.a, {});
           const Xbyak::Xmm d = result({a});
-          constant(d, in.value);
+          movapd(d, a);
           if (in.op == Op::kScale)
-            mulsd(d, a);
+            mulsd(d, constant(in.value));
           else
-            addsd(d, a);
+            addsd(d, constant(in.value));
           keep(d, self);
           continue;
         }
@@ -140,7 +141,7 @@ public:
         }
         case Op::kPower:
           movapd(xmm0, value(in.a, {}));
-          constant(xmm1, in.value);
+          movsd(xmm1, constant(in.value));
           call(reinterpret_cast<const void*>(static_cast<double (*)(double, double)>(&std::pow)));
           keep(xmm0, self);
           continue;
@@ -181,14 +182,14 @@ public:
           const Xbyak::Xmm d = result({a, c});
           if (in.op == Op::kScaleAdd)
           {
-            constant(d, in.value);
-            mulsd(d, a);
+            movapd(d, a);
+            mulsd(d, constant(in.value));
             addsd(d, c);
           }
           else
           {
-            constant(xmm1, in.value);
-            mulsd(xmm1, a);
+            movapd(xmm1, a);
+            mulsd(xmm1, constant(in.value));
             movapd(d, c);
             subsd(d, xmm1);
           }
@@ -206,6 +207,11 @@ public:
     pop(r12);
     pop(rbx);
     ret();
+    for (const auto& [bits, label] : pool_)
+    {
+      L(*label);
+      dq(bits);
+    }
     setProtectModeRE();  // written, now executable and no longer writable
     function_ = getCode<Function>();
   }
@@ -214,10 +220,14 @@ private:
   static constexpr int kFirst = 2, kLast = 15;  // the xmm registers that hold values; xmm0 and xmm1 are scratch
 
   Xbyak::Address reg(int k) { return qword[rbx + 8 * k]; }
-  void constant(const Xbyak::Xmm& x, double v)
+  // A constant, from the pool after the code (each distinct value once, 8 bytes: a scalar operand needs no alignment).
+  Xbyak::Address constant(double v)
   {
-    mov(rax, bitsOf(v));
-    movq(x, rax);
+    const std::uint64_t b = bitsOf(v);
+    auto it = pool_.find(b);
+    if (it == pool_.end())
+      it = pool_.emplace(b, std::make_unique<Xbyak::Label>()).first;
+    return qword[rip + *it->second];
   }
   // A call: the library may change any xmm register.
   void call(const void* f)
@@ -270,6 +280,7 @@ private:
     }
   }
 
+  std::map<std::uint64_t, std::unique_ptr<Xbyak::Label>> pool_;
   int held_[16] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
   long used_[16] = {};
   long clock_ = 0;
