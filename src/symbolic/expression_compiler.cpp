@@ -165,7 +165,14 @@ private:
     std::size_t first = 0;
     while (first < terms.size() && terms[first].first)
       ++first;
-    int sum = first < terms.size() ? terms[first].second : emit(Op::kScale, terms[first = 0].second, 0, -1.0);
+    int sum;
+    if (first < terms.size())
+      sum = terms[first].second;
+    else
+    {
+      first = 0;
+      sum = emit(Op::kScale, terms[0].second, 0, -1.0);
+    }
     for (std::size_t k = 0; k < terms.size(); ++k)
       if (k != first)
         sum = emit(terms[k].first ? Op::kSubtract : Op::kAdd, sum, terms[k].second);
