@@ -122,8 +122,8 @@ target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAG
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
 # yaml-cpp (Debian's libyaml-cpp-dev): system files, and the node's yaml config for the URDF writer (robot_description).
 find_package(yaml-cpp REQUIRED)
-add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/symbolic_derivation.cpp
-                                     src/symbolic/system_file.cpp)
+add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/expression_parser.cpp
+                                     src/symbolic/symbolic_derivation.cpp src/symbolic/system_file.cpp)
 target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
@@ -137,7 +137,7 @@ target_link_libraries(linearize ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
 target_compile_options(linearize PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(stationary_point src/tools/stationary_point.cpp)
-target_link_libraries(stationary_point ${PROJECT_NAME}_core ${GINAC_LIBRARIES})
+target_link_libraries(stationary_point ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
 target_compile_options(stationary_point PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 add_executable(stationary_path src/tools/stationary_path.cpp)

@@ -21,6 +21,20 @@ expect "the cart pendulum hanging" 'cart_pendulum --position 0,3.14159265358979'
 expect "the spring pendulum at rest" 'spring_pendulum --position 0.4905,0' \
   "  - \[-20, 0, 0, 0\]" "  - \[0, -20(\.0*[0-9]*)?, 0, 0\]"
 expect "Atwood's machine" 'atwood_machine' "  - \[0\.487804878049, 0\.487804878049\]"
+# The system flags every tool shares: the spring as an applied force gives the same A and B (the same motion), and a
+# parameter by its symbol or its name the same B (1/m = 0.5 for m = 2 kg).
+for spring in "--spring-model applied_force" "--option spring_model=applied_force"; do
+  expect "the spring pendulum at rest, $spring" "spring_pendulum --position 0.4905,0 $spring" \
+    "  - \[-20, 0, 0, 0\]" "  - \[0, -20(\.0*[0-9]*)?, 0, 0\]" "  - \[0, -1, 1, 0\]"
+done
+for mass in m=2 mass=2; do
+  expect "a parameter given as $mass" "spring_pendulum --position 0.4905,0 --param $mass" "  - \[0, -0\.5, 0\.5, 0\]"
+done
+refuse "a parameter by name and symbol" 'spring_pendulum --param m=2 --param mass=3' "'mass' is given twice"
+refuse "a bad option" 'spring_pendulum --spring-model spring' "'spring_model' must be 'potential' or 'applied_force'"
+refuse "a file given an option" '"$(dirname "$0")/../systems/double_pendulum.yaml" --spring-model potential' \
+  "a system file has no options"
+refuse "a non-finite linearisation" "spring_pendulum --input ' -1.04,839316.3,1e308,-1e308'" "is not finite"
 # In symbols, at rest upright: -m_p g / m_Q and (m_Q + m_p) g / (m_Q l), in whatever order GiNaC prints the factors.
 expect "the symbolic upright A and B" 'cart_pendulum --position 0,0 --symbolic' \
   '  - \["0", "0", "1", "0"\]' '  - \["0", "-[a-zA-Z0-9_^()*-]*", "0", "0"\]' \
@@ -31,7 +45,7 @@ refuse "an unknown system" 'double_pendulum' "unknown system 'double_pendulum'"
 refuse "a short position" 'cart_pendulum --position 1' "--position has 1 entries; cart_pendulum needs 2 (x, theta)"
 refuse "a short input" 'cart_pendulum --input 1,2' "--input has 2 entries; cart_pendulum needs 3 (F, Q_x, Q_theta)"
 refuse "a position that is not a number" 'cart_pendulum --position 0,a' "--position is 'a', expected a number"
-refuse "an unknown parameter" 'cart_pendulum --param mass=3' "cart_pendulum has no parameter 'mass'"
+refuse "an unknown parameter" 'cart_pendulum --param mass=3' "cart_pendulum has no parameter or option 'mass'"
 refuse "a position outside the domain" 'spring_pendulum --position -1,0' "r = -1 m"
 refuse "an unknown format" 'cart_pendulum --format json' "--format must be 'text' or 'yaml'"
 exit "$status"

@@ -48,7 +48,13 @@ refuse "q1 outside the domain" 'atwood_machine --from 1 --to 5 --time 1' "q(T)"
 refuse "T = 0" 'cart_pendulum --from 0,3 --to 0,3 --time 0' "T must be positive"
 refuse "N < 2" 'cart_pendulum --from 0,3 --to 0,3 --time 1 --steps 1' "--steps must be a whole number from 2"
 refuse "a coordinate that is not a number" 'cart_pendulum --from 0,x --to 0,3 --time 1' "--from is 'x'"
-refuse "an unknown parameter" 'cart_pendulum --from 0,3 --to 0,3 --time 1 --param mass=2' "no parameter 'mass'"
+refuse "an unknown parameter" 'cart_pendulum --from 0,3 --to 0,3 --time 1 --param mass=2' "no parameter or option 'mass'"
 refuse "no convergence" 'cart_pendulum --from 0,3 --to 3,9 --time 0.5 --max-iterations 1' "the residual"
 refuse "a missing --time" 'cart_pendulum --from 0,3 --to 0,3' "--time are required"
+# The system flags every tool shares: the spring as an applied force is a force not in L, which the action leaves out.
+refuse "a force of the system's own not in L" \
+  'spring_pendulum --from 0.5,0.1 --to 0.5,0.2 --time 0.5 --spring-model applied_force' "forces of its own that are not in L"
+expect "a parameter by its symbol" 'atwood_machine --from 1 --to 1 --time 2 --steps 50 --param m_1=1.1' \
+  "negative_eigenvalues: 0"
+refuse "an unknown option" 'cart_pendulum --from 0,3 --to 0,3 --time 1 --option colour=red' "no parameter or option 'colour'"
 exit "$status"

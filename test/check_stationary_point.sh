@@ -31,4 +31,12 @@ refuse "dependent constraints" '--cost "x^2 + y^2" --constraint "x + y - 1" --co
 refuse "no stationary point" '--cost "x"' "no convergence"
 refuse "no cost" '--constraint "x"' "--cost is required"
 refuse "a bad format" '--cost "x^2" --format json' "--format must be"
+# Hostile expressions: refused with the limit before GiNaC's parser sees them (which crashed on the first).
+deep="$(printf 'sin(%.0s' {1..20000})x$(printf ')%.0s' {1..20000})"
+refuse "a cost nested 20,000 deep" "--cost '$deep'" "longer than 20000 characters"
+deep="$(printf 'sin(%.0s' {1..1000})x$(printf ')%.0s' {1..1000})"
+refuse "a cost nested 1,000 deep" "--cost '$deep'" "nested more than 100 levels deep"
+refuse "an exact power of 300 million digits" '--cost "x^2 + 2^1000000000"' "an integer power beyond 100"
+refuse "a constraint with an expansion too large" '--cost "x^2" --constraint "(x + y + 1)^100000"' \
+  "cannot parse --constraint"
 exit $status

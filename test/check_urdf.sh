@@ -63,8 +63,16 @@ else
   cat "$work/err"
   fail "the message for length = -0.5 does not name the parameter"
 fi
-if "$tool" cart_pendulum --param lenght=1 >/dev/null 2>"$work/err" || ! grep -q "no parameter 'lenght'" "$work/err"; then
+if "$tool" cart_pendulum --param lenght=1 >/dev/null 2>"$work/err" || ! grep -q "no parameter or option 'lenght'" "$work/err"; then
   cat "$work/err"
   fail "a misspelt parameter was not refused by name"
+fi
+# The system flags every tool shares: a parameter by its symbol, and the spring pendulum's option by its shorthand.
+if ! "$tool" cart_pendulum --param l=2 | cmp -s - <("$tool" cart_pendulum --param length=2); then
+  fail "--param l=2 (the symbol) and --param length=2 (the name) give different URDFs"
+fi
+if ! "$tool" spring_pendulum --spring-model applied_force >"$work/applied.urdf" ||
+  ! grep -q "spring_model = applied_force" "$work/applied.urdf"; then
+  fail "--spring-model applied_force is not taken"
 fi
 exit $status

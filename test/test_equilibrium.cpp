@@ -106,4 +106,25 @@ TEST(Equilibrium, BadGuessesAreRefused)
                std::invalid_argument);
 }
 
+// A refusal names the inputs: a guess where q'' overflows under them (Q_theta = r F . e_theta with F = (1.5e308,
+// 1.5e308) N, though the state is good without them), and no equilibrium under a force.
+TEST(Equilibrium, RefusalsNameTheInputs)
+{
+  const LagrangianEngine<SpringPendulum<>> spring{SpringPendulum<>()};
+  try
+  {
+    findEquilibrium(spring, vector({1.0, 0.3}), Input{vector({1.5e308, 1.5e308}), Eigen::VectorXd()});
+    ADD_FAILURE() << "a guess where q'' is not finite under the input was taken";
+  }
+  catch (const std::invalid_argument& err)
+  {
+    EXPECT_NE(std::string(err.what()).find("under the inputs F_x = 1.5e+308 N, F_y = 1.5e+308 N"), std::string::npos)
+        << err.what();
+  }
+  const LagrangianEngine<AtwoodMachine<>> atwood{AtwoodMachine<>()};
+  const Equilibrium none = findEquilibrium(atwood, vector({1.0}), Input{vector({3.0}), Eigen::VectorXd()});
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.message.find("under the inputs F = 3 N"), std::string::npos) << none.message;
+}
+
 }  // namespace

@@ -239,4 +239,28 @@ TEST(Linearization, BadSizesAreRefused)
                std::invalid_argument);
 }
 
+// An answer that is not finite is a refusal naming the inputs: the spring pendulum under Q_r = 1e308 has a finite q''
+// but dq''/dq overflows (the input found by the fuzz), and so does a state 1e300 m out under 1e10 N.
+TEST(Linearization, ANonFiniteAnswerIsRefusedNamingTheInputs)
+{
+  const auto m = model("spring_pendulum");
+  const State at = makeState({1.0, 0.5}, {0.0, 0.0});
+  const Input hostile{vector({-1.04, 839316.3}), vector({1e308, -1e308})};
+  try
+  {
+    linearize(*m, 0.0, at, hostile);
+    ADD_FAILURE() << "a linearisation with non-finite entries was answered";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    const std::string why = e.what();
+    EXPECT_NE(why.find("is not finite"), std::string::npos) << why;
+    EXPECT_NE(why.find("Q_r = 1e+308"), std::string::npos) << why;
+    EXPECT_NE(why.find("F_y = 839316"), std::string::npos) << why;
+  }
+  // The same state under ordinary inputs is answered, finite.
+  const Linearization ok = linearize(*m, 0.0, at, Input{vector({-1.04, 8.3}), vector({1.0, -1.0})});
+  EXPECT_TRUE(ok.a.allFinite() && ok.b.allFinite());
+}
+
 }  // namespace

@@ -262,6 +262,27 @@ TEST(Symbolic, GaugeTermsLeaveTheEquationsUnchanged)
   SymbolicOptions bad;
   bad.gauge = "x*y";
   EXPECT_THROW(deriveSymbolic<CartPendulum>(bad), std::invalid_argument) << "y is not a coordinate";
+  // A gauge nested 20,000 deep (which overflowed GiNaC's parser's stack) or 200 deep is refused by the limit.
+  for (const int depth : {20000, 200})
+  {
+    SymbolicOptions deep;
+    for (int i = 0; i < depth; ++i)
+      deep.gauge += "sin(";
+    deep.gauge += "x" + std::string(static_cast<std::size_t>(depth), ')');
+    try
+    {
+      deriveSymbolic<CartPendulum>(deep);
+      ADD_FAILURE() << "a gauge nested " << depth << " deep was taken";
+    }
+    catch (const std::invalid_argument& e)
+    {
+      const std::string why = e.what();
+      EXPECT_NE(why.find(depth > 5000 ? "longer than 20000 characters" : "nested more than 100 levels deep"),
+                std::string::npos)
+          << why;
+      EXPECT_LT(why.size(), 400u) << "the message quotes the start of the expression, not all of it";
+    }
+  }
   SymbolicOptions spring;
   spring.gauge = "r^2*cos(theta)";
   const auto s0 = deriveSymbolic<SpringPendulum>(), s1 = deriveSymbolic<SpringPendulum>(spring);

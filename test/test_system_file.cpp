@@ -117,12 +117,16 @@ particles:
 potential: m*g*x
 )";
 
-std::string with(const std::string& from, const std::string& to)
+std::string replaceOnce(std::string s, const std::string& from, const std::string& to)
 {
-  std::string s = kGood;
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+std::string with(const std::string& from, const std::string& to)
+{
+  return replaceOnce(kGood, from, to);
 }
 
 TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
@@ -155,8 +159,59 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
   bad(std::string(kGood) + "inputs:\n  - {name: F, generalized_force: [F, 0]}\n",
       {"generalized_force must list 1 components"});
   expectInvalid([] { readSystemFile("/nonexistent/system.yaml"); }, {"/nonexistent/system.yaml", "cannot be read"});
+  expectInvalid([] { readSystemFile("/dev/zero"); }, {"/dev/zero", "larger than 1048576 bytes"});
   EXPECT_TRUE(isSystemFilePath("systems/double_pendulum.yaml"));
   EXPECT_FALSE(isSystemFilePath("cart_pendulum"));
+}
+
+std::string repeated(const std::string& piece, int times)
+{
+  std::string out;
+  for (int i = 0; i < times; ++i)
+    out += piece;
+  return out;
+}
+
+// Hostile expressions are refused with their place and the limit before GiNaC's parser sees them (which would
+// overflow its stack on sin(sin(...)) 20,000 deep, or compute 2^1000000000 exactly), and a failure found later
+// (deriving, evaluating at the initial state, compiling at other parameter values) names its expression's key and
+// place, never a library's message alone.
+TEST(SystemFile, HostileExpressionsAreRefusedWithTheirPlaceAndTheLimit)
+{
+  const auto bad = [](const std::string& text, std::initializer_list<std::string> words)
+  { expectInvalid([&] { parseSystemFile(text, "bad.yaml"); }, words); };
+  const std::string potential = "potential: m*g*x";
+  bad(with(potential, "potential: " + repeated("sin(", 20000) + "x" + repeated(")", 20000)),
+      {"bad.yaml:9:12:", "potential", "longer than 20000 characters"});
+  bad(with(potential, "potential: " + repeated("sin(", 3000) + "x" + repeated(")", 3000)),
+      {"bad.yaml:9:12:", "potential", "nested more than 100 levels deep", "at character 405"});
+  // Parentheses and signs count together: 60 of each.
+  bad(with(potential, "potential: " + repeated("(-", 60) + "x" + repeated(")", 60)),
+      {"bad.yaml:9:", "nested more than 100 levels deep"});
+  bad(with(potential, "potential: (x + 1)^1000000000"),
+      {"bad.yaml:9:12:", "potential", "an integer power beyond 100", "at character 8"});
+  bad(with(potential, "potential: 2^(2^(2^(2^(2^(2^2)))))"), {"bad.yaml:9:", "an integer power beyond 100"});
+  bad(with(potential, "potential: (10^100)^20*x"), {"bad.yaml:9:", "a power of numbers with more than 1000 digits"});
+  bad(with(potential, "potential: (x^20)^10"), {"bad.yaml:9:", "the power x^200", "beyond 100"});
+  bad(with("position: [x, 0]", "position: [x, " + repeated("-", 150) + "x]"),
+      {"bad.yaml:8:", "position y", "nested more than 100"});
+  // Within the limits: a real system's depth and powers are far below them.
+  ASSERT_NO_THROW(parseSystemFile(
+      with(potential, "potential: " + repeated("cos(", 20) + "x" + repeated(")", 20) + " + (x + 1)^100"), "good.yaml"));
+
+  // Later failures, named by the expression that fails on its own: a position undefined at the initial state, and
+  // a function the compiler does not take (tanh), at the key and place where the file gives it.
+  const std::string with_a = with("parameters:", "parameters:\n  a: 2");
+  bad(replaceOnce(with_a, "position: [x, 0]", "position: [x/(a - 2), 0]"),
+      {"bad.yaml:9:", "particle 'p': position x", "not defined at the initial state", "division by zero"});
+  expectInvalid([] { compileSystemModel(parseSystemFile(with("potential: m*g*x", "potential: tanh(x)"), "bad.yaml")); },
+                {"bad.yaml:9:12:", "potential", "compiling", "'tanh' is not one it compiles"});
+  // A parameter value given at run time (a node's private parameter) that makes an expression undefined.
+  SystemFile f = parseSystemFile(replaceOnce(with_a, "position: [x, 0]", "position: [x/(a - 3), 0]"), "bad.yaml");
+  f.parameter_values[0] = 3.0;  // a
+  expectInvalid([&] { compileSystemModel(f); },
+                {"bad.yaml:9:", "particle 'p': position x", "at the parameter values (a = 3, m = 2, g = 9.81)",
+                 "division by zero"});
 }
 
 // The equations tool takes a file where it takes a system name; a bad file is exit status 2 with its message.

@@ -231,6 +231,11 @@ public:
   Input zeroInput() const;
 };
 
+/// " F = 1e+308 N, Q_x = 2": the non-zero entries of an input, named, for messages (" (none)" when all are zero).
+std::string describeInputs(const Model& model, const Input& input);
+/// "q = (x = 0, theta = 3.14), q' = (x = 0, theta = 0)", for messages.
+std::string describeState(const Model& model, const State& state);
+
 /// The velocity q' with dL/dq'(q, q', t) = p: Newton's method on the momenta from `guess`, the Legendre transform
 /// backwards (one iteration for L = T - U, where p is linear in q'; linear convergence for any other L regular in q').
 Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,

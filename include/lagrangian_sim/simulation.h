@@ -109,8 +109,6 @@ private:
   /// The error for an entry `value` of x' at (t, x) that is not finite or beyond kMaxDerivative:
   /// std::invalid_argument naming the inputs when they made it so, std::domain_error when the state did.
   std::exception_ptr nonFiniteDerivative(double t, const double* x, int entry, double value) const;
-  /// " F = 1e+308 N Q_x = 2": the non-zero entries of an input, named, for messages.
-  std::string describeInputs(const Input& input) const;
 
   std::shared_ptr<const Model> model_;        ///< integrated
   std::shared_ptr<const Model> minimal_;      ///< whose coordinates state() speaks

@@ -52,6 +52,14 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
 
   Eigen::VectorXd q = guess;
   AtRest r = atRest(model, q, u);
+  if (!r.defined)  // defined at rest without the inputs (checkState), but not under them
+  {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    std::string why = model.stateViolation(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data());
+    throw std::invalid_argument(model.description().name + ": the guess " + describeState(model, State{q, zero}) +
+                                " under the inputs" + describeInputs(model, u) + ": " +
+                                (why.empty() ? "q'' is not finite" : why));
+  }
   const double target = options.tolerance * std::max(1.0, r.norm);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   ForwardDynamicsDerivatives d;
@@ -87,8 +95,8 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
   std::ostringstream msg;
   if (r.norm > target)
   {
-    msg << model.description().name << ": no equilibrium found: the acceleration at rest is still " << r.norm
-        << " (SI units) after " << it << " Newton iterations";
+    msg << model.description().name << ": no equilibrium found under the inputs" << describeInputs(model, u)
+        << ": the acceleration at rest is still " << r.norm << " (SI units) after " << it << " Newton iterations";
     e.message = msg.str();
     return e;
   }
@@ -97,6 +105,17 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
   model.forwardDynamicsDerivatives(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data(), d);
   const Dynamics at = model.dynamics(State{q, zero}, 0.0, u);
   const Eigen::MatrixXd stiffness = -at.mass_matrix * d.acceleration.leftCols(n);
+  // An answer that is not finite is none: an input so large that the stiffness (or U) overflows at the point found.
+  if (!std::isfinite(e.potential) || !stiffness.allFinite())
+  {
+    e.found = false;
+    msg << model.description().name << ": the equilibrium found at " << describeState(model, State{q, zero})
+        << " under the inputs" << describeInputs(model, u) << " is not finite there: U = " << e.potential
+        << ", the stiffness " << (stiffness.allFinite() ? "finite" : "not finite")
+        << " (an input too large for the statics to be represented)";
+    e.message = msg.str();
+    return e;
+  }
   StationaryPoint s;
   classifyStationaryPoint(stiffness, Eigen::MatrixXd::Zero(0, n), options.neutral_tolerance, s);
   e.stiffness_eigenvalues = s.tangent_hessian_eigenvalues;

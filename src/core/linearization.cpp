@@ -1,6 +1,8 @@
 #include "lagrangian_sim/linearization.h"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
@@ -38,7 +40,25 @@ Linearization linearize(const Model& model, double t, const State& state, const 
   out.b.bottomLeftCorner(n, m) = d.acceleration.rightCols(m);
   out.b.bottomRightCorner(n, n) = dynamics.mass_matrix.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
 
+  // An answer that is not finite is no linearisation: refused, naming the state and inputs that made it so (an input
+  // so large that dq''/dq overflows where q'' itself does not).
+  for (const auto& [name, matrix] : {std::make_pair("A", &out.a), std::make_pair("B", &out.b)})
+    for (Eigen::Index i = 0; i < matrix->rows(); ++i)
+      for (Eigen::Index j = 0; j < matrix->cols(); ++j)
+        if (!std::isfinite((*matrix)(i, j)))
+        {
+          std::ostringstream msg;
+          msg << description.name << ": the linearisation at " << describeState(model, state) << " under the inputs"
+              << describeInputs(model, input) << " is not finite: " << name << "["
+              << out.state_names[static_cast<std::size_t>(i)] << "]["
+              << (name == std::string("A") ? out.state_names : out.input_names)[static_cast<std::size_t>(j)]
+              << "] = " << (*matrix)(i, j) << " (an input or state too large for its derivatives to be represented)";
+          throw std::invalid_argument(msg.str());
+        }
   const Eigen::EigenSolver<Eigen::MatrixXd> eigen(out.a, false);
+  if (eigen.info() != Eigen::Success)
+    throw std::invalid_argument(description.name + ": the eigenvalues of A at " + describeState(model, state) +
+                                " did not converge");
   std::vector<std::complex<double>> values(eigen.eigenvalues().data(), eigen.eigenvalues().data() + 2 * n);
   std::sort(values.begin(), values.end(),
             [](const std::complex<double>& x, const std::complex<double>& y)

@@ -50,6 +50,40 @@ Input Model::zeroInput() const
   return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};
 }
 
+std::string describeInputs(const Model& model, const Input& input)
+{
+  const SystemDescription& d = model.description();
+  std::ostringstream out;
+  const char* separator = " ";
+  for (int k = 0; k < input.applied.size(); ++k)
+    if (input.applied[k] != 0.0)
+    {
+      out << separator << d.inputs[k].name << " = " << input.applied[k] << " " << d.inputs[k].unit;
+      separator = ", ";
+    }
+  for (int j = 0; j < input.generalized.size(); ++j)
+    if (input.generalized[j] != 0.0)
+    {
+      out << separator << "Q_" << d.coordinates[j].name << " = " << input.generalized[j];
+      separator = ", ";
+    }
+  return out.str().empty() ? " (none)" : out.str();
+}
+
+std::string describeState(const Model& model, const State& state)
+{
+  const SystemDescription& d = model.description();
+  std::ostringstream out;
+  for (const auto& [name, v] : {std::make_pair("q", &state.position), std::make_pair("q'", &state.velocity)})
+  {
+    out << (v == &state.velocity ? ", " : "") << name << " = (";
+    for (Eigen::Index j = 0; j < v->size(); ++j)
+      out << (j ? ", " : "") << d.coordinates[static_cast<std::size_t>(j)].name << " = " << (*v)[j];
+    out << ")";
+  }
+  return out.str();
+}
+
 Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
                                    const Eigen::VectorXd& guess)
 {

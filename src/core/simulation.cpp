@@ -138,7 +138,7 @@ void Simulation::setInput(const Input& input)
   const std::string why =
       model_->stateViolation(t_, x_.data(), x_.data() + n_, next.applied.data(), next.generalized.data());
   if (!why.empty())
-    throw std::invalid_argument(model_->description().name + ": the inputs" + describeInputs(next) +
+    throw std::invalid_argument(model_->description().name + ": the inputs" + describeInputs(*model_, next) +
                                 " are refused at the current state: " + why);
   input_ = std::move(next);
   restart_ = true;
@@ -285,19 +285,6 @@ void Simulation::rhs(double t, const double* x, double* xdot)
       std::rethrow_exception(nonFiniteDerivative(t, x, i, xdot[i]));
 }
 
-std::string Simulation::describeInputs(const Input& input) const
-{
-  const SystemDescription& d = model_->description();
-  std::ostringstream out;
-  for (int k = 0; k < input.applied.size(); ++k)
-    if (input.applied[k] != 0.0)
-      out << " " << d.inputs[k].name << " = " << input.applied[k] << " " << d.inputs[k].unit;
-  for (int j = 0; j < input.generalized.size(); ++j)
-    if (input.generalized[j] != 0.0)
-      out << " Q_" << d.coordinates[j].name << " = " << input.generalized[j];
-  return out.str();
-}
-
 std::exception_ptr Simulation::nonFiniteDerivative(double t, const double* x, int entry, double value) const
 {
   // Which input made it so: with every input zero, is the right-hand side within bounds at the same (t, x)? Then no
@@ -316,7 +303,8 @@ std::exception_ptr Simulation::nonFiniteDerivative(double t, const double* x, in
       << " in magnitude at t = " << t << " s";
   if (!(unforced.cwiseAbs().maxCoeff() <= kMaxDerivative))
     return std::make_exception_ptr(std::domain_error(msg.str()));
-  msg << " under the inputs" << describeInputs(input_) << " (within bounds without them): an input too large to "
+  msg << " under the inputs" << describeInputs(*model_, input_)
+      << " (within bounds without them): an input too large to "
       << "integrate";
   return std::make_exception_ptr(std::invalid_argument(msg.str()));
 }

@@ -88,6 +88,22 @@ StationaryPath findStationaryPath(const Model& model, const Eigen::VectorXd& q0,
     out.path[k] = guess.empty() ? Eigen::VectorXd(q0 + (q1 - q0) * (static_cast<double>(k) / steps)) : guess[k];
   out.path.front() = q0;
   out.path.back() = q1;
+  // Hamilton's principle is about L alone: a force of the system's own that is not in U (the spring pendulum's spring
+  // as an applied force, a damping term in a file's inputs) would be left out of the path without a word.
+  for (int k = 0; k < steps; ++k)
+  {
+    const State mid{(out.path[k] + out.path[k + 1]) / 2, (out.path[k + 1] - out.path[k]) / h};
+    const Eigen::VectorXd q_force = model.dynamics(mid, h * (k + 0.5), model.zeroInput()).generalized_force;
+    for (int j = 0; j < n; ++j)
+      if (q_force[j] != 0.0 && std::isfinite(q_force[j]))
+      {
+        std::ostringstream msg;
+        msg << d.name << ": Q_" << d.coordinates[j].name << " = " << q_force[j] << " with every input zero, at "
+            << describeState(model, mid) << ": the system has forces of its own that are not in L (an applied "
+            << "spring, damping), and a stationary path of the action leaves them out; put them in the potential";
+        throw std::invalid_argument(msg.str());
+      }
+  }
 
   const int unknowns = n * (steps - 1);
   Eigen::VectorXd residual(unknowns);

@@ -127,14 +127,26 @@ bool SimulatorServices::onFindEquilibrium(FindEquilibrium::Request& req, FindEqu
   res.message = e.message;
   if (!e.found)
     return true;
+  // The forces at rest, from the constrained formulation at the same configuration and inputs (q' = 0).
+  ConstrainedAcceleration c;
+  try
+  {
+    c = sim_.constraintForcesAt(State{e.position, Eigen::VectorXd::Zero(n)}, input);
+  }
+  catch (const std::exception& ex)
+  {
+    return refuse(std::string("the constraint forces at the equilibrium: ") + ex.what());
+  }
+  if (!c.multipliers.allFinite() || !c.forces.allFinite())
+    return refuse(
+        "the constraint forces at the equilibrium found are not finite under the input given (an input too "
+        "large for the statics to be represented)");
   res.position = toStd(e.position);
   res.potential = e.potential;
   res.hessian_eigenvalues = toStd(e.stiffness_eigenvalues);
   res.neutral_directions = e.neutral_directions;
   res.classification = toString(e.kind);
   res.stable = e.stable();
-  // The forces at rest, from the constrained formulation at the same configuration and inputs (q' = 0).
-  const ConstrainedAcceleration c = sim_.constraintForcesAt(State{e.position, Eigen::VectorXd::Zero(n)}, input);
   res.multipliers = toStd(c.multipliers);
   res.forces = toStd(c.forces);
   return true;

@@ -1,5 +1,6 @@
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
+#include "lagrangian_sim/symbolic/expression_parser.h"
 #include "lagrangian_sim/systems/registry.h"
 
 #include <cmath>
@@ -271,11 +272,11 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     try
     {
       GiNaC::parser reader(coordinates, true);
-      gauge = reader(options.gauge);
+      gauge = parseExpression(reader, options.gauge);
     }
-    catch (const std::exception& e)
+    catch (const std::invalid_argument& e)
     {
-      throw std::invalid_argument("gauge 'G(q) = " + options.gauge +
+      throw std::invalid_argument("gauge 'G(q) = " + expressionExcerpt(options.gauge) +
                                   "': not an expression in the coordinates and parameters (" + e.what() + ")");
     }
   }

@@ -1,11 +1,13 @@
 #include "lagrangian_sim/symbolic/system_file.h"
 
 #include "lagrangian_sim/symbolic/expression_compiler.h"
+#include "lagrangian_sim/symbolic/expression_parser.h"
 #include "lagrangian_sim/systems/registry.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -29,17 +31,26 @@ using GiNaC::ex;
 class Reader
 {
 public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  /// Every expression read is added to `expressions`, with its place.
+  Reader(std::string source, std::vector<SystemFileExpression>& expressions)
+      : source_(std::move(source)), expressions_(&expressions)
+  {
+  }
+
+  /// "<source>:<line>:<column>" of a node.
+  std::string place(const YAML::Node& at) const
+  {
+    const YAML::Mark m = at.Mark();
+    std::ostringstream out;
+    out << source_;
+    if (m.line >= 0)
+      out << ":" << m.line + 1 << ":" << m.column + 1;
+    return out.str();
+  }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const
   {
-    const YAML::Mark m = at.Mark();
-    std::ostringstream msg;
-    msg << source_;
-    if (m.line >= 0)
-      msg << ":" << m.line + 1 << ":" << m.column + 1;
-    msg << ": " << what;
-    throw std::invalid_argument(msg.str());
+    throw std::invalid_argument(place(at) + ": " + what);
   }
 
   // The keys of a mapping, each one of `allowed`.
@@ -108,15 +119,14 @@ public:
   {
     const std::string t = text(n, what);
     ex e;
-    GiNaC::symtab table = known;
     try
     {
-      GiNaC::parser reader(table, false);  // unknown names become new symbols, found and named below
-      e = reader(t);
+      GiNaC::parser reader(known, false);  // unknown names become new symbols, found and named below
+      e = parseExpression(reader, t);
     }
-    catch (const std::exception& err)
+    catch (const std::invalid_argument& err)
     {
-      fail(n, what + " '" + t + "' does not parse: " + err.what());
+      fail(n, what + " '" + expressionExcerpt(t) + "' does not parse: " + err.what());
     }
     std::set<std::string> unknown;
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
@@ -128,14 +138,34 @@ public:
       std::string list;
       for (const auto& [k, _] : known)
         list += (list.empty() ? "" : ", ") + k;
-      fail(n, what + " '" + t + "' uses the unknown symbol '" + first + "' (known here: " + list + ")");
+      fail(n,
+           what + " '" + expressionExcerpt(t) + "' uses the unknown symbol '" + first + "' (known here: " + list + ")");
     }
+    expressions_->push_back({place(n) + ": " + what, e});
     return e;
   }
 
 private:
   std::string source_;
+  std::vector<SystemFileExpression>* expressions_;
 };
+
+// A failure of a later stage (in GiNaC, while deriving or evaluating), named by the first of the file's expressions
+// that `probe` makes fail on its own, or else by `fallback` (a place in the file): never a library's message alone.
+[[noreturn]] void failLater(const SystemFile& f, const std::string& stage, const std::exception& e,
+                            const std::function<void(const ex&)>& probe, const std::string& fallback = {})
+{
+  for (const SystemFileExpression& x : f.expressions)
+    try
+    {
+      probe(x.expression);
+    }
+    catch (const std::exception& own)
+    {
+      throw std::invalid_argument(x.place + ": " + stage + ": " + own.what());
+    }
+  throw std::invalid_argument((fallback.empty() ? f.source : fallback) + ": " + stage + ": " + e.what());
+}
 
 // How closely a constrained initial state must satisfy f(q0) = 0 and G q0' = 0, relative to the terms' size.
 constexpr double kConstraintTolerance = 1e-9;
@@ -207,17 +237,24 @@ std::string resolvePackageUrl(const std::string& url)
 
 SystemFile readSystemFile(const std::string& path, const SymbolicOptions& options)
 {
-  std::ifstream in(resolvePackageUrl(path));
+  std::ifstream in(resolvePackageUrl(path), std::ios::binary);
   if (!in)
     throw std::invalid_argument(path + ": cannot be read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseSystemFile(text.str(), path, options);
+  // Read no more than a system file can be (a device or a huge file would otherwise be read whole first).
+  std::string text(kMaxSystemFileSize + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSystemFileSize)
+    throw std::invalid_argument(path + ": larger than " + std::to_string(kMaxSystemFileSize) +
+                                " bytes, the limit on a system file");
+  return parseSystemFile(text, path, options);
 }
 
 SystemFile parseSystemFile(const std::string& text, const std::string& source, const SymbolicOptions& options)
 {
-  const Reader r(source);
+  SystemFile f;
+  f.source = source;
+  const Reader r(source, f.expressions);
   YAML::Node root;
   try
   {
@@ -240,7 +277,6 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   if (!root["particles"] && !root["lagrangian"])
     r.fail(root, "the key 'particles' is missing (or give the Lagrangian itself as 'lagrangian')");
 
-  SystemFile f;
   SymbolicDerivation& d = f.derivation;
   d.system = r.name(root["name"], "name");
   if (root["dimension"])
@@ -527,7 +563,26 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     if (!(f.initial_position[j] >= f.domains[j][0] && f.initial_position[j] <= f.domains[j][1]))
       r.fail(root["initial_position"], "initial_position: " + d.q[j].get_name() + " is outside its domain");
 
-  completeDerivation(d, masses, forces, options, direct);
+  try
+  {
+    completeDerivation(d, masses, forces, options, direct);
+  }
+  catch (const std::invalid_argument&)  // an option's or the gauge's own message: not in the file
+  {
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    failLater(f, "deriving the equations of motion", e,
+              [&](const ex& x)
+              {
+                (void)x.expand();
+                for (const auto* group : {&d.q, &d.qd})
+                  for (const auto& s : *group)
+                    (void)x.diff(s).expand();
+                (void)x.diff(timeSymbol()).expand();
+              });
+  }
   f.masses = masses;
 
   // The coordinates must determine the particles: M(q0) nonsingular (with the file's parameter values).
@@ -537,12 +592,26 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   for (std::size_t j = 0; j < n; ++j)
     at[d.q[j]] = f.initial_position[j];
   at[timeSymbol()] = 0;
+  // A value at the initial state; one that cannot be computed there (a division by zero) named by its expression.
+  const auto atInitialState = [&](const ex& e)
+  {
+    try
+    {
+      return GiNaC::evalf(e.subs(at));
+    }
+    catch (const std::exception& err)
+    {
+      failLater(
+          f, "not defined at the initial state", err, [&](const ex& x) { (void)GiNaC::evalf(x.subs(at)); },
+          r.place(root["initial_position"] ? root["initial_position"] : coordinates) + ": initial_position");
+    }
+  };
   const auto mass = d.massMatrix();
   Eigen::MatrixXd m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   for (std::size_t j = 0; j < n; ++j)
     for (std::size_t k = 0; k < n; ++k)
     {
-      const ex v = GiNaC::evalf(mass[j][k].subs(at));
+      const ex v = atInitialState(mass[j][k]);
       if (!GiNaC::is_a<GiNaC::numeric>(v))
         r.fail(root, "the mass matrix does not evaluate to numbers at the initial state");
       m(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k)) = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
@@ -559,7 +628,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   {
     const auto number = [&](const ex& e)
     {
-      const ex v = GiNaC::evalf(e.subs(at));
+      const ex v = atInitialState(e);
       return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double()
                                             : std::numeric_limits<double>::quiet_NaN();
     };
@@ -589,7 +658,29 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   return f;
 }
 
-std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
+namespace
+{
+// The parameters' symbols at f.parameter_values, each checked against its min.
+GiNaC::exmap parameterValues(const SystemFile& f)
+{
+  const SymbolicDerivation& d = f.derivation;
+  GiNaC::exmap at;
+  for (std::size_t i = 0; i < d.parameters.size(); ++i)
+  {
+    const double v = f.parameter_values[i];
+    if (!std::isfinite(v) || v < f.parameter_mins[i])
+    {
+      std::ostringstream msg;
+      msg << d.system << ": parameter '" << f.parameters[i].name << "' must be finite and at least "
+          << f.parameter_mins[i] << ", got " << v;
+      throw std::invalid_argument(msg.str());
+    }
+    at[d.parameters[i]] = v;
+  }
+  return at;
+}
+
+std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& f)
 {
   const SymbolicDerivation& d = f.derivation;
   const std::size_t n = d.q.size();
@@ -613,20 +704,9 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
     desc.frames.push_back(
         {f.particles[i].name, "", static_cast<int>(i), FrameInfo::kParticle, -1, {{0, 0, 0}}, {{0, 0, 0}}});
 
-  GiNaC::exmap at;
+  const GiNaC::exmap at = parameterValues(f);
   for (std::size_t i = 0; i < d.parameters.size(); ++i)
-  {
-    const double v = f.parameter_values[i];
-    if (!std::isfinite(v) || v < f.parameter_mins[i])
-    {
-      std::ostringstream msg;
-      msg << d.system << ": parameter '" << f.parameters[i].name << "' must be finite and at least "
-          << f.parameter_mins[i] << ", got " << v;
-      throw std::invalid_argument(msg.str());
-    }
-    at[d.parameters[i]] = v;
-    desc.parameters[i].value = v;
-  }
+    desc.parameters[i].value = f.parameter_values[i];
   const auto value = [&](const ex& e) { return e.subs(at); };
   for (const ex& m : f.masses)
   {
@@ -755,6 +835,31 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
     c.constraints = compileExpressions(constraints, zt);
   }
   return std::make_shared<const CompiledModel>(std::move(c));
+}
+}  // namespace
+
+std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
+{
+  const GiNaC::exmap at = parameterValues(f);  // a parameter below its min: refused by name, before anything else
+  try
+  {
+    return compileAtParameterValues(f);
+  }
+  catch (const std::exception& e)
+  {
+    // Named by the first of the file's expressions that fails to compile on its own at these values.
+    std::vector<GiNaC::symbol> zt;
+    for (const auto* group : {&f.derivation.q, &f.derivation.qd, &f.derivation.inputs})
+      zt.insert(zt.end(), group->begin(), group->end());
+    zt.push_back(timeSymbol());
+    std::ostringstream values;
+    for (std::size_t i = 0; i < f.parameters.size(); ++i)
+      values << (i ? ", " : "") << f.parameters[i].name << " = " << f.parameter_values[i];
+    failLater(f,
+              "compiling the equations of motion" +
+                  (f.parameters.empty() ? std::string() : " at the parameter values (" + values.str() + ")"),
+              e, [&](const ex& x) { compileExpressions({x.subs(at)}, zt); });
+  }
 }
 
 void readParameterValues(SystemFile& f, ParameterSource& source)

@@ -17,6 +17,7 @@
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
+#include "system_arguments.h"
 
 using namespace lagrangian_sim;
 
@@ -211,54 +212,26 @@ int main(int argc, char** argv)
   }
   const std::string system = argv[1];
   SymbolicOptions options;
+  SystemArguments system_arguments;
   bool latex = false;
   try
   {
     for (int i = 2; i < argc; ++i)
     {
       const std::string a = argv[i];
-      const auto value = [&](const char* what)
-      {
-        if (i + 1 >= argc)
-          throw std::invalid_argument(a + " needs " + what);
-        return std::string(argv[++i]);
-      };
+      if (system_arguments.take(argc, argv, i))
+        continue;
       if (a == "--latex")
         latex = true;
-      else if (a == "--param")
-      {
-        const std::string kv = value("NAME=VALUE");
-        const auto eq = kv.find('=');
-        std::size_t used = 0;
-        double v = 0.0;
-        try
-        {
-          v = eq == std::string::npos ? 0.0 : std::stod(kv.substr(eq + 1), &used);
-        }
-        catch (const std::exception&)
-        {
-          used = 0;
-        }
-        if (eq == std::string::npos || used == 0 || used != kv.size() - eq - 1)
-          throw std::invalid_argument("--param takes NAME=VALUE with a number, got '" + kv + "'");
-        options.values[kv.substr(0, eq)] = v;
-      }
-      else if (a == "--option")
-      {
-        // Any system's non-numeric option by name (the system refuses an unknown one or a bad value).
-        const std::string kv = value("NAME=VALUE");
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0)
-          throw std::invalid_argument("--option takes NAME=VALUE, got '" + kv + "'");
-        options.options[kv.substr(0, eq)] = kv.substr(eq + 1);
-      }
-      else if (a == "--spring-model")  // the spring pendulum's one option, by its documented shorthand
-        options.options["spring_model"] = value("potential or applied_force");
       else if (a == "--gauge")
-        options.gauge = value("an expression G(q)");
+        options.gauge = flagValue(argc, argv, i);
       else
         throw std::invalid_argument("unknown argument '" + a + "'");
     }
+    // Values by symbol or name, as the derivation takes them (it refuses a name the system does not have).
+    for (const auto& [name, text] : system_arguments.params)
+      options.values[name] = parseNumber("--param " + name, text);
+    options.options = system_arguments.options;
     print(derive(system, options), latex, options, std::cout);
   }
   catch (const std::exception& e)

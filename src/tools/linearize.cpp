@@ -3,8 +3,9 @@
 // notes' symbols from the symbolic derivation: general in q and q' without --position and --velocity, else with the
 // values given substituted (--position alone: at rest), which at an equilibrium is the textbook's form.
 //
-//   rosrun lagrangian_sim linearize SYSTEM [--position Q] [--velocity V] [--input U] [--param NAME=VALUE ...]
-//                                   [--format text|yaml] [--symbolic]
+//   rosrun lagrangian_sim linearize SYSTEM [--position Q] [--velocity V] [--input U] [--format text|yaml]
+//                                   [--symbolic] [--param NAME=VALUE ...] [--option NAME=VALUE ...]
+//                                   [--spring-model MODEL]
 //
 // Q, V: minimal coordinates and rates, comma-separated (default: the system's default position, at rest); U: the
 // force topic's components, then one generalised force per coordinate (default: zero). x = (q, q'). Exit status 0,
@@ -21,6 +22,7 @@
 #include "lagrangian_sim/symbolic/equation_text.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
+#include "system_arguments.h"
 #include "tool_main.h"
 
 using namespace lagrangian_sim;
@@ -28,8 +30,8 @@ using namespace lagrangian_sim;
 namespace
 {
 const char* const kUsage =
-    "usage: linearize SYSTEM [--position Q] [--velocity V] [--input U] [--param NAME=VALUE ...]\n"
-    "                 [--format text|yaml] [--symbolic]\n"
+    "usage: linearize SYSTEM [--position Q] [--velocity V] [--input U] [--format text|yaml] [--symbolic]\n"
+    "                 [--param NAME=VALUE ...] [--option NAME=VALUE ...] [--spring-model MODEL]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum, atwood_machine or a system file FILE.yaml; Q, V: minimal coordinates "
     "and rates, comma-separated\n"
     "  (default: the default position, at rest); U: the force topic's components, then one generalised force per\n"
@@ -73,21 +75,21 @@ int run(int argc, char** argv)
     return argc < 2 ? 2 : 0;
   }
   const std::string system = argv[1];
-  std::map<std::string, std::string> params;
+  SystemArguments system_arguments;
   std::string position, velocity, input, format = "text";
   bool symbolic = false;
   for (int i = 2; i < argc; ++i)
   {
     const std::string arg = argv[i];
     const auto value = [&] { return flagValue(argc, argv, i); };
+    if (system_arguments.take(argc, argv, i))
+      continue;
     if (arg == "--position")
       position = value();
     else if (arg == "--velocity")
       velocity = value();
     else if (arg == "--input")
       input = value();
-    else if (arg == "--param")
-      addAssignment(arg, value(), params);
     else if (arg == "--symbolic")
       symbolic = true;
     else if (arg == "--format")
@@ -100,10 +102,7 @@ int run(int argc, char** argv)
       throw std::invalid_argument("unknown argument '" + arg + "'\n" + kUsage);
   }
 
-  TextParameters source(params);
-  const std::shared_ptr<const Model> model = makeToolModel(system, source);  // unknown system, bad file or parameter
-  if (!source.left().empty())
-    throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
+  const std::shared_ptr<const Model> model = system_arguments.model(system);
   const SystemDescription& d = model->description();
   const int n = model->dof(), m = model->inputCount();
   std::vector<std::string> coordinates;

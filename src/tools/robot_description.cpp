@@ -1,14 +1,15 @@
 // robot_description: a URDF of a system, written from its definition (frames, joints, shapes) with its parameters, for
 // robot_state_publisher and rviz's RobotModel display.
 //
-//   rosrun lagrangian_sim robot_description SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME]
-//   [--prefix PREFIX]
-//                                                  [--density RHO]
+//   rosrun lagrangian_sim robot_description SYSTEM [--config FILE.yaml] [--root FRAME] [--prefix PREFIX]
+//                                                  [--density RHO] [--param NAME=VALUE ...]
+//                                                  [--option NAME=VALUE ...] [--spring-model MODEL]
 //
 // --config reads the physical parameters (and the spring pendulum's spring_model, and visual_density) from the yaml
 // the node loads, so the URDF and the node agree; the node's other settings in it are ignored. --param overrides one
-// (by its ROS parameter name, SI units). --root and --prefix give the node's frame_id and tf_prefix. The launch files
-// run it with use_robot_state_publisher:=true. No ROS master is needed.
+// (by its ROS parameter name or symbol, SI units; --option and --spring-model as in every tool). --root and --prefix
+// give the node's frame_id and tf_prefix. The launch files run it with use_robot_state_publisher:=true. No ROS master
+// is needed.
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -22,14 +23,15 @@
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/urdf_writer.h"
 #include "lagrangian_sim/systems/registry.h"
+#include "system_arguments.h"
 
 using namespace lagrangian_sim;
 
 namespace
 {
 const char* const kUsage =
-    "usage: robot_description SYSTEM [--config FILE.yaml] [--param NAME=VALUE ...] [--root FRAME] [--prefix PREFIX] "
-    "[--density RHO]\n"
+    "usage: robot_description SYSTEM [--config FILE.yaml] [--root FRAME] [--prefix PREFIX] [--density RHO]\n"
+    "                         [--param NAME=VALUE ...] [--option NAME=VALUE ...] [--spring-model MODEL]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum, atwood_machine, or a system file (FILE.yaml: a link per particle on a "
     "floating joint)\n";
 
@@ -41,11 +43,7 @@ struct Settings
 
 std::string describe(const std::string& system, const Settings& settings)
 {
-  TextParameters source(settings.values);
-  const std::shared_ptr<const Model> model = makeToolModel(system, source);  // validates the parameters
-  if (!source.left().empty())
-    throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
-  return robotDescription(*model, settings.urdf);
+  return robotDescription(*SystemArguments::modelWith(system, settings.values), settings.urdf);  // validates them
 }
 
 // The yaml's scalars that name a parameter or option of the system (the node's other settings are skipped).
@@ -81,7 +79,7 @@ int main(int argc, char** argv)
   {
     const std::string system = argv[1];
     Settings settings;
-    std::map<std::string, std::string> overrides;
+    SystemArguments overrides;
     std::string config;
     std::optional<std::string> density;
     for (int i = 2; i < argc; ++i)
@@ -93,10 +91,10 @@ int main(int argc, char** argv)
           throw std::invalid_argument(arg + " needs a value");
         return argv[++i];
       };
+      if (overrides.take(argc, argv, i))
+        continue;
       if (arg == "--config")
         config = value();
-      else if (arg == "--param")
-        addAssignment(arg, value(), overrides);
       else if (arg == "--root")
         settings.urdf.root = value();
       else if (arg == "--prefix")
@@ -117,7 +115,7 @@ int main(int argc, char** argv)
       DefaultParameters defaults;
       readConfig(makeToolModel(system, defaults)->description(), config, settings);
     }
-    for (const auto& [name, text] : overrides)
+    for (const auto& [name, text] : overrides.byName(system))
       settings.values[name] = text;
     if (density)
       settings.urdf.visual_density = parseNumber("--density (kg/m^3)", *density);

@@ -2,9 +2,9 @@
 // q(T) = q1 that makes the discrete action stationary (stationary_path.h), its initial and final velocities, the
 // action, and whether it is a minimum (least action) or a saddle (past a conjugate point).
 //
-//   rosrun lagrangian_sim stationary_path SYSTEM --from Q0 --to Q1 --time T [--steps N] [--param NAME=VALUE ...]
-//                                         [--guess straight|FILE] [--csv OUT.csv] [--format text|yaml]
-//                                         [--max-iterations K]
+//   rosrun lagrangian_sim stationary_path SYSTEM --from Q0 --to Q1 --time T [--steps N] [--guess straight|FILE]
+//                                         [--csv OUT.csv] [--format text|yaml] [--max-iterations K]
+//                                         [--param NAME=VALUE ...] [--option NAME=VALUE ...] [--spring-model MODEL]
 //
 // Q0 and Q1 are minimal coordinates, comma-separated (x,theta for the cart pendulum). --guess FILE starts Newton from
 // a path in the --csv format (a header line, then t and q at each of the N + 1 points). No applied force. Exit status
@@ -22,6 +22,7 @@
 #include "lagrangian_sim/stationary_path.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
+#include "system_arguments.h"
 #include "tool_main.h"
 
 using namespace lagrangian_sim;
@@ -29,8 +30,9 @@ using namespace lagrangian_sim;
 namespace
 {
 const char* const kUsage =
-    "usage: stationary_path SYSTEM --from Q0 --to Q1 --time T [--steps N] [--param NAME=VALUE ...]\n"
-    "                       [--guess straight|FILE] [--csv OUT.csv] [--format text|yaml] [--max-iterations K]\n"
+    "usage: stationary_path SYSTEM --from Q0 --to Q1 --time T [--steps N] [--guess straight|FILE] [--csv OUT.csv]\n"
+    "                       [--format text|yaml] [--max-iterations K]\n"
+    "                       [--param NAME=VALUE ...] [--option NAME=VALUE ...] [--spring-model MODEL]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum, atwood_machine or a system file FILE.yaml; Q0, Q1: minimal coordinates, "
     "comma-separated\n";
 
@@ -81,7 +83,7 @@ int run(int argc, char** argv)
     return argc < 2 ? 2 : 0;
   }
   const std::string system = argv[1];
-  std::map<std::string, std::string> params;
+  SystemArguments system_arguments;
   std::string from, to, time, guess = "straight", csv, format = "text";
   StationaryPathOptions options;
   bool have_from = false, have_to = false, have_time = false;
@@ -89,6 +91,8 @@ int run(int argc, char** argv)
   {
     const std::string arg = argv[i];
     const auto value = [&] { return flagValue(argc, argv, i); };
+    if (system_arguments.take(argc, argv, i))
+      continue;
     if (arg == "--from")
       from = value(), have_from = true;
     else if (arg == "--to")
@@ -109,8 +113,6 @@ int run(int argc, char** argv)
         throw std::invalid_argument("--max-iterations must be a whole number from 1 to 1e4, got " + std::to_string(k));
       options.max_iterations = static_cast<int>(k);
     }
-    else if (arg == "--param")
-      addAssignment(arg, value(), params);
     else if (arg == "--guess")
       guess = value();
     else if (arg == "--csv")
@@ -127,10 +129,7 @@ int run(int argc, char** argv)
   if (!have_from || !have_to || !have_time)
     throw std::invalid_argument(std::string("--from, --to and --time are required\n") + kUsage);
 
-  TextParameters source(params);
-  const std::shared_ptr<const Model> model = makeToolModel(system, source);  // unknown system, bad file or parameter
-  if (!source.left().empty())
-    throw std::invalid_argument(system + " has no parameter '" + source.left().begin()->first + "'");
+  const std::shared_ptr<const Model> model = system_arguments.model(system);
   const int n = model->dof();
   const Eigen::VectorXd q0 = toVector(parseNumberList("--from", from)), q1 = toVector(parseNumberList("--to", to));
   const SystemDescription& d = model->description();

@@ -24,6 +24,7 @@
 #include <ginac/ginac.h>
 
 #include "lagrangian_sim/stationary_point.h"
+#include "lagrangian_sim/symbolic/expression_parser.h"
 
 using namespace lagrangian_sim;
 using GiNaC::ex;
@@ -321,11 +322,11 @@ int main(int argc, char** argv)
     {
       try
       {
-        return reader(t);
+        return parseExpression(reader, t);
       }
-      catch (const std::exception& e)
+      catch (const std::invalid_argument& e)
       {
-        throw UsageError("cannot parse " + what + " '" + t + "': " + e.what());
+        throw UsageError("cannot parse " + what + " '" + expressionExcerpt(t) + "': " + e.what());
       }
     };
     p.cost = parse("--cost", cost_text);

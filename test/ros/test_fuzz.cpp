@@ -1,8 +1,9 @@
 // A hostile client, seeded and bounded: on every node, 2,000 random inputs across the force and generalized_force
-// topics and the five services, with random sizes and NaN, inf, huge and subnormal values, then 600 inputs that must
-// all be refused, sent to the paused node. Each node must stay up (every service call is answered), keep its
-// publish rate, publish only finite states and energies, and every refused input must leave the state and the held
-// input untouched (energies from get_energy bit for bit, and the joint state with its effort).
+// topics and the seven services, with random sizes (up to 10^5 entries) and NaN, inf, huge and subnormal values,
+// then 600 inputs that must all be refused, sent to the paused node. Each node must stay up (every service call is
+// answered), keep its publish rate, publish only finite states and energies, answer find_equilibrium and linearize
+// with a success whose numbers are all finite or with a message, and every refused input must leave the state and
+// the held input untouched (energies from get_energy bit for bit, and the joint state with its effort).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,8 +22,10 @@
 #include <std_srvs/SetBool.h>
 
 #include "lagrangian_sim/Energy.h"
+#include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEnergy.h"
 #include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/Linearize.h"
 #include "lagrangian_sim/SetState.h"
 #include "ros_test_support.h"
 
@@ -150,13 +153,16 @@ protected:
     else
       force_ = nh_.advertise<geometry_msgs::Vector3>(ns_ + "/force", 100);
     generalized_ = nh_.advertise<std_msgs::Float64MultiArray>(ns_ + "/generalized_force", 100);
-    for (const char* name : {"get_energy", "get_equations", "reset", "set_state", "pause"})
+    for (const char* name :
+         {"get_energy", "get_equations", "reset", "set_state", "pause", "find_equilibrium", "linearize"})
       ASSERT_TRUE(ros::service::waitForService(ns_ + "/" + name, ros::Duration(10.0))) << name;
     get_energy_ = nh_.serviceClient<GetEnergy>(ns_ + "/get_energy", true);
     get_equations_ = nh_.serviceClient<GetEquations>(ns_ + "/get_equations", true);
     reset_ = nh_.serviceClient<std_srvs::Empty>(ns_ + "/reset", true);
     set_state_ = nh_.serviceClient<SetState>(ns_ + "/set_state", true);
     pause_ = nh_.serviceClient<std_srvs::SetBool>(ns_ + "/pause", true);
+    find_equilibrium_ = nh_.serviceClient<FindEquilibrium>(ns_ + "/find_equilibrium", true);
+    linearize_ = nh_.serviceClient<Linearize>(ns_ + "/linearize", true);
     while (force_.getNumSubscribers() == 0 || generalized_.getNumSubscribers() == 0 ||
            joint_states_.getNumPublishers() == 0)
       ros::Duration(0.05).sleep();
@@ -180,10 +186,71 @@ protected:
     }
   }
 
+  // find_equilibrium with a random guess and input (a wrong size when it must be refused): answered, and either a
+  // success with every number finite or a refusal with a message. False if the call went unanswered.
+  bool findEquilibrium(Hostile& h, bool refused_only)
+  {
+    FindEquilibrium srv;
+    const size_t m = static_cast<size_t>(model_->inputCount());
+    srv.request.position = h.pick(2) ? h.near(model_->description().default_position) : h.vector(n_);
+    srv.request.input = h.pick(2) ? std::vector<double>(m, 0.0) : h.vector(m);
+    if (refused_only)  // one of the two of a size no system has
+      (h.pick(2) ? srv.request.position : srv.request.input).resize(n_ + m + 1 + static_cast<size_t>(h.pick(100000)));
+    if (!find_equilibrium_.call(srv))
+      return false;
+    const auto& r = srv.response;
+    if (r.message.empty())
+      ADD_FAILURE() << "find_equilibrium answered without a message";
+    if (refused_only && r.success)
+      ADD_FAILURE() << "find_equilibrium answered a request of the wrong size: " << r.message;
+    if (r.success)
+    {
+      ++equilibria_;
+      if (r.position.size() != n_ || !allFinite(r.position) || !std::isfinite(r.potential) ||
+          !allFinite(r.hessian_eigenvalues) || !allFinite(r.multipliers) || !allFinite(r.forces))
+        ADD_FAILURE() << "find_equilibrium succeeded with a number that is not finite: " << r.message;
+    }
+    return true;
+  }
+
+  // linearize at a random state and input, the same way.
+  bool linearize(Hostile& h, bool refused_only)
+  {
+    Linearize srv;
+    const size_t m = static_cast<size_t>(model_->inputCount());
+    const auto& d = model_->description();
+    srv.request.position = h.pick(3) ? h.near(d.default_position) : h.vector(n_);
+    srv.request.velocity = h.pick(3) ? h.near(d.default_velocity) : h.vector(n_);
+    srv.request.input = h.pick(3) ? std::vector<double>(m + n_, 0.0) : h.vector(m + n_);
+    if (refused_only)
+    {
+      auto& wrong = h.pick(3) == 0 ? srv.request.position : h.pick(2) ? srv.request.velocity : srv.request.input;
+      wrong.resize(n_ + m + 1 + static_cast<size_t>(h.pick(100000)));
+    }
+    if (!linearize_.call(srv))
+      return false;
+    const auto& r = srv.response;
+    if (r.message.empty())
+      ADD_FAILURE() << "linearize answered without a message";
+    if (refused_only && r.success)
+      ADD_FAILURE() << "linearize answered a request of the wrong size: " << r.message;
+    if (r.success)
+    {
+      ++linearizations_;
+      if (r.a.size() != 4 * n_ * n_ || r.b.size() != 2 * n_ * (m + n_) || !allFinite(r.a) || !allFinite(r.b) ||
+          !allFinite(r.eigenvalues_real) || !allFinite(r.eigenvalues_imag))
+        ADD_FAILURE() << "linearize succeeded with a number that is not finite or a wrong size: " << r.message;
+    }
+    return true;
+  }
+
   // Sends one random input; returns false if a service call went unanswered (the node is gone).
   bool sendOne(Hostile& h, bool refused_only)
   {
-    switch (h.pick(refused_only ? 3 : 7))
+    int kind = h.pick(refused_only ? 5 : 9);
+    if (refused_only && kind >= 3)  // the kinds that can be made to be refused: 0 to 2, find_equilibrium, linearize
+      kind += 4;
+    switch (kind)
     {
       case 0:
       {
@@ -271,6 +338,10 @@ protected:
         p.request.data = h.pick(2) == 0;
         return pause_.call(p);
       }
+      case 7:
+        return findEquilibrium(h, refused_only);
+      case 8:
+        return linearize(h, refused_only);
       default:
       {
         std_srvs::Empty r;
@@ -310,8 +381,8 @@ protected:
   Arrivals arrivals_;
   ros::Subscriber joint_states_, energy_;
   ros::Publisher force_, generalized_;
-  ros::ServiceClient get_energy_, get_equations_, reset_, set_state_, pause_;
-  int accepted_states_ = 0;
+  ros::ServiceClient get_energy_, get_equations_, reset_, set_state_, pause_, find_equilibrium_, linearize_;
+  int accepted_states_ = 0, equilibria_ = 0, linearizations_ = 0;
 };
 
 TEST_P(Fuzz, NodeSurvivesKeepsItsRateAndRefusedInputsChangeNothing)
@@ -333,8 +404,13 @@ TEST_P(Fuzz, NodeSurvivesKeepsItsRateAndRefusedInputsChangeNothing)
   const auto [rate, gap] = rateSince(from);
   EXPECT_GE(rate, 0.9 * settings_.publish_rate) << "over " << fuzz_wall << " s of fuzzing";
   EXPECT_LE(gap, 0.25) << "s: the longest pause in joint_states";
+  RecordProperty("longest_gap_ms", std::to_string(1e3 * gap));
+  RecordProperty("rate_hz", std::to_string(rate));
   // About 100 of the ~290 set_state calls are plausible enough to be accepted (fewer while a huge force is held).
   EXPECT_GT(accepted_states_, 30) << "too few plausible states were accepted for the run to mean much";
+  EXPECT_GT(linearizations_, 20) << "too few linearisations succeeded for the run to mean much";
+  RecordProperty("equilibria_found", equilibria_);
+  RecordProperty("linearizations", linearizations_);
   {
     std::lock_guard<std::mutex> lock(arrivals_.mutex);
     EXPECT_EQ(arrivals_.non_finite, 0) << "joint states with a non-finite entry";

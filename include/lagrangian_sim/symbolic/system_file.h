@@ -16,8 +16,16 @@
 
 namespace lagrangian_sim
 {
+/// One expression of a file as read, and where it stands: "<file>:<line>:<column>: <key>".
+struct SystemFileExpression
+{
+  std::string place;
+  GiNaC::ex expression;
+};
+
 struct SystemFile
 {
+  std::string source;                    ///< the file, as messages name it
   SymbolicDerivation derivation;         ///< with the parameters as symbols (options.values substituted, if any)
   std::vector<double> parameter_values;  ///< the file's value of each of derivation.parameters
   std::vector<double> initial_position;  ///< minimal coordinates (zeros when the file gives none)
@@ -36,7 +44,13 @@ struct SystemFile
   std::vector<std::array<std::string, 2>> links;
   /// What each of derivation.constraints is (the file's `description`, or empty).
   std::vector<std::string> constraint_descriptions;
+  /// Every expression the file gives, in its order: a failure found later (while deriving, or compiling at other
+  /// parameter values) is named by the first of them that fails the same way on its own.
+  std::vector<SystemFileExpression> expressions;
 };
+
+/// The largest system file read, in bytes (1 MiB); each expression in it has the limits of expression_parser.h.
+constexpr std::size_t kMaxSystemFileSize = 1 << 20;
 
 /// The file a `package://<package>/<path>` URL names, found as rospack finds packages (along ROS_PACKAGE_PATH, then
 /// <prefix>/share/<package> of CMAKE_PREFIX_PATH) without ROS; any other text as it is. Throws std::invalid_argument
