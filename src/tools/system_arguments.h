@@ -20,8 +20,6 @@ namespace lagrangian_sim
 {
 struct SystemArguments
 {
-  static constexpr const char* kUsage = "[--param NAME=VALUE ...] [--option NAME=VALUE ...] [--spring-model MODEL]";
-
   std::map<std::string, std::string> params;   ///< as given: name or symbol -> text
   std::map<std::string, std::string> options;  ///< name -> value
 
