@@ -24,28 +24,64 @@ find_package(catkin REQUIRED COMPONENTS
   visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
-# SUNDIALS 6 (Debian's libsundials-dev): CVODE and IDA on serial vectors, dense matrices and solvers, fixed-point
-# iteration.
-# Found by path so that catkin can export plain libraries to downstream packages. Its headers are used only inside
-# the core library's sources, never in installed headers.
-find_path(SUNDIALS_INCLUDE_DIRS cvode/cvode.h)
-file(STRINGS "${SUNDIALS_INCLUDE_DIRS}/sundials/sundials_config.h" _sundials_major
-  REGEX "#define SUNDIALS_VERSION_MAJOR")
-if(NOT _sundials_major MATCHES "SUNDIALS_VERSION_MAJOR 6")
-  message(FATAL_ERROR "${PROJECT_NAME} needs SUNDIALS 6.x (Debian bookworm's libsundials-dev), found: ${_sundials_major}")
+# SUNDIALS 3.1 to 7.x: CVODE and IDA on serial vectors and dense matrices (src/core/sundials_compat.h holds what
+# differs between the versions). Debian's and Ubuntu's libsundials-dev by default; another installation through
+# CMAKE_PREFIX_PATH or -DSUNDIALS_DIR=<its prefix, or its lib/cmake/sundials>. Found by path in every version (3.x has
+# no CMake config package), so that catkin exports plain libraries to downstream packages. Its headers are used only
+# inside the core library's sources, never in installed headers.
+set(_sundials_hints)
+if(SUNDIALS_DIR)
+  list(APPEND _sundials_hints "${SUNDIALS_DIR}" "${SUNDIALS_DIR}/../../..")
 endif()
+find_path(SUNDIALS_INCLUDE_DIR sundials/sundials_config.h HINTS ${_sundials_hints} PATH_SUFFIXES include)
+if(NOT SUNDIALS_INCLUDE_DIR)
+  message(FATAL_ERROR "${PROJECT_NAME}: SUNDIALS not found: install libsundials-dev (scripts/setup does), or give "
+                      "its prefix with -DSUNDIALS_DIR=... or CMAKE_PREFIX_PATH")
+endif()
+file(STRINGS "${SUNDIALS_INCLUDE_DIR}/sundials/sundials_config.h" _sundials_version
+  REGEX "^#define SUNDIALS_VERSION \"")
+string(REGEX REPLACE "^#define SUNDIALS_VERSION \"([0-9]+\\.[0-9]+\\.[0-9]+).*" "\\1" SUNDIALS_VERSION
+  "${_sundials_version}")
+if(NOT SUNDIALS_VERSION MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$" OR SUNDIALS_VERSION VERSION_LESS 3.1
+    OR NOT SUNDIALS_VERSION VERSION_LESS 8)
+  message(FATAL_ERROR "${PROJECT_NAME} needs SUNDIALS 3.1 to 7.x; ${SUNDIALS_INCLUDE_DIR} has '${_sundials_version}'")
+endif()
+set(_sundials_names sundials_cvode sundials_ida sundials_nvecserial sundials_sunlinsoldense sundials_sunmatrixdense)
+if(NOT SUNDIALS_VERSION VERSION_LESS 4)
+  list(APPEND _sundials_names sundials_sunnonlinsolfixedpoint)
+endif()
+if(NOT SUNDIALS_VERSION VERSION_LESS 7)
+  list(APPEND _sundials_names sundials_core)
+endif()
+set(SUNDIALS_INCLUDE_DIRS ${SUNDIALS_INCLUDE_DIR})
 set(SUNDIALS_LIBRARIES)
-foreach(lib sundials_cvode sundials_ida sundials_nvecserial sundials_sunlinsoldense sundials_sunmatrixdense
-    sundials_sunnonlinsolfixedpoint)
-  find_library(${lib}_LIBRARY ${lib} REQUIRED)
-  list(APPEND SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
+# Beside the headers found: a SUNDIALS given by prefix must not be mixed with the system's libraries.
+get_filename_component(_sundials_prefix "${SUNDIALS_INCLUDE_DIR}" DIRECTORY)
+foreach(lib ${_sundials_names})
+  find_library(SUNDIALS_${lib}_LIBRARY ${lib} HINTS "${_sundials_prefix}" ${_sundials_hints}
+    PATH_SUFFIXES lib lib64 "lib/${CMAKE_LIBRARY_ARCHITECTURE}")
+  if(NOT SUNDIALS_${lib}_LIBRARY)
+    message(FATAL_ERROR "${PROJECT_NAME}: lib${lib} of SUNDIALS ${SUNDIALS_VERSION} not found")
+  endif()
+  list(APPEND SUNDIALS_LIBRARIES ${SUNDIALS_${lib}_LIBRARY})
 endforeach()
+# An MPI-enabled SUNDIALS 7 (Debian's) declares its SUNComm as MPI_Comm in the headers the core includes.
+file(STRINGS "${SUNDIALS_INCLUDE_DIR}/sundials/sundials_config.h" _sundials_mpi REGEX "^#define SUNDIALS_MPI_ENABLED 1")
+if(_sundials_mpi AND NOT SUNDIALS_VERSION VERSION_LESS 7)
+  find_package(MPI REQUIRED COMPONENTS C)
+  list(APPEND SUNDIALS_INCLUDE_DIRS ${MPI_C_INCLUDE_DIRS})
+  list(APPEND SUNDIALS_LIBRARIES ${MPI_C_LIBRARIES})
+endif()
+message(STATUS "${PROJECT_NAME}: SUNDIALS ${SUNDIALS_VERSION} (${SUNDIALS_INCLUDE_DIR}${_sundials_mpi})")
 
 # GiNaC (Debian's libginac-dev, with CLN), for the symbolic derivation; found by path, like SUNDIALS, so that
 # catkin_package() can export it.
 find_path(GINAC_INCLUDE_DIRS ginac/ginac.h)
-find_library(GINAC_LIBRARY ginac REQUIRED)
-find_library(CLN_LIBRARY cln REQUIRED)
+find_library(GINAC_LIBRARY ginac)
+find_library(CLN_LIBRARY cln)
+if(NOT GINAC_INCLUDE_DIRS OR NOT GINAC_LIBRARY OR NOT CLN_LIBRARY)
+  message(FATAL_ERROR "${PROJECT_NAME}: GiNaC and CLN not found: install libginac-dev (scripts/setup does)")
+endif()
 set(GINAC_LIBRARIES ${GINAC_LIBRARY} ${CLN_LIBRARY})
 
 add_message_files(FILES ConstraintForces.msg ControllerStatus.msg Energy.msg)
@@ -60,9 +96,14 @@ catkin_package(
   DEPENDS EIGEN3 GINAC SUNDIALS
 )
 
-# Warnings are errors in our own targets only (ROS, Eigen and SUNDIALS headers come in as system headers).
+# Warnings in our own targets only (ROS, Eigen and SUNDIALS headers come in as system headers); errors only in our own
+# checks (scripts/test turns the option on), never in a user's build, where another compiler may warn of new things.
 # -fno-math-errno lets the compiler merge sin/cos of one angle into one sincos call; nothing here reads errno.
-set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -Werror -fno-math-errno)
+option(${PROJECT_NAME}_WARNINGS_AS_ERRORS "make compiler warnings in lagrangian_sim's own code errors (-Werror)" OFF)
+set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -fno-math-errno)
+if(${PROJECT_NAME}_WARNINGS_AS_ERRORS)
+  list(APPEND LAGRANGIAN_SIM_CXX_FLAGS -Werror)
+endif()
 # scripts/test builds the engine's gtests a second time, in a build directory of their own, under AddressSanitizer
 # (with LeakSanitizer) and UndefinedBehaviorSanitizer; any finding aborts the test. GCC 12 reports false
 # maybe-uninitialized warnings in the instrumented code, so that one warning is not an error there.
@@ -95,6 +136,7 @@ add_library(${PROJECT_NAME}_core
   src/core/simulation.cpp
   src/core/stationary_path.cpp
   src/core/stationary_point.cpp
+  src/core/sundials_compat.cpp
   src/core/urdf_writer.cpp
   src/core/variational_integrator.cpp
 )

@@ -57,5 +57,7 @@
   <test_depend>tf2_msgs</test_depend>
   <!-- check_urdf -->
   <test_depend>liburdfdom-tools</test_depend>
+  <!-- scripts/test's builds of the same sources (the SUNDIALS version matrix) from a compiler cache -->
+  <test_depend>ccache</test_depend>
   <build_depend>benchmark</build_depend>
 </package>

@@ -45,6 +45,7 @@ rostest: {debian: [librostest-dev, python3-rostest]}
 catkin_lint: {debian: [catkin-lint]}
 clang-format: {debian: [clang-format]}
 liburdfdom-tools: {debian: [liburdfdom-tools]}
+ccache: {debian: [ccache]}
 python3-sympy: {debian: [python3-sympy]}
 
 # ---- developer scripts only (not in package.xml) ----

@@ -3,16 +3,12 @@
 #include <cstdlib>
 #include <sstream>
 
-#include <sundials/sundials_nvector.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 namespace lagrangian_sim
 {
 namespace
 {
-// CVodeGetReturnFlagName returns a string the caller must free (SUNDIALS 6 documentation, CVODE "Return flags").
+// CVodeGetReturnFlagName returns a string the caller must free (CVODE's documentation, "Return flags", 3.1 to 7.x).
 std::string returnFlagName(int flag)
 {
   char* name = CVodeGetReturnFlagName(flag);
@@ -28,11 +24,9 @@ CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& sy
   // The options were validated where they entered, by makeIntegrator (this class is private to the core library).
   if (options_.type == IntegratorType::kRk4)
     throw std::logic_error("CvodeIntegrator: integrator type must be cvode_adams or cvode_bdf");
-  if (SUNContext_Create(nullptr, &context_) != 0)
-    throw IntegrationError("cvode: SUNContext_Create failed");
-  y_ = N_VNew_Serial(n_, context_);
+  y_ = context_.newVector(n_);
   const bool bdf = options_.type == IntegratorType::kCvodeBdf;
-  cvode_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context_);
+  cvode_ = context_.newCvode(bdf);
   if (!y_ || !cvode_)
   {
     release();
@@ -42,7 +36,7 @@ CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& sy
   try
   {
     // Route SUNDIALS' messages into our exceptions instead of stderr: the library never prints.
-    check(CVodeSetErrHandlerFn(cvode_, &CvodeIntegrator::errorCallback, this), "CVodeSetErrHandlerFn");
+    context_.captureCvodeErrors(cvode_);
     check(CVodeInit(cvode_, &CvodeIntegrator::rhsCallback, 0.0, y_), "CVodeInit");
     check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
     check(CVodeSStolerances(cvode_, options_.rel_tol, options_.abs_tol), "CVodeSStolerances");
@@ -50,20 +44,20 @@ CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& sy
     if (bdf)
     {
       // Newton iteration (CVODE's default nonlinear solver) on a dense direct linear solver with the exact Jacobian.
-      matrix_ = SUNDenseMatrix(n_, n_, context_);
-      linear_solver_ = SUNLinSol_Dense(y_, matrix_, context_);
+      matrix_ = context_.newDenseMatrix(n_);
+      linear_solver_ = context_.newDenseSolver(y_, matrix_);
       if (!matrix_ || !linear_solver_)
         throw IntegrationError("cvode: out of memory creating the dense linear solver");
-      check(CVodeSetLinearSolver(cvode_, linear_solver_, matrix_), "CVodeSetLinearSolver");
-      check(CVodeSetJacFn(cvode_, &CvodeIntegrator::jacobianCallback), "CVodeSetJacFn");
+      check(sundials::cvodeSetLinearSolver(cvode_, linear_solver_, matrix_), "CVodeSetLinearSolver");
+      check(sundials::cvodeSetJacobian(cvode_, &CvodeIntegrator::jacobianCallback), "CVodeSetJacFn");
     }
     else
     {
       // Adams methods are for non-stiff problems, where fixed-point iteration needs no Jacobian.
-      nonlinear_solver_ = SUNNonlinSol_FixedPoint(y_, 0, context_);
-      if (!nonlinear_solver_)
+      nonlinear_solver_ = context_.newFixedPointSolver(y_);
+      if (!nonlinear_solver_ && SUNDIALS_VERSION_MAJOR >= 4)
         throw IntegrationError("cvode: out of memory creating the fixed-point solver");
-      check(CVodeSetNonlinearSolver(cvode_, nonlinear_solver_), "CVodeSetNonlinearSolver");
+      check(sundials::cvodeSetNonlinearSolver(cvode_, nonlinear_solver_), "CVodeSetNonlinearSolver");
     }
   }
   catch (...)
@@ -84,20 +78,15 @@ void CvodeIntegrator::release()
     CVodeFree(&cvode_);
   if (linear_solver_)
     SUNLinSolFree(linear_solver_);
-  if (nonlinear_solver_)
-    SUNNonlinSolFree(nonlinear_solver_);
+  sundials::freeNonlinearSolver(nonlinear_solver_);
   if (matrix_)
     SUNMatDestroy(matrix_);
   if (y_)
     N_VDestroy(y_);
-  if (context_)
-    SUNContext_Free(&context_);
   cvode_ = nullptr;
   linear_solver_ = nullptr;
-  nonlinear_solver_ = nullptr;
   matrix_ = nullptr;
   y_ = nullptr;
-  context_ = nullptr;
 }
 
 std::string CvodeIntegrator::name() const
@@ -118,8 +107,8 @@ void CvodeIntegrator::check(int flag, const char* call) const
     return;
   std::ostringstream msg;
   msg << "cvode: " << call << " failed with " << returnFlagName(flag);
-  if (!last_error_.empty())
-    msg << ": " << last_error_;
+  if (!context_.lastError().empty())
+    msg << ": " << context_.lastError();
   throw IntegrationError(msg.str());
 }
 
@@ -130,7 +119,7 @@ void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& x0)
                                 std::to_string(n_));
   for (int i = 0; i < n_; ++i)
     NV_Ith_S(y_, i) = x0[i];
-  last_error_.clear();
+  context_.clearError();
   check(CVodeReInit(cvode_, t0, y_), "CVodeReInit");
   t_ = t0;
 }
@@ -141,16 +130,16 @@ void CvodeIntegrator::advance(double t_out, Eigen::VectorXd& x)
     throw IntegrationError("cvode: cannot advance backwards in time");
   if (t_out > t_)
   {
-    last_error_.clear();
+    context_.clearError();
     rhs_exception_ = nullptr;
-    realtype t_reached = t_;
+    sundials::Real t_reached = t_;
     const int flag = CVode(cvode_, t_out, y_, &t_reached, CV_NORMAL);
     if (flag < 0)
     {
       std::ostringstream msg;
       msg << "cvode: " << returnFlagName(flag) << " near t = " << t_reached << " s";
-      if (!last_error_.empty())
-        msg << ": " << last_error_;
+      if (!context_.lastError().empty())
+        msg << ": " << context_.lastError();
       if (rhs_exception_)
       {
         try
@@ -171,7 +160,7 @@ void CvodeIntegrator::advance(double t_out, Eigen::VectorXd& x)
     x[i] = NV_Ith_S(y_, i);
 }
 
-int CvodeIntegrator::rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* user_data)
+int CvodeIntegrator::rhsCallback(sundials::Real t, N_Vector y, N_Vector ydot, void* user_data)
 {
   auto* self = static_cast<CvodeIntegrator*>(user_data);
   // Exceptions must not cross SUNDIALS' C frames: keep the first, tell CVODE whether a smaller step may help.
@@ -194,7 +183,7 @@ int CvodeIntegrator::rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* us
   }
 }
 
-int CvodeIntegrator::jacobianCallback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
+int CvodeIntegrator::jacobianCallback(sundials::Real t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
                                       N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/)
 {
   auto* self = static_cast<CvodeIntegrator*>(user_data);
@@ -214,13 +203,6 @@ int CvodeIntegrator::jacobianCallback(realtype t, N_Vector y, N_Vector /*fy*/, S
       self->rhs_exception_ = std::current_exception();
     return -1;
   }
-}
-
-void CvodeIntegrator::errorCallback(int /*error_code*/, const char* /*module*/, const char* function, char* msg,
-                                    void* user_data)
-{
-  auto* self = static_cast<CvodeIntegrator*>(user_data);
-  self->last_error_ = std::string(function ? function : "") + ": " + (msg ? msg : "");
 }
 
 }  // namespace lagrangian_sim

@@ -1,4 +1,4 @@
-// SUNDIALS CVODE (6.x) behind the Integrator interface, as an RAII owner of every SUNDIALS object it creates.
+// SUNDIALS CVODE (3.1 to 7.x, through sundials_compat.h) behind the Integrator interface, as an RAII owner of every SUNDIALS object it creates.
 // Private to the core library (users get it through makeIntegrator), so that SUNDIALS headers stay out of the
 // installed interface.
 #pragma once
@@ -6,14 +6,8 @@
 #include <exception>
 #include <string>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sundials/sundials_linearsolver.h>
-#include <sundials/sundials_matrix.h>
-#include <sundials/sundials_nonlinearsolver.h>
-
 #include "lagrangian_sim/integrator.h"
+#include "sundials_compat.h"
 
 namespace lagrangian_sim
 {
@@ -33,24 +27,22 @@ public:
   long rhsEvaluations() const override;
 
 private:
-  static int rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* user_data);
-  static int jacobianCallback(realtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data, N_Vector tmp1,
-                              N_Vector tmp2, N_Vector tmp3);
-  static void errorCallback(int error_code, const char* module, const char* function, char* msg, void* user_data);
+  static int rhsCallback(sundials::Real t, N_Vector y, N_Vector ydot, void* user_data);
+  static int jacobianCallback(sundials::Real t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data,
+                              N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
   void check(int flag, const char* call) const;
   void release();
 
   IntegratorOptions options_;
   OdeSystem& system_;
   int n_;
-  SUNContext context_ = nullptr;
+  sundials::Context context_;  // made before and freed after every SUNDIALS object below
   N_Vector y_ = nullptr;
   void* cvode_ = nullptr;
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver linear_solver_ = nullptr;
-  SUNNonlinearSolver nonlinear_solver_ = nullptr;
+  sundials::NonlinearSolver nonlinear_solver_ = nullptr;
   double t_ = 0.0;
-  std::string last_error_;
   std::exception_ptr rhs_exception_;
 };
 

@@ -5,15 +5,12 @@
 #include <cstdlib>
 #include <sstream>
 
-#include <sundials/sundials_nvector.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
 namespace lagrangian_sim
 {
 namespace
 {
-// IDAGetReturnFlagName returns a string the caller must free (SUNDIALS 6 documentation, IDA "Return flags").
+// IDAGetReturnFlagName returns a string the caller must free (IDA's documentation, "Return flags", 3.1 to 7.x).
 std::string returnFlagName(int flag)
 {
   char* name = IDAGetReturnFlagName(flag);
@@ -26,12 +23,10 @@ std::string returnFlagName(int flag)
 IdaIntegrator::IdaIntegrator(const IntegratorOptions& options, DaeSystem& system)
     : options_(options), system_(system), n_(system.dimension())
 {
-  if (SUNContext_Create(nullptr, &context_) != 0)
-    throw IntegrationError("ida: SUNContext_Create failed");
-  y_ = N_VNew_Serial(n_, context_);
-  yp_ = N_VNew_Serial(n_, context_);
-  id_ = N_VNew_Serial(n_, context_);
-  ida_ = IDACreate(context_);
+  y_ = context_.newVector(n_);
+  yp_ = context_.newVector(n_);
+  id_ = context_.newVector(n_);
+  ida_ = context_.newIda();
   if (!y_ || !yp_ || !id_ || !ida_)
   {
     release();
@@ -42,14 +37,14 @@ IdaIntegrator::IdaIntegrator(const IntegratorOptions& options, DaeSystem& system
   system_.differentialEntries(N_VGetArrayPointer(id_));
   try
   {
-    check(IDASetErrHandlerFn(ida_, &IdaIntegrator::errorCallback, this), "IDASetErrHandlerFn");
+    context_.captureIdaErrors(ida_);
     check(IDAInit(ida_, &IdaIntegrator::residualCallback, 0.0, y_, yp_), "IDAInit");
     check(IDASetUserData(ida_, this), "IDASetUserData");
     // The multipliers are left out of the error test, but not out of Newton's convergence test, which weighs every
     // entry with 1 / (rel_tol |y_i| + abs_tol); in an index-2 form their corrections scale like 1 / h, and at the
     // states' abs_tol on them the iteration stalls at small h. They get kMultiplierTolerance (measured: the motion
     // and the constraint forces are no less accurate for it).
-    abs_tol_ = N_VNew_Serial(n_, context_);
+    abs_tol_ = context_.newVector(n_);
     if (!abs_tol_)
       throw IntegrationError("ida: out of memory creating the tolerances");
     for (int i = 0; i < n_; ++i)
@@ -63,12 +58,12 @@ IdaIntegrator::IdaIntegrator(const IntegratorOptions& options, DaeSystem& system
     // where the index-2 Newton matrix (entries ~ 1 / h^2 against ~ 1) is too ill-conditioned to converge, so the step
     // shrinks until it fails. Start instead where first-order BDF's local error h^2 |y''| / 2 is about the tolerance.
     check(IDASetInitStep(ida_, std::min(1e-3, std::sqrt(options_.rel_tol))), "IDASetInitStep");
-    matrix_ = SUNDenseMatrix(n_, n_, context_);
-    linear_solver_ = SUNLinSol_Dense(y_, matrix_, context_);
+    matrix_ = context_.newDenseMatrix(n_);
+    linear_solver_ = context_.newDenseSolver(y_, matrix_);
     if (!matrix_ || !linear_solver_)
       throw IntegrationError("ida: out of memory creating the dense linear solver");
-    check(IDASetLinearSolver(ida_, linear_solver_, matrix_), "IDASetLinearSolver");
-    check(IDASetJacFn(ida_, &IdaIntegrator::jacobianCallback), "IDASetJacFn");
+    check(sundials::idaSetLinearSolver(ida_, linear_solver_, matrix_), "IDASetLinearSolver");
+    check(sundials::idaSetJacobian(ida_, &IdaIntegrator::jacobianCallback), "IDASetJacFn");
   }
   catch (...)
   {
@@ -96,12 +91,9 @@ void IdaIntegrator::release()
       N_VDestroy(*v);
       *v = nullptr;
     }
-  if (context_)
-    SUNContext_Free(&context_);
   ida_ = nullptr;
   linear_solver_ = nullptr;
   matrix_ = nullptr;
-  context_ = nullptr;
 }
 
 long IdaIntegrator::residualEvaluations() const
@@ -117,8 +109,8 @@ void IdaIntegrator::check(int flag, const char* call) const
     return;
   std::ostringstream msg;
   msg << "ida: " << call << " failed with " << returnFlagName(flag);
-  if (!last_error_.empty())
-    msg << ": " << last_error_;
+  if (!context_.lastError().empty())
+    msg << ": " << context_.lastError();
   throw IntegrationError(msg.str());
 }
 
@@ -132,7 +124,7 @@ void IdaIntegrator::initialize(double t0, const Eigen::VectorXd& y0, const Eigen
     NV_Ith_S(y_, i) = y0[i];
     NV_Ith_S(yp_, i) = yp0[i];
   }
-  last_error_.clear();
+  context_.clearError();
   check(IDAReInit(ida_, t0, y_, yp_), "IDAReInit");
   t_ = t0;
 }
@@ -143,16 +135,16 @@ void IdaIntegrator::advance(double t_out, Eigen::VectorXd& y)
     throw IntegrationError("ida: cannot advance backwards in time");
   if (t_out > t_)
   {
-    last_error_.clear();
+    context_.clearError();
     residual_exception_ = nullptr;
-    realtype t_reached = t_;
+    sundials::Real t_reached = t_;
     const int flag = IDASolve(ida_, t_out, &t_reached, y_, yp_, IDA_NORMAL);
     if (flag < 0)
     {
       std::ostringstream msg;
       msg << "ida: " << returnFlagName(flag) << " near t = " << t_reached << " s";
-      if (!last_error_.empty())
-        msg << ": " << last_error_;
+      if (!context_.lastError().empty())
+        msg << ": " << context_.lastError();
       if (residual_exception_)
       {
         try
@@ -173,7 +165,7 @@ void IdaIntegrator::advance(double t_out, Eigen::VectorXd& y)
     y[i] = NV_Ith_S(y_, i);
 }
 
-int IdaIntegrator::residualCallback(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data)
+int IdaIntegrator::residualCallback(sundials::Real t, N_Vector y, N_Vector yp, N_Vector r, void* user_data)
 {
   auto* self = static_cast<IdaIntegrator*>(user_data);
   // Exceptions must not cross SUNDIALS' C frames: keep the first, tell IDA whether a smaller step may help.
@@ -196,7 +188,7 @@ int IdaIntegrator::residualCallback(realtype t, N_Vector y, N_Vector yp, N_Vecto
   }
 }
 
-int IdaIntegrator::jacobianCallback(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix jac,
+int IdaIntegrator::jacobianCallback(sundials::Real t, sundials::Real cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix jac,
                                     void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/)
 {
   auto* self = static_cast<IdaIntegrator*>(user_data);
@@ -215,13 +207,6 @@ int IdaIntegrator::jacobianCallback(realtype t, realtype cj, N_Vector y, N_Vecto
       self->residual_exception_ = std::current_exception();
     return -1;
   }
-}
-
-void IdaIntegrator::errorCallback(int /*error_code*/, const char* /*module*/, const char* function, char* msg,
-                                  void* user_data)
-{
-  auto* self = static_cast<IdaIntegrator*>(user_data);
-  self->last_error_ = std::string(function ? function : "") + ": " + (msg ? msg : "");
 }
 
 }  // namespace lagrangian_sim

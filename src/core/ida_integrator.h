@@ -1,4 +1,4 @@
-// SUNDIALS IDA (6.x) behind the DaeIntegrator interface, as an RAII owner of every SUNDIALS object it creates:
+// SUNDIALS IDA (3.1 to 7.x, through sundials_compat.h) behind the DaeIntegrator interface, as an RAII owner of every SUNDIALS object it creates:
 // variable-order BDF on F(t, y, y') = 0 with Newton iteration on a dense direct linear solver and the caller's exact
 // Jacobian. The algebraic entries (the multipliers) are left out of the error test, as an index-2 form needs
 // (IDASetSuppressAlg). Private to the core library, like the CVODE integrator.
@@ -7,13 +7,9 @@
 #include <exception>
 #include <string>
 
-#include <ida/ida.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sundials/sundials_linearsolver.h>
-#include <sundials/sundials_matrix.h>
 
 #include "lagrangian_sim/integrator.h"
+#include "sundials_compat.h"
 
 namespace lagrangian_sim
 {
@@ -34,17 +30,16 @@ public:
   long residualEvaluations() const override;
 
 private:
-  static int residualCallback(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data);
-  static int jacobianCallback(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix jac,
+  static int residualCallback(sundials::Real t, N_Vector y, N_Vector yp, N_Vector r, void* user_data);
+  static int jacobianCallback(sundials::Real t, sundials::Real cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix jac,
                               void* user_data, N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
-  static void errorCallback(int error_code, const char* module, const char* function, char* msg, void* user_data);
   void check(int flag, const char* call) const;
   void release();
 
   IntegratorOptions options_;
   DaeSystem& system_;
   int n_;
-  SUNContext context_ = nullptr;
+  sundials::Context context_;  // made before and freed after every SUNDIALS object below
   N_Vector y_ = nullptr;
   N_Vector yp_ = nullptr;
   N_Vector id_ = nullptr;
@@ -53,7 +48,6 @@ private:
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver linear_solver_ = nullptr;
   double t_ = 0.0;
-  std::string last_error_;
   std::exception_ptr residual_exception_;
 };
 
