@@ -72,6 +72,9 @@ if(_sundials_mpi AND NOT SUNDIALS_VERSION VERSION_LESS 7)
   list(APPEND SUNDIALS_INCLUDE_DIRS ${MPI_C_INCLUDE_DIRS})
   list(APPEND SUNDIALS_LIBRARIES ${MPI_C_LIBRARIES})
 endif()
+if(_sundials_mpi)
+  set(_sundials_mpi ", MPI-enabled")
+endif()
 message(STATUS "${PROJECT_NAME}: SUNDIALS ${SUNDIALS_VERSION} (${SUNDIALS_INCLUDE_DIR}${_sundials_mpi})")
 
 # GiNaC (Debian's libginac-dev, with CLN), for the symbolic derivation; found by path, like SUNDIALS, so that
@@ -99,18 +102,23 @@ catkin_package(
 # Warnings in our own targets only (ROS, Eigen and SUNDIALS headers come in as system headers); errors only in our own
 # checks (scripts/test turns the option on), never in a user's build, where another compiler may warn of new things.
 # -fno-math-errno lets the compiler merge sin/cos of one angle into one sincos call; nothing here reads errno.
-option(${PROJECT_NAME}_WARNINGS_AS_ERRORS "make compiler warnings in lagrangian_sim's own code errors (-Werror)" OFF)
-set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -fno-math-errno)
+option(${PROJECT_NAME}_WARNINGS_AS_ERRORS "make compiler warnings in the package's own code errors (-Werror)" OFF)
+# -fmacro-prefix-map: __FILE__ (in ROS_INFO's and assert's locations) relative to the package, so that no installed
+# binary names the source tree it was built from.
+set(LAGRANGIAN_SIM_CXX_FLAGS -Wall -Wextra -fno-math-errno -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
 if(${PROJECT_NAME}_WARNINGS_AS_ERRORS)
   list(APPEND LAGRANGIAN_SIM_CXX_FLAGS -Werror)
 endif()
-# scripts/test builds the engine's gtests a second time, in a build directory of their own, under AddressSanitizer
-# (with LeakSanitizer) and UndefinedBehaviorSanitizer; any finding aborts the test. GCC 12 reports false
-# maybe-uninitialized warnings in the instrumented code, so that one warning is not an error there.
+# scripts/test builds the package a second time, with clang, in a build directory of its own, under AddressSanitizer
+# (with LeakSanitizer) and UndefinedBehaviorSanitizer, and runs the engine's gtests there; any finding aborts the
+# test. GCC 12 reports false maybe-uninitialized warnings in instrumented code, so that one is not an error with GCC.
 option(${PROJECT_NAME}_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(${PROJECT_NAME}_SANITIZE)
   list(APPEND LAGRANGIAN_SIM_CXX_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    -Wno-maybe-uninitialized -DLAGRANGIAN_SIM_NO_FORCED_INLINING)
+    -DLAGRANGIAN_SIM_NO_FORCED_INLINING)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND LAGRANGIAN_SIM_CXX_FLAGS -Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -147,10 +155,15 @@ set_source_files_properties(src/core/expression_program.cpp PROPERTIES COMPILE_O
 # The integrators' hot path (forwardDynamics) inlines the program's run and the solve for q'': nothing in the library
 # is meant to be interposed, and -fPIC alone keeps every call to an exported function through the PLT.
 set_source_files_properties(src/core/compiled_model.cpp PROPERTIES COMPILE_OPTIONS -fno-semantic-interposition)
-# The programs as x86-64 machine code (Xbyak, headers only: a build dependency); elsewhere they are interpreted.
+# The programs as x86-64 machine code (Xbyak, headers only: a build dependency); elsewhere (ARM: a Jetson, a
+# Raspberry Pi), without Xbyak, or with LAGRANGIAN_SIM_NATIVE_CODE=OFF they are interpreted, to the same bits.
+#catkin_lint: ignore_once global_var_collision
+option(LAGRANGIAN_SIM_NATIVE_CODE "translate compiled expressions into x86-64 machine code where possible" ON)
 include(CheckIncludeFileCXX)
 check_include_file_cxx(xbyak/xbyak.h LAGRANGIAN_SIM_XBYAK_FOUND)
-if(LAGRANGIAN_SIM_XBYAK_FOUND AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+if(NOT LAGRANGIAN_SIM_NATIVE_CODE)
+  message(STATUS "${PROJECT_NAME}: LAGRANGIAN_SIM_NATIVE_CODE=OFF: compiled expressions are interpreted")
+elseif(LAGRANGIAN_SIM_XBYAK_FOUND AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(src/core/native_program.cpp PROPERTIES COMPILE_DEFINITIONS LAGRANGIAN_SIM_HAVE_XBYAK=1)
 else()
   message(STATUS "${PROJECT_NAME}: no Xbyak (libxbyak-dev) or not x86-64: compiled expressions are interpreted")
@@ -170,31 +183,28 @@ target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_IN
 target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
-add_executable(equations src/tools/equations.cpp)
-target_link_libraries(equations ${PROJECT_NAME}_symbolic)
-target_compile_options(equations PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+# Every executable's target is lagrangian_sim_<name>, so that none collides with another package's target in a
+# catkin_make workspace (one CMake project for all its packages); the file keeps the <name> that rosrun, the launch
+# files and the .test files use.
+macro(package_executable name)
+  add_executable(${PROJECT_NAME}_${name} ${ARGN})
+  set_target_properties(${PROJECT_NAME}_${name} PROPERTIES OUTPUT_NAME ${name})
+  target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+endmacro()
 
-add_executable(linearize src/tools/linearize.cpp)
-target_link_libraries(linearize ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
-target_compile_options(linearize PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
-
-add_executable(stationary_point src/tools/stationary_point.cpp)
-target_link_libraries(stationary_point ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
-target_compile_options(stationary_point PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
-
-add_executable(stationary_path src/tools/stationary_path.cpp)
-target_link_libraries(stationary_path ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
-target_compile_options(stationary_path PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
-
-add_executable(system_info src/tools/system_info.cpp)
-target_link_libraries(system_info ${PROJECT_NAME}_core)
-target_compile_options(system_info PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
-
+package_executable(equations src/tools/equations.cpp)
+target_link_libraries(${PROJECT_NAME}_equations ${PROJECT_NAME}_symbolic)
+foreach(tool linearize stationary_point stationary_path)
+  package_executable(${tool} src/tools/${tool}.cpp)
+  target_link_libraries(${PROJECT_NAME}_${tool} ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
+endforeach()
+package_executable(system_info src/tools/system_info.cpp)
+target_link_libraries(${PROJECT_NAME}_system_info ${PROJECT_NAME}_core)
 # The URDF writer (robot_description) reads the node's yaml config, so that both use one parameter set.
-add_executable(robot_description src/tools/robot_description.cpp)
-target_include_directories(robot_description SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(robot_description ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${YAML_CPP_LIBRARIES})
-target_compile_options(robot_description PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+package_executable(robot_description src/tools/robot_description.cpp)
+target_include_directories(${PROJECT_NAME}_robot_description SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_link_libraries(${PROJECT_NAME}_robot_description ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic
+                      ${YAML_CPP_LIBRARIES})
 
 # ---- the ROS glue: one generic simulator node class, linking the engine ------------------------------------------
 add_library(${PROJECT_NAME}_ros
@@ -212,29 +222,21 @@ add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catki
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
-# ---- one thin node per system ------------------------------------------------------------------------------------
-set(LAGRANGIAN_SIM_SYSTEMS atwood_machine cart_pendulum spring_pendulum)
-set(LAGRANGIAN_SIM_SYSTEMS_NODES)
-foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
-  list(APPEND LAGRANGIAN_SIM_SYSTEMS_NODES ${system}_node)
-  add_executable(${system}_node src/nodes/${system}_node.cpp)
-  add_dependencies(${system}_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-  target_link_libraries(${system}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-  target_compile_options(${system}_node PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+# ---- one thin node per system, and the generic node for any system described by a file (systems/*.yaml) -------
+set(LAGRANGIAN_SIM_NODES)
+foreach(node atwood_machine_node cart_pendulum_node spring_pendulum_node lagrangian_node)
+  package_executable(${node} src/nodes/${node}.cpp)
+  add_dependencies(${PROJECT_NAME}_${node} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(${PROJECT_NAME}_${node} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  list(APPEND LAGRANGIAN_SIM_NODES ${PROJECT_NAME}_${node})
 endforeach()
 
-# The generic node: any system described by a file (systems/*.yaml).
-add_executable(lagrangian_node src/nodes/lagrangian_node.cpp)
-add_dependencies(lagrangian_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_link_libraries(lagrangian_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-target_compile_options(lagrangian_node PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
-list(APPEND LAGRANGIAN_SIM_SYSTEMS_NODES lagrangian_node)
-
 # ---- the cart pendulum's controller: a client of the simulator, on the control library, Eigen and roscpp only ------
-add_executable(cart_pendulum_controller src/nodes/cart_pendulum_controller.cpp src/ros/parameter_reader.cpp)
-add_dependencies(cart_pendulum_controller ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_link_libraries(cart_pendulum_controller ${PROJECT_NAME}_control ${catkin_LIBRARIES})
-target_compile_options(cart_pendulum_controller PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+package_executable(cart_pendulum_controller src/nodes/cart_pendulum_controller.cpp src/ros/parameter_reader.cpp)
+add_dependencies(${PROJECT_NAME}_cart_pendulum_controller ${${PROJECT_NAME}_EXPORTED_TARGETS}
+                 ${catkin_EXPORTED_TARGETS})
+target_link_libraries(${PROJECT_NAME}_cart_pendulum_controller ${PROJECT_NAME}_control ${catkin_LIBRARIES})
+list(APPEND LAGRANGIAN_SIM_NODES ${PROJECT_NAME}_cart_pendulum_controller)
 
 # ---- benchmarks (built, never run as tests) ---------------------------------------------------------------------
 # Accuracy against cost of every integrator (bench/accuracy_cost.py runs it and plots).
@@ -246,7 +248,10 @@ install(TARGETS ${PROJECT_NAME}_accuracy_cost RUNTIME DESTINATION ${CATKIN_PACKA
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_bench bench/engine_bench.cpp)
-  target_compile_definitions(${PROJECT_NAME}_bench PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # benchmark::Shutdown() is 1.5.5's (Ubuntu focal has 1.5.0).
+  if(benchmark_VERSION VERSION_GREATER_EQUAL 1.5.5)
+    target_compile_definitions(${PROJECT_NAME}_bench PRIVATE LAGRANGIAN_SIM_BENCHMARK_HAS_SHUTDOWN=1)
+  endif()
   target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic benchmark::benchmark)
   target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
   target_compile_options(${PROJECT_NAME}_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
@@ -260,13 +265,22 @@ install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-foreach(system ${LAGRANGIAN_SIM_SYSTEMS})
-  install(TARGETS ${system}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endforeach()
-install(TARGETS cart_pendulum_controller equations lagrangian_node linearize robot_description stationary_path stationary_point system_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_atwood_machine_node ${PROJECT_NAME}_cart_pendulum_controller
+                ${PROJECT_NAME}_cart_pendulum_node ${PROJECT_NAME}_equations ${PROJECT_NAME}_lagrangian_node
+                ${PROJECT_NAME}_linearize ${PROJECT_NAME}_robot_description ${PROJECT_NAME}_spring_pendulum_node
+                ${PROJECT_NAME}_stationary_path ${PROJECT_NAME}_stationary_point ${PROJECT_NAME}_system_info
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch systems urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# generate_messages() installs the devel space's Python messages with the bytecode Python left beside them, which
+# names the devel space; Python writes its own for the install space. (DESTDIR, read when installing, as CMake's own
+# install scripts do.)
+#catkin_lint: ignore_once env_var
+install(CODE "file(GLOB_RECURSE _pyc \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION}/*.pyc\")
+if(_pyc)
+  file(REMOVE \${_pyc})
+endif()")
 # scripts/ holds the developer commands (setup, build, test, run, ...) of a source checkout: not installed.
 #catkin_lint: ignore uninstalled_script
 
@@ -295,44 +309,48 @@ if(CATKIN_ENABLE_TESTING)
     test_system_file
     test_variational
   )
+  # Each test's target and file is lagrangian_sim_<name> (catkin_add_gtest runs the file of the target's name).
+  set(LAGRANGIAN_SIM_GTEST_TARGETS)
   foreach(name ${LAGRANGIAN_SIM_GTESTS})
-    catkin_add_gtest(${name} test/${name}.cpp)
-    target_link_libraries(${name} ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${GTEST_MAIN_LIBRARIES})
-    target_include_directories(${name} PRIVATE test)
-    target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+    catkin_add_gtest(${PROJECT_NAME}_${name} test/${name}.cpp)
+    target_link_libraries(${PROJECT_NAME}_${name} ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${GTEST_MAIN_LIBRARIES})
+    target_include_directories(${PROJECT_NAME}_${name} PRIVATE test)
+    target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
     if(${PROJECT_NAME}_SANITIZE)
       # The test sources unoptimised (three times faster to build instrumented; ASan's reports only get better), the
       # libraries they exercise at the build type's -O1, where the tests spend their time.
-      target_compile_options(${name} PRIVATE -O0)
+      target_compile_options(${PROJECT_NAME}_${name} PRIVATE -O0)
     endif()
+    list(APPEND LAGRANGIAN_SIM_GTEST_TARGETS ${PROJECT_NAME}_${name})
   endforeach()
-  target_link_libraries(test_cart_pendulum_controller ${PROJECT_NAME}_control)
-  target_link_libraries(test_lqr ${PROJECT_NAME}_control)
-  target_include_directories(test_variational PRIVATE src/core)  # the Gauss-Legendre tableau, private to the core
-  # The plain gtests alone (scripts/test builds and runs them again under the sanitizers).
-  add_custom_target(engine_gtests)
-  add_dependencies(engine_gtests ${LAGRANGIAN_SIM_GTESTS})
-  add_dependencies(test_symbolic equations)
-  target_compile_definitions(test_symbolic PRIVATE LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
-  add_dependencies(test_system_file equations)
-  target_compile_definitions(test_system_file PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                      LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:equations>")
+  target_link_libraries(${PROJECT_NAME}_test_cart_pendulum_controller ${PROJECT_NAME}_control)
+  target_link_libraries(${PROJECT_NAME}_test_lqr ${PROJECT_NAME}_control)
+  # the Gauss-Legendre tableau, private to the core
+  target_include_directories(${PROJECT_NAME}_test_variational PRIVATE src/core)
+  # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
+  add_custom_target(${PROJECT_NAME}_engine_gtests)
+  add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
+  foreach(name test_symbolic test_system_file)
+    add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
+    target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")
+  endforeach()
 
   # The URDFs parse (check_urdf), match the committed files, and bad parameters are refused.
-  add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:robot_description> ${PROJECT_SOURCE_DIR})
+  add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:${PROJECT_NAME}_robot_description> ${PROJECT_SOURCE_DIR})
   set_tests_properties(urdf_files PROPERTIES TIMEOUT 60)
   # config/<system>.yaml and the README's parameter table are what the parameter tables give.
-  add_test(NAME generated_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_generated.sh $<TARGET_FILE:system_info>
+  add_test(NAME generated_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_generated.sh $<TARGET_FILE:${PROJECT_NAME}_system_info>
                                         ${PROJECT_SOURCE_DIR})
   set_tests_properties(generated_files PROPERTIES TIMEOUT 60)
   # The notes' constrained optimisation on the command line, good and bad inputs.
   add_test(NAME stationary_point_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_stationary_point.sh
-                                              $<TARGET_FILE:stationary_point>)
+                                              $<TARGET_FILE:${PROJECT_NAME}_stationary_point>)
   set_tests_properties(stationary_point_tool PROPERTIES TIMEOUT 60)
-  add_test(NAME linearize_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_linearize.sh $<TARGET_FILE:linearize>)
+  add_test(NAME linearize_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_linearize.sh $<TARGET_FILE:${PROJECT_NAME}_linearize>)
   set_tests_properties(linearize_tool PROPERTIES TIMEOUT 60)
   add_test(NAME stationary_path_tool COMMAND ${PROJECT_SOURCE_DIR}/test/check_stationary_path.sh
-                                              $<TARGET_FILE:stationary_path>)
+                                              $<TARGET_FILE:${PROJECT_NAME}_stationary_path>)
   set_tests_properties(stationary_path_tool PROPERTIES TIMEOUT 60)
 
   # scripts/plot end to end (its own master; skipped without matplotlib)
@@ -348,39 +366,41 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
-  add_rostest_gtest(test_node_interface test/ros/cart_pendulum_interface.test test/ros/test_node_interface.cpp)
-  add_rostest(test/ros/spring_pendulum_interface.test DEPENDENCIES test_node_interface)
-  add_rostest(test/ros/atwood_machine_interface.test DEPENDENCIES test_node_interface)
-  add_rostest_gtest(test_force_injection test/ros/force_injection.test test/ros/test_force_injection.cpp)
-  add_rostest(test/ros/force_injection_constrained_variational.test DEPENDENCIES test_force_injection)
-  add_rostest(test/ros/force_injection_variational.test DEPENDENCIES test_force_injection)
-  add_rostest_gtest(test_node_services test/ros/node_services.test test/ros/test_node_services.cpp)
-  add_rostest_gtest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
-  add_rostest_gtest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
-  add_rostest_gtest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
-  add_rostest_gtest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
-  add_rostest_gtest(test_constrained_node test/ros/cart_pendulum_constrained.test test/ros/test_constrained_node.cpp)
-  add_rostest(test/ros/spring_pendulum_constrained.test DEPENDENCIES test_constrained_node)
-  add_rostest(test/ros/atwood_machine_constrained.test DEPENDENCIES test_constrained_node)
-  add_rostest_gtest(test_robot_state_publisher test/ros/robot_state_publisher.test
-    test/ros/test_robot_state_publisher.cpp)
-  add_dependencies(test_robot_state_publisher robot_description)
-  add_rostest_gtest(test_controller test/ros/controller_balance.test test/ros/test_controller.cpp)
-  add_rostest(test/ros/controller_swing_up.test DEPENDENCIES test_controller)
-  add_dependencies(test_controller cart_pendulum_controller)
-  foreach(name test_node_interface test_force_injection test_node_services test_bad_parameters test_two_instances
-      test_robot_state_publisher test_fuzz test_constrained_node test_controller test_system_file_node)
-    add_dependencies(${name} ${LAGRANGIAN_SIM_SYSTEMS_NODES})
-    target_link_libraries(${name} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-    target_include_directories(${name} PRIVATE test)
-    target_compile_options(${name} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+  # Each test executable's target is lagrangian_sim_<name>, its file <name>, the type its .test files name.
+  set(LAGRANGIAN_SIM_ROSTESTS)
+  macro(package_rostest name test_file)
+    add_rostest_gtest(${PROJECT_NAME}_${name} ${test_file} ${ARGN})
+    set_target_properties(${PROJECT_NAME}_${name} PROPERTIES OUTPUT_NAME ${name})
+    list(APPEND LAGRANGIAN_SIM_ROSTESTS ${PROJECT_NAME}_${name})
+  endmacro()
+  package_rostest(test_node_interface test/ros/cart_pendulum_interface.test test/ros/test_node_interface.cpp)
+  add_rostest(test/ros/spring_pendulum_interface.test DEPENDENCIES ${PROJECT_NAME}_test_node_interface)
+  add_rostest(test/ros/atwood_machine_interface.test DEPENDENCIES ${PROJECT_NAME}_test_node_interface)
+  package_rostest(test_force_injection test/ros/force_injection.test test/ros/test_force_injection.cpp)
+  add_rostest(test/ros/force_injection_constrained_variational.test
+              DEPENDENCIES ${PROJECT_NAME}_test_force_injection)
+  add_rostest(test/ros/force_injection_variational.test DEPENDENCIES ${PROJECT_NAME}_test_force_injection)
+  package_rostest(test_node_services test/ros/node_services.test test/ros/test_node_services.cpp)
+  package_rostest(test_bad_parameters test/ros/bad_parameters.test test/ros/test_bad_parameters.cpp)
+  package_rostest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
+  package_rostest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
+  package_rostest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
+  package_rostest(test_constrained_node test/ros/cart_pendulum_constrained.test
+                         test/ros/test_constrained_node.cpp)
+  add_rostest(test/ros/spring_pendulum_constrained.test DEPENDENCIES ${PROJECT_NAME}_test_constrained_node)
+  add_rostest(test/ros/atwood_machine_constrained.test DEPENDENCIES ${PROJECT_NAME}_test_constrained_node)
+  package_rostest(test_robot_state_publisher test/ros/robot_state_publisher.test
+                         test/ros/test_robot_state_publisher.cpp)
+  add_dependencies(${PROJECT_NAME}_test_robot_state_publisher ${PROJECT_NAME}_robot_description)
+  package_rostest(test_controller test/ros/controller_balance.test test/ros/test_controller.cpp)
+  add_rostest(test/ros/controller_swing_up.test DEPENDENCIES ${PROJECT_NAME}_test_controller)
+  foreach(target ${LAGRANGIAN_SIM_ROSTESTS})
+    add_dependencies(${target} ${LAGRANGIAN_SIM_NODES})
+    target_link_libraries(${target} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+    target_include_directories(${target} PRIVATE test)
+    target_compile_options(${target} PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
     if(${PROJECT_NAME}_SANITIZE)
-      # The test sources unoptimised (three times faster to build instrumented; ASan's reports only get better), the
-      # libraries they exercise at the build type's -O1, where the tests spend their time.
-      target_compile_options(${name} PRIVATE -O0)
+      target_compile_options(${target} PRIVATE -O0)  # as the gtests above
     endif()
   endforeach()
-  target_link_libraries(test_cart_pendulum_controller ${PROJECT_NAME}_control)
-  target_link_libraries(test_lqr ${PROJECT_NAME}_control)
-  target_include_directories(test_variational PRIVATE src/core)  # the Gauss-Legendre tableau, private to the core
 endif()

@@ -13,7 +13,6 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <buildtool_depend>build-essential</buildtool_depend>
   <buildtool_depend>cmake</buildtool_depend>
 
   <depend>eigen</depend>
@@ -43,6 +42,7 @@
   <exec_depend>rviz</exec_depend>
   <!-- system files (the symbolic library) and the robot_description tool's reading of the node's yaml config -->
   <depend>yaml-cpp</depend>
+  <!-- sundials, ginac and xbyak are not in the official rosdep database: rosdep.yaml maps them -->
   <!-- the compiled expressions as x86-64 machine code (an assembler in headers; interpreted without it) -->
   <build_depend>xbyak</build_depend>
 
@@ -50,7 +50,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
-  <test_depend>catkin_lint</test_depend>
+  <test_depend>python3-catkin-lint</test_depend>
   <test_depend>clang-format</test_depend>
   <!-- SymPy reads the printed equations back (test_symbolic) -->
   <test_depend>python3-sympy</test_depend>
@@ -59,5 +59,7 @@
   <test_depend>liburdfdom-tools</test_depend>
   <!-- scripts/test's builds of the same sources (the SUNDIALS version matrix) from a compiler cache -->
   <test_depend>ccache</test_depend>
+  <!-- scripts/check_setup resolves rosdep.yaml's keys for every platform with rosdep itself -->
+  <test_depend>python3-rosdep</test_depend>
   <build_depend>benchmark</build_depend>
 </package>

@@ -284,7 +284,8 @@ void fileAcceleration(benchmark::State& state, const CompiledModel& model, const
 
 std::shared_ptr<const CompiledModel> fileModel(const char* name)
 {
-  return compileSystemModel(readSystemFile(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/systems/" + name + ".yaml"));
+  // As the nodes find them: from the source tree in a devel space, from share/ in an install space.
+  return compileSystemModel(readSystemFile(std::string("package://lagrangian_sim/systems/") + name + ".yaml"));
 }
 
 // A system file's start-up: read, validate, derive and compile (what the generic node does before it runs).
@@ -308,6 +309,29 @@ State makeState(std::vector<double> q, std::vector<double> qd)
                Eigen::Map<Eigen::VectorXd>(qd.data(), static_cast<Eigen::Index>(qd.size()))};
 }
 
+// What differs between the Google Benchmark versions in use (1.5.0 on Ubuntu focal to 1.8 on noble): a run's name is
+// a member before 1.5.1 and a function after; a failed run is error_occurred before 1.8 and skipped from 1.8.
+template <typename Run>
+auto runName(const Run& r, int) -> decltype(std::string(r.benchmark_name()))
+{
+  return r.benchmark_name();
+}
+template <typename Run>
+std::string runName(const Run& r, long)
+{
+  return r.benchmark_name;
+}
+template <typename Run>
+auto runFailed(const Run& r, int) -> decltype(bool(r.error_occurred))
+{
+  return r.error_occurred;
+}
+template <typename Run>
+bool runFailed(const Run& r, long)
+{
+  return r.skipped != 0;
+}
+
 // Collects the times so that the ratios can be printed as one table at the end.
 class TableReporter : public benchmark::ConsoleReporter
 {
@@ -317,12 +341,13 @@ public:
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs)
     {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred)
+      if (r.run_type != Run::RT_Iteration || runFailed(r, 0))
         continue;
-      time_[r.benchmark_name()] = r.GetAdjustedRealTime();  // in the run's own time unit
+      const std::string name = runName(r, 0);
+      time_[name] = r.GetAdjustedRealTime();  // in the run's own time unit
       const auto it = r.counters.find("sim_s_per_wall_s");
       if (it != r.counters.end())
-        rate_[r.benchmark_name()] = it->second.value;
+        rate_[name] = it->second.value;
     }
   }
 
@@ -479,6 +504,8 @@ int main(int argc, char** argv)
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.printTable();
   reporter.printIntegrators();
+#if LAGRANGIAN_SIM_BENCHMARK_HAS_SHUTDOWN
   benchmark::Shutdown();
+#endif
   return 0;
 }

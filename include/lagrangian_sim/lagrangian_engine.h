@@ -164,8 +164,8 @@ public:
     {
       out.mass_matrix = zeroMat<B, kDof>();
       out.bias = zeroVec<B, kDof>();
-      addHessianTerms([this](const auto& a, const auto& b, const auto& c) { return lagrangianOf(a, b, c); }, q, qd, t,
-                      out);
+      addHessianTerms([this](const auto& a, const auto& b, const auto& c) { return this->lagrangianOf(a, b, c); }, q,
+                      qd, t, out);
       addAppliedForces(q, qd, u, out.generalized_force);
       out.kinetic_energy = kineticEnergyOf(q, qd);
       out.potential_energy = system_.potential(q);
@@ -254,7 +254,7 @@ public:
     checkSize("q", q, kDof);
     checkSize("q'", qd, kDof);
     const auto d =
-        differentiate<true>([this](const auto& a, const auto& b, const auto& c) { return lagrangianOf(a, b, c); },
+        differentiate<true>([this](const auto& a, const auto& b, const auto& c) { return this->lagrangianOf(a, b, c); },
                             toArray(q), toArray(qd), t);
     // Straight into the dynamic types: a fixed 1 x 1 Eigen temporary assigned to a dynamic one trips GCC 12's
     // -Warray-bounds on the vectorised copy.

@@ -3,7 +3,6 @@
 #include <cstdlib>
 #include <sstream>
 
-
 namespace lagrangian_sim
 {
 namespace

@@ -1,6 +1,6 @@
-// SUNDIALS CVODE (3.1 to 7.x, through sundials_compat.h) behind the Integrator interface, as an RAII owner of every SUNDIALS object it creates.
-// Private to the core library (users get it through makeIntegrator), so that SUNDIALS headers stay out of the
-// installed interface.
+// SUNDIALS CVODE (3.1 to 7.x, through sundials_compat.h) behind the Integrator interface, as an RAII owner of every
+// SUNDIALS object it creates. Private to the core library (users get it through makeIntegrator), so that SUNDIALS
+// headers stay out of the installed interface.
 #pragma once
 
 #include <exception>
@@ -28,8 +28,8 @@ public:
 
 private:
   static int rhsCallback(sundials::Real t, N_Vector y, N_Vector ydot, void* user_data);
-  static int jacobianCallback(sundials::Real t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data,
-                              N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
+  static int jacobianCallback(sundials::Real t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data, N_Vector tmp1,
+                              N_Vector tmp2, N_Vector tmp3);
   void check(int flag, const char* call) const;
   void release();
 

@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <sstream>
 
-
 namespace lagrangian_sim
 {
 namespace
@@ -188,8 +187,9 @@ int IdaIntegrator::residualCallback(sundials::Real t, N_Vector y, N_Vector yp, N
   }
 }
 
-int IdaIntegrator::jacobianCallback(sundials::Real t, sundials::Real cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix jac,
-                                    void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/)
+int IdaIntegrator::jacobianCallback(sundials::Real t, sundials::Real cj, N_Vector y, N_Vector yp, N_Vector /*r*/,
+                                    SUNMatrix jac, void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/,
+                                    N_Vector /*tmp3*/)
 {
   auto* self = static_cast<IdaIntegrator*>(user_data);
   try

@@ -1,12 +1,11 @@
-// SUNDIALS IDA (3.1 to 7.x, through sundials_compat.h) behind the DaeIntegrator interface, as an RAII owner of every SUNDIALS object it creates:
-// variable-order BDF on F(t, y, y') = 0 with Newton iteration on a dense direct linear solver and the caller's exact
-// Jacobian. The algebraic entries (the multipliers) are left out of the error test, as an index-2 form needs
-// (IDASetSuppressAlg). Private to the core library, like the CVODE integrator.
+// SUNDIALS IDA (3.1 to 7.x, through sundials_compat.h) behind the DaeIntegrator interface, as an RAII owner of every
+// SUNDIALS object it creates: variable-order BDF on F(t, y, y') = 0 with Newton iteration on a dense direct linear
+// solver and the caller's exact Jacobian. The algebraic entries (the multipliers) are left out of the error test, as an
+// index-2 form needs (IDASetSuppressAlg). Private to the core library, like the CVODE integrator.
 #pragma once
 
 #include <exception>
 #include <string>
-
 
 #include "lagrangian_sim/integrator.h"
 #include "sundials_compat.h"

@@ -40,13 +40,9 @@ void Context::errorHandler(int /*line*/, const char* function, const char* /*fil
   onMessage(*static_cast<Context*>(user_data), function, message);
 }
 
-void Context::captureCvodeErrors(void* /*mem*/)
-{
-}
+void Context::captureCvodeErrors(void* /*mem*/) {}
 
-void Context::captureIdaErrors(void* /*mem*/)
-{
-}
+void Context::captureIdaErrors(void* /*mem*/) {}
 #else
 void Context::errorHandler(int /*code*/, const char* /*module*/, const char* function, char* message, void* user_data)
 {
@@ -160,8 +156,8 @@ int cvodeSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
   return CVodeSetLinearSolver(mem, solver, a);
 }
 
-int cvodeSetJacobian(void* mem, int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector,
-                                                N_Vector))
+int cvodeSetJacobian(void* mem,
+                     int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector, N_Vector))
 {
   return CVodeSetJacFn(mem, jacobian);
 }
@@ -192,8 +188,8 @@ int cvodeSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
   return CVDlsSetLinearSolver(mem, solver, a);
 }
 
-int cvodeSetJacobian(void* mem, int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector,
-                                                N_Vector))
+int cvodeSetJacobian(void* mem,
+                     int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector, N_Vector))
 {
   return CVDlsSetJacFn(mem, jacobian);
 }

@@ -106,8 +106,8 @@ int cvodeSetNonlinearSolver(void* mem, NonlinearSolver solver);
 void freeNonlinearSolver(NonlinearSolver& solver);
 /// The dense linear solver and the Jacobian (CVodeSetLinearSolver / CVDlsSetLinearSolver, ...). Return the flag.
 int cvodeSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a);
-int cvodeSetJacobian(void* mem, int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector,
-                                                N_Vector));
+int cvodeSetJacobian(void* mem,
+                     int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector, N_Vector));
 int idaSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a);
 int idaSetJacobian(void* mem, int (*jacobian)(Real, Real, N_Vector, N_Vector, N_Vector, SUNMatrix, void*, N_Vector,
                                               N_Vector, N_Vector));

@@ -1,18 +1,15 @@
-# The Debian (bookworm) packages behind every dependency key of package.xml, in rosdep's source format, so that a
-# rosdep that can reach no index can still be pointed at this file (a sources.list.d entry "yaml file://...").
-# scripts/setup reads it (one `key: {debian: [...]}` line per key, as here) and installs the packages of every key
-# that package.xml names; scripts/check_setup fails when package.xml names a key that is missing here.
+# The Debian packages behind the official rosdep keys and ROS packages that package.xml names, as rosdep would resolve
+# them with Debian's own ROS 1 packaging (where rosdep cannot reach its index, as on the machines this package is
+# developed on). The keys the official database lacks are in ../rosdep.yaml, once, for every platform; none is here.
+# scripts/setup reads both (one `key: {debian: [...]}` line per key, as here) and installs the packages of every key
+# that package.xml names; scripts/check_setup fails when package.xml names a key that neither maps.
 # Keys that only a developer script needs (scripts/setup --plot, --rviz, --screenshot) are at the end.
 
 # ---- build ----
 catkin: {debian: [catkin, python3-catkin-pkg, python3-empy]}
 cmake: {debian: [cmake]}
-build-essential: {debian: [build-essential]}
 eigen: {debian: [libeigen3-dev]}
-sundials: {debian: [libsundials-dev]}
-ginac: {debian: [libginac-dev]}
 yaml-cpp: {debian: [libyaml-cpp-dev]}
-xbyak: {debian: [libxbyak-dev]}
 benchmark: {debian: [libbenchmark-dev]}
 message_generation: {debian: [ros-message-generation, python3-genmsg, python3-gencpp, python3-genpy]}
 message_runtime: {debian: [ros-message-runtime]}
@@ -42,15 +39,20 @@ rviz: {debian: [rviz]}
 # ---- test ----
 gtest: {debian: [googletest, libgtest-dev]}
 rostest: {debian: [librostest-dev, python3-rostest]}
-catkin_lint: {debian: [catkin-lint]}
+python3-catkin-lint: {debian: [catkin-lint]}
 clang-format: {debian: [clang-format]}
 liburdfdom-tools: {debian: [liburdfdom-tools]}
 ccache: {debian: [ccache]}
+python3-rosdep: {debian: [python3-rosdep2]}
 python3-sympy: {debian: [python3-sympy]}
 
 # ---- developer scripts only (not in package.xml) ----
+# a C++ compiler, which rosdep and package.xml take as given (scripts/setup installs it always)
+build-essential: {debian: [build-essential]}
 python3-matplotlib: {debian: [python3-matplotlib]}
 xvfb: {debian: [xvfb]}
 libgl1-mesa-dri: {debian: [libgl1-mesa-dri]}
 imagemagick: {debian: [imagemagick]}
 xdotool: {debian: [xdotool]}
+# scripts/setup --clang: the second compiler of scripts/test (its sanitizer build), with its sanitizer runtimes
+clang-16: {debian: [clang-16, libclang-rt-16-dev]}
