@@ -223,8 +223,10 @@ target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${PROJECT_NAME}_s
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # ---- one thin node per system, and the generic node for any system described by a file (systems/*.yaml) -------
+set(LAGRANGIAN_SIM_SYSTEMS atwood_machine cart_pendulum spring_pendulum)  # scripts/generate_launch reads this line
 set(LAGRANGIAN_SIM_NODES)
-foreach(node atwood_machine_node cart_pendulum_node spring_pendulum_node lagrangian_node)
+foreach(system ${LAGRANGIAN_SIM_SYSTEMS} lagrangian)
+  set(node ${system}_node)
   package_executable(${node} src/nodes/${node}.cpp)
   add_dependencies(${PROJECT_NAME}_${node} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
   target_link_libraries(${PROJECT_NAME}_${node} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
