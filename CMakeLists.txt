@@ -65,12 +65,16 @@ foreach(lib ${_sundials_names})
   endif()
   list(APPEND SUNDIALS_LIBRARIES ${SUNDIALS_${lib}_LIBRARY})
 endforeach()
-# An MPI-enabled SUNDIALS 7 (Debian's) declares its SUNComm as MPI_Comm in the headers the core includes.
+# An MPI-enabled SUNDIALS 7 (Debian's) declares its SUNComm as MPI_Comm in the headers the core includes. Only that
+# type is used: without OMPI_SKIP_MPICXX (MPICH_SKIP_MPICXX), mpi.h in C++ brings Open MPI's C++ bindings, whose
+# symbols are in a library nothing else needs.
+set(SUNDIALS_DEFINITIONS)
 file(STRINGS "${SUNDIALS_INCLUDE_DIR}/sundials/sundials_config.h" _sundials_mpi REGEX "^#define SUNDIALS_MPI_ENABLED 1")
 if(_sundials_mpi AND NOT SUNDIALS_VERSION VERSION_LESS 7)
   find_package(MPI REQUIRED COMPONENTS C)
   list(APPEND SUNDIALS_INCLUDE_DIRS ${MPI_C_INCLUDE_DIRS})
   list(APPEND SUNDIALS_LIBRARIES ${MPI_C_LIBRARIES})
+  set(SUNDIALS_DEFINITIONS OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()
 if(_sundials_mpi)
   set(_sundials_mpi ", MPI-enabled")
@@ -149,6 +153,7 @@ add_library(${PROJECT_NAME}_core
   src/core/variational_integrator.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
+target_compile_definitions(${PROJECT_NAME}_core PRIVATE ${SUNDIALS_DEFINITIONS})
 # The fused instructions (a * b + c) round as the two they replace: no contraction into a hardware FMA, whatever
 # -march a user builds with.
 set_source_files_properties(src/core/expression_program.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
