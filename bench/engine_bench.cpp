@@ -264,10 +264,12 @@ void cvodeThroughputRegistry(benchmark::State& state, const std::string& name, c
   cvodeThroughput(state, makeModel(name, defaults), initial);
 }
 
-// q'' of a system read from its file (systems/<name>.yaml): the compiled model the generic node runs, with its
-// Cholesky solve of M q'' = -b, on the same states as the engine and the closed form.
-template <class Samples>
-void fileAcceleration(benchmark::State& state, const CompiledModel& model, const Samples& s)
+// q'' through a model, on the same states as the engine and the closed form: a system read from its file
+// (systems/<name>.yaml; the compiled model the generic node runs, with its Cholesky solve of M q'' = -b, called as a
+// CompiledModel), or a built-in system's model as makeModel gives it to the built-in nodes (called through Model, as
+// the simulation calls it).
+template <class ModelT, class Samples>
+void modelAcceleration(benchmark::State& state, const ModelT& model, const Samples& s)
 {
   Eigen::VectorXd qdd(model.dof()), force(model.dof());
   double lagrangian = 0.0;
@@ -357,8 +359,8 @@ public:
         "\n| system | closed form (ns) | engine, particle kinematics (ns) | ratio | engine, Lagrangian Hessian (ns) "
         "| ratio | compiled symbolic equations (ns) | ratio | system file's model (ns) | ratio "
         "| the same by GiNaC's evalf (ns) | CVODE Adams, 1 kHz output (simulated s / wall s) "
-        "| symbolic derivation (ms) |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "| symbolic derivation (ms) | the built-in node's model (ns) | ratio |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     {
       const std::string s(system);
@@ -367,10 +369,12 @@ public:
       const double hess = get(time_, "engine_hessian/" + s);
       const double compiled = get(time_, "compiled/" + s);
       const double file = get(time_, "file/" + s);
-      std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.0f | %.0f | %.1f |\n",
-                  system, closed, fast, fast / closed, hess, hess / closed, compiled, compiled / closed, file,
-                  file / closed, get(time_, "ginac/" + s), get(rate_, "cvode_adams/" + s),
-                  get(time_, "symbolic/" + s));  // reported in ms, its unit
+      const double builtin = get(time_, "builtin/" + s);
+      std::printf(
+          "| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.1f | %.2f | %.0f | %.0f | %.1f | %.1f | %.2f |\n",
+          system, closed, fast, fast / closed, hess, hess / closed, compiled, compiled / closed, file, file / closed,
+          get(time_, "ginac/" + s), get(rate_, "cvode_adams/" + s), get(time_, "symbolic/" + s),  // ms, its unit
+          builtin, builtin / closed);
     }
     std::printf("\nA system file's start-up (read, validate, derive, compile), ms:");
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine", "double_pendulum"})
@@ -423,14 +427,24 @@ int main(int argc, char** argv)
                                [](benchmark::State& s) { compiledAcceleration(s, cart, kCartSamples); });
   benchmark::RegisterBenchmark("ginac/cart_pendulum", [](benchmark::State& s)
                                { ginacAcceleration(s, cart_eq.outputs, cart_eq.inputs, kCartSamples); });
+  static DefaultParameters defaults;
+  static const auto cart_builtin = makeModel("cart_pendulum", defaults);
+  static const auto spring_builtin = makeModel("spring_pendulum", defaults);
+  static const auto atwood_builtin = makeModel("atwood_machine", defaults);
+  benchmark::RegisterBenchmark("builtin/cart_pendulum",
+                               [](benchmark::State& s) { modelAcceleration(s, *cart_builtin, kCartSamples); });
+  benchmark::RegisterBenchmark("builtin/spring_pendulum",
+                               [](benchmark::State& s) { modelAcceleration(s, *spring_builtin, kSpringSamples); });
+  benchmark::RegisterBenchmark("builtin/atwood_machine",
+                               [](benchmark::State& s) { modelAcceleration(s, *atwood_builtin, kAtwoodSamples); });
   static const auto cart_file = fileModel("cart_pendulum");
   static const auto spring_file = fileModel("spring_pendulum");
   static const auto atwood_file = fileModel("atwood_machine");
   benchmark::RegisterBenchmark("file/cart_pendulum",
-                               [](benchmark::State& s) { fileAcceleration(s, *cart_file, kCartSamples); });
+                               [](benchmark::State& s) { modelAcceleration(s, *cart_file, kCartSamples); });
   benchmark::RegisterBenchmark("closed_form/spring_pendulum", closedFormSpring);
   benchmark::RegisterBenchmark("file/spring_pendulum",
-                               [](benchmark::State& s) { fileAcceleration(s, *spring_file, kSpringSamples); });
+                               [](benchmark::State& s) { modelAcceleration(s, *spring_file, kSpringSamples); });
   benchmark::RegisterBenchmark(
       "engine_particle/spring_pendulum", [](benchmark::State& s)
       { engineAcceleration<SpringPendulum<>>(s, Derivation::kParticleKinematics, kSpringSamples); });
@@ -443,7 +457,7 @@ int main(int argc, char** argv)
                                { ginacAcceleration(s, spring_eq.outputs, spring_eq.inputs, kSpringSamples); });
   benchmark::RegisterBenchmark("closed_form/atwood_machine", closedFormAtwood);
   benchmark::RegisterBenchmark("file/atwood_machine",
-                               [](benchmark::State& s) { fileAcceleration(s, *atwood_file, kAtwoodSamples); });
+                               [](benchmark::State& s) { modelAcceleration(s, *atwood_file, kAtwoodSamples); });
   for (const char* name : {"cart_pendulum", "spring_pendulum", "atwood_machine", "double_pendulum"})
     benchmark::RegisterBenchmark((std::string("file_startup/") + name).c_str(),
                                  [name](benchmark::State& s) { fileStartup(s, name); })
