@@ -60,151 +60,116 @@ void Context::captureIdaErrors(void* mem)
 }
 #endif
 
+// The constructors take the context from 6.x on; SUNDIALS_CONTEXT is that last argument, or nothing before.
 #if SUNDIALS_VERSION_MAJOR >= 6
+#define SUNDIALS_CONTEXT , context_
+#else
+#define SUNDIALS_CONTEXT
+#endif
+
 N_Vector Context::newVector(int n)
 {
-  return N_VNew_Serial(n, context_);
+  return N_VNew_Serial(n SUNDIALS_CONTEXT);
 }
 
 SUNMatrix Context::newDenseMatrix(int n)
 {
-  return SUNDenseMatrix(n, n, context_);
+  return SUNDenseMatrix(n, n SUNDIALS_CONTEXT);
 }
 
 SUNLinearSolver Context::newDenseSolver(N_Vector y, SUNMatrix a)
 {
-  return SUNLinSol_Dense(y, a, context_);
-}
-
-void* Context::newCvode(bool bdf)
-{
-  return CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context_);
-}
-
-NonlinearSolver Context::newFixedPointSolver(N_Vector y)
-{
-  return SUNNonlinSol_FixedPoint(y, 0, context_);
-}
-
-void* Context::newIda()
-{
-  return IDACreate(context_);
-}
-#else
-N_Vector Context::newVector(int n)
-{
-  return N_VNew_Serial(n);
-}
-
-SUNMatrix Context::newDenseMatrix(int n)
-{
-  return SUNDenseMatrix(n, n);
-}
-
-void* Context::newIda()
-{
-  return IDACreate();
-}
 #if SUNDIALS_VERSION_MAJOR >= 4
-SUNLinearSolver Context::newDenseSolver(N_Vector y, SUNMatrix a)
-{
-  return SUNLinSol_Dense(y, a);
-}
-
-void* Context::newCvode(bool bdf)
-{
-  return CVodeCreate(bdf ? CV_BDF : CV_ADAMS);
-}
-
-NonlinearSolver Context::newFixedPointSolver(N_Vector y)
-{
-  return SUNNonlinSol_FixedPoint(y, 0);
-}
+  return SUNLinSol_Dense(y, a SUNDIALS_CONTEXT);
 #else
-SUNLinearSolver Context::newDenseSolver(N_Vector y, SUNMatrix a)
-{
   return SUNDenseLinearSolver(y, a);
+#endif
 }
 
 void* Context::newCvode(bool bdf)
 {
-  return CVodeCreate(bdf ? CV_BDF : CV_ADAMS, bdf ? CV_NEWTON : CV_FUNCTIONAL);
-}
-
-NonlinearSolver Context::newFixedPointSolver(N_Vector /*y*/)
-{
-  return nullptr;
-}
-#endif
-#endif
-
 #if SUNDIALS_VERSION_MAJOR >= 4
-int cvodeSetNonlinearSolver(void* mem, NonlinearSolver solver)
+  return CVodeCreate(bdf ? CV_BDF : CV_ADAMS SUNDIALS_CONTEXT);
+#else
+  return CVodeCreate(bdf ? CV_BDF : CV_ADAMS, bdf ? CV_NEWTON : CV_FUNCTIONAL);
+#endif
+}
+
+NonlinearSolver Context::newFixedPointSolver([[maybe_unused]] N_Vector y)
 {
+#if SUNDIALS_VERSION_MAJOR >= 4
+  return SUNNonlinSol_FixedPoint(y, 0 SUNDIALS_CONTEXT);
+#else
+  return nullptr;
+#endif
+}
+
+void* Context::newIda()
+{
+#if SUNDIALS_VERSION_MAJOR >= 6
+  return IDACreate(context_);
+#else
+  return IDACreate();
+#endif
+}
+#undef SUNDIALS_CONTEXT
+
+int cvodeSetNonlinearSolver([[maybe_unused]] void* mem, [[maybe_unused]] NonlinearSolver solver)
+{
+#if SUNDIALS_VERSION_MAJOR >= 4
   return CVodeSetNonlinearSolver(mem, solver);
+#else
+  return 0;
+#endif
 }
 
 void freeNonlinearSolver(NonlinearSolver& solver)
 {
+#if SUNDIALS_VERSION_MAJOR >= 4
   if (solver)
     SUNNonlinSolFree(solver);
-  solver = nullptr;
-}
-
-int cvodeSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
-{
-  return CVodeSetLinearSolver(mem, solver, a);
-}
-
-int cvodeSetJacobian(void* mem,
-                     int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector, N_Vector))
-{
-  return CVodeSetJacFn(mem, jacobian);
-}
-
-int idaSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
-{
-  return IDASetLinearSolver(mem, solver, a);
-}
-
-int idaSetJacobian(void* mem, int (*jacobian)(Real, Real, N_Vector, N_Vector, N_Vector, SUNMatrix, void*, N_Vector,
-                                              N_Vector, N_Vector))
-{
-  return IDASetJacFn(mem, jacobian);
-}
-#else
-int cvodeSetNonlinearSolver(void* /*mem*/, NonlinearSolver /*solver*/)
-{
-  return 0;
-}
-
-void freeNonlinearSolver(NonlinearSolver& solver)
-{
-  solver = nullptr;
-}
-
-int cvodeSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
-{
-  return CVDlsSetLinearSolver(mem, solver, a);
-}
-
-int cvodeSetJacobian(void* mem,
-                     int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector, N_Vector))
-{
-  return CVDlsSetJacFn(mem, jacobian);
-}
-
-int idaSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
-{
-  return IDADlsSetLinearSolver(mem, solver, a);
-}
-
-int idaSetJacobian(void* mem, int (*jacobian)(Real, Real, N_Vector, N_Vector, N_Vector, SUNMatrix, void*, N_Vector,
-                                              N_Vector, N_Vector))
-{
-  return IDADlsSetJacFn(mem, jacobian);
-}
 #endif
+  solver = nullptr;
+}
+
+// The direct-solver setters are CVDls*/IDADls* in 3.x, the generic CVode*/IDA* from 4.0.
+int cvodeSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
+{
+#if SUNDIALS_VERSION_MAJOR >= 4
+  return CVodeSetLinearSolver(mem, solver, a);
+#else
+  return CVDlsSetLinearSolver(mem, solver, a);
+#endif
+}
+
+int cvodeSetJacobian(void* mem,
+                     int (*jacobian)(Real, N_Vector, N_Vector, SUNMatrix, void*, N_Vector, N_Vector, N_Vector))
+{
+#if SUNDIALS_VERSION_MAJOR >= 4
+  return CVodeSetJacFn(mem, jacobian);
+#else
+  return CVDlsSetJacFn(mem, jacobian);
+#endif
+}
+
+int idaSetLinearSolver(void* mem, SUNLinearSolver solver, SUNMatrix a)
+{
+#if SUNDIALS_VERSION_MAJOR >= 4
+  return IDASetLinearSolver(mem, solver, a);
+#else
+  return IDADlsSetLinearSolver(mem, solver, a);
+#endif
+}
+
+int idaSetJacobian(void* mem, int (*jacobian)(Real, Real, N_Vector, N_Vector, N_Vector, SUNMatrix, void*, N_Vector,
+                                              N_Vector, N_Vector))
+{
+#if SUNDIALS_VERSION_MAJOR >= 4
+  return IDASetJacFn(mem, jacobian);
+#else
+  return IDADlsSetJacFn(mem, jacobian);
+#endif
+}
 
 }  // namespace sundials
 }  // namespace lagrangian_sim
