@@ -143,7 +143,7 @@ add_library(${PROJECT_NAME}_core
   src/core/linearization.cpp
   src/core/model.cpp
   src/core/native_program.cpp
-  src/core/registry.cpp
+  src/core/presentation.cpp
   src/core/rk4_integrator.cpp
   src/core/simulation.cpp
   src/core/stationary_path.cpp
@@ -183,7 +183,8 @@ target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAG
 # yaml-cpp (Debian's libyaml-cpp-dev): system files, and the node's yaml config for the URDF writer (robot_description).
 find_package(yaml-cpp REQUIRED)
 add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/expression_parser.cpp
-                                     src/symbolic/symbolic_derivation.cpp src/symbolic/system_file.cpp)
+                                     src/symbolic/model_compiler.cpp src/symbolic/symbolic_derivation.cpp
+                                     src/symbolic/system_file.cpp)
 target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
@@ -204,7 +205,7 @@ foreach(tool linearize stationary_point stationary_path)
   target_link_libraries(${PROJECT_NAME}_${tool} ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic)
 endforeach()
 package_executable(system_info src/tools/system_info.cpp)
-target_link_libraries(${PROJECT_NAME}_system_info ${PROJECT_NAME}_core)
+target_link_libraries(${PROJECT_NAME}_system_info ${PROJECT_NAME}_symbolic)
 # The URDF writer (robot_description) reads the node's yaml config, so that both use one parameter set.
 package_executable(robot_description src/tools/robot_description.cpp)
 target_include_directories(${PROJECT_NAME}_robot_description SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
@@ -248,7 +249,7 @@ list(APPEND LAGRANGIAN_SIM_NODES ${PROJECT_NAME}_cart_pendulum_controller)
 # ---- benchmarks (built, never run as tests) ---------------------------------------------------------------------
 # Accuracy against cost of every integrator (bench/accuracy_cost.py runs it and plots).
 add_executable(${PROJECT_NAME}_accuracy_cost bench/accuracy_cost.cpp)
-target_link_libraries(${PROJECT_NAME}_accuracy_cost ${PROJECT_NAME}_core)
+target_link_libraries(${PROJECT_NAME}_accuracy_cost ${PROJECT_NAME}_symbolic)
 target_compile_options(${PROJECT_NAME}_accuracy_cost PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 install(TARGETS ${PROJECT_NAME}_accuracy_cost RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # Google Benchmark:
@@ -260,6 +261,8 @@ if(benchmark_FOUND)
     target_compile_definitions(${PROJECT_NAME}_bench PRIVATE LAGRANGIAN_SIM_BENCHMARK_HAS_SHUTDOWN=1)
   endif()
   target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic benchmark::benchmark)
+  # The dual-number engine (test/oracle/), measured beside the product's route.
+  target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
   target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
   target_compile_options(${PROJECT_NAME}_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   install(TARGETS ${PROJECT_NAME}_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -15,7 +15,7 @@
 
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/simulation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 
 using namespace lagrangian_sim;
 

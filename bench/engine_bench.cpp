@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "closed_form.h"
-#include "lagrangian_sim/lagrangian_engine.h"
+#include "oracle/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/symbolic/system_file.h"
@@ -206,12 +206,12 @@ void throughput(benchmark::State& state, const Formulations& models, const State
 }
 void cvodeThroughput(benchmark::State& state, const std::shared_ptr<const Model>& model, const State& initial)
 {
-  throughput(state, Formulations{model, nullptr}, initial);
+  throughput(state, Formulations{model, nullptr, {}}, initial);
 }
 template <class System>
 void cvodeThroughput(benchmark::State& state, const State& initial, System system = System())
 {
-  cvodeThroughput(state, std::make_shared<LagrangianEngine<System>>(system), initial);
+  cvodeThroughput(state, compileBuiltIn(system), initial);
 }
 
 /// Both formulations of `system`, with the same parameters.
@@ -220,8 +220,7 @@ Formulations formulationsOf(const System& system)
 {
   typename System::ConstrainedFormulation constrained;
   static_cast<System&>(constrained) = system;
-  return {std::make_shared<LagrangianEngine<System>>(system),
-          std::make_shared<LagrangianEngine<typename System::ConstrainedFormulation>>(constrained)};
+  return {compileBuiltIn(system), compileBuiltIn(constrained), {}};
 }
 
 IntegratorOptions ida()

@@ -7,7 +7,9 @@
 //   gauge       L + dG/dt changes L and the momenta, not q'' (1e-12 relative) nor the motion (1e-10 over 10 s, RK4
 //               at 1 ms for both runs, so that only the equations differ) (notes, non-uniqueness; docs/errata.md
 //               item 8)
-//   derivations the particle-kinematics and Lagrangian-Hessian derivations give the same motion (1e-10 over 10 s)
+//   oracle      the compiled model (the product's one evaluator) and the dual-number engine of test/oracle/, in both
+//               its derivations (particle kinematics, the Hessian of L), give the same motion (1e-10 over 10 s) and
+//               the same momentum terms and Jacobians (1e-12 relative)
 //   parameters  every value outside a parameter's domain is refused, naming it; the edge of the domain is accepted;
 //               a default-constructed system holds its table's defaults
 //   frames      every frame at a particle sits at r_i(q), to 1e-12 relative, for random parameters and states; no
@@ -26,11 +28,11 @@
 #include <tuple>
 #include <vector>
 
-#include "lagrangian_sim/gauge_term.h"
+#include "oracle/gauge_term.h"
 #include "lagrangian_sim/kinematics.h"
-#include "lagrangian_sim/lagrangian_engine.h"
+#include "oracle/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/urdf_writer.h"
 #include "test_support.h"
 
@@ -189,7 +191,7 @@ constexpr double kTrajectoryTol = 1e-10;
 TYPED_TEST(Conformance, EnergyIsConservedWithoutInputs)
 {
   using Data = typename TestFixture::Data;
-  const auto model = std::make_shared<LagrangianEngine<TypeParam>>(Data::energySystem());
+  const auto model = compileBuiltIn(Data::energySystem());
   Simulation sim(model, IntegratorOptions{}, Data::energyState());
   const double e0 = totalEnergy(sim);
   const double tol = 1e-8 * std::max(std::abs(e0), 1.0);
@@ -207,7 +209,7 @@ TYPED_TEST(Conformance, EnergyIsConservedWithoutInputs)
 TYPED_TEST(Conformance, EnergyChangesByTheWorkOfTheAppliedForces)
 {
   using Data = typename TestFixture::Data;
-  const auto model = std::make_shared<LagrangianEngine<TypeParam>>(Data::workSystem());
+  const auto model = compileBuiltIn(Data::workSystem());
   Simulation sim(model, IntegratorOptions{}, Data::workState());
   const double e0 = totalEnergy(sim);
   double t = 0.0;
@@ -226,11 +228,25 @@ TYPED_TEST(Conformance, EnergyChangesByTheWorkOfTheAppliedForces)
   EXPECT_LE(worst, 1e-8) << TypeParam::kName;
 }
 
+// G(q) as text over the coordinates' names: the functor evaluated on GiNaC symbols.
+template <class System, class G>
+std::string gaugeText(G gauge)
+{
+  std::array<GiNaC::ex, System::kDof> q;
+  for (int j = 0; j < System::kDof; ++j)
+    q[j] = detail::makeSymbol(System::coordinates()[j].name);
+  return toText(gauge(q));
+}
+
 template <class System, class G>
 void expectGaugeInvariance(const System& system, G gauge, const State& initial, const Input& input)
 {
-  const auto plain = std::make_shared<LagrangianEngine<System>>(system);
-  const auto gauged = std::make_shared<LagrangianEngine<WithGaugeTerm<System, G>>>(withGaugeTerm(system, gauge));
+  const auto plain = compileBuiltIn(system);
+  const auto gauged = compileBuiltIn(system, gaugeText<System>(gauge));
+  // The same through the dual-number oracle, with G as C++.
+  const auto oracle = std::make_shared<LagrangianEngine<WithGaugeTerm<System, G>>>(withGaugeTerm(system, gauge));
+  EXPECT_NEAR(oracle->dynamics(initial, 0.0, input).lagrangian, gauged->dynamics(initial, 0.0, input).lagrangian,
+              1e-12 * (1.0 + std::abs(oracle->dynamics(initial, 0.0, input).lagrangian)));
   // L changes by dG/dt ...
   const Dynamics a = plain->dynamics(initial, 0.0, input);
   const Dynamics b = gauged->dynamics(initial, 0.0, input);
@@ -263,36 +279,40 @@ TYPED_TEST(Conformance, GaugeTermLeavesTheEquationsUnchanged)
              typename Data::Gauges{});
 }
 
-TYPED_TEST(Conformance, BothDerivationsGiveTheSameTrajectory)
+// The compiled model (symbolic derivation, compiled programs) and the dual-number oracle in both its derivations
+// (particle kinematics, the Hessian of L): the same motion.
+TYPED_TEST(Conformance, TheCompiledModelAndTheDualNumberOracleGiveTheSameTrajectory)
 {
   using Data = typename TestFixture::Data;
   const TypeParam p = Data::motionSystem();
   const State s = Data::derivationState();
   const Input u = Data::derivationInput();
-  EXPECT_LE(maxDeviation(
-                runFixedStep(std::make_shared<LagrangianEngine<TypeParam>>(p, Derivation::kParticleKinematics), s, u),
-                runFixedStep(std::make_shared<LagrangianEngine<TypeParam>>(p, Derivation::kLagrangianHessian), s, u)),
-            kTrajectoryTol);
+  const auto compiled = runFixedStep(compileBuiltIn(p), s, u);
+  for (Derivation derivation : {Derivation::kParticleKinematics, Derivation::kLagrangianHessian})
+    EXPECT_LE(maxDeviation(compiled, runFixedStep(std::make_shared<LagrangianEngine<TypeParam>>(p, derivation), s, u)),
+              kTrajectoryTol);
 }
 
-// The variational integrator's terms (p = dL/dq', dL/dq + Q, L and their Jacobians along (q, q')): the particle
-// kinematics' shortcut equals differentiating L itself, to rounding.
-TYPED_TEST(Conformance, BothDerivationsGiveTheSameMomentumTerms)
+// The variational integrator's terms (p = dL/dq', dL/dq + Q, L and their Jacobians along (q, q')): the compiled
+// model's equal the oracle's in both its derivations, to rounding.
+TYPED_TEST(Conformance, TheCompiledModelAndTheDualNumberOracleGiveTheSameMomentumTerms)
 {
   using Data = typename TestFixture::Data;
   const TypeParam p = Data::motionSystem();
   const State s = Data::derivationState();
   const Input u = Data::derivationInput();
-  const LagrangianEngine<TypeParam> fast(p, Derivation::kParticleKinematics),
-      general(p, Derivation::kLagrangianHessian);
-  const Eigen::VectorXd q_direct = u.generalized.size() ? u.generalized : Eigen::VectorXd::Zero(fast.dof());
-  for (bool with_derivatives : {false, true})
+  const auto compiled = compileBuiltIn(p);
+  const Eigen::VectorXd q_direct = u.generalized.size() ? u.generalized : Eigen::VectorXd::Zero(compiled->dof());
+  for (auto [with_derivatives, derivation] :
+       {std::make_pair(false, Derivation::kParticleKinematics), std::make_pair(true, Derivation::kParticleKinematics),
+        std::make_pair(false, Derivation::kLagrangianHessian), std::make_pair(true, Derivation::kLagrangianHessian)})
   {
+    const LagrangianEngine<TypeParam> oracle(p, derivation);
     MomentumTerms a, b;
-    fast.momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(), with_derivatives,
-                       a);
-    general.momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(),
-                          with_derivatives, b);
+    compiled->momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(),
+                            with_derivatives, a);
+    oracle.momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(), with_derivatives,
+                         b);
     const auto close = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& y)
     { return (x - y).lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + y.lpNorm<Eigen::Infinity>()); };
     EXPECT_TRUE(close(a.momentum, b.momentum)) << a.momentum.transpose() << " vs " << b.momentum.transpose();
@@ -322,11 +342,11 @@ TYPED_TEST(Conformance, EveryBadParameterIsRefusedByName)
       s.*(spec.member) = value;
       std::ostringstream shown;
       shown << value;
-      expectInvalid([&] { LagrangianEngine<TypeParam> e(s); }, {spec.name, spec.symbol, shown.str()});
+      expectInvalid([&] { compileBuiltIn(s); }, {spec.name, spec.symbol, shown.str()});
     }
     TypeParam ok;
     ok.*(spec.member) = spec.domain == ParameterDomain::kPositive ? 1e-3 : 0.0;
-    EXPECT_NO_THROW(LagrangianEngine<TypeParam>{ok}) << spec.name << " at the edge of its domain";
+    EXPECT_NO_THROW(compileBuiltIn(ok)) << spec.name << " at the edge of its domain";
   }
 }
 
@@ -336,8 +356,8 @@ TYPED_TEST(Conformance, DefaultsMatchTheTable)
   for (const auto& spec : TypeParam::parameters())
     EXPECT_EQ(s.*(spec.member), spec.default_value) << spec.name;
   // The description carries the table as data: symbol, unit, default, domain, description, value.
-  const LagrangianEngine<TypeParam> engine{s};
-  const auto& described = engine.description().parameters;
+  const auto model = compileBuiltIn(s);
+  const auto& described = model->description().parameters;
   ASSERT_EQ(described.size(), TypeParam::parameters().size());
   for (size_t i = 0; i < described.size(); ++i)
   {
@@ -350,7 +370,7 @@ TYPED_TEST(Conformance, DefaultsMatchTheTable)
     EXPECT_EQ(described[i].description, spec.description);
     EXPECT_EQ(described[i].value, spec.default_value);
   }
-  EXPECT_EQ(engine.description().title, TypeParam::kTitle);
+  EXPECT_EQ(model->description().title, TypeParam::kTitle);
 }
 
 TYPED_TEST(Conformance, FrameOriginsAreTheParticlePositions)
@@ -366,7 +386,8 @@ TYPED_TEST(Conformance, FrameOriginsAreTheParticlePositions)
     TypeParam system;
     for (const auto& spec : TypeParam::parameters())
       system.*(spec.member) = uniform(rng, 0.1, 5.0);
-    const LagrangianEngine<TypeParam> model(system);
+    const auto compiled = compileBuiltIn(system);
+    const Model& model = *compiled;
     const SystemDescription& d = model.description();
     Eigen::VectorXd q(model.dof());
     for (int j = 0; j < q.size(); ++j)
@@ -395,7 +416,8 @@ TYPED_TEST(Conformance, EveryFrameKeepsItsYAxisAlongWorldY)
   // The markers and the URDF's visuals lie in each frame's x-z plane; that is the system's plane only if no frame
   // tilts out of it.
   std::mt19937_64 rng(6);
-  const LagrangianEngine<TypeParam> model{TypeParam()};
+  const auto compiled = compileBuiltIn(TypeParam());
+  const Model& model = *compiled;
   const SystemDescription& d = model.description();
   const auto parents = frameParents(d.name, d.frames, model.dof(), static_cast<int>(d.particles.size()));
   for (int i = 0; i < 100; ++i)
@@ -413,8 +435,10 @@ TYPED_TEST(Conformance, EveryFrameKeepsItsYAxisAlongWorldY)
 
 TYPED_TEST(Conformance, UrdfJointsAreNamedAsTheCoordinatesAndLinksCarryThePrefix)
 {
-  const LagrangianEngine<TypeParam> model{TypeParam()};
-  const std::string urdf = robotDescription(model, UrdfOptions{"map", "first", 1000.0});
+  const auto compiled = compileBuiltIn(TypeParam());
+  const Model& model = *compiled;
+  const std::string urdf =
+      robotDescription(model, builtInPresentation(TypeParam()), UrdfOptions{"map", "first", 1000.0});
   std::vector<std::string> joints;
   const std::regex joint("<joint name=\"([^\"]+)\"");
   for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), joint); it != std::sregex_iterator(); ++it)

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
 #include "lagrangian_sim/systems/cart_pendulum_geometry.h"
 #include "lagrangian_sim/systems/spring_pendulum_geometry.h"
@@ -24,7 +24,7 @@ namespace
 TEST(Conservation, CartMomentumIsConservedWhenXIsCyclic)
 {
   const CartPendulum<> p;
-  const auto model = std::make_shared<LagrangianEngine<CartPendulum<>>>(p);
+  const auto model = compileBuiltIn(p);
   Simulation sim(model, IntegratorOptions{}, makeState({0.0, 2.0}, {0.7, -3.0}));
   const auto momentum = [&](const State& s)
   {

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "lagrangian_sim/formulation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "lagrangian_sim/dual.h"
+#include "oracle/dual.h"
 
 using namespace lagrangian_sim;
 

@@ -1,5 +1,6 @@
-// The engine's q'' (derived by automatic differentiation from the system definitions) against the closed-form
-// equations of docs/errata.md, at 1,000 random states, inputs and parameter sets per system, for both derivations.
+// The dual-number oracle's q'' (test/oracle/: derived by automatic differentiation from the system definitions) and
+// the product's compiled model against the closed-form equations of docs/errata.md, at 1,000 random states, inputs
+// and parameter sets per system (for both of the oracle's derivations).
 // Tolerance: norm-wise relative error 1e-12, i.e. agreement to rounding (a few hundred ulps on O(10) terms).
 #include <gtest/gtest.h>
 
@@ -7,9 +8,9 @@
 
 #include "closed_form.h"
 #include "lagrangian_sim/constrained_dynamics.h"
-#include "lagrangian_sim/lagrangian_engine.h"
+#include "oracle/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;
@@ -98,35 +99,131 @@ TEST(EngineClosedForm, AtwoodMachine)
   }
 }
 
+// The product's one evaluator (compileBuiltIn: the symbolic derivation of the same definitions, compiled) against the
+// same closed forms: 50 random parameter sets of 20 random states and inputs each, per system, to the same 1e-12.
+template <class System, class Draw, class Expected>
+void expectCompiledClosedForm(std::mt19937_64& rng, Draw draw_parameters, Expected expected_of)
+{
+  constexpr int n = System::kDof, m = System::kInputs;
+  double worst = 0.0;
+  for (int set = 0; set < 50; ++set)
+  {
+    const System p = draw_parameters(rng);
+    const auto model = compileBuiltIn(p);
+    for (int i = 0; i < 20; ++i)
+    {
+      Eigen::Matrix<double, n, 1> q, qd;
+      Eigen::Matrix<double, m, 1> u;
+      for (int j = 0; j < n; ++j)
+      {
+        q[j] = j == 0 && n == 2 ? uniform(rng, 0.2, 3.0) : uniform(rng, -M_PI, M_PI);
+        qd[j] = uniform(rng, -5, 5);
+      }
+      if constexpr (n == 1)
+        q[0] = uniform(rng, 0.0, 0.5);
+      for (int k = 0; k < m; ++k)
+        u[k] = uniform(rng, -50, 50);
+      Eigen::Matrix<double, n, 1> qdd, force;
+      double lagrangian = 0.0;
+      model->forwardDynamics(0.0, q.data(), qd.data(), u.data(), nullptr, qdd.data(), force.data(), &lagrangian);
+      const double err = relativeError(qdd, expected_of(p, q, qd, u));
+      worst = std::max(worst, err);
+      ASSERT_LE(err, kRelTol) << System::kName << " set " << set << " q = " << q.transpose();
+    }
+  }
+  ::testing::Test::RecordProperty(std::string(System::kName) + "_worst_relative_error", std::to_string(worst));
+}
+
+TEST(CompiledModelClosedForm, EveryBuiltInSystem)
+{
+  std::mt19937_64 rng(20261218);
+  expectCompiledClosedForm<CartPendulum<>>(
+      rng,
+      [](std::mt19937_64& r)
+      {
+        CartPendulum<> p;
+        p.cart_mass = uniform(r, 0.1, 10.0);
+        p.bob_mass = uniform(r, 0.01, 5.0);
+        p.length = uniform(r, 0.1, 3.0);
+        p.gravity = uniform(r, 0.0, 20.0);
+        return p;
+      },
+      [](const CartPendulum<>& p, const Eigen::Vector2d& q, const Eigen::Vector2d& qd,
+         const Eigen::Matrix<double, 1, 1>& u) { return closed_form::cartPendulum(p, q, qd, u[0]); });
+  for (SpringModel spring_model : {SpringModel::kPotential, SpringModel::kAppliedForce})
+    expectCompiledClosedForm<SpringPendulum<>>(
+        rng,
+        [&](std::mt19937_64& r)
+        {
+          SpringPendulum<> p;
+          p.mass = uniform(r, 0.1, 10.0);
+          p.stiffness = uniform(r, 1.0, 200.0);
+          p.rest_length = uniform(r, 0.0, 1.0);
+          p.gravity = uniform(r, 0.0, 20.0);
+          p.spring_model = spring_model;
+          return p;
+        },
+        [](const SpringPendulum<>& p, const Eigen::Vector2d& q, const Eigen::Vector2d& qd, const Eigen::Vector2d& u)
+        { return closed_form::springPendulum(p, q, qd, u[0], u[1]); });
+  expectCompiledClosedForm<AtwoodMachine<>>(
+      rng,
+      [](std::mt19937_64& r)
+      {
+        AtwoodMachine<> p;
+        p.mass1 = uniform(r, 0.1, 10.0);
+        p.mass2 = uniform(r, 0.1, 10.0);
+        p.rope_length = uniform(r, 0.5, 5.0);
+        p.gravity = uniform(r, 0.0, 20.0);
+        return p;
+      },
+      [](const AtwoodMachine<>& p, const Eigen::Matrix<double, 1, 1>&, const Eigen::Matrix<double, 1, 1>&,
+         const Eigen::Matrix<double, 1, 1>& u)
+      { return Eigen::Matrix<double, 1, 1>(closed_form::atwoodMachine(p, u[0])); });
+}
+
 // The intermediate lines the notes get wrong, checked on the engine's own partial derivatives (docs/errata.md items 2,
 // 5, 7): dL/dtheta' = m_p (x' l cos(theta) + l^2 theta'), dL/dr' = m r', dL/dtheta' = m r^2 theta', dL/dz' = (m1 + m2)
 // z'.
 TEST(EngineClosedForm, MomentaMatchTheCorrectedNotes)
 {
+  // The oracle's and the compiled model's alike.
+  const auto both = [](const auto& system) -> std::vector<std::shared_ptr<const Model>>
+  {
+    using System = std::decay_t<decltype(system)>;
+    return {std::make_shared<LagrangianEngine<System>>(system), compileBuiltIn(system)};
+  };
   const CartPendulum<> cp;
-  const LagrangianEngine<CartPendulum<>> cart(cp);
-  const Eigen::Vector2d q(0.3, 0.7), qd(-1.1, 2.3);
-  const auto pc = cart.lagrangianPartials(q, qd, 0.0);
-  EXPECT_NEAR(pc.dL_dqd[0], (cp.bob_mass + cp.cart_mass) * qd[0] + cp.bob_mass * cp.length * std::cos(q[1]) * qd[1],
-              1e-14);
-  EXPECT_NEAR(pc.dL_dqd[1], cp.bob_mass * (qd[0] * cp.length * std::cos(q[1]) + cp.length * cp.length * qd[1]), 1e-14);
-  EXPECT_NEAR(pc.dL_dq[0], 0.0, 1e-15) << "x is cyclic";
-  EXPECT_NEAR(pc.dL_dq[1],
-              cp.bob_mass * (-qd[0] * cp.length * std::sin(q[1]) * qd[1] + cp.gravity * cp.length * std::sin(q[1])),
-              1e-14);
-
+  for (const auto& model : both(cp))
+  {
+    const Model& cart = *model;
+    const Eigen::Vector2d q(0.3, 0.7), qd(-1.1, 2.3);
+    const auto pc = cart.lagrangianPartials(q, qd, 0.0);
+    EXPECT_NEAR(pc.dL_dqd[0], (cp.bob_mass + cp.cart_mass) * qd[0] + cp.bob_mass * cp.length * std::cos(q[1]) * qd[1],
+                1e-14);
+    EXPECT_NEAR(pc.dL_dqd[1], cp.bob_mass * (qd[0] * cp.length * std::cos(q[1]) + cp.length * cp.length * qd[1]),
+                1e-14);
+    EXPECT_NEAR(pc.dL_dq[0], 0.0, 1e-15) << "x is cyclic";
+    EXPECT_NEAR(pc.dL_dq[1],
+                cp.bob_mass * (-qd[0] * cp.length * std::sin(q[1]) * qd[1] + cp.gravity * cp.length * std::sin(q[1])),
+                1e-14);
+  }
   const SpringPendulum<> sp;
-  const LagrangianEngine<SpringPendulum<>> spring(sp);
-  const Eigen::Vector2d qs(1.3, 0.4), qsd(0.5, -0.8);
-  const auto ps = spring.lagrangianPartials(qs, qsd, 0.0);
-  EXPECT_NEAR(ps.dL_dqd[0], sp.mass * qsd[0], 1e-14);
-  EXPECT_NEAR(ps.dL_dqd[1], sp.mass * qs[0] * qs[0] * qsd[1], 1e-14);
-
+  for (const auto& model : both(sp))
+  {
+    const Model& spring = *model;
+    const Eigen::Vector2d qs(1.3, 0.4), qsd(0.5, -0.8);
+    const auto ps = spring.lagrangianPartials(qs, qsd, 0.0);
+    EXPECT_NEAR(ps.dL_dqd[0], sp.mass * qsd[0], 1e-14);
+    EXPECT_NEAR(ps.dL_dqd[1], sp.mass * qs[0] * qs[0] * qsd[1], 1e-14);
+  }
   const AtwoodMachine<> ap;
-  const LagrangianEngine<AtwoodMachine<>> atwood(ap);
-  const auto pa = atwood.lagrangianPartials(Eigen::Matrix<double, 1, 1>(0.5), Eigen::Matrix<double, 1, 1>(0.7), 0.0);
-  EXPECT_NEAR(pa.dL_dqd[0], (ap.mass1 + ap.mass2) * 0.7, 1e-14);
-  EXPECT_NEAR(pa.dL_dq[0], (ap.mass1 - ap.mass2) * ap.gravity, 1e-13);
+  for (const auto& model : both(ap))
+  {
+    const Model& atwood = *model;
+    const auto pa = atwood.lagrangianPartials(Eigen::Matrix<double, 1, 1>(0.5), Eigen::Matrix<double, 1, 1>(0.7), 0.0);
+    EXPECT_NEAR(pa.dL_dqd[0], (ap.mass1 + ap.mass2) * 0.7, 1e-14);
+    EXPECT_NEAR(pa.dL_dq[0], (ap.mass1 - ap.mass2) * ap.gravity, 1e-13);
+  }
 }
 
 // M, h and Q of both derivations agree, and M = d2L/dq'2 is the closed-form mass matrix.

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "lagrangian_sim/equilibrium.h"
-#include "lagrangian_sim/lagrangian_engine.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/registry.h"
 #include "test_support.h"
 
@@ -20,7 +20,8 @@ namespace
 TEST(Equilibrium, CartPendulumHangingIsAStableMinimumWithTheCartNeutral)
 {
   const CartPendulum<> p;
-  const LagrangianEngine<CartPendulum<>> model(p);
+  const auto compiled = compileBuiltIn(p);
+  const Model& model = *compiled;
   const Equilibrium e = findEquilibrium(model, vector({0.7, 2.5}), model.zeroInput());
   ASSERT_TRUE(e.found) << e.message;
   EXPECT_NEAR(e.position[0], 0.7, 1e-12) << "x is neutral: Newton leaves it where it was";
@@ -38,7 +39,8 @@ TEST(Equilibrium, CartPendulumHangingIsAStableMinimumWithTheCartNeutral)
 TEST(Equilibrium, CartPendulumUprightIsAMaximum)
 {
   const CartPendulum<> p;
-  const LagrangianEngine<CartPendulum<>> model(p);
+  const auto compiled = compileBuiltIn(p);
+  const Model& model = *compiled;
   const Equilibrium e = findEquilibrium(model, vector({0.0, 0.3}), model.zeroInput());
   ASSERT_TRUE(e.found) << e.message;
   EXPECT_NEAR(e.position[1], 0.0, 1e-12);
@@ -55,7 +57,8 @@ TEST(Equilibrium, SpringPendulumRestsStretchedAndTiltsUnderASideForce)
     SpringPendulum<> p;
     p.rest_length = 0.3;
     p.spring_model = spring;
-    const LagrangianEngine<SpringPendulum<>> model(p);
+    const auto compiled = compileBuiltIn(p);
+    const Model& model = *compiled;
     const double mg = p.mass * p.gravity;
     const Equilibrium rest = findEquilibrium(model, vector({0.8, 0.3}), model.zeroInput());
     ASSERT_TRUE(rest.found) << rest.message;
@@ -80,7 +83,8 @@ TEST(Equilibrium, SpringPendulumRestsStretchedAndTiltsUnderASideForce)
 TEST(Equilibrium, AtwoodsMachineHasNoneWithUnequalMassesAndALineOfThemWhenBalanced)
 {
   const AtwoodMachine<> p;  // m_1 = 1.05 kg, m_2 = 1 kg
-  const LagrangianEngine<AtwoodMachine<>> model(p);
+  const auto compiled = compileBuiltIn(p);
+  const Model& model = *compiled;
   const Equilibrium none = findEquilibrium(model, vector({1.5}), model.zeroInput());
   EXPECT_FALSE(none.found);
   EXPECT_NE(none.message.find("no equilibrium"), std::string::npos) << none.message;
@@ -99,7 +103,8 @@ TEST(Equilibrium, AtwoodsMachineHasNoneWithUnequalMassesAndALineOfThemWhenBalanc
 
 TEST(Equilibrium, BadGuessesAreRefused)
 {
-  const LagrangianEngine<SpringPendulum<>> spring{SpringPendulum<>()};
+  const auto spring_model = compileBuiltIn(SpringPendulum<>());
+  const Model& spring = *spring_model;
   EXPECT_THROW(findEquilibrium(spring, vector({1.0}), spring.zeroInput()), std::invalid_argument);
   EXPECT_THROW(findEquilibrium(spring, vector({-1.0, 0.0}), spring.zeroInput()), std::invalid_argument);
   EXPECT_THROW(findEquilibrium(spring, vector({1.0, 0.0}), Input{vector({1.0}), Eigen::VectorXd()}),
@@ -110,7 +115,8 @@ TEST(Equilibrium, BadGuessesAreRefused)
 // 1.5e308) N, though the state is good without them), and no equilibrium under a force.
 TEST(Equilibrium, RefusalsNameTheInputs)
 {
-  const LagrangianEngine<SpringPendulum<>> spring{SpringPendulum<>()};
+  const auto spring_model = compileBuiltIn(SpringPendulum<>());
+  const Model& spring = *spring_model;
   try
   {
     findEquilibrium(spring, vector({1.0, 0.3}), Input{vector({1.5e308, 1.5e308}), Eigen::VectorXd()});
@@ -121,7 +127,8 @@ TEST(Equilibrium, RefusalsNameTheInputs)
     EXPECT_NE(std::string(err.what()).find("under the inputs F_x = 1.5e+308 N, F_y = 1.5e+308 N"), std::string::npos)
         << err.what();
   }
-  const LagrangianEngine<AtwoodMachine<>> atwood{AtwoodMachine<>()};
+  const auto atwood_model = compileBuiltIn(AtwoodMachine<>());
+  const Model& atwood = *atwood_model;
   const Equilibrium none = findEquilibrium(atwood, vector({1.0}), Input{vector({3.0}), Eigen::VectorXd()});
   EXPECT_FALSE(none.found);
   EXPECT_NE(none.message.find("under the inputs F = 3 N"), std::string::npos) << none.message;

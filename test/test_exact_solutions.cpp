@@ -4,8 +4,8 @@
 #include <cmath>
 #include <memory>
 
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
 #include "lagrangian_sim/systems/spring_pendulum_geometry.h"
 #include "test_support.h"
@@ -23,7 +23,7 @@ TEST(ExactSolutions, AtwoodMachineIsUniformlyAccelerated)
   p.mass1 = 1.5;
   p.mass2 = 1.0;
   p.rope_length = 1000.0;  // long enough that mass 1 never reaches the end of the rope in 10 s
-  const auto model = std::make_shared<LagrangianEngine<AtwoodMachine<>>>(p);
+  const auto model = compileBuiltIn(p);
   const double a = (p.mass1 - p.mass2) * p.gravity / (p.mass1 + p.mass2);
   const double z0 = 0.4, v0 = -0.3;
   for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
@@ -59,7 +59,7 @@ TEST(ExactSolutions, ZeroRestLengthSpringPendulumIsAnIsotropicOscillator)
   for (SpringModel model : {SpringModel::kPotential, SpringModel::kAppliedForce})
   {
     p.spring_model = model;
-    const auto engine = std::make_shared<LagrangianEngine<SpringPendulum<>>>(p);
+    const auto engine = compileBuiltIn(p);
     const double w = std::sqrt(p.stiffness / p.mass);
     const Eigen::Vector2d centre(0.0, -p.mass * p.gravity / p.stiffness);
     // Start at r = 1, theta = 0.6 with a velocity that makes the orbit an ellipse about the centre.

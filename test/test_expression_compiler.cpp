@@ -11,7 +11,7 @@
 
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

@@ -8,9 +8,9 @@
 #include <memory>
 #include <random>
 
-#include "lagrangian_sim/gauge_term.h"
-#include "lagrangian_sim/lagrangian_engine.h"
+#include "oracle/gauge_term.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
 #include "lagrangian_sim/systems/cart_pendulum_geometry.h"
 #include "lagrangian_sim/systems/spring_pendulum_geometry.h"
@@ -35,9 +35,9 @@ TEST(Formulations, SpringAsPotentialOrAppliedForceGiveTheSameMotion)
   const State initial = makeState({0.9, 1.0}, {0.4, -0.5});
   const Input input{Eigen::Vector2d(0.4, -0.2), Eigen::Vector2d::Zero()};
   p.spring_model = SpringModel::kPotential;
-  const auto in_u = std::make_shared<LagrangianEngine<SpringPendulum<>>>(p);
+  const auto in_u = compileBuiltIn(p);
   p.spring_model = SpringModel::kAppliedForce;
-  const auto as_q = std::make_shared<LagrangianEngine<SpringPendulum<>>>(p);
+  const auto as_q = compileBuiltIn(p);
 
   // Different L and Q ...
   const Dynamics du = in_u->dynamics(initial, 0.0, input);

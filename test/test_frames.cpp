@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/urdf_writer.h"
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/systems/registry.h"
 #include "test_support.h"
 
@@ -60,12 +60,13 @@ TEST(Frames, BadFrameTablesAreRefusedByName)
 TEST(Urdf, MimicJointsAndParameterSizedGeometry)
 {
   // Atwood: mass 2 follows z through a mimic joint.
-  const std::string atwood = robotDescription(LagrangianEngine<AtwoodMachine<>>(AtwoodMachine<>()), UrdfOptions{});
+  const std::string atwood =
+      robotDescription(*compileBuiltIn(AtwoodMachine<>()), builtInPresentation(AtwoodMachine<>()), UrdfOptions{});
   EXPECT_NE(atwood.find("<mimic joint=\"z\" multiplier=\"1\" offset=\"0\"/>"), std::string::npos) << atwood;
   // Parameters set the geometry: the bob sits l up the pole.
   CartPendulum<> long_pole;
   long_pole.length = 1.25;
-  const std::string cart = robotDescription(LagrangianEngine<CartPendulum<>>(long_pole), UrdfOptions{});
+  const std::string cart = robotDescription(*compileBuiltIn(long_pole), builtInPresentation(long_pole), UrdfOptions{});
   EXPECT_NE(cart.find("<origin xyz=\"0 0 1.25\" rpy=\"0 0 0\"/>"), std::string::npos) << cart;
 }
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
 #include "lagrangian_sim/systems/cart_pendulum_geometry.h"
 #include "lagrangian_sim/systems/spring_pendulum_geometry.h"
@@ -21,7 +21,7 @@ namespace
 {
 std::shared_ptr<const Model> cartModel()
 {
-  return std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>());
+  return compileBuiltIn(CartPendulum<>());
 }
 
 IntegratorOptions withType(IntegratorType type, double tol = 1e-12)
@@ -75,7 +75,7 @@ TEST(Integrators, InputChangesRestartTheIntegratorExactly)
 {
   AtwoodMachine<> p;
   p.rope_length = 1000.0;
-  const auto model = std::make_shared<LagrangianEngine<AtwoodMachine<>>>(p);
+  const auto model = compileBuiltIn(p);
   for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
   {
     Simulation sim(model, withType(type), makeState({1.0}, {0.0}));
@@ -153,7 +153,7 @@ TEST(Integrators, LeavingTheDomainIsReported)
 {
   SpringPendulum<> p;
   p.gravity = 0.0;
-  const auto model = std::make_shared<LagrangianEngine<SpringPendulum<>>>(p);
+  const auto model = compileBuiltIn(p);
   Simulation sim(model, IntegratorOptions{}, makeState({0.5, 0.0}, {-5.0, 0.0}));
   double t = 0.0;
   try

@@ -15,7 +15,7 @@
 
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/symbolic/equation_text.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

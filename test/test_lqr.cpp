@@ -7,7 +7,7 @@
 
 #include "lagrangian_sim/control/lqr.h"
 #include "lagrangian_sim/linearization.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

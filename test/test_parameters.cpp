@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
 #include "lagrangian_sim/systems/cart_pendulum_geometry.h"
 #include "lagrangian_sim/systems/spring_pendulum_geometry.h"
@@ -31,7 +31,7 @@ TEST(Parameters, SpringModelNames)
 
 TEST(Parameters, BadStatesAreRefused)
 {
-  const auto spring = std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>());
+  const auto spring = compileBuiltIn(SpringPendulum<>());
   expectInvalid([&] { spring->checkState(makeState({0.0, 0.1}, {0, 0})); }, {"r = 0", "r > 0"});
   expectInvalid([&] { spring->checkState(makeState({-0.5, 0.1}, {0, 0})); }, {"r = -0.5"});
   expectInvalid([&] { spring->checkState(makeState({1.0}, {0, 0})); }, {"position", "1 entries", "expected 2"});
@@ -51,7 +51,7 @@ TEST(Parameters, BadStatesAreRefused)
 
 TEST(Parameters, BadInputsAreRefusedAndTheOldInputStays)
 {
-  const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>());
+  const auto cart = compileBuiltIn(CartPendulum<>());
   Simulation sim(cart, IntegratorOptions{}, makeState({0.0, 3.0}, {0.0, 0.0}));
   sim.setInput(Input{Eigen::Matrix<double, 1, 1>(2.0), Eigen::VectorXd()});
   expectInvalid(
@@ -80,7 +80,7 @@ TEST(Parameters, BadInputsAreRefusedAndTheOldInputStays)
 TEST(Parameters, BadIntegratorOptionsAreRefused)
 {
   expectInvalid([] { parseIntegratorType("euler"); }, {"integrator", "euler", "cvode_adams"});
-  const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>());
+  const auto cart = compileBuiltIn(CartPendulum<>());
   const State s = makeState({0.0, 3.0}, {0.0, 0.0});
   IntegratorOptions o;
   o.rel_tol = -1.0;

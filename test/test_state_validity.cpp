@@ -9,9 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
-#include "lagrangian_sim/small_linear_algebra.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
 #include "lagrangian_sim/systems/cart_pendulum_geometry.h"
 #include "lagrangian_sim/systems/spring_pendulum_geometry.h"
@@ -22,7 +21,14 @@ using lagrangian_sim::testing::makeState;
 
 namespace
 {
-const char* const kNames[] = {"a", "b", "c"};
+const std::vector<CoordinateInfo> kNames = {{"a", "", ""}, {"b", "", ""}, {"c", "", ""}};
+
+// massMatrixViolation of a row-major matrix of N rows, for the tables below.
+template <int N>
+std::string violation(const std::vector<double>& m)
+{
+  return massMatrixViolation(m.data(), N, kNames, 6);
+}
 
 template <class F>
 std::string refusal(F&& f)
@@ -41,37 +47,33 @@ std::string refusal(F&& f)
 TEST(MassMatrixViolation, DiagonalMatricesAreSolvedExactlyHoweverTheirScales)
 {
   // diag(m, m r^2) for r = 1e-150: cond(M) = 1e300, but the scaled matrix is the identity.
-  EXPECT_EQ(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, 1e-300}}}, kNames, 6), "");
-  EXPECT_EQ(massMatrixViolation<1>({{{1e-300}}}, kNames, 6), "");
+  EXPECT_EQ(violation<2>({1.0, 0.0, 0.0, 1e-300}), "");
+  EXPECT_EQ(violation<1>({1e-300}), "");
 }
 
 TEST(MassMatrixViolation, SubnormalZeroAndNonFiniteDiagonalsAreSingular)
 {
-  EXPECT_NE(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, 0.0}}}, kNames, 6).find("M(b, b) = 0"), std::string::npos);
-  EXPECT_NE(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, 1e-320}}}, kNames, 6).find("positive normal"),
-            std::string::npos);
-  EXPECT_NE(massMatrixViolation<2>({{{1.0, 0.0}, {0.0, INFINITY}}}, kNames, 6).find("M(b, b) is inf"),
-            std::string::npos);
-  EXPECT_NE(massMatrixViolation<1>({{{-1.0}}}, kNames, 6).find("M(a, a) = -1"), std::string::npos);
+  EXPECT_NE(violation<2>({1.0, 0.0, 0.0, 0.0}).find("M(b, b) = 0"), std::string::npos);
+  EXPECT_NE(violation<2>({1.0, 0.0, 0.0, 1e-320}).find("positive normal"), std::string::npos);
+  EXPECT_NE(violation<2>({1.0, 0.0, 0.0, INFINITY}).find("M(b, b) is inf"), std::string::npos);
+  EXPECT_NE(violation<1>({-1.0}).find("M(a, a) = -1"), std::string::npos);
 }
 
 TEST(MassMatrixViolation, NearlyDependentRowsAreIllConditioned)
 {
   // [[1, c], [c, 1]]: cond = (1 + c) / (1 - c). At c = 1 - 1e-8 that is 2e8, and 2e8 eps = 4.4e-8 <= 1e-6: more
   // than 6 digits are left. At c = 1 - 1e-12, cond = 2e12 leaves about 3: refused.
-  EXPECT_EQ(massMatrixViolation<2>({{{1.0, 1.0 - 1e-8}, {1.0 - 1e-8, 1.0}}}, kNames, 6), "");
-  EXPECT_NE(massMatrixViolation<2>({{{1.0, 1.0 - 1e-12}, {1.0 - 1e-12, 1.0}}}, kNames, 6).find("ill-conditioned"),
-            std::string::npos);
-  EXPECT_NE(massMatrixViolation<2>({{{1.0, 2.0}, {2.0, 1.0}}}, kNames, 6).find("not positive definite"),
-            std::string::npos);
+  EXPECT_EQ(violation<2>({1.0, 1.0 - 1e-8, 1.0 - 1e-8, 1.0}), "");
+  EXPECT_NE(violation<2>({1.0, 1.0 - 1e-12, 1.0 - 1e-12, 1.0}).find("ill-conditioned"), std::string::npos);
+  EXPECT_NE(violation<2>({1.0, 2.0, 2.0, 1.0}).find("not positive definite"), std::string::npos);
   // The general path (N > 2) agrees: a rank-deficient 3x3 and a well-conditioned one.
-  EXPECT_NE(massMatrixViolation<3>({{{1.0, 1.0, 0.0}, {1.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}}, kNames, 6), "");
-  EXPECT_EQ(massMatrixViolation<3>({{{2.0, 0.5, 0.0}, {0.5, 1.0, 0.0}, {0.0, 0.0, 1e200}}}, kNames, 6), "");
+  EXPECT_NE(violation<3>({1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0}), "");
+  EXPECT_EQ(violation<3>({2.0, 0.5, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0, 1e200}), "");
 }
 
 TEST(StateValidity, SpringPendulumNearThePivot)
 {
-  const auto spring = std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>{});
+  const auto spring = compileBuiltIn(SpringPendulum<>{});
   // r^2 underflows to 0 (1e-170) or the pivot is subnormal (5e-324, 1e-160): refused, naming the mass matrix.
   for (double r : {1e-170, 5e-324, 1e-160})
   {
@@ -111,7 +113,7 @@ TEST(StateValidity, CartPendulumWithANearlyMasslessCart)
   CartPendulum<> system;
   system.bob_mass = 1.0;
   system.cart_mass = 1e-14;
-  const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(system);
+  const auto cart = compileBuiltIn(system);
   EXPECT_NE(refusal(
                 [&] {
                   cart->checkState(makeState({0.0, 0.0}, {0, 0}));
@@ -120,14 +122,14 @@ TEST(StateValidity, CartPendulumWithANearlyMasslessCart)
             std::string::npos);
   EXPECT_EQ(refusal([&] { cart->checkState(makeState({0.0, M_PI / 2}, {0, 0})); }), "");
   // The default cart is fine everywhere.
-  const auto normal = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>{});
+  const auto normal = compileBuiltIn(CartPendulum<>{});
   for (double theta = -4.0; theta < 4.0; theta += 0.01)
     EXPECT_EQ(refusal([&] { normal->checkState(makeState({0.3, theta}, {1.0, -2.0})); }), "") << theta;
 }
 
 TEST(StateValidity, RefusedStatesLeaveTheSimulationUntouched)
 {
-  const auto spring = std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>{});
+  const auto spring = compileBuiltIn(SpringPendulum<>{});
   Simulation sim(spring, IntegratorOptions{}, makeState({1.0, 0.5}, {0.1, 0.0}));
   sim.advanceTo(0.25);
   const State before = sim.state();
@@ -158,7 +160,7 @@ TEST(StateValidity, AnOverflowingInputIsNamedByEveryIntegrator)
   for (double theta : {0.0, 0.1})
     for (IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4})
     {
-      const auto cart = std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>{});
+      const auto cart = compileBuiltIn(CartPendulum<>{});
       IntegratorOptions options;
       options.type = type;
       Simulation sim(cart, options, makeState({0.0, theta}, {0.0, 0.0}));

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "lagrangian_sim/stationary_path.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

@@ -13,7 +13,6 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "lagrangian_sim/lagrangian_engine.h"
 #include "lagrangian_sim/simulation.h"
 
 namespace lagrangian_sim

@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "lagrangian_sim/lagrangian_engine.h"
+#include "oracle/lagrangian_engine.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
 #include "lagrangian_sim/systems/cart_pendulum_geometry.h"

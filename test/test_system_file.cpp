@@ -17,6 +17,7 @@
 #include "lagrangian_sim/kinematics.h"
 #include "lagrangian_sim/linearization.h"
 #include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
 #include "test_support.h"
@@ -405,8 +406,8 @@ TEST(SystemFile, CompiledModelChecksParameterValues)
 // particle, which trails.
 TEST(SystemFile, SpringCartPendulumMatchesItsClosedForm)
 {
-  const std::shared_ptr<const CompiledModel> model =
-      compileSystemModel(readSystemFile(file("spring_cart_pendulum.yaml")));
+  const SystemFile system = readSystemFile(file("spring_cart_pendulum.yaml"));
+  const std::shared_ptr<const CompiledModel> model = compileSystemModel(system);
   const double cm = 1.0, m = 0.5, l = 0.8, k = 10.0, g = 9.81;
   std::mt19937_64 rng(7);
   double worst = 0.0;
@@ -425,7 +426,7 @@ TEST(SystemFile, SpringCartPendulumMatchesItsClosedForm)
     worst = std::max(worst, (qdd - closed).lpNorm<Eigen::Infinity>() / (1.0 + closed.lpNorm<Eigen::Infinity>()));
   }
   EXPECT_LE(worst, 1e-12);
-  const std::vector<VisualInfo> visuals = model->visuals(1000.0);
+  const std::vector<VisualInfo> visuals = compileSystemPresentation(system).shapes(1000.0);
   ASSERT_EQ(visuals.size(), 4u);
   EXPECT_EQ(visuals[0].kind, VisualInfo::kLink);
   EXPECT_EQ(visuals[0].frame, "");
@@ -724,6 +725,46 @@ TEST(SystemFile, ConstraintsAreKeptWithMultipliers)
   bad("constraints:           # f(q) = 0, each kept with its multiplier lambda_<name>\n",
       "constraints:\n  - {name: x_is_y, f: x - y}\n", {"2 constraints on 2 coordinates leave no freedom"});
   bad("{name: rod, f:", "{name: bob, f:", {"bad.yaml:19:", "'bob' is used twice"});
+}
+
+// One meaning of a constraint force: d . G^T lambda along the direction the file gives (force_direction), the unit
+// normal grad f / |grad f| by default. The rod written as f = |r| - l, whose normal points away from the pivot,
+// reports the tension with the built-in constrained cart pendulum's sign (positive when the rod pulls) once the file
+// says the force acts towards the pivot, and its negative by default; the motion is the same either way.
+TEST(SystemFile, AConstraintsForceIsReportedAlongTheDirectionTheFileGives)
+{
+  const double m = 1.0, l = 1.0, g = 9.81;
+  const std::string text =
+      "name: pendulum_norm\nparameters: {m: 1.0, l: 1.0, g: 9.81}\n"
+      "coordinates: [{name: x}, {name: y}]\n"
+      "particles: [{name: bob, mass: m, position: [x, y]}]\npotential: m*g*y\n"
+      "initial_position: [0.479425538604203, -0.8775825618903728]\n"
+      "constraints:\n  - {name: rod, f: sqrt(x^2 + y^2) - l";
+  const std::string towards_pivot =
+      ", force_direction: [-x/sqrt(x^2 + y^2), -y/sqrt(x^2 + y^2)], force: \"the rod's tension, N\"}\n";
+  const auto along = compileSystemModel(parseSystemFile(text + towards_pivot, "norm.yaml"));
+  const auto normal = compileSystemModel(parseSystemFile(text + "}\n", "norm.yaml"));
+  EXPECT_EQ(along->description().constraints[0].force, "the rod's tension, N");
+  EXPECT_NE(normal->description().constraints[0].force.find("unit normal"), std::string::npos);
+  IntegratorOptions dae;
+  dae.type = IntegratorType::kIda;
+  const State start{vector({l * std::sin(0.5), -l * std::cos(0.5)}), vector({0.0, 0.0})};
+  Simulation a(along, dae, start), b(normal, dae, start);
+  double tension = 0.0, opposite = 0.0;
+  for (int i = 1; i <= 20; ++i)
+  {
+    a.advanceTo(0.1 * i);
+    b.advanceTo(0.1 * i);
+    ASSERT_EQ(a.state().position, b.state().position);
+    const Eigen::Vector2d r = a.state().position, v = a.state().velocity;
+    const double expected = m * (-g * r.y() / l + v.squaredNorm() / l);  // m (g cos(theta) + l theta'^2)
+    tension = std::max(tension, std::abs(a.constraintForces().forces[0] - expected));
+    opposite = std::max(opposite, std::abs(b.constraintForces().forces[0] + expected));
+  }
+  EXPECT_LE(tension, 1e-8);
+  EXPECT_LE(opposite, 1e-8);
+  expectInvalid([&] { parseSystemFile(text + ", force_direction: [1]}\n", "norm.yaml"); },
+                {"norm.yaml:8:", "constraint 'rod': force_direction must list 2 components"});
 }
 
 // The variational integrator's RATTLE step runs a file's constraints too (order 2, 1 ms steps: f held to 1e-10, the

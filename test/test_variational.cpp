@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 #include "variational_integrator.h"
 

@@ -14,11 +14,13 @@
 //   momentum:             p = dL/dq', dL/dq, Q, L, dp/dt
 //   momentum_derivatives: dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q') (row-major, 2n columns)
 //   kinematics:           r_i (d = dimension components per particle), dr/dq (d N x n, row-major)
-//   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m), d2f_k/dq2 (m blocks n x n)
-//                         (empty without constraints)
+//   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m), d2f_k/dq2 (m blocks n x n),
+//                         d_k . grad f_k (m: each constraint's physical force per unit multiplier, see
+//                         ConstraintInfo) (empty without constraints)
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,10 +33,11 @@ namespace lagrangian_sim
 struct CompiledSystem
 {
   SystemDescription description;
-  std::vector<double> masses;                     ///< m_i, kg (for the markers)
-  std::vector<std::array<double, 2>> domains;     ///< each coordinate's [lo, hi]
-  std::vector<std::array<std::string, 2>> links;  ///< rods drawn between particles (by name; empty: the origin)
-  int dimension = 2;                              ///< 2: the notes' plane; 3: space (e_z = e_x x e_y)
+  std::vector<std::array<double, 2>> domains;  ///< each coordinate's [lo, hi]
+  int dimension = 2;                           ///< 2: the notes' plane; 3: space (e_z = e_x x e_y)
+  /// Empty, or why q (dof() entries) is outside the coordinates' domain where a box of domains cannot say it (the
+  /// spring pendulum's r > 0 in Cartesian coordinates); null: the domains alone.
+  std::function<std::string(const double* q)> domain_violation;
   ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints;
 };
 
@@ -56,24 +59,18 @@ public:
   void constraints(const double* q, const double* qd, double* f, double* jacobian,
                    double* velocity_product) const override;
   void constraintHessians(const double* q, double* hessians) const override;
-  /// lambda_k |grad f_k|: each constraint's generalised force G_k^T lambda_k along its unit normal (positive towards
-  /// f_k > 0), a force in N where the coordinates are a particle's Cartesian ones.
   void constraintForces(const double* q, const double* multipliers, double* forces) const override;
   void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
                        const double* q_direct, bool with_derivatives, InverseDynamics& out) const override;
   Dynamics dynamics(const State& state, double t, const Input& input) const override;
-  double kineticEnergy(const State& state) const override;
   double potentialEnergy(const Eigen::VectorXd& q) const override;
   /// (x, y) at t = 0 (for a spatial system, the projection onto the notes' plane): particlePositionsInSpace has r_i.
   std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
   /// dr/dq at t = 0, dimension * N rows (x, y and, in space, z of each particle in turn).
   Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
   std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const override;
-  /// A sphere per particle (of its mass at `density`, with a trail) at the particle's frame, and a rod per link.
-  std::vector<VisualInfo> visuals(double density) const override;
   std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
                              const double* q_direct = nullptr) const override;
-  void checkState(const State& state) const override;
 
 private:
   /// Runs `program` at (z, t), z = (q, q', u) (null q' or u: zero), into this thread's output buffer `slot` (0 or 1).

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include "lagrangian_sim/model.h"
+#include "lagrangian_sim/presentation.h"
 
 namespace lagrangian_sim
 {
@@ -31,6 +32,8 @@ struct Formulations
 {
   std::shared_ptr<const Model> minimal;
   std::shared_ptr<const Model> constrained;
+  /// How the system is shown and driven (the minimal formulation's shapes; a node draws those either way).
+  Presentation presentation;
 };
 
 /// The constrained formulation's state for the minimal state `s`: q_c = (x_1, y_1, ..., x_N, y_N) = r(q) and

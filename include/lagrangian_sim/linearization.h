@@ -1,7 +1,7 @@
 // The linearised equations of motion about any state: with x = (q, q') and u = (the applied-force inputs, then one
 // direct generalised force per coordinate), x' = f(x, u) = (q', q''(q, q', u)) has
 //   A = df/dx = [[0, I], [dq''/dq, dq''/dq']],   B = df/du = [[0, 0], [dq''/du_applied, M^-1]],
-// the q'' derivatives exact, from the model's forward dynamics in dual numbers (no finite differences), and
+// the q'' derivatives exact, from the model's forward dynamics derivatives (no finite differences), and
 // dq''/dQ = M^-1 since q'' = M^-1 (Q - h). Not only at equilibria: a controller linearises along trajectories too.
 // A free function over the model, as drake's Linearize is over a system.
 #pragma once

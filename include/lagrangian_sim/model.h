@@ -1,5 +1,7 @@
 // The run-time interface to a system's mechanics: what the simulation, the integrators and the ROS node need, with
-// dynamic sizes so that one node class serves every system. LagrangianEngine<System> implements it.
+// dynamic sizes so that one node class serves every system. CompiledModel (compiled_model.h) implements it, for the
+// built-in systems and the system files alike; how a system is shown (its rviz shapes) is beside it, in
+// presentation.h.
 #pragma once
 
 #include <string>
@@ -74,9 +76,6 @@ struct SystemDescription
   std::vector<CoordinateInfo> coordinates;
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
-  /// Two inputs that are one force's components in the notes' plane (x, y), which the node takes as a
-  /// geometry_msgs/Vector3 (x, z); otherwise several inputs come as one Float64MultiArray in this order.
-  bool inputs_are_planar_force = false;
   std::vector<FrameInfo> frames;
   std::vector<double> default_position;   ///< initial q when no ~initial_position is given
   std::vector<double> default_velocity;   ///< initial q' when no ~initial_velocity is given
@@ -115,7 +114,7 @@ struct ForwardDynamicsDerivatives
   Eigen::MatrixXd acceleration;       ///< dq''/dz, n x (2n + inputCount())
   Eigen::MatrixXd generalized_force;  ///< dQ/dz, n x (2n + inputCount())
   Eigen::RowVectorXd lagrangian;      ///< dL/dz, 1 x (2n + inputCount())
-  /// Q at the point itself: the value part of the same dual evaluation (d(Q . q')/dq' needs it).
+  /// Q at the point itself, from the same evaluation (d(Q . q')/dq' needs it).
   Eigen::VectorXd generalized_force_value;
 };
 
@@ -149,8 +148,7 @@ struct MomentumTerms
 /// The mechanics of a system, in the notes' terms and nothing else: M(q), h(q, q', t), Q(q, q', u), T, U, L and its
 /// partials, the positions r_i(q), and the holonomic constraints f(q) = 0 it keeps (none for a system whose
 /// coordinates eliminate them all). No state, no integrator and no state layout: Simulation builds the first-order
-/// (or, with constraints, the DAE) form its integrator needs from these. LagrangianEngine<System> implements it; a
-/// system read from a file at run time implements the same interface.
+/// (or, with constraints, the DAE) form its integrator needs from these.
 class Model
 {
 public:
@@ -166,7 +164,7 @@ public:
   /// Allocation-free: this is the integrators' hot path. qdd and generalized_force have dof() entries.
   virtual void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
                                double* qdd, double* generalized_force, double* lagrangian) const = 0;
-  /// The same evaluation in forward-mode dual numbers seeded along (q, q', u): exact first derivatives, for the BDF
+  /// The same evaluation with its exact first derivatives along (q, q', u) (no finite differences), for the BDF
   /// Jacobian and for linearisation (df/dx, df/du).
   virtual void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u,
                                           const double* q_direct, ForwardDynamicsDerivatives& out) const = 0;
@@ -174,7 +172,7 @@ public:
   /// Allocation-free after the first call with `out`.
   virtual void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
                              bool with_derivatives, MomentumTerms& out) const = 0;
-  /// L, dL/dq, dL/dq', and the second partials, by nested dual numbers on L itself.
+  /// L, dL/dq, dL/dq', and the second partials, exact.
   virtual LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                                 double t) const = 0;
 
@@ -188,9 +186,11 @@ public:
   /// The Hessians d2f_k/dq2 of the constraints, m column-major n x n blocks one after the other (for the DAE
   /// Jacobian: d(G^T lambda)/dq = sum_k lambda_k d2f_k/dq2).
   virtual void constraintHessians(const double* q, double* hessians) const = 0;
-  /// The physical force of each constraint (description().constraints[k].force: the rod's tension, the rail's
-  /// normal force) under the multipliers lambda (m entries): force_k = d_k . G_k^T lambda_k, unchanged when f_k is
-  /// written as -f_k.
+  /// The physical force of each constraint under the multipliers lambda (m entries), with one meaning for every
+  /// system: force_k = d_k . G_k^T lambda_k, the constraint's generalised force measured along the direction d_k(q)
+  /// its definition gives (the rod's tension along the bob's line to the pivot, the rail's force along +y; the unit
+  /// normal grad f_k / |grad f_k| where a system file gives none), so unchanged when f_k is written as -f_k;
+  /// description().constraints[k].force says what it is.
   virtual void constraintForces(const double* q, const double* multipliers, double* forces) const = 0;
 
   /// The inverse dynamics at (t, q, q', q'') under u and q_direct (null: zero), and with_derivatives, its
@@ -199,9 +199,11 @@ public:
                                const double* q_direct, bool with_derivatives, InverseDynamics& out) const = 0;
 
   virtual Dynamics dynamics(const State& state, double t, const Input& input) const = 0;
-  /// T and U at t = 0 (dynamics() has them at any t, for a system file whose positions depend on time).
-  virtual double kineticEnergy(const State& state) const = 0;
+  /// U at t = 0 (dynamics() has T and U at any t, for a system whose positions depend on time).
   virtual double potentialEnergy(const Eigen::VectorXd& q) const = 0;
+  /// T at t = 0: dynamics() at the state, without inputs. Throws like checkState on a state of the wrong size or with
+  /// a non-finite entry.
+  double kineticEnergy(const State& state) const;
   /// r_i(q) of every particle, in the notes' plane (m).
   virtual std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const = 0;
   /// dr/dq, 2N x n: rows 2i and 2i + 1 are dx_i/dq and dy_i/dq, so that the particles' velocities are J q'.
@@ -211,8 +213,6 @@ public:
   /// `dimension: 3`, or rheonomic, with t in r_i).
   virtual std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const;
 
-  /// The system's rviz shapes, sized from its parameters; bodies are spheres or cubes of their mass at `density`.
-  virtual std::vector<VisualInfo> visuals(double density) const = 0;
   /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t under the inputs u
   /// (inputCount() entries) and q_direct (dof() entries; null: zero), otherwise why not: q inside the coordinates'
   /// domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough conditioned to solve for q''
@@ -222,7 +222,7 @@ public:
                                      const double* q_direct = nullptr) const = 0;
   /// Throws std::invalid_argument naming the offending value: wrong sizes, a non-finite entry, or a state where the
   /// equations are not defined (stateViolation at t = 0).
-  virtual void checkState(const State& state) const = 0;
+  void checkState(const State& state) const;
   /// Significant digits q'' must keep for a state to be accepted (see massMatrixViolation).
   static constexpr int kSolveDigits = 6;
   /// Throws std::invalid_argument on wrong sizes or a non-finite entry (an empty generalized vector means zero).
@@ -230,6 +230,14 @@ public:
   /// An input of the right sizes, all zero.
   Input zeroInput() const;
 };
+
+/// Empty if M q'' = b can be solved for q'' to at least `digits` significant digits, otherwise why not, naming the
+/// coordinates. M is n x n, row-major. Judged on the Jacobi-scaled matrix S = D^-1/2 M D^-1/2 (D = diag M): the
+/// coordinates have different units (m, rad), so M's own condition number says more about the units than about the
+/// equations (diag(m, m r^2) is solved exactly however small r is), while S's is unit-free and bounds the solve's
+/// relative error by about cond(S) eps. M must be finite, its diagonal positive normal numbers (a subnormal pivot has
+/// lost precision already), and S positive definite with cond(S) eps <= 10^-digits.
+std::string massMatrixViolation(const double* m, int n, const std::vector<CoordinateInfo>& coordinates, int digits);
 
 /// " F = 1e+308 N, Q_x = 2": the non-zero entries of an input, named, for messages (" (none)" when all are zero).
 std::string describeInputs(const Model& model, const Input& input);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lagrangian_sim/model.h"
+#include "lagrangian_sim/presentation.h"
 
 namespace lagrangian_sim
 {
@@ -22,6 +23,6 @@ struct UrdfOptions
 /// those. robot_state_publisher fed with the node's joint_states then gives the node's frames. A system file's
 /// particles (FrameInfo::kParticle) hang from the root by floating joints at their initial positions, which
 /// robot_state_publisher skips: the node broadcasts those frames itself.
-std::string robotDescription(const Model& model, const UrdfOptions& options);
+std::string robotDescription(const Model& model, const Presentation& presentation, const UrdfOptions& options);
 
 }  // namespace lagrangian_sim

@@ -12,6 +12,8 @@ namespace
 {
 // How closely a state must keep a system file's constraints (relative to the terms of f and G q').
 constexpr double kOnConstraint = 1e-6;
+// Coordinates whose q'' a state check solves for on the stack.
+constexpr int kMaxStackDof = 16;
 
 // Per-thread scratch: the programs are shared (one model serves the node's threads), their registers are not.
 struct Scratch
@@ -154,10 +156,9 @@ CompiledModel::CompiledModel(CompiledSystem system)
   expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
   expect(system_.kinematics, "kinematics", system_.dimension * particles_ * (1 + n_));
   if (constraints_ > 0)
-    expect(system_.constraints, "constraints", constraints_ * (2 + n_ + n_ * n_));
-  if (static_cast<int>(system_.domains.size()) != n_ || static_cast<int>(system_.masses.size()) != particles_ ||
-      (system_.dimension != 2 && system_.dimension != 3))
-    throw std::invalid_argument(system_.description.name + ": domains, masses or dimension of the wrong size");
+    expect(system_.constraints, "constraints", constraints_ * (3 + n_ + n_ * n_));
+  if (static_cast<int>(system_.domains.size()) != n_ || (system_.dimension != 2 && system_.dimension != 3))
+    throw std::invalid_argument(system_.description.name + ": domains or dimension of the wrong size");
 }
 
 __attribute__((always_inline)) inline const double* CompiledModel::run(const ExpressionProgram& program, double t,
@@ -307,14 +308,9 @@ void CompiledModel::constraintForces(const double* q, const double* multipliers,
 {
   if (constraints_ == 0)
     return;
-  const double* c = run(system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_;
+  const double* along = run(system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_ * (2 + n_ + n_ * n_);
   for (int k = 0; k < constraints_; ++k)
-  {
-    double norm = 0.0;
-    for (int j = 0; j < n_; ++j)
-      norm += c[k * n_ + j] * c[k * n_ + j];
-    forces[k] = multipliers[k] * std::sqrt(norm);
-  }
+    forces[k] = multipliers[k] * along[k];
 }
 
 LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -415,11 +411,6 @@ Dynamics CompiledModel::dynamics(const State& state, double t, const Input& inpu
   return out;
 }
 
-double CompiledModel::kineticEnergy(const State& state) const
-{
-  return run(system_.terms, 0.0, state.position.data(), state.velocity.data(), nullptr, 0)[n_ * n_ + 2 * n_];
-}
-
 double CompiledModel::potentialEnergy(const Eigen::VectorXd& q) const
 {
   return run(system_.terms, 0.0, q.data(), nullptr, nullptr, 0)[n_ * n_ + 2 * n_ + 1];
@@ -456,37 +447,16 @@ Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
   return j;
 }
 
-std::vector<VisualInfo> CompiledModel::visuals(double density) const
-{
-  // A few distinct colours, in the particles' order.
-  static constexpr std::array<std::array<float, 4>, 4> kColors{
-      {{0.9f, 0.2f, 0.2f, 1.0f}, {0.2f, 0.4f, 0.9f, 1.0f}, {0.2f, 0.7f, 0.3f, 1.0f}, {0.9f, 0.7f, 0.1f, 1.0f}}};
-  // Sized from the largest particle, so that a rod stays visible beside it.
-  double largest = 0.0;
-  for (double m : system_.masses)
-    largest = std::max(largest, m > 0.0 ? sphereDiameter(m, density) : 0.0);
-  std::vector<VisualInfo> out;
-  for (const auto& link : system_.links)
-    out.push_back({"link_" + (link[0].empty() ? std::string("origin") : link[0]) + "_" + link[1],
-                   VisualInfo::kLink,
-                   link[0],
-                   link[1],
-                   {0.1 * (largest > 0.0 ? largest : 0.1), 0.0, 0.0},
-                   {0.8f, 0.8f, 0.8f, 1.0f},
-                   false});
-  for (int i = 0; i < particles_; ++i)
-  {
-    const double d = system_.masses[i] > 0.0 ? sphereDiameter(system_.masses[i], density) : 0.02;
-    const std::string& name = system_.description.particles[i].name;
-    out.push_back({name, VisualInfo::kSphere, name, "", {d, 0.0, 0.0}, kColors[i % kColors.size()], true});
-  }
-  return out;
-}
-
 std::string CompiledModel::stateViolation(double t, const double* q, const double* qd, const double* u,
                                           const double* q_direct) const
 {
   const auto& coordinates = system_.description.coordinates;
+  if (system_.domain_violation)
+  {
+    const std::string outside = system_.domain_violation(q);
+    if (!outside.empty())
+      return "position outside the domain: " + outside;
+  }
   for (int j = 0; j < n_; ++j)
     if (!(q[j] >= system_.domains[j][0] && q[j] <= system_.domains[j][1]))
     {
@@ -526,59 +496,60 @@ std::string CompiledModel::stateViolation(double t, const double* q, const doubl
     }
   }
   const double* terms = run(system_.terms, t, q, qd, u, 0);
-  // The Jacobi-scaled mass matrix S = D^-1/2 M D^-1/2 must be positive definite with cond(S) eps <= 10^-digits, as
-  // for the built-in systems (massMatrixViolation): unit-free, so metres and radians do not decide it.
-  Eigen::MatrixXd m(n_, n_);
-  bool finite = true;
-  for (int j = 0; j < n_; ++j)
-    for (int k = 0; k < n_; ++k)
-    {
-      m(j, k) = terms[j * n_ + k];
-      finite = finite && std::isfinite(m(j, k));
-    }
-  if (!finite)
-    return "the equations of motion are not defined here: the mass matrix is not finite";
-  for (int j = 0; j < n_; ++j)
-    if (!(m(j, j) >= std::numeric_limits<double>::min()))
-      return "the equations of motion are not defined here: the mass matrix's diagonal entry for " +
-             coordinates[j].name + " is not positive (the coordinates do not determine the particles here)";
-  const Eigen::VectorXd scale = m.diagonal().cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd s = scale.asDiagonal() * m * scale.asDiagonal();
-  const Eigen::VectorXd eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s, Eigen::EigenvaluesOnly).eigenvalues();
-  const double lo = eigenvalues.minCoeff(), hi = eigenvalues.maxCoeff();
-  if (!(lo > 0.0) || hi / lo * std::numeric_limits<double>::epsilon() > std::pow(10.0, -kSolveDigits))
-  {
-    std::ostringstream msg;
-    msg << "the equations of motion are not defined here: the mass matrix is singular or too ill-conditioned to solve "
-           "for q'' (the coordinates do not determine the particles here; scaled eigenvalues "
-        << lo << " to " << hi << ")";
-    return msg.str();
-  }
-  std::vector<double> qdd(n_);
-  if (!solveAcceleration(terms, q_direct, qdd.data()))
-    return "the equations of motion are not defined here: the mass matrix is not positive definite";
-  bool ok = true;
-  for (int i = n_ * n_; i < n_ * n_ + 2 * n_ + 4; ++i)
-    ok = ok && std::isfinite(terms[i]);
-  for (int j = 0; j < n_; ++j)
-    ok = ok && std::isfinite(qdd[j]) && (!q_direct || std::isfinite(q_direct[j]));
-  if (!ok)
-    return "the equations of motion are not defined here: T, U, L, h, Q or q'' is not finite";
-  return {};
-}
-
-void CompiledModel::checkState(const State& state) const
-{
-  const std::string& name = system_.description.name;
-  if (state.position.size() != n_ || state.velocity.size() != n_)
-    throw std::invalid_argument(name + ": a state needs " + std::to_string(n_) + " coordinates and " +
-                                std::to_string(n_) + " velocities");
-  if (!state.position.allFinite() || !state.velocity.allFinite())
-    throw std::invalid_argument(name + ": the state has a non-finite entry");
-  const std::string why = stateViolation(0.0, state.position.data(), state.velocity.data());
+  std::string why = massMatrixViolation(terms, n_, coordinates, kSolveDigits);
   if (!why.empty())
-    throw std::invalid_argument(name + ": " + why);
+    return "the equations of motion are not defined here: " + why;
+  double qdd[kMaxStackDof];
+  std::vector<double> heap;
+  double* a = qdd;
+  if (n_ > kMaxStackDof)
+  {
+    heap.resize(n_);
+    a = heap.data();
+  }
+  if (!solveAcceleration(terms, q_direct, a))
+    return "the equations of motion are not defined here: the mass matrix is not positive definite";
+  // Numbers first, words only for a state that fails: this runs every output step.
+  const double* b = terms + n_ * n_;
+  const double* generalized_force = b + n_;
+  const double kinetic = generalized_force[n_], potential = generalized_force[n_ + 1],
+               lagrangian = generalized_force[n_ + 2], jacobi = generalized_force[n_ + 3];
+  bool finite =
+      std::isfinite(kinetic) && std::isfinite(potential) && std::isfinite(lagrangian) && std::isfinite(jacobi);
+  for (int j = 0; j < n_; ++j)
+    finite = finite && std::isfinite(b[j]) && std::isfinite(generalized_force[j]) && std::isfinite(a[j]) &&
+             (!q_direct || std::isfinite(q_direct[j]));
+  if (finite)
+    return {};
+  std::ostringstream msg;
+  msg << "the equations of motion are not defined here: ";
+  if (!std::isfinite(kinetic))
+    msg << "the kinetic energy T (J) is " << kinetic;
+  else if (!std::isfinite(potential))
+    msg << "the potential energy U (J) is " << potential;
+  else if (!std::isfinite(lagrangian))
+    msg << "the Lagrangian L (J) is " << lagrangian;
+  else if (!std::isfinite(jacobi))
+    msg << "the Jacobi integral (J) is " << jacobi;
+  else
+  {
+    // An infinite Q makes every q'' NaN: name the cause.
+    int j = 0;
+    while (j < n_ && std::isfinite(generalized_force[j]) && (!q_direct || std::isfinite(q_direct[j])))
+      ++j;
+    if (j < n_)
+      msg << "the generalised force Q_" << coordinates[j].name << " is "
+          << generalized_force[j] + (q_direct ? q_direct[j] : 0.0) << " under the inputs";
+    else
+      for (j = 0; j < n_; ++j)
+        if (!std::isfinite(b[j]) || !std::isfinite(a[j]))
+        {
+          msg << "the bias term h_" << coordinates[j].name << " is " << b[j] + generalized_force[j]
+              << " and the acceleration " << a[j];
+          break;
+        }
+  }
+  return msg.str();
 }
 
 }  // namespace lagrangian_sim

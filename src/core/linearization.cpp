@@ -39,6 +39,9 @@ Linearization linearize(const Model& model, double t, const State& state, const 
   out.b = Eigen::MatrixXd::Zero(2 * n, m + n);
   out.b.bottomLeftCorner(n, m) = d.acceleration.rightCols(m);
   out.b.bottomRightCorner(n, n) = dynamics.mass_matrix.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+  // Exact zeros as +0: the solve for dq''/dz leaves -0 where a derivative vanishes, which would print as "-0".
+  out.a.array() += 0.0;
+  out.b.array() += 0.0;
 
   // An answer that is not finite is no linearisation: refused, naming the state and inputs that made it so (an input
   // so large that dq''/dq overflows where q'' itself does not).

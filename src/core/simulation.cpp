@@ -9,8 +9,8 @@
 namespace lagrangian_sim
 {
 Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial)
-    : Simulation(Formulations{model, model && model->constraintCount() > 0 ? model : nullptr}, Formulation::kMinimal,
-                 options, initial)
+    : Simulation(Formulations{model, model && model->constraintCount() > 0 ? model : nullptr, {}},
+                 Formulation::kMinimal, options, initial)
 {
 }
 
@@ -398,8 +398,8 @@ void Simulation::residual(double t, const double* y, const double* yp, double* r
 
 void Simulation::jacobian(double t, const double* y, const double* yp, double cj, double* jac)
 {
-  // dF/dy + cj dF/dy' of residual() block by block, from the model's exact derivatives: d tau/d(q, v) and M by dual
-  // numbers, the constraints' Hessians for d(G^T lambda)/dq, d(G^T mu)/dq and d(G v)/dq.
+  // dF/dy + cj dF/dy' of residual() block by block, from the model's exact derivatives: d tau/d(q, v) and M, the
+  // constraints' Hessians for d(G^T lambda)/dq, d(G^T mu)/dq and d(G v)/dq.
   const double* v = y + n_;
   const double* lambda = y + 2 * n_ + 2;
   const double* mu = lambda + m_;

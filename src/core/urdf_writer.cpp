@@ -91,7 +91,7 @@ void linkVisuals(std::ostream& out, const std::vector<FrameInfo>& frames, const 
 }
 }  // namespace
 
-std::string robotDescription(const Model& model, const UrdfOptions& options)
+std::string robotDescription(const Model& model, const Presentation& presentation, const UrdfOptions& options)
 {
   const SystemDescription& d = model.description();
   const std::vector<FrameInfo>& frames = d.frames;
@@ -105,7 +105,7 @@ std::string robotDescription(const Model& model, const UrdfOptions& options)
   std::vector<Eigen::Vector3d> initial;
   if (particles)
     initial = model.particlePositionsInSpace(q0, 0.0);
-  const std::vector<VisualInfo> visuals = model.visuals(options.visual_density);
+  const std::vector<VisualInfo> visuals = presentation.shapes(options.visual_density);
   const auto link = [&](int frame)
   {
     if (frame < 0)

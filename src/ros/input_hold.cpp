@@ -17,7 +17,8 @@ bool allFinite(const std::vector<double>& v)
 }
 }  // namespace
 
-InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout)
+InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout,
+                     bool inputs_are_planar_force)
     : sim_(sim), guard_(guard), system_(sim.model().description().name), timeout_(input_timeout)
 {
   // The generalised forces act on the integrated formulation's coordinates (the particles' Cartesian ones when
@@ -38,7 +39,7 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
         [this](const std_msgs::Float64ConstPtr& m)
         { hold(applied_, Eigen::VectorXd::Constant(1, m->data), "a non-finite force"); },
         ros::VoidConstPtr(), hints);
-  else if (inputs == 2 && model.description().inputs_are_planar_force)
+  else if (inputs == 2 && inputs_are_planar_force)
     // World x and z are the notes' e_x and e_y; y is out of the plane and has no effect, but a non-finite one is a
     // bad message like any other.
     applied_.subscriber = nh.subscribe<geometry_msgs::Vector3>(

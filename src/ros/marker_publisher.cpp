@@ -8,8 +8,8 @@
 
 namespace lagrangian_sim
 {
-MarkerPublisher::MarkerPublisher(ros::NodeHandle& nh, const Model& model, const FramePublisher& frames,
-                                 const NodeSettings& settings)
+MarkerPublisher::MarkerPublisher(ros::NodeHandle& nh, const Model& model, const Presentation& presentation,
+                                 const FramePublisher& frames, const NodeSettings& settings)
     : model_(model),
       frames_(frames),
       marker_rate_(settings.marker_rate),
@@ -17,7 +17,7 @@ MarkerPublisher::MarkerPublisher(ros::NodeHandle& nh, const Model& model, const 
       show_text_(settings.show_text)
 {
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2);
-  visuals_ = model_.visuals(settings.visual_density);
+  visuals_ = presentation.shapes(settings.visual_density);
   for (const VisualInfo& v : visuals_)
   {
     visual_frame_.push_back(frameIndex(frames_.frames(), v.frame));

@@ -14,6 +14,7 @@
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/simulator_node.h"
 #include "lagrangian_sim/symbolic/equation_text.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/systems/registry.h"
 
@@ -88,10 +89,7 @@ int runSystemFileNode(int argc, char** argv)
                      throw std::invalid_argument("parameter '" + params.fullName("system_file") + "': " + e.what());
                    }
                    readParameterValues(file, params);
-                   models.minimal = compileSystemModel(file);
-                   // A file's constraints are kept in its own coordinates: one model, integrated as a DAE.
-                   if (models.minimal->constraintCount() > 0)
-                     models.constrained = models.minimal;
+                   models = compileSystemFormulations(file);
                    settings = readNodeSettings(params, *models.minimal);
                    settings.equations = file.derivation.text();
                    ROS_INFO("%s: %s read, derived and compiled in %.1f ms", file.derivation.system.c_str(), url.c_str(),

@@ -21,7 +21,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
       model_(models.minimal),
       settings_(settings),
       sim_(models, settings.formulation, settings.integrator, settings.initial),
-      inputs_(nh_, sim_, guard_, settings.input_timeout),
+      inputs_(nh_, sim_, guard_, settings.input_timeout, models.presentation.inputs_are_planar_force),
       frames_(*model_, settings_)
 {
   dt_ = 1.0 / settings_.publish_rate;
@@ -34,7 +34,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
   if (settings_.publish_tf)
     frames_.publishStatic(sim_.state().position, stamp());
   if (settings_.marker_rate > 0.0)
-    markers_ = std::make_unique<MarkerPublisher>(nh_, *model_, frames_, settings_);
+    markers_ = std::make_unique<MarkerPublisher>(nh_, *model_, models.presentation, frames_, settings_);
   // Last: a service may be called as soon as it is advertised, and the spinner thread serves it from run() on.
   services_ = std::make_unique<SimulatorServices>(
       nh_, sim_, guard_, run_, settings_, [this] { return stamp(); },

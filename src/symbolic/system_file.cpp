@@ -2,6 +2,7 @@
 
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/expression_parser.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/systems/registry.h"
 
 #include <cmath>
@@ -501,11 +502,11 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   if (const YAML::Node constraints = root["constraints"])
   {
     if (!constraints.IsSequence())
-      r.fail(constraints, "constraints must be a list of {name, f, description} (f(q) = 0)");
+      r.fail(constraints, "constraints must be a list of {name, f, description, force_direction, force} (f(q) = 0)");
     for (std::size_t k = 0; k < constraints.size(); ++k)
     {
       const std::string what = "constraint " + std::to_string(k + 1);
-      r.keys(constraints[k], what, {"name", "f", "description"});
+      r.keys(constraints[k], what, {"name", "f", "description", "force_direction", "force"});
       for (const char* key : {"name", "f"})
         if (!constraints[k][key])
           r.fail(constraints[k], what + " has no " + key);
@@ -520,6 +521,20 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
       d.multipliers.push_back(detail::makeSymbol("lambda_" + name));
       f.constraint_descriptions.push_back(
           constraints[k]["description"] ? r.text(constraints[k]["description"], what + ": description") : "");
+      // The physical force it reports: G_k^T lambda_k along force_direction (default: the unit normal).
+      std::vector<ex> direction;
+      if (const YAML::Node given = constraints[k]["force_direction"])
+      {
+        if (!given.IsSequence() || given.size() != n)
+          r.fail(given, "constraint '" + name + "': force_direction must list " + std::to_string(n) +
+                            " components (one per coordinate)");
+        for (std::size_t j = 0; j < n; ++j)
+          direction.push_back(r.expression(
+              given[j], "constraint '" + name + "': force_direction[" + std::to_string(j) + "]", of_coordinates));
+      }
+      d.constraint_force_directions.push_back(direction);
+      f.constraint_force_descriptions.push_back(
+          constraints[k]["force"] ? r.text(constraints[k]["force"], what + ": force") : "");
     }
     if (d.constraints.size() >= n)
       r.fail(constraints, std::to_string(d.constraints.size()) + " constraints on " + std::to_string(n) +
@@ -683,7 +698,6 @@ GiNaC::exmap parameterValues(const SystemFile& f)
 std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& f)
 {
   const SymbolicDerivation& d = f.derivation;
-  const std::size_t n = d.q.size();
   CompiledSystem c;
   SystemDescription& desc = c.description;
   desc.name = d.system;
@@ -697,8 +711,6 @@ std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& 
   desc.eliminated_constraints = d.holonomic_constraints;
   desc.parameters = f.parameters;
   c.domains = f.domains;
-  c.links = f.links;
-  c.dimension = d.dimension;
   // A tf frame at each particle's r_i(q): positions written as any functions of q are no joint chain.
   for (std::size_t i = 0; i < f.particles.size(); ++i)
     desc.frames.push_back(
@@ -707,133 +719,19 @@ std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& 
   const GiNaC::exmap at = parameterValues(f);
   for (std::size_t i = 0; i < d.parameters.size(); ++i)
     desc.parameters[i].value = f.parameter_values[i];
-  const auto value = [&](const ex& e) { return e.subs(at); };
-  for (const ex& m : f.masses)
-  {
-    const ex v = GiNaC::evalf(value(m));
-    c.masses.push_back(GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : 0.0);
-  }
 
-  // z = (q, q', u): the derivatives' variables; every program reads (z, t).
-  const GiNaC::symbol t = timeSymbol();
-  std::vector<GiNaC::symbol> z;
-  for (const auto* group : {&d.q, &d.qd, &d.inputs})
-    z.insert(z.end(), group->begin(), group->end());
-  std::vector<GiNaC::symbol> zt = z;
-  zt.push_back(t);
-  std::vector<ex> p(n), dl_dq(n), q_force(n);
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    p[j] = value(d.dL_dqd[j]);
-    dl_dq[j] = value(d.dL_dq[j]);
-    q_force[j] = value(d.generalized_forces[j]);
-  }
-  const ex lagrangian = value(d.lagrangian);
-  // M = d2L/dq'2 and b = h - Q with h = (dp/dq) q' + dp/dt - dL/dq, from L itself: not from the printed equations,
-  // which may be divided by a common mass.
-  std::vector<ex> mass(n * n), b(n), dp_dt(n);
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    dp_dt[j] = p[j].diff(t);
-    ex h = dp_dt[j] - dl_dq[j];
-    for (std::size_t l = 0; l < n; ++l)
-    {
-      mass[j * n + l] = p[j].diff(d.qd[l]);
-      h += p[j].diff(d.q[l]) * d.qd[l];
-    }
-    b[j] = h - q_force[j];
-  }
-
-  std::vector<ex> terms = mass;
-  terms.insert(terms.end(), b.begin(), b.end());
-  terms.insert(terms.end(), q_force.begin(), q_force.end());
-  std::vector<ex> equations = terms;
-  equations.push_back(lagrangian);
-  c.equations = compileExpressions(equations, zt);
-  // The Jacobi integral h = sum_j p_j q_j' - L, conserved whenever L has no explicit t. T is the particles' own
-  // kinetic energy; when the file writes L (or part of it) itself, T is h - U, so that T + U is that conserved h
-  // (the particles' T for L = T - U plus any term linear in q', a gauge's dG/dt or a magnetic one, which h does not
-  // see).
-  ex energy_function = -lagrangian;
-  for (std::size_t j = 0; j < n; ++j)
-    energy_function += p[j] * d.qd[j];
-  terms.push_back(d.extra_lagrangian.is_zero() ? value(d.kinetic) : energy_function - value(d.potential));
-  terms.push_back(value(d.potential));
-  terms.push_back(lagrangian);
-  terms.push_back(energy_function);
-  c.terms = compileExpressions(terms, zt);
-
-  std::vector<ex> terms_derivatives;
-  for (std::size_t j = 0; j < n * n; ++j)
-    for (std::size_t l = 0; l < n; ++l)
-      terms_derivatives.push_back(mass[j].diff(d.q[l]));
-  for (const std::vector<ex>* group : {&b, &q_force})
-    for (const ex& e : *group)
-      for (const auto& s : z)
-        terms_derivatives.push_back(e.diff(s));
-  for (const auto& s : z)
-    terms_derivatives.push_back(lagrangian.diff(s));
-  c.terms_derivatives = compileExpressions(terms_derivatives, zt);
-
-  std::vector<ex> momentum = p;
-  momentum.insert(momentum.end(), dl_dq.begin(), dl_dq.end());
-  momentum.insert(momentum.end(), q_force.begin(), q_force.end());
-  momentum.push_back(lagrangian);
-  momentum.insert(momentum.end(), dp_dt.begin(), dp_dt.end());
-  c.momentum = compileExpressions(momentum, zt);
-
-  std::vector<ex> momentum_derivatives;
-  for (const std::vector<ex>* group : {&p, &dl_dq, &q_force})
-    for (const ex& e : *group)
-    {
-      for (const auto& s : d.q)
-        momentum_derivatives.push_back(e.diff(s));
-      for (const auto& s : d.qd)
-        momentum_derivatives.push_back(e.diff(s));
-    }
-  c.momentum_derivatives = compileExpressions(momentum_derivatives, zt);
-
-  std::vector<ex> kinematics;
-  const auto dim = static_cast<std::size_t>(d.dimension);
-  for (const auto& r : d.positions)
-    for (std::size_t k = 0; k < dim; ++k)
-      kinematics.push_back(value(r[k]));
-  for (const auto& r : d.positions)
-    for (std::size_t k = 0; k < dim; ++k)
-      for (const auto& s : d.q)
-        kinematics.push_back(value(r[k]).diff(s));
-  c.kinematics = compileExpressions(kinematics, zt);
-
-  // The kept constraints: f, G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] and the Hessians d2f_k/dq2.
-  const std::size_t m = d.constraints.size();
-  if (m > 0)
+  if (!d.constraints.empty())
   {
     desc.formulation = "constrained";
-    for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t k = 0; k < d.constraints.size(); ++k)
       desc.constraints.push_back(
           {d.constraint_names[k], f.constraint_descriptions[k],
-           "lambda |grad f|: the constraint's generalised force along grad f (positive towards f > 0; N where the "
-           "coordinates are a particle's Cartesian ones)"});
-    std::vector<ex> fk(m), jacobian, product(m, ex(0)), hessians;
-    for (std::size_t k = 0; k < m; ++k)
-    {
-      fk[k] = value(d.constraints[k]);
-      for (std::size_t j = 0; j < n; ++j)
-        jacobian.push_back(fk[k].diff(d.q[j]));
-      for (std::size_t j = 0; j < n; ++j)
-        for (std::size_t i = 0; i < n; ++i)
-        {
-          const ex h = fk[k].diff(d.q[j]).diff(d.q[i]);
-          hessians.push_back(h);
-          product[k] += h * d.qd[j] * d.qd[i];
-        }
-    }
-    std::vector<ex> constraints = fk;
-    constraints.insert(constraints.end(), jacobian.begin(), jacobian.end());
-    constraints.insert(constraints.end(), product.begin(), product.end());
-    constraints.insert(constraints.end(), hessians.begin(), hessians.end());
-    c.constraints = compileExpressions(constraints, zt);
+           !f.constraint_force_descriptions[k].empty()
+               ? f.constraint_force_descriptions[k]
+               : "lambda |grad f|: the constraint's generalised force along its unit normal grad f / |grad f| "
+                 "(positive towards f > 0; N where the coordinates are a particle's Cartesian ones)"});
   }
+  compilePrograms(d, at, c);
   return std::make_shared<const CompiledModel>(std::move(c));
 }
 }  // namespace
@@ -862,10 +760,47 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
   }
 }
 
+Presentation compileSystemPresentation(const SystemFile& f)
+{
+  const GiNaC::exmap at = parameterValues(f);
+  std::vector<double> masses;
+  for (const ex& m : f.masses)
+  {
+    const ex v = GiNaC::evalf(m.subs(at));
+    masses.push_back(GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : 0.0);
+  }
+  SystemDescription description;
+  description.particles = f.particles;
+  Presentation p;
+  p.visuals = [description, masses, links = f.links](double density)
+  { return particleVisuals(description, masses, links, density); };
+  return p;
+}
+
+Formulations compileSystemFormulations(const SystemFile& f)
+{
+  Formulations out;
+  out.minimal = compileSystemModel(f);
+  // A file's constraints are kept in its own coordinates: one model, integrated as a DAE.
+  if (out.minimal->constraintCount() > 0)
+    out.constrained = out.minimal;
+  out.presentation = compileSystemPresentation(f);
+  return out;
+}
+
 void readParameterValues(SystemFile& f, ParameterSource& source)
 {
   for (std::size_t i = 0; i < f.parameters.size(); ++i)
     f.parameter_values[i] = source.number(f.parameters[i].name, f.parameter_values[i], f.parameters[i].unit);
+}
+
+Formulations makeToolFormulations(const std::string& system, ParameterSource& source)
+{
+  if (!isSystemFilePath(system))
+    return makeFormulations(system, source);
+  SystemFile f = readSystemFile(system);
+  readParameterValues(f, source);
+  return compileSystemFormulations(f);
 }
 
 std::shared_ptr<const Model> makeToolModel(const std::string& system, ParameterSource& source)

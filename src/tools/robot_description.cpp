@@ -43,7 +43,8 @@ struct Settings
 
 std::string describe(const std::string& system, const Settings& settings)
 {
-  return robotDescription(*SystemArguments::modelWith(system, settings.values), settings.urdf);  // validates them
+  const Formulations models = SystemArguments::formulationsWith(system, settings.values);  // validates them
+  return robotDescription(*models.minimal, models.presentation, settings.urdf);
 }
 
 // The yaml's scalars that name a parameter or option of the system (the node's other settings are skipped).

@@ -10,10 +10,11 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/symbolic/system_file.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 #include "tool_main.h"
 
 namespace lagrangian_sim
@@ -79,11 +80,25 @@ struct SystemArguments
   static std::shared_ptr<const Model> modelWith(const std::string& system,
                                                 const std::map<std::string, std::string>& values)
   {
+    return checked(system, values, [&](ParameterSource& source) { return makeToolModel(system, source); });
+  }
+  /// Both formulations and the presentation, likewise.
+  static Formulations formulationsWith(const std::string& system, const std::map<std::string, std::string>& values)
+  {
+    return checked(system, values, [&](ParameterSource& source) { return makeToolFormulations(system, source); });
+  }
+
+private:
+  // make(source) from `values`, refusing any value it did not read (unknown system, bad file or value: its own).
+  template <class Make>
+  static auto checked(const std::string& system, const std::map<std::string, std::string>& values, Make&& make)
+      -> decltype(make(std::declval<ParameterSource&>()))
+  {
     TextParameters source(values);
-    std::shared_ptr<const Model> model = makeToolModel(system, source);  // unknown system, bad file or value
+    auto made = make(source);
     if (!source.left().empty())
       throw std::invalid_argument(system + " has no parameter or option '" + source.left().begin()->first + "'");
-    return model;
+    return made;
   }
 };
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 
 using namespace lagrangian_sim;
 

@@ -23,7 +23,7 @@
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/node_settings.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/symbolic/model_compiler.h"
 
 namespace lagrangian_sim
 {

@@ -22,8 +22,10 @@ namespace lagrangian_sim
 class InputHold
 {
 public:
-  /// Subscribes in nh's namespace. `sim` and `guard` must outlive it.
-  InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout);
+  /// Subscribes in nh's namespace; two inputs as one geometry_msgs/Vector3 when `inputs_are_planar_force`
+  /// (Presentation). `sim` and `guard` must outlive it.
+  InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout,
+            bool inputs_are_planar_force);
 
   /// At a boundary, with the guard held: applies input_timeout and hands the held inputs to the simulation. Inputs
   /// the simulation refuses (a Q that overflows at this state) are dropped for the ones it had, with a warning.

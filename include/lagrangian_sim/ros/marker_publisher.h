@@ -13,6 +13,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "lagrangian_sim/model.h"
+#include "lagrangian_sim/presentation.h"
 #include "lagrangian_sim/ros/frame_publisher.h"
 #include "lagrangian_sim/ros/node_settings.h"
 
@@ -21,8 +22,9 @@ namespace lagrangian_sim
 class MarkerPublisher
 {
 public:
-  /// Advertises `markers` in nh's namespace. `frames` and `model` must outlive it.
-  MarkerPublisher(ros::NodeHandle& nh, const Model& model, const FramePublisher& frames, const NodeSettings& settings);
+  /// Advertises `markers` in nh's namespace: the shapes of `presentation`. `frames` and `model` must outlive it.
+  MarkerPublisher(ros::NodeHandle& nh, const Model& model, const Presentation& presentation,
+                  const FramePublisher& frames, const NodeSettings& settings);
 
   /// Adds the bodies' positions at q to their trails (every boundary; a repeated t adds nothing).
   void record(double t, const Eigen::VectorXd& q);

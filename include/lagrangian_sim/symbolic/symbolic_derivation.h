@@ -63,6 +63,11 @@ struct SymbolicDerivation
   std::vector<std::string> constraint_names;
   std::vector<GiNaC::ex> constraints;
   std::vector<GiNaC::symbol> multipliers;
+  /// The direction d_k(q) (n components, in the coordinates) along which constraint k's generalised force
+  /// G_k^T lambda_k is reported as its physical force (the rod's tension, the rail's normal force):
+  /// force_k = d_k . G_k^T lambda_k. An empty entry (or none at all): the unit normal grad f_k / |grad f_k|, so that
+  /// force_k = lambda_k |grad f_k|.
+  std::vector<std::vector<GiNaC::ex>> constraint_force_directions;
 
   int degreesOfFreedom() const { return static_cast<int>(q.size()); }
   /// Every symbol by its plain-text name, for GiNaC's parser.
@@ -183,6 +188,8 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
       d.constraints.push_back(f[k]);
       d.multipliers.push_back(detail::makeSymbol("lambda_" + name));
     }
+    for (const auto& direction : system.constraintForceDirections(q))
+      d.constraint_force_directions.emplace_back(direction.begin(), direction.end());
   }
   d.holonomic_constraints += ConstraintCount<System>::value;  // K_H counts those kept as well as those eliminated
   completeDerivation(d, masses, forces, options);

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "lagrangian_sim/compiled_model.h"
+#include "lagrangian_sim/formulation.h"
+#include "lagrangian_sim/presentation.h"
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
@@ -44,6 +46,8 @@ struct SystemFile
   std::vector<std::array<std::string, 2>> links;
   /// What each of derivation.constraints is (the file's `description`, or empty).
   std::vector<std::string> constraint_descriptions;
+  /// What each constraint's reported force is (the file's `force`, or empty: the default, along the unit normal).
+  std::vector<std::string> constraint_force_descriptions;
   /// Every expression the file gives, in its order: a failure found later (while deriving, or compiling at other
   /// parameter values) is named by the first of them that fails the same way on its own.
   std::vector<SystemFileExpression> expressions;
@@ -72,6 +76,13 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
 /// a parameter below its min or an expression that does not compile.
 std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f);
 
+/// How the file's system is shown: a sphere per particle (of its mass at the parameters' values) and its links.
+Presentation compileSystemPresentation(const SystemFile& f);
+
+/// The file's system as a node runs it: its model (compileSystemModel), the same as the constrained formulation when
+/// the file keeps constraints (null otherwise), and its presentation.
+Formulations compileSystemFormulations(const SystemFile& f);
+
 /// f.parameter_values from `source` (a node's private parameters, a tool's --param), the file's values as defaults;
 /// compileSystemModel checks them.
 void readParameterValues(SystemFile& f, ParameterSource& source);
@@ -79,6 +90,9 @@ void readParameterValues(SystemFile& f, ParameterSource& source);
 /// The model a command-line tool names: a system file (isSystemFilePath; its parameters from `source`, the file's
 /// values as defaults) or a built-in system (makeModel). Throws std::invalid_argument like those.
 std::shared_ptr<const Model> makeToolModel(const std::string& system, ParameterSource& source);
+
+/// The same with both formulations and the presentation (makeFormulations, or compileSystemFormulations).
+Formulations makeToolFormulations(const std::string& system, ParameterSource& source);
 
 /// Whether a command-line argument names a system file rather than a built-in system (it ends in .yaml or .yml).
 bool isSystemFilePath(const std::string& argument);

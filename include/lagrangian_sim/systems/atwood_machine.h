@@ -176,10 +176,10 @@ struct AtwoodMachineCartesian : AtwoodMachine<P>
     return {{q[0] + this->pulley_radius, q[2] - this->pulley_radius, -q[1] - q[3] - this->rope_length}};
   }
   // The plumb lines' reactions along +x; the rope's tension as the upward pull on mass 1.
-  static std::array<std::array<double, kDof>, kConstraints> constraintForceDirections(
-      const std::array<double, kDof>& /*q*/)
+  template <class S>
+  static std::array<std::array<S, kDof>, kConstraints> constraintForceDirections(const std::array<S, kDof>& /*q*/)
   {
-    return {{{1.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 1.0, 0.0, 0.0}}};
+    return {{{S(1), S(0), S(0), S(0)}, {S(0), S(0), S(1), S(0)}, {S(0), S(1), S(0), S(0)}}};
   }
   // The minimal formulation's 0 <= z <= l, with z = -y_1.
   std::string domainViolation(const std::array<double, kDof>& q) const { return Minimal::domainViolation({{-q[1]}}); }

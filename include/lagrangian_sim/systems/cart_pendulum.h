@@ -161,10 +161,12 @@ struct CartPendulumCartesian : CartPendulum<P>
     return {{q[1], sqrt(dx * dx + dy * dy) - this->length}};
   }
   // The rail's force along +y on the cart; the rod's along the bob's line to the pivot.
-  std::array<std::array<double, kDof>, kConstraints> constraintForceDirections(const std::array<double, kDof>& q) const
+  template <class S>
+  std::array<std::array<S, kDof>, kConstraints> constraintForceDirections(const std::array<S, kDof>& q) const
   {
-    const double dx = q[0] - q[2], dy = q[1] - q[3], rho = std::hypot(dx, dy);
-    return {{{0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, dx / rho, dy / rho}}};
+    using std::sqrt;
+    const S dx = q[0] - q[2], dy = q[1] - q[3], rho = sqrt(dx * dx + dy * dy);
+    return {{{S(0), S(1), S(0), S(0)}, {S(0), S(0), dx / rho, dy / rho}}};
   }
   static std::string domainViolation(const std::array<double, kDof>& q)
   {

@@ -3,12 +3,10 @@
 // iterated over at compile time (the typed tests).
 #pragma once
 
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/formulation.h"
 #include "lagrangian_sim/model.h"
 #include "lagrangian_sim/parameter_source.h"
 #include "lagrangian_sim/systems/atwood_machine_geometry.h"
@@ -88,13 +86,5 @@ System readSystem(ParameterSource& source)
       [&](const auto& spec) { return source.text(spec.name, spec.default_value); });
   return system;
 }
-
-/// The engine of the built-in system `name` with its parameters and options from `source`, validated. Throws
-/// std::invalid_argument naming an unknown system or a bad parameter.
-std::shared_ptr<const Model> makeModel(const std::string& name, ParameterSource& source);
-
-/// The built-in system `name` in both its formulations (minimal and constrained), from one reading of its parameters
-/// and options; throws like makeModel.
-Formulations makeFormulations(const std::string& name, ParameterSource& source);
 
 }  // namespace lagrangian_sim

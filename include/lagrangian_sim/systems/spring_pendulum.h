@@ -221,7 +221,8 @@ struct SpringPendulumCartesian : SpringPendulum<P>
   {
     return {};
   }
-  static std::array<std::array<double, 2>, 0> constraintForceDirections(const std::array<double, 2>& /*q*/)
+  template <class S>
+  static std::array<std::array<S, 2>, 0> constraintForceDirections(const std::array<S, 2>& /*q*/)
   {
     return {};
   }

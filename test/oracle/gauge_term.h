@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "lagrangian_sim/dual.h"
+#include "oracle/dual.h"
 #include "lagrangian_sim/system.h"
 
 namespace lagrangian_sim

@@ -1,5 +1,6 @@
-// The Lagrangian engine: from a system definition (system.h) to its equations of motion, by automatic
-// differentiation. No equation of motion is typed by hand anywhere.
+// The test oracle: a second, independent implementation of Model from the same C++ definitions, by automatic
+// differentiation in dual numbers instead of the product's symbolic derivation and compiled programs. The tests check
+// the product's CompiledModel against it (and both against the closed forms); nothing in the product uses it.
 //
 // The Euler-Lagrange equations d/dt(dL/dq') - dL/dq = Q (notes, docs/errata.md item 9) expand, by the chain rule, to
 //   M q'' + h = Q,   M = d2L/dq'2,   h = d2L/dq'dq q' + d2L/dq'dt - dL/dq,
@@ -22,9 +23,9 @@
 
 #include <Eigen/Dense>
 
-#include "lagrangian_sim/dual.h"
+#include "oracle/dual.h"
 #include "lagrangian_sim/model.h"
-#include "lagrangian_sim/small_linear_algebra.h"
+#include "oracle/small_linear_algebra.h"
 #include "lagrangian_sim/system.h"
 
 namespace lagrangian_sim
@@ -71,7 +72,6 @@ public:
     description_.coordinates.assign(System::coordinates().begin(), System::coordinates().end());
     description_.particles.assign(System::particles().begin(), System::particles().end());
     description_.inputs.assign(System::inputs().begin(), System::inputs().end());
-    description_.inputs_are_planar_force = kInputs == 2;  // the built-in systems' two inputs are F_x and F_y
     description_.eliminated_constraints = System::kEliminatedConstraints;
     if constexpr (kConstraints > 0 || IsConstrainedFormulation<System>::value)
       description_.constraints.assign(System::constraintInfo().begin(), System::constraintInfo().end());
@@ -460,12 +460,6 @@ public:
     return d;
   }
 
-  double kineticEnergy(const State& state) const override
-  {
-    checkShape(state);
-    return kineticEnergyOf<double>(toArray(Vector(state.position)), toArray(Vector(state.velocity)));
-  }
-
   double potentialEnergy(const Eigen::VectorXd& q) const override
   {
     checkSize("q", q, kDof);
@@ -497,17 +491,6 @@ public:
     return jacobian;
   }
 
-  std::vector<VisualInfo> visuals(double density) const override
-  {
-    if constexpr (IsConstrainedFormulation<System>::value)
-    {
-      (void)density;
-      return {};
-    }
-    else
-      return SystemGeometry<System>::visuals(system_, density);
-  }
-
   std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
                              const double* q_direct = nullptr) const override
   {
@@ -525,9 +508,7 @@ public:
     const std::string outside = system_.domainViolation(qa);
     if (!outside.empty())
       return "position outside the domain: " + outside;
-    const char* names[kDof];
-    for (int j = 0; j < kDof; ++j)
-      names[j] = System::coordinates()[j].name.c_str();
+    const std::vector<CoordinateInfo> coordinates(System::coordinates().begin(), System::coordinates().end());
     Terms<double> terms;
     try
     {
@@ -537,7 +518,11 @@ public:
     {
       return std::string("the equations of motion are not defined here: ") + e.what();
     }
-    std::string why = massMatrixViolation<kDof>(terms.mass_matrix, names, kSolveDigits);
+    double m[kDof * kDof];
+    for (int j = 0; j < kDof; ++j)
+      for (int k = 0; k < kDof; ++k)
+        m[j * kDof + k] = terms.mass_matrix[j][k];
+    std::string why = massMatrixViolation(m, kDof, coordinates, kSolveDigits);
     if (!why.empty())
       return "the equations of motion are not defined here: " + why;
     // Numbers first, words only for a state that fails: this runs every output step.
@@ -563,25 +548,18 @@ public:
       while (j < kDof && std::isfinite(terms.generalized_force[j]))
         ++j;
       if (j < kDof)
-        msg << "the generalised force Q_" << names[j] << " is " << terms.generalized_force[j] << " under the inputs";
+        msg << "the generalised force Q_" << coordinates[j].name << " is " << terms.generalized_force[j]
+            << " under the inputs";
       else
         for (j = 0; j < kDof; ++j)
           if (!std::isfinite(terms.bias[j]) || !std::isfinite(terms.acceleration[j]))
           {
-            msg << "the bias term h_" << names[j] << " is " << terms.bias[j] << " and the acceleration "
+            msg << "the bias term h_" << coordinates[j].name << " is " << terms.bias[j] << " and the acceleration "
                 << terms.acceleration[j];
             break;
           }
     }
     return msg.str();
-  }
-
-  void checkState(const State& state) const override
-  {
-    checkShape(state);
-    const std::string why = stateViolation(0.0, state.position.data(), state.velocity.data());
-    if (!why.empty())
-      throw std::invalid_argument(std::string(System::kName) + ": " + why);
   }
 
 private:

@@ -13,7 +13,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "lagrangian_sim/dual.h"
+#include "oracle/dual.h"
 
 namespace lagrangian_sim
 {
@@ -99,65 +99,6 @@ Vec<S, N> solveSymmetricPositiveDefinite(const Mat<S, N>& a, const Vec<S, N>& b)
     x[i] = s;
   }
   return x;
-}
-
-/// Empty if M q'' = b can be solved for q'' to at least `digits` significant digits, otherwise why not. Judged on the
-/// Jacobi-scaled matrix S = D^-1/2 M D^-1/2 (D = diag M): the coordinates have different units (m, rad), so M's own
-/// condition number says more about the units than about the equations (diag(m, m r^2) is solved exactly however
-/// small r is), while S's is unit-free and bounds the solve's relative error by about cond(S) eps. M must be finite,
-/// its diagonal positive normal numbers (a subnormal pivot has lost precision already), and S positive definite with
-/// cond(S) eps <= 10^-digits.
-template <int N>
-std::string massMatrixViolation(const Mat<double, N>& m, const char* const* names, int digits)
-{
-  // Judged with numbers only; a message is written only for a matrix that fails (this runs every output step).
-  int bad_j = -1, bad_k = -1;
-  for (int j = 0; j < N && bad_j < 0; ++j)
-    for (int k = 0; k < N; ++k)
-      if (!std::isfinite(m[j][k]))
-      {
-        bad_j = j;
-        bad_k = k;
-        break;
-      }
-  int bad_pivot = -1;
-  for (int j = 0; j < N && bad_j < 0 && bad_pivot < 0; ++j)
-    if (!(m[j][j] >= std::numeric_limits<double>::min()))
-      bad_pivot = j;
-  double lo = 1.0, hi = 1.0;
-  if (bad_j < 0 && bad_pivot < 0)
-  {
-    if constexpr (N == 2)
-    {
-      const double c = std::abs(m[0][1] / std::sqrt(m[0][0] * m[1][1]));  // S's eigenvalues are 1 -+ |c|
-      lo = 1.0 - c;
-      hi = 1.0 + c;
-    }
-    else if constexpr (N > 2)
-    {
-      Eigen::Matrix<double, N, N> s;
-      for (int j = 0; j < N; ++j)
-        for (int k = 0; k < N; ++k)
-          s(j, k) = j == k ? 1.0 : m[j][k] / std::sqrt(m[j][j] * m[k][k]);
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(s, Eigen::EigenvaluesOnly);
-      lo = eig.eigenvalues().minCoeff();
-      hi = eig.eigenvalues().maxCoeff();
-    }
-    if (lo > 0.0 && hi / lo * std::numeric_limits<double>::epsilon() <= std::pow(10.0, -digits))
-      return {};
-  }
-  std::ostringstream why;
-  if (bad_j >= 0)
-    why << "the mass matrix entry M(" << names[bad_j] << ", " << names[bad_k] << ") is " << m[bad_j][bad_k];
-  else if (bad_pivot >= 0)
-    why << "the mass matrix entry M(" << names[bad_pivot] << ", " << names[bad_pivot]
-        << ") = " << m[bad_pivot][bad_pivot] << " is not a positive normal number: the configuration is singular";
-  else if (lo <= 0.0)
-    why << "the mass matrix is not positive definite: the configuration is singular";
-  else
-    why << "the mass matrix is too ill-conditioned to solve to " << digits << " significant digits (scaled condition "
-        << "number " << hi / lo << ")";
-  return why.str();
 }
 
 }  // namespace lagrangian_sim

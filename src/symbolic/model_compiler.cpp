@@ -1,0 +1,170 @@
+#include "lagrangian_sim/symbolic/model_compiler.h"
+
+#include "lagrangian_sim/symbolic/expression_compiler.h"
+
+namespace lagrangian_sim
+{
+using GiNaC::ex;
+
+void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, CompiledSystem& c)
+{
+  const std::size_t n = d.q.size();
+  const auto value = [&](const ex& e) { return e.subs(at); };
+  c.dimension = d.dimension;
+  // z = (q, q', u): the derivatives' variables; every program reads (z, t).
+  const GiNaC::symbol t = timeSymbol();
+  std::vector<GiNaC::symbol> z;
+  for (const auto* group : {&d.q, &d.qd, &d.inputs})
+    z.insert(z.end(), group->begin(), group->end());
+  std::vector<GiNaC::symbol> zt = z;
+  zt.push_back(t);
+  std::vector<ex> p(n), dl_dq(n), q_force(n);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    p[j] = value(d.dL_dqd[j]);
+    dl_dq[j] = value(d.dL_dq[j]);
+    q_force[j] = value(d.generalized_forces[j]);
+  }
+  const ex lagrangian = value(d.lagrangian);
+  // M = d2L/dq'2 and b = h - Q with h = (dp/dq) q' + dp/dt - dL/dq, from L itself: not from the printed equations,
+  // which may be divided by a common mass.
+  std::vector<ex> mass(n * n), b(n), dp_dt(n);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    dp_dt[j] = p[j].diff(t);
+    ex h = dp_dt[j] - dl_dq[j];
+    for (std::size_t l = 0; l < n; ++l)
+    {
+      mass[j * n + l] = p[j].diff(d.qd[l]);
+      h += p[j].diff(d.q[l]) * d.qd[l];
+    }
+    b[j] = h - q_force[j];
+  }
+
+  std::vector<ex> terms = mass;
+  terms.insert(terms.end(), b.begin(), b.end());
+  terms.insert(terms.end(), q_force.begin(), q_force.end());
+  std::vector<ex> equations = terms;
+  equations.push_back(lagrangian);
+  c.equations = compileExpressions(equations, zt);
+  // The Jacobi integral h = sum_j p_j q_j' - L, conserved whenever L has no explicit t. T is the particles' own
+  // kinetic energy; when the file writes L (or part of it) itself, T is h - U, so that T + U is that conserved h
+  // (the particles' T for L = T - U plus any term linear in q', a gauge's dG/dt or a magnetic one, which h does not
+  // see).
+  ex energy_function = -lagrangian;
+  for (std::size_t j = 0; j < n; ++j)
+    energy_function += p[j] * d.qd[j];
+  terms.push_back(d.extra_lagrangian.is_zero() ? value(d.kinetic) : energy_function - value(d.potential));
+  terms.push_back(value(d.potential));
+  terms.push_back(lagrangian);
+  terms.push_back(energy_function);
+  c.terms = compileExpressions(terms, zt);
+
+  std::vector<ex> terms_derivatives;
+  for (std::size_t j = 0; j < n * n; ++j)
+    for (std::size_t l = 0; l < n; ++l)
+      terms_derivatives.push_back(mass[j].diff(d.q[l]));
+  for (const std::vector<ex>* group : {&b, &q_force})
+    for (const ex& e : *group)
+      for (const auto& s : z)
+        terms_derivatives.push_back(e.diff(s));
+  for (const auto& s : z)
+    terms_derivatives.push_back(lagrangian.diff(s));
+  c.terms_derivatives = compileExpressions(terms_derivatives, zt);
+
+  std::vector<ex> momentum = p;
+  momentum.insert(momentum.end(), dl_dq.begin(), dl_dq.end());
+  momentum.insert(momentum.end(), q_force.begin(), q_force.end());
+  momentum.push_back(lagrangian);
+  momentum.insert(momentum.end(), dp_dt.begin(), dp_dt.end());
+  c.momentum = compileExpressions(momentum, zt);
+
+  std::vector<ex> momentum_derivatives;
+  for (const std::vector<ex>* group : {&p, &dl_dq, &q_force})
+    for (const ex& e : *group)
+    {
+      for (const auto& s : d.q)
+        momentum_derivatives.push_back(e.diff(s));
+      for (const auto& s : d.qd)
+        momentum_derivatives.push_back(e.diff(s));
+    }
+  c.momentum_derivatives = compileExpressions(momentum_derivatives, zt);
+
+  std::vector<ex> kinematics;
+  const auto dim = static_cast<std::size_t>(d.dimension);
+  for (const auto& r : d.positions)
+    for (std::size_t k = 0; k < dim; ++k)
+      kinematics.push_back(value(r[k]));
+  for (const auto& r : d.positions)
+    for (std::size_t k = 0; k < dim; ++k)
+      for (const auto& s : d.q)
+        kinematics.push_back(value(r[k]).diff(s));
+  c.kinematics = compileExpressions(kinematics, zt);
+
+  // The kept constraints: f, G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] and the Hessians d2f_k/dq2.
+  const std::size_t m = d.constraints.size();
+  if (m > 0)
+  {
+    std::vector<ex> fk(m), jacobian, product(m, ex(0)), hessians;
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      fk[k] = value(d.constraints[k]);
+      for (std::size_t j = 0; j < n; ++j)
+        jacobian.push_back(fk[k].diff(d.q[j]));
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          const ex h = fk[k].diff(d.q[j]).diff(d.q[i]);
+          hessians.push_back(h);
+          product[k] += h * d.qd[j] * d.qd[i];
+        }
+    }
+    // Each constraint's physical force per unit multiplier, d_k . grad f_k (|grad f_k| along the unit normal).
+    std::vector<ex> force_factor(m);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const bool given = k < d.constraint_force_directions.size() && !d.constraint_force_directions[k].empty();
+      ex along = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        const ex g = jacobian[k * n + j];
+        along += (given ? value(d.constraint_force_directions[k][j]) : g) * g;
+      }
+      force_factor[k] = given ? along : GiNaC::sqrt(along);
+    }
+    std::vector<ex> constraints = fk;
+    constraints.insert(constraints.end(), jacobian.begin(), jacobian.end());
+    constraints.insert(constraints.end(), product.begin(), product.end());
+    constraints.insert(constraints.end(), hessians.begin(), hessians.end());
+    constraints.insert(constraints.end(), force_factor.begin(), force_factor.end());
+    c.constraints = compileExpressions(constraints, zt);
+  }
+}
+
+std::shared_ptr<const Model> makeModel(const std::string& name, ParameterSource& source)
+{
+  return withSystem(
+      name,
+      [&](auto tag) -> std::shared_ptr<const Model>
+      {
+        using Tag = decltype(tag);
+        return compileBuiltIn<Tag::template Type>(readSystem<typename Tag::template Type<double>>(source));
+      });
+}
+
+Formulations makeFormulations(const std::string& name, ParameterSource& source)
+{
+  return withSystem(name,
+                    [&](auto tag) -> Formulations
+                    {
+                      using Tag = decltype(tag);
+                      using System = typename Tag::template Type<double>;
+                      const System system = readSystem<System>(source);
+                      typename Tag::template Constrained<double> constrained;
+                      static_cast<System&>(constrained) = system;  // the same parameters and options
+                      return {compileBuiltIn<Tag::template Type>(system),
+                              compileBuiltIn<Tag::template Constrained>(constrained), builtInPresentation(system)};
+                    });
+}
+
+}  // namespace lagrangian_sim
