@@ -24,7 +24,7 @@ find_package(catkin REQUIRED COMPONENTS
   visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
-# SUNDIALS 3.1 to 7.x: CVODE and IDA on serial vectors and dense matrices (src/core/sundials_compat.h holds what
+# SUNDIALS 3.1 to 7.x: CVODE and IDA on serial vectors and dense matrices (src/integrators/sundials_compat.h holds what
 # differs between the versions). Debian's and Ubuntu's libsundials-dev by default; another installation through
 # CMAKE_PREFIX_PATH or -DSUNDIALS_DIR=<its prefix, or its lib/cmake/sundials>. Found by path in every version (3.x has
 # no CMake config package), so that catkin exports plain libraries to downstream packages. Its headers are used only
@@ -131,35 +131,35 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GIN
 
 # ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
 add_library(${PROJECT_NAME}_core
-  src/core/compiled_model.cpp
-  src/core/constrained_dynamics.cpp
-  src/core/cvode_integrator.cpp
-  src/core/equilibrium.cpp
-  src/core/expression_program.cpp
-  src/core/formulation.cpp
-  src/core/ida_integrator.cpp
-  src/core/integrator.cpp
-  src/core/kinematics.cpp
-  src/core/linearization.cpp
-  src/core/model.cpp
-  src/core/native_program.cpp
-  src/core/presentation.cpp
-  src/core/rk4_integrator.cpp
-  src/core/simulation.cpp
-  src/core/stationary_path.cpp
-  src/core/stationary_point.cpp
-  src/core/sundials_compat.cpp
-  src/core/urdf_writer.cpp
-  src/core/variational_integrator.cpp
+  src/model/compiled_model.cpp
+  src/integrators/constrained_dynamics.cpp
+  src/integrators/cvode_integrator.cpp
+  src/analyses/equilibrium.cpp
+  src/model/expression_program.cpp
+  src/model/formulation.cpp
+  src/integrators/ida_integrator.cpp
+  src/integrators/integrator.cpp
+  src/presentation/kinematics.cpp
+  src/analyses/linearization.cpp
+  src/model/model.cpp
+  src/model/native_program.cpp
+  src/presentation/presentation.cpp
+  src/integrators/rk4_integrator.cpp
+  src/integrators/simulation.cpp
+  src/analyses/stationary_path.cpp
+  src/analyses/stationary_point.cpp
+  src/integrators/sundials_compat.cpp
+  src/presentation/urdf_writer.cpp
+  src/integrators/variational_integrator.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_definitions(${PROJECT_NAME}_core PRIVATE ${SUNDIALS_DEFINITIONS})
 # The fused instructions (a * b + c) round as the two they replace: no contraction into a hardware FMA, whatever
 # -march a user builds with.
-set_source_files_properties(src/core/expression_program.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/model/expression_program.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The integrators' hot path (forwardDynamics) inlines the program's run and the solve for q'': nothing in the library
 # is meant to be interposed, and -fPIC alone keeps every call to an exported function through the PLT.
-set_source_files_properties(src/core/compiled_model.cpp PROPERTIES COMPILE_OPTIONS -fno-semantic-interposition)
+set_source_files_properties(src/model/compiled_model.cpp PROPERTIES COMPILE_OPTIONS -fno-semantic-interposition)
 # The programs as x86-64 machine code (Xbyak, headers only: a build dependency); elsewhere (ARM: a Jetson, a
 # Raspberry Pi), without Xbyak, or with LAGRANGIAN_SIM_NATIVE_CODE=OFF they are interpreted, to the same bits.
 #catkin_lint: ignore_once global_var_collision
@@ -169,7 +169,7 @@ check_include_file_cxx(xbyak/xbyak.h LAGRANGIAN_SIM_XBYAK_FOUND)
 if(NOT LAGRANGIAN_SIM_NATIVE_CODE)
   message(STATUS "${PROJECT_NAME}: LAGRANGIAN_SIM_NATIVE_CODE=OFF: compiled expressions are interpreted")
 elseif(LAGRANGIAN_SIM_XBYAK_FOUND AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set_source_files_properties(src/core/native_program.cpp PROPERTIES COMPILE_DEFINITIONS LAGRANGIAN_SIM_HAVE_XBYAK=1)
+  set_source_files_properties(src/model/native_program.cpp PROPERTIES COMPILE_DEFINITIONS LAGRANGIAN_SIM_HAVE_XBYAK=1)
 else()
   message(STATUS "${PROJECT_NAME}: no Xbyak (libxbyak-dev) or not x86-64: compiled expressions are interpreted")
 endif()
@@ -228,7 +228,7 @@ add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catki
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
-# ---- one thin node per system, and the generic node for any system described by a file (systems/*.yaml) -------
+# ---- one thin node per system, and the generic node for any system described by a file (system_files/*.yaml) -------
 set(LAGRANGIAN_SIM_SYSTEMS atwood_machine cart_pendulum spring_pendulum)  # scripts/generate_launch reads this line
 set(LAGRANGIAN_SIM_NODES)
 foreach(system ${LAGRANGIAN_SIM_SYSTEMS} lagrangian)
@@ -282,7 +282,7 @@ install(TARGETS ${PROJECT_NAME}_atwood_machine_node ${PROJECT_NAME}_cart_pendulu
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch systems urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch system_files urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # generate_messages() installs the devel space's Python messages with the bytecode Python left beside them, which
 # names the devel space; Python writes its own for the install space. (DESTDIR, read when installing, as CMake's own
 # install scripts do.)
@@ -336,7 +336,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_cart_pendulum_controller ${PROJECT_NAME}_control)
   target_link_libraries(${PROJECT_NAME}_test_lqr ${PROJECT_NAME}_control)
   # the Gauss-Legendre tableau, private to the core
-  target_include_directories(${PROJECT_NAME}_test_variational PRIVATE src/core)
+  target_include_directories(${PROJECT_NAME}_test_variational PRIVATE src/integrators)
   # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})

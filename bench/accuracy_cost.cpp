@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/parameter_source.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/model/parameter_source.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 
 using namespace lagrangian_sim;

@@ -1,11 +1,15 @@
-// Benchmarks of the engine (Google Benchmark). Not a test: timing goals live here, not in the test suite.
+// Benchmarks of the evaluator and the integrators (Google Benchmark). Not a test: timing goals live here, not in the
+// test suite.
 //
-//  * q'' per call: the engine (both derivations) vs the hand-written closed form of test/closed_form.h, on 1,024
-//    pre-drawn random states so that nothing is constant-folded. Target: engine within 2x of the closed form.
-//  * CVODE throughput: simulated seconds per wall-clock second, Adams at the default tolerances, 1 kHz output steps.
+//  * q'' per call, on 1,024 pre-drawn random states so that nothing is constant-folded: the built-in nodes' model
+//    (builtin/, the compiled model of the C++ definitions, through Model) and the same system's file (file/) vs the
+//    hand-written closed form of test/closed_form.h (closed_form/); target: within 2x of it. Beside them the
+//    dual-number oracle of test/oracle/ (engine_particle/, engine_hessian/) and the compiled equations alone.
+//  * Start-up: a built-in system's two formulations and a system file, derived and compiled.
+//  * Integrator throughput: simulated seconds per wall-clock second at 1 kHz output steps.
 //
-// Run: build/devel/lib/lagrangian_sim/lagrangian_sim_bench (or scripts/bench). After the usual output it prints a
-// Markdown table with the ratios, as pasted into the README.
+// Run: build/devel/lib/lagrangian_sim/lagrangian_sim_bench (or scripts/bench). After the usual output it prints
+// Markdown tables with the ratios (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -17,7 +21,7 @@
 
 #include "closed_form.h"
 #include "oracle/lagrangian_engine.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
@@ -256,16 +260,9 @@ void otherIntegrators(const char* name, const State& initial, System system = Sy
       ->Unit(benchmark::kMillisecond);
 }
 
-// The same through the registry: the model built by name in the core library, as the node builds it.
-void cvodeThroughputRegistry(benchmark::State& state, const std::string& name, const State& initial)
-{
-  DefaultParameters defaults;
-  cvodeThroughput(state, makeModel(name, defaults), initial);
-}
-
 // q'' through a model, on the same states as the engine and the closed form: a system read from its file
-// (systems/<name>.yaml; the compiled model the generic node runs, with its Cholesky solve of M q'' = -b, called as a
-// CompiledModel), or a built-in system's model as makeModel gives it to the built-in nodes (called through Model, as
+// (system_files/<name>.yaml; the compiled model the generic node runs, with its Cholesky solve of M q'' = -b, called as
+// a CompiledModel), or a built-in system's model as makeModel gives it to the built-in nodes (called through Model, as
 // the simulation calls it).
 template <class ModelT, class Samples>
 void modelAcceleration(benchmark::State& state, const ModelT& model, const Samples& s)
@@ -273,10 +270,11 @@ void modelAcceleration(benchmark::State& state, const ModelT& model, const Sampl
   Eigen::VectorXd qdd(model.dof()), force(model.dof());
   double lagrangian = 0.0;
   int i = 0;
+  const std::unique_ptr<ModelWorkspace> workspace = model.makeWorkspace();  // the caller's, as the simulation's
   for (auto _ : state)
   {
-    model.forwardDynamics(0.0, s.q[i].data(), s.qd[i].data(), s.u[i].data(), nullptr, qdd.data(), force.data(),
-                          &lagrangian);
+    model.forwardDynamics(*workspace, 0.0, s.q[i].data(), s.qd[i].data(), s.u[i].data(), nullptr, qdd.data(),
+                          force.data(), &lagrangian);
     benchmark::DoNotOptimize(qdd.data());
     benchmark::ClobberMemory();
     i = (i + 1) & (kStates - 1);
@@ -286,7 +284,18 @@ void modelAcceleration(benchmark::State& state, const ModelT& model, const Sampl
 std::shared_ptr<const CompiledModel> fileModel(const char* name)
 {
   // As the nodes find them: from the source tree in a devel space, from share/ in an install space.
-  return compileSystemModel(readSystemFile(std::string("package://lagrangian_sim/systems/") + name + ".yaml"));
+  return compileSystemModel(readSystemFile(std::string("package://lagrangian_sim/system_files/") + name + ".yaml"));
+}
+
+// A built-in node's model start-up: both formulations derived symbolically from the C++ definition and compiled
+// (makeFormulations, what the built-in nodes do before they run).
+void builtInStartup(benchmark::State& state, const char* name)
+{
+  for (auto _ : state)
+  {
+    DefaultParameters defaults;
+    benchmark::DoNotOptimize(makeFormulations(name, defaults));
+  }
 }
 
 // A system file's start-up: read, validate, derive and compile (what the generic node does before it runs).
@@ -378,6 +387,9 @@ public:
     std::printf("\nA system file's start-up (read, validate, derive, compile), ms:");
     for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine", "double_pendulum"})
       std::printf(" %s %.1f;", system, get(time_, std::string("file_startup/") + system));
+    std::printf("\nA built-in system's start-up (both formulations derived and compiled), ms:");
+    for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
+      std::printf(" %s %.1f;", system, get(time_, std::string("builtin_startup/") + system));
     std::printf("\n");
   }
 
@@ -461,6 +473,10 @@ int main(int argc, char** argv)
     benchmark::RegisterBenchmark((std::string("file_startup/") + name).c_str(),
                                  [name](benchmark::State& s) { fileStartup(s, name); })
         ->Unit(benchmark::kMillisecond);
+  for (const char* name : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
+    benchmark::RegisterBenchmark((std::string("builtin_startup/") + name).c_str(),
+                                 [name](benchmark::State& s) { builtInStartup(s, name); })
+        ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("compiled/atwood_machine",
                                [](benchmark::State& s) { compiledAcceleration(s, atwood, kAtwoodSamples); });
   benchmark::RegisterBenchmark("ginac/atwood_machine", [](benchmark::State& s)
@@ -476,9 +492,21 @@ int main(int argc, char** argv)
                                  cvodeThroughput<CartPendulum<>>(s, makeState({0.0, 2.5}, {0.3, 4.0}));
                                })
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("cvode_adams_registry/cart_pendulum",
-                               [](benchmark::State& s) {
-                                 cvodeThroughputRegistry(s, "cart_pendulum", makeState({0.0, 2.5}, {0.3, 4.0}));
+  // The same integrations through the dual-number oracle (the built-in nodes' route before the one evaluator).
+  benchmark::RegisterBenchmark("cvode_adams_oracle/cart_pendulum",
+                               [](benchmark::State& s)
+                               {
+                                 cvodeThroughput(s,
+                                                 std::make_shared<LagrangianEngine<CartPendulum<>>>(CartPendulum<>()),
+                                                 makeState({0.0, 2.5}, {0.3, 4.0}));
+                               })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cvode_adams_oracle/spring_pendulum",
+                               [](benchmark::State& s)
+                               {
+                                 cvodeThroughput(
+                                     s, std::make_shared<LagrangianEngine<SpringPendulum<>>>(SpringPendulum<>()),
+                                     makeState({0.8, 0.9}, {0.0, 1.0}));
                                })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("cvode_adams/spring_pendulum",

@@ -1,6 +1,6 @@
 # Atwood's machine (atwood_machine): the node's physical parameters and initial state, loaded into its
 # private namespace. Written by `rosrun lagrangian_sim system_info atwood_machine --config` from the
-# parameter table in include/lagrangian_sim/systems/atwood_machine.h (scripts/update_config).
+# parameter table in include/lagrangian_sim/built_in_systems/atwood_machine.h (scripts/update_config).
 # Coordinates: z (m), depth of mass 1 below the pulley.
 mass1: 1.05  # m_1, kg, > 0: mass 1 (coordinate z)
 mass2: 1.0  # m_2, kg, > 0: mass 2

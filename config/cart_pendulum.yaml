@@ -1,6 +1,6 @@
 # Pendulum on a cart (cart_pendulum): the node's physical parameters and initial state, loaded into its
 # private namespace. Written by `rosrun lagrangian_sim system_info cart_pendulum --config` from the
-# parameter table in include/lagrangian_sim/systems/cart_pendulum.h (scripts/update_config).
+# parameter table in include/lagrangian_sim/built_in_systems/cart_pendulum.h (scripts/update_config).
 # Coordinates: x (m), cart position along the rail (+x); theta (rad), rod angle from the upward vertical, positive toward +x.
 cart_mass: 1.0  # m_Q, kg, > 0: mass of the cart
 bob_mass: 0.1  # m_p, kg, > 0: mass of the bob

@@ -1,6 +1,6 @@
 # Spring pendulum (spring_pendulum): the node's physical parameters and initial state, loaded into its
 # private namespace. Written by `rosrun lagrangian_sim system_info spring_pendulum --config` from the
-# parameter table in include/lagrangian_sim/systems/spring_pendulum.h (scripts/update_config).
+# parameter table in include/lagrangian_sim/built_in_systems/spring_pendulum.h (scripts/update_config).
 # Coordinates: r (m), distance of the bead from the pivot (> 0); theta (rad), rod angle from the downward vertical, positive toward +x.
 mass: 1.0  # m, kg, > 0: mass of the bead
 stiffness: 20.0  # k, N/m, > 0: spring stiffness

@@ -5,9 +5,9 @@
      config/system.rviz (a sphere per particle, tf). The node broadcasts the particles' frames itself: they move as
      r_i(q, t), which no chain of one-coordinate joints reproduces. robot_description is set all the same, a link per
      particle on a floating joint (robot_state_publisher skips those), for rviz's RobotModel and other readers.
-       roslaunch lagrangian_sim system.launch file:=$(rospack find lagrangian_sim)/systems/double_pendulum.yaml -->
+       roslaunch lagrangian_sim system.launch file:=$(rospack find lagrangian_sim)/system_files/double_pendulum.yaml -->
 <launch>
-  <arg name="file" default="$(find lagrangian_sim)/systems/double_pendulum.yaml" doc="the system file: a path or package:// URL"/>
+  <arg name="file" default="$(find lagrangian_sim)/system_files/double_pendulum.yaml" doc="the system file: a path or package:// URL"/>
   <arg name="ns" default="system" doc="namespace of the node's topics and services"/>
   <arg name="config" default="" doc="a YAML file of private parameters (the file's parameters, initial state, settings); empty: none"/>
   <arg name="publish_rate" default="100.0" doc="output steps per simulated second, Hz (0.1 to 1e4)"/>

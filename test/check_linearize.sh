@@ -32,7 +32,7 @@ for mass in m=2 mass=2; do
 done
 refuse "a parameter by name and symbol" 'spring_pendulum --param m=2 --param mass=3' "'mass' is given twice"
 refuse "a bad option" 'spring_pendulum --spring-model spring' "'spring_model' must be 'potential' or 'applied_force'"
-refuse "a file given an option" '"$(dirname "$0")/../systems/double_pendulum.yaml" --spring-model potential' \
+refuse "a file given an option" '"$(dirname "$0")/../system_files/double_pendulum.yaml" --spring-model potential' \
   "a system file has no options"
 refuse "a non-finite linearisation" "spring_pendulum --input ' -1.04,839316.3,1e308,-1e308'" "is not finite"
 # In symbols, at rest upright: -m_p g / m_Q and (m_Q + m_p) g / (m_Q l), in whatever order GiNaC prints the factors.

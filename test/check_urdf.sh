@@ -35,7 +35,7 @@ done
 # System files: a link per particle on a floating joint from the root (the node broadcasts those frames).
 for file in double_pendulum rotating_hoop; do
   out="$work/$file.urdf"
-  "$tool" "$src/systems/$file.yaml" >"$out" || fail "$file.yaml: the robot_description tool exited $?"
+  "$tool" "$src/system_files/$file.yaml" >"$out" || fail "$file.yaml: the robot_description tool exited $?"
   if check_urdf "$out" >"$work/check.log" 2>&1 && grep -q "Successfully Parsed XML" "$work/check.log"; then
     echo "ok: $file.yaml: check_urdf parses it: $(grep -c 'type="floating"' "$out") floating joints"
   else

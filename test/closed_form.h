@@ -7,9 +7,9 @@
 
 #include <Eigen/Dense>
 
-#include "lagrangian_sim/systems/atwood_machine.h"
-#include "lagrangian_sim/systems/cart_pendulum.h"
-#include "lagrangian_sim/systems/spring_pendulum.h"
+#include "lagrangian_sim/built_in_systems/atwood_machine.h"
+#include "lagrangian_sim/built_in_systems/cart_pendulum.h"
+#include "lagrangian_sim/built_in_systems/spring_pendulum.h"
 
 namespace lagrangian_sim
 {

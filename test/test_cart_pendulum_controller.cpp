@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "lagrangian_sim/control/cart_pendulum_controller.h"
-#include "lagrangian_sim/linearization.h"
+#include "lagrangian_sim/analyses/linearization.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 

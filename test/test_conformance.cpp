@@ -29,11 +29,11 @@
 #include <vector>
 
 #include "oracle/gauge_term.h"
-#include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/presentation/kinematics.h"
 #include "oracle/lagrangian_engine.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
-#include "lagrangian_sim/urdf_writer.h"
+#include "lagrangian_sim/presentation/urdf_writer.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "lagrangian_sim/formulation.h"
+#include "lagrangian_sim/model/formulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 

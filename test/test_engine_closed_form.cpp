@@ -7,9 +7,9 @@
 #include <random>
 
 #include "closed_form.h"
-#include "lagrangian_sim/constrained_dynamics.h"
+#include "lagrangian_sim/integrators/constrained_dynamics.h"
 #include "oracle/lagrangian_engine.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <memory>
 
-#include "lagrangian_sim/equilibrium.h"
+#include "lagrangian_sim/analyses/equilibrium.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

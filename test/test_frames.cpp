@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
-#include "lagrangian_sim/urdf_writer.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/presentation/urdf_writer.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

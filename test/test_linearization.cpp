@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "lagrangian_sim/linearization.h"
+#include "lagrangian_sim/analyses/linearization.h"
 #include <ginac/ginac.h>
 
-#include "lagrangian_sim/parameter_source.h"
+#include "lagrangian_sim/model/parameter_source.h"
 #include "lagrangian_sim/symbolic/equation_text.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"

@@ -9,11 +9,11 @@
 #include <memory>
 #include <string>
 
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
-#include "lagrangian_sim/systems/atwood_machine_geometry.h"
-#include "lagrangian_sim/systems/cart_pendulum_geometry.h"
-#include "lagrangian_sim/systems/spring_pendulum_geometry.h"
+#include "lagrangian_sim/built_in_systems/atwood_machine_geometry.h"
+#include "lagrangian_sim/built_in_systems/cart_pendulum_geometry.h"
+#include "lagrangian_sim/built_in_systems/spring_pendulum_geometry.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "lagrangian_sim/stationary_path.h"
+#include "lagrangian_sim/analyses/stationary_path.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "test_support.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lagrangian_sim/stationary_point.h"
+#include "lagrangian_sim/analyses/stationary_point.h"
 
 using namespace lagrangian_sim;
 

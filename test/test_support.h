@@ -13,7 +13,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 
 namespace lagrangian_sim
 {

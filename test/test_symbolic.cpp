@@ -13,9 +13,9 @@
 
 #include "oracle/lagrangian_engine.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
-#include "lagrangian_sim/systems/atwood_machine_geometry.h"
-#include "lagrangian_sim/systems/cart_pendulum_geometry.h"
-#include "lagrangian_sim/systems/spring_pendulum_geometry.h"
+#include "lagrangian_sim/built_in_systems/atwood_machine_geometry.h"
+#include "lagrangian_sim/built_in_systems/cart_pendulum_geometry.h"
+#include "lagrangian_sim/built_in_systems/spring_pendulum_geometry.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;

@@ -13,13 +13,13 @@
 
 #include <gtest/gtest.h>
 
-#include "lagrangian_sim/equilibrium.h"
-#include "lagrangian_sim/kinematics.h"
-#include "lagrangian_sim/linearization.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/analyses/equilibrium.h"
+#include "lagrangian_sim/presentation/kinematics.h"
+#include "lagrangian_sim/analyses/linearization.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/system_file.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 #include "test_support.h"
 
 using namespace lagrangian_sim;
@@ -29,7 +29,7 @@ namespace
 {
 std::string file(const char* name)
 {
-  return std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/systems/" + name;
+  return std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files/" + name;
 }
 
 void expectSameEquations(const SymbolicDerivation& from_file, const SymbolicDerivation& built_in)
@@ -161,7 +161,7 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
       {"generalized_force must list 1 components"});
   expectInvalid([] { readSystemFile("/nonexistent/system.yaml"); }, {"/nonexistent/system.yaml", "cannot be read"});
   expectInvalid([] { readSystemFile("/dev/zero"); }, {"/dev/zero", "larger than 1048576 bytes"});
-  EXPECT_TRUE(isSystemFilePath("systems/double_pendulum.yaml"));
+  EXPECT_TRUE(isSystemFilePath("system_files/double_pendulum.yaml"));
   EXPECT_FALSE(isSystemFilePath("cart_pendulum"));
 }
 
@@ -642,11 +642,11 @@ TEST(SystemFile, RotatingHoopConservesItsJacobiIntegral)
   EXPECT_GT(th_hi, std::acos(g / (R * omega * omega)));
 }
 
-// A pendulum in its bob's Cartesian coordinates with the rod kept as a constraint (systems/cartesian_pendulum.yaml),
-// integrated by IDA, against the same pendulum in its angle from a file with no constraint (CVODE): the bob's position
-// to 1e-9 m over 5 s, the rod's reported force against the tension m (g cos th + l th'^2) to 1e-8 N, f(q) held to
-// 1e-11 m and the energy to 1e-9 J (measured: 7e-11, 6e-10, 7e-13, 2e-10). The printed equations carry the multiplier
-// lambda_rod.
+// A pendulum in its bob's Cartesian coordinates with the rod kept as a constraint
+// (system_files/cartesian_pendulum.yaml), integrated by IDA, against the same pendulum in its angle from a file with no
+// constraint (CVODE): the bob's position to 1e-9 m over 5 s, the rod's reported force against the tension m (g cos th +
+// l th'^2) to 1e-8 N, f(q) held to 1e-11 m and the energy to 1e-9 J (measured: 7e-11, 6e-10, 7e-13, 2e-10). The printed
+// equations carry the multiplier lambda_rod.
 TEST(SystemFile, ConstraintsAreKeptWithMultipliers)
 {
   const double m = 1.0, l = 1.0, g = 9.81;
@@ -795,11 +795,11 @@ TEST(SystemFile, ConstrainedFilesRunVariationallyAndRefuseMinimalAlgorithms)
                 {"cartesian_pendulum keeps 1 constraint", "minimal coordinates"});
 }
 
-// Every example in systems/ reads, compiles and runs for 2 s from its own initial state (IDA for one with
+// Every example in system_files/ reads, compiles and runs for 2 s from its own initial state (IDA for one with
 // constraints, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L) to 1e-7 J.
 TEST(SystemFile, EveryExampleFileRuns)
 {
-  const std::string dir = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/systems";
+  const std::string dir = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files";
   int examples = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
   {

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- atwood_machine, written by `rosrun lagrangian_sim robot_description atwood_machine`
-     from its definition (include/lagrangian_sim/systems/atwood_machine.h). Do not edit.
+     from its definition (include/lagrangian_sim/built_in_systems/atwood_machine.h). Do not edit.
      mass1 = 1.05 kg (m_1)
      mass2 = 1 kg (m_2)
      rope_length = 3 m (l)

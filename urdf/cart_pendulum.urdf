@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- cart_pendulum, written by `rosrun lagrangian_sim robot_description cart_pendulum`
-     from its definition (include/lagrangian_sim/systems/cart_pendulum.h). Do not edit.
+     from its definition (include/lagrangian_sim/built_in_systems/cart_pendulum.h). Do not edit.
      cart_mass = 1 kg (m_Q)
      bob_mass = 0.1 kg (m_p)
      length = 0.5 m (l)

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- spring_pendulum, written by `rosrun lagrangian_sim robot_description spring_pendulum`
-     from its definition (include/lagrangian_sim/systems/spring_pendulum.h). Do not edit.
+     from its definition (include/lagrangian_sim/built_in_systems/spring_pendulum.h). Do not edit.
      mass = 1 kg (m)
      stiffness = 20 N/m (k)
      rest_length = 0 m (r_0)

@@ -1,6 +1,6 @@
 #include "lagrangian_sim/ros/frame_publisher.h"
 
-#include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/presentation/kinematics.h"
 
 namespace lagrangian_sim
 {

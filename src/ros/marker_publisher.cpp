@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/presentation/kinematics.h"
 
 namespace lagrangian_sim
 {

@@ -16,7 +16,7 @@
 #include "lagrangian_sim/symbolic/equation_text.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/system_file.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 
 namespace lagrangian_sim
 {
@@ -77,7 +77,7 @@ int runSystemFileNode(int argc, char** argv)
                    if (url.empty())
                      throw std::invalid_argument("parameter '" + params.fullName("system_file") +
                                                  "' is required: the path (or package:// URL) of a system file, "
-                                                 "such as package://lagrangian_sim/systems/double_pendulum.yaml");
+                                                 "such as package://lagrangian_sim/system_files/double_pendulum.yaml");
                    const auto start = ros::WallTime::now();
                    SystemFile file;
                    try

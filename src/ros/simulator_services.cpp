@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "lagrangian_sim/equilibrium.h"
-#include "lagrangian_sim/formulation.h"
-#include "lagrangian_sim/linearization.h"
+#include "lagrangian_sim/analyses/equilibrium.h"
+#include "lagrangian_sim/model/formulation.h"
+#include "lagrangian_sim/analyses/linearization.h"
 #include "lagrangian_sim/ros/sample_messages.h"
 
 namespace lagrangian_sim

@@ -1,7 +1,7 @@
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
 #include "lagrangian_sim/symbolic/expression_parser.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 
 #include <cmath>
 #include <map>

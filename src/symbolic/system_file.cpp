@@ -3,7 +3,7 @@
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/expression_parser.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -20,7 +20,7 @@
 #include <Eigen/Dense>
 #include <yaml-cpp/yaml.h>
 
-#include "lagrangian_sim/parameter_source.h"
+#include "lagrangian_sim/model/parameter_source.h"
 
 namespace lagrangian_sim
 {

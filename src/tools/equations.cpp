@@ -16,7 +16,7 @@
 
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/symbolic/system_file.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 #include "system_arguments.h"
 
 using namespace lagrangian_sim;

@@ -21,8 +21,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "lagrangian_sim/symbolic/system_file.h"
-#include "lagrangian_sim/urdf_writer.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/presentation/urdf_writer.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 #include "system_arguments.h"
 
 using namespace lagrangian_sim;

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/parameter_source.h"
-#include "lagrangian_sim/stationary_path.h"
+#include "lagrangian_sim/model/parameter_source.h"
+#include "lagrangian_sim/analyses/stationary_path.h"
 #include "lagrangian_sim/symbolic/system_file.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 #include "system_arguments.h"
 #include "tool_main.h"
 

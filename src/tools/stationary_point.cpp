@@ -23,7 +23,7 @@
 
 #include <ginac/ginac.h>
 
-#include "lagrangian_sim/stationary_point.h"
+#include "lagrangian_sim/analyses/stationary_point.h"
 #include "lagrangian_sim/symbolic/expression_parser.h"
 
 using namespace lagrangian_sim;

@@ -12,7 +12,7 @@
 #include <string>
 #include <utility>
 
-#include "lagrangian_sim/parameter_source.h"
+#include "lagrangian_sim/model/parameter_source.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "tool_main.h"

@@ -66,7 +66,7 @@ void config(const SystemDescription& d, std::ostream& out)
 {
   out << "# " << d.title << " (" << d.name << "): the node's physical parameters and initial state, loaded into its\n"
       << "# private namespace. Written by `rosrun lagrangian_sim system_info " << d.name << " --config` from the\n"
-      << "# parameter table in include/lagrangian_sim/systems/" << d.name << ".h (scripts/update_config).\n"
+      << "# parameter table in include/lagrangian_sim/built_in_systems/" << d.name << ".h (scripts/update_config).\n"
       << "# Coordinates:";
   for (size_t j = 0; j < d.coordinates.size(); ++j)
     out << (j ? ";" : "") << " " << d.coordinates[j].name << " (" << d.coordinates[j].unit << "), "

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "oracle/dual.h"
-#include "lagrangian_sim/system.h"
+#include "lagrangian_sim/model/system.h"
 
 namespace lagrangian_sim
 {

@@ -24,9 +24,9 @@
 #include <Eigen/Dense>
 
 #include "oracle/dual.h"
-#include "lagrangian_sim/model.h"
+#include "lagrangian_sim/model/model.h"
 #include "oracle/small_linear_algebra.h"
-#include "lagrangian_sim/system.h"
+#include "lagrangian_sim/model/system.h"
 
 namespace lagrangian_sim
 {
@@ -188,9 +188,19 @@ public:
 
   // ---- Model ------------------------------------------------------------------------------------------------------
   const SystemDescription& description() const override { return description_; }
+  /// The oracle keeps no scratch between calls: its workspace is empty.
+  std::unique_ptr<ModelWorkspace> makeWorkspace() const override { return std::make_unique<ModelWorkspace>(); }
+  using Model::constraintHessians;
+  using Model::constraints;
+  using Model::forwardDynamics;
+  using Model::forwardDynamicsDerivatives;
+  using Model::inverseDynamics;
+  using Model::momentumTerms;
+  using Model::stateViolation;
 
-  void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
-                       double* qdd, double* generalized_force, double* lagrangian) const override
+  void forwardDynamics(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd, const double* u,
+                       const double* q_direct, double* qdd, double* generalized_force,
+                       double* lagrangian) const override
   {
     const Terms<double> terms = evaluateAt(t, q, qd, u, q_direct);
     for (int j = 0; j < kDof; ++j)
@@ -201,7 +211,8 @@ public:
     *lagrangian = terms.lagrangian;
   }
 
-  void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+  void forwardDynamicsDerivatives(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd,
+                                  const double* u, const double* q_direct,
                                   ForwardDynamicsDerivatives& out) const override
   {
     constexpr int kWidth = 2 * kDof + kInputs;
@@ -234,8 +245,8 @@ public:
     }
   }
 
-  void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
-                     bool with_derivatives, MomentumTerms& out) const override
+  void momentumTerms(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd, const double* u,
+                     const double* q_direct, bool with_derivatives, MomentumTerms& out) const override
   {
     out.momentum.resize(kDof);
     out.force.resize(kDof);
@@ -283,7 +294,7 @@ public:
 
   // Two dual layers on q, as in particleTerms: the inner one along q' gives f' = G q', the outer one along each e_j
   // gives G's columns and d/dq_j (G q'), whose contraction with q' is (d2f/dq2)[q', q'].
-  void constraints(const double* q, const double* qd, double* f, double* jacobian,
+  void constraints(ModelWorkspace& /*workspace*/, const double* q, const double* qd, double* f, double* jacobian,
                    double* velocity_product) const override
   {
     if constexpr (kConstraints > 0)
@@ -319,7 +330,7 @@ public:
     }
   }
 
-  void constraintHessians(const double* q, double* hessians) const override
+  void constraintHessians(ModelWorkspace& /*workspace*/, const double* q, double* hessians) const override
   {
     if constexpr (kConstraints > 0)
     {
@@ -367,8 +378,9 @@ public:
     }
   }
 
-  void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
-                       const double* q_direct, bool with_derivatives, InverseDynamics& out) const override
+  void inverseDynamics(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd, const double* qdd,
+                       const double* u, const double* q_direct, bool with_derivatives,
+                       InverseDynamics& out) const override
   {
     out.residual.resize(kDof);
     out.generalized_force.resize(kDof);
@@ -491,8 +503,8 @@ public:
     return jacobian;
   }
 
-  std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
-                             const double* q_direct = nullptr) const override
+  std::string stateViolation(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd,
+                             const double* u = nullptr, const double* q_direct = nullptr) const override
   {
     Vec<double, kDof> qa, qda, qf = zeroVec<double, kDof>();
     Vec<double, kInputs> ua = zeroVec<double, kInputs>();

@@ -19,7 +19,7 @@
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
 
-#include "lagrangian_sim/kinematics.h"
+#include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/node_settings.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"

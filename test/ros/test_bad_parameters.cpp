@@ -151,9 +151,9 @@ TEST(BadParameters, SystemFileNode)
               {"'/missing_file/system_file'", "/nonexistent/system.yaml", "cannot be read"});
   expectFatal("lagrangian_node", "no_package", "system_file", std::string("package://no_such_package/s.yaml"),
               {"'/no_package/system_file'", "no_such_package", "not found"});
-  ros::param::set("/light_bob/system_file", std::string("package://lagrangian_sim/systems/double_pendulum.yaml"));
+  ros::param::set("/light_bob/system_file", std::string("package://lagrangian_sim/system_files/double_pendulum.yaml"));
   expectFatal("lagrangian_node", "light_bob", "m2", -1.0, {"parameter 'm2'", "at least 0", "-1"});
-  ros::param::set("/typo_file/system_file", std::string("package://lagrangian_sim/systems/double_pendulum.yaml"));
+  ros::param::set("/typo_file/system_file", std::string("package://lagrangian_sim/system_files/double_pendulum.yaml"));
   expectFatal("lagrangian_node", "typo_file", "integrator", std::string("euler"), {"'/typo_file/integrator'"});
 }
 

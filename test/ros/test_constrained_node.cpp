@@ -16,9 +16,9 @@
 #include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/Linearize.h"
-#include "lagrangian_sim/linearization.h"
+#include "lagrangian_sim/analyses/linearization.h"
 #include "lagrangian_sim/ros/sample_messages.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "ros_test_support.h"
 
 using namespace lagrangian_sim;

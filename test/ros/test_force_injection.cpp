@@ -19,7 +19,7 @@
 #include <std_msgs/Float64.h>
 
 #include "lagrangian_sim/GetEquations.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "ros_test_support.h"
 
 using namespace lagrangian_sim;

@@ -22,7 +22,7 @@
 
 #include "lagrangian_sim/GetEnergy.h"
 #include "lagrangian_sim/SetState.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "ros_test_support.h"
 
 using namespace lagrangian_sim;

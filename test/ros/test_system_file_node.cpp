@@ -17,7 +17,7 @@
 
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/ros/node_main.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "ros_test_support.h"
 

@@ -12,7 +12,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
-#include "lagrangian_sim/model.h"
+#include "lagrangian_sim/model/model.h"
 #include "lagrangian_sim/ros/node_settings.h"
 
 namespace lagrangian_sim

@@ -15,7 +15,7 @@
 #include <ros/ros.h>
 
 #include "lagrangian_sim/ros/state_guard.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 
 namespace lagrangian_sim
 {

@@ -12,8 +12,8 @@
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "lagrangian_sim/model.h"
-#include "lagrangian_sim/presentation.h"
+#include "lagrangian_sim/model/model.h"
+#include "lagrangian_sim/presentation/presentation.h"
 #include "lagrangian_sim/ros/frame_publisher.h"
 #include "lagrangian_sim/ros/node_settings.h"
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/formulation.h"
-#include "lagrangian_sim/integrator.h"
-#include "lagrangian_sim/model.h"
+#include "lagrangian_sim/model/formulation.h"
+#include "lagrangian_sim/integrators/integrator.h"
+#include "lagrangian_sim/model/model.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/symbolic/equation_text.h"
 

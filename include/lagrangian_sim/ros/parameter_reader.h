@@ -7,7 +7,7 @@
 
 #include <ros/node_handle.h>
 
-#include "lagrangian_sim/parameter_source.h"
+#include "lagrangian_sim/model/parameter_source.h"
 
 namespace lagrangian_sim
 {

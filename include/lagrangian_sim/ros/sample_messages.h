@@ -10,7 +10,7 @@
 
 #include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/Energy.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 
 namespace lagrangian_sim
 {

@@ -12,7 +12,7 @@
 
 #include <ros/ros.h>
 
-#include "lagrangian_sim/model.h"
+#include "lagrangian_sim/model/model.h"
 #include "lagrangian_sim/ros/frame_publisher.h"
 #include "lagrangian_sim/ros/input_hold.h"
 #include "lagrangian_sim/ros/marker_publisher.h"
@@ -20,7 +20,7 @@
 #include "lagrangian_sim/ros/run_control.h"
 #include "lagrangian_sim/ros/simulator_services.h"
 #include "lagrangian_sim/ros/state_guard.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 
 namespace lagrangian_sim
 {

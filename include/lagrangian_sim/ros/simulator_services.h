@@ -18,7 +18,7 @@
 #include "lagrangian_sim/ros/node_settings.h"
 #include "lagrangian_sim/ros/run_control.h"
 #include "lagrangian_sim/ros/state_guard.h"
-#include "lagrangian_sim/simulation.h"
+#include "lagrangian_sim/integrators/simulation.h"
 
 namespace lagrangian_sim
 {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/formulation.h"
+#include "lagrangian_sim/model/formulation.h"
 
 namespace lagrangian_sim
 {
@@ -31,8 +31,8 @@ struct EquationText
   std::vector<std::string> constraints, constraints_latex;                ///< "f_k(q) = 0"
 };
 
-/// The equations of the built-in system called `system` (systems/registry.h), in symbols, in the formulation its
-/// non-numeric options select (name -> value, e.g. spring_model -> potential; unset ones take their defaults).
+/// The equations of the built-in system called `system` (built_in_systems/registry.h), in symbols, in the formulation
+/// its non-numeric options select (name -> value, e.g. spring_model -> potential; unset ones take their defaults).
 /// Throws std::invalid_argument for an unknown system or option. The symbolic library implements it: callers need
 /// no GiNaC header.
 /// In the constrained formulation: the Cartesian coordinates, the constraints and the equations with their

@@ -7,7 +7,7 @@
 
 #include <ginac/ginac.h>
 
-#include "lagrangian_sim/expression_program.h"
+#include "lagrangian_sim/model/expression_program.h"
 
 namespace lagrangian_sim
 {

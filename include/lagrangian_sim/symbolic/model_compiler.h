@@ -13,11 +13,11 @@
 
 #include <ginac/ginac.h>
 
-#include "lagrangian_sim/compiled_model.h"
-#include "lagrangian_sim/formulation.h"
-#include "lagrangian_sim/parameter_source.h"
+#include "lagrangian_sim/model/compiled_model.h"
+#include "lagrangian_sim/model/formulation.h"
+#include "lagrangian_sim/model/parameter_source.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
-#include "lagrangian_sim/systems/registry.h"
+#include "lagrangian_sim/built_in_systems/registry.h"
 
 namespace lagrangian_sim
 {

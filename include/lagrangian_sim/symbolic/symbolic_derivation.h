@@ -1,4 +1,4 @@
-// The notes' derivation done symbolically (GiNaC), from the same system definitions the engine integrates: the
+// The notes' derivation done symbolically (GiNaC), from the same system definitions that are integrated: the
 // definition is instantiated with GiNaC::ex as its scalar, so r_i(q), U and F_i come from the very code that is
 // simulated, and the printed equations cannot disagree with the motion.
 //
@@ -17,7 +17,7 @@
 #include <ginac/ginac.h>
 
 #include "lagrangian_sim/symbolic/equation_text.h"
-#include "lagrangian_sim/system.h"
+#include "lagrangian_sim/model/system.h"
 
 namespace lagrangian_sim
 {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "lagrangian_sim/compiled_model.h"
-#include "lagrangian_sim/formulation.h"
-#include "lagrangian_sim/presentation.h"
-#include "lagrangian_sim/parameter_source.h"
+#include "lagrangian_sim/model/compiled_model.h"
+#include "lagrangian_sim/model/formulation.h"
+#include "lagrangian_sim/presentation/presentation.h"
+#include "lagrangian_sim/model/parameter_source.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 
 namespace lagrangian_sim

@@ -1,0 +1,29 @@
+// The equations of motion with the constraints a model keeps (Model::constraints), and the multipliers that hold
+// them: the notes' Lagrange multipliers for dynamics. With L' = L + lambda^T f the Euler-Lagrange equations become
+//   M q'' + h = Q + G^T lambda,   G q'' + G' q' = 0   (f'' = 0 along the motion),
+// a linear (KKT) system for q'' and lambda at each state. G^T lambda is the generalised constraint force: the rod's
+// tension or the rail's normal force that minimal coordinates never show. A free function beside the model, as in
+// Pinocchio's constrained dynamics.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "lagrangian_sim/model/model.h"
+
+namespace lagrangian_sim
+{
+struct ConstrainedAcceleration
+{
+  Eigen::VectorXd acceleration;        ///< q''
+  Eigen::VectorXd multipliers;         ///< lambda (sign convention of L' = L + lambda^T f)
+  Eigen::VectorXd constraint_force;    ///< G^T lambda, one entry per coordinate
+  Eigen::VectorXd forces;              ///< the physical force of each constraint (Model::constraintForces), N
+  Eigen::VectorXd residuals;           ///< f(q)
+  Eigen::VectorXd velocity_residuals;  ///< G q'
+};
+
+/// q'' and lambda at (t, q, q') under `input`. Throws std::invalid_argument on bad sizes or non-finite values, and
+/// naming the system when its constraints are dependent at q (G M^-1 G^T singular: lambda is not determined).
+ConstrainedAcceleration constrainedDynamics(const Model& model, double t, const State& state, const Input& input);
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,142 @@
+// A running system: a Model, an integrator, the current time and state, the held input, and the accumulated input
+// work and action. The Model stays a stateless description of the mechanics; all state lives here, and so does the
+// form the integrator works on, which no other file knows:
+//  - ODE integrators (CVODE, RK4): x = [q, q', W, A] with x' = [q', q'', Q . q', L], the work W and the action A
+//    integrated as quadratures beside the motion;
+//  - IDA, on the constrained equations M q'' + h = Q + G^T lambda, f(q) = 0 in the stabilised index-2 form of Gear,
+//    Gupta and Leimkuhler (J. Comput. Appl. Math. 12, 1985): y = [q, v, W, A, lambda, mu] with
+//      q' = v + G^T mu,  M v' + h = Q + G^T lambda,  W' = Q . v,  A' = L,  0 = G v,  0 = f(q),
+//    where mu (zero on the exact solution) keeps the motion on f = 0 and lambda on G q' = 0, so that neither drifts;
+//  - the variational integrator, on (q, p) with p = dL/dq' (the discrete Euler-Lagrange equations): x holds q and
+//    the q' consistent with p, and W and A the discrete work and the discrete action sum_k L_d.
+// A Simulation built from both formulations of a system (Formulations) speaks minimal coordinates whichever it
+// integrates: state(), setState() and reset() take and give the minimal state, and constraintForces() reports the
+// multipliers and the physical constraint forces in either formulation.
+#pragma once
+
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "lagrangian_sim/integrators/constrained_dynamics.h"
+#include "lagrangian_sim/model/formulation.h"
+#include "lagrangian_sim/integrators/integrator.h"
+#include "lagrangian_sim/model/model.h"
+
+namespace lagrangian_sim
+{
+class VariationalIntegrator;
+
+class Simulation final : private OdeSystem, private DaeSystem
+{
+public:
+  ~Simulation() override;
+  /// `model` in its own coordinates. Throws std::invalid_argument on bad options or a bad initial state (the message
+  /// names the value), or a model with constraints and an integrator that cannot hold them (only IDA can).
+  Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial);
+  /// The system of `models` integrated in the formulation `which`, from the minimal state `initial`.
+  Simulation(const Formulations& models, Formulation which, const IntegratorOptions& options, const State& initial);
+
+  /// The model whose coordinates state(), setState() and reset() use: the minimal one when built from Formulations.
+  const Model& model() const { return *minimal_; }
+  /// The model the integrator works on (the constrained formulation's, or model()); its coordinates are those of
+  /// the inputs' generalised forces.
+  const Model& integratedModel() const { return *model_; }
+  Formulation formulation() const { return formulation_; }
+  const IntegratorOptions& options() const { return options_; }
+  double time() const { return t_; }
+  /// q and q' in model()'s coordinates.
+  State state() const;
+  /// q and q' in integratedModel()'s coordinates.
+  State integratedState() const;
+  /// In integratedModel()'s terms.
+  const Input& input() const { return input_; }
+  /// Work done on the system by all applied forces Q since the start or the last reset, J. With no time-dependent
+  /// Lagrangian term, E(t) - E(0) equals this (the work-energy balance).
+  double inputWork() const { return x_[2 * n_]; }
+  /// Integral of L dt since the start or the last reset, J s (Hamilton's action).
+  double action() const { return x_[2 * n_ + 1]; }
+  /// M, h, Q, q'', T, U, L of model() at state() under the inputs held (generalised forces on the Cartesian
+  /// coordinates enter as Q = J^T F).
+  Dynamics dynamics() const;
+  /// The multipliers lambda, the physical forces, f(q) and G q' of the constraints of the system's constrained
+  /// formulation at the current state and inputs, in either formulation (from the minimal state mapped to Cartesian
+  /// coordinates when integrating the minimal one). Empty vectors when no constrained formulation is known.
+  ConstrainedAcceleration constraintForces() const;
+  /// The same at the minimal state `state` (model()'s coordinates) under the applied inputs of `input` (a direct
+  /// generalised force loads no constraint: see constraintForces), at the current time. Empty vectors when no
+  /// constrained formulation is known.
+  ConstrainedAcceleration constraintForcesAt(const State& state, const Input& input) const;
+  /// The constraints' names, in the order of constraintForces().
+  const std::vector<ConstraintInfo>& constraints() const;
+  long rhsEvaluations() const;
+
+  /// Holds `input` from the current time on (validated: sizes, finiteness, and the current state judged under it by
+  /// Model::stateViolation; std::invalid_argument otherwise, with the held input unchanged). A changed input restarts
+  /// the integrator at this boundary; an unchanged one costs nothing.
+  void setInput(const Input& input);
+  /// Integrates to t >= time() with the input held. Throws IntegrationError if the solver fails or the state leaves
+  /// the coordinates' domain; the state and time then stay at the last good values and the next call restarts the
+  /// integrator from them.
+  void advanceTo(double t);
+  /// Replaces q and q' (validated, under the inputs held); time, work and action go on.
+  void setState(const State& state);
+  /// Back to `state` at t = 0, with work and action zero and the input cleared.
+  void reset(const State& state);
+
+  /// The largest |x'| entry the integrators are given. CVODE's error control takes weighted RMS norms, which square
+  /// f_i / (rel_tol |x_i| + abs_tol) with abs_tol down to 1e-20: at |f_i| = 1e100 that is 1e240, short of overflow
+  /// (1.8e308), while a 1e308 N push on a finite state would wreck the solver's step size without one non-finite
+  /// value. No system of the notes comes near (1e100 m/s^2).
+  static constexpr double kMaxDerivative = 1e100;
+
+private:
+  int dimension() const override { return 2 * n_ + 2 + (dae_ ? 2 * m_ : 0); }
+  void rhs(double t, const double* x, double* xdot) override;
+  void differentialEntries(double* id) const override;
+  void residual(double t, const double* y, const double* yp, double* r) override;
+  void jacobian(double t, const double* y, const double* yp, double cj, double* jac) override;
+  /// y' consistent with y (and lambda in y) at the current time and inputs: IDA's initial values after a restart.
+  void consistentDerivative(Eigen::VectorXd& y, Eigen::VectorXd& yp) const;
+  void start();
+  /// The integrated model's state for a state in model()'s coordinates.
+  State integratedFrom(const State& state) const;
+  /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: dof() entries of scratch for Q.
+  void firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
+                     double* xdot) const;
+  void jacobian(double t, const double* x, double* jac) override;
+  void load(const State& state);
+  /// The error for an entry `value` of x' at (t, x) that is not finite or beyond kMaxDerivative:
+  /// std::invalid_argument naming the inputs when they made it so, std::domain_error when the state did.
+  std::exception_ptr nonFiniteDerivative(double t, const double* x, int entry, double value) const;
+
+  std::shared_ptr<const Model> model_;         ///< integrated
+  std::unique_ptr<ModelWorkspace> workspace_;  ///< model_'s, for every evaluation of the integration
+  std::shared_ptr<const Model> minimal_;       ///< whose coordinates state() speaks
+  std::shared_ptr<const Model> constrained_;   ///< whose constraints constraintForces() reports (may be null)
+  Formulation formulation_ = Formulation::kMinimal;
+  IntegratorOptions options_;
+  int n_;
+  int m_;                ///< constraints of model_
+  bool dae_ = false;     ///< integrated by IDA
+  State minimal_state_;  ///< state() when model_ is not minimal_: updated with every change of the state
+  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<DaeIntegrator> dae_integrator_;
+  std::unique_ptr<VariationalIntegrator> variational_;
+  Eigen::VectorXd momentum_;          ///< p = dL/dq', the variational integrator's state beside q
+  Eigen::VectorXd pending_momentum_;  ///< p at the end of a step not yet accepted
+  InverseDynamics inverse_;           ///< reused by every residual and DAE Jacobian
+  Eigen::MatrixXd g_;                 ///< G, m x n
+  Eigen::VectorXd f_;
+  Eigen::VectorXd hessians_;
+  Eigen::VectorXd yp_;
+  double t_ = 0.0;
+  Eigen::VectorXd x_;
+  Eigen::VectorXd scratch_;
+  Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation
+  ForwardDynamicsDerivatives derivatives_;  ///< reused by every Jacobian
+  Input input_;
+  bool restart_ = true;
+};
+
+}  // namespace lagrangian_sim

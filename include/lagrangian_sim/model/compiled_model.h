@@ -1,0 +1,115 @@
+// The one implementation of Model: every system's equations as compiled expressions (ExpressionProgram), the
+// built-in systems' and the system files' alike. The symbolic library derives and differentiates the expressions
+// once from a system's definition (symbolic/model_compiler.h); this class, plain C++ in the core, evaluates them
+// without GiNaC, and without allocation in a caller's workspace (CompiledWorkspace, made by makeWorkspace).
+//
+// Every program reads (z, t) with z = (q, q', u) (2n + inputCount() + 1 registers; t last, so that a system whose
+// positions or L depend on time is run like any other) and writes, in this order:
+//   equations:            M (n x n, row-major), b = h - Q (the Euler-Lagrange equations are M q'' + b = q_direct),
+//                         Q, L: the integrators' hot path, nothing more
+//   terms:                the same M, b, Q, then T, U, L, the Jacobi integral p . q' - L (for the samples)
+//   terms_derivatives:    dM_jk/dq_l (index (j n + k) n + l), db/dz, dQ/dz, dL/dz (row-major, 2n + inputCount()
+//                         columns)
+//   momentum:             p = dL/dq', dL/dq, Q, L, dp/dt
+//   momentum_derivatives: dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q') (row-major, 2n columns)
+//   kinematics:           r_i (d = dimension components per particle), dr/dq (d N x n, row-major)
+//   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m), d2f_k/dq2 (m blocks n x n),
+//                         d_k . grad f_k (m: each constraint's physical force per unit multiplier, see
+//                         ConstraintInfo) (empty without constraints)
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lagrangian_sim/model/expression_program.h"
+#include "lagrangian_sim/model/model.h"
+
+namespace lagrangian_sim
+{
+struct CompiledSystem
+{
+  SystemDescription description;
+  std::vector<std::array<double, 2>> domains;  ///< each coordinate's [lo, hi]
+  int dimension = 2;                           ///< 2: the notes' plane; 3: space (e_z = e_x x e_y)
+  /// Empty, or why q (dof() entries) is outside the coordinates' domain where a box of domains cannot say it (the
+  /// spring pendulum's r > 0 in Cartesian coordinates); null: the domains alone.
+  std::function<std::string(const double* q)> domain_violation;
+  ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints;
+};
+
+class CompiledModel;
+
+/// A CompiledModel's workspace: the programs' registers and two output buffers, sized once for its largest program.
+class CompiledWorkspace final : public ModelWorkspace
+{
+public:
+  explicit CompiledWorkspace(const CompiledModel& owner);
+
+private:
+  friend class CompiledModel;
+  const CompiledModel* owner_;
+  std::vector<double> registers_;
+  std::vector<double> outputs_[2];
+};
+
+class CompiledModel final : public Model
+{
+public:
+  /// Throws std::invalid_argument when a program's sizes do not match the description.
+  explicit CompiledModel(CompiledSystem system);
+
+  const SystemDescription& description() const override { return system_.description; }
+  /// A CompiledWorkspace; the evaluations refuse (std::invalid_argument) a workspace another model made.
+  std::unique_ptr<ModelWorkspace> makeWorkspace() const override;
+  using Model::constraintHessians;
+  using Model::constraints;
+  using Model::forwardDynamics;
+  using Model::forwardDynamicsDerivatives;
+  using Model::inverseDynamics;
+  using Model::momentumTerms;
+  using Model::stateViolation;
+  void forwardDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+                       const double* q_direct, double* qdd, double* generalized_force,
+                       double* lagrangian) const override;
+  void forwardDynamicsDerivatives(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                  const double* u, const double* q_direct,
+                                  ForwardDynamicsDerivatives& out) const override;
+  void momentumTerms(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+                     const double* q_direct, bool with_derivatives, MomentumTerms& out) const override;
+  LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const override;
+  int constraintCount() const override { return constraints_; }
+  void constraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f, double* jacobian,
+                   double* velocity_product) const override;
+  void constraintHessians(ModelWorkspace& workspace, const double* q, double* hessians) const override;
+  void constraintForces(const double* q, const double* multipliers, double* forces) const override;
+  void inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* qdd,
+                       const double* u, const double* q_direct, bool with_derivatives,
+                       InverseDynamics& out) const override;
+  Dynamics dynamics(const State& state, double t, const Input& input) const override;
+  double potentialEnergy(const Eigen::VectorXd& q) const override;
+  /// (x, y) at t = 0 (for a spatial system, the projection onto the notes' plane): particlePositionsInSpace has r_i.
+  std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
+  /// dr/dq at t = 0, dimension * N rows (x, y and, in space, z of each particle in turn).
+  Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
+  std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const override;
+  std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                             const double* u = nullptr, const double* q_direct = nullptr) const override;
+
+private:
+  friend class CompiledWorkspace;
+  /// The workspace as this model's own; throws std::invalid_argument for one another model made.
+  CompiledWorkspace& own(ModelWorkspace& workspace) const;
+  /// Runs `program` at (z, t), z = (q, q', u) (null q' or u: zero), into the workspace's output buffer `slot` (0 or 1).
+  const double* run(CompiledWorkspace& w, const ExpressionProgram& program, double t, const double* q, const double* qd,
+                    const double* u, int slot) const;
+  /// q'' from the terms program's outputs: M q'' = q_direct - b (Cholesky; false if M is not positive definite).
+  bool solveAcceleration(const double* terms, const double* q_direct, double* qdd) const;
+
+  CompiledSystem system_;
+  int n_, inputs_, particles_, width_, constraints_;
+};
+
+}  // namespace lagrangian_sim

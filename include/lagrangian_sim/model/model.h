@@ -1,0 +1,304 @@
+// The run-time interface to a system's mechanics: what the simulation, the integrators and the ROS node need, with
+// dynamic sizes so that one node class serves every system. CompiledModel (compiled_model.h) implements it, for the
+// built-in systems and the system files alike; how a system is shown (its rviz shapes) is beside it, in
+// presentation.h.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "lagrangian_sim/model/system.h"
+
+namespace lagrangian_sim
+{
+/// Applied inputs, held constant between output steps.
+struct Input
+{
+  Eigen::VectorXd applied;      ///< the system's applied-force inputs u (see SystemDescription::inputs), SI units
+  Eigen::VectorXd generalized;  ///< generalised forces added directly to Q, one per coordinate (N or N m)
+};
+
+/// Position and velocity in generalised coordinates.
+struct State
+{
+  Eigen::VectorXd position;  ///< q
+  Eigen::VectorXd velocity;  ///< q'
+};
+
+/// The terms of the equations of motion M(q) q'' + h(q, q', t) = Q at one state.
+struct Dynamics
+{
+  Eigen::MatrixXd mass_matrix;        ///< M = d2L/dq'2
+  Eigen::VectorXd bias;               ///< h = d2L/dq'dq q' + d2L/dq'dt - dL/dq
+  Eigen::VectorXd generalized_force;  ///< Q = sum_i F_i . dr_i/dq_j + direct generalised forces
+  Eigen::VectorXd acceleration;       ///< q'' = M^-1 (Q - h)
+  double kinetic_energy = 0.0;        ///< T, J
+  double potential_energy = 0.0;      ///< U, J
+  double lagrangian = 0.0;            ///< L (T - U plus any extra Lagrangian term), J
+  /// The energy function (Jacobi integral) h = p . q' - L, J: conserved whenever L has no explicit t, even where
+  /// T + U is not (a bead on a hoop driven round at a fixed rate); T + U itself for L = T - U with time-independent
+  /// positions.
+  double jacobi_integral = 0.0;
+};
+
+/// A physical parameter as data: its ROS parameter name, the notes' symbol, SI unit, default, domain, what it is,
+/// and the value the model was built with.
+struct ParameterDescription
+{
+  std::string name;
+  std::string symbol;
+  std::string unit;
+  double default_value;
+  ParameterDomain domain;
+  std::string description;
+  double value;
+};
+
+/// Everything about a system that is not its equations: names, units, counts, parameter values.
+/// A non-numeric setting as data: its name, the value the model was built with, its default, the values allowed
+/// (for messages and docs) and what it selects.
+struct OptionDescription
+{
+  std::string name;
+  std::string value;
+  std::string default_value;
+  std::string allowed;
+  std::string description;
+};
+
+struct SystemDescription
+{
+  std::string name;
+  std::string title;  ///< what the notes call it ("Pendulum on a cart")
+  std::vector<CoordinateInfo> coordinates;
+  std::vector<ParticleInfo> particles;
+  std::vector<InputInfo> inputs;
+  std::vector<FrameInfo> frames;
+  std::vector<double> default_position;   ///< initial q when no ~initial_position is given
+  std::vector<double> default_velocity;   ///< initial q' when no ~initial_velocity is given
+  std::string default_state_description;  ///< what the default initial state does
+  std::vector<ParameterDescription> parameters;
+  std::vector<OptionDescription> options;  ///< non-numeric settings
+  int eliminated_constraints = 0;          ///< K_H of the notes' count M = 2N - K_H - K_S
+  /// The holonomic constraints the coordinates keep (Model::constraints), in that order; together with the
+  /// eliminated ones they make the notes' K_H, which is the same in every formulation of a system.
+  std::vector<ConstraintInfo> constraints;
+  /// "minimal" (every constraint eliminated by the choice of coordinates) or "constrained" (the particles' Cartesian
+  /// coordinates, every constraint kept with a multiplier).
+  std::string formulation = "minimal";
+
+  int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }
+};
+
+/// L and its first and second partial derivatives at one (q, q', t): the raw material of a discrete Lagrangian
+/// (D1 L, D2 L and their Jacobians) and of the generalised momenta p = dL/dq'.
+struct LagrangianPartials
+{
+  double lagrangian = 0.0;
+  Eigen::VectorXd dL_dq;
+  Eigen::VectorXd dL_dqd;  ///< generalised momenta p = dL/dq'
+  Eigen::VectorXd d2L_dqd_dt;
+  Eigen::MatrixXd d2L_dq2;
+  Eigen::MatrixXd d2L_dqd2;    ///< the mass matrix M
+  Eigen::MatrixXd d2L_dqd_dq;  ///< (j, k) = d2L / dq'_j dq_k
+};
+
+/// First derivatives of the forward dynamics (q'', Q, L) at one point with respect to z = (q, q', u): columns
+/// 0..n-1 are d/dq, n..2n-1 d/dq', 2n.. d/du (n = dof()). The u columns of generalized_force are the input map dQ/du.
+/// Sized by Model::forwardDynamicsDerivatives on first use and reused after (no allocation per call).
+struct ForwardDynamicsDerivatives
+{
+  Eigen::MatrixXd acceleration;       ///< dq''/dz, n x (2n + inputCount())
+  Eigen::MatrixXd generalized_force;  ///< dQ/dz, n x (2n + inputCount())
+  Eigen::RowVectorXd lagrangian;      ///< dL/dz, 1 x (2n + inputCount())
+  /// Q at the point itself, from the same evaluation (d(Q . q')/dq' needs it).
+  Eigen::VectorXd generalized_force_value;
+};
+
+/// The inverse dynamics tau = M(q) q'' + h(q, q', t) - Q(q, q', u) at a given q'' (the residual of the equations of
+/// motion), with Q and L from the same evaluation, and, when asked for, the derivatives of tau, Q and L along
+/// (q, q') (columns 0..n-1 d/dq, n..2n-1 d/dq') and d tau/dq'' = M: the residual of the constrained equations
+/// M q'' + h = Q + G^T lambda and its exact Jacobian, for the DAE integrator. Sized on first use, reused after.
+struct InverseDynamics
+{
+  Eigen::VectorXd residual;                       ///< tau, n entries
+  Eigen::VectorXd generalized_force;              ///< Q, n entries
+  double lagrangian = 0.0;                        ///< L
+  Eigen::MatrixXd mass_matrix;                    ///< d tau/dq'' = M (with derivatives only)
+  Eigen::MatrixXd residual_derivatives;           ///< d tau/d(q, q'), n x 2n (with derivatives only)
+  Eigen::MatrixXd generalized_force_derivatives;  ///< dQ/d(q, q'), n x 2n (with derivatives only)
+  Eigen::RowVectorXd lagrangian_derivatives;      ///< dL/d(q, q'), 1 x 2n (with derivatives only)
+};
+
+/// The terms of the discrete Euler-Lagrange equations at one point (t, q, q') of a step (a quadrature node of a
+/// Galerkin discrete Lagrangian): the momentum and its rate, and with derivatives their Jacobians.
+struct MomentumTerms
+{
+  Eigen::VectorXd momentum;           ///< p = dL/dq'
+  Eigen::VectorXd force;              ///< p' = dL/dq + Q (the Euler-Lagrange equations with generalised forces)
+  Eigen::VectorXd generalized_force;  ///< Q
+  double lagrangian = 0.0;            ///< L
+  Eigen::MatrixXd momentum_jacobian;  ///< d(dL/dq') / d(q, q'), n x 2n (with derivatives only)
+  Eigen::MatrixXd force_jacobian;     ///< d(dL/dq + Q) / d(q, q'), n x 2n (with derivatives only)
+};
+
+/// Scratch space for one caller's evaluations of one model (a compiled model's registers and outputs), as Pinocchio's
+/// Data beside its Model: made by Model::makeWorkspace, owned by the caller and used by one thread at a time, so that
+/// one model serves several threads (a node's loop and its services) with no hidden per-thread state.
+class ModelWorkspace
+{
+public:
+  virtual ~ModelWorkspace() = default;
+};
+
+/// The mechanics of a system, in the notes' terms and nothing else: M(q), h(q, q', t), Q(q, q', u), T, U, L and its
+/// partials, the positions r_i(q), and the holonomic constraints f(q) = 0 it keeps (none for a system whose
+/// coordinates eliminate them all). No state, no integrator and no state layout: Simulation builds the first-order
+/// (or, with constraints, the DAE) form its integrator needs from these.
+class Model
+{
+public:
+  virtual ~Model() = default;
+
+  virtual const SystemDescription& description() const = 0;
+  /// n, the number of generalised coordinates (the notes' M = 2N - K_H - K_S for N particles).
+  int dof() const { return description().degreesOfFreedom(); }
+  int inputCount() const { return static_cast<int>(description().inputs.size()); }
+
+  /// A workspace for the evaluations below that take one: an integrator makes one and passes it to every call. Each
+  /// of those has a form without it, which makes a workspace per call (an allocation): for one-off queries.
+  virtual std::unique_ptr<ModelWorkspace> makeWorkspace() const = 0;
+
+  /// q'' = M^-1 (Q - h) at (t, q, q') under the inputs u (inputCount() entries) and the direct generalised forces
+  /// q_direct (dof() entries, or null for zero), with Q and L at the same point: one evaluation of the equations.
+  /// Allocation-free with a workspace: this is the integrators' hot path. qdd and generalized_force have dof() entries.
+  virtual void forwardDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+                               const double* q_direct, double* qdd, double* generalized_force,
+                               double* lagrangian) const = 0;
+  /// The same evaluation with its exact first derivatives along (q, q', u) (no finite differences), for the BDF
+  /// Jacobian and for linearisation (df/dx, df/du).
+  virtual void forwardDynamicsDerivatives(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                          const double* u, const double* q_direct,
+                                          ForwardDynamicsDerivatives& out) const = 0;
+  /// The momentum terms at (t, q, q') under u and q_direct (null: zero); the Jacobians only with_derivatives.
+  /// Allocation-free after the first call with `out`.
+  virtual void momentumTerms(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+                             const double* q_direct, bool with_derivatives, MomentumTerms& out) const = 0;
+  /// L, dL/dq, dL/dq', and the second partials, exact.
+  virtual LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                double t) const = 0;
+
+  /// The number m of holonomic constraints f(q) = 0 the system keeps (notes, "Lagrange multipliers"); 0 when the
+  /// coordinates eliminate every constraint, as for the three systems of the notes.
+  virtual int constraintCount() const = 0;
+  /// f(q) (m entries), its Jacobian G = df/dq (column-major m x n) and G' q' = (d2f/dq2)[q', q'] (m entries), the
+  /// velocity-product term of f'' = G q'' + G' q'. Any pointer may be null when that output is not wanted.
+  virtual void constraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f, double* jacobian,
+                           double* velocity_product) const = 0;
+  /// The Hessians d2f_k/dq2 of the constraints, m column-major n x n blocks one after the other (for the DAE
+  /// Jacobian: d(G^T lambda)/dq = sum_k lambda_k d2f_k/dq2).
+  virtual void constraintHessians(ModelWorkspace& workspace, const double* q, double* hessians) const = 0;
+  /// The physical force of each constraint under the multipliers lambda (m entries), with one meaning for every
+  /// system: force_k = d_k . G_k^T lambda_k, the constraint's generalised force measured along the direction d_k(q)
+  /// its definition gives (the rod's tension along the bob's line to the pivot, the rail's force along +y; the unit
+  /// normal grad f_k / |grad f_k| where a system file gives none), so unchanged when f_k is written as -f_k;
+  /// description().constraints[k].force says what it is.
+  virtual void constraintForces(const double* q, const double* multipliers, double* forces) const = 0;
+
+  /// The inverse dynamics at (t, q, q', q'') under u and q_direct (null: zero), and with_derivatives, its
+  /// derivatives (see InverseDynamics).
+  virtual void inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                               const double* qdd, const double* u, const double* q_direct, bool with_derivatives,
+                               InverseDynamics& out) const = 0;
+
+  virtual Dynamics dynamics(const State& state, double t, const Input& input) const = 0;
+  /// U at t = 0 (dynamics() has T and U at any t, for a system whose positions depend on time).
+  virtual double potentialEnergy(const Eigen::VectorXd& q) const = 0;
+  /// T at t = 0: dynamics() at the state, without inputs. Throws like checkState on a state of the wrong size or with
+  /// a non-finite entry.
+  double kineticEnergy(const State& state) const;
+  /// r_i(q) of every particle, in the notes' plane (m).
+  virtual std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const = 0;
+  /// dr/dq, 2N x n: rows 2i and 2i + 1 are dx_i/dq and dy_i/dq, so that the particles' velocities are J q'.
+  virtual Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const = 0;
+  /// r_i(q, t) in space, in the notes' axes completed by e_z = e_x x e_y (z = 0 for a planar system), m: where each
+  /// particle's tf frame goes. The planar particlePositions(q) by default; a system file's own (it may be spatial,
+  /// `dimension: 3`, or rheonomic, with t in r_i).
+  virtual std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const;
+
+  /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t under the inputs u
+  /// (inputCount() entries) and q_direct (dof() entries; null: zero), otherwise why not: q inside the coordinates'
+  /// domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough conditioned to solve for q''
+  /// to kSolveDigits significant digits (massMatrixViolation), and T, U, L, h, Q and q'' finite. One evaluation of
+  /// the equations: the simulation judges every state it holds with it, under the inputs it holds.
+  virtual std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                     const double* u = nullptr, const double* q_direct = nullptr) const = 0;
+
+  // The same without a workspace of the caller's (one per call).
+  void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                       double* qdd, double* generalized_force, double* lagrangian) const
+  {
+    forwardDynamics(*makeWorkspace(), t, q, qd, u, q_direct, qdd, generalized_force, lagrangian);
+  }
+  void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                                  ForwardDynamicsDerivatives& out) const
+  {
+    forwardDynamicsDerivatives(*makeWorkspace(), t, q, qd, u, q_direct, out);
+  }
+  void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+                     bool with_derivatives, MomentumTerms& out) const
+  {
+    momentumTerms(*makeWorkspace(), t, q, qd, u, q_direct, with_derivatives, out);
+  }
+  void constraints(const double* q, const double* qd, double* f, double* jacobian, double* velocity_product) const
+  {
+    constraints(*makeWorkspace(), q, qd, f, jacobian, velocity_product);
+  }
+  void constraintHessians(const double* q, double* hessians) const
+  {
+    constraintHessians(*makeWorkspace(), q, hessians);
+  }
+  void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
+                       const double* q_direct, bool with_derivatives, InverseDynamics& out) const
+  {
+    inverseDynamics(*makeWorkspace(), t, q, qd, qdd, u, q_direct, with_derivatives, out);
+  }
+  std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
+                             const double* q_direct = nullptr) const
+  {
+    return stateViolation(*makeWorkspace(), t, q, qd, u, q_direct);
+  }
+  /// Throws std::invalid_argument naming the offending value: wrong sizes, a non-finite entry, or a state where the
+  /// equations are not defined (stateViolation at t = 0).
+  void checkState(const State& state) const;
+  /// Significant digits q'' must keep for a state to be accepted (see massMatrixViolation).
+  static constexpr int kSolveDigits = 6;
+  /// Throws std::invalid_argument on wrong sizes or a non-finite entry (an empty generalized vector means zero).
+  void checkInput(const Input& input) const;
+  /// An input of the right sizes, all zero.
+  Input zeroInput() const;
+};
+
+/// Empty if M q'' = b can be solved for q'' to at least `digits` significant digits, otherwise why not, naming the
+/// coordinates. M is n x n, row-major. Judged on the Jacobi-scaled matrix S = D^-1/2 M D^-1/2 (D = diag M): the
+/// coordinates have different units (m, rad), so M's own condition number says more about the units than about the
+/// equations (diag(m, m r^2) is solved exactly however small r is), while S's is unit-free and bounds the solve's
+/// relative error by about cond(S) eps. M must be finite, its diagonal positive normal numbers (a subnormal pivot has
+/// lost precision already), and S positive definite with cond(S) eps <= 10^-digits.
+std::string massMatrixViolation(const double* m, int n, const std::vector<CoordinateInfo>& coordinates, int digits);
+
+/// " F = 1e+308 N, Q_x = 2": the non-zero entries of an input, named, for messages (" (none)" when all are zero).
+std::string describeInputs(const Model& model, const Input& input);
+/// "q = (x = 0, theta = 3.14), q' = (x = 0, theta = 0)", for messages.
+std::string describeState(const Model& model, const State& state);
+
+/// The velocity q' with dL/dq'(q, q', t) = p: Newton's method on the momenta from `guess`, the Legendre transform
+/// backwards (one iteration for L = T - U, where p is linear in q'; linear convergence for any other L regular in q').
+Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
+                                   const Eigen::VectorXd& guess);
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,45 @@
+// Forward kinematics of a system's frames (FrameInfo): the transforms the node broadcasts on tf, computed joint by
+// joint exactly as robot_state_publisher computes them from the URDF that robotDescription() (urdf_writer.h) writes.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lagrangian_sim/model/model.h"
+
+namespace lagrangian_sim
+{
+/// A FrameInfo triple (an origin or an axis) as a vector.
+inline Eigen::Vector3d toVector3(const std::array<double, 3>& a)
+{
+  return Eigen::Vector3d(a[0], a[1], a[2]);
+}
+
+/// The index of the frame called `name` in `frames`, or -1 (also for an empty name: the root frame).
+int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name);
+
+/// multiplier * q[coordinate] + offset (0 for a fixed joint), m or rad.
+double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q);
+
+/// The frame in its parent at q: the joint origin, then the joint's slide or turn; a kParticle frame at its
+/// particle's position in `positions` (the model's particlePositionsInSpace(q, t), in the notes' axes;
+/// std::invalid_argument without them), which the world frame holds at (x, -z, y): the notes' plane is the world x-z
+/// plane, e_y up along world z, and e_z = e_x x e_y along world -y.
+Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
+                                 const std::vector<Eigen::Vector3d>* positions = nullptr);
+
+/// The index of each frame's parent, -1 for the root frame. Throws std::invalid_argument naming the frame if its
+/// parent is unknown or listed after it, if a name repeats, or if its joint does not fit the plane (see FrameInfo).
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int particles);
+
+/// Every frame in the root frame at q; `parents` from frameParents.
+std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
+                                              const Eigen::VectorXd& q,
+                                              const std::vector<Eigen::Vector3d>* positions = nullptr);
+/// Whether any frame is a kParticle one (so that its transforms need the particles' positions).
+bool hasParticleFrames(const std::vector<FrameInfo>& frames);
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,579 @@
+#include "lagrangian_sim/model/compiled_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+namespace
+{
+// How closely a state must keep a system file's constraints (relative to the terms of f and G q').
+constexpr double kOnConstraint = 1e-6;
+// Coordinates whose q'' a state check solves for on the stack.
+constexpr int kMaxStackDof = 16;
+
+// M q'' = q_direct - b for n > 2: Cholesky of the symmetric M (n is a handful: on the stack up to 8 coordinates),
+// then two triangular solves. Apart, so that the small systems' path does not carry its stack frame.
+__attribute__((noinline)) bool solveByCholesky(int n, const double* terms, const double* b, const double* q_direct,
+                                               double* qdd)
+{
+  constexpr int kStack = 64;
+  double stack[kStack];
+  std::vector<double> heap;
+  double* l = stack;
+  if (n * n > kStack)
+  {
+    heap.resize(n * n);
+    l = heap.data();
+  }
+  std::copy(terms, terms + n * n, l);
+  for (int j = 0; j < n; ++j)
+  {
+    double d = l[j * n + j];
+    for (int k = 0; k < j; ++k)
+      d -= l[j * n + k] * l[j * n + k];
+    if (!(d > 0.0))
+      return false;
+    d = std::sqrt(d);
+    l[j * n + j] = d;
+    for (int i = j + 1; i < n; ++i)
+    {
+      double s = l[i * n + j];
+      for (int k = 0; k < j; ++k)
+        s -= l[i * n + k] * l[j * n + k];
+      l[i * n + j] = s / d;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    double s = (q_direct ? q_direct[i] : 0.0) - b[i];
+    for (int k = 0; k < i; ++k)
+      s -= l[i * n + k] * qdd[k];
+    qdd[i] = s / l[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; --i)
+  {
+    double s = qdd[i];
+    for (int k = i + 1; k < n; ++k)
+      s -= l[k * n + i] * qdd[k];
+    qdd[i] = s / l[i * n + i];
+  }
+  return true;
+}
+
+// M q'' = q_direct - b for N = 1 (one division) and N = 2 (Cramer's rule: one division, where Cholesky's chain of a
+// root and four divisions is latency-bound); false if M is not positive definite.
+template <int N>
+bool solveSmall(const double* terms, const double* q_direct, double* qdd);
+template <>
+inline bool solveSmall<1>(const double* terms, const double* q_direct, double* qdd)
+{
+  qdd[0] = ((q_direct ? q_direct[0] : 0.0) - terms[1]) / terms[0];
+  return terms[0] > 0.0;
+}
+template <>
+inline bool solveSmall<2>(const double* terms, const double* q_direct, double* qdd)
+{
+  const double* b = terms + 4;
+  const double r0 = (q_direct ? q_direct[0] : 0.0) - b[0], r1 = (q_direct ? q_direct[1] : 0.0) - b[1];
+  const double det = terms[0] * terms[3] - terms[1] * terms[2];
+  const double inv = 1.0 / det;
+  qdd[0] = (terms[3] * r0 - terms[1] * r1) * inv;
+  qdd[1] = (terms[0] * r1 - terms[2] * r0) * inv;
+  return terms[0] > 0.0 && det > 0.0;
+}
+
+// The integrators' hot path with the number of coordinates N known to the compiler: (z, t) into the registers, the
+// equations program, the solve, in one straight piece (measured: a third of Atwood's q'' was the general path's
+// loops and branches around the same work). The outputs land in the workspace's slot 0, as run() puts them.
+template <int N>
+void forwardDynamicsOf(const ExpressionProgram& p, int inputs, double* r, double* terms, double t, const double* q,
+                       const double* qd, const double* u, const double* q_direct, double* qdd,
+                       double* generalized_force, double* lagrangian)
+{
+  for (int j = 0; j < N; ++j)
+  {
+    r[j] = q[j];
+    r[N + j] = qd[j];
+  }
+  for (int k = 0; k < inputs; ++k)
+    r[2 * N + k] = u ? u[k] : 0.0;
+  r[2 * N + inputs] = t;
+  p.evaluateInPlace(r, terms);
+  if (!solveSmall<N>(terms, q_direct, qdd))
+    std::fill(qdd, qdd + N, std::numeric_limits<double>::quiet_NaN());
+  for (int j = 0; j < N; ++j)
+    generalized_force[j] = terms[N * N + N + j] + (q_direct ? q_direct[j] : 0.0);
+  *lagrangian = terms[N * N + 2 * N];
+}
+
+}  // namespace
+
+CompiledModel::CompiledModel(CompiledSystem system)
+    : system_(std::move(system)),
+      n_(system_.description.degreesOfFreedom()),
+      inputs_(static_cast<int>(system_.description.inputs.size())),
+      particles_(static_cast<int>(system_.description.particles.size())),
+      width_(2 * n_ + inputs_),
+      constraints_(static_cast<int>(system_.description.constraints.size()))
+{
+  const auto expect = [&](const ExpressionProgram& p, const char* name, int outputs)
+  {
+    if (p.inputCount() != width_ + 1 || p.outputCount() != outputs)
+      throw std::invalid_argument(system_.description.name + ": the compiled program '" + name + "' reads " +
+                                  std::to_string(p.inputCount()) + " values and writes " +
+                                  std::to_string(p.outputCount()) + ", expected " + std::to_string(width_ + 1) +
+                                  " and " + std::to_string(outputs));
+  };
+  expect(system_.equations, "equations", n_ * n_ + 2 * n_ + 1);
+  expect(system_.terms, "terms", n_ * n_ + 2 * n_ + 4);
+  expect(system_.terms_derivatives, "terms_derivatives", n_ * n_ * n_ + (2 * n_ + 1) * width_);
+  expect(system_.momentum, "momentum", 4 * n_ + 1);
+  expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
+  expect(system_.kinematics, "kinematics", system_.dimension * particles_ * (1 + n_));
+  if (constraints_ > 0)
+    expect(system_.constraints, "constraints", constraints_ * (3 + n_ + n_ * n_));
+  if (static_cast<int>(system_.domains.size()) != n_ || (system_.dimension != 2 && system_.dimension != 3))
+    throw std::invalid_argument(system_.description.name + ": domains or dimension of the wrong size");
+}
+
+CompiledWorkspace::CompiledWorkspace(const CompiledModel& owner) : owner_(&owner)
+{
+  std::size_t registers = 0, outputs = 0;
+  const CompiledSystem& c = owner.system_;
+  for (const ExpressionProgram* p : {&c.equations, &c.terms, &c.terms_derivatives, &c.momentum, &c.momentum_derivatives,
+                                     &c.kinematics, &c.constraints})
+  {
+    registers = std::max(registers, static_cast<std::size_t>(p->registerCount()));
+    outputs = std::max(outputs, static_cast<std::size_t>(p->outputCount()));
+  }
+  registers_.resize(registers);
+  outputs_[0].resize(outputs);
+  outputs_[1].resize(outputs);
+}
+
+std::unique_ptr<ModelWorkspace> CompiledModel::makeWorkspace() const
+{
+  return std::make_unique<CompiledWorkspace>(*this);
+}
+
+__attribute__((always_inline)) inline CompiledWorkspace& CompiledModel::own(ModelWorkspace& workspace) const
+{
+  auto& w = static_cast<CompiledWorkspace&>(workspace);
+  // Every ModelWorkspace a CompiledModel is given is a CompiledWorkspace (the oracle's is of no use to it); its owner
+  // says whether its buffers fit this model's programs.
+  if (w.owner_ != this)
+    throw std::invalid_argument(system_.description.name + ": a workspace made by another model");
+  return w;
+}
+
+__attribute__((always_inline)) inline const double* CompiledModel::run(CompiledWorkspace& w,
+                                                                       const ExpressionProgram& program, double t,
+                                                                       const double* q, const double* qd,
+                                                                       const double* u, int slot) const
+{
+  // (z, t) straight into the input registers.
+  double* r = w.registers_.data();
+  for (int j = 0; j < n_; ++j)
+  {
+    r[j] = q[j];
+    r[n_ + j] = qd ? qd[j] : 0.0;
+  }
+  for (int k = 0; k < inputs_; ++k)
+    r[2 * n_ + k] = u ? u[k] : 0.0;
+  r[width_] = t;
+  double* out = w.outputs_[slot].data();
+  program.evaluateInPlace(r, out);
+  return out;
+}
+
+__attribute__((always_inline)) inline bool CompiledModel::solveAcceleration(const double* terms, const double* q_direct,
+                                                                            double* qdd) const
+{
+  if (n_ == 1)
+    return solveSmall<1>(terms, q_direct, qdd);
+  if (n_ == 2)
+    return solveSmall<2>(terms, q_direct, qdd);
+  return solveByCholesky(n_, terms, terms + n_ * n_, q_direct, qdd);
+}
+
+void CompiledModel::forwardDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                    const double* u, const double* q_direct, double* qdd, double* generalized_force,
+                                    double* lagrangian) const
+{
+  CompiledWorkspace& w = own(workspace);
+  if (n_ == 1)
+    return forwardDynamicsOf<1>(system_.equations, inputs_, w.registers_.data(), w.outputs_[0].data(), t, q, qd, u,
+                                q_direct, qdd, generalized_force, lagrangian);
+  if (n_ == 2)
+    return forwardDynamicsOf<2>(system_.equations, inputs_, w.registers_.data(), w.outputs_[0].data(), t, q, qd, u,
+                                q_direct, qdd, generalized_force, lagrangian);
+  const double* terms = run(w, system_.equations, t, q, qd, u, 0);
+  if (!solveAcceleration(terms, q_direct, qdd))
+    std::fill(qdd, qdd + n_, std::numeric_limits<double>::quiet_NaN());
+  const double* force = terms + n_ * n_ + n_;
+  for (int j = 0; j < n_; ++j)
+    generalized_force[j] = force[j] + (q_direct ? q_direct[j] : 0.0);
+  *lagrangian = terms[n_ * n_ + 2 * n_];
+}
+
+void CompiledModel::forwardDynamicsDerivatives(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                               const double* u, const double* q_direct,
+                                               ForwardDynamicsDerivatives& out) const
+{
+  CompiledWorkspace& w = own(workspace);
+  // q'' = M^-1 (q_direct - b): dq''/dz = M^-1 (-db/dz - (dM/dz) q''), with M a function of q alone.
+  out.acceleration.resize(n_, width_);
+  out.generalized_force.resize(n_, width_);
+  out.lagrangian.resize(width_);
+  out.generalized_force_value.resize(n_);
+  Eigen::VectorXd qdd(n_);
+  double lagrangian = 0.0;
+  forwardDynamics(w, t, q, qd, u, q_direct, qdd.data(), out.generalized_force_value.data(), &lagrangian);
+  const double* terms = w.outputs_[0].data();
+  Eigen::MatrixXd m(n_, n_);
+  for (int j = 0; j < n_; ++j)
+    for (int k = 0; k < n_; ++k)
+      m(j, k) = terms[j * n_ + k];
+  const double* d = run(w, system_.terms_derivatives, t, q, qd, u, 1);
+  const double* db = d + n_ * n_ * n_;
+  const double* dq = db + n_ * width_;
+  const double* dl = dq + n_ * width_;
+  Eigen::MatrixXd rhs(n_, width_);
+  for (int j = 0; j < n_; ++j)
+    for (int c = 0; c < width_; ++c)
+    {
+      double s = -db[j * width_ + c];
+      if (c < n_)
+        for (int k = 0; k < n_; ++k)
+          s -= d[(j * n_ + k) * n_ + c] * qdd[k];
+      rhs(j, c) = s;
+      out.generalized_force(j, c) = dq[j * width_ + c];
+    }
+  out.acceleration = m.llt().solve(rhs);
+  for (int c = 0; c < width_; ++c)
+    out.lagrangian[c] = dl[c];
+}
+
+void CompiledModel::momentumTerms(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                  const double* u, const double* q_direct, bool with_derivatives,
+                                  MomentumTerms& out) const
+{
+  CompiledWorkspace& w = own(workspace);
+  out.momentum.resize(n_);
+  out.force.resize(n_);
+  out.generalized_force.resize(n_);
+  const double* m = run(w, system_.momentum, t, q, qd, u, 0);
+  for (int j = 0; j < n_; ++j)
+  {
+    out.momentum[j] = m[j];
+    out.generalized_force[j] = m[2 * n_ + j] + (q_direct ? q_direct[j] : 0.0);
+    out.force[j] = m[n_ + j] + out.generalized_force[j];
+  }
+  out.lagrangian = m[3 * n_];
+  if (!with_derivatives)
+    return;
+  out.momentum_jacobian.resize(n_, 2 * n_);
+  out.force_jacobian.resize(n_, 2 * n_);
+  const double* d = run(w, system_.momentum_derivatives, t, q, qd, u, 1);
+  const int block = 2 * n_ * n_;
+  for (int j = 0; j < n_; ++j)
+    for (int c = 0; c < 2 * n_; ++c)
+    {
+      out.momentum_jacobian(j, c) = d[j * 2 * n_ + c];
+      out.force_jacobian(j, c) = d[block + j * 2 * n_ + c] + d[2 * block + j * 2 * n_ + c];
+    }
+}
+
+void CompiledModel::constraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f,
+                                double* jacobian, double* velocity_product) const
+{
+  CompiledWorkspace& w = own(workspace);
+  if (constraints_ == 0)
+    return;
+  const int m = constraints_;
+  const double* c = run(w, system_.constraints, 0.0, q, qd, nullptr, 1);
+  for (int k = 0; k < m; ++k)
+  {
+    if (f)
+      f[k] = c[k];
+    if (jacobian)
+      for (int j = 0; j < n_; ++j)
+        jacobian[j * m + k] = c[m + k * n_ + j];  // column-major m x n
+    if (velocity_product)
+      velocity_product[k] = qd ? c[m + m * n_ + k] : 0.0;
+  }
+}
+
+void CompiledModel::constraintHessians(ModelWorkspace& workspace, const double* q, double* hessians) const
+{
+  CompiledWorkspace& w = own(workspace);
+  if (constraints_ == 0)
+    return;
+  const double* c = run(w, system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_ * (2 + n_);
+  // Symmetric blocks: row- and column-major agree.
+  std::copy(c, c + constraints_ * n_ * n_, hessians);
+}
+
+void CompiledModel::constraintForces(const double* q, const double* multipliers, double* forces) const
+{
+  CompiledWorkspace w(*this);
+  if (constraints_ == 0)
+    return;
+  const double* along = run(w, system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_ * (2 + n_ + n_ * n_);
+  for (int k = 0; k < constraints_; ++k)
+    forces[k] = multipliers[k] * along[k];
+}
+
+LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                     double t) const
+{
+  CompiledWorkspace w(*this);
+  if (q.size() != n_ || qd.size() != n_)
+    throw std::invalid_argument(system_.description.name + ": lagrangianPartials needs " + std::to_string(n_) +
+                                " coordinates and velocities");
+  LagrangianPartials out;
+  const double* m = run(w, system_.momentum, t, q.data(), qd.data(), nullptr, 0);
+  out.lagrangian = m[3 * n_];
+  out.dL_dqd = Eigen::Map<const Eigen::VectorXd>(m, n_);
+  out.dL_dq = Eigen::Map<const Eigen::VectorXd>(m + n_, n_);
+  out.d2L_dqd_dt = Eigen::Map<const Eigen::VectorXd>(m + 3 * n_ + 1, n_);
+  const double* d = run(w, system_.momentum_derivatives, t, q.data(), qd.data(), nullptr, 1);
+  const int block = 2 * n_ * n_;
+  out.d2L_dq2.resize(n_, n_);
+  out.d2L_dqd2.resize(n_, n_);
+  out.d2L_dqd_dq.resize(n_, n_);
+  for (int j = 0; j < n_; ++j)
+    for (int k = 0; k < n_; ++k)
+    {
+      out.d2L_dqd_dq(j, k) = d[j * 2 * n_ + k];
+      out.d2L_dqd2(j, k) = d[j * 2 * n_ + n_ + k];
+      out.d2L_dq2(j, k) = d[block + j * 2 * n_ + k];
+    }
+  return out;
+}
+
+void CompiledModel::inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                    const double* qdd, const double* u, const double* q_direct, bool with_derivatives,
+                                    InverseDynamics& out) const
+{
+  CompiledWorkspace& w = own(workspace);
+  // tau = M q'' + b - q_direct (b = h - Q), with Q = Q(q, q', u) + q_direct reported.
+  out.residual.resize(n_);
+  out.generalized_force.resize(n_);
+  const double* terms = run(w, system_.equations, t, q, qd, u, 0);
+  for (int j = 0; j < n_; ++j)
+  {
+    double s = terms[n_ * n_ + j] - (q_direct ? q_direct[j] : 0.0);
+    for (int k = 0; k < n_; ++k)
+      s += terms[j * n_ + k] * qdd[k];
+    out.residual[j] = s;
+    out.generalized_force[j] = terms[n_ * n_ + n_ + j] + (q_direct ? q_direct[j] : 0.0);
+  }
+  out.lagrangian = terms[n_ * n_ + 2 * n_];
+  if (!with_derivatives)
+    return;
+  out.mass_matrix.resize(n_, n_);
+  for (int j = 0; j < n_; ++j)
+    for (int k = 0; k < n_; ++k)
+      out.mass_matrix(j, k) = terms[j * n_ + k];
+  out.residual_derivatives.resize(n_, 2 * n_);
+  out.generalized_force_derivatives.resize(n_, 2 * n_);
+  out.lagrangian_derivatives.resize(2 * n_);
+  const double* d = run(w, system_.terms_derivatives, t, q, qd, u, 1);
+  const double* db = d + n_ * n_ * n_;
+  const double* dq = db + n_ * width_;
+  const double* dl = dq + n_ * width_;
+  for (int j = 0; j < n_; ++j)
+    for (int c = 0; c < 2 * n_; ++c)
+    {
+      double s = db[j * width_ + c];
+      if (c < n_)
+        for (int k = 0; k < n_; ++k)
+          s += d[(j * n_ + k) * n_ + c] * qdd[k];
+      out.residual_derivatives(j, c) = s;
+      out.generalized_force_derivatives(j, c) = dq[j * width_ + c];
+    }
+  for (int c = 0; c < 2 * n_; ++c)
+    out.lagrangian_derivatives[c] = dl[c];
+}
+
+Dynamics CompiledModel::dynamics(const State& state, double t, const Input& input) const
+{
+  CompiledWorkspace w(*this);
+  Model::checkInput(input);
+  Dynamics out;
+  const double* u = input.applied.size() ? input.applied.data() : nullptr;
+  const double* direct = input.generalized.size() ? input.generalized.data() : nullptr;
+  const double* terms = run(w, system_.terms, t, state.position.data(), state.velocity.data(), u, 0);
+  out.mass_matrix.resize(n_, n_);
+  out.bias.resize(n_);
+  out.generalized_force.resize(n_);
+  out.acceleration.resize(n_);
+  for (int j = 0; j < n_; ++j)
+  {
+    for (int k = 0; k < n_; ++k)
+      out.mass_matrix(j, k) = terms[j * n_ + k];
+    const double q = terms[n_ * n_ + n_ + j];
+    out.bias[j] = terms[n_ * n_ + j] + q;  // h = b + Q
+    out.generalized_force[j] = q + (direct ? direct[j] : 0.0);
+  }
+  out.kinetic_energy = terms[n_ * n_ + 2 * n_];
+  out.potential_energy = terms[n_ * n_ + 2 * n_ + 1];
+  out.lagrangian = terms[n_ * n_ + 2 * n_ + 2];
+  out.jacobi_integral = terms[n_ * n_ + 2 * n_ + 3];
+  if (!solveAcceleration(terms, direct, out.acceleration.data()))
+    out.acceleration.setConstant(std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
+double CompiledModel::potentialEnergy(const Eigen::VectorXd& q) const
+{
+  CompiledWorkspace w(*this);
+  return run(w, system_.terms, 0.0, q.data(), nullptr, nullptr, 0)[n_ * n_ + 2 * n_ + 1];
+}
+
+std::vector<Vec2<double>> CompiledModel::particlePositions(const Eigen::VectorXd& q) const
+{
+  CompiledWorkspace w(*this);
+  const int dim = system_.dimension;
+  const double* k = run(w, system_.kinematics, 0.0, q.data(), nullptr, nullptr, 0);
+  std::vector<Vec2<double>> out(particles_);
+  for (int i = 0; i < particles_; ++i)
+    out[i] = {k[dim * i], k[dim * i + 1]};
+  return out;
+}
+
+std::vector<Eigen::Vector3d> CompiledModel::particlePositionsInSpace(const Eigen::VectorXd& q, double t) const
+{
+  CompiledWorkspace w(*this);
+  const int dim = system_.dimension;
+  const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0);
+  std::vector<Eigen::Vector3d> out(particles_);
+  for (int i = 0; i < particles_; ++i)
+    out[i] = {k[dim * i], k[dim * i + 1], dim == 3 ? k[dim * i + 2] : 0.0};
+  return out;
+}
+
+Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
+{
+  CompiledWorkspace w(*this);
+  const int rows = system_.dimension * particles_;
+  const double* k = run(w, system_.kinematics, 0.0, q.data(), nullptr, nullptr, 0) + rows;
+  Eigen::MatrixXd j(rows, n_);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < n_; ++c)
+      j(r, c) = k[r * n_ + c];
+  return j;
+}
+
+std::string CompiledModel::stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                          const double* u, const double* q_direct) const
+{
+  CompiledWorkspace& w = own(workspace);
+  const auto& coordinates = system_.description.coordinates;
+  if (system_.domain_violation)
+  {
+    const std::string outside = system_.domain_violation(q);
+    if (!outside.empty())
+      return "position outside the domain: " + outside;
+  }
+  for (int j = 0; j < n_; ++j)
+    if (!(q[j] >= system_.domains[j][0] && q[j] <= system_.domains[j][1]))
+    {
+      std::ostringstream msg;
+      msg << "position outside the domain: " << coordinates[j].name << " = " << q[j] << " " << coordinates[j].unit
+          << " is outside [" << system_.domains[j][0] << ", " << system_.domains[j][1] << "]";
+      return msg.str();
+    }
+  // On the kept constraints, moving along them (1e-6 relative: what set_state accepts; the integrators hold them far
+  // closer).
+  if (constraints_ > 0)
+  {
+    const int m = constraints_;
+    const double* c = run(w, system_.constraints, t, q, qd, nullptr, 1);
+    for (int k = 0; k < m; ++k)
+    {
+      double scale = 0.0, rate = 0.0, rate_scale = 0.0;
+      for (int j = 0; j < n_; ++j)
+      {
+        const double g = c[m + k * n_ + j];
+        scale += std::abs(g * q[j]);
+        rate += g * (qd ? qd[j] : 0.0);
+        rate_scale += std::abs(g * (qd ? qd[j] : 0.0));
+      }
+      const std::string& name = system_.description.constraints[k].name;
+      std::ostringstream msg;
+      if (!(std::abs(c[k]) <= kOnConstraint * std::max(1.0, scale)))
+      {
+        msg << "the position is off the constraint '" << name << "': f = " << c[k] << ", not 0";
+        return msg.str();
+      }
+      if (!(std::abs(rate) <= kOnConstraint * std::max(1.0, rate_scale)))
+      {
+        msg << "the velocity leaves the constraint '" << name << "': G q' = " << rate << ", not 0";
+        return msg.str();
+      }
+    }
+  }
+  const double* terms = run(w, system_.terms, t, q, qd, u, 0);
+  std::string why = massMatrixViolation(terms, n_, coordinates, kSolveDigits);
+  if (!why.empty())
+    return "the equations of motion are not defined here: " + why;
+  double qdd[kMaxStackDof];
+  std::vector<double> heap;
+  double* a = qdd;
+  if (n_ > kMaxStackDof)
+  {
+    heap.resize(n_);
+    a = heap.data();
+  }
+  if (!solveAcceleration(terms, q_direct, a))
+    return "the equations of motion are not defined here: the mass matrix is not positive definite";
+  // Numbers first, words only for a state that fails: this runs every output step.
+  const double* b = terms + n_ * n_;
+  const double* generalized_force = b + n_;
+  const double kinetic = generalized_force[n_], potential = generalized_force[n_ + 1],
+               lagrangian = generalized_force[n_ + 2], jacobi = generalized_force[n_ + 3];
+  bool finite =
+      std::isfinite(kinetic) && std::isfinite(potential) && std::isfinite(lagrangian) && std::isfinite(jacobi);
+  for (int j = 0; j < n_; ++j)
+    finite = finite && std::isfinite(b[j]) && std::isfinite(generalized_force[j]) && std::isfinite(a[j]) &&
+             (!q_direct || std::isfinite(q_direct[j]));
+  if (finite)
+    return {};
+  std::ostringstream msg;
+  msg << "the equations of motion are not defined here: ";
+  if (!std::isfinite(kinetic))
+    msg << "the kinetic energy T (J) is " << kinetic;
+  else if (!std::isfinite(potential))
+    msg << "the potential energy U (J) is " << potential;
+  else if (!std::isfinite(lagrangian))
+    msg << "the Lagrangian L (J) is " << lagrangian;
+  else if (!std::isfinite(jacobi))
+    msg << "the Jacobi integral (J) is " << jacobi;
+  else
+  {
+    // An infinite Q makes every q'' NaN: name the cause.
+    int j = 0;
+    while (j < n_ && std::isfinite(generalized_force[j]) && (!q_direct || std::isfinite(q_direct[j])))
+      ++j;
+    if (j < n_)
+      msg << "the generalised force Q_" << coordinates[j].name << " is "
+          << generalized_force[j] + (q_direct ? q_direct[j] : 0.0) << " under the inputs";
+    else
+      for (j = 0; j < n_; ++j)
+        if (!std::isfinite(b[j]) || !std::isfinite(a[j]))
+        {
+          msg << "the bias term h_" << coordinates[j].name << " is " << b[j] + generalized_force[j]
+              << " and the acceleration " << a[j];
+          break;
+        }
+  }
+  return msg.str();
+}
+
+}  // namespace lagrangian_sim

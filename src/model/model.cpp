@@ -1,0 +1,183 @@
+#include "lagrangian_sim/model/model.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+namespace
+{
+// "<what> has n entries, expected m", or "<what> '<name>' is nan" ("position of 'r' is nan" with of = true).
+template <class NameOf>
+void checkVector(const SystemDescription& d, const char* what, const Eigen::VectorXd& v, int expected,
+                 bool empty_allowed, const NameOf& name_of, bool of = false)
+{
+  if (!(v.size() == expected || (empty_allowed && v.size() == 0)))
+  {
+    std::ostringstream msg;
+    msg << d.name << ": " << what << " has " << v.size() << " entries, expected " << expected;
+    throw std::invalid_argument(msg.str());
+  }
+  for (int i = 0; i < v.size(); ++i)
+  {
+    if (std::isfinite(v[i]))
+      continue;
+    std::ostringstream msg;
+    msg << d.name << ": " << what << (of ? " of '" : " '") << name_of(i) << "' is " << v[i]
+        << ", expected a finite number";
+    throw std::invalid_argument(msg.str());
+  }
+}
+}  // namespace
+
+void Model::checkState(const State& state) const
+{
+  const SystemDescription& d = description();
+  const auto name_of = [&](int j) { return d.coordinates[j].name; };
+  checkVector(d, "position", state.position, dof(), false, name_of, true);
+  checkVector(d, "velocity", state.velocity, dof(), false, name_of, true);
+  const std::string why = stateViolation(0.0, state.position.data(), state.velocity.data());
+  if (!why.empty())
+    throw std::invalid_argument(d.name + ": " + why);
+}
+
+double Model::kineticEnergy(const State& state) const
+{
+  const SystemDescription& d = description();
+  const auto name_of = [&](int j) { return d.coordinates[j].name; };
+  checkVector(d, "position", state.position, dof(), false, name_of, true);
+  checkVector(d, "velocity", state.velocity, dof(), false, name_of, true);
+  return dynamics(state, 0.0, zeroInput()).kinetic_energy;
+}
+
+std::string massMatrixViolation(const double* m, int n, const std::vector<CoordinateInfo>& coordinates, int digits)
+{
+  // Judged with numbers only; a message is written only for a matrix that fails (this runs every output step).
+  int bad_j = -1, bad_k = -1;
+  for (int j = 0; j < n && bad_j < 0; ++j)
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(m[j * n + k]))
+      {
+        bad_j = j;
+        bad_k = k;
+        break;
+      }
+  int bad_pivot = -1;
+  for (int j = 0; j < n && bad_j < 0 && bad_pivot < 0; ++j)
+    if (!(m[j * n + j] >= std::numeric_limits<double>::min()))
+      bad_pivot = j;
+  double lo = 1.0, hi = 1.0;
+  if (bad_j < 0 && bad_pivot < 0)
+  {
+    if (n == 2)
+    {
+      const double c = std::abs(m[1] / std::sqrt(m[0] * m[3]));  // S's eigenvalues are 1 -+ |c|
+      lo = 1.0 - c;
+      hi = 1.0 + c;
+    }
+    else if (n > 2)
+    {
+      Eigen::MatrixXd s(n, n);
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k)
+          s(j, k) = j == k ? 1.0 : m[j * n + k] / std::sqrt(m[j * n + j] * m[k * n + k]);
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s, Eigen::EigenvaluesOnly);
+      lo = eig.eigenvalues().minCoeff();
+      hi = eig.eigenvalues().maxCoeff();
+    }
+    if (lo > 0.0 && hi / lo * std::numeric_limits<double>::epsilon() <= std::pow(10.0, -digits))
+      return {};
+  }
+  const auto name = [&](int j) { return coordinates[j].name; };
+  std::ostringstream why;
+  if (bad_j >= 0)
+    why << "the mass matrix entry M(" << name(bad_j) << ", " << name(bad_k) << ") is " << m[bad_j * n + bad_k];
+  else if (bad_pivot >= 0)
+    why << "the mass matrix entry M(" << name(bad_pivot) << ", " << name(bad_pivot)
+        << ") = " << m[bad_pivot * n + bad_pivot] << " is not a positive normal number: the configuration is singular";
+  else if (lo <= 0.0)
+    why << "the mass matrix is not positive definite: the configuration is singular";
+  else
+    why << "the mass matrix is too ill-conditioned to solve to " << digits << " significant digits (scaled condition "
+        << "number " << hi / lo << ")";
+  return why.str();
+}
+
+void Model::checkInput(const Input& input) const
+{
+  const SystemDescription& d = description();
+  checkVector(d, "applied force input", input.applied, inputCount(), false, [&](int i) { return d.inputs[i].name; });
+  checkVector(d, "generalized force", input.generalized, dof(), true,
+              [&](int i) { return std::string("Q_") + d.coordinates[i].name; });
+}
+
+std::vector<Eigen::Vector3d> Model::particlePositionsInSpace(const Eigen::VectorXd& q, double) const
+{
+  std::vector<Eigen::Vector3d> out;
+  for (const Vec2<double>& r : particlePositions(q))
+    out.emplace_back(r.x, r.y, 0.0);
+  return out;
+}
+
+Input Model::zeroInput() const
+{
+  return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};
+}
+
+std::string describeInputs(const Model& model, const Input& input)
+{
+  const SystemDescription& d = model.description();
+  std::ostringstream out;
+  const char* separator = " ";
+  for (int k = 0; k < input.applied.size(); ++k)
+    if (input.applied[k] != 0.0)
+    {
+      out << separator << d.inputs[k].name << " = " << input.applied[k] << " " << d.inputs[k].unit;
+      separator = ", ";
+    }
+  for (int j = 0; j < input.generalized.size(); ++j)
+    if (input.generalized[j] != 0.0)
+    {
+      out << separator << "Q_" << d.coordinates[j].name << " = " << input.generalized[j];
+      separator = ", ";
+    }
+  return out.str().empty() ? " (none)" : out.str();
+}
+
+std::string describeState(const Model& model, const State& state)
+{
+  const SystemDescription& d = model.description();
+  std::ostringstream out;
+  for (const auto& [name, v] : {std::make_pair("q", &state.position), std::make_pair("q'", &state.velocity)})
+  {
+    out << (v == &state.velocity ? ", " : "") << name << " = (";
+    for (Eigen::Index j = 0; j < v->size(); ++j)
+      out << (j ? ", " : "") << d.coordinates[static_cast<std::size_t>(j)].name << " = " << (*v)[j];
+    out << ")";
+  }
+  return out.str();
+}
+
+Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& p, double t,
+                                   const Eigen::VectorXd& guess)
+{
+  // Simplified Newton on d2L/dq'2 at the guess: exact in one step for L = T - U, linear convergence otherwise.
+  Eigen::VectorXd v = guess;
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(model.inputCount());  // p does not depend on the inputs
+  MomentumTerms terms;
+  model.momentumTerms(t, q.data(), v.data(), u.data(), nullptr, true, terms);
+  const Eigen::LDLT<Eigen::MatrixXd> mass(terms.momentum_jacobian.rightCols(model.dof()));
+  for (int i = 0; i < 50; ++i)
+  {
+    const Eigen::VectorXd step = mass.solve(terms.momentum - p);
+    v -= step;
+    if (step.lpNorm<Eigen::Infinity>() <= 1e-15 * (1.0 + v.lpNorm<Eigen::Infinity>()))
+      break;
+    model.momentumTerms(t, q.data(), v.data(), u.data(), nullptr, false, terms);
+  }
+  return v;
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,104 @@
+#include "lagrangian_sim/presentation/kinematics.h"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name)
+{
+  for (size_t i = 0; !name.empty() && i < frames.size(); ++i)
+    if (frames[i].name == name)
+      return static_cast<int>(i);
+  return -1;
+}
+
+double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
+{
+  return frame.joint == FrameInfo::kFixed || frame.joint == FrameInfo::kParticle
+             ? 0.0
+             : frame.multiplier * q[frame.coordinate] + frame.offset;
+}
+
+Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
+                                 const std::vector<Eigen::Vector3d>* positions)
+{
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  if (frame.joint == FrameInfo::kParticle)
+  {
+    if (!positions || frame.particle < 0 || frame.particle >= static_cast<int>(positions->size()))
+      throw std::invalid_argument("frame '" + frame.name + "' is at its particle's position, which was not given");
+    // The notes' plane (e_x, e_y up) is the world x-z plane; e_z = e_x x e_y is then world -y (right-handed).
+    const Eigen::Vector3d& r = (*positions)[static_cast<size_t>(frame.particle)];
+    t.translation() = Eigen::Vector3d(r.x(), -r.z(), r.y());
+    return t;
+  }
+  t.translation() = toVector3(frame.origin);
+  const double value = jointValue(frame, q);
+  if (frame.joint == FrameInfo::kPrismatic)
+    t.translation() += value * toVector3(frame.axis);
+  else if (frame.joint == FrameInfo::kRevolute)
+    t.linear() = Eigen::AngleAxisd(value, toVector3(frame.axis)).toRotationMatrix();
+  return t;
+}
+
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int particles)
+{
+  std::vector<int> parents;
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const FrameInfo& f = frames[i];
+    const auto fail = [&](const std::string& why)
+    { throw std::invalid_argument(system + ": frame '" + f.name + "' " + why); };
+    if (frameIndex(frames, f.name) != static_cast<int>(i))
+      fail("is defined twice");
+    const int parent = frameIndex(frames, f.parent);
+    if (!f.parent.empty() && (parent < 0 || parent >= static_cast<int>(i)))
+      fail("has parent '" + f.parent + "', which is not a frame defined before it");
+    if (f.particle < -1 || f.particle >= particles)
+      fail("names particle " + std::to_string(f.particle) + " of " + std::to_string(particles));
+    if (f.origin[1] != 0.0)
+      fail("has its origin off the plane y = 0");
+    if (f.joint == FrameInfo::kParticle && (f.particle < 0 || !f.parent.empty()))
+      fail("is at a particle's position, so it needs a particle and the root frame as its parent");
+    if (f.joint != FrameInfo::kFixed && f.joint != FrameInfo::kParticle)
+    {
+      if (f.coordinate < 0 || f.coordinate >= dof)
+        fail("is driven by coordinate " + std::to_string(f.coordinate) + " of " + std::to_string(dof));
+      const Eigen::Vector3d a = toVector3(f.axis);
+      if (std::abs(a.norm() - 1.0) > 1e-12)
+        fail("has an axis that is not a unit vector");
+      // In the plane: a slide along x-z, a turn about y, so that every frame keeps its y axis along world +-y.
+      if (f.joint == FrameInfo::kPrismatic ? a.y() != 0.0 : (a.x() != 0.0 || a.z() != 0.0))
+        fail("has a joint axis that leaves the x-z plane");
+    }
+    parents.push_back(parent);
+  }
+  return parents;
+}
+
+std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
+                                              const Eigen::VectorXd& q, const std::vector<Eigen::Vector3d>* positions)
+{
+  std::vector<Eigen::Isometry3d> out;
+  out.reserve(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const Eigen::Isometry3d local = jointTransform(frames[i], q, positions);
+    out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
+  }
+  return out;
+}
+
+bool hasParticleFrames(const std::vector<FrameInfo>& frames)
+{
+  for (const FrameInfo& f : frames)
+    if (f.joint == FrameInfo::kParticle)
+      return true;
+  return false;
+}
+
+}  // namespace lagrangian_sim
