@@ -129,28 +129,28 @@ endif()
 include_directories(include)
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${SUNDIALS_INCLUDE_DIRS} ${GINAC_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
-# ---- the engine: plain C++ on Eigen and SUNDIALS, no ROS -------------------------------------------------------
+# ---- the core: the mechanics, the integrators and the analyses, plain C++ on Eigen and SUNDIALS, no ROS ------
 add_library(${PROJECT_NAME}_core
-  src/model/compiled_model.cpp
-  src/integrators/constrained_dynamics.cpp
-  src/integrators/cvode_integrator.cpp
   src/analyses/equilibrium.cpp
-  src/model/expression_program.cpp
-  src/model/formulation.cpp
-  src/integrators/ida_integrator.cpp
-  src/integrators/integrator.cpp
-  src/presentation/kinematics.cpp
   src/analyses/linearization.cpp
-  src/model/model.cpp
-  src/model/native_program.cpp
-  src/presentation/presentation.cpp
-  src/integrators/rk4_integrator.cpp
-  src/integrators/simulation.cpp
   src/analyses/stationary_path.cpp
   src/analyses/stationary_point.cpp
+  src/integrators/constrained_dynamics.cpp
+  src/integrators/cvode_integrator.cpp
+  src/integrators/ida_integrator.cpp
+  src/integrators/integrator.cpp
+  src/integrators/rk4_integrator.cpp
+  src/integrators/simulation.cpp
   src/integrators/sundials_compat.cpp
-  src/presentation/urdf_writer.cpp
   src/integrators/variational_integrator.cpp
+  src/model/compiled_model.cpp
+  src/model/expression_program.cpp
+  src/model/formulation.cpp
+  src/model/model.cpp
+  src/model/native_program.cpp
+  src/presentation/kinematics.cpp
+  src/presentation/presentation.cpp
+  src/presentation/urdf_writer.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${SUNDIALS_LIBRARIES})
 target_compile_definitions(${PROJECT_NAME}_core PRIVATE ${SUNDIALS_DEFINITIONS})
