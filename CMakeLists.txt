@@ -20,8 +20,8 @@ if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${PROJECT_SOUR
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  geometry_msgs message_generation roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros
-  visualization_msgs)
+  diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation roscpp rosgraph_msgs
+  sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 # SUNDIALS 3.1 to 7.x: CVODE and IDA on serial vectors and dense matrices (src/integrators/sundials_compat.h holds what
@@ -98,8 +98,8 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
-  CATKIN_DEPENDS geometry_msgs message_runtime roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros
-    visualization_msgs
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime roscpp
+    rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
   DEPENDS EIGEN3 GINAC SUNDIALS
 )
 
@@ -220,6 +220,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/node_main.cpp
   src/ros/node_settings.cpp
   src/ros/parameter_reader.cpp
+  src/ros/reconfigure_server.cpp
   src/ros/sample_messages.cpp
   src/ros/simulator_node.cpp
   src/ros/simulator_services.cpp
@@ -312,6 +313,7 @@ if(CATKIN_ENABLE_TESTING)
     test_linearization
     test_lqr
     test_parameters
+    test_reconfiguration
     test_state_validity
     test_stationary_path
     test_stationary_point
@@ -402,6 +404,7 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_robot_state_publisher test/ros/robot_state_publisher.test
                          test/ros/test_robot_state_publisher.cpp)
   add_dependencies(${PROJECT_NAME}_test_robot_state_publisher ${PROJECT_NAME}_robot_description)
+  package_rostest(test_live_node test/ros/live_node.test test/ros/test_live_node.cpp)
   package_rostest(test_controller test/ros/controller_balance.test test/ros/test_controller.cpp)
   add_rostest(test/ros/controller_swing_up.test DEPENDENCIES ${PROJECT_NAME}_test_controller)
   foreach(target ${LAGRANGIAN_SIM_ROSTESTS})

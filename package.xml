@@ -18,6 +18,10 @@
   <depend>eigen</depend>
   <depend>ginac</depend>
   <depend>sundials</depend>
+  <depend>diagnostic_msgs</depend>
+  <!-- /diagnostics, and the dynamic_reconfigure protocol's messages (the server is ours: the tables are data) -->
+  <depend>diagnostic_updater</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>roscpp</depend>

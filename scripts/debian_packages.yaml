@@ -15,7 +15,11 @@ message_generation: {debian: [ros-message-generation, python3-genmsg, python3-ge
 message_runtime: {debian: [ros-message-runtime]}
 roscpp: {debian: [libroscpp-dev, librosconsole-dev]}
 tf2_ros: {debian: [libtf2-ros-dev]}
+diagnostic_updater: {debian: [libdiagnostic-updater-dev]}
+# the messages and services (Config, Reconfigure), the dynparam tool and the Python client
+dynamic_reconfigure: {debian: [libdynamic-reconfigure-config-init-mutex-dev, python3-dynamic-reconfigure]}
 # message packages: C++ headers, the .msg files, and the Python modules (scripts and benchmarks use those)
+diagnostic_msgs: {debian: [libdiagnostic-msgs-dev, ros-diagnostic-msgs, python3-diagnostic-msgs]}
 geometry_msgs: {debian: [libgeometry-msgs-dev, ros-geometry-msgs, python3-geometry-msgs]}
 rosgraph_msgs: {debian: [libros-rosgraph-msgs-dev, ros-rosgraph-msgs, python3-rosgraph-msgs]}
 sensor_msgs: {debian: [libsensor-msgs-dev, ros-sensor-msgs, python3-sensor-msgs]}

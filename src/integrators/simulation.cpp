@@ -15,9 +15,25 @@ Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptio
 }
 
 Simulation::Simulation(const Formulations& models, Formulation which, const IntegratorOptions& options,
-                       const State& initial)
-    : minimal_(models.minimal), constrained_(models.constrained), formulation_(which), options_(options)
+                       const State& initial, double start_time)
 {
+  if (!std::isfinite(start_time))
+    throw std::invalid_argument("Simulation: the start time " + std::to_string(start_time) + " s is not finite");
+  build(models, which, options);
+  minimal_->checkState(initial);
+  t_ = start_time;
+  minimal_state_ = initial;
+  const State start = integratedFrom(initial);
+  model_->checkState(start);
+  load(start);
+}
+
+void Simulation::build(const Formulations& models, Formulation which, const IntegratorOptions& options)
+{
+  minimal_ = models.minimal;
+  constrained_ = models.constrained;
+  formulation_ = which;
+  options_ = options;
   if (!minimal_ || (which == Formulation::kConstrained && !constrained_))
     throw std::invalid_argument("Simulation: no model for the " + std::string(toString(which)) + " formulation");
   model_ = which == Formulation::kConstrained ? constrained_ : minimal_;
@@ -30,7 +46,6 @@ Simulation::Simulation(const Formulations& models, Formulation which, const Inte
         "Simulation: " + model_->description().name + " keeps " + std::to_string(m_) +
         " holonomic constraints f(q) = 0, which the ODE integrators ('cvode_adams', 'cvode_bdf' or 'rk4') cannot hold: "
         "use 'ida' or 'variational'");
-  minimal_->checkState(initial);
   x_ = Eigen::VectorXd::Zero(dimension());
   scratch_ = x_;
   yp_ = x_;
@@ -39,6 +54,9 @@ Simulation::Simulation(const Formulations& models, Formulation which, const Inte
   f_ = Eigen::VectorXd::Zero(m_);
   hessians_ = Eigen::VectorXd::Zero(m_ * n_ * n_);
   input_ = model_->zeroInput();
+  integrator_.reset();
+  dae_integrator_.reset();
+  variational_.reset();
   if (options_.type == IntegratorType::kVariational)
   {
     options_.validate();
@@ -48,10 +66,33 @@ Simulation::Simulation(const Formulations& models, Formulation which, const Inte
     dae_integrator_ = makeDaeIntegrator(options_, *this);
   else
     integrator_ = makeIntegrator(options_, *this);
-  minimal_state_ = initial;
-  const State start = integratedFrom(initial);
-  model_->checkState(start);
-  load(start);
+}
+
+void Simulation::reconfigure(const Formulations& models, const IntegratorOptions& options)
+{
+  const State s = state();
+  // Everything is judged on a simulation restarted here first, so that a refused change leaves this one as it was.
+  Simulation restarted(models, formulation_, options, s, t_);
+  if (restarted.n_ != n_ || restarted.m_ != m_ || restarted.minimal_->dof() != minimal_->dof())
+    throw std::invalid_argument(model_->description().name +
+                                ": a reconfiguration keeps the coordinates and constraints; the new model has " +
+                                std::to_string(restarted.n_) + " coordinates and " + std::to_string(restarted.m_) +
+                                " constraints, this one " + std::to_string(n_) + " and " + std::to_string(m_));
+  const Input held = input_;
+  restarted.setInput(held);  // the held inputs must be valid at this state under the new model too
+  const Dynamics before = dynamics();
+  const double work = inputWork(), action_so_far = action(), t = t_;
+  const double reconfiguration_work = reconfiguration_work_;
+  build(models, formulation_, options);
+  t_ = t;
+  minimal_state_ = s;
+  input_ = held;
+  load(integratedFrom(s));
+  work_before_ = work;
+  action_before_ = action_so_far;
+  const Dynamics after = dynamics();
+  reconfiguration_work_ = reconfiguration_work + (after.kinetic_energy + after.potential_energy) -
+                          (before.kinetic_energy + before.potential_energy);
 }
 
 State Simulation::integratedFrom(const State& state) const
@@ -258,6 +299,7 @@ void Simulation::reset(const State& state)
   model_->checkState(integrated);
   x_.setZero();
   t_ = 0.0;
+  reconfiguration_work_ = work_before_ = action_before_ = 0.0;
   input_ = model_->zeroInput();
   load(integrated);
   minimal_state_ = state;

@@ -5,7 +5,7 @@
 namespace lagrangian_sim
 {
 FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
-    : model_(model), frames_(model.description().frames), root_(settings.frame_id)
+    : model_(&model), frames_(model.description().frames), root_(settings.frame_id)
 {
   particle_frames_ = hasParticleFrames(frames_);
   const SystemDescription& d = model.description();
@@ -19,6 +19,12 @@ FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
   }
 }
 
+void FramePublisher::setModel(const Model& model)
+{
+  model_ = &model;
+  frames_ = model.description().frames;
+}
+
 const std::string& FramePublisher::name(int frame) const
 {
   return frame < 0 ? root_ : names_[static_cast<size_t>(frame)];
@@ -28,7 +34,7 @@ std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q, 
 {
   if (!particle_frames_)
     return rootTransforms(frames_, parents_, q);
-  const std::vector<Eigen::Vector3d> positions = model_.particlePositionsInSpace(q, t);
+  const std::vector<Eigen::Vector3d> positions = model_->particlePositionsInSpace(q, t);
   return rootTransforms(frames_, parents_, q, &positions);
 }
 
@@ -69,7 +75,7 @@ void FramePublisher::publish(const Eigen::VectorXd& q, double t, const ros::Time
   std::vector<geometry_msgs::TransformStamped> moving;
   std::vector<Eigen::Vector3d> positions;
   if (particle_frames_)
-    positions = model_.particlePositionsInSpace(q, t);
+    positions = model_->particlePositionsInSpace(q, t);
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)
       moving.push_back(transform(i, q, stamp, particle_frames_ ? &positions : nullptr));

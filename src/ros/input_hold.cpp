@@ -89,6 +89,14 @@ void InputHold::hold(Channel& c, const Eigen::VectorXd& v, const char* why_not)
   c.since = sim_.time();
   c.timed_out = false;
   ++received_;
+  last_input_ = std::chrono::steady_clock::now();
+  arrived_.notify_all();
+}
+
+void InputHold::interrupt()
+{
+  auto lock = guard_.forCallback();
+  interrupted_ = true;
   arrived_.notify_all();
 }
 
@@ -102,7 +110,7 @@ bool InputHold::waitForInput(std::unique_lock<std::mutex>& lock, long received,
 {
   // In slices, so that shutdown is noticed (nothing notifies then).
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (received_ == received && ros::ok())
+  while (received_ == received && ros::ok() && !interrupted_)
   {
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline)

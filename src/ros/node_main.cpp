@@ -25,17 +25,18 @@ namespace
 // ros::init under `name`, then `configure` builds the models and settings from the private parameters (and names
 // the system for the typo warning); a failure there is one ROS_FATAL and the exit status 1. Then the node runs.
 int runNode(int argc, char** argv, const std::string& name,
-            const std::function<std::string(ParameterReader&, Formulations&, NodeSettings&)>& configure)
+            const std::function<std::string(ParameterReader&, Formulations&, NodeSettings&, ModelFactory&)>& configure)
 {
   ros::init(argc, argv, name);
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
   Formulations models;
   NodeSettings settings;
+  ModelFactory make_models;
   try
   {
     ParameterReader params(private_nh);
-    const std::string system = configure(params, models, settings);
+    const std::string system = configure(params, models, settings, make_models);
     for (const auto& unread : params.unread())
       ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", unread.c_str(), system.c_str());
   }
@@ -44,16 +45,17 @@ int runNode(int argc, char** argv, const std::string& name,
     ROS_FATAL("%s", e.what());
     return 1;
   }
-  return runSimulatorNode(nh, private_nh, models, settings);
+  return runSimulatorNode(nh, private_nh, models, settings, make_models);
 }
 }  // namespace
 
 int runSystemNode(int argc, char** argv, const std::string& system)
 {
   return runNode(argc, argv, system,
-                 [&](ParameterReader& params, Formulations& models, NodeSettings& settings)
+                 [&](ParameterReader& params, Formulations& models, NodeSettings& settings, ModelFactory& make)
                  {
-                   models = makeFormulations(system, params);
+                   make = [system](ParameterSource& source) { return makeFormulations(system, source); };
+                   models = make(params);
                    settings = readNodeSettings(params, *models.minimal);
                    // The symbolic equations of the active formulation (the same options as the simulation), in
                    // symbols.
@@ -71,7 +73,7 @@ int runSystemNode(int argc, char** argv, const std::string& system)
 int runSystemFileNode(int argc, char** argv)
 {
   return runNode(argc, argv, "lagrangian_node",
-                 [](ParameterReader& params, Formulations& models, NodeSettings& settings)
+                 [](ParameterReader& params, Formulations& models, NodeSettings& settings, ModelFactory& make)
                  {
                    const std::string url = params.text("system_file", "");
                    if (url.empty())
@@ -88,8 +90,13 @@ int runSystemFileNode(int argc, char** argv)
                    {
                      throw std::invalid_argument("parameter '" + params.fullName("system_file") + "': " + e.what());
                    }
-                   readParameterValues(file, params);
-                   models = compileSystemFormulations(file);
+                   make = [file](ParameterSource& source)
+                   {
+                     SystemFile f = file;
+                     readParameterValues(f, source);
+                     return compileSystemFormulations(f);
+                   };
+                   models = make(params);
                    settings = readNodeSettings(params, *models.minimal);
                    settings.equations = file.derivation.text();
                    ROS_INFO("%s: %s read, derived and compiled in %.1f ms", file.derivation.system.c_str(), url.c_str(),

@@ -18,6 +18,7 @@ Energy energyMessage(const Simulation& sim, const Dynamics& d, const std::string
   e.lagrangian = d.lagrangian;
   e.jacobi_integral = d.jacobi_integral;
   e.input_work = sim.inputWork();
+  e.reconfiguration_work = sim.reconfigurationWork();
   e.action = sim.action();
   return e;
 }

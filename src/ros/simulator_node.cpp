@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -11,18 +13,23 @@
 
 #include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/Energy.h"
+#include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/sample_messages.h"
 
 namespace lagrangian_sim
 {
-SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /*private_nh*/,
-                             const Formulations& models, const NodeSettings& settings)
+SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, const Formulations& models,
+                             const NodeSettings& settings, ModelFactory make_models)
     : nh_(nh),
+      private_nh_(private_nh),
+      models_(models),
+      make_models_(std::move(make_models)),
       model_(models.minimal),
       settings_(settings),
       sim_(models, settings.formulation, settings.integrator, settings.initial),
       inputs_(nh_, sim_, guard_, settings.input_timeout, models.presentation.inputs_are_planar_force),
-      frames_(*model_, settings_)
+      frames_(*model_, settings_),
+      diagnostics_(nh_, private_nh_, private_nh_.getNamespace())
 {
   dt_ = 1.0 / settings_.publish_rate;
   joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
@@ -35,6 +42,19 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
     frames_.publishStatic(sim_.state().position, stamp());
   if (settings_.marker_rate > 0.0)
     markers_ = std::make_unique<MarkerPublisher>(nh_, *model_, models.presentation, frames_, settings_);
+
+  // A simulator has no hardware; the status is the node's.
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("simulator", this, &SimulatorNode::diagnose);
+  seen_.wall = std::chrono::steady_clock::now();
+  double diagnostic_period = 1.0;
+  private_nh_.param("diagnostic_period", diagnostic_period, diagnostic_period);
+  if (!(diagnostic_period >= 0.01 && diagnostic_period <= 60.0))
+    throw std::invalid_argument("parameter '" + private_nh_.resolveName("diagnostic_period") +
+                                "' must be from 0.01 to 60 s (wall), got " + std::to_string(diagnostic_period));
+  diagnostics_timer_ = nh_.createSteadyTimer(ros::WallDuration(diagnostic_period),
+                                             [this](const ros::SteadyTimerEvent&) { diagnostics_.force_update(); });
+
   // Last: a service may be called as soon as it is advertised, and the spinner thread serves it from run() on.
   services_ = std::make_unique<SimulatorServices>(
       nh_, sim_, guard_, run_, settings_, [this] { return stamp(); },
@@ -45,6 +65,9 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
         if (markers_)
           markers_->clearTrails();
       });
+  reconfigure_ = std::make_unique<ReconfigureServer>(private_nh_, reconfigurableParameters(),
+                                                     [this](const std::vector<ReconfigurableParameter>& changed)
+                                                     { reconfigure(changed); });
 
   ROS_INFO("%s: %s formulation, %s at %.1f Hz, real-time factor %g%s%s, topics in '%s'",
            model_->description().name.c_str(), toString(settings_.formulation), toString(settings_.integrator.type),
@@ -52,31 +75,47 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& /
            settings_.lockstep_timeout > 0.0 ? ", in lockstep with its inputs" : "", nh_.getNamespace().c_str());
 }
 
+SimulatorNode::~SimulatorNode()
+{
+  stop();
+  diagnostics_timer_.stop();
+}
+
+void SimulatorNode::stop()
+{
+  stop_ = true;
+  inputs_.interrupt();
+}
+
 ros::Time SimulatorNode::stamp() const
 {
   return settings_.publish_clock ? ros::Time(sim_.time()) : ros::Time::now();
 }
 
-void SimulatorNode::run()
+void SimulatorNode::run(bool own_spinner)
 {
   using Clock = std::chrono::steady_clock;
-  ros::AsyncSpinner spinner(1);  // every subscription and service of this node (the global queue)
-  spinner.start();
-  const bool real_time = settings_.real_time_factor > 0.0;
-  const double period_s = real_time ? dt_ / settings_.real_time_factor : 0.0;
-  const auto period = std::chrono::duration<double>(period_s);
-  const auto idle_period = clockDuration(dt_);  // while paused at real_time_factor 0: publish at the nominal rate
+  std::unique_ptr<ros::AsyncSpinner> spinner;
+  if (own_spinner)
+  {
+    spinner = std::make_unique<ros::AsyncSpinner>(1);  // every subscription and service of this node (the global queue)
+    spinner->start();
+  }
   Clock::time_point start = Clock::now();
   next_log_ = start;
   // Sleep in slices, so that a long period (a slow rate or real-time factor) still notices shutdown.
-  const auto sleepUntil = [](Clock::time_point t)
+  const auto sleepUntil = [this](Clock::time_point t)
   {
-    for (Clock::time_point now = Clock::now(); now < t && ros::ok(); now = Clock::now())
+    for (Clock::time_point now = Clock::now(); now < t && running(); now = Clock::now())
       std::this_thread::sleep_until(std::min(t, now + std::chrono::milliseconds(100)));
   };
+  double real_time_factor = settings_.real_time_factor;
   long k = 0;
-  while (ros::ok())
+  while (running())
   {
+    const bool real_time = real_time_factor > 0.0;
+    const double period_s = real_time ? dt_ / real_time_factor : 0.0;
+    const auto period = std::chrono::duration<double>(period_s);
     if (real_time)
     {
       // Absolute deadlines (start + k T): sleeping errors never accumulate into drift.
@@ -88,9 +127,10 @@ void SimulatorNode::run()
                           model_->description().name.c_str(), std::chrono::duration<double>(now - deadline).count(),
                           period_s);
         start = now - std::chrono::duration_cast<Clock::duration>(period * k);
+        ++schedule_skips_;
       }
       sleepUntil(deadline);
-      if (!ros::ok())
+      if (!running())
         break;
     }
     bool idle;
@@ -98,12 +138,21 @@ void SimulatorNode::run()
       auto lock = guard_.forLoop();
       boundary(lock);
       idle = !run_.integrating();
+      if (schedule_changed_)
+      {
+        // A new real-time factor: the schedule starts again from this boundary.
+        schedule_changed_ = false;
+        real_time_factor = settings_.real_time_factor;
+        start = Clock::now();
+        k = -1;
+      }
     }
     ++k;
     if (!real_time && idle)
-      sleepUntil(Clock::now() + idle_period);
+      sleepUntil(Clock::now() + clockDuration(dt_));  // paused at real_time_factor 0: the nominal rate
   }
-  spinner.stop();
+  if (spinner)
+    spinner->stop();
 }
 
 void SimulatorNode::fail(const char* where, const std::string& why)
@@ -114,6 +163,8 @@ void SimulatorNode::fail(const char* where, const std::string& why)
       "%s: %s failed at t = %.6f s: %s. Paused, still publishing the last good state; call 'reset' or "
       "'set_state' to recover.",
       model_->description().name.c_str(), where, sim_.time(), why.c_str());
+  // At once on /diagnostics, not at the next periodic update (which then says the same).
+  diagnostics_.broadcast(diagnostic_msgs::DiagnosticStatus::ERROR, std::string(where) + " failed: " + why);
 }
 
 void SimulatorNode::boundary(std::unique_lock<std::mutex>& lock)
@@ -156,7 +207,7 @@ bool SimulatorNode::awaitInput(std::unique_lock<std::mutex>& lock, long received
     return true;
   const long step = step_;
   const double t = sim_.time();
-  if (!inputs_.waitForInput(lock, received, clockDuration(settings_.lockstep_timeout)) && ros::ok())
+  if (!inputs_.waitForInput(lock, received, clockDuration(settings_.lockstep_timeout)) && running())
   {
     ++lockstep_misses_;
     ROS_WARN_THROTTLE(5.0,
@@ -217,6 +268,7 @@ void SimulatorNode::integrateStep()
   {
     sim_.advanceTo(static_cast<double>(step_ + 1) * dt_);
     ++step_;
+    ++steps_;
   }
   catch (const std::exception& e)
   {
@@ -248,12 +300,235 @@ void SimulatorNode::logStatus()
   ROS_INFO("%s: %s", model_->description().name.c_str(), line.str().c_str());
 }
 
+std::vector<ReconfigurableParameter> SimulatorNode::reconfigurableParameters() const
+{
+  using Type = ReconfigurableParameter::Type;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<ReconfigurableParameter> table;
+  if (make_models_)
+    for (const ParameterDescription& p : model_->description().parameters)
+    {
+      ReconfigurableParameter r;
+      r.name = p.name;
+      const char* domain = p.domain == ParameterDomain::kPositive      ? ", > 0"
+                           : p.domain == ParameterDomain::kNonNegative ? ", >= 0"
+                                                                       : "";
+      r.description = p.description + " (" + p.symbol + ", " + p.unit + domain + ")";
+      r.min = p.domain == ParameterDomain::kFinite ? -kInf : 0.0;
+      r.max = kInf;
+      r.number = p.value;
+      r.default_number = p.default_value;
+      table.push_back(r);
+    }
+  // The settings a running node can change: everything but the rate, the clock, the formulation, the frames and the
+  // initial state, which shape what clients have already seen.
+  static const std::set<std::string> runtime{"real_time_factor", "rel_tol",           "abs_tol",     "rk4_step",
+                                             "variational_step", "variational_order", "max_steps",   "input_timeout",
+                                             "lockstep_timeout", "log_period",        "marker_rate", "trail_length",
+                                             "visual_density"};
+  const NodeSettings defaults;
+  for (const NumberSetting& spec : numberSettings())
+  {
+    if (!runtime.count(spec.name))
+      continue;
+    ReconfigurableParameter r;
+    r.name = spec.name;
+    r.type = spec.count ? Type::kInt : Type::kDouble;
+    r.description = std::string(spec.description) + ", " + spec.unit +
+                    (spec.zero_means ? std::string("; 0 = ") + spec.zero_means : std::string());
+    r.min = spec.zero_means ? 0.0 : spec.min;
+    r.max = spec.max;
+    const auto value = [&](const NodeSettings& s)
+    {
+      return spec.member   ? s.*(spec.member)
+             : spec.option ? s.integrator.*(spec.option)
+                           : static_cast<double>(s.integrator.*(spec.count));
+    };
+    r.number = value(settings_);
+    r.default_number = spec.count == &IntegratorOptions::max_steps ? kNodeMaxSteps : value(defaults);
+    table.push_back(r);
+  }
+  ReconfigurableParameter integrator;
+  integrator.name = "integrator";
+  integrator.type = Type::kString;
+  integrator.description = std::string("the integrator: ") + integratorTypeNames();
+  for (IntegratorType t : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf, IntegratorType::kRk4,
+                           IntegratorType::kIda, IntegratorType::kVariational})
+    integrator.choices.emplace_back(toString(t));
+  integrator.text = toString(settings_.integrator.type);
+  integrator.default_text = toString(sim_.formulation() == Formulation::kConstrained || model_->constraintCount() > 0
+                                         ? IntegratorType::kIda
+                                         : defaults.integrator.type);
+  table.push_back(integrator);
+  ReconfigurableParameter show_text;
+  show_text.name = "show_text";
+  show_text.type = Type::kBool;
+  show_text.description = "a text marker with t and E";
+  show_text.flag = settings_.show_text;
+  show_text.default_flag = defaults.show_text;
+  table.push_back(show_text);
+  return table;
+}
+
+void SimulatorNode::reconfigure(const std::vector<ReconfigurableParameter>& changed)
+{
+  using Type = ReconfigurableParameter::Type;
+  const auto start = std::chrono::steady_clock::now();
+  // The new values go where every value is read from, the private parameters (as dynamic_reconfigure's Server puts
+  // them), and are read back by the readers of the start, which judge them together with the rest; a refusal puts
+  // the old values back.
+  std::vector<std::pair<std::string, XmlRpc::XmlRpcValue>> previous;
+  bool physics = false;
+  for (const ReconfigurableParameter& c : changed)
+  {
+    XmlRpc::XmlRpcValue old;
+    previous.emplace_back(c.name, private_nh_.getParam(c.name, old) ? old : XmlRpc::XmlRpcValue());
+    for (const ParameterDescription& p : model_->description().parameters)
+      physics = physics || p.name == c.name;
+    switch (c.type)
+    {
+      case Type::kDouble:
+        private_nh_.setParam(c.name, c.number);
+        break;
+      case Type::kInt:
+        private_nh_.setParam(c.name, static_cast<int>(c.number));
+        break;
+      case Type::kBool:
+        private_nh_.setParam(c.name, c.flag);
+        break;
+      case Type::kString:
+        private_nh_.setParam(c.name, c.text);
+        break;
+    }
+  }
+  const auto restore = [&]
+  {
+    for (const auto& [name, value] : previous)
+      if (value.valid())
+        private_nh_.setParam(name, value);
+      else
+        private_nh_.deleteParam(name);
+  };
+  std::string what;
+  for (const ReconfigurableParameter& c : changed)
+    what += (what.empty() ? "" : ", ") + c.name;
+  try
+  {
+    ParameterReader params(private_nh_);
+    const Formulations models = physics ? make_models_(params) : models_;
+    const NodeSettings next = readNodeSettings(params, *models.minimal);
+    const auto compiled = std::chrono::steady_clock::now();
+    auto lock = guard_.forCallback();  // between two output steps: the change takes effect at this boundary
+    const bool integrator = next.integrator.type != settings_.integrator.type ||
+                            next.integrator.rel_tol != settings_.integrator.rel_tol ||
+                            next.integrator.abs_tol != settings_.integrator.abs_tol ||
+                            next.integrator.rk4_step != settings_.integrator.rk4_step ||
+                            next.integrator.variational_step != settings_.integrator.variational_step ||
+                            next.integrator.variational_order != settings_.integrator.variational_order ||
+                            next.integrator.max_steps != settings_.integrator.max_steps;
+    if (physics || integrator)
+      sim_.reconfigure(models, next.integrator);  // throws, changing nothing, if the state does not survive it
+    const bool markers = physics || next.marker_rate != settings_.marker_rate ||
+                         next.trail_length != settings_.trail_length ||
+                         next.visual_density != settings_.visual_density || next.show_text != settings_.show_text;
+    schedule_changed_ = next.real_time_factor != settings_.real_time_factor;
+    settings_.integrator = next.integrator;
+    settings_.real_time_factor = next.real_time_factor;
+    settings_.input_timeout = next.input_timeout;
+    settings_.lockstep_timeout = next.lockstep_timeout;
+    settings_.log_period = next.log_period;
+    settings_.marker_rate = next.marker_rate;
+    settings_.trail_length = next.trail_length;
+    settings_.visual_density = next.visual_density;
+    settings_.show_text = next.show_text;
+    settings_.initial = next.initial;
+    inputs_.setTimeout(settings_.input_timeout);
+    if (physics)
+    {
+      models_ = models;
+      model_ = models.minimal;
+      frames_.setModel(*model_);
+      if (settings_.publish_tf)
+        frames_.publishStatic(sim_.state().position, stamp());
+    }
+    if (markers)
+      markers_ = settings_.marker_rate > 0.0
+                     ? std::make_unique<MarkerPublisher>(nh_, *model_, models_.presentation, frames_, settings_)
+                     : nullptr;
+    const auto end = std::chrono::steady_clock::now();
+    ROS_INFO("%s: reconfigured %s at t = %.6f s%s (%.1f ms: %.1f ms to read%s, %.1f ms to apply)",
+             model_->description().name.c_str(), what.c_str(), sim_.time(),
+             physics ? (", E changed by " + std::to_string(sim_.reconfigurationWork()) + " J in all").c_str() : "",
+             std::chrono::duration<double, std::milli>(end - start).count(),
+             std::chrono::duration<double, std::milli>(compiled - start).count(), physics ? " and compile" : "",
+             std::chrono::duration<double, std::milli>(end - compiled).count());
+  }
+  catch (const std::exception& e)
+  {
+    restore();
+    const std::string why = model_->description().name + ": reconfiguration of " + what + " refused: " + e.what();
+    ROS_WARN("%s", why.c_str());
+    throw std::invalid_argument(why);
+  }
+}
+
+void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  using diagnostic_msgs::DiagnosticStatus;
+  auto lock = guard_.forCallback();
+  const auto now = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(now - seen_.wall).count();
+  const double simulated = sim_.time() - seen_.sim_time;  // negative across a reset: the rates say 0 then
+  const double achieved = wall > 0.0 && simulated >= 0.0 ? simulated / wall : 0.0;
+  const double steps_per_s = wall > 0.0 ? static_cast<double>(steps_ - seen_.steps) / wall : 0.0;
+  const long rhs = sim_.rhsEvaluations();
+  const double rhs_per_s = wall > 0.0 && rhs >= seen_.rhs ? static_cast<double>(rhs - seen_.rhs) / wall : 0.0;
+  const long misses = lockstep_misses_ - seen_.lockstep_misses;
+  const long skips = schedule_skips_ - seen_.schedule_skips;
+  const bool real_time = settings_.real_time_factor > 0.0;
+  // Rates over a period with a reset in it, or before the first full period, judge nothing.
+  const bool judged = simulated >= 0.0 && seen_.steps > 0;
+  if (run_.failed())
+    status.summary(DiagnosticStatus::ERROR, "integration failed: " + run_.failure());
+  else if (run_.paused())
+    status.summary(DiagnosticStatus::OK, "paused");
+  else if (misses > 0)
+    status.summaryf(DiagnosticStatus::WARN, "lockstep: %ld samples unanswered within %g s (lockstep_timeout)", misses,
+                    settings_.lockstep_timeout);
+  else if (skips > 0 || (judged && real_time && achieved < 0.9 * settings_.real_time_factor))
+    status.summaryf(DiagnosticStatus::WARN, "behind the real-time schedule: real-time factor %.3g of %.3g", achieved,
+                    settings_.real_time_factor);
+  else
+    status.summary(DiagnosticStatus::OK, "running");
+  status.add("system", model_->description().name);
+  status.add("simulated time (s)", sim_.time());
+  status.add("real-time factor achieved", achieved);
+  if (real_time)
+    status.add("real-time factor requested", settings_.real_time_factor);
+  else
+    status.add("real-time factor requested", "0 (as fast as possible)");
+  status.add("output steps per s", steps_per_s);
+  status.add("right-hand-side evaluations per s", rhs_per_s);
+  status.add("integrator", toString(settings_.integrator.type));
+  status.add("formulation", toString(settings_.formulation));
+  status.add("rel_tol", settings_.integrator.rel_tol);
+  status.add("abs_tol", settings_.integrator.abs_tol);
+  status.add("inputs received", inputs_.received());
+  const auto last = inputs_.lastInput();
+  status.add("last input age (s)", last ? std::to_string(std::chrono::duration<double>(now - *last).count()) : "none");
+  status.add("lockstep samples unanswered", lockstep_misses_);
+  status.add("schedule skips", schedule_skips_);
+  status.add("reconfigurations", reconfigure_ ? reconfigure_->accepted() : 0);
+  status.add("reconfiguration work (J)", sim_.reconfigurationWork());
+  seen_ = Seen{now, sim_.time(), steps_, rhs, lockstep_misses_, schedule_skips_};
+}
+
 int runSimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, const Formulations& models,
-                     const NodeSettings& settings)
+                     const NodeSettings& settings, ModelFactory make_models)
 {
   try
   {
-    SimulatorNode node(nh, private_nh, models, settings);
+    SimulatorNode node(nh, private_nh, models, settings, std::move(make_models));
     node.run();
   }
   catch (const std::exception& e)

@@ -34,8 +34,10 @@ public:
   /// `model` in its own coordinates. Throws std::invalid_argument on bad options or a bad initial state (the message
   /// names the value), or a model with constraints and an integrator that cannot hold them (only IDA can).
   Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial);
-  /// The system of `models` integrated in the formulation `which`, from the minimal state `initial`.
-  Simulation(const Formulations& models, Formulation which, const IntegratorOptions& options, const State& initial);
+  /// The system of `models` integrated in the formulation `which`, from the minimal state `initial` at time
+  /// `start_time` (s).
+  Simulation(const Formulations& models, Formulation which, const IntegratorOptions& options, const State& initial,
+             double start_time = 0.0);
 
   /// The model whose coordinates state(), setState() and reset() use: the minimal one when built from Formulations.
   const Model& model() const { return *minimal_; }
@@ -53,9 +55,12 @@ public:
   const Input& input() const { return input_; }
   /// Work done on the system by all applied forces Q since the start or the last reset, J. With no time-dependent
   /// Lagrangian term, E(t) - E(0) equals this (the work-energy balance).
-  double inputWork() const { return x_[2 * n_]; }
+  double inputWork() const { return work_before_ + x_[2 * n_]; }
+  /// The jumps of E = T + U that reconfigure() made since the start or the last reset, J: a parameter change at a
+  /// fixed state changes T and U. E(t) - E(0) = inputWork() + reconfigurationWork() for a Lagrangian without t.
+  double reconfigurationWork() const { return reconfiguration_work_; }
   /// Integral of L dt since the start or the last reset, J s (Hamilton's action).
-  double action() const { return x_[2 * n_ + 1]; }
+  double action() const { return action_before_ + x_[2 * n_ + 1]; }
   /// M, h, Q, q'', T, U, L of model() at state() under the inputs held (generalised forces on the Cartesian
   /// coordinates enter as Q = J^T F).
   Dynamics dynamics() const;
@@ -81,6 +86,11 @@ public:
   void advanceTo(double t);
   /// Replaces q and q' (validated, under the inputs held); time, work and action go on.
   void setState(const State& state);
+  /// Goes on with other models of the same system (new parameter values; the same coordinates and constraints) and
+  /// other integrator options, from the current state, time, work, action and held input, exactly as a Simulation
+  /// built here with them would (the integrator restarts). Throws std::invalid_argument, changing nothing, when the
+  /// state or the held input is not valid under the new models or the options are bad.
+  void reconfigure(const Formulations& models, const IntegratorOptions& options);
   /// Back to `state` at t = 0, with work and action zero and the input cleared.
   void reset(const State& state);
 
@@ -99,6 +109,8 @@ private:
   /// y' consistent with y (and lambda in y) at the current time and inputs: IDA's initial values after a restart.
   void consistentDerivative(Eigen::VectorXd& y, Eigen::VectorXd& yp) const;
   void start();
+  /// Everything but the state: the models, the integrator and the buffers (the constructor's and reconfigure()'s).
+  void build(const Formulations& models, Formulation which, const IntegratorOptions& options);
   /// The integrated model's state for a state in model()'s coordinates.
   State integratedFrom(const State& state) const;
   /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: dof() entries of scratch for Q.
@@ -131,6 +143,10 @@ private:
   Eigen::VectorXd hessians_;
   Eigen::VectorXd yp_;
   double t_ = 0.0;
+  double reconfiguration_work_ = 0.0;
+  // Work and action up to the last reconfigure(), which starts the integrator's quadratures again from 0, as a
+  // Simulation built there would: the error weights, and so every step, are then that simulation's.
+  double work_before_ = 0.0, action_before_ = 0.0;
   Eigen::VectorXd x_;
   Eigen::VectorXd scratch_;
   Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation

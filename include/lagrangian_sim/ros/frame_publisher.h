@@ -23,6 +23,9 @@ public:
   /// Resolves every frame's parent once. Throws std::invalid_argument naming a frame if the table is malformed.
   FramePublisher(const Model& model, const NodeSettings& settings);
 
+  /// Goes on with another model of the same system (the same frames, with new parameter values): a reconfiguration.
+  void setModel(const Model& model);
+
   /// The fixed joints, on tf_static.
   void publishStatic(const Eigen::VectorXd& q, const ros::Time& stamp);
   /// The moving joints at q and simulated time t (a system file's positions may depend on it), on tf.
@@ -40,9 +43,9 @@ private:
   geometry_msgs::TransformStamped transform(size_t frame, const Eigen::VectorXd& q, const ros::Time& stamp,
                                             const std::vector<Eigen::Vector3d>* positions = nullptr) const;
 
-  const Model& model_;
-  const std::vector<FrameInfo>& frames_;
-  bool particle_frames_ = false;  ///< some frame sits at its particle's r_i(q, t) (a system file's)
+  const Model* model_;
+  std::vector<FrameInfo> frames_;  ///< model_'s, whose offsets hold parameter values
+  bool particle_frames_ = false;   ///< some frame sits at its particle's r_i(q, t) (a system file's)
   std::string root_;
   std::vector<int> parents_;
   std::vector<std::string> names_, parent_names_;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <condition_variable>
 #include <mutex>
 #include <string>
@@ -34,6 +35,12 @@ public:
   void clear();
   /// Input messages accepted (and resets) so far, with the guard held.
   long received() const { return received_; }
+  /// With the guard held: a new input_timeout (a reconfiguration), from the next boundary on.
+  void setTimeout(double input_timeout) { timeout_ = input_timeout; }
+  /// With the guard held: when the last input message was accepted (steady clock), or nullopt before the first.
+  std::optional<std::chrono::steady_clock::time_point> lastInput() const { return last_input_; }
+  /// Ends any wait for input now and refuses to wait again: the node is stopping (a nodelet unloaded).
+  void interrupt();
   /// Whether any node publishes to the input topics.
   bool hasPublishers() const;
   /// With the guard held by `lock`: releases it until a message after the first `received` ones is accepted, or
@@ -58,7 +65,9 @@ private:
   Simulation& sim_;
   StateGuard& guard_;
   const std::string system_;
-  const double timeout_;
+  double timeout_;
+  std::optional<std::chrono::steady_clock::time_point> last_input_;
+  bool interrupted_ = false;
   Channel applied_, generalized_;
   long received_ = 0;
   std::condition_variable arrived_;
