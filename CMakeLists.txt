@@ -20,8 +20,8 @@ if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${PROJECT_SOUR
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation roscpp rosgraph_msgs
-  sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs)
+  diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation nodelet pluginlib roscpp
+  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 # SUNDIALS 3.1 to 7.x: CVODE and IDA on serial vectors and dense matrices (src/integrators/sundials_compat.h holds what
@@ -98,8 +98,8 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
-  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime roscpp
-    rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nodelet
+    pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
   DEPENDS EIGEN3 GINAC SUNDIALS
 )
 
@@ -247,6 +247,26 @@ add_dependencies(${PROJECT_NAME}_cart_pendulum_controller ${${PROJECT_NAME}_EXPO
 target_link_libraries(${PROJECT_NAME}_cart_pendulum_controller ${PROJECT_NAME}_control ${catkin_LIBRARIES})
 list(APPEND LAGRANGIAN_SIM_NODES ${PROJECT_NAME}_cart_pendulum_controller)
 
+# ---- the same as nodelets (nodelet_plugins.xml): lagrangian_sim/Simulator and lagrangian_sim/CartPendulumController ---
+add_library(${PROJECT_NAME}_nodelets src/nodelets/cart_pendulum_controller_nodelet.cpp
+                                     src/nodelets/simulator_nodelet.cpp)
+add_dependencies(${PROJECT_NAME}_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros ${PROJECT_NAME}_control ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+if(TARGET pluginlib::pluginlib)
+  # Debian's ROS 1 nodelet is built on ROS 2's pluginlib (a CMake target; plugins found through the ament index,
+  # below), Noetic's on ROS 1's (in catkin_INCLUDE_DIRS; plugins found through package.xml's export).
+  target_link_libraries(${PROJECT_NAME}_nodelets pluginlib::pluginlib)
+endif()
+# The ament index entries ROS 2's pluginlib reads, in the devel space and installed (ROS 1's ignores them).
+set(LAGRANGIAN_SIM_AMENT_INDEX share/ament_index/resource_index)
+file(WRITE ${CATKIN_DEVEL_PREFIX}/${LAGRANGIAN_SIM_AMENT_INDEX}/nodelet__pluginlib__plugin/${PROJECT_NAME}
+     "share/${PROJECT_NAME}/nodelet_plugins.xml\n")
+file(WRITE ${CATKIN_DEVEL_PREFIX}/${LAGRANGIAN_SIM_AMENT_INDEX}/packages/${PROJECT_NAME} "")
+configure_file(nodelet_plugins.xml ${CATKIN_DEVEL_PREFIX}/share/${PROJECT_NAME}/nodelet_plugins.xml COPYONLY)
+install(DIRECTORY ${CATKIN_DEVEL_PREFIX}/${LAGRANGIAN_SIM_AMENT_INDEX}/ DESTINATION ${LAGRANGIAN_SIM_AMENT_INDEX})
+list(APPEND LAGRANGIAN_SIM_NODES ${PROJECT_NAME}_nodelets)
+
 # ---- benchmarks (built, never run as tests) ---------------------------------------------------------------------
 # Accuracy against cost of every integrator (bench/accuracy_cost.py runs it and plots).
 add_executable(${PROJECT_NAME}_accuracy_cost bench/accuracy_cost.cpp)
@@ -272,7 +292,8 @@ else()
 endif()
 
 # ---- install ---------------------------------------------------------------------------------------------------
-install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
+install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
+                ${PROJECT_NAME}_symbolic
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -284,6 +305,7 @@ install(TARGETS ${PROJECT_NAME}_atwood_machine_node ${PROJECT_NAME}_cart_pendulu
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch system_files urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # generate_messages() installs the devel space's Python messages with the bytecode Python left beside them, which
 # names the devel space; Python writes its own for the install space. (DESTDIR, read when installing, as CMake's own
 # install scripts do.)
@@ -405,8 +427,10 @@ if(CATKIN_ENABLE_TESTING)
                          test/ros/test_robot_state_publisher.cpp)
   add_dependencies(${PROJECT_NAME}_test_robot_state_publisher ${PROJECT_NAME}_robot_description)
   package_rostest(test_live_node test/ros/live_node.test test/ros/test_live_node.cpp)
+  add_rostest(test/ros/live_nodelet.test DEPENDENCIES ${PROJECT_NAME}_test_live_node)
   package_rostest(test_controller test/ros/controller_balance.test test/ros/test_controller.cpp)
   add_rostest(test/ros/controller_swing_up.test DEPENDENCIES ${PROJECT_NAME}_test_controller)
+  add_rostest(test/ros/controller_balance_nodelet.test DEPENDENCIES ${PROJECT_NAME}_test_controller)
   foreach(target ${LAGRANGIAN_SIM_ROSTESTS})
     add_dependencies(${target} ${LAGRANGIAN_SIM_NODES})
     target_link_libraries(${target} ${PROJECT_NAME}_ros ${catkin_LIBRARIES})

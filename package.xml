@@ -23,6 +23,9 @@
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
+  <!-- the simulator and the controller as nodelets (nodelet_plugins.xml) -->
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>rosgraph_msgs</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
@@ -66,4 +69,8 @@
   <!-- scripts/check_setup resolves rosdep.yaml's keys for every platform with rosdep itself -->
   <test_depend>python3-rosdep</test_depend>
   <build_depend>benchmark</build_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

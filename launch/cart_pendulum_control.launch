@@ -17,6 +17,7 @@
   <arg name="log_period" default="1.0" doc="wall s between the simulator's status lines; 0 = silent"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="start rviz"/>
+  <arg name="nodelet" default="false" doc="true: the simulator and the controller as nodelets in one manager ($(arg ns)/manager), which passes their messages without serialising them"/>
 
   <param name="/use_sim_time" type="bool" value="$(arg publish_clock)"/>
   <include file="$(find lagrangian_sim)/launch/cart_pendulum.launch">
@@ -27,11 +28,16 @@
     <arg name="log_period" value="$(arg log_period)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="manager" value="$(eval 'manager' if nodelet else '')"/>
   </include>
   <rosparam param="/$(arg ns)/simulator/initial_position" subst_value="true">[0.0, $(arg initial_theta)]</rosparam>
   <rosparam param="/$(arg ns)/simulator/initial_velocity">[0.0, 0.0]</rosparam>
   <group ns="$(arg ns)">
-    <node pkg="lagrangian_sim" type="cart_pendulum_controller" name="controller" output="$(arg output)"
+    <node if="$(arg nodelet)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="$(arg output)"
+          required="true"/>
+    <node pkg="$(eval 'nodelet' if nodelet else 'lagrangian_sim')"
+          type="$(eval 'nodelet' if nodelet else 'cart_pendulum_controller')" name="controller"
+          args="$(eval 'load lagrangian_sim/CartPendulumController manager' if nodelet else '')" output="$(arg output)"
           required="true">
       <param name="mode" type="str" value="$(arg mode)"/>
       <rosparam param="q_weights" subst_value="true">$(arg q_weights)</rosparam>

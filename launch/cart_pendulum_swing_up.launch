@@ -7,6 +7,7 @@
   <arg name="publish_clock" default="false" doc="publish /clock, stamp with simulation time, and run the controller on it"/>
   <arg name="max_force" default="5.0" doc="the force is saturated at this, N"/>
   <arg name="lockstep_timeout" default="0.1" doc="wall s the simulator waits after each sample for the controller's force (any real_time_factor, 0 included); 0 = no lockstep"/>
+  <arg name="nodelet" default="false" doc="true: the simulator and the controller as nodelets in one manager"/>
   <arg name="log_period" default="1.0" doc="wall s between the simulator's status lines; 0 = silent"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="start rviz"/>

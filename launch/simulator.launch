@@ -22,13 +22,17 @@
   <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
+  <arg name="manager" default="" doc="a nodelet manager to run the simulator in (lagrangian_sim/Simulator); empty: a process of its own"/>
   <arg name="use_robot_state_publisher" default="false"
        doc="true: robot_state_publisher broadcasts tf from the URDF and joint_states; the node's own tf is off"/>
   <arg name="rviz" default="false" doc="start rviz with rviz_config"/>
   <arg name="rviz_config" default="$(find lagrangian_sim)/config/$(arg system).rviz" doc="rviz display config"/>
 
   <group ns="$(arg ns)">
-    <node pkg="lagrangian_sim" type="$(arg system)_node" name="simulator" output="$(arg output)" required="true">
+    <node pkg="$(eval 'nodelet' if manager else 'lagrangian_sim')" type="$(eval 'nodelet' if manager else system + '_node')" name="simulator"
+          args="$(eval 'load lagrangian_sim/Simulator ' + manager if manager else '')" output="$(arg output)"
+          required="true">
+      <param if="$(eval manager != '')" name="system" type="str" value="$(arg system)"/>
       <rosparam command="load" file="$(arg config)"/>
       <param name="publish_rate" type="double" value="$(arg publish_rate)"/>
       <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>

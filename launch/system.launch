@@ -24,11 +24,14 @@
   <arg name="marker_rate" default="100.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none. 100, not the built-in systems' 30: a rod between particles is redrawn only with the markers, and at 30 Hz its far end lags the frames"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
+  <arg name="manager" default="" doc="a nodelet manager to run the simulator in (lagrangian_sim/Simulator); empty: a process of its own"/>
   <arg name="rviz" default="false" doc="start rviz with rviz_config"/>
   <arg name="rviz_config" default="$(find lagrangian_sim)/config/system.rviz" doc="rviz display config"/>
 
   <group ns="$(arg ns)">
-    <node pkg="lagrangian_sim" type="lagrangian_node" name="simulator" output="$(arg output)" required="true">
+    <node pkg="$(eval 'nodelet' if manager else 'lagrangian_sim')" type="$(eval 'nodelet' if manager else 'lagrangian_node')" name="simulator"
+          args="$(eval 'load lagrangian_sim/Simulator ' + manager if manager else '')" output="$(arg output)"
+          required="true">
       <param name="system_file" type="str" value="$(arg file)"/>
       <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
       <param name="publish_rate" type="double" value="$(arg publish_rate)"/>

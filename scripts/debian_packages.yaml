@@ -16,6 +16,9 @@ message_runtime: {debian: [ros-message-runtime]}
 roscpp: {debian: [libroscpp-dev, librosconsole-dev]}
 tf2_ros: {debian: [libtf2-ros-dev]}
 diagnostic_updater: {debian: [libdiagnostic-updater-dev]}
+# the nodelet library, its manager and loader (rosrun nodelet nodelet), and pluginlib
+nodelet: {debian: [libnodelet-dev, libnodeletlib-dev, libnodeletlib-tools, python3-nodelet]}
+pluginlib: {debian: [pluginlib-dev]}
 # the messages and services (Config, Reconfigure), the dynparam tool and the Python client
 dynamic_reconfigure: {debian: [libdynamic-reconfigure-config-init-mutex-dev, python3-dynamic-reconfigure]}
 # message packages: C++ headers, the .msg files, and the Python modules (scripts and benchmarks use those)

@@ -20,89 +20,95 @@
 
 namespace lagrangian_sim
 {
+SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& system)
+{
+  SimulatorSetup setup;
+  if (!system.empty())
+  {
+    setup.system = system;
+    setup.make_models = [system](ParameterSource& source) { return makeFormulations(system, source); };
+    setup.models = setup.make_models(params);
+    setup.settings = readNodeSettings(params, *setup.models.minimal);
+    // The symbolic equations of the active formulation (the same options as the simulation), in symbols.
+    const auto start = ros::WallTime::now();
+    std::map<std::string, std::string> options;
+    for (const OptionDescription& o : setup.models.minimal->description().options)
+      options[o.name] = o.value;
+    setup.settings.equations = deriveEquationText(system, options, setup.settings.formulation);
+    ROS_DEBUG("%s: symbolic derivation took %.1f ms", system.c_str(), (ros::WallTime::now() - start).toSec() * 1e3);
+    return setup;
+  }
+  const std::string url = params.text("system_file", "");
+  if (url.empty())
+    throw std::invalid_argument("parameter '" + params.fullName("system_file") +
+                                "' is required: the path (or package:// URL) of a system file, such as "
+                                "package://lagrangian_sim/system_files/double_pendulum.yaml");
+  const auto start = ros::WallTime::now();
+  SystemFile file;
+  try
+  {
+    file = readSystemFile(url);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument("parameter '" + params.fullName("system_file") + "': " + e.what());
+  }
+  setup.system = file.derivation.system;
+  setup.settings.equations = file.derivation.text();
+  setup.make_models = [file](ParameterSource& source)
+  {
+    SystemFile f = file;
+    readParameterValues(f, source);
+    return compileSystemFormulations(f);
+  };
+  setup.models = setup.make_models(params);
+  EquationText equations = std::move(setup.settings.equations);
+  setup.settings = readNodeSettings(params, *setup.models.minimal);
+  setup.settings.equations = std::move(equations);
+  ROS_INFO("%s: %s read, derived and compiled in %.1f ms", setup.system.c_str(), url.c_str(),
+           (ros::WallTime::now() - start).toSec() * 1e3);
+  return setup;
+}
+
+void warnUnread(const ParameterReader& params, const std::string& system)
+{
+  for (const auto& unread : params.unread())
+    ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", unread.c_str(), system.c_str());
+}
+
 namespace
 {
-// ros::init under `name`, then `configure` builds the models and settings from the private parameters (and names
-// the system for the typo warning); a failure there is one ROS_FATAL and the exit status 1. Then the node runs.
-int runNode(int argc, char** argv, const std::string& name,
-            const std::function<std::string(ParameterReader&, Formulations&, NodeSettings&, ModelFactory&)>& configure)
+// ros::init under `name`, then the models and settings from the private parameters; a failure there is one
+// ROS_FATAL and the exit status 1. Then the node runs.
+int runNode(int argc, char** argv, const std::string& name, const std::string& system)
 {
   ros::init(argc, argv, name);
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
-  Formulations models;
-  NodeSettings settings;
-  ModelFactory make_models;
+  SimulatorSetup setup;
   try
   {
     ParameterReader params(private_nh);
-    const std::string system = configure(params, models, settings, make_models);
-    for (const auto& unread : params.unread())
-      ROS_WARN("parameter '%s' is not a parameter of %s and is ignored (a typo?)", unread.c_str(), system.c_str());
+    setup = readSimulatorSetup(params, system);
+    warnUnread(params, setup.system);
   }
   catch (const std::exception& e)
   {
     ROS_FATAL("%s", e.what());
     return 1;
   }
-  return runSimulatorNode(nh, private_nh, models, settings, make_models);
+  return runSimulatorNode(nh, private_nh, setup.models, setup.settings, setup.make_models);
 }
 }  // namespace
 
 int runSystemNode(int argc, char** argv, const std::string& system)
 {
-  return runNode(argc, argv, system,
-                 [&](ParameterReader& params, Formulations& models, NodeSettings& settings, ModelFactory& make)
-                 {
-                   make = [system](ParameterSource& source) { return makeFormulations(system, source); };
-                   models = make(params);
-                   settings = readNodeSettings(params, *models.minimal);
-                   // The symbolic equations of the active formulation (the same options as the simulation), in
-                   // symbols.
-                   const auto start = ros::WallTime::now();
-                   std::map<std::string, std::string> options;
-                   for (const OptionDescription& o : models.minimal->description().options)
-                     options[o.name] = o.value;
-                   settings.equations = deriveEquationText(system, options, settings.formulation);
-                   ROS_DEBUG("%s: symbolic derivation took %.1f ms", system.c_str(),
-                             (ros::WallTime::now() - start).toSec() * 1e3);
-                   return system;
-                 });
+  return runNode(argc, argv, system, system);
 }
 
 int runSystemFileNode(int argc, char** argv)
 {
-  return runNode(argc, argv, "lagrangian_node",
-                 [](ParameterReader& params, Formulations& models, NodeSettings& settings, ModelFactory& make)
-                 {
-                   const std::string url = params.text("system_file", "");
-                   if (url.empty())
-                     throw std::invalid_argument("parameter '" + params.fullName("system_file") +
-                                                 "' is required: the path (or package:// URL) of a system file, "
-                                                 "such as package://lagrangian_sim/system_files/double_pendulum.yaml");
-                   const auto start = ros::WallTime::now();
-                   SystemFile file;
-                   try
-                   {
-                     file = readSystemFile(url);
-                   }
-                   catch (const std::invalid_argument& e)
-                   {
-                     throw std::invalid_argument("parameter '" + params.fullName("system_file") + "': " + e.what());
-                   }
-                   make = [file](ParameterSource& source)
-                   {
-                     SystemFile f = file;
-                     readParameterValues(f, source);
-                     return compileSystemFormulations(f);
-                   };
-                   models = make(params);
-                   settings = readNodeSettings(params, *models.minimal);
-                   settings.equations = file.derivation.text();
-                   ROS_INFO("%s: %s read, derived and compiled in %.1f ms", file.derivation.system.c_str(), url.c_str(),
-                            (ros::WallTime::now() - start).toSec() * 1e3);
-                   return file.derivation.system;
-                 });
+  return runNode(argc, argv, "lagrangian_node", "");
 }
 
 }  // namespace lagrangian_sim

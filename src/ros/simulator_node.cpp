@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <boost/make_shared.hpp>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
@@ -249,8 +250,10 @@ void SimulatorNode::publishSample()
   published_ = true;
   const State s = sim_.state();
   const Dynamics d = sim_.dynamics();
-  joint_states_pub_.publish(jointStateMessage(model_->description(), s, d, now));
-  energy_pub_.publish(energyMessage(sim_, d, settings_.frame_id, now));
+  // As shared pointers: a subscriber in the same nodelet manager gets the message itself, without serialisation.
+  joint_states_pub_.publish(
+      boost::make_shared<sensor_msgs::JointState>(jointStateMessage(model_->description(), s, d, now)));
+  energy_pub_.publish(boost::make_shared<Energy>(energyMessage(sim_, d, settings_.frame_id, now)));
   if (constraint_forces_pub_.getNumSubscribers() > 0)  // a KKT solve per sample, for listeners only
     constraint_forces_pub_.publish(constraintForcesMessage(sim_, settings_.frame_id, now));
 
