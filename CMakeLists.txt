@@ -21,7 +21,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation nodelet pluginlib roscpp
-  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs)
+  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 # SUNDIALS 3.1 to 7.x: CVODE and IDA on serial vectors and dense matrices (src/integrators/sundials_compat.h holds what
@@ -99,7 +99,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
   CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nodelet
-    pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
+    pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3 GINAC SUNDIALS
 )
 
@@ -428,6 +428,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(${PROJECT_NAME}_test_robot_state_publisher ${PROJECT_NAME}_robot_description)
   package_rostest(test_live_node test/ros/live_node.test test/ros/test_live_node.cpp)
   add_rostest(test/ros/live_nodelet.test DEPENDENCIES ${PROJECT_NAME}_test_live_node)
+  find_package(rosbag REQUIRED)
+  find_package(topic_tools REQUIRED)
+  package_rostest(test_rosbag test/ros/rosbag_round_trip.test test/ros/test_rosbag.cpp)
+  target_include_directories(${PROJECT_NAME}_test_rosbag SYSTEM PRIVATE ${rosbag_INCLUDE_DIRS} ${topic_tools_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_rosbag ${rosbag_LIBRARIES} ${topic_tools_LIBRARIES})
   package_rostest(test_controller test/ros/controller_balance.test test/ros/test_controller.cpp)
   add_rostest(test/ros/controller_swing_up.test DEPENDENCIES ${PROJECT_NAME}_test_controller)
   add_rostest(test/ros/controller_balance_nodelet.test DEPENDENCIES ${PROJECT_NAME}_test_controller)

@@ -31,6 +31,7 @@
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <build_depend>message_generation</build_depend>
@@ -61,7 +62,9 @@
   <test_depend>clang-format</test_depend>
   <!-- SymPy reads the printed equations back (test_symbolic) -->
   <test_depend>python3-sympy</test_depend>
-  <test_depend>tf2_msgs</test_depend>
+  <!-- the record-and-replay rostest -->
+  <test_depend>rosbag</test_depend>
+  <test_depend>topic_tools</test_depend>
   <!-- check_urdf -->
   <test_depend>liburdfdom-tools</test_depend>
   <!-- scripts/test's builds of the same sources (the SUNDIALS version matrix) from a compiler cache -->

@@ -208,6 +208,35 @@ void throughput(benchmark::State& state, const Formulations& models, const State
   }
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
+// What the simulator node does at real_time_factor 0, without ROS: its default integrator and tolerances (CVODE Adams
+// at 1e-12, at most 10000 steps per output step), from its default state, output every 0.01 s with the sample's
+// dynamics (energies, generalised forces) computed at each boundary. bench/node_bench.py sets the node's fast mode
+// against this, in the same run.
+void nodeAlone(benchmark::State& state, const std::string& system)
+{
+  DefaultParameters defaults;
+  const Formulations models = makeFormulations(system, defaults);
+  IntegratorOptions options;
+  options.max_steps = 10000;
+  const SystemDescription& d = models.minimal->description();
+  const auto vec = [](const std::vector<double>& v)
+  { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval(); };
+  const State initial{vec(d.default_position), vec(d.default_velocity)};
+  double simulated = 0.0;
+  for (auto _ : state)
+  {
+    Simulation sim(models, Formulation::kMinimal, options, initial);
+    for (int k = 1; k <= 2000; ++k)
+    {
+      const Dynamics sample = sim.dynamics();
+      benchmark::DoNotOptimize(sample.kinetic_energy);
+      sim.advanceTo(k * 0.01);
+    }
+    simulated += sim.time();
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
 void cvodeThroughput(benchmark::State& state, const std::shared_ptr<const Model>& model, const State& initial)
 {
   throughput(state, Formulations{model, nullptr, {}}, initial);
@@ -522,6 +551,11 @@ int main(int argc, char** argv)
                                  cvodeThroughput<AtwoodMachine<>>(s, makeState({0.5}, {0.0}), long_rope);
                                })
       ->Unit(benchmark::kMillisecond);
+
+  for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
+    benchmark::RegisterBenchmark((std::string("node_alone/") + system).c_str(),
+                                 [system](benchmark::State& s) { nodeAlone(s, system); })
+        ->Unit(benchmark::kMillisecond);
 
   otherIntegrators<CartPendulum<>>("cart_pendulum", makeState({0.0, 2.5}, {0.3, 4.0}));
   otherIntegrators<SpringPendulum<>>("spring_pendulum", makeState({0.8, 0.9}, {0.0, 1.0}));

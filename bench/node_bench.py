@@ -4,8 +4,9 @@
   1. Real time at publish_rate 1000: achieved rate, p50/p99 of the period jitter (|stamp difference - 1 ms|, from the
      node's own header stamps, i.e. when it published), and the node's CPU use (utime + stime from /proc over the
      window, as % of one core).  Targets: rate within 0.5 %, p99 jitter < 1 ms, CPU < 10 %.
-  2. real_time_factor 0 at 100 Hz output with one subscriber, on the node's /clock: simulated s per wall s.
-     Target: >= 500.
+  2. real_time_factor 0 at 100 Hz output with one subscriber, on the node's /clock: simulated s per wall s, against
+     the same Simulation without ROS (lagrangian_sim_bench's node_alone/<system>: the node's integrator, tolerances,
+     output rate and per-sample dynamics), measured in the same run. Target: at least half of it.
   3. A flood of 10,000 force messages per second for 10 s at 100 Hz real time: the joint_states rate during the
      flood and the node's resident memory before and after.
   4. The closed loop with cart_pendulum_controller at 100 Hz and 1 kHz, real time: from a joint_states sample to the
@@ -13,6 +14,12 @@
 
 Run: scripts/bench (or, with the package's devel space sourced, /usr/bin/python3 bench/node_bench.py [SYSTEM]).
 It starts its own master on port 11399 and stops everything it started.
+
+  /usr/bin/python3 bench/node_bench.py --fast [--before DIR] [--rounds N] [SYSTEM]
+
+measures only the fast mode against node_alone, in N interleaved rounds (default 3); with --before, also the node
+in DIR (a copy of an earlier build's <system>_node and liblagrangian_sim_*.so), so that a change is measured before
+and after in one run.
 """
 import os
 import signal
@@ -65,10 +72,16 @@ def percentile(values, p):
 
 
 class Node:
-    def __init__(self, system, ns, params):
-        args = [node_executable(system), "__ns:=/" + ns, "__name:=simulator"]
+    def __init__(self, system, ns, params, directory=None, manager=None):
+        env = dict(os.environ)
+        if directory:  # an earlier build: its node, and its libraries ahead of the devel space's (RUNPATH)
+            env["LD_LIBRARY_PATH"] = directory + ":" + env.get("LD_LIBRARY_PATH", "")
+        exe = os.path.join(directory, system + "_node") if directory else node_executable(system)
+        if manager:  # the nodelet lagrangian_sim/Simulator in that manager
+            exe = ["rosrun", "nodelet", "nodelet", "load", "lagrangian_sim/Simulator", manager, "_system:=" + system]
+        args = (exe if isinstance(exe, list) else [exe]) + ["__ns:=/" + ns, "__name:=simulator"]
         args += ["_%s:=%s" % kv for kv in params.items()]
-        self.proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
 
     def stop(self):
         self.proc.send_signal(signal.SIGINT)
@@ -141,9 +154,21 @@ def real_time_1khz(system, seconds=10.0):
         node.stop()
 
 
-def as_fast_as_possible(system, seconds=10.0):
+def node_alone(system):
+    """Simulated s per wall s of the node's Simulation without ROS (lagrangian_sim_bench, node_alone/<system>)."""
+    import json
+    import tempfile
+    with tempfile.NamedTemporaryFile(suffix=".json") as out:
+        subprocess.run([executable("lagrangian_sim_bench"), "--benchmark_filter=^node_alone/%s$" % system,
+                        "--benchmark_min_time=2", "--benchmark_out=" + out.name, "--benchmark_out_format=json"],
+                       stdout=subprocess.DEVNULL, check=True)
+        with open(out.name) as f:
+            return json.load(f)["benchmarks"][0]["sim_s_per_wall_s"]
+
+
+def as_fast_as_possible(system, seconds=10.0, directory=None):
     node = Node(system, "bench_fast", {"publish_rate": 100.0, "real_time_factor": 0.0, "publish_clock": True,
-                                       "log_period": 0.0})
+                                       "log_period": 0.0}, directory)
     try:
         # The one subscriber: joint_states. Simulation time is read from get_energy (its stamp is simulation time
         # with publish_clock), so that no second high-rate subscriber competes for the CPU.
@@ -199,17 +224,25 @@ def flood(system, seconds=10.0, rate=10000.0):
         node.stop()
 
 
-def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_factor=1.0):
+def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_factor=1.0, nodelet=False):
     """cart_pendulum_controller balancing the cart pendulum: from a joint_states sample to the first sample whose
     applied force (effort[0], the held F) is the one the controller computed from it (controller_status carries the
     stamp of the sample it answered). One publish period means the force acted from the very next step. At
     real_time_factor 0 the stamps are simulated time (publish_clock), and the speed is simulated s per wall s."""
-    ns = "bench_loop%d_%d" % (int(rate), int(1e3 * lockstep_timeout))
+    ns = "bench_loop%d_%d%s" % (int(rate), int(1e3 * lockstep_timeout), "_nodelet" if nodelet else "")
     rospy.set_param("/%s/simulator/initial_position" % ns, [0.0, 0.1])
+    manager = None
+    if nodelet:  # the simulator and the controller in one manager
+        manager = subprocess.Popen(["rosrun", "nodelet", "nodelet", "manager", "__ns:=/" + ns, "__name:=manager"],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     node = Node("cart_pendulum", ns, {"publish_rate": rate, "log_period": 0.0, "lockstep_timeout": lockstep_timeout,
                                       "real_time_factor": real_time_factor,
-                                      "publish_clock": "true" if real_time_factor == 0.0 else "false"})
+                                      "publish_clock": "true" if real_time_factor == 0.0 else "false"},
+                manager="/%s/manager" % ns if nodelet else None)
     node_args = [executable("cart_pendulum_controller"), "__ns:=/" + ns, "__name:=controller", "_mode:=balance"]
+    if nodelet:
+        node_args = ["rosrun", "nodelet", "nodelet", "load", "lagrangian_sim/CartPendulumController",
+                     "/%s/manager" % ns, "__ns:=/" + ns, "__name:=controller", "_mode:=balance"]
     lock = threading.Lock()
     applied = []   # (stamp, effort[0])
     answered = []  # (stamp of the sample answered, force)
@@ -234,6 +267,9 @@ def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_fact
         controller.send_signal(signal.SIGINT)
         controller.wait(5)
         node.stop()
+        if manager:
+            manager.send_signal(signal.SIGINT)
+            manager.wait(10)
         for sub in subs:
             sub.unregister()
     speed = (states[-1][0] - states[0][0]) / seconds if len(states) > 1 else 0.0
@@ -250,17 +286,48 @@ def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_fact
     return {"p50": percentile(latencies, 50), "p99": percentile(latencies, 99), "period": period,
             "next_step": sum(1 for x in latencies if x < 1.5 * period) / max(1, len(latencies)),
             "samples": len(latencies), "speed": speed, "lockstep": lockstep_timeout,
-            "real_time_factor": real_time_factor}
+            "real_time_factor": real_time_factor, "nodelet": nodelet}
+
+
+def fast_only(system, rounds, before):
+    """The fast mode against node_alone (and the node of an earlier build), interleaved, `rounds` times."""
+    rows = {"node_alone": [], "node": [], "node (before)": []}
+    for _ in range(rounds):
+        rows["node_alone"].append(node_alone(system))
+        rows["node"].append(as_fast_as_possible(system)["speed"])
+        if before:
+            rows["node (before)"].append(as_fast_as_possible(system, directory=before)["speed"])
+    alone = sorted(rows["node_alone"])[len(rows["node_alone"]) // 2]
+    print("\n%s, %s, %d interleaved rounds: simulated s per wall s (median; all)" % (system, time.strftime("%Y-%m-%d"),
+                                                                                   rounds))
+    print("| run | median | all | of node_alone |\n|---|---|---|---|")
+    for name, values in rows.items():
+        if values:
+            median = sorted(values)[len(values) // 2]
+            print("| %s | %.0f | %s | %.2f |" % (name, median, ", ".join("%.0f" % v for v in values), median / alone))
 
 
 def main():
-    system = sys.argv[1] if len(sys.argv) > 1 else "cart_pendulum"
+    argv = sys.argv[1:]
+    fast, before, rounds = "--fast" in argv, None, 3
+    if "--before" in argv:
+        before = os.path.abspath(argv[argv.index("--before") + 1])
+        del argv[argv.index("--before"):argv.index("--before") + 2]
+    if "--rounds" in argv:
+        rounds = int(argv[argv.index("--rounds") + 1])
+        del argv[argv.index("--rounds"):argv.index("--rounds") + 2]
+    argv = [a for a in argv if a != "--fast"]
+    system = argv[0] if argv else "cart_pendulum"
     core = subprocess.Popen(["rosmaster", "--core", "-p", str(PORT)], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     try:
         time.sleep(1.5)
         rospy.init_node("node_bench", anonymous=True, disable_signals=True)
+        if fast:
+            fast_only(system, rounds, before)
+            return
         rt = real_time_1khz(system)
+        alone = node_alone(system)
         fast = as_fast_as_possible(system)
         fl = flood(system)
         st = start_up(system)
@@ -268,15 +335,19 @@ def main():
         if system == "cart_pendulum":
             loops = [closed_loop_latency(r) for r in (100.0, 1000.0)]
             loops += [closed_loop_latency(r, lockstep_timeout=0.1) for r in (100.0, 1000.0)]
-            loops.append(closed_loop_latency(100.0, seconds=5.0, lockstep_timeout=0.1, real_time_factor=0.0))
+            # Lockstep throughput and latency, separate processes and one nodelet manager, interleaved.
+            for nodelet in (False, True, False, True):
+                loops.append(closed_loop_latency(100.0, seconds=5.0, lockstep_timeout=0.1, real_time_factor=0.0,
+                                                 nodelet=nodelet))
+            loops.append(closed_loop_latency(1000.0, lockstep_timeout=0.1, nodelet=True))
         print("\n%s, %s" % (system, time.strftime("%Y-%m-%d")))
         print("| measurement | result | target |\n|---|---|---|")
         print("| real time, publish_rate 1000: rate | %.2f Hz (%+.3f %%) | within 0.5 %% |"
               % (rt["rate"], 100.0 * (rt["rate"] - 1000.0) / 1000.0))
         print("| period jitter p50 / p99 / max | %.3f / %.3f / %.3f ms | p99 < 1 ms |" % (rt["p50"], rt["p99"], rt["max"]))
         print("| node CPU at 1 kHz | %.1f %% of one core | < 10 %% |" % rt["cpu"])
-        print("| real_time_factor 0, 100 Hz output, one subscriber | %.0f simulated s per wall s | >= 500 |"
-              % fast["speed"])
+        print("| real_time_factor 0, 100 Hz output, one subscriber | %.0f simulated s per wall s, %.2f of the same "
+              "Simulation without ROS (%.0f) | >= 0.5 of it |" % (fast["speed"], fast["speed"] / alone, alone))
         print("| flood of %.0f force msgs/s for 10 s: joint_states rate | %.2f Hz | 100 Hz |"
               % (fl["sent_rate"], fl["rate"]))
         print("| node resident memory before / after the flood | %d / %d KiB | no growth |" % (fl["rss0"], fl["rss1"]))
@@ -286,6 +357,7 @@ def main():
                     if loop["real_time_factor"] == 0.0 else "real time")
             if loop["lockstep"] > 0.0:
                 mode += ", lockstep"
+            mode += ", nodelets in one manager" if loop["nodelet"] else ""
             print("| closed loop at %.0f Hz, %s (cart_pendulum_controller): sample to force applied, p50 / p99; "
                   "applied at the next step | %.2f / %.2f ms; %.1f %% of %d | p99 < %.0f ms at 1 kHz |"
                   % (1e3 / loop["period"], mode, loop["p50"], loop["p99"], 100.0 * loop["next_step"],

@@ -46,6 +46,8 @@ rviz: {debian: [rviz]}
 # ---- test ----
 gtest: {debian: [googletest, libgtest-dev]}
 rostest: {debian: [librostest-dev, python3-rostest]}
+rosbag: {debian: [librosbag-dev, python3-rosbag]}
+topic_tools: {debian: [libtopic-tools-dev]}
 python3-catkin-lint: {debian: [catkin-lint]}
 clang-format: {debian: [clang-format]}
 liburdfdom-tools: {debian: [liburdfdom-tools]}

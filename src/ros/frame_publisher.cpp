@@ -1,5 +1,8 @@
 #include "lagrangian_sim/ros/frame_publisher.h"
 
+#include <boost/make_shared.hpp>
+#include <tf2_msgs/TFMessage.h>
+
 #include "lagrangian_sim/presentation/kinematics.h"
 
 namespace lagrangian_sim
@@ -7,6 +10,7 @@ namespace lagrangian_sim
 FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
     : model_(&model), frames_(model.description().frames), root_(settings.frame_id)
 {
+  tf_ = ros::NodeHandle().advertise<tf2_msgs::TFMessage>("/tf", 100);
   particle_frames_ = hasParticleFrames(frames_);
   const SystemDescription& d = model.description();
   parents_ = frameParents(d.name, frames_, model.dof(), static_cast<int>(d.particles.size()));
@@ -71,15 +75,17 @@ void FramePublisher::publishStatic(const Eigen::VectorXd& q, const ros::Time& st
 
 void FramePublisher::publish(const Eigen::VectorXd& q, double t, const ros::Time& stamp)
 {
+  if (tf_.getNumSubscribers() == 0)
+    return;
   // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
-  std::vector<geometry_msgs::TransformStamped> moving;
+  const auto moving = boost::make_shared<tf2_msgs::TFMessage>();
   std::vector<Eigen::Vector3d> positions;
   if (particle_frames_)
     positions = model_->particlePositionsInSpace(q, t);
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)
-      moving.push_back(transform(i, q, stamp, particle_frames_ ? &positions : nullptr));
-  tf_.sendTransform(moving);
+      moving->transforms.push_back(transform(i, q, stamp, particle_frames_ ? &positions : nullptr));
+  tf_.publish(moving);
 }
 
 }  // namespace lagrangian_sim

@@ -70,6 +70,13 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
                                                      [this](const std::vector<ReconfigurableParameter>& changed)
                                                      { reconfigure(changed); });
 
+  if (ros::Time::isSimTime() && !settings_.publish_clock)
+    ROS_WARN(
+        "%s: /use_sim_time is true but '%s' is false: the samples are stamped with /clock from another node "
+        "(time 0, and one sample, until it publishes) while the steps are paced on the wall clock "
+        "(real_time_factor %g); set '%s' true to make this node the clock, or /use_sim_time false",
+        model_->description().name.c_str(), private_nh_.resolveName("publish_clock").c_str(),
+        settings_.real_time_factor, private_nh_.resolveName("publish_clock").c_str());
   ROS_INFO("%s: %s formulation, %s at %.1f Hz, real-time factor %g%s%s, topics in '%s'",
            model_->description().name.c_str(), toString(settings_.formulation), toString(settings_.integrator.type),
            settings_.publish_rate, settings_.real_time_factor, settings_.publish_clock ? ", publishing /clock" : "",
@@ -177,7 +184,7 @@ void SimulatorNode::boundary(std::unique_lock<std::mutex>& lock)
   {
     inputs_.apply();
     publishSample();
-    if (markers_)
+    if (markers_ && markers_->wantsState())
     {
       const State state = sim_.state();
       markers_->record(sim_.time(), state.position);
@@ -248,12 +255,19 @@ void SimulatorNode::publishSample()
     return;
   last_stamp_ = now;
   published_ = true;
+  // Only what somebody listens to is computed (at real_time_factor 0 the samples are most of the node's work).
+  const bool joints = joint_states_pub_.getNumSubscribers() > 0, energy = energy_pub_.getNumSubscribers() > 0;
   const State s = sim_.state();
-  const Dynamics d = sim_.dynamics();
-  // As shared pointers: a subscriber in the same nodelet manager gets the message itself, without serialisation.
-  joint_states_pub_.publish(
-      boost::make_shared<sensor_msgs::JointState>(jointStateMessage(model_->description(), s, d, now)));
-  energy_pub_.publish(boost::make_shared<Energy>(energyMessage(sim_, d, settings_.frame_id, now)));
+  if (joints || energy)
+  {
+    const Dynamics d = sim_.dynamics();
+    // As shared pointers: a subscriber in the same nodelet manager gets the message itself, without serialisation.
+    if (joints)
+      joint_states_pub_.publish(
+          boost::make_shared<sensor_msgs::JointState>(jointStateMessage(model_->description(), s, d, now)));
+    if (energy)
+      energy_pub_.publish(boost::make_shared<Energy>(energyMessage(sim_, d, settings_.frame_id, now)));
+  }
   if (constraint_forces_pub_.getNumSubscribers() > 0)  // a KKT solve per sample, for listeners only
     constraint_forces_pub_.publish(constraintForcesMessage(sim_, settings_.frame_id, now));
 
@@ -512,6 +526,9 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
     status.add("real-time factor requested", "0 (as fast as possible)");
   status.add("output steps per s", steps_per_s);
   status.add("right-hand-side evaluations per s", rhs_per_s);
+  status.add("clock", settings_.publish_clock  ? "its own (/clock)"
+                      : ros::Time::isSimTime() ? "another node's /clock (use_sim_time), paced on the wall clock"
+                                               : "wall clock");
   status.add("integrator", toString(settings_.integrator.type));
   status.add("formulation", toString(settings_.formulation));
   status.add("rel_tol", settings_.integrator.rel_tol);

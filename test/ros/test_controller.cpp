@@ -7,9 +7,12 @@
 // sample acts from the very next output step: the next sample's effort is that force, bit for bit.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <mutex>
+#include <string>
 #include <vector>
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -234,6 +237,33 @@ TEST(Controller, ClosedLoop)
     RecordProperty("applied_at_next_step", std::to_string(next) + " of " + std::to_string(total));
   }
   RecordProperty("max_force", std::to_string(loop.maxForce()));
+
+  // Both nodes on /diagnostics, OK while the loop runs; the controller's status counts the samples it answered.
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> seen;
+  std::mutex mutex;
+  ros::NodeHandle nh;
+  const ros::Subscriber sub =
+      nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 100,
+                                                     [&](const diagnostic_msgs::DiagnosticArrayConstPtr& d)
+                                                     {
+                                                       std::lock_guard<std::mutex> lock(mutex);
+                                                       for (const auto& s : d->status)
+                                                         seen[s.name] = s;
+                                                     });
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(5.0);
+  for (size_t n = 0; n < 2 && ros::WallTime::now() < end; ros::WallDuration(0.05).sleep())
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    n = seen.size();
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_TRUE(seen.count("cart_pendulum/controller: controller")) << "no controller status on /diagnostics";
+  ASSERT_TRUE(seen.count("cart_pendulum/simulator: simulator")) << "no simulator status on /diagnostics";
+  const auto& controller = seen["cart_pendulum/controller: controller"];
+  EXPECT_EQ(controller.level, diagnostic_msgs::DiagnosticStatus::OK) << controller.message;
+  EXPECT_EQ(controller.message.rfind("answering: ", 0), 0u) << controller.message;
+  EXPECT_NE(seen["cart_pendulum/simulator: simulator"].level, diagnostic_msgs::DiagnosticStatus::ERROR)
+      << seen["cart_pendulum/simulator: simulator"].message;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <string>
 
 #include <boost/make_shared.hpp>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -31,7 +32,8 @@ namespace lagrangian_sim
 class CartPendulumControllerNode
 {
 public:
-  CartPendulumControllerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : nh_(nh)
+  CartPendulumControllerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
+      : nh_(nh), diagnostics_(nh, private_nh, private_nh.getNamespace())
   {
     ParameterReader params(private_nh);
     const auto weights = params.numbers("q_weights", {10.0, 100.0, 1.0, 1.0}, 4, "(x, theta, x_dot, theta_dot)");
@@ -72,6 +74,11 @@ public:
                             ros::TransportHints().tcpNoDelay());
     watchdog_ =
         nh_.createWallTimer(ros::WallDuration(stale_timeout_ / 5), &CartPendulumControllerNode::onWatchdog, this);
+    // On /diagnostics: OK while answering samples, WARN when they stopped (~stale_timeout) or none came yet.
+    diagnostics_.setHardwareID("none");
+    diagnostics_.add("controller", this, &CartPendulumControllerNode::diagnose);
+    diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0),
+                                             [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
     if (reset_on_start)
     {
       // The simulator ran while this node started (a pendulum 0.2 rad from upright falls out of reach in 0.3 s):
@@ -213,6 +220,10 @@ private:
           "(|theta| < %g rad, |theta'| < %g rad/s) and swing-up is off (~mode balance): sending zero force",
           std::atan2(std::sin(x[1]), std::cos(x[1])), x[3], settings_.capture_angle, settings_.capture_rate);
     said_idle_ = c.action == ControlAction::kIdle;
+    ++answered_;
+    saturated_ += c.saturated ? 1 : 0;
+    last_force_ = c.force;
+    last_action_ = c.action;
     const auto f = boost::make_shared<std_msgs::Float64>();  // in one nodelet manager: passed, not serialised
     f->data = c.force;
     force_.publish(f);
@@ -225,6 +236,25 @@ private:
     s.theta = std::atan2(std::sin(x[1]), std::cos(x[1]));
     s.energy_error = c.energy_error;
     status_.publish(s);
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+  {
+    using diagnostic_msgs::DiagnosticStatus;
+    if (answered_ == 0)
+      status.summary(DiagnosticStatus::WARN, "waiting for joint_states");
+    else if (stale_)
+      status.summaryf(DiagnosticStatus::WARN, "no joint_states for %g s (stale_timeout): sending no force",
+                      stale_timeout_);
+    else
+      status.summary(DiagnosticStatus::OK, std::string("answering: ") + toString(last_action_));
+    status.add("mode", toString(settings_.mode));
+    status.add("samples answered", answered_);
+    status.add("saturated", saturated_);
+    status.add("last force (N)", last_force_);
+    const Eigen::RowVector4d& k = controller_->gain();
+    status.addf("LQR gain K", "[%g, %g, %g, %g]", k[0], k[1], k[2], k[3]);
+    status.add("max_force (N)", settings_.max_force);
   }
 
   void onWatchdog(const ros::WallTimerEvent&)
@@ -253,5 +283,10 @@ private:
   ros::Time last_stamp_, reset_called_;
   ros::WallTime own_reset_done_;
   bool stale_ = false, said_idle_ = false, own_reset_ = false;
+  long answered_ = 0, saturated_ = 0;
+  double last_force_ = 0.0;
+  ControlAction last_action_ = ControlAction::kIdle;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diagnostics_timer_;
 };
 }  // namespace lagrangian_sim

@@ -8,9 +8,8 @@
 
 #include <Eigen/Geometry>
 #include <geometry_msgs/TransformStamped.h>
-#include <ros/time.h>
+#include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include "lagrangian_sim/model/model.h"
 #include "lagrangian_sim/ros/node_settings.h"
@@ -28,7 +27,8 @@ public:
 
   /// The fixed joints, on tf_static.
   void publishStatic(const Eigen::VectorXd& q, const ros::Time& stamp);
-  /// The moving joints at q and simulated time t (a system file's positions may depend on it), on tf.
+  /// The moving joints at q and simulated time t (a system file's positions may depend on it), on tf; nothing is
+  /// computed while nobody listens.
   void publish(const Eigen::VectorXd& q, double t, const ros::Time& stamp);
 
   /// The tf name of frame `frame`, or the root frame's (frame_id) for -1.
@@ -49,7 +49,7 @@ private:
   std::string root_;
   std::vector<int> parents_;
   std::vector<std::string> names_, parent_names_;
-  tf2_ros::TransformBroadcaster tf_;
+  ros::Publisher tf_;  ///< /tf, as tf2_ros::TransformBroadcaster advertises it, with its subscriber count
   tf2_ros::StaticTransformBroadcaster tf_static_;
 };
 

@@ -26,6 +26,11 @@ public:
   MarkerPublisher(ros::NodeHandle& nh, const Model& model, const Presentation& presentation,
                   const FramePublisher& frames, const NodeSettings& settings);
 
+  /// Whether this boundary needs the state: trails are drawn, or the markers are due.
+  bool wantsState() const
+  {
+    return !visuals_.empty() && (trail_length_ > 0.0 || std::chrono::steady_clock::now() >= next_markers_);
+  }
   /// Adds the bodies' positions at q to their trails (every boundary; a repeated t adds nothing).
   void record(double t, const Eigen::VectorXd& q);
   /// Publishes the markers of `state` at simulated time t, stamped `stamp`, if marker_rate says it is time.
