@@ -136,8 +136,8 @@ def start_up(system, runs=5):
     return sorted(times)[len(times) // 2]
 
 
-def real_time_1khz(system, seconds=10.0):
-    node = Node(system, "bench_rt", {"publish_rate": 1000.0, "log_period": 0.0})
+def real_time_1khz(system, seconds=10.0, diagnostic_period=1.0):
+    node = Node(system, "bench_rt", {"publish_rate": 1000.0, "log_period": 0.0, "diagnostic_period": diagnostic_period})
     try:
         rec = Recorder("/bench_rt/joint_states")
         wait_for("/bench_rt/joint_states", JointState)
@@ -327,6 +327,8 @@ def main():
             fast_only(system, rounds, before)
             return
         rt = real_time_1khz(system)
+        # The diagnostics' own cost: the same at 100 statuses per second instead of 1.
+        rt_diag = real_time_1khz(system, diagnostic_period=0.01)
         alone = node_alone(system)
         fast = as_fast_as_possible(system)
         fl = flood(system)
@@ -346,6 +348,8 @@ def main():
               % (rt["rate"], 100.0 * (rt["rate"] - 1000.0) / 1000.0))
         print("| period jitter p50 / p99 / max | %.3f / %.3f / %.3f ms | p99 < 1 ms |" % (rt["p50"], rt["p99"], rt["max"]))
         print("| node CPU at 1 kHz | %.1f %% of one core | < 10 %% |" % rt["cpu"])
+        print("| the same with a status on /diagnostics every 0.01 s instead of 1 s: CPU; cost of one status | "
+              "%.1f %% of one core; %.0f us | |" % (rt_diag["cpu"], 1e4 * (rt_diag["cpu"] - rt["cpu"]) / 99.0))
         print("| real_time_factor 0, 100 Hz output, one subscriber | %.0f simulated s per wall s, %.2f of the same "
               "Simulation without ROS (%.0f) | >= 0.5 of it |" % (fast["speed"], fast["speed"] / alone, alone))
         print("| flood of %.0f force msgs/s for 10 s: joint_states rate | %.2f Hz | 100 Hz |"

@@ -79,6 +79,8 @@ const std::vector<NumberSetting>& numberSettings()
       {"lockstep_timeout", "s (wall)", 1e-3, 60.0, "no lockstep",
        "after each sample, wait up to this long for the input that answers it", &NodeSettings::lockstep_timeout},
       {"log_period", "s (wall)", 0.0, 1e6, "silent", "period of the INFO status line", &NodeSettings::log_period},
+      {"diagnostic_period", "s (wall)", 0.01, 60.0, nullptr, "period of the status on /diagnostics",
+       &NodeSettings::diagnostic_period},
       {"marker_rate", "Hz (wall)", 0.0, 1e3, "no markers", "rate of the markers topic", &NodeSettings::marker_rate},
       {"trail_length", "s (simulated)", 0.0, 600.0, "no trails", "path drawn behind the bodies",
        &NodeSettings::trail_length},

@@ -48,12 +48,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   diagnostics_.setHardwareID("none");
   diagnostics_.add("simulator", this, &SimulatorNode::diagnose);
   seen_.wall = std::chrono::steady_clock::now();
-  double diagnostic_period = 1.0;
-  private_nh_.param("diagnostic_period", diagnostic_period, diagnostic_period);
-  if (!(diagnostic_period >= 0.01 && diagnostic_period <= 60.0))
-    throw std::invalid_argument("parameter '" + private_nh_.resolveName("diagnostic_period") +
-                                "' must be from 0.01 to 60 s (wall), got " + std::to_string(diagnostic_period));
-  diagnostics_timer_ = nh_.createSteadyTimer(ros::WallDuration(diagnostic_period),
+  diagnostics_timer_ = nh_.createSteadyTimer(ros::WallDuration(settings_.diagnostic_period),
                                              [this](const ros::SteadyTimerEvent&) { diagnostics_.force_update(); });
 
   // Last: a service may be called as soon as it is advertised, and the spinner thread serves it from run() on.

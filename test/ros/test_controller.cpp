@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -238,6 +239,18 @@ TEST(Controller, ClosedLoop)
   }
   RecordProperty("max_force", std::to_string(loop.maxForce()));
 
+  // A heavier bob through dynamic_reconfigure is a new plant: the controller linearises it again.
+  if (scenario() == "balance")
+  {
+    dynamic_reconfigure::Reconfigure heavier;
+    dynamic_reconfigure::DoubleParameter mass;
+    mass.name = "bob_mass";
+    mass.value = 0.12;
+    heavier.request.config.doubles.push_back(mass);
+    EXPECT_TRUE(ros::service::call("/cart_pendulum/simulator/set_parameters", heavier));
+    ros::WallDuration(1.5).sleep();  // more than one diagnostics period
+  }
+
   // Both nodes on /diagnostics, OK while the loop runs; the controller's status counts the samples it answered.
   std::map<std::string, diagnostic_msgs::DiagnosticStatus> seen;
   std::mutex mutex;
@@ -262,6 +275,11 @@ TEST(Controller, ClosedLoop)
   const auto& controller = seen["cart_pendulum/controller: controller"];
   EXPECT_EQ(controller.level, diagnostic_msgs::DiagnosticStatus::OK) << controller.message;
   EXPECT_EQ(controller.message.rfind("answering: ", 0), 0u) << controller.message;
+  std::string relinearised;
+  for (const auto& kv : controller.values)
+    if (kv.key == "linearised again after a reconfiguration")
+      relinearised = kv.value;
+  EXPECT_EQ(relinearised, scenario() == "balance" ? "1" : "0");
   EXPECT_NE(seen["cart_pendulum/simulator: simulator"].level, diagnostic_msgs::DiagnosticStatus::ERROR)
       << seen["cart_pendulum/simulator: simulator"].message;
 }

@@ -1,18 +1,21 @@
 // The cart pendulum's controller: a client of the cart_pendulum simulator, like any user's controller. It linearises
 // the simulator at the upright equilibrium through its linearize service (again after the simulator's time goes back,
-// i.e. after a reset, when its parameters may have changed), computes the LQR gain, and sends one force per
-// joint_states sample: LQR within the capture region, energy pumping (or nothing, in balance mode) outside it.
+// i.e. after a reset, when its parameters may have changed, and when simulator/parameter_updates says it was
+// reconfigured), computes the LQR gain, and sends one force per joint_states sample: LQR within the capture region,
+// energy pumping (or nothing, in balance mode) outside it.
 // Relative names: run it in the simulator's namespace. Wall-clock staleness of joint_states is reported. With
 // ~reset_on_start it resets the simulator once it is ready, so that a run starts with the controller in the loop.
 #pragma once
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
 
 #include <boost/make_shared.hpp>
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/Config.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -70,6 +73,9 @@ public:
         ros::SubscriberStatusCallback(), ros::VoidConstPtr(), &connections_);
     force_ = nh_.advertise(force_options);
     status_ = nh_.advertise<ControllerStatus>("controller_status", 10);
+    // A reconfigured simulator (a heavier bob, say) is a new plant: linearise it again.
+    parameter_updates_ =
+        nh_.subscribe("simulator/parameter_updates", 1, &CartPendulumControllerNode::onParameterUpdate, this);
     states_ = nh_.subscribe("joint_states", 1, &CartPendulumControllerNode::onState, this,
                             ros::TransportHints().tcpNoDelay());
     watchdog_ =
@@ -167,6 +173,30 @@ private:
     }
   }
 
+  void onParameterUpdate(const dynamic_reconfigure::ConfigConstPtr& config)
+  {
+    std::map<std::string, double> values;
+    for (const auto& p : config->doubles)
+      values[p.name] = p.value;
+    const bool first = simulator_parameters_.empty();
+    if (values == simulator_parameters_)
+      return;
+    simulator_parameters_ = values;
+    if (first)
+      return;  // the configuration the plant was linearised with
+    ROS_INFO("cart_pendulum_controller: the simulator was reconfigured: linearising again");
+    try
+    {
+      configure();
+      ++relinearisations_;
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR("cart_pendulum_controller: %s; keeping the previous gain", e.what());
+    }
+    controller_->restart();
+  }
+
   void onState(const sensor_msgs::JointStateConstPtr& msg)
   {
     last_state_ = ros::WallTime::now();
@@ -255,6 +285,7 @@ private:
     const Eigen::RowVector4d& k = controller_->gain();
     status.addf("LQR gain K", "[%g, %g, %g, %g]", k[0], k[1], k[2], k[3]);
     status.add("max_force (N)", settings_.max_force);
+    status.add("linearised again after a reconfiguration", relinearisations_);
   }
 
   void onWatchdog(const ros::WallTimerEvent&)
@@ -283,7 +314,9 @@ private:
   ros::Time last_stamp_, reset_called_;
   ros::WallTime own_reset_done_;
   bool stale_ = false, said_idle_ = false, own_reset_ = false;
-  long answered_ = 0, saturated_ = 0;
+  long answered_ = 0, saturated_ = 0, relinearisations_ = 0;
+  ros::Subscriber parameter_updates_;
+  std::map<std::string, double> simulator_parameters_;  // the simulator's numbers as last published
   double last_force_ = 0.0;
   ControlAction last_action_ = ControlAction::kIdle;
   diagnostic_updater::Updater diagnostics_;
