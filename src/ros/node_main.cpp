@@ -54,7 +54,6 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
     throw std::invalid_argument("parameter '" + params.fullName("system_file") + "': " + e.what());
   }
   setup.system = file.derivation.system;
-  setup.settings.equations = file.derivation.text();
   setup.make_models = [file](ParameterSource& source)
   {
     SystemFile f = file;
@@ -62,9 +61,8 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
     return compileSystemFormulations(f);
   };
   setup.models = setup.make_models(params);
-  EquationText equations = std::move(setup.settings.equations);
   setup.settings = readNodeSettings(params, *setup.models.minimal);
-  setup.settings.equations = std::move(equations);
+  setup.settings.equations = file.derivation.text();
   ROS_INFO("%s: %s read, derived and compiled in %.1f ms", setup.system.c_str(), url.c_str(),
            (ros::WallTime::now() - start).toSec() * 1e3);
   return setup;

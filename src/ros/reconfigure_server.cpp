@@ -1,6 +1,5 @@
 #include "lagrangian_sim/ros/reconfigure_server.h"
 
-#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -164,52 +163,28 @@ bool ReconfigureServer::onSet(dynamic_reconfigure::Reconfigure::Request& req,
     ++refused_;
     return std::invalid_argument(nh_.resolveName(p.name) + " is a " + typeName(p.type) + ", got a " + given);
   };
+  // Each typed list of the request: a value of its parameter's type (an int also sets a double) that differs from
+  // the current one (a NaN always does) is a change.
   std::vector<ReconfigurableParameter> changed;
-  const auto change = [&](ReconfigurableParameter p) { changed.push_back(std::move(p)); };
-  for (const auto& v : req.config.doubles)
+  const auto take = [&](const auto& values, Type type, const char* given, auto field)
   {
-    ReconfigurableParameter p = find(v.name);
-    if (p.type != Type::kDouble)
-      throw wrongType(p, "double");
-    if (v.value != p.number || std::isnan(v.value))
+    for (const auto& v : values)
     {
-      p.number = v.value;
-      change(p);
+      ReconfigurableParameter p = find(v.name);
+      if (p.type != type && !(type == Type::kInt && p.type == Type::kDouble))
+        throw wrongType(p, given);
+      auto& current = p.*field;
+      if (v.value != current || v.value != v.value)
+      {
+        current = v.value;
+        changed.push_back(std::move(p));
+      }
     }
-  }
-  for (const auto& v : req.config.ints)
-  {
-    ReconfigurableParameter p = find(v.name);
-    if (p.type != Type::kInt && p.type != Type::kDouble)
-      throw wrongType(p, "int");
-    if (v.value != p.number)
-    {
-      p.number = v.value;
-      change(p);
-    }
-  }
-  for (const auto& v : req.config.bools)
-  {
-    ReconfigurableParameter p = find(v.name);
-    if (p.type != Type::kBool)
-      throw wrongType(p, "bool");
-    if (v.value != p.flag)
-    {
-      p.flag = v.value;
-      change(p);
-    }
-  }
-  for (const auto& v : req.config.strs)
-  {
-    ReconfigurableParameter p = find(v.name);
-    if (p.type != Type::kString)
-      throw wrongType(p, "str");
-    if (v.value != p.text)
-    {
-      p.text = v.value;
-      change(p);
-    }
-  }
+  };
+  take(req.config.doubles, Type::kDouble, "double", &ReconfigurableParameter::number);
+  take(req.config.ints, Type::kInt, "int", &ReconfigurableParameter::number);
+  take(req.config.bools, Type::kBool, "bool", &ReconfigurableParameter::flag);
+  take(req.config.strs, Type::kString, "str", &ReconfigurableParameter::text);
   if (!changed.empty())
   {
     try
