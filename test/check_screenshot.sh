@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # scripts/screenshot end to end: the PNG exists, has the asked size, is not one flat colour, shows the cart's blue box
-# (so rviz drew the markers), and no Xvfb or rviz process is left behind. Exit 77 (CTest's skip code here) where
+# (so rviz drew the markers), and no Xvfb or rviz process is left behind. Then across a reset under /clock
+# (--reset): rviz, on /use_sim_time, shows the cart after simulated time went back to 0 as it did before. Exit 77 (CTest's skip code here) where
 # Xvfb, rviz, ImageMagick or xdotool is missing (scripts/setup --screenshot installs them).
 #   test/check_screenshot.sh DEVEL_SPACE
 set -uo pipefail
@@ -15,25 +16,42 @@ trap 'rm -rf "$work"' EXIT
 before="$(pgrep -x 'Xvfb|rviz' | sort)"
 # rviz on Mesa's software renderer has been seen to crash at start (SIGSEGV, once in about 20 runs, on a loaded
 # 2-core machine): a second attempt is allowed, and reported.
-for attempt in 1 2; do
-  LAGRANGIAN_SIM_DEVEL="$1" "$root/scripts/screenshot" cart_pendulum "$work/shot.png" --no-build --seconds 2 \
-    --size 800x600 && break
-  echo "scripts/screenshot failed (attempt $attempt)"
-  ((attempt == 2)) && { echo "FAIL: scripts/screenshot failed twice"; exit 1; }
-done
+shoot() {
+  for attempt in 1 2; do
+    LAGRANGIAN_SIM_DEVEL="$1" "$root/scripts/screenshot" cart_pendulum "$2" --no-build --seconds 2 --size 800x600 \
+      "${@:3}" && return 0
+    echo "scripts/screenshot failed (attempt $attempt)"
+  done
+  echo "FAIL: scripts/screenshot failed twice"
+  exit 1
+}
+# The fraction of the 3-D view (the right part of the window; the Displays panel on the left has blue labels of its
+# own) in the cart's colour: an RGB (0.2, 0.4, 0.9) box, lit, so within a fuzz.
+cartFraction() {
+  convert "$1" -gravity east -crop 60%x100%+0+0 +repage -fuzz 12% -fill black +opaque 'rgb(51,102,230)' \
+    -fill white -opaque 'rgb(51,102,230)' -format '%[fx:mean]' info:
+}
+shoot "$1" "$work/shot.png"
 status=0
 size="$(identify -format '%wx%h' "$work/shot.png")"
 [ "$size" = 800x600 ] && echo "ok: 800x600" || { echo "FAIL: the PNG is $size, expected 800x600"; status=1; }
 colours="$(identify -format '%k' "$work/shot.png")"
 ((colours > 100)) && echo "ok: $colours colours" || { echo "FAIL: only $colours colours: a blank picture"; status=1; }
-# The cart is an RGB (0.2, 0.4, 0.9) box (lit, so within a fuzz): it covers some of the 3-D view (the right part of
-# the window; the Displays panel on the left has blue labels of its own).
-blue="$(convert "$work/shot.png" -gravity east -crop 60%x100%+0+0 +repage -fuzz 12% -fill black +opaque 'rgb(51,102,230)' -fill white -opaque 'rgb(51,102,230)' \
-  -format '%[fx:mean]' info:)"
+blue="$(cartFraction "$work/shot.png")"
 if awk -v f="$blue" 'BEGIN { exit !(f > 0.002) }'; then
   echo "ok: the cart's blue covers a fraction $blue of the 3-D view"
 else
   echo "FAIL: no cart in the 3-D view (blue fraction $blue)"
+  status=1
+fi
+shoot "$1" "$work/after_reset.png" --reset "$work/before_reset.png"
+before_blue="$(cartFraction "$work/before_reset.png")"
+after_blue="$(cartFraction "$work/after_reset.png")"
+# The cart is the same box at another place: the same area within a quarter (edges, the pole across it).
+if awk -v a="$after_blue" -v b="$before_blue" 'BEGIN { exit !(b > 0.002 && a > 0.75 * b && a < 1.25 * b) }'; then
+  echo "ok: across a reset under /clock the cart covers $before_blue of the 3-D view before and $after_blue after"
+else
+  echo "FAIL: the cart covers $before_blue of the 3-D view before the reset and $after_blue after"
   status=1
 fi
 after="$(pgrep -x 'Xvfb|rviz' | sort)"
