@@ -336,6 +336,7 @@ if(CATKIN_ENABLE_TESTING)
     test_lqr
     test_parameters
     test_reconfiguration
+    test_rigid_bodies
     test_state_validity
     test_stationary_path
     test_stationary_point
@@ -364,7 +365,7 @@ if(CATKIN_ENABLE_TESTING)
   # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
-  foreach(name test_symbolic test_system_file)
+  foreach(name test_rigid_bodies test_symbolic test_system_file)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")
@@ -419,6 +420,10 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
   package_rostest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
   package_rostest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
+  package_rostest(test_rigid_body_node test/ros/rigid_body_cart_pole.test test/ros/test_rigid_body_node.cpp)
+  foreach(example physical_pendulum double_rod_pendulum ladder)
+    add_rostest(test/ros/rigid_body_${example}.test DEPENDENCIES ${PROJECT_NAME}_test_rigid_body_node)
+  endforeach()
   package_rostest(test_constrained_node test/ros/cart_pendulum_constrained.test
                          test/ros/test_constrained_node.cpp)
   add_rostest(test/ros/spring_pendulum_constrained.test DEPENDENCIES ${PROJECT_NAME}_test_constrained_node)

@@ -819,5 +819,5 @@ TEST(SystemFile, EveryExampleFileRuns)
     sim.advanceTo(2.0);
     EXPECT_NEAR(sim.dynamics().jacobi_integral, h0, 1e-7);
   }
-  EXPECT_EQ(examples, 7);
+  EXPECT_EQ(examples, 11);
 }

@@ -116,7 +116,8 @@ CompiledModel::CompiledModel(CompiledSystem system)
     : system_(std::move(system)),
       n_(system_.description.degreesOfFreedom()),
       inputs_(static_cast<int>(system_.description.inputs.size())),
-      particles_(static_cast<int>(system_.description.particles.size())),
+      points_(system_.description.points()),
+      bodies_(static_cast<int>(system_.description.bodies.size())),
       width_(2 * n_ + inputs_),
       constraints_(static_cast<int>(system_.description.constraints.size()))
 {
@@ -133,7 +134,7 @@ CompiledModel::CompiledModel(CompiledSystem system)
   expect(system_.terms_derivatives, "terms_derivatives", n_ * n_ * n_ + (2 * n_ + 1) * width_);
   expect(system_.momentum, "momentum", 4 * n_ + 1);
   expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
-  expect(system_.kinematics, "kinematics", system_.dimension * particles_ * (1 + n_));
+  expect(system_.kinematics, "kinematics", system_.dimension * points_ * (1 + n_) + bodies_);
   if (constraints_ > 0)
     expect(system_.constraints, "constraints", constraints_ * (3 + n_ + n_ * n_));
   if (static_cast<int>(system_.domains.size()) != n_ || (system_.dimension != 2 && system_.dimension != 3))
@@ -441,8 +442,8 @@ std::vector<Vec2<double>> CompiledModel::particlePositions(const Eigen::VectorXd
   CompiledWorkspace w(*this);
   const int dim = system_.dimension;
   const double* k = run(w, system_.kinematics, 0.0, q.data(), nullptr, nullptr, 0);
-  std::vector<Vec2<double>> out(particles_);
-  for (int i = 0; i < particles_; ++i)
+  std::vector<Vec2<double>> out(points_);
+  for (int i = 0; i < points_; ++i)
     out[i] = {k[dim * i], k[dim * i + 1]};
   return out;
 }
@@ -452,16 +453,24 @@ std::vector<Eigen::Vector3d> CompiledModel::particlePositionsInSpace(const Eigen
   CompiledWorkspace w(*this);
   const int dim = system_.dimension;
   const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0);
-  std::vector<Eigen::Vector3d> out(particles_);
-  for (int i = 0; i < particles_; ++i)
+  std::vector<Eigen::Vector3d> out(points_);
+  for (int i = 0; i < points_; ++i)
     out[i] = {k[dim * i], k[dim * i + 1], dim == 3 ? k[dim * i + 2] : 0.0};
   return out;
+}
+
+std::vector<double> CompiledModel::bodyAngles(const Eigen::VectorXd& q, double t) const
+{
+  CompiledWorkspace w(*this);
+  const double* k =
+      run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0) + system_.dimension * points_ * (1 + n_);
+  return std::vector<double>(k, k + bodies_);
 }
 
 Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
 {
   CompiledWorkspace w(*this);
-  const int rows = system_.dimension * particles_;
+  const int rows = system_.dimension * points_;
   const double* k = run(w, system_.kinematics, 0.0, q.data(), nullptr, nullptr, 0) + rows;
   Eigen::MatrixXd j(rows, n_);
   for (int r = 0; r < rows; ++r)

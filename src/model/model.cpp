@@ -121,6 +121,11 @@ std::vector<Eigen::Vector3d> Model::particlePositionsInSpace(const Eigen::Vector
   return out;
 }
 
+std::vector<double> Model::bodyAngles(const Eigen::VectorXd&, double) const
+{
+  return {};
+}
+
 Input Model::zeroInput() const
 {
   return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};

@@ -24,7 +24,7 @@ double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
 }
 
 Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
-                                 const std::vector<Eigen::Vector3d>* positions)
+                                 const std::vector<Eigen::Vector3d>* positions, const std::vector<double>* angles)
 {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   if (frame.joint == FrameInfo::kParticle)
@@ -34,6 +34,14 @@ Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& 
     // The notes' plane (e_x, e_y up) is the world x-z plane; e_z = e_x x e_y is then world -y (right-handed).
     const Eigen::Vector3d& r = (*positions)[static_cast<size_t>(frame.particle)];
     t.translation() = Eigen::Vector3d(r.x(), -r.z(), r.y());
+    if (frame.body >= 0)
+    {
+      if (!angles || frame.body >= static_cast<int>(angles->size()))
+        throw std::invalid_argument("frame '" + frame.name + "' turns with its body's angle, which was not given");
+      // Counterclockwise in the notes' plane is about e_z, world -y: the body's x axis goes to (cos, 0, sin).
+      t.linear() =
+          Eigen::AngleAxisd((*angles)[static_cast<size_t>(frame.body)], -Eigen::Vector3d::UnitY()).toRotationMatrix();
+    }
     return t;
   }
   t.translation() = toVector3(frame.origin);
@@ -45,7 +53,7 @@ Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& 
   return t;
 }
 
-std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int particles)
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int points)
 {
   std::vector<int> parents;
   for (size_t i = 0; i < frames.size(); ++i)
@@ -58,8 +66,8 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
     const int parent = frameIndex(frames, f.parent);
     if (!f.parent.empty() && (parent < 0 || parent >= static_cast<int>(i)))
       fail("has parent '" + f.parent + "', which is not a frame defined before it");
-    if (f.particle < -1 || f.particle >= particles)
-      fail("names particle " + std::to_string(f.particle) + " of " + std::to_string(particles));
+    if (f.particle < -1 || f.particle >= points)
+      fail("names point " + std::to_string(f.particle) + " of " + std::to_string(points));
     if (f.origin[1] != 0.0)
       fail("has its origin off the plane y = 0");
     if (f.joint == FrameInfo::kParticle && (f.particle < 0 || !f.parent.empty()))
@@ -81,13 +89,14 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
 }
 
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
-                                              const Eigen::VectorXd& q, const std::vector<Eigen::Vector3d>* positions)
+                                              const Eigen::VectorXd& q, const std::vector<Eigen::Vector3d>* positions,
+                                              const std::vector<double>* angles)
 {
   std::vector<Eigen::Isometry3d> out;
   out.reserve(frames.size());
   for (size_t i = 0; i < frames.size(); ++i)
   {
-    const Eigen::Isometry3d local = jointTransform(frames[i], q, positions);
+    const Eigen::Isometry3d local = jointTransform(frames[i], q, positions, angles);
     out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
   }
   return out;

@@ -29,6 +29,45 @@ std::vector<VisualInfo> particleVisuals(const SystemDescription& description, co
     const std::string& name = description.particles[i].name;
     out.push_back({name, VisualInfo::kSphere, name, "", {d, 0.0, 0.0}, kColors[i % kColors.size()], true});
   }
+  // A body's frame has its x axis along the body's and its z axis along the body's y (the notes' plane is the world
+  // x-z plane): a rod lies along z, a disk's axle along y.
+  const int particles = static_cast<int>(description.particles.size());
+  for (int b = 0; b < static_cast<int>(description.bodies.size()); ++b)
+  {
+    const BodyInfo& body = description.bodies[b];
+    const auto color = kColors[(particles + b) % kColors.size()];
+    const double mass = static_cast<size_t>(particles + b) < masses.size() ? masses[particles + b] : 0.0;
+    const double w = body.size[0], h = body.size[1];
+    switch (body.shape)
+    {
+      case BodyInfo::kRod:
+        out.push_back({body.name,
+                       VisualInfo::kBox,
+                       body.name,
+                       "",
+                       {std::max(0.02, 0.04 * w), std::max(0.02, 0.04 * w), w},
+                       color,
+                       true});
+        break;
+      case BodyInfo::kDisk:
+        out.push_back(
+            {body.name, VisualInfo::kCylinder, body.name, "", {2.0 * w, 0.0, std::max(0.02, 0.2 * w)}, color, true});
+        break;
+      case BodyInfo::kBox:
+        out.push_back(
+            {body.name, VisualInfo::kBox, body.name, "", {w, std::max(0.02, 0.2 * std::max(w, h)), h}, color, true});
+        break;
+      case BodyInfo::kNone:
+        out.push_back({body.name,
+                       VisualInfo::kSphere,
+                       body.name,
+                       "",
+                       {mass > 0.0 ? sphereDiameter(mass, density) : 0.02, 0.0, 0.0},
+                       color,
+                       true});
+        break;
+    }
+  }
   return out;
 }
 

@@ -95,7 +95,7 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
 {
   const SystemDescription& d = model.description();
   const std::vector<FrameInfo>& frames = d.frames;
-  frameParents(d.name, frames, d.degreesOfFreedom(), static_cast<int>(d.particles.size()));
+  frameParents(d.name, frames, d.degreesOfFreedom(), d.points());
   // A system file's particles move as any r_i(q, t), which no chain of one-coordinate joints reproduces: each hangs
   // from the root by a floating joint, at its initial position. robot_state_publisher skips floating joints, and the
   // node broadcasts those frames itself.
@@ -103,8 +103,12 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
   const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(d.default_position.data(),
                                                                static_cast<Eigen::Index>(d.default_position.size()));
   std::vector<Eigen::Vector3d> initial;
+  std::vector<double> initial_angles;
   if (particles)
+  {
     initial = model.particlePositionsInSpace(q0, 0.0);
+    initial_angles = model.bodyAngles(q0, 0.0);
+  }
   const std::vector<VisualInfo> visuals = presentation.shapes(options.visual_density);
   const auto link = [&](int frame)
   {
@@ -126,10 +130,11 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
     out << "     " << o.name << " = " << o.value << "\n";
   out << "     visual_density = " << number(options.visual_density) << " kg/m^3\n";
   if (particles)
-    out << "     Each particle is a link on a floating joint from the root, placed at its initial position:\n"
-        << "     its r_i(q, t) is no chain of one-coordinate joints, so lagrangian_node broadcasts the particles'\n"
-        << "     frames on tf itself and robot_state_publisher, which skips floating joints, adds none. For rviz's\n"
-        << "     RobotModel and other readers of links; rods between particles change length: markers draw them. -->\n";
+    out << "     Each particle (and rigid body) is a link on a floating joint from the root, placed at its initial\n"
+        << "     position (a body turned by its angle): its r_i(q, t) is no chain of one-coordinate joints, so\n"
+        << "     lagrangian_node broadcasts those frames on tf itself and robot_state_publisher, which skips\n"
+        << "     floating joints, adds none. For rviz's RobotModel and other readers of links; rods between\n"
+        << "     particles change length: markers draw them. -->\n";
   else
     out << "     Joints are named as the coordinates; feed robot_state_publisher the node's joint_states. Limits are\n"
         << "     the coordinates' domains, +-1e6 where there is none: the simulation does not use them. -->\n";
@@ -148,11 +153,13 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
 
     if (f.joint == FrameInfo::kParticle)
     {
-      const Eigen::Vector3d r = jointTransform(f, q0, &initial).translation();  // where the node's tf puts it
+      const Eigen::Vector3d r = jointTransform(f, q0, &initial, &initial_angles).translation();  // where tf puts it
+      // A body turned by phi about e_z (world -y): pitch -phi.
+      const double pitch = f.body >= 0 ? -initial_angles.at(static_cast<size_t>(f.body)) : 0.0;
       out << "  <joint name=\"" << f.name << "_floating\" type=\"floating\">\n"
           << "    <parent link=\"" << link(-1) << "\"/>\n"
           << "    <child link=\"" << link(frame) << "\"/>\n"
-          << "    <origin xyz=\"" << triple(r.x(), r.y(), r.z()) << "\" rpy=\"0 0 0\"/>\n"
+          << "    <origin xyz=\"" << triple(r.x(), r.y(), r.z()) << "\" rpy=\"" << triple(0.0, pitch, 0.0) << "\"/>\n"
           << "  </joint>\n";
       continue;
     }

@@ -13,7 +13,7 @@ FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
   tf_ = ros::NodeHandle().advertise<tf2_msgs::TFMessage>("/tf", 100);
   particle_frames_ = hasParticleFrames(frames_);
   const SystemDescription& d = model.description();
-  parents_ = frameParents(d.name, frames_, model.dof(), static_cast<int>(d.particles.size()));
+  parents_ = frameParents(d.name, frames_, model.dof(), d.points());
   const auto prefixed = [&](const std::string& name)
   { return settings.tf_prefix.empty() ? name : settings.tf_prefix + "/" + name; };
   for (const FrameInfo& f : frames_)
@@ -39,15 +39,17 @@ std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q, 
   if (!particle_frames_)
     return rootTransforms(frames_, parents_, q);
   const std::vector<Eigen::Vector3d> positions = model_->particlePositionsInSpace(q, t);
-  return rootTransforms(frames_, parents_, q, &positions);
+  const std::vector<double> angles = model_->bodyAngles(q, t);
+  return rootTransforms(frames_, parents_, q, &positions, &angles);
 }
 
 geometry_msgs::TransformStamped FramePublisher::transform(size_t frame, const Eigen::VectorXd& q,
                                                           const ros::Time& stamp,
-                                                          const std::vector<Eigen::Vector3d>* positions) const
+                                                          const std::vector<Eigen::Vector3d>* positions,
+                                                          const std::vector<double>* angles) const
 {
   // The frame in its parent, joint by joint, as robot_state_publisher computes it from the URDF.
-  const Eigen::Isometry3d local = jointTransform(frames_[frame], q, positions);
+  const Eigen::Isometry3d local = jointTransform(frames_[frame], q, positions, angles);
   const Eigen::Quaterniond rotation(local.linear());
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
@@ -80,11 +82,16 @@ void FramePublisher::publish(const Eigen::VectorXd& q, double t, const ros::Time
   // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
   const auto moving = boost::make_shared<tf2_msgs::TFMessage>();
   std::vector<Eigen::Vector3d> positions;
+  std::vector<double> angles;
   if (particle_frames_)
+  {
     positions = model_->particlePositionsInSpace(q, t);
+    angles = model_->bodyAngles(q, t);
+  }
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)
-      moving->transforms.push_back(transform(i, q, stamp, particle_frames_ ? &positions : nullptr));
+      moving->transforms.push_back(
+          transform(i, q, stamp, particle_frames_ ? &positions : nullptr, particle_frames_ ? &angles : nullptr));
   tf_.publish(moving);
 }
 

@@ -35,8 +35,10 @@ bool SimulatorServices::onGetEnergy(GetEnergy::Request& /*req*/, GetEnergy::Resp
 
 bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquations::Response& res)
 {
-  // In the constrained formulation every vector is in its Cartesian coordinates, with the multipliers.
-  const bool constrained = sim_.formulation() == Formulation::kConstrained;
+  // In the constrained formulation every vector is in its Cartesian coordinates, with the multipliers; a system file
+  // that keeps constraints in its own coordinates has them in its one model, so the same holds for it.
+  const bool constrained =
+      sim_.formulation() == Formulation::kConstrained || sim_.integratedModel().constraintCount() > 0;
   const SystemDescription& d = constrained ? sim_.integratedModel().description() : sim_.model().description();
   Dynamics dyn;
   ConstrainedAcceleration kkt;
@@ -60,6 +62,7 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
     res.coordinates.emplace_back(c.name);
   res.degrees_of_freedom = d.degreesOfFreedom();
   res.particles = static_cast<int>(d.particles.size());
+  res.bodies = static_cast<int>(d.bodies.size());
   res.holonomic_constraints = d.eliminated_constraints + static_cast<int>(d.constraints.size());
   res.nonholonomic_constraints = 0;
   for (Eigen::Index i = 0; i < dyn.mass_matrix.rows(); ++i)

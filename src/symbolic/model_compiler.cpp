@@ -99,6 +99,8 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
     for (std::size_t k = 0; k < dim; ++k)
       for (const auto& s : d.q)
         kinematics.push_back(value(r[k]).diff(s));
+  for (const ex& angle : d.body_angles)
+    kinematics.push_back(value(angle));
   c.kinematics = compileExpressions(kinematics, zt);
 
   // The kept constraints: f, G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] and the Hessians d2f_k/dq2.

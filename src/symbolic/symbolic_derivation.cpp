@@ -296,6 +296,14 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     d.velocities.push_back(v);
     kinetic += masses[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) / 2;
   }
+  // A rigid body's turning: I_b phi_b'^2 / 2 about its centre of mass (its translation is the point above).
+  for (size_t b = 0; b < d.body_angles.size(); ++b)
+  {
+    ex rate = d.body_angles[b].diff(t);
+    for (size_t j = 0; j < n; ++j)
+      rate += d.body_angles[b].diff(d.q[j]) * d.qd[j];
+    kinetic += d.body_inertias[b] * rate * rate / 2;
+  }
   d.kinetic = simplifyTrig(kinetic);
   d.potential = simplifyTrig(d.potential);
   ex gauge_rate = 0;
@@ -352,10 +360,15 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
       c = mapAll(c, values);
   for (ex* e : {&d.kinetic, &d.potential, &d.gauge_term, &d.lagrangian})
     *e = mapAll(*e, values);
-  for (auto* group :
-       {&d.dL_dqd, &d.dL_dq, &d.ddt_dL_dqd, &d.generalized_forces, &d.lhs, &d.rhs, &d.divided_by, &d.constraints})
+  for (auto* group : {&d.dL_dqd, &d.dL_dq, &d.ddt_dL_dqd, &d.generalized_forces, &d.lhs, &d.rhs, &d.divided_by,
+                      &d.constraints, &d.body_angles, &d.body_inertias})
     for (auto& e : *group)
       e = mapAll(e, values);
+}
+
+std::string SymbolicDerivation::pointName(std::size_t i) const
+{
+  return i < particle_names.size() ? particle_names[i] : body_names.at(i - particle_names.size());
 }
 
 EquationText SymbolicDerivation::text() const
@@ -366,6 +379,7 @@ EquationText SymbolicDerivation::text() const
   for (const auto& s : q)
     t.coordinates.push_back(s.get_name());
   t.particles = particles;
+  t.bodies = bodies();
   t.holonomic_constraints = holonomic_constraints;
   t.nonholonomic_constraints = nonholonomic_constraints;
   t.degrees_of_freedom = degreesOfFreedom();

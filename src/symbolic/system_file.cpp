@@ -270,13 +270,13 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   if (!root.IsMap())
     r.fail(root, "a system file is a mapping with name, parameters, coordinates, particles, potential and inputs");
   r.keys(root, "the system file",
-         {"name", "description", "dimension", "parameters", "coordinates", "particles", "potential", "inputs",
+         {"name", "description", "dimension", "parameters", "coordinates", "particles", "bodies", "potential", "inputs",
           "initial_position", "initial_velocity", "links", "lagrangian", "constraints"});
   for (const char* required : {"name", "coordinates"})
     if (!root[required])
       r.fail(root, std::string("the key '") + required + "' is missing");
-  if (!root["particles"] && !root["lagrangian"])
-    r.fail(root, "the key 'particles' is missing (or give the Lagrangian itself as 'lagrangian')");
+  if (!root["particles"] && !root["bodies"] && !root["lagrangian"])
+    r.fail(root, "the key 'particles' is missing (or 'bodies', or give the Lagrangian itself as 'lagrangian')");
 
   SymbolicDerivation& d = f.derivation;
   d.system = r.name(root["name"], "name");
@@ -400,12 +400,15 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
 
   const YAML::Node inputs = root["inputs"];
   if (inputs && !inputs.IsSequence())
-    r.fail(inputs, "inputs must be a list of {name, particle, force} or {name, generalized_force}");
+    r.fail(inputs,
+           "inputs must be a list of {name, particle, force}, {name, body, force, point}, {name, body, torque} "
+           "or {name, generalized_force}");
   if (inputs)
     for (std::size_t k = 0; k < inputs.size(); ++k)
     {
       const std::string what = "input " + std::to_string(k + 1);
-      r.keys(inputs[k], what, {"name", "particle", "force", "generalized_force", "unit", "description"});
+      r.keys(inputs[k], what,
+             {"name", "particle", "body", "force", "point", "torque", "generalized_force", "unit", "description"});
       if (!inputs[k]["name"])
         r.fail(inputs[k], what + " has no name");
       const std::string name = r.name(inputs[k]["name"], what + ": name");
@@ -417,7 +420,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     }
 
   const YAML::Node particles = root["particles"] ? root["particles"] : YAML::Node(YAML::NodeType::Sequence);
-  if (!particles.IsSequence() || (particles.size() == 0 && !root["lagrangian"]))
+  if (!particles.IsSequence() || (particles.size() == 0 && !root["bodies"] && !root["lagrangian"]))
     r.fail(particles, "particles must be a list of {name, mass, position}");
   std::vector<ex> masses;
   std::map<std::string, std::size_t> particle_index;
@@ -445,13 +448,89 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     d.positions.push_back(ri);
   }
   d.particles = static_cast<int>(particles.size());
-  if (particles.size() > 0 && n > dim * particles.size())
-    r.fail(coordinates, std::to_string(n) + " coordinates for " + std::to_string(particles.size()) + " particle(s) " +
-                            (dim == 2 ? "in the plane: at most 2N = " : "in space: at most 3N = ") +
-                            std::to_string(dim * particles.size()));
+
+  // Planar rigid bodies: the centre of mass moves as a particle of the body's mass (listed after the particles), and
+  // T gains I phi'^2 / 2, with I given or following from the shape.
+  const YAML::Node bodies = root["bodies"] ? root["bodies"] : YAML::Node(YAML::NodeType::Sequence);
+  if (!bodies.IsSequence())
+    r.fail(bodies, "bodies must be a list of {name, mass, position, angle, inertia or shape}");
+  if (bodies.size() > 0 && dim != 2)
+    r.fail(bodies,
+           "bodies are planar rigid bodies (dimension 2): a body in space, with its orientation and inertia "
+           "tensor, is not supported");
+  std::map<std::string, std::size_t> body_index;
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+  {
+    const YAML::Node body = bodies[b];
+    const std::string what = "body " + std::to_string(b + 1);
+    r.keys(body, what, {"name", "mass", "position", "angle", "inertia", "shape", "description"});
+    for (const char* key : {"name", "mass", "position", "angle"})
+      if (!body[key])
+        r.fail(body, what + " has no " + key);
+    if (!body["inertia"] && !body["shape"])
+      r.fail(body, what + " has neither inertia (about its centre of mass, kg m^2) nor a shape it follows from");
+    const std::string name = r.name(body["name"], what + ": name");
+    claim(name, body["name"]);
+    body_index[name] = b;
+    const std::string of = "body '" + name + "': ";
+    d.body_names.push_back(name);
+    masses.push_back(r.expression(body["mass"], of + "mass", of_parameters));
+    const YAML::Node position = body["position"];
+    if (!position.IsSequence() || position.size() != 2)
+      r.fail(position, of + "position must be [x, y] (its centre of mass in the notes' plane, e_y up)");
+    d.positions.push_back({r.expression(position[0], of + "position x", of_positions),
+                           r.expression(position[1], of + "position y", of_positions), ex(0)});
+    d.body_angles.push_back(r.expression(body["angle"], of + "angle", of_positions));
+    BodyInfo info{name,
+                  body["description"] ? r.text(body["description"], what + ": description") : "",
+                  BodyInfo::kNone,
+                  {{0.0, 0.0}}};
+    std::array<ex, 2> size{ex(0), ex(0)};
+    ex inertia = 0;
+    if (const YAML::Node shape = body["shape"])
+    {
+      if (!shape.IsMap() || shape.size() != 1)
+        r.fail(shape, of + "shape must be one of {rod: length}, {disk: radius}, {box: [width, height]}");
+      const std::string kind = shape.begin()->first.as<std::string>();
+      const YAML::Node value = shape.begin()->second;
+      const ex& m = masses.back();
+      if (kind == "rod" || kind == "disk")
+      {
+        size[0] = r.expression(value, of + "shape " + kind, of_parameters);
+        info.shape = kind == "rod" ? BodyInfo::kRod : BodyInfo::kDisk;
+        inertia = kind == "rod" ? m * size[0] * size[0] / 12 : m * size[0] * size[0] / 2;
+      }
+      else if (kind == "box")
+      {
+        if (!value.IsSequence() || value.size() != 2)
+          r.fail(value, of + "shape box must be [width, height] (along the body's x and y axes)");
+        for (std::size_t c = 0; c < 2; ++c)
+          size[c] = r.expression(value[c], of + "shape box", of_parameters);
+        info.shape = BodyInfo::kBox;
+        inertia = m * (size[0] * size[0] + size[1] * size[1]) / 12;
+      }
+      else
+        r.fail(shape, of + "unknown shape '" + kind + "': rod (length), disk (radius) or box ([width, height])");
+    }
+    // A given inertia wins over the shape's (which is then drawing only): a rod with a bob on its end, say.
+    if (body["inertia"])
+      inertia = r.expression(body["inertia"], of + "inertia", of_parameters);
+    d.body_inertias.push_back(inertia);
+    f.bodies.push_back(info);
+    f.body_sizes.push_back(size);
+  }
+
+  const std::size_t coordinates_before = dim * particles.size() + 3 * bodies.size();
+  if (coordinates_before > 0 && n > coordinates_before)
+    r.fail(coordinates,
+           std::to_string(n) + " coordinates for " + std::to_string(particles.size()) + " particle(s)" +
+               (bodies.size() > 0 ? " and " + std::to_string(bodies.size()) + " rigid bodies" : std::string()) +
+               (dim == 2 ? " in the plane: at most 2N" + std::string(bodies.size() > 0 ? " + 3B" : "") + " = "
+                         : " in space: at most 3N = ") +
+               std::to_string(coordinates_before));
   // Eliminated by the choice of coordinates (none counted for a Lagrangian given without particles): the notes'
-  // count n = 2N - K_H in the plane, 3N - K_H in space.
-  d.holonomic_constraints = particles.size() > 0 ? static_cast<int>(dim * particles.size() - n) : 0;
+  // count n = 2N - K_H in the plane, 3N - K_H in space, and 3 more coordinates per planar rigid body.
+  d.holonomic_constraints = coordinates_before > 0 ? static_cast<int>(coordinates_before - n) : 0;
 
   d.potential = root["potential"] ? r.expression(root["potential"], "potential", of_positions) : ex(0);
   // Any L(q, q') written directly (velocities as <coordinate>_dot), added to T - U of the particles: the notes'
@@ -493,8 +572,48 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
         for (std::size_t c = 0; c < dim; ++c)
           forces[it->second][c] += r.expression(fv[c], what + ": force", of_forces);
       }
+      else if (in["body"] && !in["particle"] && !in["generalized_force"] && (in["force"] || in["torque"]))
+      {
+        const std::string body = r.text(in["body"], what + ": body");
+        const auto it = body_index.find(body);
+        if (it == body_index.end())
+          r.fail(in["body"], what + ": no body is named '" + body + "'");
+        const std::size_t point = particles.size() + it->second;
+        const ex& phi = d.body_angles[it->second];
+        if (in["force"])
+        {
+          const YAML::Node fv = in["force"];
+          if (!fv.IsSequence() || fv.size() != 2)
+            r.fail(fv, what + ": force must be [F_x, F_y] (world components in the notes' plane)");
+          // At a point p of the body (its own axes; default the centre of mass): r_P = r_c + R(phi) p, and
+          // Q_j = F . dr_P/dq_j.
+          std::array<ex, 2> p{ex(0), ex(0)};
+          if (const YAML::Node given = in["point"])
+          {
+            if (!given.IsSequence() || given.size() != 2)
+              r.fail(given, what + ": point must be [x, y] in the body's own axes, from its centre of mass");
+            for (std::size_t c = 0; c < 2; ++c)
+              p[c] = r.expression(given[c], what + ": point", of_parameters);
+          }
+          const ex x = d.positions[point][0] + GiNaC::cos(phi) * p[0] - GiNaC::sin(phi) * p[1];
+          const ex y = d.positions[point][1] + GiNaC::sin(phi) * p[0] + GiNaC::cos(phi) * p[1];
+          const ex fx = r.expression(fv[0], what + ": force", of_forces);
+          const ex fy = r.expression(fv[1], what + ": force", of_forces);
+          for (std::size_t j = 0; j < n; ++j)
+            direct[j] += fx * x.diff(d.q[j]) + fy * y.diff(d.q[j]);
+        }
+        else if (in["point"])
+          r.fail(in["point"], what + ": point goes with force (a torque acts about the centre of mass)");
+        // A torque about the centre of mass (counterclockwise, about e_z): Q_j = tau dphi/dq_j.
+        if (in["torque"])
+        {
+          const ex tau = r.expression(in["torque"], what + ": torque", of_forces);
+          for (std::size_t j = 0; j < n; ++j)
+            direct[j] += tau * phi.diff(d.q[j]);
+        }
+      }
       else
-        r.fail(in, what + " needs either particle and force, or generalized_force");
+        r.fail(in, what + " needs particle and force, body and force (at a point) or torque, or generalized_force");
     }
 
   // Holonomic constraints f_k(q) = 0 the coordinates keep (notes, "Lagrange multipliers"): each with its multiplier
@@ -557,11 +676,11 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
       for (int e = 0; e < 2; ++e)
       {
         const std::string name = r.text(pair[e], "link " + std::to_string(l + 1));
-        if (particle_index.count(name))
+        if (particle_index.count(name) || body_index.count(name))
           ends[e] = name;
         else if (name != "origin")
           r.fail(pair[e], "link " + std::to_string(l + 1) + ": no particle is named '" + name +
-                              "' (a link joins particles, or a particle and origin)");
+                              "' (a link joins particles or bodies' centres, or one and origin)");
       }
       if (ends[0] == ends[1])
         r.fail(pair,
@@ -636,7 +755,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   if (!(sv.minCoeff() > 1e-12 * sv.maxCoeff()))
     r.fail(coordinates,
            "the mass matrix is singular at the initial state: the coordinates do not determine the "
-           "particles' positions there (or a particle has no mass)");
+           "particles' positions and bodies' angles there (or a particle has no mass, or a body no inertia)");
 
   // A constrained initial state must lie on the constraints, its velocity along them: f(q0) = 0, G q0' = 0.
   for (std::size_t k = 0; k < d.constraints.size(); ++k)
@@ -695,6 +814,19 @@ GiNaC::exmap parameterValues(const SystemFile& f)
   return at;
 }
 
+// The bodies with their shapes' sizes at these parameter values.
+std::vector<BodyInfo> bodyInfo(const SystemFile& f, const GiNaC::exmap& at)
+{
+  std::vector<BodyInfo> out = f.bodies;
+  for (std::size_t b = 0; b < out.size(); ++b)
+    for (std::size_t c = 0; c < 2; ++c)
+    {
+      const ex v = GiNaC::evalf(f.body_sizes[b][c].subs(at));
+      out[b].size[c] = GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : 0.0;
+    }
+  return out;
+}
+
 std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& f)
 {
   const SymbolicDerivation& d = f.derivation;
@@ -708,15 +840,25 @@ std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& 
   desc.default_position = f.initial_position;
   desc.default_velocity = f.initial_velocity;
   desc.default_state_description = "the file's initial state";
-  desc.eliminated_constraints = d.holonomic_constraints;
+  // K_H less the constraints the coordinates keep (which the description lists as constraints).
+  desc.eliminated_constraints = d.holonomic_constraints - static_cast<int>(d.constraints.size());
   desc.parameters = f.parameters;
   c.domains = f.domains;
   // A tf frame at each particle's r_i(q): positions written as any functions of q are no joint chain.
   for (std::size_t i = 0; i < f.particles.size(); ++i)
     desc.frames.push_back(
         {f.particles[i].name, "", static_cast<int>(i), FrameInfo::kParticle, -1, {{0, 0, 0}}, {{0, 0, 0}}});
+  // A body's frame at its centre of mass, turned by its angle.
+  for (std::size_t b = 0; b < f.bodies.size(); ++b)
+  {
+    FrameInfo frame{f.bodies[b].name, "",         static_cast<int>(f.particles.size() + b), FrameInfo::kParticle, -1,
+                    {{0, 0, 0}},      {{0, 0, 0}}};
+    frame.body = static_cast<int>(b);
+    desc.frames.push_back(frame);
+  }
 
   const GiNaC::exmap at = parameterValues(f);
+  desc.bodies = bodyInfo(f, at);
   for (std::size_t i = 0; i < d.parameters.size(); ++i)
     desc.parameters[i].value = f.parameter_values[i];
 
@@ -771,6 +913,7 @@ Presentation compileSystemPresentation(const SystemFile& f)
   }
   SystemDescription description;
   description.particles = f.particles;
+  description.bodies = bodyInfo(f, at);
   Presentation p;
   p.visuals = [description, masses, links = f.links](double density)
   { return particleVisuals(description, masses, links, density); };

@@ -120,14 +120,31 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
   std::string qs;
   for (size_t j = 0; j < n; ++j)
     qs += (j ? ", " : "") + p.sym(d.q[j]);
+  // The notes' count of the freedom itself; with constraints kept, q has one more coordinate per constraint.
+  const int kept = static_cast<int>(d.constraints.size());
+  const int freedom = d.degreesOfFreedom() - kept;
+  const std::string body_noun = d.bodies() == 1 ? " rigid body, " : " rigid bodies, ";
+  const std::string kept_text = kept > 0 ? " (q has " + std::to_string(n) + " coordinates: " + std::to_string(kept) +
+                                               " constraint" + (kept == 1 ? "" : "s") + " kept with " +
+                                               (kept == 1 ? "its multiplier" : "their multipliers") + ")"
+                                         : "";
+  const std::string count = std::to_string(d.dimension) + "N" + (d.bodies() > 0 ? " + 3B" : "") + " - K_H - K_S";
   if (latex)
-    dof << "Generalised coordinates $q = (" << qs << ")$; $N = " << d.particles
-        << "$ particles, $K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints
-        << "$: $M = " << d.dimension << "N - K_H - K_S = " << d.degreesOfFreedom() << "$.";
+  {
+    dof << "Generalised coordinates $q = (" << qs << ")$; $N = " << d.particles << "$ particles, ";
+    if (d.bodies() > 0)
+      dof << "$B = " << d.bodies() << "$" << body_noun;
+    dof << "$K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints << "$: $M = " << count
+        << " = " << freedom << "$" << kept_text << ".";
+  }
   else
-    dof << "Generalised coordinates q = (" << qs << "); N = " << d.particles
-        << " particles, K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints
-        << ": M = " << d.dimension << "N - K_H - K_S = " << d.degreesOfFreedom();
+  {
+    dof << "Generalised coordinates q = (" << qs << "); N = " << d.particles << " particles, ";
+    if (d.bodies() > 0)
+      dof << "B = " << d.bodies() << body_noun;
+    dof << "K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints << ": M = " << count << " = "
+        << freedom << kept_text;
+  }
   p.heading("Degrees of freedom");
   p.text(dof.str());
 
@@ -147,9 +164,14 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
   p.heading("Kinematics");
   p.begin();
   for (size_t i = 0; i < d.positions.size(); ++i)
-    p.line(sub(latex ? "\\vec{r}" : "r", d.particle_names[i]), vector(d.positions[i]));
+    p.line(sub(latex ? "\\vec{r}" : "r", d.pointName(i)), vector(d.positions[i]));
   for (size_t i = 0; i < d.velocities.size(); ++i)
-    p.line(sub(latex ? "\\vec{v}" : "v", d.particle_names[i]), vector(d.velocities[i]));
+    p.line(sub(latex ? "\\vec{v}" : "v", d.pointName(i)), vector(d.velocities[i]));
+  for (size_t b = 0; b < d.body_names.size(); ++b)
+  {
+    p.line(sub(latex ? "\\varphi" : "phi", d.body_names[b]), p.ex(d.body_angles[b]));
+    p.line(sub("I", d.body_names[b]), p.ex(d.body_inertias[b]));
+  }
   p.end();
 
   p.heading("Energies and the Lagrangian");

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -18,6 +19,7 @@
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
@@ -82,6 +84,67 @@ inline sensor_msgs::JointStateConstPtr freshJointState(const std::string& ns)
   waitFor<sensor_msgs::JointState>(ns + "/joint_states");
   return waitFor<sensor_msgs::JointState>(ns + "/joint_states");
 }
+
+/// The tf frames and the joint states of one node by stamp, from construction on: to compare its frames with the
+/// model at the very q of each sample.
+class StampedFrames
+{
+public:
+  struct Sample
+  {
+    Eigen::VectorXd q;
+    std::map<std::string, geometry_msgs::TransformStamped> frames;  ///< by child frame
+  };
+
+  explicit StampedFrames(const std::string& ns)
+  {
+    tf_sub_ = nh_.subscribe<tf2_msgs::TFMessage>("/tf", 1000,
+                                                 [this](const tf2_msgs::TFMessageConstPtr& m)
+                                                 {
+                                                   std::lock_guard<std::mutex> lock(mutex_);
+                                                   for (const auto& t : m->transforms)
+                                                     frames_[t.header.stamp][t.child_frame_id] = t;
+                                                 });
+    js_sub_ = nh_.subscribe<sensor_msgs::JointState>(ns + "/joint_states", 1000,
+                                                     [this](const sensor_msgs::JointStateConstPtr& m)
+                                                     {
+                                                       std::lock_guard<std::mutex> lock(mutex_);
+                                                       positions_[m->header.stamp] = m->position;
+                                                     });
+  }
+
+  /// The samples with a joint state and every frame in `names` at the same stamp, once `count` have arrived (or
+  /// whatever there is after `timeout` wall seconds).
+  std::map<ros::Time, Sample> complete(const std::vector<std::string>& names, int count, double timeout = 20.0)
+  {
+    std::map<ros::Time, Sample> out;
+    for (const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+         static_cast<int>(out.size()) < count && ros::WallTime::now() < deadline;)
+    {
+      ros::WallDuration(0.05).sleep();
+      std::lock_guard<std::mutex> lock(mutex_);
+      out.clear();
+      for (const auto& [stamp, q] : positions_)
+      {
+        const auto at = frames_.find(stamp);
+        bool all = at != frames_.end();
+        for (size_t i = 0; all && i < names.size(); ++i)
+          all = at->second.count(names[i]) > 0;
+        if (all)
+          out[stamp] =
+              Sample{Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())), at->second};
+      }
+    }
+    return out;
+  }
+
+private:
+  ros::NodeHandle nh_;
+  ros::Subscriber tf_sub_, js_sub_;
+  std::mutex mutex_;
+  std::map<ros::Time, std::map<std::string, geometry_msgs::TransformStamped>> frames_;
+  std::map<ros::Time, std::vector<double>> positions_;
+};
 
 /// Records every joint state of one node from construction on, so that tests see each sample exactly once and in
 /// order (waitForMessage subscribes anew on each call and misses samples).

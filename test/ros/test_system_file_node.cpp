@@ -13,7 +13,6 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
-#include <tf2_msgs/TFMessage.h>
 
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/ros/node_main.h"
@@ -56,44 +55,16 @@ TEST(SystemFileNode, NamesAndFramesComeFromTheFile)
   EXPECT_EQ(eq.response.system, "double_pendulum");
   EXPECT_FALSE(eq.response.equations.empty());
   // tf: bob1 and bob2 under world at r_i(q) of the joint state with the same stamp (x, z = the notes' x, y).
-  std::mutex mutex;
-  std::map<std::pair<std::string, ros::Time>, geometry_msgs::TransformStamped> frames;
-  std::map<ros::Time, Eigen::VectorXd> positions;
-  ros::NodeHandle nh;
-  const auto tf_sub = nh.subscribe<tf2_msgs::TFMessage>("/tf", 1000,
-                                                        [&](const tf2_msgs::TFMessageConstPtr& m)
-                                                        {
-                                                          std::lock_guard<std::mutex> lock(mutex);
-                                                          for (const auto& t : m->transforms)
-                                                            frames[{t.child_frame_id, t.header.stamp}] = t;
-                                                        });
-  const auto js_sub = nh.subscribe<sensor_msgs::JointState>(kNs + "/joint_states", 1000,
-                                                            [&](const sensor_msgs::JointStateConstPtr& m)
-                                                            {
-                                                              std::lock_guard<std::mutex> lock(mutex);
-                                                              positions[m->header.stamp] = vec(m->position);
-                                                            });
-  int matched = 0;
-  for (const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-       matched < 20 && ros::WallTime::now() < deadline;)
-  {
-    ros::WallDuration(0.05).sleep();
-    std::lock_guard<std::mutex> lock(mutex);
-    matched = 0;
-    for (const auto& [stamp, q] : positions)
-      matched += frames.count({"bob1", stamp}) && frames.count({"bob2", stamp});
-  }
-  std::lock_guard<std::mutex> lock(mutex);
-  ASSERT_GE(matched, 20) << "joint states and tf frames with the same stamps";
+  StampedFrames recorder(kNs);
+  const auto samples = recorder.complete({"bob1", "bob2"}, 20);
+  ASSERT_GE(samples.size(), 20u) << "joint states and tf frames with the same stamps";
   double worst = 0.0;
-  for (const auto& [stamp, q] : positions)
+  for (const auto& [stamp, sample] : samples)
   {
-    if (!frames.count({"bob1", stamp}) || !frames.count({"bob2", stamp}))
-      continue;
-    const auto r = model->particlePositions(q);
+    const auto r = model->particlePositions(sample.q);
     for (const auto& [name, i] : std::map<std::string, int>{{"bob1", 0}, {"bob2", 1}})
     {
-      const auto& t = frames[{name, stamp}];
+      const auto& t = sample.frames.at(name);
       EXPECT_EQ(t.header.frame_id, "world");
       worst = std::max({worst, std::abs(t.transform.translation.x - r[i].x), std::abs(t.transform.translation.y),
                         std::abs(t.transform.translation.z - r[i].y)});

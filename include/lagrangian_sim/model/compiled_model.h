@@ -12,7 +12,8 @@
 //                         columns)
 //   momentum:             p = dL/dq', dL/dq, Q, L, dp/dt
 //   momentum_derivatives: dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q') (row-major, 2n columns)
-//   kinematics:           r_i (d = dimension components per particle), dr/dq (d N x n, row-major)
+//   kinematics:           r_i (d = dimension components per point: the particles, then the bodies' centres of
+//                         mass), dr/dq (d points x n, row-major), the bodies' angles phi_b
 //   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m), d2f_k/dq2 (m blocks n x n),
 //                         d_k . grad f_k (m: each constraint's physical force per unit multiplier, see
 //                         ConstraintInfo) (empty without constraints)
@@ -94,6 +95,7 @@ public:
   std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
   /// dr/dq at t = 0, dimension * N rows (x, y and, in space, z of each particle in turn).
   Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
+  std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const override;
   std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const override;
   std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
                              const double* u = nullptr, const double* q_direct = nullptr) const override;
@@ -109,7 +111,7 @@ private:
   bool solveAcceleration(const double* terms, const double* q_direct, double* qdd) const;
 
   CompiledSystem system_;
-  int n_, inputs_, particles_, width_, constraints_;
+  int n_, inputs_, points_, bodies_, width_, constraints_;
 };
 
 }  // namespace lagrangian_sim

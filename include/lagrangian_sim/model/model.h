@@ -76,6 +76,8 @@ struct SystemDescription
   std::string title;  ///< what the notes call it ("Pendulum on a cart")
   std::vector<CoordinateInfo> coordinates;
   std::vector<ParticleInfo> particles;
+  /// Planar rigid bodies; their centres of mass follow the particles in Model::particlePositions.
+  std::vector<BodyInfo> bodies;
   std::vector<InputInfo> inputs;
   std::vector<FrameInfo> frames;
   std::vector<double> default_position;   ///< initial q when no ~initial_position is given
@@ -92,6 +94,8 @@ struct SystemDescription
   std::string formulation = "minimal";
 
   int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }
+  /// The points Model::particlePositions gives: the N particles, then the bodies' centres of mass.
+  int points() const { return static_cast<int>(particles.size() + bodies.size()); }
 };
 
 /// L and its first and second partial derivatives at one (q, q', t): the raw material of a discrete Lagrangian
@@ -229,6 +233,8 @@ public:
   /// particle's tf frame goes. The planar particlePositions(q) by default; a system file's own (it may be spatial,
   /// `dimension: 3`, or rheonomic, with t in r_i).
   virtual std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const;
+  /// Each rigid body's angle phi_b(q, t) in the plane (rad, counterclockwise from e_x): none without bodies.
+  virtual std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const;
 
   /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t under the inputs u
   /// (inputCount() entries) and q_direct (dof() entries; null: zero), otherwise why not: q inside the coordinates'

@@ -59,6 +59,25 @@ struct ParticleInfo
   std::string description;
 };
 
+/// A planar rigid body: its centre of mass moves as a particle of its mass (T = m |r_c'|^2 / 2 + I phi'^2 / 2), so
+/// the model lists its centre after the particles (Model::particlePositions), and its angle phi(q, t) turns its frame
+/// about the plane's normal. The shape is what rviz draws and, when the file gives no inertia, where I comes from:
+/// a rod along the body's x axis, a disk in the plane, a box with its edges along the body's axes.
+struct BodyInfo
+{
+  enum Shape
+  {
+    kNone,  ///< the inertia given as a number: drawn as a sphere of its mass
+    kRod,   ///< size[0] = length, I = m L^2 / 12
+    kDisk,  ///< size[0] = radius, I = m R^2 / 2
+    kBox,   ///< size = (width along x, height along y), I = m (w^2 + h^2) / 12
+  };
+  std::string name;
+  std::string description;
+  Shape shape = kNone;
+  std::array<double, 2> size{{0.0, 0.0}};  ///< m, at the parameters' values
+};
+
 /// A holonomic constraint f_k(q) = 0 a formulation keeps: its name, what it says, and the physical force that holds
 /// it (the rod's tension, the rail's normal force), which the node reports on constraint_forces. That force is
 /// force_k = d_k . (G_k^T lambda_k), the constraint's generalised force G_k^T lambda_k measured along a direction d_k
@@ -111,6 +130,9 @@ struct FrameInfo
   /// offset 0 is that coordinate's joint and carries its name; any other one is a URDF <mimic> of it.
   double multiplier = 1.0;
   double offset = 0.0;  ///< m or rad
+  /// For a kParticle frame at a rigid body's centre: the body's index (its angle from Model::bodyAngles turns the
+  /// frame about the plane's normal); -1 for a particle's frame, which keeps the root frame's axes.
+  int body = -1;
 };
 
 /// A shape that draws part of the system in rviz. It sits at the origin of `frame` (empty: the root frame) and so

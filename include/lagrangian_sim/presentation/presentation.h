@@ -26,7 +26,9 @@ struct Presentation
 };
 
 /// The shapes of a system that gives none of its own: a sphere per particle (of its mass m_i at `density`, with a
-/// trail) at the particle's frame, and a rod per link (two particles by name; an empty name is the origin).
+/// trail) at the particle's frame, each rigid body's shape in its frame (turning with it; a sphere of its mass when it
+/// has none), and a rod per link (two particles or bodies by name; an empty name is the origin). `masses`: the
+/// particles', then the bodies'.
 std::vector<VisualInfo> particleVisuals(const SystemDescription& description, const std::vector<double>& masses,
                                         const std::vector<std::array<std::string, 2>>& links, double density);
 

@@ -16,9 +16,10 @@ struct EquationText
   std::string formulation;               ///< e.g. "spring_model = potential", or empty
   std::vector<std::string> coordinates;  ///< q_j
   int particles = 0;                     ///< N
+  int bodies = 0;                        ///< planar rigid bodies, 3 coordinates each before constraints
   int holonomic_constraints = 0;         ///< K_H
   int nonholonomic_constraints = 0;      ///< K_S
-  int degrees_of_freedom = 0;            ///< M = 2N - K_H - K_S
+  int degrees_of_freedom = 0;            ///< M = 2N + 3B - K_H - K_S (3N + 6B in space)
 
   // Plain text in GiNaC's infix syntax (x_dot, x_ddot, sin(theta), ^ for powers), and LaTeX.
   std::string lagrangian, lagrangian_latex;

@@ -38,6 +38,11 @@ struct SymbolicDerivation
   std::string formulation;
   std::vector<std::string> particle_names;
   int particles = 0, holonomic_constraints = 0, nonholonomic_constraints = 0;
+  /// Planar rigid bodies (a system file's `bodies:`): each one's name, angle phi_b(q, t) and moment of inertia I_b
+  /// about its centre of mass, whose position follows the particles' in `positions` (and its mass theirs in the
+  /// masses given to completeDerivation). T gains I_b phi_b'^2 / 2 per body.
+  std::vector<std::string> body_names;
+  std::vector<GiNaC::ex> body_angles, body_inertias;
 
   std::vector<GiNaC::symbol> q, qd, qdd;     ///< q_j, q_j', q_j''
   std::vector<GiNaC::symbol> parameters;     ///< the notes' symbols: m_Q, m_p, l, g, ...
@@ -47,8 +52,9 @@ struct SymbolicDerivation
 
   /// 2 for the notes' plane, 3 for a spatial system (a system file's `dimension: 3`), in which case e_z = e_x x e_y.
   int dimension = 2;
-  /// r_i, r_i' in (e_x, e_y, e_z) (the e_z components zero in the plane); they may depend on time t (a rheonomic
-  /// system: a system file's bead on a spinning hoop), the symbol named "t".
+  /// r_i, r_i' in (e_x, e_y, e_z) (the e_z components zero in the plane), of the particles and then of the bodies'
+  /// centres of mass; they may depend on time t (a rheonomic system: a system file's bead on a spinning hoop), the
+  /// symbol named "t".
   std::vector<std::array<GiNaC::ex, 3>> positions, velocities;
   GiNaC::ex kinetic, potential, gauge_term, lagrangian;  ///< T, U, dG/dt (0 without a gauge), L
   /// A term added to L as given (a system file's `lagrangian:`, any function of q, q' and t): L = T - U + dG/dt + it.
@@ -70,6 +76,9 @@ struct SymbolicDerivation
   std::vector<std::vector<GiNaC::ex>> constraint_force_directions;
 
   int degreesOfFreedom() const { return static_cast<int>(q.size()); }
+  int bodies() const { return static_cast<int>(body_names.size()); }
+  /// The name of positions[i]: a particle's, or a body's (its centre of mass).
+  std::string pointName(std::size_t i) const;
   /// Every symbol by its plain-text name, for GiNaC's parser.
   GiNaC::symtab symbols() const;
   /// The mass matrix and the rest of the equations: lhs - rhs = sum_k M_jk q_k'' + b_j.

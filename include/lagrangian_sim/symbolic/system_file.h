@@ -41,7 +41,11 @@ struct SystemFile
   std::vector<CoordinateInfo> coordinates;
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
-  std::vector<GiNaC::ex> masses;  ///< m_i, in the parameters' symbols
+  std::vector<GiNaC::ex> masses;  ///< m_i of the particles, then of the bodies, in the parameters' symbols
+  /// The planar rigid bodies (derivation.body_names, body_angles, body_inertias), and each one's shape's size in the
+  /// parameters' symbols (BodyInfo::size).
+  std::vector<BodyInfo> bodies;
+  std::vector<std::array<GiNaC::ex, 2>> body_sizes;
   /// Rods drawn between two particles (by name; empty for the origin O): the markers, not the physics.
   std::vector<std::array<std::string, 2>> links;
   /// What each of derivation.constraints is (the file's `description`, or empty).

@@ -1,0 +1,213 @@
+// The generic node on a system file with rigid bodies (the .test names its namespace in ~ns): get_equations counts
+// the particles and bodies, every body's tf frame is its centre of mass turned by its angle (the offline model's
+// frames at the sample's q, to 1e-12), each body is drawn as its shape in its own frame, and under /clock the samples
+// under a constant input equal the offline engine's integration of the same compiled model, bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/Float64MultiArray.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/integrators/simulation.h"
+#include "lagrangian_sim/presentation/kinematics.h"
+#include "lagrangian_sim/ros/node_main.h"
+#include "lagrangian_sim/symbolic/system_file.h"
+#include "ros_test_support.h"
+
+using namespace lagrangian_sim;
+using namespace lagrangian_sim::rostesting;
+
+namespace
+{
+std::string ns()
+{
+  return "/" + ros::NodeHandle("~").param<std::string>("ns", "");
+}
+
+std::string nodeName()
+{
+  return ns() + "/simulator";
+}
+
+std::shared_ptr<const CompiledModel> modelOfFileNode()
+{
+  ParameterReader params{ros::NodeHandle(nodeName())};
+  SystemFile file = readSystemFile(resolvePackageUrl(params.text("system_file", "")));
+  readParameterValues(file, params);
+  return compileSystemModel(file);
+}
+
+TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
+{
+  const auto model = modelOfFileNode();
+  const SystemDescription& d = model->description();
+  ASSERT_FALSE(d.bodies.empty());
+  const auto eq = call<GetEquations>(ns() + "/get_equations");
+  EXPECT_EQ(eq.response.particles, static_cast<int>(d.particles.size()));
+  EXPECT_EQ(eq.response.bodies, static_cast<int>(d.bodies.size()));
+  EXPECT_EQ(eq.response.coordinates.size(), static_cast<std::size_t>(model->dof()));
+  EXPECT_EQ(eq.response.degrees_of_freedom, model->dof() - model->constraintCount());  // the notes' M
+  EXPECT_EQ(eq.response.holonomic_constraints, 2 * static_cast<int>(d.particles.size()) +
+                                                   3 * static_cast<int>(d.bodies.size()) -
+                                                   eq.response.degrees_of_freedom);
+
+  // Every shape's marker in its body's frame: a rod a box of its length along the frame's z (the body's y).
+  const auto markers = waitFor<visualization_msgs::MarkerArray>(ns() + "/markers");
+  ASSERT_TRUE(markers);
+  for (const BodyInfo& body : d.bodies)
+  {
+    bool found = false;
+    for (const auto& m : markers->markers)
+      if (m.ns == body.name)
+      {
+        found = true;
+        EXPECT_EQ(m.header.frame_id, body.name);
+        if (body.shape == BodyInfo::kRod)
+        {
+          EXPECT_EQ(m.type, visualization_msgs::Marker::CUBE);
+          EXPECT_NEAR(m.scale.z, body.size[0], 1e-12);
+        }
+      }
+    EXPECT_TRUE(found) << "no marker for body " << body.name;
+  }
+
+  // tf: each body's frame at the sample's q (the same stamp), as the model's frames put it.
+  const std::vector<int> parents = frameParents(d.name, d.frames, model->dof(), d.points());
+  std::vector<std::string> names;
+  for (const BodyInfo& body : d.bodies)
+    names.push_back(body.name);
+  StampedFrames recorder(ns());
+  const auto samples = recorder.complete(names, 20);
+  ASSERT_GE(samples.size(), 20u) << "joint states and body frames with the same stamps";
+  double worst = 0.0;
+  for (const auto& [stamp, sample] : samples)
+  {
+    const double t = stamp.toSec();  // simulated time, under /clock
+    const auto r = model->particlePositionsInSpace(sample.q, t);
+    const auto angles = model->bodyAngles(sample.q, t);
+    const std::vector<Eigen::Isometry3d> expected = rootTransforms(d.frames, parents, sample.q, &r, &angles);
+    for (std::size_t f = 0; f < d.frames.size(); ++f)
+    {
+      if (d.frames[f].body < 0)
+        continue;
+      const auto& msg = sample.frames.at(d.frames[f].name);
+      EXPECT_EQ(msg.header.frame_id, "world");
+      const Eigen::Isometry3d got = toEigen(msg.transform);
+      worst = std::max({worst, (got.translation() - expected[f].translation()).norm(),
+                        (got.linear() - expected[f].linear()).norm()});
+    }
+  }
+  EXPECT_LE(worst, 1e-12);
+}
+
+TEST(RigidBodyNode, TrajectoryMatchesOfflineIntegrationBitForBit)
+{
+  const auto model = modelOfFileNode();
+  const NodeSettings settings = settingsOfNode(*model, nodeName());
+  ASSERT_TRUE(settings.publish_clock);
+  const double dt = 1.0 / settings.publish_rate;
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(model->inputCount(), 0.25);
+
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::map<long, std::pair<Eigen::VectorXd, Eigen::VectorXd>> samples;
+  bool recording = false;
+  const auto sub = nh.subscribe<sensor_msgs::JointState>(
+      ns() + "/joint_states", 100000,
+      [&](const sensor_msgs::JointStateConstPtr& m)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (recording)
+          samples[std::lround(m->header.stamp.toSec() / dt)] = {vec(m->position), vec(m->velocity)};
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  // The node's force topic: a Float64 for one input, a Float64MultiArray in the file's input order for several.
+  const auto pub = u.size() == 1 ? nh.advertise<std_msgs::Float64>(ns() + "/force", 10)
+                                 : nh.advertise<std_msgs::Float64MultiArray>(ns() + "/force", 10);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (((u.size() > 0 && pub.getNumSubscribers() == 0) || sub.getNumPublishers() == 0) &&
+         ros::WallTime::now() < deadline)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_TRUE(sub.getNumPublishers() > 0 && (u.size() == 0 || pub.getNumSubscribers() > 0)) << "no connection";
+
+  setPaused(ns(), true);
+  call<std_srvs::Empty>(ns() + "/reset");
+  ros::WallDuration(0.3).sleep();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    recording = true;
+  }
+  if (u.size() > 0)
+  {
+    if (u.size() == 1)
+    {
+      std_msgs::Float64 m;
+      m.data = u[0];
+      pub.publish(m);
+    }
+    else
+    {
+      std_msgs::Float64MultiArray m;
+      m.data.assign(u.data(), u.data() + u.size());
+      pub.publish(m);
+    }
+    // Held once get_equations evaluates Q at the initial state under it.
+    const Eigen::VectorXd q_expected =
+        model->dynamics(settings.initial, 0.0, Input{u, Eigen::VectorXd()}).generalized_force;
+    bool held = false;
+    while (!held && ros::WallTime::now() < deadline)
+    {
+      const auto eq = call<GetEquations>(ns() + "/get_equations");
+      held = (vec(eq.response.generalized_force) - q_expected).lpNorm<Eigen::Infinity>() < 1e-12;
+      ros::WallDuration(0.002).sleep();
+    }
+    ASSERT_TRUE(held) << "the input was not taken";
+  }
+  setPaused(ns(), false);
+  const auto latest = [&]
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    return samples.empty() ? -1L : samples.rbegin()->first;
+  };
+  while (latest() * dt < 1.5 && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.001).sleep();
+  setPaused(ns(), true);
+  ros::WallDuration(0.2).sleep();
+
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_FALSE(samples.empty());
+  Simulation offline(model, settings.integrator, settings.initial);
+  offline.setInput(Input{u, Eigen::VectorXd()});
+  const long n = samples.rbegin()->first;
+  ASSERT_GE(n * dt, 1.5) << "the node did not reach t = 1.5 s";
+  double worst = 0.0;
+  long compared = 0;
+  for (long k = 0; k <= n; ++k)
+  {
+    const auto it = samples.find(k);
+    if (it != samples.end())
+    {
+      worst = std::max({worst, (it->second.first - offline.state().position).lpNorm<Eigen::Infinity>(),
+                        (it->second.second - offline.state().velocity).lpNorm<Eigen::Infinity>()});
+      ++compared;
+    }
+    offline.advanceTo(static_cast<double>(k + 1) * dt);
+  }
+  EXPECT_GE(compared, 30) << "too few samples received to compare";
+  EXPECT_EQ(worst, 0.0) << compared << " of " << n + 1 << " samples";
+  EXPECT_GT((samples.rbegin()->second.first - settings.initial.position).norm(), 1e-3);  // it moved
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return runRosTests(argc, argv, "rigid_body_node_test", 2);
+}
