@@ -796,7 +796,8 @@ TEST(SystemFile, ConstrainedFilesRunVariationallyAndRefuseMinimalAlgorithms)
 }
 
 // Every example in system_files/ reads, compiles and runs for 2 s from its own initial state (IDA for one with
-// constraints, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L) to 1e-7 J.
+// constraints, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L) to 1e-7 J,
+// and under constant inputs changing it by their work, to 1e-7 J.
 TEST(SystemFile, EveryExampleFileRuns)
 {
   const std::string dir = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files";
@@ -818,6 +819,17 @@ TEST(SystemFile, EveryExampleFileRuns)
     const double h0 = sim.dynamics().jacobi_integral;
     sim.advanceTo(2.0);
     EXPECT_NEAR(sim.dynamics().jacobi_integral, h0, 1e-7);
+    // Under constant inputs (forces on particles and on bodies' points, torques, generalised forces) it changes by
+    // their work W = int Q . q' dt.
+    if (model->inputCount() > 0)
+    {
+      Simulation pushed(model, options, start);
+      pushed.setInput(Input{Eigen::VectorXd::Constant(model->inputCount(), 0.3), Eigen::VectorXd()});
+      const double before = pushed.dynamics().jacobi_integral;
+      pushed.advanceTo(2.0);
+      EXPECT_GT(std::abs(pushed.inputWork()), 1e-4);  // the inputs did work (the Cartesian pendulum least, 7e-4 J)
+      EXPECT_NEAR(pushed.dynamics().jacobi_integral - before, pushed.inputWork(), 1e-7);
+    }
   }
   EXPECT_EQ(examples, 11);
 }

@@ -491,7 +491,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     {
       if (!shape.IsMap() || shape.size() != 1)
         r.fail(shape, of + "shape must be one of {rod: length}, {disk: radius}, {box: [width, height]}");
-      const std::string kind = shape.begin()->first.as<std::string>();
+      const std::string kind = r.text(shape.begin()->first, of + "shape");
       const YAML::Node value = shape.begin()->second;
       const ex& m = masses.back();
       if (kind == "rod" || kind == "disk")
@@ -524,7 +524,9 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   if (coordinates_before > 0 && n > coordinates_before)
     r.fail(coordinates,
            std::to_string(n) + " coordinates for " + std::to_string(particles.size()) + " particle(s)" +
-               (bodies.size() > 0 ? " and " + std::to_string(bodies.size()) + " rigid bodies" : std::string()) +
+               (bodies.size() > 0
+                    ? " and " + std::to_string(bodies.size()) + " rigid bod" + (bodies.size() == 1 ? "y" : "ies")
+                    : std::string()) +
                (dim == 2 ? " in the plane: at most 2N" + std::string(bodies.size() > 0 ? " + 3B" : "") + " = "
                          : " in space: at most 3N = ") +
                std::to_string(coordinates_before));
