@@ -1,7 +1,8 @@
 // The generic node on a system file with rigid bodies (the .test names its namespace in ~ns): get_equations counts
 // the particles and bodies, every body's tf frame is its centre of mass turned by its angle (the offline model's
 // frames at the sample's q, to 1e-12), each body is drawn as its shape in its own frame, and under /clock the samples
-// under a constant input equal the offline engine's integration of the same compiled model, bit for bit.
+// under a constant input equal the offline engine's integration of the same compiled model, bit for bit; linearize
+// answers as the offline linearisation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,8 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "lagrangian_sim/GetEquations.h"
+#include "lagrangian_sim/Linearize.h"
+#include "lagrangian_sim/analyses/linearization.h"
 #include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/ros/node_main.h"
@@ -203,6 +206,40 @@ TEST(RigidBodyNode, TrajectoryMatchesOfflineIntegrationBitForBit)
   EXPECT_GE(compared, 30) << "too few samples received to compare";
   EXPECT_EQ(worst, 0.0) << compared << " of " << n + 1 << " samples";
   EXPECT_GT((samples.rbegin()->second.first - settings.initial.position).norm(), 1e-3);  // it moved
+}
+
+// linearize at the file's initial state answers with the offline linearisation of the same model (A and B to
+// 1e-12); a file that keeps constraints has no minimal coordinates to linearise in, and is refused with the reason.
+TEST(RigidBodyNode, LinearizeAnswersAsTheOfflineModel)
+{
+  const auto model = modelOfFileNode();
+  const NodeSettings settings = settingsOfNode(*model, nodeName());
+  Linearize srv;
+  srv.request.position.assign(settings.initial.position.data(),
+                              settings.initial.position.data() + settings.initial.position.size());
+  srv.request.velocity.assign(static_cast<std::size_t>(model->dof()), 0.0);
+  srv.request.input.assign(static_cast<std::size_t>(model->inputCount() + model->dof()), 0.0);
+  srv = call(ns() + "/linearize", srv);
+  if (model->constraintCount() > 0)
+  {
+    EXPECT_FALSE(srv.response.success);
+    EXPECT_NE(srv.response.message.find("constraint"), std::string::npos) << srv.response.message;
+    return;
+  }
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const Linearization offline =
+      linearize(*model, 0.0, State{settings.initial.position, Eigen::VectorXd::Zero(model->dof())}, model->zeroInput());
+  ASSERT_EQ(srv.response.a.size(), static_cast<std::size_t>(offline.a.size()));
+  ASSERT_EQ(srv.response.b.size(), static_cast<std::size_t>(offline.b.size()));
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < offline.a.rows(); ++i)
+  {
+    for (Eigen::Index j = 0; j < offline.a.cols(); ++j)
+      worst = std::max(worst, std::abs(srv.response.a[i * offline.a.cols() + j] - offline.a(i, j)));
+    for (Eigen::Index j = 0; j < offline.b.cols(); ++j)
+      worst = std::max(worst, std::abs(srv.response.b[i * offline.b.cols() + j] - offline.b(i, j)));
+  }
+  EXPECT_LE(worst, 1e-12);
 }
 
 }  // namespace
