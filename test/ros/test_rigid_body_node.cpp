@@ -2,7 +2,7 @@
 // the particles and bodies, every body's tf frame is its centre of mass turned by its angle (the offline model's
 // frames at the sample's q, to 1e-12), each body is drawn as its shape in its own frame, and under /clock the samples
 // under a constant input equal the offline engine's integration of the same compiled model, bit for bit; linearize
-// answers as the offline linearisation.
+// answers as the offline linearisation, and find_equilibrium with an equilibrium of the model.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +15,7 @@
 #include <std_msgs/Float64MultiArray.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/Linearize.h"
 #include "lagrangian_sim/analyses/linearization.h"
@@ -240,6 +241,31 @@ TEST(RigidBodyNode, LinearizeAnswersAsTheOfflineModel)
       worst = std::max(worst, std::abs(srv.response.b[i * offline.b.cols() + j] - offline.b(i, j)));
   }
   EXPECT_LE(worst, 1e-12);
+}
+
+// find_equilibrium from the file's initial position, without inputs: an equilibrium of the offline model (q'' = 0 at
+// rest to 1e-9, U there to 1e-12); a file that keeps constraints is refused with the reason.
+TEST(RigidBodyNode, FindEquilibriumFindsOneOfTheModel)
+{
+  const auto model = modelOfFileNode();
+  const NodeSettings settings = settingsOfNode(*model, nodeName());
+  FindEquilibrium srv;
+  srv.request.position.assign(settings.initial.position.data(),
+                              settings.initial.position.data() + settings.initial.position.size());
+  srv.request.input.assign(static_cast<std::size_t>(model->inputCount()), 0.0);
+  srv = call(ns() + "/find_equilibrium", srv);
+  if (model->constraintCount() > 0)
+  {
+    EXPECT_FALSE(srv.response.success);
+    EXPECT_NE(srv.response.message.find("constraint"), std::string::npos) << srv.response.message;
+    return;
+  }
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  ASSERT_EQ(srv.response.position.size(), static_cast<std::size_t>(model->dof()));
+  const State rest{vec(srv.response.position), Eigen::VectorXd::Zero(model->dof())};
+  const Dynamics d = model->dynamics(rest, 0.0, model->zeroInput());
+  EXPECT_LE(d.acceleration.lpNorm<Eigen::Infinity>(), 1e-9) << srv.response.message;
+  EXPECT_NEAR(srv.response.potential, d.potential_energy, 1e-12);
 }
 
 }  // namespace
