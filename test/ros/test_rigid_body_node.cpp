@@ -22,6 +22,7 @@
 #include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/ros/node_main.h"
+#include "lagrangian_sim/ros/sample_messages.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "ros_test_support.h"
 
@@ -46,6 +47,18 @@ std::shared_ptr<const CompiledModel> modelOfFileNode()
   SystemFile file = readSystemFile(resolvePackageUrl(params.text("system_file", "")));
   readParameterValues(file, params);
   return compileSystemModel(file);
+}
+
+// A file that keeps constraints has no minimal coordinates for linearize and find_equilibrium: whether it is one, and
+// then that the service refused it with the reason.
+template <class Response>
+bool refusedForKeptConstraints(const Model& model, const Response& response)
+{
+  if (model.constraintCount() == 0)
+    return false;
+  EXPECT_FALSE(response.success);
+  EXPECT_NE(response.message.find("constraint"), std::string::npos) << response.message;
+  return true;
 }
 
 TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
@@ -216,17 +229,12 @@ TEST(RigidBodyNode, LinearizeAnswersAsTheOfflineModel)
   const auto model = modelOfFileNode();
   const NodeSettings settings = settingsOfNode(*model, nodeName());
   Linearize srv;
-  srv.request.position.assign(settings.initial.position.data(),
-                              settings.initial.position.data() + settings.initial.position.size());
+  srv.request.position = toStd(settings.initial.position);
   srv.request.velocity.assign(static_cast<std::size_t>(model->dof()), 0.0);
   srv.request.input.assign(static_cast<std::size_t>(model->inputCount() + model->dof()), 0.0);
   srv = call(ns() + "/linearize", srv);
-  if (model->constraintCount() > 0)
-  {
-    EXPECT_FALSE(srv.response.success);
-    EXPECT_NE(srv.response.message.find("constraint"), std::string::npos) << srv.response.message;
+  if (refusedForKeptConstraints(*model, srv.response))
     return;
-  }
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   const Linearization offline =
       linearize(*model, 0.0, State{settings.initial.position, Eigen::VectorXd::Zero(model->dof())}, model->zeroInput());
@@ -250,16 +258,11 @@ TEST(RigidBodyNode, FindEquilibriumFindsOneOfTheModel)
   const auto model = modelOfFileNode();
   const NodeSettings settings = settingsOfNode(*model, nodeName());
   FindEquilibrium srv;
-  srv.request.position.assign(settings.initial.position.data(),
-                              settings.initial.position.data() + settings.initial.position.size());
+  srv.request.position = toStd(settings.initial.position);
   srv.request.input.assign(static_cast<std::size_t>(model->inputCount()), 0.0);
   srv = call(ns() + "/find_equilibrium", srv);
-  if (model->constraintCount() > 0)
-  {
-    EXPECT_FALSE(srv.response.success);
-    EXPECT_NE(srv.response.message.find("constraint"), std::string::npos) << srv.response.message;
+  if (refusedForKeptConstraints(*model, srv.response))
     return;
-  }
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   ASSERT_EQ(srv.response.position.size(), static_cast<std::size_t>(model->dof()));
   const State rest{vec(srv.response.position), Eigen::VectorXd::Zero(model->dof())};
