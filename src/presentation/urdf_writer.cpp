@@ -107,7 +107,8 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
   if (particles)
   {
     initial = model.particlePositionsInSpace(q0, 0.0);
-    initial_angles = model.bodyAngles(q0, 0.0);
+    if (!d.bodies.empty())
+      initial_angles = model.bodyAngles(q0, 0.0);
   }
   const std::vector<VisualInfo> visuals = presentation.shapes(options.visual_density);
   const auto link = [&](int frame)

@@ -39,7 +39,9 @@ std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q, 
   if (!particle_frames_)
     return rootTransforms(frames_, parents_, q);
   const std::vector<Eigen::Vector3d> positions = model_->particlePositionsInSpace(q, t);
-  const std::vector<double> angles = model_->bodyAngles(q, t);
+  // The kinematics program runs once per call: ask for the angles only where there are bodies.
+  const std::vector<double> angles =
+      model_->description().bodies.empty() ? std::vector<double>() : model_->bodyAngles(q, t);
   return rootTransforms(frames_, parents_, q, &positions, &angles);
 }
 
@@ -86,7 +88,8 @@ void FramePublisher::publish(const Eigen::VectorXd& q, double t, const ros::Time
   if (particle_frames_)
   {
     positions = model_->particlePositionsInSpace(q, t);
-    angles = model_->bodyAngles(q, t);
+    if (!model_->description().bodies.empty())
+      angles = model_->bodyAngles(q, t);
   }
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)

@@ -62,7 +62,8 @@ struct ParticleInfo
 /// A planar rigid body: its centre of mass moves as a particle of its mass (T = m |r_c'|^2 / 2 + I phi'^2 / 2), so
 /// the model lists its centre after the particles (Model::particlePositions), and its angle phi(q, t) turns its frame
 /// about the plane's normal. The shape is what rviz draws and, when the file gives no inertia, where I comes from:
-/// a rod along the body's x axis, a disk in the plane, a box with its edges along the body's axes.
+/// a rod along the body's y axis (angle 0: a vertical rod), a disk in the plane, a box with its edges along the body's
+/// axes.
 struct BodyInfo
 {
   enum Shape
