@@ -343,6 +343,7 @@ if(CATKIN_ENABLE_TESTING)
     test_symbolic
     test_system_file
     test_variational
+    test_velocity_constraints
   )
   # Each test's target and file is lagrangian_sim_<name> (catkin_add_gtest runs the file of the target's name).
   set(LAGRANGIAN_SIM_GTEST_TARGETS)
@@ -365,7 +366,7 @@ if(CATKIN_ENABLE_TESTING)
   # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
-  foreach(name test_rigid_bodies test_symbolic test_system_file)
+  foreach(name test_rigid_bodies test_symbolic test_system_file test_velocity_constraints)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")
@@ -421,7 +422,7 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
   package_rostest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
   package_rostest(test_rigid_body_node test/ros/rigid_body_cart_pole.test test/ros/test_rigid_body_node.cpp)
-  foreach(example physical_pendulum double_rod_pendulum ladder)
+  foreach(example physical_pendulum double_rod_pendulum ladder knife_edge chaplygin_sleigh rolling_disk)
     add_rostest(test/ros/rigid_body_${example}.test DEPENDENCIES ${PROJECT_NAME}_test_rigid_body_node)
   endforeach()
   package_rostest(test_constrained_node test/ros/cart_pendulum_constrained.test

@@ -5,6 +5,10 @@
 # Sign convention: the constrained Lagrangian is L' = L + sum_k lambda_k f_k(q), so that the equations of motion are
 # M q'' + h = Q + G^T lambda with G = df/dq, and G_k^T lambda_k is the force constraint k exerts on the particles.
 # Writing a constraint as -f_k flips lambda_k; the physical force does not change.
+#
+# A system that keeps velocity (non-holonomic) constraints A(q, t) q' + a0(q, t) = 0 lists them after the holonomic
+# ones, each with its multiplier nu_k (M q'' + h = Q + G^T lambda + A^T nu: A_k^T nu_k is its force) and its physical
+# force (a knife edge's lateral force, a rolling wheel's friction).
 Header header
 string[] names                # rail, rod (cart_pendulum); mass1_plumb, mass2_plumb, rope (atwood_machine); none
                               # for spring_pendulum
@@ -13,5 +17,5 @@ float64[] forces              # the physical force of each constraint, N: rail =
                               # cart; rod = the rod's tension, positive when it pulls the bob toward the pivot,
                               # negative in compression; rope = the rope's tension, positive when taut; massN_plumb =
                               # the horizontal reaction on mass N (+x)
-float64[] residuals           # f_k(q), m: how far the state is off each constraint
-float64[] velocity_residuals  # the rows of G q', m/s
+float64[] residuals           # f_k(q), m: how far the state is off each holonomic constraint
+float64[] velocity_residuals  # the rows of G q', m/s, then A q' + a0 of each velocity constraint

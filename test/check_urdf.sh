@@ -33,7 +33,7 @@ for system in atwood_machine cart_pendulum spring_pendulum; do
     fail "$system: the URDF with --prefix second --root map does not parse"
 done
 # System files: a link per particle on a floating joint from the root (the node broadcasts those frames).
-for file in double_pendulum rotating_hoop cart_pole; do
+for file in double_pendulum rotating_hoop cart_pole knife_edge; do
   out="$work/$file.urdf"
   "$tool" "$src/system_files/$file.yaml" >"$out" || fail "$file.yaml: the robot_description tool exited $?"
   if check_urdf "$out" >"$work/check.log" 2>&1 && grep -q "Successfully Parsed XML" "$work/check.log"; then

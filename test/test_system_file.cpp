@@ -796,7 +796,7 @@ TEST(SystemFile, ConstrainedFilesRunVariationallyAndRefuseMinimalAlgorithms)
 }
 
 // Every example in system_files/ reads, compiles and runs for 2 s from its own initial state (IDA for one with
-// constraints, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L) to 1e-7 J,
+// constraints of either kind, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L) to 1e-7 J,
 // and under constant inputs changing it by their work, to 1e-7 J.
 TEST(SystemFile, EveryExampleFileRuns)
 {
@@ -811,7 +811,7 @@ TEST(SystemFile, EveryExampleFileRuns)
     const SystemFile f = readSystemFile(entry.path().string());
     const auto model = compileSystemModel(f);
     IntegratorOptions options;
-    if (model->constraintCount() > 0)
+    if (model->keepsConstraints())
       options.type = IntegratorType::kIda;
     const State start{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), model->dof()),
                       Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), model->dof())};
@@ -831,5 +831,5 @@ TEST(SystemFile, EveryExampleFileRuns)
       EXPECT_NEAR(pushed.dynamics().jacobi_integral - before, pushed.inputWork(), 1e-7);
     }
   }
-  EXPECT_EQ(examples, 11);
+  EXPECT_EQ(examples, 14);
 }

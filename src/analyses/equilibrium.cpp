@@ -43,6 +43,9 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
     throw std::invalid_argument(model.description().name + " keeps " + std::to_string(model.constraintCount()) +
                                 " constraint(s) f(q) = 0 in its coordinates: its equilibria are stationary points of "
                                 "U on f(q) = 0 (the stationary_point tool), not found here in its coordinates");
+  if (model.velocityConstraintCount() > 0)  // q''(q, 0) = 0 would ignore the forces A^T nu
+    throw std::invalid_argument(model.description().name + " keeps " + std::to_string(model.velocityConstraintCount()) +
+                                " velocity constraint(s) A q' + a0 = 0: q''(q, 0) = 0 would ignore their forces");
   model.checkInput(input);
   const Input u{input.applied, input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n)};
   if (guess.size() != n)

@@ -13,6 +13,10 @@ Linearization linearize(const Model& model, double t, const State& state, const 
   if (model.constraintCount() > 0)  // x' = A x + B u in redundant coordinates would ignore the constraint forces
     throw std::invalid_argument(model.description().name + " keeps " + std::to_string(model.constraintCount()) +
                                 " constraint(s) f(q) = 0 in its coordinates: linearisation needs minimal coordinates");
+  if (model.velocityConstraintCount() > 0)  // the constraints' forces A^T nu are not in q''(q, q', u)
+    throw std::invalid_argument(model.description().name + " keeps " + std::to_string(model.velocityConstraintCount()) +
+                                " velocity constraint(s) A q' + a0 = 0: the linearisation of q''(q, q', u) would "
+                                "ignore their forces, and no choice of coordinates eliminates them");
   model.checkState(state);
   model.checkInput(input);
   const int n = model.dof(), m = model.inputCount();

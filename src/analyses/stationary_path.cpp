@@ -61,6 +61,12 @@ StationaryPath findStationaryPath(const Model& model, const Eigen::VectorXd& q0,
 {
   const SystemDescription& d = model.description();
   const int n = model.dof(), steps = options.steps;
+  if (model.velocityConstraintCount() > 0)
+    throw std::invalid_argument(
+        d.name + " keeps " + std::to_string(model.velocityConstraintCount()) +
+        " velocity constraint(s) A q' + a0 = 0: Hamilton's principle needs independent variations of every coordinate, "
+        "and a non-holonomic system's motion is not a stationary path of the action (its equations come from the "
+        "Lagrange-d'Alembert principle instead)");
   if (q0.size() != n || q1.size() != n)
     throw std::invalid_argument(d.name + ": the end points need " + std::to_string(n) + " coordinates, got " +
                                 std::to_string(q0.size()) + " and " + std::to_string(q1.size()));

@@ -9,8 +9,8 @@
 namespace lagrangian_sim
 {
 Simulation::Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial)
-    : Simulation(Formulations{model, model && model->constraintCount() > 0 ? model : nullptr, {}},
-                 Formulation::kMinimal, options, initial)
+    : Simulation(Formulations{model, model && model->keepsConstraints() ? model : nullptr, {}}, Formulation::kMinimal,
+                 options, initial)
 {
 }
 
@@ -40,12 +40,19 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
   workspace_ = model_->makeWorkspace();
   n_ = model_->dof();
   m_ = model_->constraintCount();
+  s_ = model_->velocityConstraintCount();
   dae_ = options_.type == IntegratorType::kIda;
   if (m_ > 0 && !dae_ && options_.type != IntegratorType::kVariational)
     throw std::invalid_argument(
         "Simulation: " + model_->description().name + " keeps " + std::to_string(m_) +
         " holonomic constraints f(q) = 0, which the ODE integrators ('cvode_adams', 'cvode_bdf' or 'rk4') cannot hold: "
         "use 'ida' or 'variational'");
+  if (s_ > 0 && !dae_)
+    throw std::invalid_argument(
+        "Simulation: " + model_->description().name + " keeps " + std::to_string(s_) +
+        " velocity constraints A q' + a0 = 0, which only 'ida' holds: the ODE integrators cannot, and the "
+        "variational integrator rests on Hamilton's principle, which needs independent variations of every "
+        "coordinate (a non-holonomic system's motion is not a stationary path of the action)");
   x_ = Eigen::VectorXd::Zero(dimension());
   scratch_ = x_;
   yp_ = x_;
@@ -53,6 +60,16 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
   g_ = Eigen::MatrixXd::Zero(m_, n_);
   f_ = Eigen::VectorXd::Zero(m_);
   hessians_ = Eigen::VectorXd::Zero(m_ * n_ * n_);
+  a_ = c_dq_ = Eigen::MatrixXd::Zero(s_, n_);
+  c_ = Eigen::VectorXd::Zero(s_);
+  a_derivatives_ = Eigen::VectorXd::Zero(s_ * n_ * n_);
+  constraint_info_.clear();
+  if (constrained_)
+  {
+    const SystemDescription& d = constrained_->description();
+    constraint_info_ = d.constraints;
+    constraint_info_.insert(constraint_info_.end(), d.velocity_constraints.begin(), d.velocity_constraints.end());
+  }
   input_ = model_->zeroInput();
   integrator_.reset();
   dae_integrator_.reset();
@@ -73,7 +90,7 @@ void Simulation::reconfigure(const Formulations& models, const IntegratorOptions
   const State s = state();
   // Everything is judged on a simulation restarted here first, so that a refused change leaves this one as it was.
   Simulation restarted(models, formulation_, options, s, t_);
-  if (restarted.n_ != n_ || restarted.m_ != m_ || restarted.minimal_->dof() != minimal_->dof())
+  if (restarted.n_ != n_ || restarted.m_ != m_ || restarted.s_ != s_ || restarted.minimal_->dof() != minimal_->dof())
     throw std::invalid_argument(model_->description().name +
                                 ": a reconfiguration keeps the coordinates and constraints; the new model has " +
                                 std::to_string(restarted.n_) + " coordinates and " + std::to_string(restarted.m_) +
@@ -130,8 +147,7 @@ Dynamics Simulation::dynamics() const
 
 const std::vector<ConstraintInfo>& Simulation::constraints() const
 {
-  static const std::vector<ConstraintInfo> none;
-  return constrained_ ? constrained_->description().constraints : none;
+  return constraint_info_;
 }
 
 ConstrainedAcceleration Simulation::constraintForces() const
@@ -160,7 +176,7 @@ void Simulation::load(const State& state)
   x_.head(n_) = state.position;
   x_.segment(n_, n_) = state.velocity;
   if (dae_)
-    x_.tail(2 * m_).setZero();
+    x_.tail(2 * m_ + s_).setZero();
   if (variational_)
   {
     momentum_ = variational_->momentum(state.position, state.velocity, t_);
@@ -387,8 +403,8 @@ void Simulation::differentialEntries(double* id) const
 
 void Simulation::consistentDerivative(Eigen::VectorXd& y, Eigen::VectorXd& yp) const
 {
-  // On f = 0 and G q' = 0 (the state was set from a minimal one, or is where IDA left it): q' = v, v' and lambda
-  // from the KKT system (constrainedDynamics), W' = Q . v, A' = L, and mu = 0.
+  // On f = 0, G q' = 0 and A q' + a0 = 0 (the state was set from a minimal one, or is where IDA left it): q' = v, v',
+  // lambda and nu from the KKT system (constrainedDynamics), W' = Q . v, A' = L, and mu = 0.
   const State s{y.head(n_), y.segment(n_, n_)};
   const ConstrainedAcceleration c = constrainedDynamics(*model_, t_, s, input_);
   const Dynamics d = model_->dynamics(s, t_, input_);
@@ -397,8 +413,9 @@ void Simulation::consistentDerivative(Eigen::VectorXd& y, Eigen::VectorXd& yp) c
   yp.segment(n_, n_) = c.acceleration;
   yp[2 * n_] = d.generalized_force.dot(s.velocity);
   yp[2 * n_ + 1] = d.lagrangian;
-  y.segment(2 * n_ + 2, m_) = c.multipliers;
-  y.tail(m_).setZero();
+  y.segment(2 * n_ + 2, m_) = c.multipliers.head(m_);
+  y.segment(2 * n_ + 2 + m_, m_).setZero();
+  y.tail(s_) = c.multipliers.tail(s_);
 }
 
 void Simulation::residual(double t, const double* y, const double* yp, double* r)
@@ -407,10 +424,13 @@ void Simulation::residual(double t, const double* y, const double* yp, double* r
   const double* v = y + n_;
   const double* lambda = y + 2 * n_ + 2;
   const double* mu = lambda + m_;
+  const double* nu = mu + m_;
   model_->inverseDynamics(*workspace_, t, q, v, yp + n_, input_.applied.data(), input_.generalized.data(), false,
                           inverse_);
   if (m_ > 0)
     model_->constraints(*workspace_, q, nullptr, f_.data(), g_.data(), nullptr);
+  if (s_ > 0)
+    model_->velocityConstraints(*workspace_, t, q, v, c_.data(), a_.data(), nullptr, nullptr);
   double power = 0.0;
   for (int j = 0; j < n_; ++j)
   {
@@ -420,6 +440,8 @@ void Simulation::residual(double t, const double* y, const double* yp, double* r
       rq -= g_(k, j) * mu[k];
       rv -= g_(k, j) * lambda[k];
     }
+    for (int k = 0; k < s_; ++k)
+      rv -= a_(k, j) * nu[k];
     r[j] = rq;
     r[n_ + j] = rv;
     power += inverse_.generalized_force[j] * v[j];
@@ -434,6 +456,8 @@ void Simulation::residual(double t, const double* y, const double* yp, double* r
     r[2 * n_ + 2 + k] = gv;
     r[2 * n_ + 2 + m_ + k] = f_[k];
   }
+  for (int k = 0; k < s_; ++k)
+    r[2 * n_ + 2 + 2 * m_ + k] = c_[k];
   const int size = dimension();
   for (int i = 0; i < size; ++i)
     if (!(std::abs(r[i]) <= kMaxDerivative))
@@ -448,6 +472,7 @@ void Simulation::jacobian(double t, const double* y, const double* yp, double cj
   const double* v = y + n_;
   const double* lambda = y + 2 * n_ + 2;
   const double* mu = lambda + m_;
+  const double* nu = mu + m_;
   model_->inverseDynamics(*workspace_, t, y, v, yp + n_, input_.applied.data(), input_.generalized.data(), true,
                           inverse_);
   if (m_ > 0)
@@ -455,8 +480,13 @@ void Simulation::jacobian(double t, const double* y, const double* yp, double cj
     model_->constraints(*workspace_, y, nullptr, nullptr, g_.data(), nullptr);
     model_->constraintHessians(*workspace_, y, hessians_.data());
   }
+  if (s_ > 0)
+  {
+    model_->velocityConstraints(*workspace_, t, y, v, nullptr, a_.data(), nullptr, c_dq_.data());
+    model_->velocityConstraintCoefficientDerivatives(*workspace_, t, y, a_derivatives_.data());
+  }
   const int size = dimension();
-  const int w = 2 * n_, a = 2 * n_ + 1, l0 = 2 * n_ + 2, m0 = 2 * n_ + 2 + m_;
+  const int w = 2 * n_, a = 2 * n_ + 1, l0 = 2 * n_ + 2, m0 = l0 + m_, n0 = m0 + m_;
   Eigen::Map<Eigen::MatrixXd> J(jac, size, size);
   J.setZero();
   const auto hessian = [&](int k, int i, int j) { return hessians_[k * n_ * n_ + j * n_ + i]; };
@@ -472,6 +502,8 @@ void Simulation::jacobian(double t, const double* y, const double* yp, double cj
         dq_mu += mu[k] * hessian(k, j, i);
         dq_lambda += lambda[k] * hessian(k, j, i);
       }
+      for (int k = 0; k < s_; ++k)
+        dq_lambda += nu[k] * a_derivatives_[k * n_ * n_ + i * n_ + j];  // d(A^T nu)_j/dq_i
       J(j, i) -= dq_mu;
       J(n_ + j, i) = inverse_.residual_derivatives(j, i) - dq_lambda;
       J(n_ + j, n_ + i) = inverse_.residual_derivatives(j, n_ + i) + cj * inverse_.mass_matrix(j, i);
@@ -481,6 +513,8 @@ void Simulation::jacobian(double t, const double* y, const double* yp, double cj
       J(j, m0 + k) = -g_(k, j);
       J(n_ + j, l0 + k) = -g_(k, j);
     }
+    for (int k = 0; k < s_; ++k)
+      J(n_ + j, n0 + k) = -a_(k, j);
   }
   for (int i = 0; i < 2 * n_; ++i)
   {
@@ -501,6 +535,12 @@ void Simulation::jacobian(double t, const double* y, const double* yp, double cj
       J(l0 + k, i) = d_gv;
       J(l0 + k, n_ + i) = g_(k, i);
       J(m0 + k, i) = g_(k, i);
+    }
+  for (int k = 0; k < s_; ++k)
+    for (int i = 0; i < n_; ++i)
+    {
+      J(n0 + k, i) = c_dq_(k, i);
+      J(n0 + k, n_ + i) = a_(k, i);
     }
 }
 

@@ -119,7 +119,8 @@ CompiledModel::CompiledModel(CompiledSystem system)
       points_(system_.description.points()),
       bodies_(static_cast<int>(system_.description.bodies.size())),
       width_(2 * n_ + inputs_),
-      constraints_(static_cast<int>(system_.description.constraints.size()))
+      constraints_(static_cast<int>(system_.description.constraints.size())),
+      velocity_constraints_(static_cast<int>(system_.description.velocity_constraints.size()))
 {
   const auto expect = [&](const ExpressionProgram& p, const char* name, int outputs)
   {
@@ -137,6 +138,8 @@ CompiledModel::CompiledModel(CompiledSystem system)
   expect(system_.kinematics, "kinematics", system_.dimension * points_ * (1 + n_) + bodies_);
   if (constraints_ > 0)
     expect(system_.constraints, "constraints", constraints_ * (3 + n_ + n_ * n_));
+  if (velocity_constraints_ > 0)
+    expect(system_.velocity_constraints, "velocity_constraints", velocity_constraints_ * (3 + 2 * n_ + n_ * n_));
   if (static_cast<int>(system_.domains.size()) != n_ || (system_.dimension != 2 && system_.dimension != 3))
     throw std::invalid_argument(system_.description.name + ": domains or dimension of the wrong size");
 }
@@ -146,7 +149,7 @@ CompiledWorkspace::CompiledWorkspace(const CompiledModel& owner) : owner_(&owner
   std::size_t registers = 0, outputs = 0;
   const CompiledSystem& c = owner.system_;
   for (const ExpressionProgram* p : {&c.equations, &c.terms, &c.terms_derivatives, &c.momentum, &c.momentum_derivatives,
-                                     &c.kinematics, &c.constraints})
+                                     &c.kinematics, &c.constraints, &c.velocity_constraints})
   {
     registers = std::max(registers, static_cast<std::size_t>(p->registerCount()));
     outputs = std::max(outputs, static_cast<std::size_t>(p->outputCount()));
@@ -326,6 +329,59 @@ void CompiledModel::constraintForces(const double* q, const double* multipliers,
     return;
   const double* along = run(w, system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_ * (2 + n_ + n_ * n_);
   for (int k = 0; k < constraints_; ++k)
+    forces[k] = multipliers[k] * along[k];
+}
+
+void CompiledModel::velocityConstraints(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+                                        double* c, double* coefficients, double* rate, double* c_dq) const
+{
+  CompiledWorkspace& w = own(workspace);
+  const int s = velocity_constraints_;
+  if (s == 0)
+    return;
+  const double* v = run(w, system_.velocity_constraints, t, q, qd, nullptr, 1);
+  const double* a = v + s;
+  const double* gamma = a + s * n_;
+  const double* dc = gamma + s;
+  for (int k = 0; k < s; ++k)
+  {
+    if (c)
+      c[k] = v[k];
+    if (rate)
+      rate[k] = gamma[k];
+    for (int j = 0; j < n_; ++j)
+    {
+      if (coefficients)
+        coefficients[j * s + k] = a[k * n_ + j];  // column-major s x n
+      if (c_dq)
+        c_dq[j * s + k] = dc[k * n_ + j];
+    }
+  }
+}
+
+void CompiledModel::velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, double t, const double* q,
+                                                             double* derivatives) const
+{
+  CompiledWorkspace& w = own(workspace);
+  const int s = velocity_constraints_;
+  if (s == 0)
+    return;
+  const double* d = run(w, system_.velocity_constraints, t, q, nullptr, nullptr, 1) + s * (2 + 2 * n_);
+  // Block k, entry (j, i) = dA_kj/dq_i: row-major (k n + j) n + i in the program, column-major j + i n here.
+  for (int k = 0; k < s; ++k)
+    for (int j = 0; j < n_; ++j)
+      for (int i = 0; i < n_; ++i)
+        derivatives[k * n_ * n_ + i * n_ + j] = d[(k * n_ + j) * n_ + i];
+}
+
+void CompiledModel::velocityConstraintForces(double t, const double* q, const double* multipliers, double* forces) const
+{
+  CompiledWorkspace w(*this);
+  const int s = velocity_constraints_;
+  if (s == 0)
+    return;
+  const double* along = run(w, system_.velocity_constraints, t, q, nullptr, nullptr, 1) + s * (2 + 2 * n_ + n_ * n_);
+  for (int k = 0; k < s; ++k)
     forces[k] = multipliers[k] * along[k];
 }
 
@@ -524,6 +580,26 @@ std::string CompiledModel::stateViolation(ModelWorkspace& workspace, double t, c
       if (!(std::abs(rate) <= kOnConstraint * std::max(1.0, rate_scale)))
       {
         msg << "the velocity leaves the constraint '" << name << "': G q' = " << rate << ", not 0";
+        return msg.str();
+      }
+    }
+  }
+  // Moving as the velocity constraints allow, to the same 1e-6 relative.
+  if (velocity_constraints_ > 0)
+  {
+    const int s = velocity_constraints_;
+    const double* v = run(w, system_.velocity_constraints, t, q, qd, nullptr, 1);
+    for (int k = 0; k < s; ++k)
+    {
+      // The scale of the terms of A q' + a0 (a0 itself is c at q' = 0, not among the outputs: bounded by |c| + |A q'|).
+      double rate_scale = 0.0;
+      for (int j = 0; j < n_; ++j)
+        rate_scale += std::abs(v[s + k * n_ + j] * (qd ? qd[j] : 0.0));
+      if (!(std::abs(v[k]) <= kOnConstraint * std::max(1.0, rate_scale)))
+      {
+        std::ostringstream msg;
+        msg << "the velocity breaks the velocity constraint '" << system_.description.velocity_constraints[k].name
+            << "': A q' + a0 = " << v[k] << ", not 0";
         return msg.str();
       }
     }

@@ -126,6 +126,16 @@ std::vector<double> Model::bodyAngles(const Eigen::VectorXd&, double) const
   return {};
 }
 
+// A model without velocity constraints (velocityConstraintCount() = 0) has nothing to write.
+void Model::velocityConstraints(ModelWorkspace&, double, const double*, const double*, double*, double*, double*,
+                                double*) const
+{
+}
+
+void Model::velocityConstraintCoefficientDerivatives(ModelWorkspace&, double, const double*, double*) const {}
+
+void Model::velocityConstraintForces(double, const double*, const double*, double*) const {}
+
 Input Model::zeroInput() const
 {
   return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};

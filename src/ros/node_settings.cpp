@@ -160,7 +160,7 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
   }
   // The constrained formulation is a DAE, which IDA integrates (its default) and the variational integrator's RATTLE
   // step (orders 2 and 4); so is a system file that keeps constraints in its own coordinates.
-  const bool constrained = s.formulation == Formulation::kConstrained || model.constraintCount() > 0;
+  const bool constrained = s.formulation == Formulation::kConstrained || model.keepsConstraints();
   const std::string integrator =
       params.text("integrator", constrained ? toString(IntegratorType::kIda) : toString(s.integrator.type));
   try
@@ -173,13 +173,19 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
                                 ", got '" + integrator + "'");
   }
   // Why the equations are a DAE, for the messages below.
-  const std::string kept = s.formulation == Formulation::kConstrained
-                               ? "'" + params.fullName("formulation") + "' is 'constrained'"
-                               : d.name + " keeps " + std::to_string(model.constraintCount()) +
-                                     " holonomic constraint(s) in its coordinates";
+  const std::string kept =
+      s.formulation == Formulation::kConstrained ? "'" + params.fullName("formulation") + "' is 'constrained'"
+      : model.constraintCount() > 0
+          ? d.name + " keeps " + std::to_string(model.constraintCount()) + " holonomic constraint(s) in its coordinates"
+          : d.name + " keeps " + std::to_string(model.velocityConstraintCount()) + " velocity constraint(s)";
   if (constrained && s.integrator.type != IntegratorType::kIda && s.integrator.type != IntegratorType::kVariational)
     throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' is '" + integrator + "', but " +
                                 kept + ": its differential-algebraic equations need 'ida' or 'variational'");
+  if (model.velocityConstraintCount() > 0 && s.integrator.type != IntegratorType::kIda)
+    throw std::invalid_argument("parameter '" + params.fullName("integrator") + "' is '" + integrator + "', but " +
+                                kept +
+                                ": only 'ida' holds them (the variational integrator rests on Hamilton's "
+                                "principle, which a non-holonomic system does not obey)");
   if (constrained && s.integrator.type == IntegratorType::kVariational && s.integrator.variational_order > 4)
     throw std::invalid_argument("parameter '" + params.fullName("variational_order") + "' is " +
                                 std::to_string(s.integrator.variational_order) + ", but " + kept +

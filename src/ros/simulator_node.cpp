@@ -368,7 +368,7 @@ std::vector<ReconfigurableParameter> SimulatorNode::reconfigurableParameters() c
                            IntegratorType::kIda, IntegratorType::kVariational})
     integrator.choices.emplace_back(toString(t));
   integrator.text = toString(settings_.integrator.type);
-  integrator.default_text = toString(sim_.formulation() == Formulation::kConstrained || model_->constraintCount() > 0
+  integrator.default_text = toString(sim_.formulation() == Formulation::kConstrained || model_->keepsConstraints()
                                          ? IntegratorType::kIda
                                          : defaults.integrator.type);
   table.push_back(integrator);

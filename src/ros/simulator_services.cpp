@@ -37,8 +37,7 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
 {
   // In the constrained formulation every vector is in its Cartesian coordinates, with the multipliers; a system file
   // that keeps constraints in its own coordinates has them in its one model, so the same holds for it.
-  const bool constrained =
-      sim_.formulation() == Formulation::kConstrained || sim_.integratedModel().constraintCount() > 0;
+  const bool constrained = sim_.formulation() == Formulation::kConstrained || sim_.integratedModel().keepsConstraints();
   const SystemDescription& d = constrained ? sim_.integratedModel().description() : sim_.model().description();
   Dynamics dyn;
   ConstrainedAcceleration kkt;
@@ -57,6 +56,8 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
   res.formulation = toString(sim_.formulation());
   for (const auto& c : d.constraints)
     res.constraint_names.emplace_back(c.name);
+  for (const auto& c : d.velocity_constraints)
+    res.velocity_constraint_names.emplace_back(c.name);
   res.multipliers = toStd(kkt.multipliers);
   for (const auto& c : d.coordinates)
     res.coordinates.emplace_back(c.name);
@@ -64,7 +65,7 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
   res.particles = static_cast<int>(d.particles.size());
   res.bodies = static_cast<int>(d.bodies.size());
   res.holonomic_constraints = d.eliminated_constraints + static_cast<int>(d.constraints.size());
-  res.nonholonomic_constraints = 0;
+  res.nonholonomic_constraints = static_cast<int>(d.velocity_constraints.size());
   for (Eigen::Index i = 0; i < dyn.mass_matrix.rows(); ++i)
     for (Eigen::Index j = 0; j < dyn.mass_matrix.cols(); ++j)
       res.mass_matrix.push_back(dyn.mass_matrix(i, j));
@@ -81,7 +82,11 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
   res.equations_latex = eq.equations_latex;
   res.constraints = eq.constraints;
   res.constraints_latex = eq.constraints_latex;
-  res.degrees_of_freedom = eq.degrees_of_freedom - static_cast<int>(eq.constraint_names.size());
+  res.velocity_constraints = eq.velocity_constraints;
+  res.velocity_constraints_latex = eq.velocity_constraints_latex;
+  // The notes' M: the velocities' freedom, each kept constraint of either kind taking one.
+  res.degrees_of_freedom = eq.degrees_of_freedom - static_cast<int>(eq.constraint_names.size()) -
+                           static_cast<int>(eq.velocity_constraint_names.size());
   return true;
 }
 

@@ -141,6 +141,37 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
     constraints.insert(constraints.end(), force_factor.begin(), force_factor.end());
     c.constraints = compileExpressions(constraints, zt);
   }
+
+  // The velocity constraints c = A q' + a0: c, A = dc/dq', gamma = (dc/dq) q' + dc/dt, dc/dq, dA/dq, and each one's
+  // physical force per unit multiplier, d_k . a_k (|a_k| along its unit normal where none is given).
+  const std::size_t s = d.velocity_constraint_names.size();
+  if (s > 0)
+  {
+    std::vector<ex> ck(s), coefficients, rate(s), c_dq, coefficient_derivatives, force_factor(s);
+    for (std::size_t k = 0; k < s; ++k)
+    {
+      ck[k] = value(d.velocityConstraint(k));
+      rate[k] = ck[k].diff(t);
+      const bool given =
+          k < d.velocity_constraint_force_directions.size() && !d.velocity_constraint_force_directions[k].empty();
+      ex along = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        const ex a = value(d.velocity_constraint_coefficients[k][j]);
+        coefficients.push_back(a);
+        c_dq.push_back(ck[k].diff(d.q[j]));
+        rate[k] += ck[k].diff(d.q[j]) * d.qd[j];
+        along += (given ? value(d.velocity_constraint_force_directions[k][j]) : a) * a;
+        for (std::size_t i = 0; i < n; ++i)
+          coefficient_derivatives.push_back(a.diff(d.q[i]));
+      }
+      force_factor[k] = given ? along : GiNaC::sqrt(along);
+    }
+    std::vector<ex> outputs = ck;
+    for (const std::vector<ex>* group : {&coefficients, &rate, &c_dq, &coefficient_derivatives, &force_factor})
+      outputs.insert(outputs.end(), group->begin(), group->end());
+    c.velocity_constraints = compileExpressions(outputs, zt);
+  }
 }
 
 std::shared_ptr<const Model> makeModel(const std::string& name, ParameterSource& source)

@@ -196,7 +196,7 @@ std::string toLatex(const ex& e)
 GiNaC::symtab SymbolicDerivation::symbols() const
 {
   GiNaC::symtab t;
-  for (const auto* group : {&q, &qd, &qdd, &parameters, &inputs, &multipliers})
+  for (const auto* group : {&q, &qd, &qdd, &parameters, &inputs, &multipliers, &velocity_multipliers})
     for (const auto& s : *group)
       t[s.get_name()] = s;
   return t;
@@ -338,6 +338,8 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
     ex constraint_force = 0;  // sum_k lambda_k df_k/dq_j
     for (size_t k = 0; k < d.constraints.size(); ++k)
       constraint_force += d.multipliers[k] * d.constraints[k].diff(d.q[j]);
+    for (size_t k = 0; k < d.velocity_constraint_names.size(); ++k)  // nu_k a_kj (Lagrange-d'Alembert)
+      constraint_force += d.velocity_multipliers[k] * d.velocity_constraint_coefficients[k][j];
     // Not expanded: lambda_rod (x_P - x_Q) / sqrt((x_P - x_Q)^2 + (y_P - y_Q)^2) reads as the rod's direction.
     ex factor = 1;
     if (d.generalized_forces[j].is_zero() && constraint_force.is_zero())
@@ -361,9 +363,20 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
   for (ex* e : {&d.kinetic, &d.potential, &d.gauge_term, &d.lagrangian})
     *e = mapAll(*e, values);
   for (auto* group : {&d.dL_dqd, &d.dL_dq, &d.ddt_dL_dqd, &d.generalized_forces, &d.lhs, &d.rhs, &d.divided_by,
-                      &d.constraints, &d.body_angles, &d.body_inertias})
+                      &d.constraints, &d.body_angles, &d.body_inertias, &d.velocity_constraint_terms})
     for (auto& e : *group)
       e = mapAll(e, values);
+  for (auto& a : d.velocity_constraint_coefficients)
+    for (auto& e : a)
+      e = mapAll(e, values);
+}
+
+GiNaC::ex SymbolicDerivation::velocityConstraint(std::size_t k) const
+{
+  ex c = velocity_constraint_terms.at(k);
+  for (std::size_t j = 0; j < qd.size(); ++j)
+    c += velocity_constraint_coefficients.at(k)[j] * qd[j];
+  return c;
 }
 
 std::string SymbolicDerivation::pointName(std::size_t i) const
@@ -382,6 +395,7 @@ EquationText SymbolicDerivation::text() const
   t.bodies = bodies();
   t.holonomic_constraints = holonomic_constraints;
   t.nonholonomic_constraints = nonholonomic_constraints;
+  t.lagrangian_coordinates = lagrangian_coordinates;
   t.degrees_of_freedom = degreesOfFreedom();
   t.lagrangian = toText(lagrangian);
   t.lagrangian_latex = toLatex(lagrangian);
@@ -402,6 +416,13 @@ EquationText SymbolicDerivation::text() const
   {
     t.constraints.push_back(toText(constraints[k]) + " = 0");
     t.constraints_latex.push_back(toLatex(constraints[k]) + " = 0");
+  }
+  t.velocity_constraint_names = velocity_constraint_names;
+  for (size_t k = 0; k < velocity_constraint_names.size(); ++k)
+  {
+    const ex c = velocityConstraint(k);
+    t.velocity_constraints.push_back(ordered(c, qd, toText, "*") + " = 0");
+    t.velocity_constraints_latex.push_back(ordered(c, qd, toLatex, " ") + " = 0");
   }
   return t;
 }

@@ -176,6 +176,143 @@ struct Parameter
   std::string name, symbol, unit, description;
   double value = 0.0, min = -std::numeric_limits<double>::infinity();
 };
+
+// e at `point` as a real number, NaN where it is none (outside its domain, or a division by zero).
+double realAt(const ex& e, const GiNaC::exmap& point)
+{
+  try
+  {
+    const ex v = GiNaC::evalf(e.subs(point));
+    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+      return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  }
+  catch (const std::exception&)
+  {
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// Whether the 1-forms w_k = sum_j a_kj dq_j + a0_k dt (the rows of `forms`, over (q, t)) with exterior derivatives
+// dw_k (`derivatives[k]`, (i, j) = d_i w_kj - d_j w_ki) satisfy Frobenius' condition at a point: dw_k vanishes on
+// every pair of directions all the forms annihilate. Then their distribution is integrable there.
+bool frobeniusHolds(const Eigen::MatrixXd& forms, const std::vector<Eigen::MatrixXd>& derivatives)
+{
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(forms, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::Index rank = (sv.array() > 1e-12 * std::max(1.0, sv.maxCoeff())).count();
+  const Eigen::MatrixXd kernel = svd.matrixV().rightCols(forms.cols() - rank);
+  for (const Eigen::MatrixXd& w : derivatives)
+    if (!((kernel.transpose() * w * kernel).cwiseAbs().maxCoeff() <=
+          1e-9 * std::max(1.0, w.cwiseAbs().maxCoeff()) * std::max(1.0, forms.cwiseAbs().maxCoeff())))
+      return false;
+  return true;
+}
+
+// A file's velocity constraints at its initial state (q0 and t = 0 in `at`, with the parameters' values): defined
+// there, satisfied by the initial velocity, independent (A of full rank), and none integrable. An integrable one is
+// a holonomic constraint in disguise, (the factor of) df/dt = 0 for some f(q, t): it fixes f(q, t) = f(q0, 0), which
+// removes a coordinate and not only a velocity, so it is refused rather than counted in K_S. Frobenius' condition
+// (w ^ dw = 0 for one constraint; dw_k = 0 on the common kernel for the set) is judged numerically at the initial
+// state and five points near it (skipping any outside the coordinates' domains): integrable at every one of them is
+// integrable. A combination of the constraints being integrable while the set is not (partial integrability) is
+// not detected.
+template <class Fail>
+void checkVelocityConstraints(const SystemFile& f, const GiNaC::exmap& at, const Fail& fail)
+{
+  const SymbolicDerivation& d = f.derivation;
+  const std::size_t n = d.q.size(), s = d.velocity_constraint_names.size();
+  const GiNaC::symbol t = timeSymbol();
+  std::vector<GiNaC::symbol> variables = d.q;
+  variables.push_back(t);
+  // w_kj (j = n: a0_k) and their derivatives along every variable.
+  std::vector<std::vector<ex>> forms(s);
+  for (std::size_t k = 0; k < s; ++k)
+  {
+    forms[k] = d.velocity_constraint_coefficients[k];
+    forms[k].push_back(d.velocity_constraint_terms[k]);
+  }
+  std::vector<std::vector<std::vector<ex>>> derivative(s, std::vector<std::vector<ex>>(n + 1));
+  for (std::size_t k = 0; k < s; ++k)
+    for (std::size_t i = 0; i <= n; ++i)
+      for (std::size_t j = 0; j <= n; ++j)
+        derivative[k][i].push_back(forms[k][j].diff(variables[i]) - forms[k][i].diff(variables[j]));
+  std::vector<bool> single(s, true);
+  bool set = true;
+  int points = 0;
+  for (int p = 0; p < 6; ++p)
+  {
+    GiNaC::exmap point = at;
+    bool inside = true;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double q0 = f.initial_position[j];
+      const double q =
+          p == 0 ? q0 : q0 + 0.2 * std::sin(1.3 * p + 0.7 * static_cast<double>(j) + 0.4) * (1.0 + std::abs(q0));
+      inside = inside && q >= f.domains[j][0] && q <= f.domains[j][1];
+      point[d.q[j]] = q;
+    }
+    point[t] = 0.37 * p;
+    if (!inside)
+      continue;
+    Eigen::MatrixXd w(s, n + 1);
+    std::vector<Eigen::MatrixXd> dw(s, Eigen::MatrixXd(n + 1, n + 1));
+    bool finite = true;
+    for (std::size_t k = 0; k < s; ++k)
+      for (std::size_t i = 0; i <= n; ++i)
+      {
+        w(k, i) = realAt(forms[k][i], point);
+        for (std::size_t j = 0; j <= n; ++j)
+          dw[k](i, j) = realAt(derivative[k][i][j], point);
+        finite = finite && std::isfinite(w(k, i)) && dw[k].row(i).allFinite();
+      }
+    if (!finite)
+      continue;
+    ++points;
+    for (std::size_t k = 0; k < s; ++k)
+      single[k] = single[k] && frobeniusHolds(w.row(k), {dw[k]});
+    set = set && frobeniusHolds(w, dw);
+  }
+  const std::string disguise =
+      " (Frobenius' condition holds: up to a factor it is df/dt = 0 for some f(q, t), which fixes f(q, t) = f(q0, 0) "
+      "and so removes a coordinate, not only a velocity): a holonomic constraint in disguise, not counted in K_S; "
+      "write it under constraints as f(q) = 0, or choose coordinates that eliminate it";
+  for (std::size_t k = 0; k < s && points > 0; ++k)
+    if (single[k])
+      fail(k, "velocity constraint '" + d.velocity_constraint_names[k] + "' is integrable" + disguise);
+  if (set && points > 0)
+    fail(s, "the velocity constraints together are integrable" + disguise);
+  Eigen::MatrixXd a(s, n);
+  for (std::size_t k = 0; k < s; ++k)
+  {
+    const std::string& name = d.velocity_constraint_names[k];
+    double value = 0.0, scale = 0.0;
+    for (std::size_t j = 0; j <= n; ++j)
+    {
+      const double w = realAt(forms[k][j], at);
+      if (!std::isfinite(w))
+        fail(k, "velocity constraint '" + name + "' is not defined at the initial state (" +
+                    (j < n ? "its coefficient of " + d.qd[j].get_name() : std::string("its term")) + ")");
+      const double rate = j < n ? f.initial_velocity[j] : 1.0;
+      value += w * rate;
+      scale += std::abs(w * rate);
+      if (j < n)
+        a(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = w;
+    }
+    if (!(std::abs(value) <= kConstraintTolerance * std::max(1.0, scale)))
+    {
+      std::ostringstream msg;
+      msg << "initial_velocity breaks the velocity constraint '" << name << "': A q' + a0 = " << value
+          << " (a system with velocity constraints starts moving as they allow)";
+      fail(k, msg.str());
+    }
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
+  const Eigen::VectorXd sv = svd.singularValues();
+  if (!(sv.minCoeff() > 1e-12 * sv.maxCoeff()))
+    fail(s, "the velocity constraints' coefficients are dependent at the initial state (A has rank " +
+                std::to_string((sv.array() > 1e-12 * sv.maxCoeff()).count()) + " of " + std::to_string(s) +
+                "): their multipliers would not be determined");
+}
 }  // namespace
 
 bool isSystemFilePath(const std::string& argument)
@@ -271,7 +408,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     r.fail(root, "a system file is a mapping with name, parameters, coordinates, particles, potential and inputs");
   r.keys(root, "the system file",
          {"name", "description", "dimension", "parameters", "coordinates", "particles", "bodies", "potential", "inputs",
-          "initial_position", "initial_velocity", "links", "lagrangian", "constraints"});
+          "initial_position", "initial_velocity", "links", "lagrangian", "constraints", "velocity_constraints"});
   for (const char* required : {"name", "coordinates"})
     if (!root[required])
       r.fail(root, std::string("the key '") + required + "' is missing");
@@ -298,6 +435,10 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   {
     if (name == "t")
       r.fail(at, "the name 't' is time, which positions, U, L and forces may use: name this something else");
+    if (name == "I" || name == "Pi" || name == "Euler" || name == "Catalan")
+      r.fail(at, "the name '" + name +
+                     "' is a constant in expressions (I the imaginary unit, Pi, Euler's and Catalan's constants): "
+                     "name this something else");
     if (!names.emplace(name, at).second)
       r.fail(at, "the name '" + name + "' is used twice");
   };
@@ -521,7 +662,11 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
   }
 
   const std::size_t coordinates_before = dim * particles.size() + 3 * bodies.size();
-  if (coordinates_before > 0 && n > coordinates_before)
+  // A `lagrangian` term may bring coordinates of its own beyond the points' (a rotor's spin, a rolling disk's angle
+  // about its axle, which no planar point or body carries): E of them, M = 2N + 3B + E - K_H - K_S.
+  if (coordinates_before > 0 && n > coordinates_before && root["lagrangian"])
+    d.lagrangian_coordinates = static_cast<int>(n - coordinates_before);
+  else if (coordinates_before > 0 && n > coordinates_before)
     r.fail(coordinates,
            std::to_string(n) + " coordinates for " + std::to_string(particles.size()) + " particle(s)" +
                (bodies.size() > 0
@@ -529,10 +674,12 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
                     : std::string()) +
                (dim == 2 ? " in the plane: at most 2N" + std::string(bodies.size() > 0 ? " + 3B" : "") + " = "
                          : " in space: at most 3N = ") +
-               std::to_string(coordinates_before));
+               std::to_string(coordinates_before) +
+               " (more only with a 'lagrangian' term whose own coordinates they are)");
   // Eliminated by the choice of coordinates (none counted for a Lagrangian given without particles): the notes'
   // count n = 2N - K_H in the plane, 3N - K_H in space, and 3 more coordinates per planar rigid body.
-  d.holonomic_constraints = coordinates_before > 0 ? static_cast<int>(coordinates_before - n) : 0;
+  d.holonomic_constraints =
+      coordinates_before > 0 ? static_cast<int>(coordinates_before + d.lagrangian_coordinates - n) : 0;
 
   d.potential = root["potential"] ? r.expression(root["potential"], "potential", of_positions) : ex(0);
   // Any L(q, q') written directly (velocities as <coordinate>_dot), added to T - U of the particles: the notes'
@@ -664,6 +811,54 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     d.holonomic_constraints += static_cast<int>(d.constraints.size());  // K_H counts the kept ones too
   }
 
+  // Velocity (non-holonomic) constraints sum_j a_j(q, t) q_j' + a0(q, t) = 0 (notes' K_S): each with its multiplier
+  // nu_<name>, entering equation j as nu_k a_kj (the Lagrange-d'Alembert principle).
+  if (const YAML::Node velocity = root["velocity_constraints"])
+  {
+    if (!velocity.IsSequence())
+      r.fail(velocity,
+             "velocity_constraints must be a list of {name, coefficients, term, description, "
+             "force_direction, force} (sum_j a_j q_j' + a0 = 0)");
+    for (std::size_t k = 0; k < velocity.size(); ++k)
+    {
+      const YAML::Node c = velocity[k];
+      const std::string what = "velocity constraint " + std::to_string(k + 1);
+      r.keys(c, what, {"name", "coefficients", "term", "description", "force_direction", "force"});
+      for (const char* key : {"name", "coefficients"})
+        if (!c[key])
+          r.fail(c, what + " has no " + key);
+      const std::string name = r.name(c["name"], what + ": name");
+      claim(name, c["name"]);
+      claim("nu_" + name, c["name"]);
+      const std::string of = "velocity constraint '" + name + "': ";
+      // Functions of q, t and the parameters: a constraint linear in the velocities (a Pfaffian one).
+      const auto list = [&](const YAML::Node& given, const std::string& key)
+      {
+        if (!given.IsSequence() || given.size() != n)
+          r.fail(given, of + key + " must list " + std::to_string(n) + " components (one per coordinate)");
+        std::vector<ex> out;
+        for (std::size_t j = 0; j < n; ++j)
+          out.push_back(r.expression(given[j], of + key + "[" + std::to_string(j) + "]", of_positions));
+        return out;
+      };
+      d.velocity_constraint_names.push_back(name);
+      d.velocity_constraint_coefficients.push_back(list(c["coefficients"], "coefficients"));
+      d.velocity_constraint_terms.push_back(c["term"] ? r.expression(c["term"], of + "term", of_positions) : ex(0));
+      d.velocity_multipliers.push_back(detail::makeSymbol("nu_" + name));
+      d.velocity_constraint_force_directions.push_back(
+          c["force_direction"] ? list(c["force_direction"], "force_direction") : std::vector<ex>());
+      f.velocity_constraint_descriptions.push_back(c["description"] ? r.text(c["description"], what + ": description")
+                                                                    : "");
+      f.velocity_constraint_force_descriptions.push_back(c["force"] ? r.text(c["force"], what + ": force") : "");
+    }
+    if (d.constraints.size() + d.velocity_constraint_names.size() >= n)
+      r.fail(velocity, std::to_string(d.constraints.size()) + " holonomic and " +
+                           std::to_string(d.velocity_constraint_names.size()) + " velocity constraints on " +
+                           std::to_string(n) + " coordinates leave no freedom of motion: at most " +
+                           std::to_string(n - 1) + " in all");
+    d.nonholonomic_constraints = static_cast<int>(d.velocity_constraint_names.size());
+  }
+
   // Rods drawn between particles, or from the origin O (the node's frame_id): drawing only, no physics.
   if (const YAML::Node links = root["links"])
   {
@@ -791,6 +986,13 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
       r.fail(root["initial_velocity"] ? root["initial_velocity"] : root, msg.str());
     }
   }
+  if (!d.velocity_constraint_names.empty())
+    checkVelocityConstraints(f, at,
+                             [&](std::size_t k, const std::string& what)
+                             {
+                               const YAML::Node list = root["velocity_constraints"];
+                               r.fail(k < list.size() ? list[k] : list, what);
+                             });
   return f;
 }
 
@@ -875,6 +1077,12 @@ std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& 
                : "lambda |grad f|: the constraint's generalised force along its unit normal grad f / |grad f| "
                  "(positive towards f > 0; N where the coordinates are a particle's Cartesian ones)"});
   }
+  for (std::size_t k = 0; k < d.velocity_constraint_names.size(); ++k)
+    desc.velocity_constraints.push_back(
+        {d.velocity_constraint_names[k], f.velocity_constraint_descriptions[k],
+         !f.velocity_constraint_force_descriptions[k].empty()
+             ? f.velocity_constraint_force_descriptions[k]
+             : "nu |a|: the constraint's generalised force A^T nu along its unit normal a / |a| (a the coefficients)"});
   compilePrograms(d, at, c);
   return std::make_shared<const CompiledModel>(std::move(c));
 }
@@ -926,8 +1134,8 @@ Formulations compileSystemFormulations(const SystemFile& f)
 {
   Formulations out;
   out.minimal = compileSystemModel(f);
-  // A file's constraints are kept in its own coordinates: one model, integrated as a DAE.
-  if (out.minimal->constraintCount() > 0)
+  // A file's constraints (of either kind) are kept in its own coordinates: one model, integrated as a DAE.
+  if (out.minimal->keepsConstraints())
     out.constrained = out.minimal;
   out.presentation = compileSystemPresentation(f);
   return out;

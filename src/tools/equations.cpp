@@ -122,28 +122,40 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
     qs += (j ? ", " : "") + p.sym(d.q[j]);
   // The notes' count of the freedom itself; with constraints kept, q has one more coordinate per constraint.
   const int kept = static_cast<int>(d.constraints.size());
-  const int freedom = d.degreesOfFreedom() - kept;
+  const int velocity_kept = static_cast<int>(d.velocity_constraint_names.size());
+  // M counts the velocities' freedom; with velocity constraints the configuration keeps K_S more.
+  const int freedom = d.degreesOfFreedom() - kept - velocity_kept;
   const std::string body_noun = d.bodies() == 1 ? " rigid body, " : " rigid bodies, ";
   const std::string kept_text = kept > 0 ? " (q has " + std::to_string(n) + " coordinates: " + std::to_string(kept) +
                                                " constraint" + (kept == 1 ? "" : "s") + " kept with " +
                                                (kept == 1 ? "its multiplier" : "their multipliers") + ")"
                                          : "";
-  const std::string count = std::to_string(d.dimension) + "N" + (d.bodies() > 0 ? " + 3B" : "") + " - K_H - K_S";
+  const std::string configuration = velocity_kept > 0
+                                        ? "; the configuration has " + std::to_string(freedom + velocity_kept) +
+                                              " (the velocity constraints remove velocities, not coordinates)"
+                                        : "";
+  const std::string count = std::to_string(d.dimension) + "N" + (d.bodies() > 0 ? " + 3B" : "") +
+                            (d.lagrangian_coordinates > 0 ? " + E" : "") + " - K_H - K_S";
+  const std::string extra = d.lagrangian_coordinates > 0
+                                ? "E = " + std::to_string(d.lagrangian_coordinates) + " of the Lagrangian term, "
+                                : "";
   if (latex)
   {
     dof << "Generalised coordinates $q = (" << qs << ")$; $N = " << d.particles << "$ particles, ";
     if (d.bodies() > 0)
       dof << "$B = " << d.bodies() << "$" << body_noun;
+    if (d.lagrangian_coordinates > 0)
+      dof << "$E = " << d.lagrangian_coordinates << "$ of the Lagrangian term, ";
     dof << "$K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints << "$: $M = " << count
-        << " = " << freedom << "$" << kept_text << ".";
+        << " = " << freedom << "$" << kept_text << configuration << ".";
   }
   else
   {
     dof << "Generalised coordinates q = (" << qs << "); N = " << d.particles << " particles, ";
     if (d.bodies() > 0)
       dof << "B = " << d.bodies() << body_noun;
-    dof << "K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints << ": M = " << count << " = "
-        << freedom << kept_text;
+    dof << extra << "K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints << ": M = " << count
+        << " = " << freedom << kept_text << configuration;
   }
   p.heading("Degrees of freedom");
   p.text(dof.str());
@@ -173,6 +185,26 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
     p.line(sub("I", d.body_names[b]), p.ex(d.body_inertias[b]));
   }
   p.end();
+
+  // "lhs = rhs" as one aligned line, with a note after it.
+  const auto equation = [&](const std::string& text, const std::string& note)
+  {
+    const auto split = text.rfind(" = ");
+    p.line(text.substr(0, split), text.substr(split + 3) + note);
+  };
+  if (velocity_kept > 0)
+  {
+    p.heading(latex ? "Velocity constraints $\\sum_j a_j \\dot{q}_j + a_0 = 0$, with multipliers $\\nu$ "
+                      "(Lagrange-d'Alembert)"
+                    : "Velocity constraints sum_j a_j q_j_dot + a_0 = 0, with multipliers nu (Lagrange-d'Alembert)");
+    p.begin();
+    for (int k = 0; k < velocity_kept; ++k)
+    {
+      equation(latex ? t.velocity_constraints_latex[k] : t.velocity_constraints[k],
+               (latex ? "\\qquad (" : "   (") + d.velocity_constraint_names[k] + ")");
+    }
+    p.end();
+  }
 
   p.heading("Energies and the Lagrangian");
   p.begin();
@@ -212,12 +244,10 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
   p.begin();
   for (size_t j = 0; j < n; ++j)
   {
-    const std::string& eq = latex ? t.equations_latex[j] : t.equations[j];
-    const auto split = eq.rfind(" = ");
     std::string note;
     if (!d.divided_by[j].is_equal(1))
       note = latex ? "\\qquad (\\div " + p.ex(d.divided_by[j]) + ")" : "   (divided by " + p.ex(d.divided_by[j]) + ")";
-    p.line(eq.substr(0, split), eq.substr(split + 3) + note);
+    equation(latex ? t.equations_latex[j] : t.equations[j], note);
   }
   p.end();
   if (latex)

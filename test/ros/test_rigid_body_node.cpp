@@ -2,7 +2,9 @@
 // the particles and bodies, every body's tf frame is its centre of mass turned by its angle (the offline model's
 // frames at the sample's q, to 1e-12), each body is drawn as its shape in its own frame, and under /clock the samples
 // under a constant input equal the offline engine's integration of the same compiled model, bit for bit; linearize
-// answers as the offline linearisation, and find_equilibrium with an equilibrium of the model.
+// answers as the offline linearisation, and find_equilibrium with an equilibrium of the model. A file with velocity
+// constraints has them on constraint_forces, held to 1e-10, with the offline KKT solve's forces at every sample, and
+// the knife edge and the rolling disk follow their closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +17,7 @@
 #include <std_msgs/Float64MultiArray.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/Linearize.h"
@@ -25,6 +28,7 @@
 #include "lagrangian_sim/ros/sample_messages.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 #include "ros_test_support.h"
+#include "../velocity_constraint_references.h"
 
 using namespace lagrangian_sim;
 using namespace lagrangian_sim::rostesting;
@@ -49,12 +53,12 @@ std::shared_ptr<const CompiledModel> modelOfFileNode()
   return compileSystemModel(file);
 }
 
-// A file that keeps constraints has no minimal coordinates for linearize and find_equilibrium: whether it is one, and
-// then that the service refused it with the reason.
+// A file that keeps constraints (of either kind) has no minimal coordinates for linearize and find_equilibrium:
+// whether it is one, and then that the service refused it with the reason.
 template <class Response>
 bool refusedForKeptConstraints(const Model& model, const Response& response)
 {
-  if (model.constraintCount() == 0)
+  if (!model.keepsConstraints())
     return false;
   EXPECT_FALSE(response.success);
   EXPECT_NE(response.message.find("constraint"), std::string::npos) << response.message;
@@ -70,10 +74,17 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
   EXPECT_EQ(eq.response.particles, static_cast<int>(d.particles.size()));
   EXPECT_EQ(eq.response.bodies, static_cast<int>(d.bodies.size()));
   EXPECT_EQ(eq.response.coordinates.size(), static_cast<std::size_t>(model->dof()));
-  EXPECT_EQ(eq.response.degrees_of_freedom, model->dof() - model->constraintCount());  // the notes' M
-  EXPECT_EQ(eq.response.holonomic_constraints, 2 * static_cast<int>(d.particles.size()) +
-                                                   3 * static_cast<int>(d.bodies.size()) -
-                                                   eq.response.degrees_of_freedom);
+  // The notes' M = 2N + 3B (+ E) - K_H - K_S: the velocities' freedom, E the coordinates of a `lagrangian` term
+  // beyond the points' (the rolling disk's spin; a file with them eliminates none).
+  EXPECT_EQ(eq.response.degrees_of_freedom, model->dof() - model->constraintCount() - model->velocityConstraintCount());
+  EXPECT_EQ(eq.response.nonholonomic_constraints, model->velocityConstraintCount());
+  const int points = 2 * static_cast<int>(d.particles.size()) + 3 * static_cast<int>(d.bodies.size());
+  EXPECT_EQ(eq.response.holonomic_constraints, points + std::max(0, model->dof() - points) -
+                                                   eq.response.degrees_of_freedom -
+                                                   eq.response.nonholonomic_constraints);
+  ASSERT_EQ(eq.response.velocity_constraint_names.size(), d.velocity_constraints.size());
+  for (std::size_t k = 0; k < d.velocity_constraints.size(); ++k)
+    EXPECT_EQ(eq.response.velocity_constraint_names[k], d.velocity_constraints[k].name);
 
   // Every shape's marker in its body's frame: a rod a box of its length along the frame's z (the body's y).
   const auto markers = waitFor<visualization_msgs::MarkerArray>(ns() + "/markers");
@@ -122,6 +133,84 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
     }
   }
   EXPECT_LE(worst, 1e-12);
+}
+
+// Without inputs (before any test pushes), every constraint_forces sample of a file with velocity constraints names
+// them after the holonomic ones, holds them (|A q' + a0| <= 1e-10) and reports the forces the offline KKT solve gives
+// at the joint state of the same stamp (1e-9 N).
+TEST(RigidBodyNode, VelocityConstraintsAreHeldAndTheirForcesReported)
+{
+  const auto model = modelOfFileNode();
+  const SystemDescription& d = model->description();
+  const int m = model->constraintCount(), s = model->velocityConstraintCount();
+  if (s == 0)
+    GTEST_SKIP() << d.name << " has no velocity constraints";
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::map<double, State> states;
+  std::map<double, ConstraintForces> forces;
+  const auto joints = nh.subscribe<sensor_msgs::JointState>(
+      ns() + "/joint_states", 1000,
+      [&](const sensor_msgs::JointStateConstPtr& msg)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        states[msg->header.stamp.toSec()] = State{vec(msg->position), vec(msg->velocity)};
+      });
+  const auto constraint = nh.subscribe<ConstraintForces>(ns() + "/constraint_forces", 1000,
+                                                         [&](const ConstraintForces::ConstPtr& msg)
+                                                         {
+                                                           std::lock_guard<std::mutex> lock(mutex);
+                                                           forces[msg->header.stamp.toSec()] = *msg;
+                                                         });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+  const auto matched = [&]
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    int both = 0;
+    for (const auto& [stamp, msg] : forces)
+      both += states.count(stamp) > 0;
+    return both;
+  };
+  while (matched() < 20 && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.01).sleep();
+  std::lock_guard<std::mutex> lock(mutex);
+  double residual = 0.0, difference = 0.0;
+  int compared = 0;
+  for (const auto& [stamp, msg] : forces)
+  {
+    ASSERT_EQ(msg.names.size(), static_cast<std::size_t>(m + s));
+    for (int k = 0; k < s; ++k)
+      EXPECT_EQ(msg.names[m + k], d.velocity_constraints[k].name);
+    ASSERT_EQ(msg.velocity_residuals.size(), static_cast<std::size_t>(m + s));
+    for (int k = 0; k < s; ++k)
+      residual = std::max(residual, std::abs(msg.velocity_residuals[m + k]));
+    const auto state = states.find(stamp);
+    if (state == states.end())
+      continue;
+    const ConstrainedAcceleration offline = constrainedDynamics(*model, stamp, state->second, model->zeroInput());
+    ASSERT_EQ(msg.forces.size(), static_cast<std::size_t>(offline.forces.size()));
+    for (int k = 0; k < m + s; ++k)
+      difference = std::max(difference, std::abs(msg.forces[k] - offline.forces[k]));
+    ++compared;
+  }
+  EXPECT_GE(compared, 20) << "constraint forces and joint states with the same stamps";
+  EXPECT_LE(residual, 1e-10);
+  EXPECT_LE(difference, 1e-9);
+
+  // The independent references against the node itself: every sample so far (from the file's initial state at t = 0,
+  // no input yet) on its closed form (velocity_constraint_references.h), as the offline engine is.
+  double off = 0.0;
+  for (const auto& [t, state] : states)
+  {
+    if (d.name == "knife_edge")
+      off = std::max(
+          off, (state.position - lagrangian_sim::testing::KnifeEdgeReference().position(t)).lpNorm<Eigen::Infinity>());
+    if (d.name == "rolling_disk")
+      off = std::max(
+          off,
+          (state.position - lagrangian_sim::testing::RollingDiskReference().position(t)).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_LE(off, 1e-9);
 }
 
 TEST(RigidBodyNode, TrajectoryMatchesOfflineIntegrationBitForBit)

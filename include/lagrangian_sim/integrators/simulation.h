@@ -7,6 +7,8 @@
 //    Gupta and Leimkuhler (J. Comput. Appl. Math. 12, 1985): y = [q, v, W, A, lambda, mu] with
 //      q' = v + G^T mu,  M v' + h = Q + G^T lambda,  W' = Q . v,  A' = L,  0 = G v,  0 = f(q),
 //    where mu (zero on the exact solution) keeps the motion on f = 0 and lambda on G q' = 0, so that neither drifts;
+//    velocity constraints A(q, t) q' + a0 = 0 add their multipliers nu to y and their rows as they are (index 2):
+//      M v' + h = Q + G^T lambda + A^T nu,  0 = A v + a0;
 //  - the variational integrator, on (q, p) with p = dL/dq' (the discrete Euler-Lagrange equations): x holds q and
 //    the q' consistent with p, and W and A the discrete work and the discrete action sum_k L_d.
 // A Simulation built from both formulations of a system (Formulations) speaks minimal coordinates whichever it
@@ -72,7 +74,7 @@ public:
   /// generalised force loads no constraint: see constraintForces), at the current time. Empty vectors when no
   /// constrained formulation is known.
   ConstrainedAcceleration constraintForcesAt(const State& state, const Input& input) const;
-  /// The constraints' names, in the order of constraintForces().
+  /// The constraints' names, in the order of constraintForces(): the holonomic ones, then the velocity constraints.
   const std::vector<ConstraintInfo>& constraints() const;
   long rhsEvaluations() const;
 
@@ -101,7 +103,7 @@ public:
   static constexpr double kMaxDerivative = 1e100;
 
 private:
-  int dimension() const override { return 2 * n_ + 2 + (dae_ ? 2 * m_ : 0); }
+  int dimension() const override { return 2 * n_ + 2 + (dae_ ? 2 * m_ + s_ : 0); }
   void rhs(double t, const double* x, double* xdot) override;
   void differentialEntries(double* id) const override;
   void residual(double t, const double* y, const double* yp, double* r) override;
@@ -130,6 +132,7 @@ private:
   IntegratorOptions options_;
   int n_;
   int m_;                ///< constraints of model_
+  int s_ = 0;            ///< velocity constraints of model_
   bool dae_ = false;     ///< integrated by IDA
   State minimal_state_;  ///< state() when model_ is not minimal_: updated with every change of the state
   std::unique_ptr<Integrator> integrator_;
@@ -141,6 +144,9 @@ private:
   Eigen::MatrixXd g_;                 ///< G, m x n
   Eigen::VectorXd f_;
   Eigen::VectorXd hessians_;
+  Eigen::MatrixXd a_, c_dq_;                     ///< A and dc/dq of the velocity constraints, s x n
+  Eigen::VectorXd c_, a_derivatives_;            ///< A v + a0, and dA/dq (s blocks n x n)
+  std::vector<ConstraintInfo> constraint_info_;  ///< constraints(): the constrained model's, both kinds
   Eigen::VectorXd yp_;
   double t_ = 0.0;
   double reconfiguration_work_ = 0.0;

@@ -17,6 +17,9 @@
 //   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m), d2f_k/dq2 (m blocks n x n),
 //                         d_k . grad f_k (m: each constraint's physical force per unit multiplier, see
 //                         ConstraintInfo) (empty without constraints)
+//   velocity_constraints: c = A q' + a0 (s), A (s x n, row-major), gamma = (dc/dq) q' + dc/dt (s), dc/dq (s x n),
+//                         dA_kj/dq_i (s blocks n x n, index (k n + j) n + i), each one's physical force per unit
+//                         multiplier (s) (empty without velocity constraints)
 #pragma once
 
 #include <array>
@@ -38,7 +41,8 @@ struct CompiledSystem
   /// Empty, or why q (dof() entries) is outside the coordinates' domain where a box of domains cannot say it (the
   /// spring pendulum's r > 0 in Cartesian coordinates); null: the domains alone.
   std::function<std::string(const double* q)> domain_violation;
-  ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints;
+  ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints,
+      velocity_constraints;
 };
 
 class CompiledModel;
@@ -86,6 +90,13 @@ public:
                    double* velocity_product) const override;
   void constraintHessians(ModelWorkspace& workspace, const double* q, double* hessians) const override;
   void constraintForces(const double* q, const double* multipliers, double* forces) const override;
+  int velocityConstraintCount() const override { return velocity_constraints_; }
+  using Model::velocityConstraints;
+  void velocityConstraints(ModelWorkspace& workspace, double t, const double* q, const double* qd, double* c,
+                           double* coefficients, double* rate, double* c_dq) const override;
+  void velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, double t, const double* q,
+                                                double* derivatives) const override;
+  void velocityConstraintForces(double t, const double* q, const double* multipliers, double* forces) const override;
   void inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* qdd,
                        const double* u, const double* q_direct, bool with_derivatives,
                        InverseDynamics& out) const override;
@@ -111,7 +122,7 @@ private:
   bool solveAcceleration(const double* terms, const double* q_direct, double* qdd) const;
 
   CompiledSystem system_;
-  int n_, inputs_, points_, bodies_, width_, constraints_;
+  int n_, inputs_, points_, bodies_, width_, constraints_, velocity_constraints_;
 };
 
 }  // namespace lagrangian_sim

@@ -89,6 +89,9 @@ struct SystemDescription
   /// The holonomic constraints the coordinates keep (Model::constraints), in that order; together with the
   /// eliminated ones they make the notes' K_H, which is the same in every formulation of a system.
   std::vector<ConstraintInfo> constraints;
+  /// The velocity (non-holonomic) constraints A(q, t) q' + a0(q, t) = 0 the system keeps (Model::velocityConstraints),
+  /// in that order: the notes' K_S.
+  std::vector<ConstraintInfo> velocity_constraints;
   /// "minimal" (every constraint eliminated by the choice of coordinates) or "constrained" (the particles' Cartesian
   /// coordinates, every constraint kept with a multiplier).
   std::string formulation = "minimal";
@@ -213,6 +216,24 @@ public:
   /// description().constraints[k].force says what it is.
   virtual void constraintForces(const double* q, const double* multipliers, double* forces) const = 0;
 
+  /// The number s of velocity (non-holonomic) constraints c_k = A_k(q, t) q' + a0_k(q, t) = 0 the system keeps (the
+  /// notes' K_S), each held by a multiplier nu_k by the Lagrange-d'Alembert principle: M q'' + h = Q + G^T lambda +
+  /// A^T nu. None by default.
+  virtual int velocityConstraintCount() const { return 0; }
+  /// c = A q' + a0 (s entries), A = dc/dq' (column-major s x n), the rate term gamma = (dc/dq) q' + dc/dt (s entries:
+  /// c' = A q'' + gamma along the motion) and dc/dq (column-major s x n), at (t, q, q'); any pointer may be null.
+  virtual void velocityConstraints(ModelWorkspace& workspace, double t, const double* q, const double* qd, double* c,
+                                   double* coefficients, double* rate, double* c_dq) const;
+  /// dA_kj/dq_i at (t, q): s column-major n x n blocks, entry (j, i) of block k (for the DAE Jacobian:
+  /// d(A^T nu)/dq = sum_k nu_k dA_k/dq).
+  virtual void velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, double t, const double* q,
+                                                        double* derivatives) const;
+  /// The physical force of each velocity constraint under the multipliers nu (s entries), as constraintForces does
+  /// for the holonomic ones: nu_k d_k . A_k along the direction d_k its definition gives, or nu_k |A_k|.
+  virtual void velocityConstraintForces(double t, const double* q, const double* multipliers, double* forces) const;
+  /// Whether the system keeps constraints of either kind: then only IDA integrates it (a DAE).
+  bool keepsConstraints() const { return constraintCount() > 0 || velocityConstraintCount() > 0; }
+
   /// The inverse dynamics at (t, q, q', q'') under u and q_direct (null: zero), and with_derivatives, its
   /// derivatives (see InverseDynamics).
   virtual void inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd,
@@ -267,6 +288,11 @@ public:
   void constraintHessians(const double* q, double* hessians) const
   {
     constraintHessians(*makeWorkspace(), q, hessians);
+  }
+  void velocityConstraints(double t, const double* q, const double* qd, double* c, double* coefficients, double* rate,
+                           double* c_dq) const
+  {
+    velocityConstraints(*makeWorkspace(), t, q, qd, c, coefficients, rate, c_dq);
   }
   void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
                        const double* q_direct, bool with_derivatives, InverseDynamics& out) const

@@ -19,17 +19,20 @@ struct EquationText
   int bodies = 0;                        ///< planar rigid bodies, 3 coordinates each before constraints
   int holonomic_constraints = 0;         ///< K_H
   int nonholonomic_constraints = 0;      ///< K_S
+  int lagrangian_coordinates = 0;        ///< E: coordinates of a `lagrangian` term beyond the points' 2N + 3B
   int degrees_of_freedom = 0;            ///< M = 2N + 3B - K_H - K_S (3N + 6B in space)
 
   // Plain text in GiNaC's infix syntax (x_dot, x_ddot, sin(theta), ^ for powers), and LaTeX.
   std::string lagrangian, lagrangian_latex;
   std::string kinetic_energy, kinetic_energy_latex;
   std::string potential_energy, potential_energy_latex;
-  std::vector<std::string> generalized_forces, generalized_forces_latex;  ///< Q_j
-  std::vector<std::string> equations, equations_latex;                    ///< "lhs = rhs", one per coordinate
-  std::string formulation_kind = "minimal";                               ///< "minimal" or "constrained"
-  std::vector<std::string> constraint_names;                              ///< the constraints kept, if any
-  std::vector<std::string> constraints, constraints_latex;                ///< "f_k(q) = 0"
+  std::vector<std::string> generalized_forces, generalized_forces_latex;      ///< Q_j
+  std::vector<std::string> equations, equations_latex;                        ///< "lhs = rhs", one per coordinate
+  std::string formulation_kind = "minimal";                                   ///< "minimal" or "constrained"
+  std::vector<std::string> constraint_names;                                  ///< the constraints kept, if any
+  std::vector<std::string> constraints, constraints_latex;                    ///< "f_k(q) = 0"
+  std::vector<std::string> velocity_constraint_names;                         ///< the velocity constraints, if any
+  std::vector<std::string> velocity_constraints, velocity_constraints_latex;  ///< "A_k(q, t) q' + a0_k(q, t) = 0"
 };
 
 /// The equations of the built-in system called `system` (built_in_systems/registry.h), in symbols, in the formulation

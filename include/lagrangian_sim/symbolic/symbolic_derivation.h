@@ -38,6 +38,9 @@ struct SymbolicDerivation
   std::string formulation;
   std::vector<std::string> particle_names;
   int particles = 0, holonomic_constraints = 0, nonholonomic_constraints = 0;
+  /// Coordinates beyond the points' 2N + 3B that a system file's `lagrangian` term brings with its own kinetic energy
+  /// (a rolling disk's angle about its axle): E in M = 2N + 3B + E - K_H - K_S.
+  int lagrangian_coordinates = 0;
   /// Planar rigid bodies (a system file's `bodies:`): each one's name, angle phi_b(q, t) and moment of inertia I_b
   /// about its centre of mass, whose position follows the particles' in `positions` (and its mass theirs in the
   /// masses given to completeDerivation). T gains I_b phi_b'^2 / 2 per body.
@@ -74,6 +77,17 @@ struct SymbolicDerivation
   /// force_k = d_k . G_k^T lambda_k. An empty entry (or none at all): the unit normal grad f_k / |grad f_k|, so that
   /// force_k = lambda_k |grad f_k|.
   std::vector<std::vector<GiNaC::ex>> constraint_force_directions;
+  /// The velocity (non-holonomic) constraints the system keeps, sum_j a_kj(q, t) q_j' + a0_k(q, t) = 0, each with its
+  /// multiplier nu_<name>, which enters equation j as nu_k a_kj on the right (the Lagrange-d'Alembert principle:
+  /// the constraint forces do no work in any velocity the constraints allow). Force directions as for the holonomic
+  /// ones: force_k = nu_k d_k . a_k, or nu_k |a_k| where none is given.
+  std::vector<std::string> velocity_constraint_names;
+  std::vector<std::vector<GiNaC::ex>> velocity_constraint_coefficients;
+  std::vector<GiNaC::ex> velocity_constraint_terms;
+  std::vector<GiNaC::symbol> velocity_multipliers;
+  std::vector<std::vector<GiNaC::ex>> velocity_constraint_force_directions;
+  /// sum_j a_kj q_j' + a0_k, the left-hand side of velocity constraint k.
+  GiNaC::ex velocityConstraint(std::size_t k) const;
 
   int degreesOfFreedom() const { return static_cast<int>(q.size()); }
   int bodies() const { return static_cast<int>(body_names.size()); }

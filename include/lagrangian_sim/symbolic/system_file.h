@@ -52,6 +52,8 @@ struct SystemFile
   std::vector<std::string> constraint_descriptions;
   /// What each constraint's reported force is (the file's `force`, or empty: the default, along the unit normal).
   std::vector<std::string> constraint_force_descriptions;
+  /// The same for each of derivation.velocity_constraint_names.
+  std::vector<std::string> velocity_constraint_descriptions, velocity_constraint_force_descriptions;
   /// Every expression the file gives, in its order: a failure found later (while deriving, or compiling at other
   /// parameter values) is named by the first of them that fails the same way on its own.
   std::vector<SystemFileExpression> expressions;
