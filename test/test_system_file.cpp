@@ -796,8 +796,8 @@ TEST(SystemFile, ConstrainedFilesRunVariationallyAndRefuseMinimalAlgorithms)
 }
 
 // Every example in system_files/ reads, compiles and runs for 2 s from its own initial state (IDA for one with
-// constraints of either kind, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L) to 1e-7 J,
-// and under constant inputs changing it by their work, to 1e-7 J.
+// constraints of either kind, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L)
+// to 1e-7 J, and under constant inputs changing it by their work, to 1e-7 J.
 TEST(SystemFile, EveryExampleFileRuns)
 {
   const std::string dir = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files";

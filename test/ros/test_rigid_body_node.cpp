@@ -21,6 +21,7 @@
 #include "lagrangian_sim/FindEquilibrium.h"
 #include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/Linearize.h"
+#include "lagrangian_sim/SetState.h"
 #include "lagrangian_sim/analyses/linearization.h"
 #include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/presentation/kinematics.h"
@@ -211,6 +212,22 @@ TEST(RigidBodyNode, VelocityConstraintsAreHeldAndTheirForcesReported)
           (state.position - lagrangian_sim::testing::RollingDiskReference().position(t)).lpNorm<Eigen::Infinity>());
   }
   EXPECT_LE(off, 1e-9);
+
+  // A state whose velocity breaks a velocity constraint is refused, naming it.
+  ASSERT_FALSE(states.empty());
+  SetState set;
+  set.request.position = toStd(states.rbegin()->second.position);
+  set.request.velocity = toStd(states.rbegin()->second.velocity);
+  Eigen::MatrixXd a(s, model->dof());
+  model->velocityConstraints(0.0, states.rbegin()->second.position.data(), nullptr, nullptr, a.data(), nullptr,
+                             nullptr);
+  for (int j = 0; j < model->dof(); ++j)
+    set.request.velocity[j] += 0.5 * a(0, j);  // along the first constraint's normal: A q' changes by 0.5 |a|^2
+  set = call(ns() + "/set_state", set);
+  EXPECT_FALSE(set.response.success);
+  EXPECT_NE(set.response.message.find("velocity constraint '" + d.velocity_constraints[0].name + "'"),
+            std::string::npos)
+      << set.response.message;
 }
 
 TEST(RigidBodyNode, TrajectoryMatchesOfflineIntegrationBitForBit)
