@@ -10,7 +10,7 @@ name: knife_edge
 description: Knife edge on an inclined plane
 parameters:
   m: {value: 1.0, unit: kg, min: 0, description: the skate's mass}
-  I_c: {value: 0.01, unit: kg m^2, min: 0, description: its moment of inertia about the normal through its contact point}
+  I_c: {value: 0.01, unit: kg m^2, min: 0, description: its moment of inertia about the normal at its contact point}
   alpha: {value: 0.3, unit: rad, description: the incline's angle}
   g: {value: 9.81, unit: m/s^2}
 coordinates:

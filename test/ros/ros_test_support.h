@@ -112,6 +112,15 @@ public:
                                                        positions_[m->header.stamp] = m->position;
                                                      });
   }
+  // The subscriptions end before the maps and the mutex their callbacks use are destroyed (members are destroyed in
+  // reverse order, the subscribers last): shutdown() waits for a callback in flight in a spinner thread.
+  ~StampedFrames()
+  {
+    tf_sub_.shutdown();
+    js_sub_.shutdown();
+  }
+  StampedFrames(const StampedFrames&) = delete;
+  StampedFrames& operator=(const StampedFrames&) = delete;
 
   /// The samples with a joint state and every frame in `names` at the same stamp, once `count` have arrived (or
   /// whatever there is after `timeout` wall seconds).
@@ -163,6 +172,10 @@ public:
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   }
+  // As StampedFrames: no callback may run on the destroyed samples and mutex.
+  ~JointStateRecorder() { sub_.shutdown(); }
+  JointStateRecorder(const JointStateRecorder&) = delete;
+  JointStateRecorder& operator=(const JointStateRecorder&) = delete;
 
   /// The first sample that arrives after this call and satisfies pred, or null after `timeout` wall seconds.
   template <class P>

@@ -95,6 +95,10 @@ public:
     return {};
   }
 
+  // The subscriptions end before the data their callbacks use is destroyed (members go in reverse order, the
+  // subscribers last): shutdown() waits for a callback in flight in a spinner thread.
+  ~DiagnosticsRecorder() { sub_.shutdown(); }
+
 private:
   ros::NodeHandle nh_;
   ros::Subscriber sub_;
