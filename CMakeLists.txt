@@ -320,6 +320,7 @@ endif()")
 # ---- tests (gtest, no ROS master) --------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   set(LAGRANGIAN_SIM_GTESTS
+    test_built_in_bodies
     test_cart_pendulum_controller
     test_conformance
     test_conservation
@@ -366,7 +367,7 @@ if(CATKIN_ENABLE_TESTING)
   # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
-  foreach(name test_rigid_bodies test_symbolic test_system_file test_velocity_constraints)
+  foreach(name test_built_in_bodies test_rigid_bodies test_symbolic test_system_file test_velocity_constraints)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")

@@ -286,7 +286,7 @@ TEST(VelocityConstraints, IntegrableAndBadOnesAreNamedWithTheirPlace)
             "velocity_constraints: [{name: blade, coefficients: [-sin(th), cos(th), 0]}]\n",
             "bad.yaml");
       },
-      {"bad.yaml:6:", "initial_velocity breaks the velocity constraint 'blade'", "A q' + a0 = 1"});
+      {"bad.yaml:6:", "the initial velocity breaks the velocity constraint 'blade'", "A q' + a0 = 1"});
 }
 
 }  // namespace

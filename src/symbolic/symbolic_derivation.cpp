@@ -4,10 +4,14 @@
 #include "lagrangian_sim/built_in_systems/registry.h"
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <regex>
 #include <sstream>
+
+#include <Eigen/Dense>
 
 namespace lagrangian_sim
 {
@@ -369,6 +373,152 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
   for (auto& a : d.velocity_constraint_coefficients)
     for (auto& e : a)
       e = mapAll(e, values);
+}
+
+namespace
+{
+// e at `point` as a real number, NaN where it is none (outside its domain, or a division by zero).
+double realAt(const ex& e, const GiNaC::exmap& point)
+{
+  try
+  {
+    const ex v = GiNaC::evalf(e.subs(point));
+    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+      return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  }
+  catch (const std::exception&)
+  {
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// Whether the 1-forms w_k = sum_j a_kj dq_j + a0_k dt (the rows of `forms`, over (q, t)) with exterior derivatives
+// dw_k (`derivatives[k]`, (i, j) = d_i w_kj - d_j w_ki) satisfy Frobenius' condition at a point: dw_k vanishes on
+// every pair of directions all the forms annihilate. Then their distribution is integrable there.
+bool frobeniusHolds(const Eigen::MatrixXd& forms, const std::vector<Eigen::MatrixXd>& derivatives)
+{
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(forms, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::Index rank = (sv.array() > 1e-12 * std::max(1.0, sv.maxCoeff())).count();
+  const Eigen::MatrixXd kernel = svd.matrixV().rightCols(forms.cols() - rank);
+  for (const Eigen::MatrixXd& w : derivatives)
+    if (!((kernel.transpose() * w * kernel).cwiseAbs().maxCoeff() <=
+          1e-9 * std::max(1.0, w.cwiseAbs().maxCoeff()) * std::max(1.0, forms.cwiseAbs().maxCoeff())))
+      return false;
+  return true;
+}
+
+}  // namespace
+
+void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& at,
+                              const std::vector<double>& initial_position, const std::vector<double>& initial_velocity,
+                              const std::vector<std::array<double, 2>>& domains,
+                              const std::function<void(std::size_t, const std::string&)>& fail)
+{
+  const std::size_t n = d.q.size(), s = d.velocity_constraint_names.size();
+  const GiNaC::symbol t = timeSymbol();
+  std::vector<GiNaC::symbol> variables = d.q;
+  variables.push_back(t);
+  // w_kj (j = n: a0_k) and their derivatives along every variable.
+  std::vector<std::vector<ex>> forms(s);
+  for (std::size_t k = 0; k < s; ++k)
+  {
+    forms[k] = d.velocity_constraint_coefficients[k];
+    forms[k].push_back(d.velocity_constraint_terms[k]);
+  }
+  std::vector<std::vector<std::vector<ex>>> derivative(s, std::vector<std::vector<ex>>(n + 1));
+  for (std::size_t k = 0; k < s; ++k)
+    for (std::size_t i = 0; i <= n; ++i)
+      for (std::size_t j = 0; j <= n; ++j)
+        derivative[k][i].push_back(forms[k][j].diff(variables[i]) - forms[k][i].diff(variables[j]));
+  std::vector<bool> single(s, true);
+  bool set = true;
+  int points = 0;
+  for (int p = 0; p < 6; ++p)
+  {
+    GiNaC::exmap point = at;
+    bool inside = true;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double q0 = initial_position[j];
+      const double q =
+          p == 0 ? q0 : q0 + 0.2 * std::sin(1.3 * p + 0.7 * static_cast<double>(j) + 0.4) * (1.0 + std::abs(q0));
+      inside = inside && q >= domains[j][0] && q <= domains[j][1];
+      point[d.q[j]] = q;
+    }
+    point[t] = 0.37 * p;
+    if (!inside)
+      continue;
+    Eigen::MatrixXd w(s, n + 1);
+    std::vector<Eigen::MatrixXd> dw(s, Eigen::MatrixXd(n + 1, n + 1));
+    bool finite = true;
+    for (std::size_t k = 0; k < s; ++k)
+      for (std::size_t i = 0; i <= n; ++i)
+      {
+        w(k, i) = realAt(forms[k][i], point);
+        for (std::size_t j = 0; j <= n; ++j)
+          dw[k](i, j) = realAt(derivative[k][i][j], point);
+        finite = finite && std::isfinite(w(k, i)) && dw[k].row(i).allFinite();
+      }
+    if (!finite)
+      continue;
+    ++points;
+    for (std::size_t k = 0; k < s; ++k)
+      single[k] = single[k] && frobeniusHolds(w.row(k), {dw[k]});
+    set = set && frobeniusHolds(w, dw);
+  }
+  const std::string disguise =
+      " (Frobenius' condition holds: up to a factor it is df/dt = 0 for some f(q, t), which fixes f(q, t) = f(q0, 0) "
+      "and so removes a coordinate, not only a velocity): a holonomic constraint in disguise, not counted in K_S; "
+      "write it under constraints as f(q) = 0, or choose coordinates that eliminate it";
+  for (std::size_t k = 0; k < s && points > 0; ++k)
+    if (single[k])
+      fail(k, "velocity constraint '" + d.velocity_constraint_names[k] + "' is integrable" + disguise);
+  if (set && points > 0)
+    fail(s, "the velocity constraints together are integrable" + disguise);
+  Eigen::MatrixXd a(s, n);
+  for (std::size_t k = 0; k < s; ++k)
+  {
+    const std::string& name = d.velocity_constraint_names[k];
+    double value = 0.0, scale = 0.0;
+    for (std::size_t j = 0; j <= n; ++j)
+    {
+      const double w = realAt(forms[k][j], at);
+      if (!std::isfinite(w))
+        fail(k, "velocity constraint '" + name + "' is not defined at the initial state (" +
+                    (j < n ? "its coefficient of " + d.qd[j].get_name() : std::string("its term")) + ")");
+      const double rate = j < n ? initial_velocity[j] : 1.0;
+      value += w * rate;
+      scale += std::abs(w * rate);
+      if (j < n)
+        a(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = w;
+    }
+    if (!(std::abs(value) <= kInitialStateTolerance * std::max(1.0, scale)))
+    {
+      std::ostringstream msg;
+      msg << "the initial velocity breaks the velocity constraint '" << name << "': A q' + a0 = " << value
+          << " (a system with velocity constraints starts moving as they allow)";
+      fail(k, msg.str());
+    }
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
+  const Eigen::VectorXd sv = svd.singularValues();
+  if (!(sv.minCoeff() > 1e-12 * sv.maxCoeff()))
+    fail(s, "the velocity constraints' coefficients are dependent at the initial state (A has rank " +
+                std::to_string((sv.array() > 1e-12 * sv.maxCoeff()).count()) + " of " + std::to_string(s) +
+                "): their multipliers would not be determined");
+}
+
+void addBodyLoad(const SymbolicDerivation& d, std::size_t body, const std::array<ex, 2>& force,
+                 const std::array<ex, 2>& point, const ex& torque, std::vector<ex>& direct)
+{
+  const std::array<ex, 3>& centre = d.positions.at(d.particle_names.size() + body);
+  const ex& phi = d.body_angles.at(body);
+  // r_P = r_c + R(phi) p.
+  const ex x = centre[0] + GiNaC::cos(phi) * point[0] - GiNaC::sin(phi) * point[1];
+  const ex y = centre[1] + GiNaC::sin(phi) * point[0] + GiNaC::cos(phi) * point[1];
+  for (std::size_t j = 0; j < d.q.size(); ++j)
+    direct.at(j) += force[0] * x.diff(d.q[j]) + force[1] * y.diff(d.q[j]) + torque * phi.diff(d.q[j]);
 }
 
 GiNaC::ex SymbolicDerivation::velocityConstraint(std::size_t k) const

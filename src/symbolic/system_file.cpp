@@ -168,151 +168,12 @@ private:
   throw std::invalid_argument((fallback.empty() ? f.source : fallback) + ": " + stage + ": " + e.what());
 }
 
-// How closely a constrained initial state must satisfy f(q0) = 0 and G q0' = 0, relative to the terms' size.
-constexpr double kConstraintTolerance = 1e-9;
-
 struct Parameter
 {
   std::string name, symbol, unit, description;
   double value = 0.0, min = -std::numeric_limits<double>::infinity();
 };
 
-// e at `point` as a real number, NaN where it is none (outside its domain, or a division by zero).
-double realAt(const ex& e, const GiNaC::exmap& point)
-{
-  try
-  {
-    const ex v = GiNaC::evalf(e.subs(point));
-    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-      return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-  }
-  catch (const std::exception&)
-  {
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
-// Whether the 1-forms w_k = sum_j a_kj dq_j + a0_k dt (the rows of `forms`, over (q, t)) with exterior derivatives
-// dw_k (`derivatives[k]`, (i, j) = d_i w_kj - d_j w_ki) satisfy Frobenius' condition at a point: dw_k vanishes on
-// every pair of directions all the forms annihilate. Then their distribution is integrable there.
-bool frobeniusHolds(const Eigen::MatrixXd& forms, const std::vector<Eigen::MatrixXd>& derivatives)
-{
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(forms, Eigen::ComputeFullV);
-  const Eigen::VectorXd sv = svd.singularValues();
-  const Eigen::Index rank = (sv.array() > 1e-12 * std::max(1.0, sv.maxCoeff())).count();
-  const Eigen::MatrixXd kernel = svd.matrixV().rightCols(forms.cols() - rank);
-  for (const Eigen::MatrixXd& w : derivatives)
-    if (!((kernel.transpose() * w * kernel).cwiseAbs().maxCoeff() <=
-          1e-9 * std::max(1.0, w.cwiseAbs().maxCoeff()) * std::max(1.0, forms.cwiseAbs().maxCoeff())))
-      return false;
-  return true;
-}
-
-// A file's velocity constraints at its initial state (q0 and t = 0 in `at`, with the parameters' values): defined
-// there, satisfied by the initial velocity, independent (A of full rank), and none integrable. An integrable one is
-// a holonomic constraint in disguise, (the factor of) df/dt = 0 for some f(q, t): it fixes f(q, t) = f(q0, 0), which
-// removes a coordinate and not only a velocity, so it is refused rather than counted in K_S. Frobenius' condition
-// (w ^ dw = 0 for one constraint; dw_k = 0 on the common kernel for the set) is judged numerically at the initial
-// state and five points near it (skipping any outside the coordinates' domains): integrable at every one of them is
-// integrable. A combination of the constraints being integrable while the set is not (partial integrability) is
-// not detected.
-template <class Fail>
-void checkVelocityConstraints(const SystemFile& f, const GiNaC::exmap& at, const Fail& fail)
-{
-  const SymbolicDerivation& d = f.derivation;
-  const std::size_t n = d.q.size(), s = d.velocity_constraint_names.size();
-  const GiNaC::symbol t = timeSymbol();
-  std::vector<GiNaC::symbol> variables = d.q;
-  variables.push_back(t);
-  // w_kj (j = n: a0_k) and their derivatives along every variable.
-  std::vector<std::vector<ex>> forms(s);
-  for (std::size_t k = 0; k < s; ++k)
-  {
-    forms[k] = d.velocity_constraint_coefficients[k];
-    forms[k].push_back(d.velocity_constraint_terms[k]);
-  }
-  std::vector<std::vector<std::vector<ex>>> derivative(s, std::vector<std::vector<ex>>(n + 1));
-  for (std::size_t k = 0; k < s; ++k)
-    for (std::size_t i = 0; i <= n; ++i)
-      for (std::size_t j = 0; j <= n; ++j)
-        derivative[k][i].push_back(forms[k][j].diff(variables[i]) - forms[k][i].diff(variables[j]));
-  std::vector<bool> single(s, true);
-  bool set = true;
-  int points = 0;
-  for (int p = 0; p < 6; ++p)
-  {
-    GiNaC::exmap point = at;
-    bool inside = true;
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      const double q0 = f.initial_position[j];
-      const double q =
-          p == 0 ? q0 : q0 + 0.2 * std::sin(1.3 * p + 0.7 * static_cast<double>(j) + 0.4) * (1.0 + std::abs(q0));
-      inside = inside && q >= f.domains[j][0] && q <= f.domains[j][1];
-      point[d.q[j]] = q;
-    }
-    point[t] = 0.37 * p;
-    if (!inside)
-      continue;
-    Eigen::MatrixXd w(s, n + 1);
-    std::vector<Eigen::MatrixXd> dw(s, Eigen::MatrixXd(n + 1, n + 1));
-    bool finite = true;
-    for (std::size_t k = 0; k < s; ++k)
-      for (std::size_t i = 0; i <= n; ++i)
-      {
-        w(k, i) = realAt(forms[k][i], point);
-        for (std::size_t j = 0; j <= n; ++j)
-          dw[k](i, j) = realAt(derivative[k][i][j], point);
-        finite = finite && std::isfinite(w(k, i)) && dw[k].row(i).allFinite();
-      }
-    if (!finite)
-      continue;
-    ++points;
-    for (std::size_t k = 0; k < s; ++k)
-      single[k] = single[k] && frobeniusHolds(w.row(k), {dw[k]});
-    set = set && frobeniusHolds(w, dw);
-  }
-  const std::string disguise =
-      " (Frobenius' condition holds: up to a factor it is df/dt = 0 for some f(q, t), which fixes f(q, t) = f(q0, 0) "
-      "and so removes a coordinate, not only a velocity): a holonomic constraint in disguise, not counted in K_S; "
-      "write it under constraints as f(q) = 0, or choose coordinates that eliminate it";
-  for (std::size_t k = 0; k < s && points > 0; ++k)
-    if (single[k])
-      fail(k, "velocity constraint '" + d.velocity_constraint_names[k] + "' is integrable" + disguise);
-  if (set && points > 0)
-    fail(s, "the velocity constraints together are integrable" + disguise);
-  Eigen::MatrixXd a(s, n);
-  for (std::size_t k = 0; k < s; ++k)
-  {
-    const std::string& name = d.velocity_constraint_names[k];
-    double value = 0.0, scale = 0.0;
-    for (std::size_t j = 0; j <= n; ++j)
-    {
-      const double w = realAt(forms[k][j], at);
-      if (!std::isfinite(w))
-        fail(k, "velocity constraint '" + name + "' is not defined at the initial state (" +
-                    (j < n ? "its coefficient of " + d.qd[j].get_name() : std::string("its term")) + ")");
-      const double rate = j < n ? f.initial_velocity[j] : 1.0;
-      value += w * rate;
-      scale += std::abs(w * rate);
-      if (j < n)
-        a(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = w;
-    }
-    if (!(std::abs(value) <= kConstraintTolerance * std::max(1.0, scale)))
-    {
-      std::ostringstream msg;
-      msg << "initial_velocity breaks the velocity constraint '" << name << "': A q' + a0 = " << value
-          << " (a system with velocity constraints starts moving as they allow)";
-      fail(k, msg.str());
-    }
-  }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
-  const Eigen::VectorXd sv = svd.singularValues();
-  if (!(sv.minCoeff() > 1e-12 * sv.maxCoeff()))
-    fail(s, "the velocity constraints' coefficients are dependent at the initial state (A has rank " +
-                std::to_string((sv.array() > 1e-12 * sv.maxCoeff()).count()) + " of " + std::to_string(s) +
-                "): their multipliers would not be determined");
-}
 }  // namespace
 
 bool isSystemFilePath(const std::string& argument)
@@ -727,39 +588,29 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
         const auto it = body_index.find(body);
         if (it == body_index.end())
           r.fail(in["body"], what + ": no body is named '" + body + "'");
-        const std::size_t point = particles.size() + it->second;
-        const ex& phi = d.body_angles[it->second];
+        // A force at a point of the body (its own axes; default the centre of mass) and a torque about its centre.
+        std::array<ex, 2> force{ex(0), ex(0)}, point{ex(0), ex(0)};
+        ex torque = 0;
         if (in["force"])
         {
           const YAML::Node fv = in["force"];
           if (!fv.IsSequence() || fv.size() != 2)
             r.fail(fv, what + ": force must be [F_x, F_y] (world components in the notes' plane)");
-          // At a point p of the body (its own axes; default the centre of mass): r_P = r_c + R(phi) p, and
-          // Q_j = F . dr_P/dq_j.
-          std::array<ex, 2> p{ex(0), ex(0)};
           if (const YAML::Node given = in["point"])
           {
             if (!given.IsSequence() || given.size() != 2)
               r.fail(given, what + ": point must be [x, y] in the body's own axes, from its centre of mass");
             for (std::size_t c = 0; c < 2; ++c)
-              p[c] = r.expression(given[c], what + ": point", of_parameters);
+              point[c] = r.expression(given[c], what + ": point", of_parameters);
           }
-          const ex x = d.positions[point][0] + GiNaC::cos(phi) * p[0] - GiNaC::sin(phi) * p[1];
-          const ex y = d.positions[point][1] + GiNaC::sin(phi) * p[0] + GiNaC::cos(phi) * p[1];
-          const ex fx = r.expression(fv[0], what + ": force", of_forces);
-          const ex fy = r.expression(fv[1], what + ": force", of_forces);
-          for (std::size_t j = 0; j < n; ++j)
-            direct[j] += fx * x.diff(d.q[j]) + fy * y.diff(d.q[j]);
+          for (std::size_t c = 0; c < 2; ++c)
+            force[c] = r.expression(fv[c], what + ": force", of_forces);
         }
         else if (in["point"])
           r.fail(in["point"], what + ": point goes with force (a torque acts about the centre of mass)");
-        // A torque about the centre of mass (counterclockwise, about e_z): Q_j = tau dphi/dq_j.
         if (in["torque"])
-        {
-          const ex tau = r.expression(in["torque"], what + ": torque", of_forces);
-          for (std::size_t j = 0; j < n; ++j)
-            direct[j] += tau * phi.diff(d.q[j]);
-        }
+          torque = r.expression(in["torque"], what + ": torque", of_forces);
+        addBodyLoad(d, it->second, force, point, torque, direct);
       }
       else
         r.fail(in, what + " needs particle and force, body and force (at a point) or torque, or generalized_force");
@@ -973,13 +824,13 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     }
     const YAML::Node at_node = root["initial_position"] ? root["initial_position"] : root;
     std::ostringstream msg;
-    if (!(std::abs(value) <= kConstraintTolerance * std::max(1.0, scale)))
+    if (!(std::abs(value) <= kInitialStateTolerance * std::max(1.0, scale)))
     {
       msg << "initial_position is off the constraint '" << d.constraint_names[k] << "': f = " << value
           << " (a constrained system starts on its constraints, f(q) = 0)";
       r.fail(at_node, msg.str());
     }
-    if (!(std::abs(rate) <= kConstraintTolerance * std::max(1.0, rate_scale)))
+    if (!(std::abs(rate) <= kInitialStateTolerance * std::max(1.0, rate_scale)))
     {
       msg << "initial_velocity leaves the constraint '" << d.constraint_names[k] << "': df/dt = G q' = " << rate
           << " (a constrained system moves along its constraints, G q' = 0)";
@@ -987,7 +838,7 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
     }
   }
   if (!d.velocity_constraint_names.empty())
-    checkVelocityConstraints(f, at,
+    checkVelocityConstraints(d, at, f.initial_position, f.initial_velocity, f.domains,
                              [&](std::size_t k, const std::string& what)
                              {
                                const YAML::Node list = root["velocity_constraints"];

@@ -45,6 +45,8 @@ public:
   static constexpr int kParticles = System::kParticles;
   static constexpr int kInputs = System::kInputs;
   static constexpr int kConstraints = ConstraintCount<System>::value;
+  static_assert(BodyCount<System>::value == 0 && VelocityConstraintCount<System>::value == 0,
+                "the oracle knows particles and holonomic constraints, not rigid bodies or velocity constraints");
   using Vector = Eigen::Matrix<double, kDof, 1>;
   using Matrix = Eigen::Matrix<double, kDof, kDof>;
   using InputVector = Eigen::Matrix<double, kInputs, 1>;

@@ -3,7 +3,7 @@
 // A system is a stateless description, templated on the scalar type P of its physical parameters (double for
 // simulation, a symbol type for printed equations). It provides, in the notes' plane (e_x, e_y) with e_y up:
 //   kName, kTitle, kDof (generalised coordinates n), kParticles (point masses N), kInputs (applied-force inputs),
-//   kEliminatedConstraints (K_H: holonomic constraints removed by the choice of coordinates; n = 2N - K_H - K_S),
+//   kEliminatedConstraints (K_H: holonomic constraints removed by the choice of coordinates; n = 2N + 3B - K_H),
 //   coordinates(), particles(), inputs(), parameters()      metadata with names and SI units
 //   a default constructor that calls applyDefaults(*this)   the parameters' defaults come from parameters() only
 //   masses()                                                m_i of each particle, kg
@@ -17,6 +17,20 @@
 // options(), a table of non-numeric settings, and kConstraints with constraints(q) -> std::array<S, kConstraints>,
 // the holonomic constraints f(q) = 0 the coordinates keep rather than eliminate (notes, "Lagrange multipliers"),
 // with constraintInfo() (their names and the force each carries) and constraintForceDirections(q) (see below).
+// Planar rigid bodies, optionally: kBodies with
+//   bodies()               -> std::array<ParticleInfo, kBodies>        each body's name and description
+//   bodyInertias()         -> std::array<BodyInertia<P>, kBodies>      its mass and moment about its centre of mass
+//   bodyPlacements(q)      -> std::array<BodyPlacement<S>, kBodies>    its centre r_c(q) and angle phi(q)
+//   bodyLoads(q, q', u)    -> std::array<BodyLoad<S>, kBodies>         a force at a point of it, and a torque
+// (T gains m |r_c'|^2 / 2 + I phi'^2 / 2 per body; SystemGeometry's frames put a kParticle frame with `body` set at
+// its centre, the particle index kParticles + b). Velocity (non-holonomic) constraints, optionally:
+// kVelocityConstraints with
+//   velocityConstraintInfo()              -> std::array<ConstraintInfo, kVelocityConstraints>
+//   velocityConstraints(q)                -> std::array<VelocityConstraint<S, kDof>, kVelocityConstraints>
+//   velocityConstraintForceDirections(q)  -> std::array<std::array<S, kDof>, kVelocityConstraints>
+// sum_j a_j(q) q_j' + a_0(q) = 0, each kept with a multiplier nu_<name> (the Lagrange-d'Alembert principle) and
+// counted in K_S; an integrable one is refused when the model is built, as a system file's is (velocityConstraints
+// in symbolic_derivation.h), and so is a default state whose velocity breaks one.
 // A system's constrained formulation (all Cartesian coordinates of its particles, every constraint kept) derives
 // from its minimal one, sharing its parameters, particles and inputs, and names itself in the minimal one's
 // ConstrainedFormulation alias; the two must describe the same physics (test_formulations checks it).
@@ -77,6 +91,41 @@ struct BodyInfo
   std::string description;
   Shape shape = kNone;
   std::array<double, 2> size{{0.0, 0.0}};  ///< m, at the parameters' values
+};
+
+/// A built-in rigid body's mass (kg) and its moment of inertia about its centre of mass (kg m^2).
+template <class P>
+struct BodyInertia
+{
+  P mass;
+  P moment;
+};
+
+/// Where a built-in rigid body is: its centre of mass r_c(q) and its angle phi(q) about the plane's normal (rad).
+template <class S>
+struct BodyPlacement
+{
+  Vec2<S> centre;
+  S angle;
+};
+
+/// What the inputs do to a built-in rigid body: a force (world components, N) at a point given in the body's own axes
+/// from its centre of mass (m), and a torque about its centre (N m, counterclockwise about e_z). Any set of forces on
+/// a body comes to one force at its centre and one torque.
+template <class S>
+struct BodyLoad
+{
+  Vec2<S> force;
+  Vec2<S> point;
+  S torque;
+};
+
+/// A velocity constraint's left-hand side sum_j a_j(q) q_j' + a_0(q): the coefficients a_j and the term a_0.
+template <class S, int kDof>
+struct VelocityConstraint
+{
+  std::array<S, kDof> coefficients;
+  S term;
 };
 
 /// A holonomic constraint f_k(q) = 0 a formulation keeps: its name, what it says, and the physical force that holds
@@ -295,6 +344,27 @@ struct ConstraintCount : std::integral_constant<int, 0>
 template <class System>
 struct ConstraintCount<System, std::void_t<decltype(System::kConstraints)>>
     : std::integral_constant<int, System::kConstraints>
+{
+};
+
+/// B, the number of planar rigid bodies of a system: System::kBodies, or 0 when it declares none.
+template <class System, class = void>
+struct BodyCount : std::integral_constant<int, 0>
+{
+};
+template <class System>
+struct BodyCount<System, std::void_t<decltype(System::kBodies)>> : std::integral_constant<int, System::kBodies>
+{
+};
+
+/// K_S, the number of velocity constraints a system keeps: System::kVelocityConstraints, or 0 when it declares none.
+template <class System, class = void>
+struct VelocityConstraintCount : std::integral_constant<int, 0>
+{
+};
+template <class System>
+struct VelocityConstraintCount<System, std::void_t<decltype(System::kVelocityConstraints)>>
+    : std::integral_constant<int, System::kVelocityConstraints>
 {
 };
 

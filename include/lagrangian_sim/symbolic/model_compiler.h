@@ -103,6 +103,20 @@ std::shared_ptr<const CompiledModel> compileBuiltIn(const SystemT<double>& syste
     desc.default_position.assign(System::kDefaultPosition.begin(), System::kDefaultPosition.end());
     desc.default_velocity.assign(System::kDefaultVelocity.begin(), System::kDefaultVelocity.end());
   }
+  if constexpr (BodyCount<System>::value > 0)
+    for (const auto& b : System::bodies())
+      desc.bodies.push_back({b.name, b.description});  // drawn by SystemGeometry's visuals, not from a shape
+  if constexpr (VelocityConstraintCount<System>::value > 0)
+  {
+    desc.velocity_constraints.assign(System::velocityConstraintInfo().begin(), System::velocityConstraintInfo().end());
+    GiNaC::exmap initial = at;
+    for (int j = 0; j < n; ++j)
+      initial[d.q[j]] = desc.default_position[j];
+    initial[timeSymbol()] = 0;
+    checkVelocityConstraints(d, initial, desc.default_position, desc.default_velocity, c.domains,
+                             [](std::size_t, const std::string& why)
+                             { throw std::invalid_argument(std::string(System::kName) + ": " + why); });
+  }
   compilePrograms(d, at, c);
   return std::make_shared<const CompiledModel>(std::move(c));
 }

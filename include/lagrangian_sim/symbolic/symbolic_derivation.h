@@ -9,6 +9,8 @@
 // 9).
 #pragma once
 
+#include <array>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -117,6 +119,30 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<GiNaC::ex>& mas
                         const std::vector<std::array<GiNaC::ex, 3>>& forces, const SymbolicOptions& options,
                         const std::vector<GiNaC::ex>& direct = {});
 
+/// Adds to the generalised forces `direct` (Q_j, one per coordinate) those of a load on body `body` of `d` (whose
+/// positions and body angles are set): a force (world components) at `point`, given in the body's own axes from its
+/// centre of mass, r_P = r_c + R(phi) p, Q_j += F . dr_P/dq_j; and a torque about its centre, Q_j += tau dphi/dq_j.
+void addBodyLoad(const SymbolicDerivation& d, std::size_t body, const std::array<GiNaC::ex, 2>& force,
+                 const std::array<GiNaC::ex, 2>& point, const GiNaC::ex& torque, std::vector<GiNaC::ex>& direct);
+
+/// How closely an initial state must satisfy its constraints (f(q0) = 0, G q0' = 0, A q0' + a0 = 0), relative to the
+/// size of their terms.
+constexpr double kInitialStateTolerance = 1e-9;
+
+/// Checks the velocity constraints of `d` at an initial state (q0, and t = 0, with the parameters' values `at`):
+/// defined there, satisfied by the initial velocity, independent (A of full rank), and none integrable; calls
+/// fail(k, why) for constraint k (k = their count: the set). An integrable one is a holonomic constraint in disguise,
+/// (a factor of) df/dt = 0 for some f(q, t): it fixes f(q, t) = f(q0, 0), which removes a coordinate and not only a
+/// velocity, so it is refused rather than counted in K_S. Frobenius' condition (w ^ dw = 0 for one constraint, with
+/// w = sum_j a_j dq_j + a0 dt; dw_k = 0 on the common kernel for the set) is judged numerically at the initial state
+/// and five points near it, skipping any outside the coordinates' `domains`: integrable at every one of them is
+/// integrable. A combination of the constraints being integrable while the set is not (partial integrability) is not
+/// detected.
+void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& at,
+                              const std::vector<double>& initial_position, const std::vector<double>& initial_velocity,
+                              const std::vector<std::array<double, 2>>& domains,
+                              const std::function<void(std::size_t, const std::string&)>& fail);
+
 namespace detail
 {
 /// The one symbol of that name, with its LaTeX form: "theta" -> \theta, "m_p" -> m_{p}, "x_dot" -> \dot{x}.
@@ -199,6 +225,35 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
   std::vector<ex> masses;
   for (const auto& m : system.masses())
     masses.push_back(m);
+  std::vector<ex> direct(n, ex(0));
+  if constexpr (BodyCount<System>::value > 0)
+  {
+    // A body's centre of mass moves as a point of its mass, after the particles; its angle turns it.
+    const auto placements = system.bodyPlacements(q);
+    const auto inertias = system.bodyInertias();
+    for (int b = 0; b < System::kBodies; ++b)
+    {
+      d.body_names.push_back(System::bodies()[b].name);
+      d.positions.push_back({placements[b].centre.x, placements[b].centre.y, 0});
+      d.body_angles.push_back(placements[b].angle);
+      d.body_inertias.push_back(inertias[b].moment);
+      masses.push_back(inertias[b].mass);
+    }
+    const auto loads = system.bodyLoads(q, qd, u);
+    for (int b = 0; b < System::kBodies; ++b)
+      addBodyLoad(d, b, {loads[b].force.x, loads[b].force.y}, {loads[b].point.x, loads[b].point.y}, loads[b].torque,
+                  direct);
+  }
+  // n = 2N + 3B + E - K_H (K_H those the coordinates eliminate): E, coordinates only a Lagrangian term moves.
+  constexpr int points = 2 * System::kParticles + 3 * BodyCount<System>::value;
+  if constexpr (HasExtraLagrangian<System, ex>::value)
+  {
+    d.extra_lagrangian = system.extraLagrangian(q, qd, ex(timeSymbol()));
+    d.lagrangian_coordinates = n + System::kEliminatedConstraints - points;
+  }
+  else
+    static_assert(n + System::kEliminatedConstraints == points,
+                  "kDof, kParticles, kBodies and kEliminatedConstraints disagree: n = 2N + 3B - K_H");
   if constexpr (IsConstrainedFormulation<System>::value)
     d.formulation_kind = "constrained";
   if constexpr (ConstraintCount<System>::value > 0)
@@ -215,7 +270,23 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
       d.constraint_force_directions.emplace_back(direction.begin(), direction.end());
   }
   d.holonomic_constraints += ConstraintCount<System>::value;  // K_H counts those kept as well as those eliminated
-  completeDerivation(d, masses, forces, options);
+  if constexpr (VelocityConstraintCount<System>::value > 0)
+  {
+    const auto constraints = system.velocityConstraints(q);
+    const auto directions = system.velocityConstraintForceDirections(q);
+    for (int k = 0; k < System::kVelocityConstraints; ++k)
+    {
+      const std::string name = System::velocityConstraintInfo()[k].name;
+      d.velocity_constraint_names.push_back(name);
+      d.velocity_constraint_coefficients.emplace_back(constraints[k].coefficients.begin(),
+                                                      constraints[k].coefficients.end());
+      d.velocity_constraint_terms.push_back(constraints[k].term);
+      d.velocity_multipliers.push_back(detail::makeSymbol("nu_" + name));
+      d.velocity_constraint_force_directions.emplace_back(directions[k].begin(), directions[k].end());
+    }
+  }
+  d.nonholonomic_constraints = VelocityConstraintCount<System>::value;
+  completeDerivation(d, masses, forces, options, direct);
   return d;
 }
 
