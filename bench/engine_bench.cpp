@@ -435,6 +435,10 @@ public:
                   get(rate_, "ida_constrained/" + s), get(rate_, "variational2/" + s), get(rate_, "variational4/" + s),
                   get(rate_, "variational6/" + s), get(rate_, "variational2_constrained/" + s));
     }
+    std::printf("\nIDA on the files with velocity constraints (simulated s / wall s):");
+    for (const char* system : {"knife_edge", "rolling_disk"})
+      std::printf(" %s %.0f;", system, get(rate_, std::string("ida_file/") + system));
+    std::printf("\n");
   }
 
 private:
@@ -563,6 +567,20 @@ int main(int argc, char** argv)
     AtwoodMachine<> long_rope;
     long_rope.rope_length = 1e4;
     otherIntegrators<AtwoodMachine<>>("atwood_machine", makeState({0.5}, {0.0}), long_rope);
+  }
+
+  // IDA on the system files with velocity constraints (the knife edge, the rolling disk), from each file's initial
+  // state; the holonomic constraints' DAE is ida_constrained's above.
+  for (const char* name : {"knife_edge", "rolling_disk"})
+  {
+    const SystemFile f = readSystemFile(std::string("package://lagrangian_sim/system_files/") + name + ".yaml");
+    const Formulations models = compileSystemFormulations(f);
+    const auto n = static_cast<Eigen::Index>(f.initial_position.size());
+    const State initial{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), n),
+                        Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), n)};
+    benchmark::RegisterBenchmark((std::string("ida_file/") + name).c_str(), [=](benchmark::State& s)
+                                 { throughput(s, models, initial, Formulation::kMinimal, ida()); })
+        ->Unit(benchmark::kMillisecond);
   }
 
   benchmark::RegisterBenchmark("symbolic/cart_pendulum", symbolicDerivation<CartPendulum>)

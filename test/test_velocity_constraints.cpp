@@ -239,6 +239,104 @@ TEST(VelocityConstraints, RefusedWhereTheyDoNotApply)
       {"knife_edge keeps 1 velocity constraint(s)", "Hamilton's principle", "Lagrange-d'Alembert"});
 }
 
+// The constraint programs' derivatives, which the DAE's Newton Jacobian and the KKT solve are assembled from, against
+// central differences of the values they derive (step 1e-5, 1e-7 relative) at random states, for the holonomic
+// constraints of the ladder (G = df/dq, the Hessians d2f_k/dq2, G'q' = q'^T H_k q') and the velocity constraints of
+// the knife edge, the rolling disk and the sleigh (A = dc/dq', dc/dq, dA/dq, gamma = (dc/dq) q' + dc/dt). A wrong
+// Jacobian entry would cost Newton iterations rather than accuracy, and so would pass the closed-form tests.
+TEST(VelocityConstraints, TheConstraintProgramsDerivativesAreTheirDifferences)
+{
+  constexpr double h = 1e-5;
+  std::mt19937_64 rng(5);
+  for (const char* name : {"ladder.yaml", "knife_edge.yaml", "rolling_disk.yaml", "chaplygin_sleigh.yaml"})
+  {
+    SCOPED_TRACE(name);
+    const auto model = compileSystemModel(readSystemFile(file(name)));
+    const auto workspace = model->makeWorkspace();
+    const int n = model->dof(), m = model->constraintCount(), s = model->velocityConstraintCount();
+    ASSERT_GT(m + s, 0);
+    double worst = 0.0;
+    const auto compare = [&](const Eigen::MatrixXd& value, const Eigen::MatrixXd& difference)
+    { worst = std::max(worst, (value - difference).cwiseAbs().maxCoeff() / (1.0 + difference.cwiseAbs().maxCoeff())); };
+    for (int trial = 0; trial < 50; ++trial)
+    {
+      Eigen::VectorXd q(n), qd(n);
+      for (int j = 0; j < n; ++j)
+      {
+        q[j] = uniform(rng, -1.5, 1.5);
+        qd[j] = uniform(rng, -2, 2);
+      }
+      const double t = uniform(rng, 0, 3);
+      if (m > 0)
+      {
+        Eigen::VectorXd f(m), product(m);
+        Eigen::MatrixXd g(m, n), hessians(n, n * m);
+        model->constraints(*workspace, q.data(), qd.data(), f.data(), g.data(), product.data());
+        model->constraintHessians(*workspace, q.data(), hessians.data());
+        Eigen::MatrixXd dg(m, n);
+        std::vector<Eigen::MatrixXd> dh(m, Eigen::MatrixXd(n, n));
+        for (int i = 0; i < n; ++i)
+        {
+          Eigen::VectorXd up = q, down = q, f_up(m), f_down(m);
+          up[i] += h;
+          down[i] -= h;
+          Eigen::MatrixXd g_up(m, n), g_down(m, n);
+          model->constraints(*workspace, up.data(), nullptr, f_up.data(), g_up.data(), nullptr);
+          model->constraints(*workspace, down.data(), nullptr, f_down.data(), g_down.data(), nullptr);
+          dg.col(i) = (f_up - f_down) / (2 * h);
+          for (int k = 0; k < m; ++k)
+            dh[k].col(i) = (g_up.row(k) - g_down.row(k)).transpose() / (2 * h);
+        }
+        compare(g, dg);
+        for (int k = 0; k < m; ++k)
+        {
+          const Eigen::MatrixXd hk = hessians.middleCols(k * n, n);
+          compare(hk, dh[k]);
+          compare(Eigen::MatrixXd::Constant(1, 1, product[k]), Eigen::MatrixXd::Constant(1, 1, qd.dot(hk * qd)));
+        }
+      }
+      if (s > 0)
+      {
+        Eigen::VectorXd c(s), gamma(s);
+        Eigen::MatrixXd a(s, n), dc(s, n), derivatives(n, n * s);
+        model->velocityConstraints(*workspace, t, q.data(), qd.data(), c.data(), a.data(), gamma.data(), dc.data());
+        model->velocityConstraintCoefficientDerivatives(*workspace, t, q.data(), derivatives.data());
+        const auto at = [&](const Eigen::VectorXd& position, const Eigen::VectorXd& velocity, double time)
+        {
+          Eigen::VectorXd value(s);
+          Eigen::MatrixXd coefficients(s, n);
+          model->velocityConstraints(*workspace, time, position.data(), velocity.data(), value.data(),
+                                     coefficients.data(), nullptr, nullptr);
+          return std::make_pair(value, coefficients);
+        };
+        Eigen::MatrixXd da_dqd(s, n), dc_dq(s, n);
+        std::vector<Eigen::MatrixXd> da_dq(s, Eigen::MatrixXd(n, n));
+        for (int i = 0; i < n; ++i)
+        {
+          Eigen::VectorXd up = q, down = q, faster = qd, slower = qd;
+          up[i] += h;
+          down[i] -= h;
+          faster[i] += h;
+          slower[i] -= h;
+          const auto [c_up, a_up] = at(up, qd, t);
+          const auto [c_down, a_down] = at(down, qd, t);
+          dc_dq.col(i) = (c_up - c_down) / (2 * h);
+          da_dqd.col(i) = (at(q, faster, t).first - at(q, slower, t).first) / (2 * h);
+          for (int k = 0; k < s; ++k)
+            da_dq[k].col(i) = (a_up.row(k) - a_down.row(k)).transpose() / (2 * h);  // (j, i) = dA_kj/dq_i
+        }
+        const Eigen::VectorXd dc_dt = (at(q, qd, t + h).first - at(q, qd, t - h).first) / (2 * h);
+        compare(a, da_dqd);
+        compare(dc, dc_dq);
+        compare(gamma, dc_dq * qd + dc_dt);
+        for (int k = 0; k < s; ++k)
+          compare(derivatives.middleCols(k * n, n), da_dq[k]);
+      }
+    }
+    EXPECT_LE(worst, 1e-7);
+  }
+}
+
 // An integrable velocity constraint is a holonomic one in disguise, refused with the reason (Frobenius' condition),
 // as are the bad ones, each named with its place.
 TEST(VelocityConstraints, IntegrableAndBadOnesAreNamedWithTheirPlace)

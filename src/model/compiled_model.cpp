@@ -137,9 +137,16 @@ CompiledModel::CompiledModel(CompiledSystem system)
   expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
   expect(system_.kinematics, "kinematics", system_.dimension * points_ * (1 + n_) + bodies_);
   if (constraints_ > 0)
-    expect(system_.constraints, "constraints", constraints_ * (3 + n_ + n_ * n_));
+  {
+    expect(system_.constraints, "constraints", constraints_ * (2 + n_));
+    expect(system_.constraint_hessians, "constraint_hessians", constraints_ * (1 + n_ * n_));
+  }
   if (velocity_constraints_ > 0)
-    expect(system_.velocity_constraints, "velocity_constraints", velocity_constraints_ * (3 + 2 * n_ + n_ * n_));
+  {
+    expect(system_.velocity_constraints, "velocity_constraints", velocity_constraints_ * (2 + 2 * n_));
+    expect(system_.velocity_constraint_derivatives, "velocity_constraint_derivatives",
+           velocity_constraints_ * (1 + n_ * n_));
+  }
   if (static_cast<int>(system_.domains.size()) != n_ || (system_.dimension != 2 && system_.dimension != 3))
     throw std::invalid_argument(system_.description.name + ": domains or dimension of the wrong size");
 }
@@ -148,8 +155,9 @@ CompiledWorkspace::CompiledWorkspace(const CompiledModel& owner) : owner_(&owner
 {
   std::size_t registers = 0, outputs = 0;
   const CompiledSystem& c = owner.system_;
-  for (const ExpressionProgram* p : {&c.equations, &c.terms, &c.terms_derivatives, &c.momentum, &c.momentum_derivatives,
-                                     &c.kinematics, &c.constraints, &c.velocity_constraints})
+  for (const ExpressionProgram* p :
+       {&c.equations, &c.terms, &c.terms_derivatives, &c.momentum, &c.momentum_derivatives, &c.kinematics,
+        &c.constraints, &c.constraint_hessians, &c.velocity_constraints, &c.velocity_constraint_derivatives})
   {
     registers = std::max(registers, static_cast<std::size_t>(p->registerCount()));
     outputs = std::max(outputs, static_cast<std::size_t>(p->outputCount()));
@@ -317,7 +325,7 @@ void CompiledModel::constraintHessians(ModelWorkspace& workspace, const double* 
   CompiledWorkspace& w = own(workspace);
   if (constraints_ == 0)
     return;
-  const double* c = run(w, system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_ * (2 + n_);
+  const double* c = run(w, system_.constraint_hessians, 0.0, q, nullptr, nullptr, 1);
   // Symmetric blocks: row- and column-major agree.
   std::copy(c, c + constraints_ * n_ * n_, hessians);
 }
@@ -327,7 +335,7 @@ void CompiledModel::constraintForces(const double* q, const double* multipliers,
   CompiledWorkspace w(*this);
   if (constraints_ == 0)
     return;
-  const double* along = run(w, system_.constraints, 0.0, q, nullptr, nullptr, 1) + constraints_ * (2 + n_ + n_ * n_);
+  const double* along = run(w, system_.constraint_hessians, 0.0, q, nullptr, nullptr, 1) + constraints_ * n_ * n_;
   for (int k = 0; k < constraints_; ++k)
     forces[k] = multipliers[k] * along[k];
 }
@@ -366,7 +374,7 @@ void CompiledModel::velocityConstraintCoefficientDerivatives(ModelWorkspace& wor
   const int s = velocity_constraints_;
   if (s == 0)
     return;
-  const double* d = run(w, system_.velocity_constraints, t, q, nullptr, nullptr, 1) + s * (2 + 2 * n_);
+  const double* d = run(w, system_.velocity_constraint_derivatives, t, q, nullptr, nullptr, 1);
   // Block k, entry (j, i) = dA_kj/dq_i: row-major (k n + j) n + i in the program, column-major j + i n here.
   for (int k = 0; k < s; ++k)
     for (int j = 0; j < n_; ++j)
@@ -380,7 +388,7 @@ void CompiledModel::velocityConstraintForces(double t, const double* q, const do
   const int s = velocity_constraints_;
   if (s == 0)
     return;
-  const double* along = run(w, system_.velocity_constraints, t, q, nullptr, nullptr, 1) + s * (2 + 2 * n_ + n_ * n_);
+  const double* along = run(w, system_.velocity_constraint_derivatives, t, q, nullptr, nullptr, 1) + s * n_ * n_;
   for (int k = 0; k < s; ++k)
     forces[k] = multipliers[k] * along[k];
 }

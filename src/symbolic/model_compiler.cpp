@@ -134,12 +134,13 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
       }
       force_factor[k] = given ? along : GiNaC::sqrt(along);
     }
+    // What a DAE residual needs, apart from what only its Jacobian and the samples' forces need.
     std::vector<ex> constraints = fk;
     constraints.insert(constraints.end(), jacobian.begin(), jacobian.end());
     constraints.insert(constraints.end(), product.begin(), product.end());
-    constraints.insert(constraints.end(), hessians.begin(), hessians.end());
-    constraints.insert(constraints.end(), force_factor.begin(), force_factor.end());
     c.constraints = compileExpressions(constraints, zt);
+    hessians.insert(hessians.end(), force_factor.begin(), force_factor.end());
+    c.constraint_hessians = compileExpressions(hessians, zt);
   }
 
   // The velocity constraints c = A q' + a0: c, A = dc/dq', gamma = (dc/dq) q' + dc/dt, dc/dq, dA/dq, and each one's
@@ -168,9 +169,11 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
       force_factor[k] = given ? along : GiNaC::sqrt(along);
     }
     std::vector<ex> outputs = ck;
-    for (const std::vector<ex>* group : {&coefficients, &rate, &c_dq, &coefficient_derivatives, &force_factor})
+    for (const std::vector<ex>* group : {&coefficients, &rate, &c_dq})
       outputs.insert(outputs.end(), group->begin(), group->end());
     c.velocity_constraints = compileExpressions(outputs, zt);
+    coefficient_derivatives.insert(coefficient_derivatives.end(), force_factor.begin(), force_factor.end());
+    c.velocity_constraint_derivatives = compileExpressions(coefficient_derivatives, zt);
   }
 }
 

@@ -14,12 +14,14 @@
 //   momentum_derivatives: dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q') (row-major, 2n columns)
 //   kinematics:           r_i (d = dimension components per point: the particles, then the bodies' centres of
 //                         mass), dr/dq (d points x n, row-major), the bodies' angles phi_b
-//   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m), d2f_k/dq2 (m blocks n x n),
-//                         d_k . grad f_k (m: each constraint's physical force per unit multiplier, see
-//                         ConstraintInfo) (empty without constraints)
-//   velocity_constraints: c = A q' + a0 (s), A (s x n, row-major), gamma = (dc/dq) q' + dc/dt (s), dc/dq (s x n),
-//                         dA_kj/dq_i (s blocks n x n, index (k n + j) n + i), each one's physical force per unit
-//                         multiplier (s) (empty without velocity constraints)
+//   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m): a DAE residual's (empty
+//                         without constraints)
+//   constraint_hessians:  d2f_k/dq2 (m blocks n x n), d_k . grad f_k (m: each constraint's physical force per unit
+//                         multiplier, see ConstraintInfo): the DAE Jacobian's and the samples' (empty without)
+//   velocity_constraints: c = A q' + a0 (s), A (s x n, row-major), gamma = (dc/dq) q' + dc/dt (s), dc/dq (s x n)
+//                         (empty without velocity constraints)
+//   velocity_constraint_derivatives: dA_kj/dq_i (s blocks n x n, index (k n + j) n + i), each one's physical force
+//                         per unit multiplier (s) (empty without)
 #pragma once
 
 #include <array>
@@ -42,7 +44,7 @@ struct CompiledSystem
   /// spring pendulum's r > 0 in Cartesian coordinates); null: the domains alone.
   std::function<std::string(const double* q)> domain_violation;
   ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints,
-      velocity_constraints;
+      constraint_hessians, velocity_constraints, velocity_constraint_derivatives;
 };
 
 class CompiledModel;
