@@ -365,6 +365,16 @@ TEST(VelocityConstraints, IntegrableAndBadOnesAreNamedWithTheirPlace)
   bad("  - {name: c, coefficients: [1, 0, 0]}\n  - {name: d, coefficients: [0, 1, 0]}\n"
       "  - {name: e, coefficients: [0, 0, 1]}\n",
       {"bad.yaml:8:", "leave no freedom of motion"});
+  // th' - y x' = 0 is not integrable in (x, y, th) (w ^ dw = -dth ^ dy ^ dx), but beside the kept y = 0 it is th' = 0:
+  // judged on the holonomic constraints' level sets, it is refused.
+  const std::string railed =
+      "name: v\nparameters: {m: 1.0}\ncoordinates: [{name: x}, {name: y}, {name: th}]\n"
+      "bodies: [{name: b, mass: m, position: [x, y], angle: th, inertia: m}]\n"
+      "initial_position: [0.5, 0, 0.1]\ninitial_velocity: [1, 0, 0]\n"
+      "velocity_constraints: [{name: c, coefficients: [-y, 0, 1]}]\n";
+  EXPECT_EQ(parseSystemFile(railed, "free.yaml").derivation.nonholonomic_constraints, 1);
+  expectInvalid([&] { parseSystemFile(railed + "constraints: [{name: rail, f: y}]\n", "bad.yaml"); },
+                {"bad.yaml:7:", "velocity constraint 'c' is integrable"});
   expectInvalid(
       [&]
       {

@@ -431,6 +431,28 @@ void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& a
     for (std::size_t i = 0; i <= n; ++i)
       for (std::size_t j = 0; j <= n; ++j)
         derivative[k][i].push_back(forms[k][j].diff(variables[i]) - forms[k][i].diff(variables[j]));
+  // The holonomic constraints the system keeps, as their exact forms df_i (d(df_i) = 0): the velocity constraints are
+  // judged on the level sets of f, where the motion is. One integrable there (theta' - y x' = 0 beside y = 0) is as
+  // holonomic as one integrable everywhere.
+  const std::size_t m = d.constraints.size();
+  std::vector<std::vector<ex>> exact(m);
+  for (std::size_t i = 0; i < m; ++i)
+    for (const GiNaC::symbol& v : variables)
+      exact[i].push_back(d.constraints[i].diff(v));
+  const auto exactAt = [&](const GiNaC::exmap& point)
+  {
+    Eigen::MatrixXd g(m, n + 1);
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t j = 0; j <= n; ++j)
+        g(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = realAt(exact[i][j], point);
+    return g;
+  };
+  const auto stacked = [](const Eigen::MatrixXd& top, const Eigen::MatrixXd& bottom)
+  {
+    Eigen::MatrixXd out(top.rows() + bottom.rows(), bottom.cols());
+    out << top, bottom;
+    return out;
+  };
   std::vector<bool> single(s, true);
   bool set = true;
   int points = 0;
@@ -451,7 +473,8 @@ void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& a
       continue;
     Eigen::MatrixXd w(s, n + 1);
     std::vector<Eigen::MatrixXd> dw(s, Eigen::MatrixXd(n + 1, n + 1));
-    bool finite = true;
+    const Eigen::MatrixXd g = exactAt(point);
+    bool finite = g.allFinite();
     for (std::size_t k = 0; k < s; ++k)
       for (std::size_t i = 0; i <= n; ++i)
       {
@@ -464,8 +487,8 @@ void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& a
       continue;
     ++points;
     for (std::size_t k = 0; k < s; ++k)
-      single[k] = single[k] && frobeniusHolds(w.row(k), {dw[k]});
-    set = set && frobeniusHolds(w, dw);
+      single[k] = single[k] && frobeniusHolds(stacked(g, w.row(k)), {dw[k]});
+    set = set && frobeniusHolds(stacked(g, w), dw);
   }
   const std::string disguise =
       " (Frobenius' condition holds: up to a factor it is df/dt = 0 for some f(q, t), which fixes f(q, t) = f(q0, 0) "
@@ -501,11 +524,14 @@ void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& a
       fail(k, msg.str());
     }
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
+  // Independent of each other and of the holonomic constraints' gradients G: [G; A] of full rank.
+  const Eigen::MatrixXd all = stacked(exactAt(at).leftCols(n), a);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(all);
   const Eigen::VectorXd sv = svd.singularValues();
   if (!(sv.minCoeff() > 1e-12 * sv.maxCoeff()))
-    fail(s, "the velocity constraints' coefficients are dependent at the initial state (A has rank " +
-                std::to_string((sv.array() > 1e-12 * sv.maxCoeff()).count()) + " of " + std::to_string(s) +
+    fail(s, "the velocity constraints' coefficients are dependent at the initial state (" +
+                std::string(m > 0 ? "[G; A], with the holonomic constraints' gradients G," : "A") + " has rank " +
+                std::to_string((sv.array() > 1e-12 * sv.maxCoeff()).count()) + " of " + std::to_string(m + s) +
                 "): their multipliers would not be determined");
 }
 
