@@ -130,14 +130,15 @@ void addBodyLoad(const SymbolicDerivation& d, std::size_t body, const std::array
 constexpr double kInitialStateTolerance = 1e-9;
 
 /// Checks the velocity constraints of `d` at an initial state (q0, and t = 0, with the parameters' values `at`):
-/// defined there, satisfied by the initial velocity, independent (A of full rank), and none integrable; calls
-/// fail(k, why) for constraint k (k = their count: the set). An integrable one is a holonomic constraint in disguise,
-/// (a factor of) df/dt = 0 for some f(q, t): it fixes f(q, t) = f(q0, 0), which removes a coordinate and not only a
-/// velocity, so it is refused rather than counted in K_S. Frobenius' condition (w ^ dw = 0 for one constraint, with
-/// w = sum_j a_j dq_j + a0 dt; dw_k = 0 on the common kernel for the set) is judged numerically at the initial state
-/// and five points near it, skipping any outside the coordinates' `domains`: integrable at every one of them is
-/// integrable. A combination of the constraints being integrable while the set is not (partial integrability) is not
-/// detected.
+/// defined there, satisfied by the initial velocity, independent of each other and of the kept holonomic
+/// constraints' gradients ([G; A] of full rank), and none integrable; calls fail(k, why) for constraint k (k = their
+/// count: the set). An integrable one is a holonomic constraint in disguise, (a factor of) df/dt = 0 for some f(q, t):
+/// it fixes f(q, t) = f(q0, 0), which removes a coordinate and not only a velocity, so it is refused rather than
+/// counted in K_S. Frobenius' condition (w ^ dw = 0 for one constraint, with w = sum_j a_j dq_j + a0 dt; dw_k = 0 on
+/// the common kernel for the set; the kept holonomic constraints' df_i among the forms, so that it is judged on their
+/// level sets) is judged numerically at the initial state and five points near it, skipping any outside the
+/// coordinates' `domains`: integrable at every one of them is integrable. A combination of the constraints being
+/// integrable while the set is not (partial integrability) is not detected.
 void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& at,
                               const std::vector<double>& initial_position, const std::vector<double>& initial_velocity,
                               const std::vector<std::array<double, 2>>& domains,
