@@ -184,7 +184,8 @@ target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAG
 find_package(yaml-cpp REQUIRED)
 add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/expression_parser.cpp
                                      src/symbolic/model_compiler.cpp src/symbolic/symbolic_derivation.cpp
-                                     src/symbolic/system_file.cpp)
+                                     src/symbolic/system_file.cpp src/symbolic/system_file_reader.cpp
+                                     src/symbolic/body_reader.cpp)
 target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
@@ -338,6 +339,7 @@ if(CATKIN_ENABLE_TESTING)
     test_parameters
     test_reconfiguration
     test_rigid_bodies
+    test_spatial_bodies
     test_state_validity
     test_stationary_path
     test_stationary_point
@@ -367,7 +369,8 @@ if(CATKIN_ENABLE_TESTING)
   # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
-  foreach(name test_built_in_bodies test_rigid_bodies test_symbolic test_system_file test_velocity_constraints)
+  foreach(name test_built_in_bodies test_rigid_bodies test_spatial_bodies test_symbolic test_system_file
+               test_velocity_constraints)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")
@@ -423,7 +426,8 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
   package_rostest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
   package_rostest(test_rigid_body_node test/ros/rigid_body_cart_pole.test test/ros/test_rigid_body_node.cpp)
-  foreach(example physical_pendulum double_rod_pendulum ladder knife_edge chaplygin_sleigh rolling_disk)
+  foreach(example physical_pendulum double_rod_pendulum ladder knife_edge chaplygin_sleigh rolling_disk heavy_top
+                  tumbling_book tumbling_book_quaternion rod_pendulum_3d)
     add_rostest(test/ros/rigid_body_${example}.test DEPENDENCIES ${PROJECT_NAME}_test_rigid_body_node)
   endforeach()
   package_rostest(test_constrained_node test/ros/cart_pendulum_constrained.test

@@ -1,6 +1,6 @@
 # A bead on a hoop of radius R that a motor turns about its vertical diameter at the fixed rate omega: a rheonomic
-# system (the bead's position depends on t) in space. theta is the bead's angle from the bottom of the hoop; the
-# hoop starts in the notes' plane (e_x, e_y up) and turns about e_y. Above omega^2 = g / R the bottom is unstable and
+# system (the bead's position depends on t) in space (world axes, z up). theta is the bead's angle from the bottom of
+# the hoop; the hoop starts in the x-z plane and turns about z. Above omega^2 = g / R the bottom is unstable and
 # the bead settles about cos(theta) = g / (R omega^2). The motor does work, so T + U is not conserved; the Jacobi
 # integral h = p theta' - L (the Energy message's jacobi_integral) is.
 name: rotating_hoop
@@ -14,7 +14,7 @@ parameters:
 coordinates:
   - {name: theta, unit: rad, description: the bead's angle from the bottom of the hoop}
 particles:
-  - {name: bead, mass: m, position: [R*sin(theta)*cos(omega*t), -R*cos(theta), -R*sin(theta)*sin(omega*t)]}
+  - {name: bead, mass: m, position: [R*sin(theta)*cos(omega*t), R*sin(theta)*sin(omega*t), -R*cos(theta)]}
 potential: m*g*(-R*cos(theta))
 inputs:
   - {name: tau, generalized_force: [tau], unit: N m, description: "torque along the hoop: friction, a push"}

@@ -33,7 +33,7 @@ for system in atwood_machine cart_pendulum spring_pendulum; do
     fail "$system: the URDF with --prefix second --root map does not parse"
 done
 # System files: a link per particle on a floating joint from the root (the node broadcasts those frames).
-for file in double_pendulum rotating_hoop cart_pole knife_edge; do
+for file in double_pendulum rotating_hoop cart_pole knife_edge heavy_top tumbling_book_quaternion; do
   out="$work/$file.urdf"
   "$tool" "$src/system_files/$file.yaml" >"$out" || fail "$file.yaml: the robot_description tool exited $?"
   if check_urdf "$out" >"$work/check.log" 2>&1 && grep -q "Successfully Parsed XML" "$work/check.log"; then
@@ -52,6 +52,10 @@ grep -q 'origin xyz="1.1770688[0-9]* 0 -1.1546100[0-9]*"' "$work/double_pendulum
 # The cart-pole's pole (a rigid body) starts at (l sin 0.1, l cos 0.1), turned by -0.1 about e_z (world -y): pitch 0.1.
 grep -q 'origin xyz="0.04991670832[0-9]* 0 0.49750208[0-9]*" rpy="0 0.1 0"' "$work/cart_pole.urdf" ||
   fail "cart_pole.yaml: the pole's joint is not at its initial position and angle"
+# The heavy top (a body in space) starts tilted by theta = 0.5 about x (psi = phi = 0): its centre at
+# R (0, 0, l) = (0, -l sin 0.5, l cos 0.5) with l = 0.05, roll 0.5.
+grep -q 'origin xyz="0 -0.0239712769[0-9]* 0.0438791280[0-9]*" rpy="0.5 0 0"' "$work/heavy_top.urdf" ||
+  fail "heavy_top.yaml: the top's joint is not at its initial position and orientation"
 if check_urdf "$src/urdf/all_systems_layout.urdf" >/dev/null 2>&1; then
   echo "ok: urdf/all_systems_layout.urdf parses"
 else

@@ -218,11 +218,12 @@ TEST(RigidBodies, FramesTurnWithTheirBodies)
   for (double th : {-2.5, -0.4, 0.0, 0.7, 3.0})
   {
     const Eigen::VectorXd q = vector({th});
-    const auto positions = model->particlePositionsInSpace(q, 0.0);
+    const auto positions = model->pointsInWorld(q, 0.0);
     const auto angles = model->bodyAngles(q, 0.0);
     ASSERT_EQ(angles.size(), 1u);
     EXPECT_EQ(angles[0], th);
-    const Eigen::Isometry3d rod = rootTransforms(d.frames, parents, q, &positions, &angles)[0];
+    const auto rotations = model->bodyRotationsInWorld(q, 0.0);
+    const Eigen::Isometry3d rod = rootTransforms(d.frames, parents, q, &positions, &rotations)[0];
     const Eigen::Vector3d top = rod * Eigen::Vector3d(0, 0, L / 2), end = rod * Eigen::Vector3d(0, 0, -L / 2);
     worst = std::max({worst, top.norm(), (end - Eigen::Vector3d(L * std::sin(th), 0, -L * std::cos(th))).norm(),
                       std::abs(rod.linear().col(1).y() - 1.0)});  // its y axis stays world y (the marker's plane)
@@ -255,7 +256,7 @@ TEST(RigidBodies, EveryBadBodyIsNamedWithItsPlace)
       "inputs: [{name: F, body: wheel, torque: F}]\n",
       {"bad.yaml:6:", "input 'F': no body is named 'wheel'"});
   bad("  - {name: rod, mass: m, position: [0, 0], angle: 0, shape: {rod: L}}\n",
-      {"bad.yaml:3:", "the mass matrix is singular", "bodies' angles"});
+      {"bad.yaml:3:", "the mass matrix is singular", "bodies' orientations"});
   expectInvalid(
       [&]
       {
@@ -264,7 +265,7 @@ TEST(RigidBodies, EveryBadBodyIsNamedWithItsPlace)
             "bodies: [{name: rod, mass: m, position: [0, 0], angle: th, inertia: m}]\n",
             "bad.yaml");
       },
-      {"bad.yaml:5:", "bodies are planar rigid bodies (dimension 2)", "not supported"});
+      {"bad.yaml:5:", "unknown key 'angle' in body 1", "orientation", "rotation"});
 }
 
 }  // namespace

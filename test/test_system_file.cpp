@@ -555,29 +555,30 @@ TEST(SystemFile, RotatingHoopMatchesItsClosedForm)
     model->forwardDynamics(t, q, qd, u, nullptr, &qdd, &force, &l);
     const double closed = omega * omega * std::sin(th) * std::cos(th) - g / R * std::sin(th) + tau / (m * R * R);
     worst = std::max(worst, std::abs(qdd - closed) / (1.0 + std::abs(closed)));
-    const Eigen::Vector3d r = model->particlePositionsInSpace(vector({th}), t)[0];
-    const Eigen::Vector3d expected(R * std::sin(th) * std::cos(omega * t), -R * std::cos(th),
-                                   -R * std::sin(th) * std::sin(omega * t));
+    const Eigen::Vector3d r = model->pointsInWorld(vector({th}), t)[0];
+    const Eigen::Vector3d expected(R * std::sin(th) * std::cos(omega * t), R * std::sin(th) * std::sin(omega * t),
+                                   -R * std::cos(th));
     worst_position = std::max(worst_position, (r - expected).lpNorm<Eigen::Infinity>());
   }
   EXPECT_LE(worst, 1e-12);
   EXPECT_LE(worst_position, 1e-15);
 
-  // Its tf frame: the notes' (x, y, z) at world (x, -z, y), e_y up along world z and e_z = e_x x e_y along -y.
+  // Its tf frame: a system in space is in world axes as it is.
   const auto& frames = model->description().frames;
   const std::vector<int> parents = frameParents("rotating_hoop", frames, 1, 1);
   const Eigen::VectorXd q = vector({0.7});
-  const std::vector<Eigen::Vector3d> r = model->particlePositionsInSpace(q, 0.1);
+  const std::vector<Eigen::Vector3d> r = model->pointsInWorld(q, 0.1);
   const Eigen::Vector3d world = rootTransforms(frames, parents, q, &r)[0].translation();
-  EXPECT_NEAR((world - Eigen::Vector3d(r[0].x(), -r[0].z(), r[0].y())).norm(), 0.0, 1e-15);
-  // The hoop turns right-handed about e_y, world z: by omega t = 0.6 its far side has come round to world +y.
+  EXPECT_NEAR((world - r[0]).norm(), 0.0, 1e-15);
+  // The hoop turns right-handed about world z: by omega t = 0.6 its far side has come round to world +y.
   EXPECT_NEAR(world.y(), 0.5 * std::sin(0.7) * std::sin(0.6), 1e-15);
 
   const SymbolicDerivation d = readSystemFile(file("rotating_hoop.yaml")).derivation;
   EXPECT_EQ(d.dimension, 3);
   ASSERT_EQ(d.lhs.size(), 1u);
   EXPECT_FALSE(d.lhs[0].has(timeSymbol())) << toText(d.lhs[0]);
-  EXPECT_TRUE(d.positions[0][2].has(timeSymbol()));
+  EXPECT_TRUE(d.positions[0][1].has(timeSymbol()));
+  EXPECT_FALSE(d.positions[0][2].has(timeSymbol()));
 }
 
 // The equilibrium away from the bottom exists exactly when omega^2 > g / R, at cos(th*) = g / (R omega^2), and is
@@ -831,5 +832,5 @@ TEST(SystemFile, EveryExampleFileRuns)
       EXPECT_NEAR(pushed.dynamics().jacobi_integral - before, pushed.inputWork(), 1e-7);
     }
   }
-  EXPECT_EQ(examples, 14);
+  EXPECT_EQ(examples, 18);
 }

@@ -83,7 +83,9 @@ TEST(VelocityConstraints, TheKnifeEdgeDriftsAcrossTheIncline)
   EXPECT_LE(position, 1e-9);
   EXPECT_LE(force, 1e-8);
   EXPECT_LE(residual, 1e-10);
-  EXPECT_LE(energy, 1e-9);
+  // IDA's energy error over 10 s at its 1e-12 tolerances: measured 1.3e-9 J (5.5e-10 J while the compiled programs
+  // folded their constants in floating point, in an order that varied from process to process).
+  EXPECT_LE(energy, 3e-9);
   // It drifts across the slope at the mean speed g sin(alpha) / (2 w), not down it.
   EXPECT_NEAR(sim.state().position[1] / 10.0, reference.slope() / (2 * reference.w), 0.05);
 }

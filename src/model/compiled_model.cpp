@@ -135,7 +135,7 @@ CompiledModel::CompiledModel(CompiledSystem system)
   expect(system_.terms_derivatives, "terms_derivatives", n_ * n_ * n_ + (2 * n_ + 1) * width_);
   expect(system_.momentum, "momentum", 4 * n_ + 1);
   expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
-  expect(system_.kinematics, "kinematics", system_.dimension * points_ * (1 + n_) + bodies_);
+  expect(system_.kinematics, "kinematics", system_.dimension * points_ * (1 + n_) + bodyOrientationSize() * bodies_);
   if (constraints_ > 0)
   {
     expect(system_.constraints, "constraints", constraints_ * (2 + n_));
@@ -512,23 +512,39 @@ std::vector<Vec2<double>> CompiledModel::particlePositions(const Eigen::VectorXd
   return out;
 }
 
-std::vector<Eigen::Vector3d> CompiledModel::particlePositionsInSpace(const Eigen::VectorXd& q, double t) const
+std::vector<Eigen::Vector3d> CompiledModel::pointsInWorld(const Eigen::VectorXd& q, double t) const
 {
   CompiledWorkspace w(*this);
   const int dim = system_.dimension;
   const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0);
   std::vector<Eigen::Vector3d> out(points_);
   for (int i = 0; i < points_; ++i)
-    out[i] = {k[dim * i], k[dim * i + 1], dim == 3 ? k[dim * i + 2] : 0.0};
+    out[i] =
+        dim == 3 ? Eigen::Vector3d(k[3 * i], k[3 * i + 1], k[3 * i + 2]) : Eigen::Vector3d(k[2 * i], 0.0, k[2 * i + 1]);
   return out;
 }
 
 std::vector<double> CompiledModel::bodyAngles(const Eigen::VectorXd& q, double t) const
 {
+  if (system_.dimension == 3 && bodies_ > 0)
+    throw std::logic_error(system_.description.name + ": its bodies are in space, with rotations, not angles");
   CompiledWorkspace w(*this);
   const double* k =
       run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0) + system_.dimension * points_ * (1 + n_);
   return std::vector<double>(k, k + bodies_);
+}
+
+std::vector<Eigen::Matrix3d> CompiledModel::bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const
+{
+  if (system_.dimension != 3)
+    return Model::bodyRotationsInWorld(q, t);
+  CompiledWorkspace w(*this);
+  const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0) + 3 * points_ * (1 + n_);
+  std::vector<Eigen::Matrix3d> out(bodies_);
+  for (int b = 0; b < bodies_; ++b)
+    for (int e = 0; e < 9; ++e)
+      out[b](e / 3, e % 3) = k[9 * b + e];
+  return out;
 }
 
 Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const

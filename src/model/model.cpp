@@ -113,17 +113,25 @@ void Model::checkInput(const Input& input) const
               [&](int i) { return std::string("Q_") + d.coordinates[i].name; });
 }
 
-std::vector<Eigen::Vector3d> Model::particlePositionsInSpace(const Eigen::VectorXd& q, double) const
+std::vector<Eigen::Vector3d> Model::pointsInWorld(const Eigen::VectorXd& q, double) const
 {
   std::vector<Eigen::Vector3d> out;
   for (const Vec2<double>& r : particlePositions(q))
-    out.emplace_back(r.x, r.y, 0.0);
+    out.emplace_back(r.x, 0.0, r.y);
   return out;
 }
 
 std::vector<double> Model::bodyAngles(const Eigen::VectorXd&, double) const
 {
   return {};
+}
+
+std::vector<Eigen::Matrix3d> Model::bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const
+{
+  std::vector<Eigen::Matrix3d> out;
+  for (double angle : bodyAngles(q, t))
+    out.push_back(Eigen::AngleAxisd(angle, -Eigen::Vector3d::UnitY()).toRotationMatrix());
+  return out;
 }
 
 // A model without velocity constraints (velocityConstraintCount() = 0) has nothing to write.

@@ -24,23 +24,20 @@ double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q)
 }
 
 Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
-                                 const std::vector<Eigen::Vector3d>* positions, const std::vector<double>* angles)
+                                 const std::vector<Eigen::Vector3d>* positions,
+                                 const std::vector<Eigen::Matrix3d>* rotations)
 {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   if (frame.joint == FrameInfo::kParticle)
   {
     if (!positions || frame.particle < 0 || frame.particle >= static_cast<int>(positions->size()))
       throw std::invalid_argument("frame '" + frame.name + "' is at its particle's position, which was not given");
-    // The notes' plane (e_x, e_y up) is the world x-z plane; e_z = e_x x e_y is then world -y (right-handed).
-    const Eigen::Vector3d& r = (*positions)[static_cast<size_t>(frame.particle)];
-    t.translation() = Eigen::Vector3d(r.x(), -r.z(), r.y());
+    t.translation() = (*positions)[static_cast<size_t>(frame.particle)];
     if (frame.body >= 0)
     {
-      if (!angles || frame.body >= static_cast<int>(angles->size()))
-        throw std::invalid_argument("frame '" + frame.name + "' turns with its body's angle, which was not given");
-      // Counterclockwise in the notes' plane is about e_z, world -y: the body's x axis goes to (cos, 0, sin).
-      t.linear() =
-          Eigen::AngleAxisd((*angles)[static_cast<size_t>(frame.body)], -Eigen::Vector3d::UnitY()).toRotationMatrix();
+      if (!rotations || frame.body >= static_cast<int>(rotations->size()))
+        throw std::invalid_argument("frame '" + frame.name + "' turns with its body, whose rotation was not given");
+      t.linear() = (*rotations)[static_cast<size_t>(frame.body)];
     }
     return t;
   }
@@ -90,13 +87,13 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
 
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
                                               const Eigen::VectorXd& q, const std::vector<Eigen::Vector3d>* positions,
-                                              const std::vector<double>* angles)
+                                              const std::vector<Eigen::Matrix3d>* rotations)
 {
   std::vector<Eigen::Isometry3d> out;
   out.reserve(frames.size());
   for (size_t i = 0; i < frames.size(); ++i)
   {
-    const Eigen::Isometry3d local = jointTransform(frames[i], q, positions, angles);
+    const Eigen::Isometry3d local = jointTransform(frames[i], q, positions, rotations);
     out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
   }
   return out;

@@ -4,6 +4,28 @@
 
 namespace lagrangian_sim
 {
+namespace
+{
+// The shape of a body in space (not a rod, drawn as in the plane) in its own axes.
+VisualInfo spatialBodyVisual(const BodyInfo& body, const std::array<float, 4>& color)
+{
+  const std::array<double, 3>& s = body.size;
+  switch (body.shape)
+  {
+    case BodyInfo::kDisk:
+      return {
+          body.name, VisualInfo::kAxialCylinder, body.name, "", {2.0 * s[0], 0.0, std::max(0.02, 0.2 * s[0])}, color,
+          true};
+    case BodyInfo::kCylinder:
+      return {body.name, VisualInfo::kAxialCylinder, body.name, "", {2.0 * s[0], 0.0, s[1]}, color, true};
+    case BodyInfo::kSphere:
+      return {body.name, VisualInfo::kSphere, body.name, "", {2.0 * s[0], 0.0, 0.0}, color, true};
+    default:
+      return {body.name, VisualInfo::kBox, body.name, "", s, color, true};
+  }
+}
+}  // namespace
+
 std::vector<VisualInfo> particleVisuals(const SystemDescription& description, const std::vector<double>& masses,
                                         const std::vector<std::array<std::string, 2>>& links, double density)
 {
@@ -29,8 +51,9 @@ std::vector<VisualInfo> particleVisuals(const SystemDescription& description, co
     const std::string& name = description.particles[i].name;
     out.push_back({name, VisualInfo::kSphere, name, "", {d, 0.0, 0.0}, kColors[i % kColors.size()], true});
   }
-  // A body's frame has its x axis along the body's and its z axis along the body's y (the notes' plane is the world
-  // x-z plane): a rod lies along z, a disk's axle along y.
+  // A planar body's frame has its x axis along the body's and its z axis along the body's y (the notes' plane is the
+  // world x-z plane): a rod lies along z, a disk's axle along y. A body in space's frame is its own axes: a rod, a
+  // disk's axle and a cylinder lie along z.
   const int particles = static_cast<int>(description.particles.size());
   for (int b = 0; b < static_cast<int>(description.bodies.size()); ++b)
   {
@@ -38,6 +61,11 @@ std::vector<VisualInfo> particleVisuals(const SystemDescription& description, co
     const auto color = kColors[(particles + b) % kColors.size()];
     const double mass = static_cast<size_t>(particles + b) < masses.size() ? masses[particles + b] : 0.0;
     const double w = body.size[0], h = body.size[1];
+    if (body.spatial && body.shape != BodyInfo::kRod && body.shape != BodyInfo::kNone)
+    {
+      out.push_back(spatialBodyVisual(body, color));
+      continue;
+    }
     switch (body.shape)
     {
       case BodyInfo::kRod:
@@ -57,6 +85,8 @@ std::vector<VisualInfo> particleVisuals(const SystemDescription& description, co
         out.push_back(
             {body.name, VisualInfo::kBox, body.name, "", {w, std::max(0.02, 0.2 * std::max(w, h)), h}, color, true});
         break;
+      case BodyInfo::kCylinder:
+      case BodyInfo::kSphere:  // only in space
       case BodyInfo::kNone:
         out.push_back({body.name,
                        VisualInfo::kSphere,

@@ -37,6 +37,15 @@ std::string escaped(const std::string& text)  // for XML comments: "--" may not 
   return out;
 }
 
+// URDF's fixed-axis roll, pitch and yaw of a rotation, R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& r)
+{
+  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -r(2, 0))));
+  if (std::abs(r(2, 0)) > 1.0 - 1e-12)  // gimbal lock: the yaw alone
+    return Eigen::Vector3d(0.0, pitch, std::atan2(-r(0, 1), r(1, 1)));
+  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
+}
+
 // One <visual> of a rigid shape at `xyz` in its link, rotated by `rpy`.
 void visual(std::ostream& out, const VisualInfo& v, const std::string& geometry, const Eigen::Vector3d& xyz,
             const Eigen::Vector3d& rpy)
@@ -67,6 +76,10 @@ void linkVisuals(std::ostream& out, const std::vector<FrameInfo>& frames, const 
         break;
       case VisualInfo::kSphere:
         visual(out, v, "<sphere radius=\"" + number(v.size[0] / 2) + "\"/>", zero, zero);
+        break;
+      case VisualInfo::kAxialCylinder:
+        visual(out, v, "<cylinder radius=\"" + number(v.size[0] / 2) + "\" length=\"" + number(v.size[2]) + "\"/>",
+               zero, zero);
         break;
       case VisualInfo::kCylinder:  // a URDF cylinder's axis is z; the wheel's axle is y
         visual(out, v, "<cylinder radius=\"" + number(v.size[0] / 2) + "\" length=\"" + number(v.size[2]) + "\"/>",
@@ -103,11 +116,15 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
   const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(d.default_position.data(),
                                                                static_cast<Eigen::Index>(d.default_position.size()));
   std::vector<Eigen::Vector3d> initial;
-  std::vector<double> initial_angles;
+  std::vector<Eigen::Matrix3d> initial_rotations;
+  std::vector<double> initial_angles;  // a planar body's, whose pitch -phi is written as it is
+  const bool spatial = !d.bodies.empty() && d.bodies.front().spatial;
   if (particles)
   {
-    initial = model.particlePositionsInSpace(q0, 0.0);
+    initial = model.pointsInWorld(q0, 0.0);
     if (!d.bodies.empty())
+      initial_rotations = model.bodyRotationsInWorld(q0, 0.0);
+    if (!d.bodies.empty() && !spatial)
       initial_angles = model.bodyAngles(q0, 0.0);
   }
   const std::vector<VisualInfo> visuals = presentation.shapes(options.visual_density);
@@ -154,13 +171,18 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
 
     if (f.joint == FrameInfo::kParticle)
     {
-      const Eigen::Vector3d r = jointTransform(f, q0, &initial, &initial_angles).translation();  // where tf puts it
-      // A body turned by phi about e_z (world -y): pitch -phi.
-      const double pitch = f.body >= 0 ? -initial_angles.at(static_cast<size_t>(f.body)) : 0.0;
+      const Eigen::Isometry3d at = jointTransform(f, q0, &initial, &initial_rotations);  // where tf puts it
+      const Eigen::Vector3d r = at.translation();
+      // A planar body turned by phi about e_z (world -y): pitch -phi.
+      const Eigen::Vector3d rpy = f.body < 0 ? Eigen::Vector3d::Zero()
+                                  : spatial
+                                      ? rollPitchYaw(at.linear())
+                                      : Eigen::Vector3d(0.0, -initial_angles.at(static_cast<size_t>(f.body)), 0.0);
       out << "  <joint name=\"" << f.name << "_floating\" type=\"floating\">\n"
           << "    <parent link=\"" << link(-1) << "\"/>\n"
           << "    <child link=\"" << link(frame) << "\"/>\n"
-          << "    <origin xyz=\"" << triple(r.x(), r.y(), r.z()) << "\" rpy=\"" << triple(0.0, pitch, 0.0) << "\"/>\n"
+          << "    <origin xyz=\"" << triple(r.x(), r.y(), r.z()) << "\" rpy=\"" << triple(rpy.x(), rpy.y(), rpy.z())
+          << "\"/>\n"
           << "  </joint>\n";
       continue;
     }

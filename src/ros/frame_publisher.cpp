@@ -38,21 +38,21 @@ std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q, 
 {
   if (!particle_frames_)
     return rootTransforms(frames_, parents_, q);
-  const std::vector<Eigen::Vector3d> positions = model_->particlePositionsInSpace(q, t);
-  // The kinematics program runs once per call: ask for the angles only where there are bodies.
-  const std::vector<double> angles =
-      model_->description().bodies.empty() ? std::vector<double>() : model_->bodyAngles(q, t);
-  return rootTransforms(frames_, parents_, q, &positions, &angles);
+  const std::vector<Eigen::Vector3d> positions = model_->pointsInWorld(q, t);
+  // The kinematics program runs once per call: ask for the rotations only where there are bodies.
+  const std::vector<Eigen::Matrix3d> rotations =
+      model_->description().bodies.empty() ? std::vector<Eigen::Matrix3d>() : model_->bodyRotationsInWorld(q, t);
+  return rootTransforms(frames_, parents_, q, &positions, &rotations);
 }
 
 geometry_msgs::TransformStamped FramePublisher::transform(size_t frame, const Eigen::VectorXd& q,
                                                           const ros::Time& stamp,
                                                           const std::vector<Eigen::Vector3d>* positions,
-                                                          const std::vector<double>* angles) const
+                                                          const std::vector<Eigen::Matrix3d>* rotations) const
 {
   // The frame in its parent, joint by joint, as robot_state_publisher computes it from the URDF.
-  const Eigen::Isometry3d local = jointTransform(frames_[frame], q, positions, angles);
-  const Eigen::Quaterniond rotation(local.linear());
+  const Eigen::Isometry3d local = jointTransform(frames_[frame], q, positions, rotations);
+  const Eigen::Quaterniond rotation = Eigen::Quaterniond(local.linear()).normalized();
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
   t.header.frame_id = parent_names_[frame];
@@ -84,17 +84,17 @@ void FramePublisher::publish(const Eigen::VectorXd& q, double t, const ros::Time
   // The notes' plane (e_x, e_y up) is the world x-z plane (REP-103, z up).
   const auto moving = boost::make_shared<tf2_msgs::TFMessage>();
   std::vector<Eigen::Vector3d> positions;
-  std::vector<double> angles;
+  std::vector<Eigen::Matrix3d> rotations;
   if (particle_frames_)
   {
-    positions = model_->particlePositionsInSpace(q, t);
+    positions = model_->pointsInWorld(q, t);
     if (!model_->description().bodies.empty())
-      angles = model_->bodyAngles(q, t);
+      rotations = model_->bodyRotationsInWorld(q, t);
   }
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)
       moving->transforms.push_back(
-          transform(i, q, stamp, particle_frames_ ? &positions : nullptr, particle_frames_ ? &angles : nullptr));
+          transform(i, q, stamp, particle_frames_ ? &positions : nullptr, particle_frames_ ? &rotations : nullptr));
   tf_.publish(moving);
 }
 

@@ -117,6 +117,11 @@ void MarkerPublisher::publishIfDue(const ros::Time& now, double t, const State& 
       case VisualInfo::kSphere:
         m.type = visualization_msgs::Marker::SPHERE;
         break;
+      case VisualInfo::kAxialCylinder:
+        m.type = visualization_msgs::Marker::CYLINDER;
+        m.scale.y = m.scale.x;
+        m.scale.z = vis.size[2];
+        break;
       case VisualInfo::kCylinder:
         m.type = visualization_msgs::Marker::CYLINDER;
         m.scale.z = vis.size[2];

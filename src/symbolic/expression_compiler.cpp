@@ -131,6 +131,20 @@ private:
     return out;
   }
 
+  // A sum nested in a product, a power or a sine, as s * canonical with s = +-1: GiNaC writes c (a - b) or -c (b - a)
+  // as its operands' order, and so the process, has it, and the two round differently (compileSum starts from the
+  // first positive term: a - b and b - a are not each other's negation in the same operations). Of the sum and its
+  // negation, the one with the smaller key.
+  std::pair<double, ex> canonicalSum(const ex& sum)
+  {
+    ex negated = 0;
+    for (const ex& term : sum)
+      negated += -term;
+    if (key(negated) < key(sum))
+      return {-1.0, negated};
+    return {1.0, sum};
+  }
+
   // The numeric coefficient of a term (c in c * rest), and the rest.
   static std::pair<double, ex> split(const ex& term)
   {
@@ -191,6 +205,12 @@ private:
         coefficient *= real(f);
       else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) && real(f.op(1)) < 0.0)
         times(denominator, compile(GiNaC::pow(f.op(0), -f.op(1))));
+      else if (GiNaC::is_a<GiNaC::add>(f))
+      {
+        const auto [sign, sum] = canonicalSum(f);
+        coefficient *= sign;
+        times(numerator, compile(sum));
+      }
       else
         times(numerator, compile(f));
     }
@@ -215,6 +235,15 @@ private:
     if (!GiNaC::is_a<GiNaC::numeric>(exponent))
       return compile(GiNaC::exp(exponent * GiNaC::log(basis)));
     const GiNaC::numeric& k = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (k.is_integer() && GiNaC::is_a<GiNaC::add>(basis))
+    {
+      const auto [sign, sum] = canonicalSum(basis);
+      if (sign < 0.0)
+      {
+        const int r = compilePower(sum, exponent);
+        return k.is_odd() ? emit(Op::kScale, r, 0, -1.0) : r;
+      }
+    }
     if (k.is_integer())
     {
       const long n = k.to_long();
@@ -241,12 +270,13 @@ private:
     const ex& argument = e.op(0);
     if (name == "sin" || name == "cos")
     {
-      const int a = compile(argument);
-      const int s = emit(Op::kSinCos, a);
-      const int c = emit(Op::kCosOfPrevious);
-      memo_.emplace(GiNaC::sin(argument), s);
-      memo_.emplace(GiNaC::cos(argument), c);
-      return name == "sin" ? s : c;
+      const bool sine = name == "sin";
+      if (!GiNaC::is_a<GiNaC::add>(argument))
+        return sineOrCosine(sine, argument);
+      // sin(-x) = -sin(x) and cos(-x) = cos(x), exactly: the argument's sign as for a nested sum.
+      const auto [sign, sum] = canonicalSum(argument);
+      const int r = sineOrCosine(sine, sum);
+      return sine && sign < 0.0 ? emit(Op::kScale, r, 0, -1.0) : r;
     }
     static const std::map<std::string, Op> unary{
         {"tan", Op::kTan}, {"exp", Op::kExp}, {"log", Op::kLog}, {"abs", Op::kAbs}};
@@ -257,8 +287,21 @@ private:
     return emit(op->second, compile(argument));
   }
 
+  // sin(argument) or cos(argument), both from one sine-cosine pair.
+  int sineOrCosine(bool sine, const ex& argument)
+  {
+    const auto pair = sines_.find(argument);
+    if (pair != sines_.end())
+      return sine ? pair->second : pair->second + 1;
+    const int s = emit(Op::kSinCos, compile(argument));
+    emit(Op::kCosOfPrevious);
+    sines_.emplace(argument, s);
+    return sine ? s : s + 1;
+  }
+
   int inputs_;
   std::map<ex, int, GiNaC::ex_is_less> memo_;
+  std::map<ex, int, GiNaC::ex_is_less> sines_;  ///< each argument's sine register (its cosine the next one)
   std::map<ex, std::string, GiNaC::ex_is_less> keys_;
   std::map<double, int> constants_;
   std::vector<Instruction> code_;

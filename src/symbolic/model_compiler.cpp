@@ -6,6 +6,20 @@ namespace lagrangian_sim
 {
 using GiNaC::ex;
 
+namespace
+{
+// Each output expanded, then compiled. GiNaC keeps a sum of products ((dp_j/dq_l) q_l', the chain rule's terms)
+// grouped as its operands' order has them, which follows hash values that differ between processes, and the grouping
+// decides the rounding; expanded, every output is a sum of monomials, the same in every process, so that the node
+// and an offline run of the same system agree bit for bit.
+ExpressionProgram compileExpanded(std::vector<ex> outputs, const std::vector<GiNaC::symbol>& inputs)
+{
+  for (ex& e : outputs)
+    e = GiNaC::expand(e);
+  return compileExpressions(outputs, inputs);
+}
+}  // namespace
+
 void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, CompiledSystem& c)
 {
   const std::size_t n = d.q.size();
@@ -46,7 +60,7 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
   terms.insert(terms.end(), q_force.begin(), q_force.end());
   std::vector<ex> equations = terms;
   equations.push_back(lagrangian);
-  c.equations = compileExpressions(equations, zt);
+  c.equations = compileExpanded(equations, zt);
   // The Jacobi integral h = sum_j p_j q_j' - L, conserved whenever L has no explicit t. T is the particles' own
   // kinetic energy; when the file writes L (or part of it) itself, T is h - U, so that T + U is that conserved h
   // (the particles' T for L = T - U plus any term linear in q', a gauge's dG/dt or a magnetic one, which h does not
@@ -58,7 +72,7 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
   terms.push_back(value(d.potential));
   terms.push_back(lagrangian);
   terms.push_back(energy_function);
-  c.terms = compileExpressions(terms, zt);
+  c.terms = compileExpanded(terms, zt);
 
   std::vector<ex> terms_derivatives;
   for (std::size_t j = 0; j < n * n; ++j)
@@ -70,14 +84,14 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
         terms_derivatives.push_back(e.diff(s));
   for (const auto& s : z)
     terms_derivatives.push_back(lagrangian.diff(s));
-  c.terms_derivatives = compileExpressions(terms_derivatives, zt);
+  c.terms_derivatives = compileExpanded(terms_derivatives, zt);
 
   std::vector<ex> momentum = p;
   momentum.insert(momentum.end(), dl_dq.begin(), dl_dq.end());
   momentum.insert(momentum.end(), q_force.begin(), q_force.end());
   momentum.push_back(lagrangian);
   momentum.insert(momentum.end(), dp_dt.begin(), dp_dt.end());
-  c.momentum = compileExpressions(momentum, zt);
+  c.momentum = compileExpanded(momentum, zt);
 
   std::vector<ex> momentum_derivatives;
   for (const std::vector<ex>* group : {&p, &dl_dq, &q_force})
@@ -88,7 +102,7 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
       for (const auto& s : d.qd)
         momentum_derivatives.push_back(e.diff(s));
     }
-  c.momentum_derivatives = compileExpressions(momentum_derivatives, zt);
+  c.momentum_derivatives = compileExpanded(momentum_derivatives, zt);
 
   std::vector<ex> kinematics;
   const auto dim = static_cast<std::size_t>(d.dimension);
@@ -101,7 +115,10 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
         kinematics.push_back(value(r[k]).diff(s));
   for (const ex& angle : d.body_angles)
     kinematics.push_back(value(angle));
-  c.kinematics = compileExpressions(kinematics, zt);
+  for (const auto& rotation : d.body_rotations)
+    for (const ex& e : rotation)
+      kinematics.push_back(value(e));
+  c.kinematics = compileExpanded(kinematics, zt);
 
   // The kept constraints: f, G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] and the Hessians d2f_k/dq2.
   const std::size_t m = d.constraints.size();
@@ -138,9 +155,9 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
     std::vector<ex> constraints = fk;
     constraints.insert(constraints.end(), jacobian.begin(), jacobian.end());
     constraints.insert(constraints.end(), product.begin(), product.end());
-    c.constraints = compileExpressions(constraints, zt);
+    c.constraints = compileExpanded(constraints, zt);
     hessians.insert(hessians.end(), force_factor.begin(), force_factor.end());
-    c.constraint_hessians = compileExpressions(hessians, zt);
+    c.constraint_hessians = compileExpanded(hessians, zt);
   }
 
   // The velocity constraints c = A q' + a0: c, A = dc/dq', gamma = (dc/dq) q' + dc/dt, dc/dq, dA/dq, and each one's
@@ -171,9 +188,9 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
     std::vector<ex> outputs = ck;
     for (const std::vector<ex>* group : {&coefficients, &rate, &c_dq})
       outputs.insert(outputs.end(), group->begin(), group->end());
-    c.velocity_constraints = compileExpressions(outputs, zt);
+    c.velocity_constraints = compileExpanded(outputs, zt);
     coefficient_derivatives.insert(coefficient_derivatives.end(), force_factor.begin(), force_factor.end());
-    c.velocity_constraint_derivatives = compileExpressions(coefficient_derivatives, zt);
+    c.velocity_constraint_derivatives = compileExpanded(coefficient_derivatives, zt);
   }
 }
 

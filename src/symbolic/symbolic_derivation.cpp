@@ -65,11 +65,14 @@ GiNaC::symbol makeSymbol(const std::string& name)
 
 namespace
 {
+// The size of e's tree: its nodes, counted the same whatever order GiNaC keeps the operands in (a printed length is
+// not: "a-b" and "-b+a" differ), so that simplifyTrig chooses the same form in every process.
 size_t complexity(const ex& e)
 {
-  std::ostringstream s;
-  s << e;
-  return s.str().size();
+  size_t nodes = 0;
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    ++nodes;
+  return nodes;
 }
 
 // The rational a user meant by a decimal: 0.2 -> 1/5, 9.81 -> 981/100 (continued fractions, to 1e-12 relative and
@@ -100,6 +103,48 @@ GiNaC::numeric rational(double v)
   return GiNaC::numeric(v);
 }
 
+}  // namespace
+
+double realValueAt(const ex& e, const GiNaC::exmap& point)
+{
+  try
+  {
+    const ex v = GiNaC::evalf(e.subs(point));
+    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+      return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  }
+  catch (const std::exception&)
+  {
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+GiNaC::numeric exactValue(double v)
+{
+  if (!std::isfinite(v))
+    throw std::invalid_argument("the value " + std::to_string(v) + " is not finite");
+  if (v == 0.0)
+    return 0;
+  int exponent = 0;
+  const double fraction = std::frexp(v, &exponent);  // v = fraction 2^exponent, 0.5 <= |fraction| < 1
+  const auto mantissa = static_cast<long long>(std::ldexp(fraction, 53));
+  return GiNaC::numeric(mantissa) * GiNaC::numeric(2).power(exponent - 53);
+}
+
+ex exactNumbers(const ex& e)
+{
+  if (GiNaC::is_a<GiNaC::numeric>(e))
+  {
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    return n.is_rational() || !n.is_real() ? e : ex(exactValue(n.to_double()));
+  }
+  if (e.nops() == 0)
+    return e;
+  return e.map(exactNumbers);
+}
+
+namespace
+{
 ex mapAll(const ex& e, const GiNaC::exmap& values)
 {
   return values.empty() ? e : simplifyTrig(e.subs(values));
@@ -160,11 +205,22 @@ ex simplifyTrig(const ex& e)
 {
   using GiNaC::wild;
   const ex a = GiNaC::expand(e);
-  // sin^2 + cos^2 = 1, applied in whichever direction shortens the expression (algebraic: also inside sin^4).
-  const ex b = GiNaC::expand(a.subs(GiNaC::pow(GiNaC::sin(wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(wild()), 2),
-                                    GiNaC::subs_options::algebraic));
-  const ex c = GiNaC::expand(a.subs(GiNaC::pow(GiNaC::cos(wild()), 2) == 1 - GiNaC::pow(GiNaC::sin(wild()), 2),
-                                    GiNaC::subs_options::algebraic));
+  // sin^2 + cos^2 = 1, applied in whichever direction shortens the expression (algebraic: also inside sin^4), to
+  // every argument at once. A wildcard pattern would replace one argument's square in a product of two (sin(a)^2
+  // sin(b)^2), the one GiNaC's operand order puts first; that order follows hash values that differ from process to
+  // process, and so would the equations' form and their rounding.
+  GiNaC::exset arguments;
+  (void)a.find(GiNaC::sin(wild()), arguments);
+  (void)a.find(GiNaC::cos(wild()), arguments);
+  GiNaC::exmap to_cos, to_sin;
+  for (const ex& f : arguments)
+  {
+    const ex x = f.op(0);
+    to_cos[GiNaC::pow(GiNaC::sin(x), 2)] = 1 - GiNaC::pow(GiNaC::cos(x), 2);
+    to_sin[GiNaC::pow(GiNaC::cos(x), 2)] = 1 - GiNaC::pow(GiNaC::sin(x), 2);
+  }
+  const ex b = GiNaC::expand(a.subs(to_cos, GiNaC::subs_options::algebraic));
+  const ex c = GiNaC::expand(a.subs(to_sin, GiNaC::subs_options::algebraic));
   ex best = a;
   for (const ex& x : {b, c})
     if (complexity(x) < complexity(best))
@@ -308,6 +364,30 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
       rate += d.body_angles[b].diff(d.q[j]) * d.qd[j];
     kinetic += d.body_inertias[b] * rate * rate / 2;
   }
+  // A body in space: Omega_b^T I_b Omega_b / 2, Omega_b its angular velocity in body axes; or, for a rotation matrix,
+  // tr(R' J R'^T) / 2 with J = tr(I) / 2 - I.
+  for (size_t b = 0; b < d.body_rotations.size(); ++b)
+  {
+    const auto& inertia = d.body_inertia_tensors[b];
+    if (b < d.body_rotation_matrices.size() && d.body_rotation_matrices[b])
+    {
+      std::array<ex, 9> rate, second_moment;
+      for (int k = 0; k < 9; ++k)
+      {
+        rate[k] = timeDerivative(d.body_rotations[b][k], d);
+        second_moment[k] = (k % 4 == 0 ? (inertia[0] + inertia[4] + inertia[8]) / 2 : ex(0)) - inertia[k];
+      }
+      for (int r = 0; r < 3; ++r)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            kinetic += rate[3 * r + i] * second_moment[3 * i + j] * rate[3 * r + j] / 2;
+      continue;
+    }
+    const auto& w = d.body_angular_velocities[b];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        kinetic += w[r] * inertia[3 * r + c] * w[c] / 2;
+  }
   d.kinetic = simplifyTrig(kinetic);
   d.potential = simplifyTrig(d.potential);
   ex gauge_rate = 0;
@@ -373,24 +453,101 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
   for (auto& a : d.velocity_constraint_coefficients)
     for (auto& e : a)
       e = mapAll(e, values);
+  for (auto* group : {&d.body_rotations, &d.body_inertia_tensors})
+    for (auto& m : *group)
+      for (auto& e : m)
+        e = mapAll(e, values);
+  for (auto& w : d.body_angular_velocities)
+    for (auto& e : w)
+      e = mapAll(e, values);
+}
+
+std::array<ex, 9> elementaryRotation(int axis, const ex& angle)
+{
+  const ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
+  switch (axis)
+  {
+    case 0:
+      return {1, 0, 0, 0, c, -s, 0, s, c};
+    case 1:
+      return {c, 0, s, 0, 1, 0, -s, 0, c};
+    default:
+      return {c, -s, 0, s, c, 0, 0, 0, 1};
+  }
+}
+
+std::array<ex, 9> rotationProduct(const std::array<ex, 9>& a, const std::array<ex, 9>& b)
+{
+  std::array<ex, 9> out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      out[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
+  return out;
+}
+
+ex timeDerivative(const ex& e, const SymbolicDerivation& d)
+{
+  ex rate = e.diff(timeSymbol());
+  for (size_t j = 0; j < d.q.size(); ++j)
+    rate += e.diff(d.q[j]) * d.qd[j];
+  return rate;
+}
+
+std::array<ex, 3> sequenceAngularVelocity(const std::vector<std::pair<int, ex>>& sequence, const SymbolicDerivation& d)
+{
+  std::array<ex, 3> omega{ex(0), ex(0), ex(0)};
+  std::array<ex, 9> after = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // R_i+1 ... R_k, built from the last rotation back
+  for (auto it = sequence.rbegin(); it != sequence.rend(); ++it)
+  {
+    const ex rate = timeDerivative(it->second, d);
+    // (R_i+1 ... R_k)^T e_axis: row `axis` of the product, read as a column.
+    for (int c = 0; c < 3; ++c)
+      omega[c] += after[3 * it->first + c] * rate;
+    after = rotationProduct(elementaryRotation(it->first, it->second), after);
+  }
+  for (ex& w : omega)
+    w = simplifyTrig(w);
+  return omega;
+}
+
+std::array<ex, 3> matrixAngularVelocity(const std::array<ex, 9>& rotation, const SymbolicDerivation& d)
+{
+  std::array<ex, 9> rate;
+  for (int k = 0; k < 9; ++k)
+    rate[k] = timeDerivative(rotation[k], d);
+  // W = R^T R', and Omega = (W_zy - W_yz, W_xz - W_zx, W_yx - W_xy) / 2.
+  const auto w = [&](int r, int c)
+  { return rotation[r] * rate[c] + rotation[3 + r] * rate[3 + c] + rotation[6 + r] * rate[6 + c]; };
+  return {simplifyTrig((w(2, 1) - w(1, 2)) / 2), simplifyTrig((w(0, 2) - w(2, 0)) / 2),
+          simplifyTrig((w(1, 0) - w(0, 1)) / 2)};
+}
+
+void addSpatialBodyLoad(const SymbolicDerivation& d, std::size_t body, const std::array<ex, 3>& force,
+                        const std::array<ex, 3>& point, const std::array<ex, 3>& torque,
+                        const std::array<ex, 3>& body_torque, std::vector<ex>& direct)
+{
+  const std::array<ex, 3>& centre = d.positions.at(d.particle_names.size() + body);
+  const std::array<ex, 9>& rotation = d.body_rotations.at(body);
+  const std::array<ex, 3>& omega_body = d.body_angular_velocities.at(body);
+  std::array<ex, 3> at, omega;
+  for (int r = 0; r < 3; ++r)
+  {
+    at[r] = centre[r] + rotation[3 * r] * point[0] + rotation[3 * r + 1] * point[1] + rotation[3 * r + 2] * point[2];
+    omega[r] =
+        rotation[3 * r] * omega_body[0] + rotation[3 * r + 1] * omega_body[1] + rotation[3 * r + 2] * omega_body[2];
+  }
+  for (std::size_t j = 0; j < d.q.size(); ++j)
+  {
+    ex q = 0;
+    for (int r = 0; r < 3; ++r)
+      q += force[r] * at[r].diff(d.q[j]) + torque[r] * omega[r].diff(d.qd[j]) +
+           body_torque[r] * omega_body[r].diff(d.qd[j]);
+    direct.at(j) += q;
+  }
 }
 
 namespace
 {
-// e at `point` as a real number, NaN where it is none (outside its domain, or a division by zero).
-double realAt(const ex& e, const GiNaC::exmap& point)
-{
-  try
-  {
-    const ex v = GiNaC::evalf(e.subs(point));
-    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-      return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-  }
-  catch (const std::exception&)
-  {
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
 
 // Whether the 1-forms w_k = sum_j a_kj dq_j + a0_k dt (the rows of `forms`, over (q, t)) with exterior derivatives
 // dw_k (`derivatives[k]`, (i, j) = d_i w_kj - d_j w_ki) satisfy Frobenius' condition at a point: dw_k vanishes on
@@ -444,7 +601,7 @@ void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& a
     Eigen::MatrixXd g(m, n + 1);
     for (std::size_t i = 0; i < m; ++i)
       for (std::size_t j = 0; j <= n; ++j)
-        g(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = realAt(exact[i][j], point);
+        g(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = realValueAt(exact[i][j], point);
     return g;
   };
   const auto stacked = [](const Eigen::MatrixXd& top, const Eigen::MatrixXd& bottom)
@@ -478,9 +635,9 @@ void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& a
     for (std::size_t k = 0; k < s; ++k)
       for (std::size_t i = 0; i <= n; ++i)
       {
-        w(k, i) = realAt(forms[k][i], point);
+        w(k, i) = realValueAt(forms[k][i], point);
         for (std::size_t j = 0; j <= n; ++j)
-          dw[k](i, j) = realAt(derivative[k][i][j], point);
+          dw[k](i, j) = realValueAt(derivative[k][i][j], point);
         finite = finite && std::isfinite(w(k, i)) && dw[k].row(i).allFinite();
       }
     if (!finite)
@@ -506,7 +663,7 @@ void checkVelocityConstraints(const SymbolicDerivation& d, const GiNaC::exmap& a
     double value = 0.0, scale = 0.0;
     for (std::size_t j = 0; j <= n; ++j)
     {
-      const double w = realAt(forms[k][j], at);
+      const double w = realValueAt(forms[k][j], at);
       if (!std::isfinite(w))
         fail(k, "velocity constraint '" + name + "' is not defined at the initial state (" +
                     (j < n ? "its coefficient of " + d.qd[j].get_name() : std::string("its term")) + ")");

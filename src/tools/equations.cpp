@@ -134,18 +134,19 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
                                         ? "; the configuration has " + std::to_string(freedom + velocity_kept) +
                                               " (the velocity constraints remove velocities, not coordinates)"
                                         : "";
-  const std::string count = std::to_string(d.dimension) + "N" + (d.bodies() > 0 ? " + 3B" : "") +
+  const std::string count = std::to_string(d.dimension) + "N" +
+                            (d.bodies() > 0 ? (d.dimension == 3 ? " + 6B" : " + 3B") : "") +
                             (d.lagrangian_coordinates > 0 ? " + E" : "") + " - K_H - K_S";
-  const std::string extra = d.lagrangian_coordinates > 0
-                                ? "E = " + std::to_string(d.lagrangian_coordinates) + " of the Lagrangian term, "
-                                : "";
+  const std::string extra = d.lagrangian_coordinates > 0 ? "E = " + std::to_string(d.lagrangian_coordinates) +
+                                                               " beyond the points' coordinates, "
+                                                         : "";
   if (latex)
   {
     dof << "Generalised coordinates $q = (" << qs << ")$; $N = " << d.particles << "$ particles, ";
     if (d.bodies() > 0)
       dof << "$B = " << d.bodies() << "$" << body_noun;
     if (d.lagrangian_coordinates > 0)
-      dof << "$E = " << d.lagrangian_coordinates << "$ of the Lagrangian term, ";
+      dof << "$E = " << d.lagrangian_coordinates << "$ beyond the points' coordinates, ";
     dof << "$K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints << "$: $M = " << count
         << " = " << freedom << "$" << kept_text << configuration << ".";
   }
@@ -179,10 +180,36 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
     p.line(sub(latex ? "\\vec{r}" : "r", d.pointName(i)), vector(d.positions[i]));
   for (size_t i = 0; i < d.velocities.size(); ++i)
     p.line(sub(latex ? "\\vec{v}" : "v", d.pointName(i)), vector(d.velocities[i]));
-  for (size_t b = 0; b < d.body_names.size(); ++b)
+  // A 3x3 matrix, row by row: [[a, b, c], [d, e, f], [g, h, i]].
+  const auto matrix = [&](const std::array<GiNaC::ex, 9>& m)
+  {
+    std::string out = latex ? "\\begin{pmatrix}" : "[";
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        out += (latex ? "" : std::string(c == 0 ? "[" : "")) + p.ex(m[3 * r + c]) +
+               (latex ? (c < 2   ? " & "
+                         : r < 2 ? " \\\\ "
+                                 : "")
+                      : (c < 2   ? ", "
+                         : r < 2 ? "], "
+                                 : "]"));
+    return out + (latex ? "\\end{pmatrix}" : "]");
+  };
+  for (size_t b = 0; b < d.body_angles.size(); ++b)
   {
     p.line(sub(latex ? "\\varphi" : "phi", d.body_names[b]), p.ex(d.body_angles[b]));
     p.line(sub("I", d.body_names[b]), p.ex(d.body_inertias[b]));
+  }
+  for (size_t b = 0; b < d.body_rotations.size(); ++b)
+  {
+    p.line(sub("R", d.body_names[b]), matrix(d.body_rotations[b]));
+    const auto& w = d.body_angular_velocities[b];
+    std::string omega;
+    for (int c = 0; c < 3; ++c)
+      omega += (c ? ", " : "") + p.ex(w[c]);
+    p.line(sub(latex ? "\\vec{\\Omega}" : "Omega", d.body_names[b]) + (latex ? "" : " (body axes)"),
+           (latex ? "\\left(" : "(") + omega + (latex ? "\\right)" : ")"));
+    p.line(sub("I", d.body_names[b]) + (latex ? "" : " (body axes)"), matrix(d.body_inertia_tensors[b]));
   }
   p.end();
 

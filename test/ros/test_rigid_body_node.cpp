@@ -75,11 +75,14 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
   EXPECT_EQ(eq.response.particles, static_cast<int>(d.particles.size()));
   EXPECT_EQ(eq.response.bodies, static_cast<int>(d.bodies.size()));
   EXPECT_EQ(eq.response.coordinates.size(), static_cast<std::size_t>(model->dof()));
-  // The notes' M = 2N + 3B (+ E) - K_H - K_S: the velocities' freedom, E the coordinates of a `lagrangian` term
-  // beyond the points' (the rolling disk's spin; a file with them eliminates none).
+  // The notes' M = 2N + 3B (+ E) - K_H - K_S (3N + 6B in space): the velocities' freedom, E the coordinates of a
+  // `lagrangian` term beyond the points' (the rolling disk's spin; a file with them eliminates none).
   EXPECT_EQ(eq.response.degrees_of_freedom, model->dof() - model->constraintCount() - model->velocityConstraintCount());
   EXPECT_EQ(eq.response.nonholonomic_constraints, model->velocityConstraintCount());
-  const int points = 2 * static_cast<int>(d.particles.size()) + 3 * static_cast<int>(d.bodies.size());
+  // A point carries 2 coordinates in the plane and 3 in space, a body 3 in the plane and 6 in space.
+  const bool space = d.bodies.front().spatial;
+  const int points =
+      (space ? 3 : 2) * static_cast<int>(d.particles.size()) + (space ? 6 : 3) * static_cast<int>(d.bodies.size());
   EXPECT_EQ(eq.response.holonomic_constraints, points + std::max(0, model->dof() - points) -
                                                    eq.response.degrees_of_freedom -
                                                    eq.response.nonholonomic_constraints);
@@ -115,13 +118,13 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
   StampedFrames recorder(ns());
   const auto samples = recorder.complete(names, 20);
   ASSERT_GE(samples.size(), 20u) << "joint states and body frames with the same stamps";
-  double worst = 0.0;
+  double worst = 0.0, off_rotation = 0.0;
   for (const auto& [stamp, sample] : samples)
   {
     const double t = stamp.toSec();  // simulated time, under /clock
-    const auto r = model->particlePositionsInSpace(sample.q, t);
-    const auto angles = model->bodyAngles(sample.q, t);
-    const std::vector<Eigen::Isometry3d> expected = rootTransforms(d.frames, parents, sample.q, &r, &angles);
+    const auto r = model->pointsInWorld(sample.q, t);
+    const auto rotations = model->bodyRotationsInWorld(sample.q, t);
+    const std::vector<Eigen::Isometry3d> expected = rootTransforms(d.frames, parents, sample.q, &r, &rotations);
     for (std::size_t f = 0; f < d.frames.size(); ++f)
     {
       if (d.frames[f].body < 0)
@@ -129,11 +132,16 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
       const auto& msg = sample.frames.at(d.frames[f].name);
       EXPECT_EQ(msg.header.frame_id, "world");
       const Eigen::Isometry3d got = toEigen(msg.transform);
-      worst = std::max({worst, (got.translation() - expected[f].translation()).norm(),
-                        (got.linear() - expected[f].linear()).norm()});
+      // tf carries R(q) as a unit quaternion: where R is a rotation only to the integrator's accuracy (a quaternion's
+      // coordinates, whose norm a kept constraint holds), the rotation tf can carry is R's quaternion, normalised.
+      const Eigen::Matrix3d rotation = Eigen::Quaterniond(expected[f].linear()).normalized().toRotationMatrix();
+      worst =
+          std::max({worst, (got.translation() - expected[f].translation()).norm(), (got.linear() - rotation).norm()});
+      off_rotation = std::max(off_rotation, (expected[f].linear() - rotation).norm());
     }
   }
   EXPECT_LE(worst, 1e-12);
+  EXPECT_LE(off_rotation, 1e-9);  // R(q) itself a rotation to 1e-9
 }
 
 // Without inputs (before any test pushes), every constraint_forces sample of a file with velocity constraints names
@@ -358,7 +366,8 @@ TEST(RigidBodyNode, LinearizeAnswersAsTheOfflineModel)
 }
 
 // find_equilibrium from the file's initial position, without inputs: an equilibrium of the offline model (q'' = 0 at
-// rest to 1e-9, U there to 1e-12); a file that keeps constraints is refused with the reason.
+// rest to 1e-9, U there to 1e-12); a file that keeps constraints, or has no equilibrium to find from there, is refused
+// with the reason.
 TEST(RigidBodyNode, FindEquilibriumFindsOneOfTheModel)
 {
   const auto model = modelOfFileNode();
@@ -369,6 +378,14 @@ TEST(RigidBodyNode, FindEquilibriumFindsOneOfTheModel)
   srv = call(ns() + "/find_equilibrium", srv);
   if (refusedForKeptConstraints(*model, srv.response))
     return;
+  // A system with none to find (the .test's ~equilibrium false: the tossed book falls; the top's equilibria, upright
+  // and hanging, are where its Euler angles are singular) is answered with the reason.
+  if (!ros::NodeHandle("~").param("equilibrium", true))
+  {
+    EXPECT_FALSE(srv.response.success);
+    EXPECT_NE(srv.response.message.find("no equilibrium found"), std::string::npos) << srv.response.message;
+    return;
+  }
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   ASSERT_EQ(srv.response.position.size(), static_cast<std::size_t>(model->dof()));
   const State rest{vec(srv.response.position), Eigen::VectorXd::Zero(model->dof())};

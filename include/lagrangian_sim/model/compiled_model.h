@@ -13,7 +13,8 @@
 //   momentum:             p = dL/dq', dL/dq, Q, L, dp/dt
 //   momentum_derivatives: dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q') (row-major, 2n columns)
 //   kinematics:           r_i (d = dimension components per point: the particles, then the bodies' centres of
-//                         mass), dr/dq (d points x n, row-major), the bodies' angles phi_b
+//                         mass), dr/dq (d points x n, row-major), the bodies' angles phi_b (in space: their
+//                         rotations R_b, 9 each, row-major)
 //   constraints:          f (m), G = df/dq (m x n, row-major), (d2f/dq2)[q', q'] (m): a DAE residual's (empty
 //                         without constraints)
 //   constraint_hessians:  d2f_k/dq2 (m blocks n x n), d_k . grad f_k (m: each constraint's physical force per unit
@@ -104,12 +105,13 @@ public:
                        InverseDynamics& out) const override;
   Dynamics dynamics(const State& state, double t, const Input& input) const override;
   double potentialEnergy(const Eigen::VectorXd& q) const override;
-  /// (x, y) at t = 0 (for a spatial system, the projection onto the notes' plane): particlePositionsInSpace has r_i.
+  /// (x, y) at t = 0 (for a spatial system, the projection onto its x-y plane): pointsInWorld has r_i.
   std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
   /// dr/dq at t = 0, dimension * N rows (x, y and, in space, z of each particle in turn).
   Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
   std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const override;
-  std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const override;
+  std::vector<Eigen::Matrix3d> bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const override;
+  std::vector<Eigen::Vector3d> pointsInWorld(const Eigen::VectorXd& q, double t) const override;
   std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
                              const double* u = nullptr, const double* q_direct = nullptr) const override;
 
@@ -122,6 +124,8 @@ private:
                     const double* u, int slot) const;
   /// q'' from the terms program's outputs: M q'' = q_direct - b (Cholesky; false if M is not positive definite).
   bool solveAcceleration(const double* terms, const double* q_direct, double* qdd) const;
+  /// How many kinematics outputs a body's orientation takes: its angle in the plane, its rotation's 9 in space.
+  int bodyOrientationSize() const { return system_.dimension == 3 ? 9 : 1; }
 
   CompiledSystem system_;
   int n_, inputs_, points_, bodies_, width_, constraints_, velocity_constraints_;

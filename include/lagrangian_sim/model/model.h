@@ -250,12 +250,18 @@ public:
   virtual std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const = 0;
   /// dr/dq, 2N x n: rows 2i and 2i + 1 are dx_i/dq and dy_i/dq, so that the particles' velocities are J q'.
   virtual Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const = 0;
-  /// r_i(q, t) in space, in the notes' axes completed by e_z = e_x x e_y (z = 0 for a planar system), m: where each
-  /// particle's tf frame goes. The planar particlePositions(q) by default; a system file's own (it may be spatial,
-  /// `dimension: 3`, or rheonomic, with t in r_i).
-  virtual std::vector<Eigen::Vector3d> particlePositionsInSpace(const Eigen::VectorXd& q, double t) const;
-  /// Each rigid body's angle phi_b(q, t) in the plane (rad, counterclockwise from e_x): none without bodies.
+  /// The points r_i(q, t) (the particles, then the bodies' centres of mass) in the world frame (REP-103, z up), m:
+  /// where each one's tf frame goes. The notes' plane (e_x, e_y up) is the world x-z plane, (x, y) at (x, 0, y); a
+  /// system in space (a system file's `dimension: 3`) is in world axes as it is. The planar particlePositions(q) by
+  /// default; a system file's own (it may be rheonomic, with t in r_i).
+  virtual std::vector<Eigen::Vector3d> pointsInWorld(const Eigen::VectorXd& q, double t) const;
+  /// Each planar rigid body's angle phi_b(q, t) (rad, counterclockwise from e_x): none without bodies.
+  /// std::logic_error for bodies in space, which have rotations.
   virtual std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const;
+  /// Each rigid body's orientation in the world frame, its columns the body's axes there: a planar body's frame
+  /// turned by phi_b about e_z, world -y (so that its x axis lies along the body's x, its z axis along the body's y);
+  /// a body in space's R_b(q, t). None without bodies.
+  virtual std::vector<Eigen::Matrix3d> bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const;
 
   /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t under the inputs u
   /// (inputCount() entries) and q_direct (dof() entries; null: zero), otherwise why not: q inside the coordinates'

@@ -82,15 +82,18 @@ struct BodyInfo
 {
   enum Shape
   {
-    kNone,  ///< the inertia given as a number: drawn as a sphere of its mass
-    kRod,   ///< size[0] = length, I = m L^2 / 12
-    kDisk,  ///< size[0] = radius, I = m R^2 / 2
-    kBox,   ///< size = (width along x, height along y), I = m (w^2 + h^2) / 12
+    kNone,      ///< the inertia given as numbers: drawn as a sphere of its mass
+    kRod,       ///< size[0] = length; planar: along the body's y axis, I = m L^2 / 12; in space: along its z axis
+    kDisk,      ///< size[0] = radius, I = m R^2 / 2; in space its axle along the body's z axis
+    kBox,       ///< planar: size = (width along x, height along y), I = m (w^2 + h^2) / 12; in space: (a, b, c)
+    kCylinder,  ///< in space: size = (radius, length along the body's z axis)
+    kSphere,    ///< in space: size[0] = radius
   };
   std::string name;
   std::string description;
   Shape shape = kNone;
-  std::array<double, 2> size{{0.0, 0.0}};  ///< m, at the parameters' values
+  std::array<double, 3> size{{0.0, 0.0, 0.0}};  ///< m, at the parameters' values
+  bool spatial = false;                         ///< a body in space (an orientation), or in the notes' plane (an angle)
 };
 
 /// A built-in rigid body's mass (kg) and its moment of inertia about its centre of mass (kg m^2).
@@ -180,8 +183,8 @@ struct FrameInfo
   /// offset 0 is that coordinate's joint and carries its name; any other one is a URDF <mimic> of it.
   double multiplier = 1.0;
   double offset = 0.0;  ///< m or rad
-  /// For a kParticle frame at a rigid body's centre: the body's index (its angle from Model::bodyAngles turns the
-  /// frame about the plane's normal); -1 for a particle's frame, which keeps the root frame's axes.
+  /// For a kParticle frame at a rigid body's centre: the body's index (its orientation from
+  /// Model::bodyRotationsInWorld turns the frame); -1 for a particle's frame, which keeps the root frame's axes.
   int body = -1;
 };
 
@@ -191,11 +194,12 @@ struct VisualInfo
 {
   enum Kind
   {
-    kBox,       ///< size = edge lengths (x, y, z), m
-    kSphere,    ///< size[0] = diameter, m
-    kCylinder,  ///< size[0] = diameter, size[2] = length along world y (the axle of a wheel), m
-    kLink,      ///< a straight line to to_frame; size[0] = line width, m
-    kSpring,    ///< a zig-zag to to_frame whose coils stretch with the length; size = (width, amplitude, coils)
+    kBox,            ///< size = edge lengths (x, y, z), m
+    kSphere,         ///< size[0] = diameter, m
+    kCylinder,       ///< size[0] = diameter, size[2] = length along world y (the axle of a wheel), m
+    kAxialCylinder,  ///< size[0] = diameter, size[2] = length along its frame's z axis, m
+    kLink,           ///< a straight line to to_frame; size[0] = line width, m
+    kSpring,         ///< a zig-zag to to_frame whose coils stretch with the length; size = (width, amplitude, coils)
     kRope,  ///< from frame up over a wheel of diameter size[1] at their parent's origin, down to to_frame; size[0] =
             ///< width
   };

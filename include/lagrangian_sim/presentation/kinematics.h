@@ -24,14 +24,12 @@ int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name);
 /// multiplier * q[coordinate] + offset (0 for a fixed joint), m or rad.
 double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q);
 
-/// The frame in its parent at q: the joint origin, then the joint's slide or turn; a kParticle frame at its
-/// particle's position in `positions` (the model's particlePositionsInSpace(q, t), in the notes' axes;
-/// std::invalid_argument without them), which the world frame holds at (x, -z, y): the notes' plane is the world x-z
-/// plane, e_y up along world z, and e_z = e_x x e_y along world -y. A rigid body's frame (FrameInfo::body) is turned
-/// by its angle in `angles` (Model::bodyAngles) about e_z.
+/// The frame in its parent at q: the joint origin, then the joint's slide or turn; a kParticle frame at its point's
+/// position in `positions` (the model's pointsInWorld(q, t); std::invalid_argument without them). A rigid body's
+/// frame (FrameInfo::body) is turned by its rotation in `rotations` (Model::bodyRotationsInWorld).
 Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
                                  const std::vector<Eigen::Vector3d>* positions = nullptr,
-                                 const std::vector<double>* angles = nullptr);
+                                 const std::vector<Eigen::Matrix3d>* rotations = nullptr);
 
 /// The index of each frame's parent, -1 for the root frame. Throws std::invalid_argument naming the frame if its
 /// parent is unknown or listed after it, if a name repeats, or if its joint does not fit the plane (see FrameInfo).
@@ -42,7 +40,7 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,
                                               const Eigen::VectorXd& q,
                                               const std::vector<Eigen::Vector3d>* positions = nullptr,
-                                              const std::vector<double>* angles = nullptr);
+                                              const std::vector<Eigen::Matrix3d>* rotations = nullptr);
 /// Whether any frame is a kParticle one (so that its transforms need the particles' positions).
 bool hasParticleFrames(const std::vector<FrameInfo>& frames);
 

@@ -42,7 +42,7 @@ public:
 private:
   geometry_msgs::TransformStamped transform(size_t frame, const Eigen::VectorXd& q, const ros::Time& stamp,
                                             const std::vector<Eigen::Vector3d>* positions = nullptr,
-                                            const std::vector<double>* angles = nullptr) const;
+                                            const std::vector<Eigen::Matrix3d>* rotations = nullptr) const;
 
   const Model* model_;
   std::vector<FrameInfo> frames_;  ///< model_'s, whose offsets hold parameter values

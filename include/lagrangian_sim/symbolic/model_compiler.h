@@ -43,7 +43,7 @@ std::shared_ptr<const CompiledModel> compileBuiltIn(const SystemT<double>& syste
   GiNaC::exmap at;
   std::size_t i = 0;
   for (const auto& p : System::parameters())
-    at[d.parameters[i++]] = system.*(p.member);
+    at[d.parameters[i++]] = exactValue(system.*(p.member));
 
   CompiledSystem c;
   SystemDescription& desc = c.description;

@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ginac/ginac.h>
@@ -40,14 +41,25 @@ struct SymbolicDerivation
   std::string formulation;
   std::vector<std::string> particle_names;
   int particles = 0, holonomic_constraints = 0, nonholonomic_constraints = 0;
-  /// Coordinates beyond the points' 2N + 3B that a system file's `lagrangian` term brings with its own kinetic energy
-  /// (a rolling disk's angle about its axle): E in M = 2N + 3B + E - K_H - K_S.
+  /// Coordinates beyond the points' 2N + 3B (3N + 6B in space): those a system file's `lagrangian` term brings with
+  /// its own kinetic energy (a rolling disk's angle about its axle), or redundant ones that kept constraints tie (a
+  /// unit quaternion's fourth): E in M = 2N + 3B + E - K_H - K_S.
   int lagrangian_coordinates = 0;
   /// Planar rigid bodies (a system file's `bodies:`): each one's name, angle phi_b(q, t) and moment of inertia I_b
   /// about its centre of mass, whose position follows the particles' in `positions` (and its mass theirs in the
   /// masses given to completeDerivation). T gains I_b phi_b'^2 / 2 per body.
   std::vector<std::string> body_names;
   std::vector<GiNaC::ex> body_angles, body_inertias;
+  /// Rigid bodies in space (dimension 3), in place of the angles and moments: each one's rotation R_b(q, t)
+  /// (row-major; its columns are the body's axes in world axes), its angular velocity Omega_b in body axes
+  /// (R^T R' = [Omega_b]x, linear in q') and its inertia tensor I_b about its centre of mass in body axes (row-major,
+  /// symmetric). T gains Omega_b^T I_b Omega_b / 2 per body; for a rotation given as a matrix (a file's `rotation`)
+  /// the same in the form tr(R' J_b R'^T) / 2, J_b = tr(I_b) / 2 - I_b the body's second moment of mass, which equals
+  /// it wherever R is a rotation and stays positive off them: a unit quaternion's coordinates, whose norm a kept
+  /// constraint holds, then have a nonsingular mass matrix.
+  std::vector<std::array<GiNaC::ex, 9>> body_rotations, body_inertia_tensors;
+  std::vector<std::array<GiNaC::ex, 3>> body_angular_velocities;
+  std::vector<bool> body_rotation_matrices;  ///< R_b given as a matrix (true) or as a sequence of turns (false)
 
   std::vector<GiNaC::symbol> q, qd, qdd;     ///< q_j, q_j', q_j''
   std::vector<GiNaC::symbol> parameters;     ///< the notes' symbols: m_Q, m_p, l, g, ...
@@ -108,6 +120,16 @@ struct SymbolicDerivation
 
 /// Simplifies as a person would: expands, then applies sin^2 + cos^2 = 1 where it shortens the expression.
 GiNaC::ex simplifyTrig(const GiNaC::ex& e);
+/// A double's exact value as a rational (its mantissa times a power of two). Numbers go into expressions so: GiNaC
+/// collects like terms in its operands' order, which follows hash values that differ from process to process, and
+/// floating-point coefficients added in another order round differently, while exact ones do not. The compiled
+/// programs then round each constant once, and the same in every process (the node and an offline run agree bit for
+/// bit).
+GiNaC::numeric exactValue(double v);
+/// e at `point` as a real number, NaN where it is none (outside its domain, or a division by zero).
+double realValueAt(const GiNaC::ex& e, const GiNaC::exmap& point);
+/// e with every floating-point number in it replaced by its exactValue (a file's decimal literals).
+GiNaC::ex exactNumbers(const GiNaC::ex& e);
 /// Plain text in GiNaC's infix syntax (readable back by GiNaC's parser; SymPy with convert_xor for ^).
 std::string toText(const GiNaC::ex& e);
 /// LaTeX, with \dot{x}, \cos\theta, m_{p}.
@@ -124,6 +146,28 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<GiNaC::ex>& mas
 /// centre of mass, r_P = r_c + R(phi) p, Q_j += F . dr_P/dq_j; and a torque about its centre, Q_j += tau dphi/dq_j.
 void addBodyLoad(const SymbolicDerivation& d, std::size_t body, const std::array<GiNaC::ex, 2>& force,
                  const std::array<GiNaC::ex, 2>& point, const GiNaC::ex& torque, std::vector<GiNaC::ex>& direct);
+
+/// The rotation about body axis `axis` (0, 1, 2: x, y, z) by `angle`, row-major.
+std::array<GiNaC::ex, 9> elementaryRotation(int axis, const GiNaC::ex& angle);
+/// A row-major 3x3 product.
+std::array<GiNaC::ex, 9> rotationProduct(const std::array<GiNaC::ex, 9>& a, const std::array<GiNaC::ex, 9>& b);
+/// de/dt along the motion: sum_j de/dq_j q_j' + de/dt, over the coordinates of `d`.
+GiNaC::ex timeDerivative(const GiNaC::ex& e, const SymbolicDerivation& d);
+/// The angular velocity in body axes of R = R_1(a_1) R_2(a_2) ... R_k(a_k), elementary rotations about the body's
+/// own axes in turn (intrinsic; `sequence` holds each one's axis and angle(q, t)): Omega = sum_i (R_i+1 ... R_k)^T
+/// e_axis_i a_i', which needs no trigonometric simplification.
+std::array<GiNaC::ex, 3> sequenceAngularVelocity(const std::vector<std::pair<int, GiNaC::ex>>& sequence,
+                                                 const SymbolicDerivation& d);
+/// The angular velocity in body axes of any rotation R(q, t): the axial vector of the skew part of R^T R'.
+std::array<GiNaC::ex, 3> matrixAngularVelocity(const std::array<GiNaC::ex, 9>& rotation, const SymbolicDerivation& d);
+
+/// Adds to `direct` the generalised forces of a load on body `body` in space (its rotation and angular velocity set):
+/// a force (world components) at `point` in the body's axes from its centre of mass, Q_j += F . dr_P/dq_j with
+/// r_P = r_c + R p; a torque in world axes, Q_j += tau . domega/dq_j' (omega = R Omega, the angular velocity in world
+/// axes); and a torque in the body's axes, Q_j += tau_b . dOmega/dq_j'.
+void addSpatialBodyLoad(const SymbolicDerivation& d, std::size_t body, const std::array<GiNaC::ex, 3>& force,
+                        const std::array<GiNaC::ex, 3>& point, const std::array<GiNaC::ex, 3>& torque,
+                        const std::array<GiNaC::ex, 3>& body_torque, std::vector<GiNaC::ex>& direct);
 
 /// How closely an initial state must satisfy its constraints (f(q0) = 0, G q0' = 0, A q0' + a0 = 0), relative to the
 /// size of their terms.

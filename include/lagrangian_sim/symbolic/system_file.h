@@ -1,9 +1,10 @@
-// A system described in a YAML file, in the notes' terms (the README's "Your own system" lists every key): its
+// A system described in a YAML file, in the notes' terms (docs/system_files.md lists every key): its
 // parameters, coordinates, particles with their masses and positions r_i(q, t) (in the notes' plane, e_y up, or in
-// space), the potential U(q, t), any further L(q, q', t), inputs (each a force on a particle in world components, or
-// generalised forces) and holonomic constraints f(q) = 0 kept with multipliers. The expressions are read
-// by GiNaC's parser, and the derivation is the one the built-in systems' equations come from (completeDerivation).
-// Everything is validated before anything is derived, with the file, line and column in every message.
+// space, z up), rigid bodies (an angle in the plane, an orientation in space), the potential U(q, t), any further L(q,
+// q', t), inputs (each a force on a particle in world components, or generalised forces) and holonomic constraints f(q)
+// = 0 kept with multipliers. The expressions are read by GiNaC's parser, and the derivation is the one the built-in
+// systems' equations come from (completeDerivation). Everything is validated before anything is derived, with the file,
+// line and column in every message.
 #pragma once
 
 #include <memory>
@@ -42,10 +43,10 @@ struct SystemFile
   std::vector<ParticleInfo> particles;
   std::vector<InputInfo> inputs;
   std::vector<GiNaC::ex> masses;  ///< m_i of the particles, then of the bodies, in the parameters' symbols
-  /// The planar rigid bodies (derivation.body_names, body_angles, body_inertias), and each one's shape's size in the
-  /// parameters' symbols (BodyInfo::size).
+  /// The rigid bodies (derivation.body_names; body_angles and body_inertias in the plane, body_rotations and
+  /// body_inertia_tensors in space), and each one's shape's size in the parameters' symbols (BodyInfo::size).
   std::vector<BodyInfo> bodies;
-  std::vector<std::array<GiNaC::ex, 2>> body_sizes;
+  std::vector<std::array<GiNaC::ex, 3>> body_sizes;
   /// Rods drawn between two particles (by name; empty for the origin O): the markers, not the physics.
   std::vector<std::array<std::string, 2>> links;
   /// What each of derivation.constraints is (the file's `description`, or empty).
