@@ -10,15 +10,15 @@
 //   q_k+1 = q_k + h sum_i b_i V_i,   p_k+1 = p_k + h sum_i b_i (dL/dq + Q)(Q_i, V_i),   explicit.
 // Order 2s. With s = 1 this is the midpoint rule, L_d = h L((q_k + q_k+1) / 2, (q_k+1 - q_k) / h). The map
 // (q_k, p_k) -> (q_k+1, p_k+1) is symplectic, keeps the momentum of a cyclic coordinate exactly (its dL/dq is zero
-// to the bit), and its energy error stays bounded. The Newton Jacobian is exact (Model::momentumTerms: dual numbers
-// along (q, q')); it is kept from iteration to iteration and from step to step while the iteration contracts by a
-// factor 0.003 or better, and for at most 100 steps (simplified Newton, as RADAU5 keeps its Jacobian: Hairer and
-// Wanner, "Solving ODEs II", IV.8). Newton starts from a predictor: the stage velocities of the last two steps
-// extrapolated to this step's nodes, plus the error that extrapolation made in the last four steps, itself
-// extrapolated (it varies smoothly from step to step; on the cart pendulum at order 4 and 2 ms it takes the first
-// correction from 3e-7 to 1e-14 relative). A step is accepted when the Newton correction of the iterate its terms
-// were evaluated at is below 1e-13 relative to the stage velocities: that correction is the iterate's error with a
-// good Jacobian, so most steps take one evaluation per stage and no Jacobian.
+// to the bit), and its energy error stays bounded. The Newton Jacobian is exact (Model::momentumTerms: the momenta's
+// derivatives in (q, q'), differentiated symbolically and compiled); it is kept from iteration to iteration and from
+// step to step while the iteration contracts by a factor 0.003 or better, and for at most 100 steps (simplified Newton,
+// as RADAU5 keeps its Jacobian: Hairer and Wanner, "Solving ODEs II", IV.8). Newton starts from a predictor: the stage
+// velocities of the last two steps extrapolated to this step's nodes, plus the error that extrapolation made in the
+// last four steps, itself extrapolated (it varies smoothly from step to step; on the cart pendulum at order 4 and 2 ms
+// it takes the first correction from 3e-7 to 1e-14 relative). A step is accepted when the Newton correction of the
+// iterate its terms were evaluated at is below 1e-13 relative to the stage velocities: that correction is the iterate's
+// error with a good Jacobian, so most steps take one evaluation per stage and no Jacobian.
 //
 // A model that keeps holonomic constraints f(q) = 0 (the constrained formulation) takes the constrained discrete
 // Euler-Lagrange equations of the midpoint L_d instead (M&W section 3.5; RATTLE, Andersen 1983, in its variational

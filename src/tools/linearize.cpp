@@ -1,7 +1,8 @@
 // linearize: the linearised equations of motion x' = A x + B u of a system about a state (linearization.h): exact
-// (automatic differentiation of q''), at any state, with the eigenvalues of A; or, with --symbolic, A and B in the
-// notes' symbols from the symbolic derivation: general in q and q' without --position and --velocity, else with the
-// values given substituted (--position alone: at rest), which at an equilibrium is the textbook's form.
+// (the derivatives of q'', differentiated symbolically and compiled), at any state, with the eigenvalues of A; or, with
+// --symbolic, A and B in the notes' symbols from the symbolic derivation: general in q and q' without --position and
+// --velocity, else with the values given substituted (--position alone: at rest), which at an equilibrium is the
+// textbook's form.
 //
 //   rosrun lagrangian_sim linearize SYSTEM [--position Q] [--velocity V] [--input U] [--format text|yaml]
 //                                   [--symbolic] [--param NAME=VALUE ...] [--option NAME=VALUE ...]

@@ -1,10 +1,10 @@
 // Equilibria of a mechanical system under constant inputs, and their stability: the statics of the notes'
 // constrained optimisation. At rest (q' = 0) the equations of motion M q'' + h = Q reduce to Q(q) - h(q, 0) = 0, and
 // since M is positive definite that is q''(q, 0) = 0, which Newton's method solves with the exact Jacobian
-// dq''/dq from the model's AD derivatives. The stability follows from the generalised stiffness
-// K = -d(Q - h)/dq = -M dq''/dq at the equilibrium, the Hessian of U - F . r(q) for constant forces F: a strict
-// minimum of that potential is stable (Lagrange-Dirichlet), a direction of zero stiffness (the cart's free x) is
-// neutral and left out of the judgement.
+// dq''/dq from the model's derivatives (differentiated symbolically and compiled). The stability follows from the
+// generalised stiffness K = -d(Q - h)/dq = -M dq''/dq at the equilibrium, the Hessian of U - F . r(q) for constant
+// forces F: a strict minimum of that potential is stable (Lagrange-Dirichlet), a direction of zero stiffness (the
+// cart's free x) is neutral and left out of the judgement.
 #pragma once
 
 #include <Eigen/Dense>

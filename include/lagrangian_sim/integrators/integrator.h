@@ -47,10 +47,10 @@ public:
 
 enum class IntegratorType
 {
-  kCvodeAdams,   ///< CVODE, variable-order Adams-Moulton with fixed-point iteration (non-stiff)
-  kCvodeBdf,     ///< CVODE, BDF with Newton iteration and a dense direct linear solver on the AD Jacobian (stiff)
-  kRk4,          ///< classic fourth-order Runge-Kutta with a fixed step (a baseline, no error control)
-  kIda,          ///< IDA, variable-order BDF on the DAE form (the only one that holds constraints), dense AD Jacobian
+  kCvodeAdams,  ///< CVODE, variable-order Adams-Moulton with fixed-point iteration (non-stiff)
+  kCvodeBdf,    ///< CVODE, BDF with Newton iteration and a dense direct linear solver on the exact Jacobian (stiff)
+  kRk4,         ///< classic fourth-order Runge-Kutta with a fixed step (a baseline, no error control)
+  kIda,         ///< IDA, variable-order BDF on the DAE form (the only one that holds constraints), dense exact Jacobian
   kVariational,  ///< the discrete Euler-Lagrange equations of a Galerkin discrete Lagrangian (orders 2 to 8)
 };
 
