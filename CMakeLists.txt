@@ -182,10 +182,10 @@ target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAG
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
 # yaml-cpp (Debian's libyaml-cpp-dev): system files, and the node's yaml config for the URDF writer (robot_description).
 find_package(yaml-cpp REQUIRED)
-add_library(${PROJECT_NAME}_symbolic src/symbolic/expression_compiler.cpp src/symbolic/expression_parser.cpp
-                                     src/symbolic/model_compiler.cpp src/symbolic/symbolic_derivation.cpp
-                                     src/symbolic/system_file.cpp src/symbolic/system_file_reader.cpp
-                                     src/symbolic/body_reader.cpp)
+add_library(${PROJECT_NAME}_symbolic src/symbolic/body_reader.cpp src/symbolic/expression_compiler.cpp
+                                     src/symbolic/expression_parser.cpp src/symbolic/model_compiler.cpp
+                                     src/symbolic/symbolic_derivation.cpp src/symbolic/system_file.cpp
+                                     src/symbolic/system_file_reader.cpp)
 target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})

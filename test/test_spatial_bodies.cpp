@@ -516,8 +516,8 @@ TEST(SpatialBodies, EveryBadSpatialBodyIsNamedWithItsPlace)
 }
 
 // The variational integrator on the top (midpoint rule, 0.1 ms steps, 2 s): its discrete Euler-Lagrange equations
-// keep the momenta of the cyclic psi and phi exactly (discrete Noether: measured 3e-15 and 1e-15 relative, required
-// 1e-12) and the energy bounded (measured 2e-7 relative, required 1e-6), where nothing was tuned to the top.
+// keep the momenta of the cyclic psi and phi exactly (discrete Noether: measured 3.4e-16 and 1.9e-16 relative,
+// required 1e-12) and the energy bounded (measured 1.0e-9 relative, required 1e-6), where nothing was tuned to the top.
 TEST(SpatialBodies, VariationalIntegratorKeepsTheTopsMomenta)
 {
   const SystemFile f = readSystemFile(file("heavy_top.yaml"));
