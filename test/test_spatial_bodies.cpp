@@ -116,7 +116,7 @@ TEST(SpatialBodies, HeavyTopMatchesItsEquations)
 }
 
 // Steady precession: at theta_0 with spin omega_3, theta'' = 0 needs A cos(theta_0) psi'^2 - C omega_3 psi' + m g l =
-// 0; started at either root, theta stays at theta_0 to 1e-9 rad over 10 s. Measured: 2e-13 (slow), 4e-12 (fast).
+// 0; started at either root, theta stays at theta_0 to 1e-9 rad over 10 s. Measured: 1.0e-13 (slow), 8.4e-12 (fast).
 TEST(SpatialBodies, HeavyTopPrecessesSteadily)
 {
   const SystemFile f = readSystemFile(file("heavy_top.yaml"));
@@ -143,7 +143,8 @@ TEST(SpatialBodies, HeavyTopPrecessesSteadily)
 // Released at theta_0 with spin and no precession (psi' = theta' = 0): with u = cos(theta), a = C omega_3 / A and
 // b = 2 m g l / A, energy and p_psi give u'^2 = (u_0 - u) (b (1 - u^2) - a^2 (u_0 - u)), so theta swings between
 // theta_0 and the root u_1 of b (1 - u^2) = a^2 (u_0 - u) below u_0. Sampled every 0.5 ms for 10 s, theta stays in
-// [theta_0, theta_1] to 1e-9 and reaches both (1e-6); E, p_psi and p_phi stay constant to 1e-10 relative.
+// [theta_0, theta_1] to 1e-9 and reaches both (1e-6; measured 2.3e-10 short of theta_1); E, p_psi and p_phi stay
+// constant to 1e-10 relative (measured 1.2e-11 with CVODE at 1e-13; at the default 1e-12, 1.1e-10).
 TEST(SpatialBodies, HeavyTopNutatesBetweenItsTurningPoints)
 {
   const SystemFile f = readSystemFile(file("heavy_top.yaml"));
@@ -544,7 +545,7 @@ TEST(SpatialBodies, VariationalIntegratorKeepsTheTopsMomenta)
 // linearize at a state of steady precession: psi and phi are cyclic, so A does not depend on them, and besides the
 // zero eigenvalues of the cyclic coordinates it has +-i omega_n, the nutation frequency of the reduced system,
 // omega_n^2 = V''(theta_0) / A with V(theta) = (p_psi - p_phi cos(theta))^2 / (2 A sin^2(theta)) + m g l cos(theta)
-// (V'' here by a five-point difference, good to 1e-9 relative; required 1e-7).
+// (V'' here by a five-point difference, good to 1e-9 relative; required 1e-7, measured 2.8e-11).
 TEST(SpatialBodies, LinearisedTopNutatesAtTheReducedFrequency)
 {
   const SystemFile f = readSystemFile(file("heavy_top.yaml"));
