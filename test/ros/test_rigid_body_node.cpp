@@ -144,6 +144,77 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
   EXPECT_LE(off_rotation, 1e-9);  // R(q) itself a rotation to 1e-9
 }
 
+// The closed forms of test_spatial_bodies against the node itself: on 50 of its own samples (the file's initial state,
+// no input yet), written out from the Euler angles, the heavy top's E, p_psi and p_phi, and the tossed book's energy
+// of rotation and angular momentum in space, stay constant to 1e-9 relative (measured 2.8e-12 and 2.2e-11 at the
+// default tolerances).
+TEST(RigidBodyNode, SpatialIntegralsHoldOnTheNode)
+{
+  ParameterReader params{ros::NodeHandle(nodeName())};
+  SystemFile file = readSystemFile(resolvePackageUrl(params.text("system_file", "")));
+  readParameterValues(file, params);
+  const std::string& name = file.derivation.system;
+  if (name != "heavy_top" && name != "tumbling_book")
+    GTEST_SKIP() << name << " has no spatial reference here";
+  const auto value = [&](const std::string& parameter)
+  {
+    for (std::size_t i = 0; i < file.parameters.size(); ++i)
+      if (file.parameters[i].name == parameter)
+        return file.parameter_values[i];
+    ADD_FAILURE() << "no parameter " << parameter;
+    return 0.0;
+  };
+  // Z-X-Z Euler angles (psi, theta, phi): R = Rz(psi) Rx(theta) Rz(phi) and the angular velocity in body axes.
+  const auto rotation = [](double psi, double theta, double phi)
+  {
+    return (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()) *
+            Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()))
+        .toRotationMatrix();
+  };
+  const auto rate = [](double theta, double phi, double psi_dot, double theta_dot, double phi_dot)
+  {
+    return Eigen::Vector3d(psi_dot * std::sin(theta) * std::sin(phi) + theta_dot * std::cos(phi),
+                           psi_dot * std::sin(theta) * std::cos(phi) - theta_dot * std::sin(phi),
+                           psi_dot * std::cos(theta) + phi_dot);
+  };
+  const auto integrals = [&](const sensor_msgs::JointState& m)
+  {
+    const std::vector<double>& q = m.position;
+    const std::vector<double>& v = m.velocity;
+    if (name == "heavy_top")
+    {
+      const double A = value("I_1") + value("m") * value("l") * value("l"), C = value("I_3");
+      const double s = std::sin(q[1]), c = std::cos(q[1]), w3 = v[2] + v[0] * c;
+      return Eigen::Vector4d(
+          0.5 * A * (v[1] * v[1] + v[0] * v[0] * s * s) + 0.5 * C * w3 * w3 + value("m") * value("g") * value("l") * c,
+          A * v[0] * s * s + C * w3 * c, C * w3, 0.0);
+    }
+    const double m_ = value("m"), a = value("a"), b = value("b"), c = value("c");
+    const Eigen::Vector3d inertia(m_ * (b * b + c * c) / 12, m_ * (a * a + c * c) / 12, m_ * (a * a + b * b) / 12);
+    const Eigen::Vector3d omega = rate(q[4], q[5], v[3], v[4], v[5]);
+    const Eigen::Vector3d L = rotation(q[3], q[4], q[5]) * inertia.cwiseProduct(omega);
+    return Eigen::Vector4d(0.5 * inertia.dot(omega.cwiseProduct(omega)), L.x(), L.y(), L.z());
+  };
+  JointStateRecorder recorder(ns());
+  std::vector<Eigen::Vector4d> values;
+  for (int i = 0; i < 50; ++i)
+  {
+    const auto sample = recorder.next([](const sensor_msgs::JointState&) { return true; });
+    ASSERT_TRUE(sample) << "no joint state";
+    values.push_back(integrals(*sample));
+  }
+  // Each integral relative to its own size; the book's momentum's components relative to |L|.
+  const Eigen::Vector4d& first = values.front();
+  const double momentum = first.tail<3>().norm();
+  const Eigen::Vector4d scale = name == "heavy_top"
+                                    ? Eigen::Vector4d(std::abs(first[0]), std::abs(first[1]), std::abs(first[2]), 1.0)
+                                    : Eigen::Vector4d(std::abs(first[0]), momentum, momentum, momentum);
+  double drift = 0.0;
+  for (const Eigen::Vector4d& x : values)
+    drift = std::max(drift, ((x - first).array().abs() / scale.array()).maxCoeff());
+  EXPECT_LE(drift, 1e-9);
+}
+
 // Without inputs (before any test pushes), every constraint_forces sample of a file with velocity constraints names
 // them after the holonomic ones, holds them (|A q' + a0| <= 1e-10) and reports the forces the offline KKT solve gives
 // at the joint state of the same stamp (1e-9 N).
