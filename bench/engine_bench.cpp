@@ -296,7 +296,7 @@ void otherIntegrators(const char* name, const State& initial, System system = Sy
 template <class ModelT, class Samples>
 void modelAcceleration(benchmark::State& state, const ModelT& model, const Samples& s)
 {
-  Eigen::VectorXd qdd(model.dof()), force(model.dof());
+  Eigen::VectorXd qdd(model.coordinateCount()), force(model.coordinateCount());
   double lagrangian = 0.0;
   int i = 0;
   const std::unique_ptr<ModelWorkspace> workspace = model.makeWorkspace();  // the caller's, as the simulation's

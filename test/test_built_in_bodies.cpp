@@ -85,13 +85,13 @@ void expectSameDerivation(const SymbolicDerivation& built_in, const SymbolicDeri
 // centres and angles, the constraint values, each to 1e-12 relative.
 void expectSameModel(const Model& built_in, const Model& file, const std::vector<int>& file_input)
 {
-  ASSERT_EQ(built_in.dof(), file.dof());
+  ASSERT_EQ(built_in.coordinateCount(), file.coordinateCount());
   EXPECT_EQ(built_in.velocityConstraintCount(), file.velocityConstraintCount());
   EXPECT_EQ(built_in.description().bodies.size(), file.description().bodies.size());
   ASSERT_EQ(built_in.description().velocity_constraints.size(), file.description().velocity_constraints.size());
   for (std::size_t k = 0; k < file.description().velocity_constraints.size(); ++k)
     EXPECT_EQ(built_in.description().velocity_constraints[k].name, file.description().velocity_constraints[k].name);
-  const int n = file.dof(), s = file.velocityConstraintCount();
+  const int n = file.coordinateCount(), s = file.velocityConstraintCount();
   const auto built_in_workspace = built_in.makeWorkspace();
   const auto file_workspace = file.makeWorkspace();
   std::mt19937_64 rng(11);

@@ -302,7 +302,8 @@ TYPED_TEST(Conformance, TheCompiledModelAndTheDualNumberOracleGiveTheSameMomentu
   const State s = Data::derivationState();
   const Input u = Data::derivationInput();
   const auto compiled = compileBuiltIn(p);
-  const Eigen::VectorXd q_direct = u.generalized.size() ? u.generalized : Eigen::VectorXd::Zero(compiled->dof());
+  const Eigen::VectorXd q_direct =
+      u.generalized.size() ? u.generalized : Eigen::VectorXd::Zero(compiled->coordinateCount());
   for (auto [with_derivatives, derivation] :
        {std::make_pair(false, Derivation::kParticleKinematics), std::make_pair(true, Derivation::kParticleKinematics),
         std::make_pair(false, Derivation::kLagrangianHessian), std::make_pair(true, Derivation::kLagrangianHessian)})
@@ -389,10 +390,11 @@ TYPED_TEST(Conformance, FrameOriginsAreTheParticlePositions)
     const auto compiled = compileBuiltIn(system);
     const Model& model = *compiled;
     const SystemDescription& d = model.description();
-    Eigen::VectorXd q(model.dof());
+    Eigen::VectorXd q(model.coordinateCount());
     for (int j = 0; j < q.size(); ++j)
       q[j] = uniform(rng, -4.0, 4.0);
-    const std::vector<int> parents = frameParents(d.name, d.frames, model.dof(), static_cast<int>(d.particles.size()));
+    const std::vector<int> parents =
+        frameParents(d.name, d.frames, model.coordinateCount(), static_cast<int>(d.particles.size()));
     const auto frames = rootTransforms(d.frames, parents, q);
     const auto r = model.particlePositions(q);
     for (size_t f = 0; f < d.frames.size(); ++f)
@@ -419,10 +421,10 @@ TYPED_TEST(Conformance, EveryFrameKeepsItsYAxisAlongWorldY)
   const auto compiled = compileBuiltIn(TypeParam());
   const Model& model = *compiled;
   const SystemDescription& d = model.description();
-  const auto parents = frameParents(d.name, d.frames, model.dof(), static_cast<int>(d.particles.size()));
+  const auto parents = frameParents(d.name, d.frames, model.coordinateCount(), static_cast<int>(d.particles.size()));
   for (int i = 0; i < 100; ++i)
   {
-    Eigen::VectorXd q(model.dof());
+    Eigen::VectorXd q(model.coordinateCount());
     for (int j = 0; j < q.size(); ++j)
       q[j] = uniform(rng, -4.0, 4.0);
     for (const auto& t : rootTransforms(d.frames, parents, q))

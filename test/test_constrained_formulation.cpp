@@ -137,7 +137,7 @@ TEST(ConstrainedFormulation, DescribesTheSameSystemWithEveryConstraintKept)
     const SystemDescription& c = models.constrained->description();
     EXPECT_EQ(c.formulation, "constrained");
     EXPECT_EQ(m.formulation, "minimal");
-    EXPECT_EQ(c.degreesOfFreedom(), 2 * static_cast<int>(m.particles.size())) << name;
+    EXPECT_EQ(c.coordinateCount(), 2 * static_cast<int>(m.particles.size())) << name;
     ASSERT_EQ(models.constrained->constraintCount(), static_cast<int>(constraints.size())) << name;
     for (std::size_t k = 0; k < constraints.size(); ++k)
       EXPECT_EQ(c.constraints[k].name, constraints[k]);
@@ -147,7 +147,7 @@ TEST(ConstrainedFormulation, DescribesTheSameSystemWithEveryConstraintKept)
     const State s{Eigen::Map<const Eigen::VectorXd>(m.default_position.data(), m.default_position.size()),
                   Eigen::Map<const Eigen::VectorXd>(m.default_velocity.data(), m.default_velocity.size())};
     const State mapped = constrainedState(*models.minimal, s);
-    for (int j = 0; j < c.degreesOfFreedom(); ++j)
+    for (int j = 0; j < c.coordinateCount(); ++j)
     {
       EXPECT_NEAR(c.default_position[j], mapped.position[j], 1e-15) << name;
       EXPECT_NEAR(c.default_velocity[j], mapped.velocity[j], 1e-15) << name;

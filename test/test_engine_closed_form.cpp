@@ -262,7 +262,7 @@ TEST(EngineClosedForm, MassMatrixBiasAndForcesAgreeAcrossDerivations)
 TEST(EngineClosedForm, ForwardDynamicsDerivativesMatchDifferences)
 {
   const LagrangianEngine<SpringPendulum<>> engine{SpringPendulum<>()};
-  const int n = engine.dof(), m = engine.inputCount();
+  const int n = engine.coordinateCount(), m = engine.inputCount();
   Eigen::VectorXd z(2 * n + m);
   z << 1.2, 0.5, -0.3, 0.9, 0.7, -1.5;  // q, q', u
   const auto evaluate = [&](const Eigen::VectorXd& at)

@@ -107,7 +107,7 @@ template <template <class> class SystemT>
 void expectEngineAccelerations(const char* name)
 {
   const SymbolicDerivation d = deriveSymbolic<SystemT>();
-  const int n = d.degreesOfFreedom();
+  const int n = d.coordinateCount();
   const std::vector<GiNaC::symbol> inputs = equationInputs(d);
   const ExpressionProgram p = compileExpressions(d.equationsOfMotion(), inputs);
 

@@ -119,7 +119,7 @@ TEST(Linearization, AgreesWithCentralDifferencesAtRandomStates)
   for (const char* name : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
   {
     const auto m = model(name);
-    const int n = m->dof(), k = m->inputCount();
+    const int n = m->coordinateCount(), k = m->inputCount();
     for (int trial = 0; trial < 5; ++trial)
     {
       State s = makeState({}, {});
@@ -195,7 +195,7 @@ TEST(Linearization, SymbolicMatchesNumeric)
     const Linearization numeric = linearize(*m, 0.0, c.state, m->zeroInput());
     const SystemDescription& d = m->description();
     std::map<std::string, double> at;
-    for (int j = 0; j < m->dof(); ++j)
+    for (int j = 0; j < m->coordinateCount(); ++j)
       at[d.coordinates[j].name] = c.state.position[j];
     const LinearizationText text = deriveLinearizationText(c.system, c.options, at);
     EXPECT_EQ(text.state_names, numeric.state_names);
@@ -211,7 +211,7 @@ TEST(Linearization, SymbolicMatchesNumeric)
     };
     for (const auto& p : d.parameters)
       bind(p.symbol, p.value);
-    for (int j = 0; j < m->dof(); ++j)
+    for (int j = 0; j < m->coordinateCount(); ++j)
       bind(d.coordinates[j].name + "_dot", c.state.velocity[j]);
     for (const auto& u : d.inputs)
       bind(u.name, 0.0);  // linearised at zero input

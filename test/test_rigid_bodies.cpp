@@ -28,7 +28,7 @@ double worstAcceleration(const Model& model, std::initializer_list<std::array<do
                          unsigned seed)
 {
   std::mt19937_64 rng(seed);
-  const int n = model.dof(), m = model.inputCount();
+  const int n = model.coordinateCount(), m = model.inputCount();
   double worst = 0.0;
   for (int trial = 0; trial < 1000; ++trial)
   {
@@ -213,7 +213,7 @@ TEST(RigidBodies, FramesTurnWithTheirBodies)
   ASSERT_EQ(d.bodies.size(), 1u);
   EXPECT_EQ(d.bodies[0].shape, BodyInfo::kRod);
   EXPECT_EQ(d.bodies[0].size[0], L);
-  const std::vector<int> parents = frameParents(d.name, d.frames, model->dof(), d.points());
+  const std::vector<int> parents = frameParents(d.name, d.frames, model->coordinateCount(), d.points());
   double worst = 0.0;
   for (double th : {-2.5, -0.4, 0.0, 0.7, 3.0})
   {

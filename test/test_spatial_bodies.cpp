@@ -393,7 +393,7 @@ TEST(SpatialBodies, FramesAreTheBodiesAxes)
     const SystemDescription& d = model->description();
     ASSERT_EQ(d.bodies.size(), 1u);
     EXPECT_TRUE(d.bodies[0].spatial);
-    const std::vector<int> parents = frameParents(d.name, d.frames, model->dof(), d.points());
+    const std::vector<int> parents = frameParents(d.name, d.frames, model->coordinateCount(), d.points());
     double worst = 0.0;
     for (int trial = 0; trial < 200; ++trial)
     {

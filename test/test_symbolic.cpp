@@ -95,9 +95,9 @@ TEST(Symbolic, DegreeOfFreedomCounts)
   const auto c = deriveSymbolic<CartPendulum>();
   const auto s = deriveSymbolic<SpringPendulum>();
   const auto a = deriveSymbolic<AtwoodMachine>();
-  EXPECT_EQ(std::make_tuple(c.particles, c.holonomic_constraints, c.degreesOfFreedom()), std::make_tuple(2, 2, 2));
-  EXPECT_EQ(std::make_tuple(s.particles, s.holonomic_constraints, s.degreesOfFreedom()), std::make_tuple(1, 0, 2));
-  EXPECT_EQ(std::make_tuple(a.particles, a.holonomic_constraints, a.degreesOfFreedom()), std::make_tuple(2, 3, 1));
+  EXPECT_EQ(std::make_tuple(c.particles, c.holonomic_constraints, c.coordinateCount()), std::make_tuple(2, 2, 2));
+  EXPECT_EQ(std::make_tuple(s.particles, s.holonomic_constraints, s.coordinateCount()), std::make_tuple(1, 0, 2));
+  EXPECT_EQ(std::make_tuple(a.particles, a.holonomic_constraints, a.coordinateCount()), std::make_tuple(2, 3, 1));
 }
 
 // Evaluated numerically at 1,000 random states, inputs and parameter sets, the symbolic q'' (from M q'' = -b of the
@@ -108,7 +108,7 @@ void expectNumericMatch(const SymbolicOptions& options, Draw draw)
   const auto d = deriveSymbolic<SystemT>(options);
   const auto m_sym = d.massMatrix();
   const auto b_sym = d.remainder();
-  const int n = d.degreesOfFreedom();
+  const int n = d.coordinateCount();
   std::mt19937_64 rng(99);
   double worst = 0.0;
   for (int i = 0; i < 1000; ++i)

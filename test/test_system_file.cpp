@@ -74,7 +74,7 @@ TEST(SystemFile, DoublePendulumMatchesItsClosedForm)
 {
   const SystemFile f = readSystemFile(file("double_pendulum.yaml"));
   const SymbolicDerivation& d = f.derivation;
-  ASSERT_EQ(d.degreesOfFreedom(), 2);
+  ASSERT_EQ(d.coordinateCount(), 2);
   ASSERT_EQ(d.inputs.size(), 2u);
   EXPECT_EQ(d.holonomic_constraints, 2);  // 2N - M = 4 - 2
   const auto mass = d.massMatrix();
@@ -283,8 +283,8 @@ TEST(SystemFile, CompiledModelsAreTheBuiltInSystems)
     TextParameters defaults({});
     const std::shared_ptr<const Model> built_in = makeModel(s.system, defaults);
     const std::shared_ptr<const CompiledModel> compiled = compileSystemModel(readSystemFile(file(s.file)));
-    const int n = built_in->dof(), k = built_in->inputCount();
-    ASSERT_EQ(compiled->dof(), n);
+    const int n = built_in->coordinateCount(), k = built_in->inputCount();
+    ASSERT_EQ(compiled->coordinateCount(), n);
     ASSERT_EQ(compiled->inputCount(), k);
     std::mt19937_64 rng(11);
     double worst = 0.0, worst_derivative = 0.0;
@@ -814,8 +814,8 @@ TEST(SystemFile, EveryExampleFileRuns)
     IntegratorOptions options;
     if (model->keepsConstraints())
       options.type = IntegratorType::kIda;
-    const State start{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), model->dof()),
-                      Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), model->dof())};
+    const State start{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), model->coordinateCount()),
+                      Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), model->coordinateCount())};
     Simulation sim(model, options, start);
     const double h0 = sim.dynamics().jacobi_integral;
     sim.advanceTo(2.0);

@@ -254,9 +254,9 @@ TEST(Variational, DiscreteActionIsStationaryOnItsPaths)
       return s;
     };
     std::mt19937_64 rng(7);
-    std::vector<Eigen::VectorXd> variation(path.size(), Eigen::VectorXd::Zero(m->dof()));
+    std::vector<Eigen::VectorXd> variation(path.size(), Eigen::VectorXd::Zero(m->coordinateCount()));
     for (int k = 1; k < steps; ++k)
-      for (int j = 0; j < m->dof(); ++j)
+      for (int j = 0; j < m->coordinateCount(); ++j)
         variation[k][j] = uniform(rng, -1.0, 1.0);
     const auto firstVariation = [&](const std::vector<Eigen::VectorXd>& q)
     {
@@ -282,7 +282,7 @@ TEST(Variational, DiscreteActionIsStationaryOnItsPaths)
     // Bend the path by a smooth bump with the ends still fixed: no longer stationary.
     std::vector<Eigen::VectorXd> bent = path;
     for (int k = 1; k < steps; ++k)
-      bent[k] += Eigen::VectorXd::Constant(m->dof(), 1e-3 * std::sin(M_PI * k / steps));
+      bent[k] += Eigen::VectorXd::Constant(m->coordinateCount(), 1e-3 * std::sin(M_PI * k / steps));
     EXPECT_GE(std::abs(firstVariation(bent)), 1e-6 * scale) << c.system;
     RecordProperty(c.system + "_first_variation", sci(stationary / scale));
   }

@@ -255,7 +255,7 @@ TEST(VelocityConstraints, TheConstraintProgramsDerivativesAreTheirDifferences)
     SCOPED_TRACE(name);
     const auto model = compileSystemModel(readSystemFile(file(name)));
     const auto workspace = model->makeWorkspace();
-    const int n = model->dof(), m = model->constraintCount(), s = model->velocityConstraintCount();
+    const int n = model->coordinateCount(), m = model->constraintCount(), s = model->velocityConstraintCount();
     ASSERT_GT(m + s, 0);
     double worst = 0.0;
     const auto compare = [&](const Eigen::MatrixXd& value, const Eigen::MatrixXd& difference)

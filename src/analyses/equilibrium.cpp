@@ -19,7 +19,7 @@ struct AtRest
 AtRest atRest(const Model& model, const Eigen::VectorXd& q, const Input& u)
 {
   AtRest r;
-  const int n = model.dof();
+  const int n = model.coordinateCount();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   if (!q.allFinite() ||
       !model.stateViolation(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data()).empty())
@@ -38,7 +38,7 @@ AtRest atRest(const Model& model, const Eigen::VectorXd& q, const Input& u)
 Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, const Input& input,
                             const EquilibriumOptions& options)
 {
-  const int n = model.dof();
+  const int n = model.coordinateCount();
   if (model.constraintCount() > 0)  // q''(q, 0) = 0 would ignore the constraint forces
     throw std::invalid_argument(model.description().name + " keeps " + std::to_string(model.constraintCount()) +
                                 " constraint(s) f(q) = 0 in its coordinates: its equilibria are stationary points of "

@@ -19,7 +19,7 @@ Linearization linearize(const Model& model, double t, const State& state, const 
                                 "ignore their forces, and no choice of coordinates eliminates them");
   model.checkState(state);
   model.checkInput(input);
-  const int n = model.dof(), m = model.inputCount();
+  const int n = model.coordinateCount(), m = model.inputCount();
   const Eigen::VectorXd q_direct = input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n);
   ForwardDynamicsDerivatives d;
   model.forwardDynamicsDerivatives(t, state.position.data(), state.velocity.data(), input.applied.data(),

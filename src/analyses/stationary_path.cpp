@@ -60,7 +60,7 @@ StationaryPath findStationaryPath(const Model& model, const Eigen::VectorXd& q0,
                                   const std::vector<Eigen::VectorXd>& guess, const StationaryPathOptions& options)
 {
   const SystemDescription& d = model.description();
-  const int n = model.dof(), steps = options.steps;
+  const int n = model.coordinateCount(), steps = options.steps;
   if (model.velocityConstraintCount() > 0)
     throw std::invalid_argument(
         d.name + " keeps " + std::to_string(model.velocityConstraintCount()) +

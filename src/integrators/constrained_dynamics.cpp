@@ -7,7 +7,7 @@ namespace lagrangian_sim
 ConstrainedAcceleration constrainedDynamics(const Model& model, double t, const State& state, const Input& input)
 {
   const Dynamics d = model.dynamics(state, t, input);  // validates the sizes and values
-  const int n = model.dof(), m = model.constraintCount(), s = model.velocityConstraintCount(), rows = m + s;
+  const int n = model.coordinateCount(), m = model.constraintCount(), s = model.velocityConstraintCount(), rows = m + s;
   ConstrainedAcceleration out;
   out.residuals = Eigen::VectorXd::Zero(m);
   // C = [G; A] and the rate terms [G' q'; gamma], so that the constraints' second (holonomic) or first (velocity)

@@ -38,7 +38,7 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
     throw std::invalid_argument("Simulation: no model for the " + std::string(toString(which)) + " formulation");
   model_ = which == Formulation::kConstrained ? constrained_ : minimal_;
   workspace_ = model_->makeWorkspace();
-  n_ = model_->dof();
+  n_ = model_->coordinateCount();
   m_ = model_->constraintCount();
   s_ = model_->velocityConstraintCount();
   dae_ = options_.type == IntegratorType::kIda;
@@ -90,7 +90,8 @@ void Simulation::reconfigure(const Formulations& models, const IntegratorOptions
   const State s = state();
   // Everything is judged on a simulation restarted here first, so that a refused change leaves this one as it was.
   Simulation restarted(models, formulation_, options, s, t_);
-  if (restarted.n_ != n_ || restarted.m_ != m_ || restarted.s_ != s_ || restarted.minimal_->dof() != minimal_->dof())
+  if (restarted.n_ != n_ || restarted.m_ != m_ || restarted.s_ != s_ ||
+      restarted.minimal_->coordinateCount() != minimal_->coordinateCount())
     throw std::invalid_argument(model_->description().name +
                                 ": a reconfiguration keeps the coordinates and constraints; the new model has " +
                                 std::to_string(restarted.n_) + " coordinates and " + std::to_string(restarted.m_) +
@@ -167,7 +168,7 @@ ConstrainedAcceleration Simulation::constraintForcesAt(const State& state, const
   // generalised force of the minimal coordinates loads no constraint when it is spread over the particles in
   // proportion to their masses (F_i = m_i J_i M^-1 Q: then G M_p^-1 F = G J M^-1 Q = 0, since G J = 0), which is the
   // distribution these forces assume.
-  const Input cartesian{input.applied, Eigen::VectorXd::Zero(constrained_->dof())};
+  const Input cartesian{input.applied, Eigen::VectorXd::Zero(constrained_->coordinateCount())};
   return constrainedDynamics(*constrained_, t_, constrainedState(*minimal_, state), cartesian);
 }
 

@@ -38,7 +38,7 @@ VariationalIntegrator::VariationalIntegrator(const IntegratorOptions& options, c
     : options_(options),
       model_(model),
       workspace_(model.makeWorkspace()),
-      n_(model.dof()),
+      n_(model.coordinateCount()),
       // The constrained step is the midpoint one (one stage), composed for order 4.
       s_(model.constraintCount() > 0 ? 1 : static_cast<int>(options.variational_order / 2)),
       m_(model.constraintCount())

@@ -114,7 +114,7 @@ void forwardDynamicsOf(const ExpressionProgram& p, int inputs, double* r, double
 
 CompiledModel::CompiledModel(CompiledSystem system)
     : system_(std::move(system)),
-      n_(system_.description.degreesOfFreedom()),
+      n_(system_.description.coordinateCount()),
       inputs_(static_cast<int>(system_.description.inputs.size())),
       points_(system_.description.points()),
       bodies_(static_cast<int>(system_.description.bodies.size())),

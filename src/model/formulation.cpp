@@ -43,7 +43,7 @@ State constrainedState(const Model& minimal, const State& s)
 State minimalState(const Model& minimal, const State& c, const Eigen::VectorXd& guess)
 {
   const std::string& name = minimal.description().name;
-  if (guess.size() != minimal.dof() ||
+  if (guess.size() != minimal.coordinateCount() ||
       c.position.size() != 2 * static_cast<int>(minimal.description().particles.size()))
     throw std::invalid_argument(name + ": minimalState: wrong sizes");
   Eigen::VectorXd q = guess;

@@ -36,8 +36,8 @@ void Model::checkState(const State& state) const
 {
   const SystemDescription& d = description();
   const auto name_of = [&](int j) { return d.coordinates[j].name; };
-  checkVector(d, "position", state.position, dof(), false, name_of, true);
-  checkVector(d, "velocity", state.velocity, dof(), false, name_of, true);
+  checkVector(d, "position", state.position, coordinateCount(), false, name_of, true);
+  checkVector(d, "velocity", state.velocity, coordinateCount(), false, name_of, true);
   const std::string why = stateViolation(0.0, state.position.data(), state.velocity.data());
   if (!why.empty())
     throw std::invalid_argument(d.name + ": " + why);
@@ -47,8 +47,8 @@ double Model::kineticEnergy(const State& state) const
 {
   const SystemDescription& d = description();
   const auto name_of = [&](int j) { return d.coordinates[j].name; };
-  checkVector(d, "position", state.position, dof(), false, name_of, true);
-  checkVector(d, "velocity", state.velocity, dof(), false, name_of, true);
+  checkVector(d, "position", state.position, coordinateCount(), false, name_of, true);
+  checkVector(d, "velocity", state.velocity, coordinateCount(), false, name_of, true);
   return dynamics(state, 0.0, zeroInput()).kinetic_energy;
 }
 
@@ -109,7 +109,7 @@ void Model::checkInput(const Input& input) const
 {
   const SystemDescription& d = description();
   checkVector(d, "applied force input", input.applied, inputCount(), false, [&](int i) { return d.inputs[i].name; });
-  checkVector(d, "generalized force", input.generalized, dof(), true,
+  checkVector(d, "generalized force", input.generalized, coordinateCount(), true,
               [&](int i) { return std::string("Q_") + d.coordinates[i].name; });
 }
 
@@ -146,7 +146,7 @@ void Model::velocityConstraintForces(double, const double*, const double*, doubl
 
 Input Model::zeroInput() const
 {
-  return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(dof())};
+  return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(coordinateCount())};
 }
 
 std::string describeInputs(const Model& model, const Input& input)
@@ -191,7 +191,7 @@ Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q,
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(model.inputCount());  // p does not depend on the inputs
   MomentumTerms terms;
   model.momentumTerms(t, q.data(), v.data(), u.data(), nullptr, true, terms);
-  const Eigen::LDLT<Eigen::MatrixXd> mass(terms.momentum_jacobian.rightCols(model.dof()));
+  const Eigen::LDLT<Eigen::MatrixXd> mass(terms.momentum_jacobian.rightCols(model.coordinateCount()));
   for (int i = 0; i < 50; ++i)
   {
     const Eigen::VectorXd step = mass.solve(terms.momentum - p);

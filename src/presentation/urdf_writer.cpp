@@ -108,7 +108,7 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
 {
   const SystemDescription& d = model.description();
   const std::vector<FrameInfo>& frames = d.frames;
-  frameParents(d.name, frames, d.degreesOfFreedom(), d.points());
+  frameParents(d.name, frames, d.coordinateCount(), d.points());
   // A system file's particles move as any r_i(q, t), which no chain of one-coordinate joints reproduces: each hangs
   // from the root by a floating joint, at its initial position. robot_state_publisher skips floating joints, and the
   // node broadcasts those frames itself.

@@ -24,7 +24,7 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
   // The generalised forces act on the integrated formulation's coordinates (the particles' Cartesian ones when
   // constrained: forces on the particles, world components).
   const Model& model = sim.integratedModel();
-  const int inputs = model.inputCount(), dof = model.dof();
+  const int inputs = model.inputCount(), dof = model.coordinateCount();
   applied_.what = "force";
   applied_.value = Eigen::VectorXd::Zero(inputs);
   generalized_.what = "generalised force";

@@ -93,7 +93,7 @@ const std::vector<NumberSetting>& numberSettings()
 NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
 {
   const SystemDescription& d = model.description();
-  const size_t n = static_cast<size_t>(model.dof());
+  const size_t n = static_cast<size_t>(model.coordinateCount());
   NodeSettings s;
   std::string units;
   for (const auto& c : d.coordinates)

@@ -61,7 +61,7 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
   res.multipliers = toStd(kkt.multipliers);
   for (const auto& c : d.coordinates)
     res.coordinates.emplace_back(c.name);
-  res.degrees_of_freedom = d.degreesOfFreedom();
+  res.degrees_of_freedom = d.coordinateCount();
   res.particles = static_cast<int>(d.particles.size());
   res.bodies = static_cast<int>(d.bodies.size());
   res.holonomic_constraints = d.eliminated_constraints + static_cast<int>(d.constraints.size());
@@ -93,7 +93,7 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
 bool SimulatorServices::onFindEquilibrium(FindEquilibrium::Request& req, FindEquilibrium::Response& res)
 {
   const Model& model = sim_.model();
-  const int n = model.dof(), inputs = model.inputCount();
+  const int n = model.coordinateCount(), inputs = model.inputCount();
   Eigen::VectorXd guess;
   {
     auto lock = guard_.forCallback();
@@ -163,7 +163,7 @@ bool SimulatorServices::onFindEquilibrium(FindEquilibrium::Request& req, FindEqu
 bool SimulatorServices::onLinearize(Linearize::Request& req, Linearize::Response& res)
 {
   const Model& model = sim_.model();  // minimal: the coordinates of joint_states, in every formulation
-  const int n = model.dof(), m = model.inputCount();
+  const int n = model.coordinateCount(), m = model.inputCount();
   State state;
   Input input;
   double t;

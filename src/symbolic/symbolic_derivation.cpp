@@ -264,7 +264,7 @@ GiNaC::symtab SymbolicDerivation::symbols() const
 
 std::vector<std::vector<ex>> SymbolicDerivation::massMatrix() const
 {
-  const int n = degreesOfFreedom();
+  const int n = coordinateCount();
   std::vector<std::vector<ex>> m(n, std::vector<ex>(n));
   for (int j = 0; j < n; ++j)
   {
@@ -288,7 +288,7 @@ std::vector<ex> SymbolicDerivation::equationsOfMotion() const
 std::vector<ex> SymbolicDerivation::remainder() const
 {
   std::vector<ex> b;
-  for (int j = 0; j < degreesOfFreedom(); ++j)
+  for (int j = 0; j < coordinateCount(); ++j)
   {
     ex e = GiNaC::expand(lhs[j] - rhs[j]);
     for (const auto& a : qdd)
@@ -729,7 +729,7 @@ EquationText SymbolicDerivation::text() const
   t.holonomic_constraints = holonomic_constraints;
   t.nonholonomic_constraints = nonholonomic_constraints;
   t.lagrangian_coordinates = lagrangian_coordinates;
-  t.degrees_of_freedom = degreesOfFreedom();
+  t.degrees_of_freedom = coordinateCount();
   t.lagrangian = toText(lagrangian);
   t.lagrangian_latex = toLatex(lagrangian);
   t.kinetic_energy = toText(kinetic);
@@ -764,7 +764,7 @@ namespace
 {
 LinearizationText linearizationText(const SymbolicDerivation& d, const std::map<std::string, double>& at)
 {
-  const int n = d.degreesOfFreedom(), m = static_cast<int>(d.inputs.size());
+  const int n = d.coordinateCount(), m = static_cast<int>(d.inputs.size());
   GiNaC::exmap values;
   std::map<std::string, double> unused = at;
   for (int j = 0; j < n; ++j)

@@ -124,7 +124,7 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
   const int kept = static_cast<int>(d.constraints.size());
   const int velocity_kept = static_cast<int>(d.velocity_constraint_names.size());
   // M counts the velocities' freedom; with velocity constraints the configuration keeps K_S more.
-  const int freedom = d.degreesOfFreedom() - kept - velocity_kept;
+  const int freedom = d.coordinateCount() - kept - velocity_kept;
   const std::string body_noun = d.bodies() == 1 ? " rigid body, " : " rigid bodies, ";
   const std::string kept_text = kept > 0 ? " (q has " + std::to_string(n) + " coordinates: " + std::to_string(kept) +
                                                " constraint" + (kept == 1 ? "" : "s") + " kept with " +

@@ -105,7 +105,7 @@ int run(int argc, char** argv)
 
   const std::shared_ptr<const Model> model = system_arguments.model(system);
   const SystemDescription& d = model->description();
-  const int n = model->dof(), m = model->inputCount();
+  const int n = model->coordinateCount(), m = model->inputCount();
   std::vector<std::string> coordinates;
   for (const auto& c : d.coordinates)
     coordinates.push_back(c.name);

@@ -130,7 +130,7 @@ int run(int argc, char** argv)
     throw std::invalid_argument(std::string("--from, --to and --time are required\n") + kUsage);
 
   const std::shared_ptr<const Model> model = system_arguments.model(system);
-  const int n = model->dof();
+  const int n = model->coordinateCount();
   const Eigen::VectorXd q0 = toVector(parseNumberList("--from", from)), q1 = toVector(parseNumberList("--to", to));
   const SystemDescription& d = model->description();
   std::string names;

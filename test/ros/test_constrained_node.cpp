@@ -160,12 +160,12 @@ TEST(ConstrainedNode, GetEquationsReportsTheConstrainedFormulation)
   GetEquations srv;
   ASSERT_TRUE(ros::service::call(ns + "/get_equations", srv));
   EXPECT_EQ(srv.response.formulation, "constrained");
-  EXPECT_EQ(srv.response.coordinates.size(), static_cast<size_t>(models.constrained->dof()));
+  EXPECT_EQ(srv.response.coordinates.size(), static_cast<size_t>(models.constrained->coordinateCount()));
   EXPECT_EQ(srv.response.constraint_names.size(), static_cast<size_t>(models.constrained->constraintCount()));
   EXPECT_EQ(srv.response.constraints.size(), srv.response.constraint_names.size());
   EXPECT_EQ(srv.response.multipliers.size(), srv.response.constraint_names.size());
   // The notes' count does not depend on the formulation.
-  EXPECT_EQ(srv.response.degrees_of_freedom, models.minimal->dof());
+  EXPECT_EQ(srv.response.degrees_of_freedom, models.minimal->coordinateCount());
   EXPECT_EQ(srv.response.holonomic_constraints, models.minimal->description().eliminated_constraints);
   EXPECT_EQ(srv.response.equations.size(), srv.response.coordinates.size());
 }
@@ -179,7 +179,7 @@ TEST(ConstrainedNode, LinearizeAnswersInMinimalCoordinates)
   ParameterReader params{ros::NodeHandle(node)};
   const Formulations models = makeFormulations(system, params);
   const Model& m = *models.minimal;
-  const int n = m.dof(), k = m.inputCount();
+  const int n = m.coordinateCount(), k = m.inputCount();
   State s{Eigen::Map<const Eigen::VectorXd>(m.description().default_position.data(), n), Eigen::VectorXd(n)};
   for (int j = 0; j < n; ++j)
   {

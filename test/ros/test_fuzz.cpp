@@ -130,7 +130,7 @@ protected:
     ns_ = std::string("/") + GetParam();
     model_ = modelOfNode(GetParam(), ns_ + "/simulator");
     settings_ = settingsOfNode(*model_, ns_ + "/simulator");
-    n_ = static_cast<size_t>(model_->dof());
+    n_ = static_cast<size_t>(model_->coordinateCount());
     joint_states_ = nh_.subscribe<sensor_msgs::JointState>(
         ns_ + "/joint_states", 100000,
         [this](const sensor_msgs::JointStateConstPtr& m)

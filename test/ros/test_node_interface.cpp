@@ -64,8 +64,8 @@ TEST_F(NodeInterface, TfFramesAreAtTheParticlePositions)
   const Eigen::VectorXd q = vec(js->position);
   const auto r = model_->particlePositions(q);
   const SystemDescription& d = model_->description();
-  const auto expected =
-      rootTransforms(d.frames, frameParents(d.name, d.frames, model_->dof(), static_cast<int>(r.size())), q);
+  const auto expected = rootTransforms(
+      d.frames, frameParents(d.name, d.frames, model_->coordinateCount(), static_cast<int>(r.size())), q);
   for (size_t i = 0; i < d.frames.size(); ++i)
   {
     const FrameInfo& f = d.frames[i];
@@ -115,7 +115,7 @@ TEST_F(NodeInterface, GetEquationsDescribesTheCurrentState)
   const SystemDescription& d = model_->description();
   EXPECT_EQ(r.system, g_system);
   EXPECT_EQ(r.degrees_of_freedom, 2 * r.particles - r.holonomic_constraints - r.nonholonomic_constraints);
-  EXPECT_EQ(r.degrees_of_freedom, d.degreesOfFreedom());
+  EXPECT_EQ(r.degrees_of_freedom, d.coordinateCount());
   // docs/errata.md, "Degrees of freedom".
   const std::map<std::string, std::array<int, 3>> counts{
       {"cart_pendulum", {2, 2, 2}}, {"spring_pendulum", {1, 0, 2}}, {"atwood_machine", {2, 3, 1}}};
@@ -124,7 +124,7 @@ TEST_F(NodeInterface, GetEquationsDescribesTheCurrentState)
   EXPECT_EQ(r.holonomic_constraints, counts.at(g_system)[1]);
   EXPECT_EQ(r.degrees_of_freedom, counts.at(g_system)[2]);
   const Dynamics dyn = model_->dynamics(State{vec(js->position), vec(js->velocity)}, 0.0, model_->zeroInput());
-  const int n = d.degreesOfFreedom();
+  const int n = d.coordinateCount();
   ASSERT_EQ(r.mass_matrix.size(), static_cast<size_t>(n * n));
   for (int i = 0; i < n; ++i)
   {

@@ -74,16 +74,17 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
   const auto eq = call<GetEquations>(ns() + "/get_equations");
   EXPECT_EQ(eq.response.particles, static_cast<int>(d.particles.size()));
   EXPECT_EQ(eq.response.bodies, static_cast<int>(d.bodies.size()));
-  EXPECT_EQ(eq.response.coordinates.size(), static_cast<std::size_t>(model->dof()));
+  EXPECT_EQ(eq.response.coordinates.size(), static_cast<std::size_t>(model->coordinateCount()));
   // The notes' M = 2N + 3B (+ E) - K_H - K_S (3N + 6B in space): the velocities' freedom, E the coordinates of a
   // `lagrangian` term beyond the points' (the rolling disk's spin; a file with them eliminates none).
-  EXPECT_EQ(eq.response.degrees_of_freedom, model->dof() - model->constraintCount() - model->velocityConstraintCount());
+  EXPECT_EQ(eq.response.degrees_of_freedom,
+            model->coordinateCount() - model->constraintCount() - model->velocityConstraintCount());
   EXPECT_EQ(eq.response.nonholonomic_constraints, model->velocityConstraintCount());
   // A point carries 2 coordinates in the plane and 3 in space, a body 3 in the plane and 6 in space.
   const bool space = d.bodies.front().spatial;
   const int points =
       (space ? 3 : 2) * static_cast<int>(d.particles.size()) + (space ? 6 : 3) * static_cast<int>(d.bodies.size());
-  EXPECT_EQ(eq.response.holonomic_constraints, points + std::max(0, model->dof() - points) -
+  EXPECT_EQ(eq.response.holonomic_constraints, points + std::max(0, model->coordinateCount() - points) -
                                                    eq.response.degrees_of_freedom -
                                                    eq.response.nonholonomic_constraints);
   ASSERT_EQ(eq.response.velocity_constraint_names.size(), d.velocity_constraints.size());
@@ -111,7 +112,7 @@ TEST(RigidBodyNode, CountsFramesAndShapesComeFromTheBodies)
   }
 
   // tf: each body's frame at the sample's q (the same stamp), as the model's frames put it.
-  const std::vector<int> parents = frameParents(d.name, d.frames, model->dof(), d.points());
+  const std::vector<int> parents = frameParents(d.name, d.frames, model->coordinateCount(), d.points());
   std::vector<std::string> names;
   for (const BodyInfo& body : d.bodies)
     names.push_back(body.name);
@@ -297,10 +298,10 @@ TEST(RigidBodyNode, VelocityConstraintsAreHeldAndTheirForcesReported)
   SetState set;
   set.request.position = toStd(states.rbegin()->second.position);
   set.request.velocity = toStd(states.rbegin()->second.velocity);
-  Eigen::MatrixXd a(s, model->dof());
+  Eigen::MatrixXd a(s, model->coordinateCount());
   model->velocityConstraints(0.0, states.rbegin()->second.position.data(), nullptr, nullptr, a.data(), nullptr,
                              nullptr);
-  for (int j = 0; j < model->dof(); ++j)
+  for (int j = 0; j < model->coordinateCount(); ++j)
     set.request.velocity[j] += 0.5 * a(0, j);  // along the first constraint's normal: A q' changes by 0.5 |a|^2
   set = call(ns() + "/set_state", set);
   EXPECT_FALSE(set.response.success);
@@ -415,14 +416,15 @@ TEST(RigidBodyNode, LinearizeAnswersAsTheOfflineModel)
   const NodeSettings settings = settingsOfNode(*model, nodeName());
   Linearize srv;
   srv.request.position = toStd(settings.initial.position);
-  srv.request.velocity.assign(static_cast<std::size_t>(model->dof()), 0.0);
-  srv.request.input.assign(static_cast<std::size_t>(model->inputCount() + model->dof()), 0.0);
+  srv.request.velocity.assign(static_cast<std::size_t>(model->coordinateCount()), 0.0);
+  srv.request.input.assign(static_cast<std::size_t>(model->inputCount() + model->coordinateCount()), 0.0);
   srv = call(ns() + "/linearize", srv);
   if (refusedForKeptConstraints(*model, srv.response))
     return;
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   const Linearization offline =
-      linearize(*model, 0.0, State{settings.initial.position, Eigen::VectorXd::Zero(model->dof())}, model->zeroInput());
+      linearize(*model, 0.0, State{settings.initial.position, Eigen::VectorXd::Zero(model->coordinateCount())},
+                model->zeroInput());
   ASSERT_EQ(srv.response.a.size(), static_cast<std::size_t>(offline.a.size()));
   ASSERT_EQ(srv.response.b.size(), static_cast<std::size_t>(offline.b.size()));
   double worst = 0.0;
@@ -458,8 +460,8 @@ TEST(RigidBodyNode, FindEquilibriumFindsOneOfTheModel)
     return;
   }
   ASSERT_TRUE(srv.response.success) << srv.response.message;
-  ASSERT_EQ(srv.response.position.size(), static_cast<std::size_t>(model->dof()));
-  const State rest{vec(srv.response.position), Eigen::VectorXd::Zero(model->dof())};
+  ASSERT_EQ(srv.response.position.size(), static_cast<std::size_t>(model->coordinateCount()));
+  const State rest{vec(srv.response.position), Eigen::VectorXd::Zero(model->coordinateCount())};
   const Dynamics d = model->dynamics(rest, 0.0, model->zeroInput());
   EXPECT_LE(d.acceleration.lpNorm<Eigen::Infinity>(), 1e-9) << srv.response.message;
   EXPECT_NEAR(srv.response.potential, d.potential_energy, 1e-12);

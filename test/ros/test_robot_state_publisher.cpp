@@ -85,7 +85,7 @@ void compareSystem(const std::string& system, tf2_ros::Buffer& buffer, Broadcast
   const std::string rsp_ns = "/" + system, node_ns = "/" + system + "_reference";
   const auto model = modelOfNode(system, rsp_ns + "/simulator");
   const SystemDescription& d = model->description();
-  const auto parents = frameParents(d.name, d.frames, model->dof(), static_cast<int>(d.particles.size()));
+  const auto parents = frameParents(d.name, d.frames, model->coordinateCount(), static_cast<int>(d.particles.size()));
   std::mt19937_64 rng(std::hash<std::string>()(system));
   // Both broadcasters connected to this listener first: tf sent before the connection is lost, and a joint state
   // stamped before it would have no transform to look up (seen once under load: 'cart' missing for 5 s).
@@ -100,7 +100,7 @@ void compareSystem(const std::string& system, tf2_ros::Buffer& buffer, Broadcast
   for (int k = 0; k < kStates; ++k)
   {
     // Inside every domain: angles anywhere, lengths near the starting state.
-    Eigen::VectorXd q(model->dof()), qd = Eigen::VectorXd::Zero(model->dof());
+    Eigen::VectorXd q(model->coordinateCount()), qd = Eigen::VectorXd::Zero(model->coordinateCount());
     for (int j = 0; j < q.size(); ++j)
       q[j] = std::string(d.coordinates[j].unit) == "rad"
                  ? std::uniform_real_distribution<double>(-M_PI, M_PI)(rng)

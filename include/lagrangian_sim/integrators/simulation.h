@@ -115,7 +115,8 @@ private:
   void build(const Formulations& models, Formulation which, const IntegratorOptions& options);
   /// The integrated model's state for a state in model()'s coordinates.
   State integratedFrom(const State& state) const;
-  /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: dof() entries of scratch for Q.
+  /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: coordinateCount() entries of scratch
+  /// for Q.
   void firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
                      double* xdot) const;
   void jacobian(double t, const double* x, double* jac) override;

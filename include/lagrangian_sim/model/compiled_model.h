@@ -41,8 +41,8 @@ struct CompiledSystem
   SystemDescription description;
   std::vector<std::array<double, 2>> domains;  ///< each coordinate's [lo, hi]
   int dimension = 2;                           ///< 2: the notes' plane; 3: space (e_z = e_x x e_y)
-  /// Empty, or why q (dof() entries) is outside the coordinates' domain where a box of domains cannot say it (the
-  /// spring pendulum's r > 0 in Cartesian coordinates); null: the domains alone.
+  /// Empty, or why q (coordinateCount() entries) is outside the coordinates' domain where a box of domains cannot say
+  /// it (the spring pendulum's r > 0 in Cartesian coordinates); null: the domains alone.
   std::function<std::string(const double* q)> domain_violation;
   ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints,
       constraint_hessians, velocity_constraints, velocity_constraint_derivatives;

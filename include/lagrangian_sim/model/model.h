@@ -96,7 +96,8 @@ struct SystemDescription
   /// coordinates, every constraint kept with a multiplier).
   std::string formulation = "minimal";
 
-  int degreesOfFreedom() const { return static_cast<int>(coordinates.size()); }
+  /// n, the number of generalised coordinates (not the degrees of freedom M: see Model::coordinateCount).
+  int coordinateCount() const { return static_cast<int>(coordinates.size()); }
   /// The points Model::particlePositions gives: the N particles, then the bodies' centres of mass.
   int points() const { return static_cast<int>(particles.size() + bodies.size()); }
 };
@@ -115,8 +116,8 @@ struct LagrangianPartials
 };
 
 /// First derivatives of the forward dynamics (q'', Q, L) at one point with respect to z = (q, q', u): columns
-/// 0..n-1 are d/dq, n..2n-1 d/dq', 2n.. d/du (n = dof()). The u columns of generalized_force are the input map dQ/du.
-/// Sized by Model::forwardDynamicsDerivatives on first use and reused after (no allocation per call).
+/// 0..n-1 are d/dq, n..2n-1 d/dq', 2n.. d/du (n = coordinateCount()). The u columns of generalized_force are the input
+/// map dQ/du. Sized by Model::forwardDynamicsDerivatives on first use and reused after (no allocation per call).
 struct ForwardDynamicsDerivatives
 {
   Eigen::MatrixXd acceleration;       ///< dq''/dz, n x (2n + inputCount())
@@ -172,8 +173,9 @@ public:
   virtual ~Model() = default;
 
   virtual const SystemDescription& description() const = 0;
-  /// n, the number of generalised coordinates (the notes' M = 2N - K_H - K_S for N particles).
-  int dof() const { return description().degreesOfFreedom(); }
+  /// n, the number of generalised coordinates q. The degrees of freedom, the notes' M = 2N + 3B - K_H - K_S, are n
+  /// less the constraints the coordinates keep (constraintCount() + velocityConstraintCount()).
+  int coordinateCount() const { return description().coordinateCount(); }
   int inputCount() const { return static_cast<int>(description().inputs.size()); }
 
   /// A workspace for the evaluations below that take one: an integrator makes one and passes it to every call. Each
@@ -181,8 +183,9 @@ public:
   virtual std::unique_ptr<ModelWorkspace> makeWorkspace() const = 0;
 
   /// q'' = M^-1 (Q - h) at (t, q, q') under the inputs u (inputCount() entries) and the direct generalised forces
-  /// q_direct (dof() entries, or null for zero), with Q and L at the same point: one evaluation of the equations.
-  /// Allocation-free with a workspace: this is the integrators' hot path. qdd and generalized_force have dof() entries.
+  /// q_direct (coordinateCount() entries, or null for zero), with Q and L at the same point: one evaluation of the
+  /// equations. Allocation-free with a workspace: this is the integrators' hot path. qdd and generalized_force have
+  /// coordinateCount() entries.
   virtual void forwardDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
                                const double* q_direct, double* qdd, double* generalized_force,
                                double* lagrangian) const = 0;
@@ -263,11 +266,11 @@ public:
   /// a body in space's R_b(q, t). None without bodies.
   virtual std::vector<Eigen::Matrix3d> bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const;
 
-  /// Empty if the equations of motion are defined at (q, q') (dof() entries each) at time t under the inputs u
-  /// (inputCount() entries) and q_direct (dof() entries; null: zero), otherwise why not: q inside the coordinates'
-  /// domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough conditioned to solve for q''
-  /// to kSolveDigits significant digits (massMatrixViolation), and T, U, L, h, Q and q'' finite. One evaluation of
-  /// the equations: the simulation judges every state it holds with it, under the inputs it holds.
+  /// Empty if the equations of motion are defined at (q, q') (coordinateCount() entries each) at time t under the
+  /// inputs u (inputCount() entries) and q_direct (coordinateCount() entries; null: zero), otherwise why not: q inside
+  /// the coordinates' domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough conditioned
+  /// to solve for q'' to kSolveDigits significant digits (massMatrixViolation), and T, U, L, h, Q and q'' finite. One
+  /// evaluation of the equations: the simulation judges every state it holds with it, under the inputs it holds.
   virtual std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
                                      const double* u = nullptr, const double* q_direct = nullptr) const = 0;
 

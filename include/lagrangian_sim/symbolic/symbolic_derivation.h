@@ -103,7 +103,8 @@ struct SymbolicDerivation
   /// sum_j a_kj q_j' + a0_k, the left-hand side of velocity constraint k.
   GiNaC::ex velocityConstraint(std::size_t k) const;
 
-  int degreesOfFreedom() const { return static_cast<int>(q.size()); }
+  /// n, the number of coordinates q (the degrees of freedom M are EquationText::degrees_of_freedom).
+  int coordinateCount() const { return static_cast<int>(q.size()); }
   int bodies() const { return static_cast<int>(body_names.size()); }
   /// The name of positions[i]: a particle's, or a body's (its centre of mass).
   std::string pointName(std::size_t i) const;
