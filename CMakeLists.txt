@@ -146,8 +146,11 @@ add_library(${PROJECT_NAME}_core
   src/model/compiled_model.cpp
   src/model/expression_program.cpp
   src/model/formulation.cpp
+  src/model/kinematic_tree.cpp
   src/model/model.cpp
   src/model/native_program.cpp
+  src/model/tape.cpp
+  src/model/tree_programs.cpp
   src/presentation/kinematics.cpp
   src/presentation/presentation.cpp
   src/presentation/urdf_writer.cpp
@@ -185,7 +188,8 @@ find_package(yaml-cpp REQUIRED)
 add_library(${PROJECT_NAME}_symbolic src/symbolic/body_reader.cpp src/symbolic/expression_compiler.cpp
                                      src/symbolic/expression_parser.cpp src/symbolic/model_compiler.cpp
                                      src/symbolic/symbolic_derivation.cpp src/symbolic/system_file.cpp
-                                     src/symbolic/system_file_reader.cpp)
+                                     src/symbolic/system_file_reader.cpp src/symbolic/tree_equation_text.cpp
+                                     src/symbolic/tree_reader.cpp)
 target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
@@ -339,6 +343,7 @@ if(CATKIN_ENABLE_TESTING)
     test_formulations
     test_frames
     test_integrators
+    test_kinematic_trees
     test_linearization
     test_lqr
     test_parameters
@@ -369,13 +374,17 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   target_link_libraries(${PROJECT_NAME}_test_cart_pendulum_controller ${PROJECT_NAME}_control)
   target_link_libraries(${PROJECT_NAME}_test_lqr ${PROJECT_NAME}_control)
+  # KDL (liborocos-kdl-dev): the independent reference for a kinematic tree's M, h and gravity terms
+  find_package(orocos_kdl REQUIRED)
+  target_include_directories(${PROJECT_NAME}_test_kinematic_trees SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_kinematic_trees ${orocos_kdl_LIBRARIES})
   # the Gauss-Legendre tableau, private to the core
   target_include_directories(${PROJECT_NAME}_test_variational PRIVATE src/integrators)
   # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
-  foreach(name test_built_in_bodies test_rigid_bodies test_spatial_bodies test_symbolic test_system_file
-               test_velocity_constraints)
+  foreach(name test_built_in_bodies test_kinematic_trees test_rigid_bodies test_spatial_bodies test_symbolic
+               test_system_file test_velocity_constraints)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")

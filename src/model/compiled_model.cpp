@@ -12,6 +12,15 @@ namespace
 {
 // How closely a state must keep a system file's constraints (relative to the terms of f and G q').
 constexpr double kOnConstraint = 1e-6;
+void expectSizes(const std::string& system, const ExpressionProgram& p, const char* name, int inputs, int outputs)
+{
+  if (p.inputCount() != inputs || p.outputCount() != outputs)
+    throw std::invalid_argument(system + ": the compiled program '" + name + "' reads " +
+                                std::to_string(p.inputCount()) + " values and writes " +
+                                std::to_string(p.outputCount()) + ", expected " + std::to_string(inputs) + " and " +
+                                std::to_string(outputs));
+}
+
 // Coordinates whose q'' a state check solves for on the stack.
 constexpr int kMaxStackDof = 16;
 
@@ -123,18 +132,18 @@ CompiledModel::CompiledModel(CompiledSystem system)
       velocity_constraints_(static_cast<int>(system_.description.velocity_constraints.size()))
 {
   const auto expect = [&](const ExpressionProgram& p, const char* name, int outputs)
-  {
-    if (p.inputCount() != width_ + 1 || p.outputCount() != outputs)
-      throw std::invalid_argument(system_.description.name + ": the compiled program '" + name + "' reads " +
-                                  std::to_string(p.inputCount()) + " values and writes " +
-                                  std::to_string(p.outputCount()) + ", expected " + std::to_string(width_ + 1) +
-                                  " and " + std::to_string(outputs));
-  };
+  { expectSizes(system_.description.name, p, name, width_ + 1, outputs); };
   expect(system_.equations, "equations", n_ * n_ + 2 * n_ + 1);
   expect(system_.terms, "terms", n_ * n_ + 2 * n_ + 4);
-  expect(system_.terms_derivatives, "terms_derivatives", n_ * n_ * n_ + (2 * n_ + 1) * width_);
   expect(system_.momentum, "momentum", 4 * n_ + 1);
-  expect(system_.momentum_derivatives, "momentum_derivatives", 6 * n_ * n_);
+  if (system_.forward_dynamics.outputCount() > 0)
+    expectSizes(system_.description.name, system_.forward_dynamics, "forward_dynamics", width_ + 1 + n_, 2 * n_ + 1);
+  if (!system_.derivatives)
+  {
+    derivatives_ = {std::move(system_.terms_derivatives), std::move(system_.momentum_derivatives),
+                    std::move(system_.forward_dynamics_derivatives)};
+    checkDerivativePrograms(derivatives_);
+  }
   expect(system_.kinematics, "kinematics", system_.dimension * points_ * (1 + n_) + bodyOrientationSize() * bodies_);
   if (constraints_ > 0)
   {
@@ -151,13 +160,50 @@ CompiledModel::CompiledModel(CompiledSystem system)
     throw std::invalid_argument(system_.description.name + ": domains or dimension of the wrong size");
 }
 
+void CompiledModel::checkDerivativePrograms(const DerivativePrograms& d) const
+{
+  const std::string& name = system_.description.name;
+  expectSizes(name, d.terms, "terms_derivatives", width_ + 1, n_ * n_ * n_ + (2 * n_ + 1) * width_);
+  expectSizes(name, d.momentum, "momentum_derivatives", width_ + 1, 6 * n_ * n_);
+  if (d.forward_dynamics.outputCount() > 0)
+    expectSizes(name, d.forward_dynamics, "forward_dynamics_derivatives", width_ + 1 + n_, (2 * n_ + 1) * width_);
+}
+
+const CompiledModel::DerivativePrograms& CompiledModel::derivativePrograms() const
+{
+  if (system_.derivatives)
+    std::call_once(derivatives_once_,
+                   [this]
+                   {
+                     CompiledSystem made;
+                     system_.derivatives(made);
+                     DerivativePrograms d{std::move(made.terms_derivatives), std::move(made.momentum_derivatives),
+                                          std::move(made.forward_dynamics_derivatives)};
+                     checkDerivativePrograms(d);
+                     derivatives_ = std::move(d);
+                   });
+  return derivatives_;
+}
+
+void CompiledModel::fit(CompiledWorkspace& w, const ExpressionProgram& program)
+{
+  if (w.registers_.size() < static_cast<std::size_t>(program.registerCount()))
+    w.registers_.resize(program.registerCount());
+  for (auto& out : w.outputs_)
+    if (out.size() < static_cast<std::size_t>(program.outputCount()))
+      out.resize(program.outputCount());
+}
+
 CompiledWorkspace::CompiledWorkspace(const CompiledModel& owner) : owner_(&owner)
 {
   std::size_t registers = 0, outputs = 0;
   const CompiledSystem& c = owner.system_;
+  // Lazily made derivative programs are not read here (another thread may be making them): fit() sizes for them.
+  const CompiledModel::DerivativePrograms none, &d = c.derivatives ? none : owner.derivatives_;
   for (const ExpressionProgram* p :
-       {&c.equations, &c.terms, &c.terms_derivatives, &c.momentum, &c.momentum_derivatives, &c.kinematics,
-        &c.constraints, &c.constraint_hessians, &c.velocity_constraints, &c.velocity_constraint_derivatives})
+       {&c.equations, &c.terms, &d.terms, &c.momentum, &d.momentum, &c.kinematics, &c.constraints,
+        &c.constraint_hessians, &c.velocity_constraints, &c.velocity_constraint_derivatives, &c.forward_dynamics,
+        &d.forward_dynamics})
   {
     registers = std::max(registers, static_cast<std::size_t>(p->registerCount()));
     outputs = std::max(outputs, static_cast<std::size_t>(p->outputCount()));
@@ -202,6 +248,16 @@ __attribute__((always_inline)) inline const double* CompiledModel::run(CompiledW
   return out;
 }
 
+const double* CompiledModel::runWithForces(CompiledWorkspace& w, const ExpressionProgram& program, double t,
+                                          const double* q, const double* qd, const double* u, const double* q_direct,
+                                          int slot) const
+{
+  double* r = w.registers_.data();
+  for (int j = 0; j < n_; ++j)
+    r[width_ + 1 + j] = q_direct ? q_direct[j] : 0.0;
+  return run(w, program, t, q, qd, u, slot);
+}
+
 __attribute__((always_inline)) inline bool CompiledModel::solveAcceleration(const double* terms, const double* q_direct,
                                                                             double* qdd) const
 {
@@ -217,6 +273,17 @@ void CompiledModel::forwardDynamics(ModelWorkspace& workspace, double t, const d
                                     double* lagrangian) const
 {
   CompiledWorkspace& w = own(workspace);
+  if (system_.forward_dynamics.outputCount() > 0)
+  {
+    const double* out = runWithForces(w, system_.forward_dynamics, t, q, qd, u, q_direct, 0);
+    for (int j = 0; j < n_; ++j)
+    {
+      qdd[j] = out[j];
+      generalized_force[j] = out[n_ + j] + (q_direct ? q_direct[j] : 0.0);
+    }
+    *lagrangian = out[2 * n_];
+    return;
+  }
   if (n_ == 1)
     return forwardDynamicsOf<1>(system_.equations, inputs_, w.registers_.data(), w.outputs_[0].data(), t, q, qd, u,
                                 q_direct, qdd, generalized_force, lagrangian);
@@ -245,12 +312,28 @@ void CompiledModel::forwardDynamicsDerivatives(ModelWorkspace& workspace, double
   Eigen::VectorXd qdd(n_);
   double lagrangian = 0.0;
   forwardDynamics(w, t, q, qd, u, q_direct, qdd.data(), out.generalized_force_value.data(), &lagrangian);
+  const DerivativePrograms& programs = derivativePrograms();
+  if (programs.forward_dynamics.outputCount() > 0)
+  {
+    fit(w, programs.forward_dynamics);
+    const double* d = runWithForces(w, programs.forward_dynamics, t, q, qd, u, q_direct, 1);
+    for (int j = 0; j < n_; ++j)
+      for (int c = 0; c < width_; ++c)
+      {
+        out.acceleration(j, c) = d[j * width_ + c];
+        out.generalized_force(j, c) = d[(n_ + j) * width_ + c];
+      }
+    for (int c = 0; c < width_; ++c)
+      out.lagrangian[c] = d[2 * n_ * width_ + c];
+    return;
+  }
   const double* terms = w.outputs_[0].data();
   Eigen::MatrixXd m(n_, n_);
   for (int j = 0; j < n_; ++j)
     for (int k = 0; k < n_; ++k)
       m(j, k) = terms[j * n_ + k];
-  const double* d = run(w, system_.terms_derivatives, t, q, qd, u, 1);
+  fit(w, programs.terms);
+  const double* d = run(w, programs.terms, t, q, qd, u, 1);
   const double* db = d + n_ * n_ * n_;
   const double* dq = db + n_ * width_;
   const double* dl = dq + n_ * width_;
@@ -290,7 +373,9 @@ void CompiledModel::momentumTerms(ModelWorkspace& workspace, double t, const dou
     return;
   out.momentum_jacobian.resize(n_, 2 * n_);
   out.force_jacobian.resize(n_, 2 * n_);
-  const double* d = run(w, system_.momentum_derivatives, t, q, qd, u, 1);
+  const ExpressionProgram& derivatives = derivativePrograms().momentum;
+  fit(w, derivatives);
+  const double* d = run(w, derivatives, t, q, qd, u, 1);
   const int block = 2 * n_ * n_;
   for (int j = 0; j < n_; ++j)
     for (int c = 0; c < 2 * n_; ++c)
@@ -406,7 +491,9 @@ LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, c
   out.dL_dqd = Eigen::Map<const Eigen::VectorXd>(m, n_);
   out.dL_dq = Eigen::Map<const Eigen::VectorXd>(m + n_, n_);
   out.d2L_dqd_dt = Eigen::Map<const Eigen::VectorXd>(m + 3 * n_ + 1, n_);
-  const double* d = run(w, system_.momentum_derivatives, t, q.data(), qd.data(), nullptr, 1);
+  const ExpressionProgram& derivatives = derivativePrograms().momentum;
+  fit(w, derivatives);
+  const double* d = run(w, derivatives, t, q.data(), qd.data(), nullptr, 1);
   const int block = 2 * n_ * n_;
   out.d2L_dq2.resize(n_, n_);
   out.d2L_dqd2.resize(n_, n_);
@@ -448,7 +535,9 @@ void CompiledModel::inverseDynamics(ModelWorkspace& workspace, double t, const d
   out.residual_derivatives.resize(n_, 2 * n_);
   out.generalized_force_derivatives.resize(n_, 2 * n_);
   out.lagrangian_derivatives.resize(2 * n_);
-  const double* d = run(w, system_.terms_derivatives, t, q, qd, u, 1);
+  const ExpressionProgram& derivatives = derivativePrograms().terms;
+  fit(w, derivatives);
+  const double* d = run(w, derivatives, t, q, qd, u, 1);
   const double* db = d + n_ * n_ * n_;
   const double* dq = db + n_ * width_;
   const double* dl = dq + n_ * width_;

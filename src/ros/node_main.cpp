@@ -62,7 +62,7 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
   };
   setup.models = setup.make_models(params);
   setup.settings = readNodeSettings(params, *setup.models.minimal);
-  setup.settings.equations = file.derivation.text();
+  setup.settings.equations = systemFileEquationText(file);
   ROS_INFO("%s: %s read, derived and compiled in %.1f ms", setup.system.c_str(), url.c_str(),
            (ros::WallTime::now() - start).toSec() * 1e3);
   return setup;

@@ -1,5 +1,7 @@
 #include "lagrangian_sim/symbolic/system_file.h"
 
+#include "lagrangian_sim/model/tree_programs.h"
+
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 #include "lagrangian_sim/symbolic/expression_parser.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
@@ -140,10 +142,10 @@ std::vector<BodyInfo> bodyInfo(const SystemFile& f, const GiNaC::exmap& at)
   return out;
 }
 
-std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& f)
+// What a file's model says of itself, whichever route compiles its programs.
+void describeFile(const SystemFile& f, const GiNaC::exmap& at, CompiledSystem& c)
 {
   const SymbolicDerivation& d = f.derivation;
-  CompiledSystem c;
   SystemDescription& desc = c.description;
   desc.name = d.system;
   desc.title = d.title;
@@ -170,7 +172,6 @@ std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& 
     desc.frames.push_back(frame);
   }
 
-  const GiNaC::exmap at = parameterValues(f);
   desc.bodies = bodyInfo(f, at);
   for (std::size_t i = 0; i < d.parameters.size(); ++i)
     desc.parameters[i].value = f.parameter_values[i];
@@ -192,13 +193,96 @@ std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& 
          !f.velocity_constraint_force_descriptions[k].empty()
              ? f.velocity_constraint_force_descriptions[k]
              : "nu |a|: the constraint's generalised force A^T nu along its unit normal a / |a| (a the coefficients)"});
-  compilePrograms(d, at, c);
+}
+
+std::shared_ptr<const CompiledModel> compileAtParameterValues(const SystemFile& f)
+{
+  const GiNaC::exmap at = parameterValues(f);
+  CompiledSystem c;
+  describeFile(f, at, c);
+  compilePrograms(f.derivation, at, c);
   return std::make_shared<const CompiledModel>(std::move(c));
+}
+
+// The file's tree at the parameters' values.
+KinematicTree numericTree(const SystemFile& f, const GiNaC::exmap& at)
+{
+  KinematicTree tree;
+  tree.name = f.source;  // what its checks' messages begin with
+  const auto value = [&](const ex& e, const std::string& what)
+  {
+    const double v = realValueAt(e, at);
+    if (!std::isfinite(v))
+      throw std::invalid_argument(f.source + ": " + what + " is not a finite number at the parameters' values");
+    return v;
+  };
+  for (const BasicTreeLink<ex>& l : f.tree.links)
+  {
+    TreeLink link;
+    link.name = l.name;
+    link.joint = l.joint;
+    link.parent = l.parent;
+    link.type = l.type == BasicTreeLink<ex>::Joint::kRevolute ? TreeLink::Joint::kRevolute : TreeLink::Joint::kPrismatic;
+    link.axis = l.axis;
+    const std::string of = "joint '" + l.joint + "': ";
+    for (int k = 0; k < 3; ++k)
+    {
+      link.origin_translation[k] = value(l.origin_translation[k], of + "the origin");
+      link.center[k] = value(l.center[k], "link '" + l.name + "': the centre of mass");
+    }
+    for (int k = 0; k < 9; ++k)
+      link.origin_rotation[k] = value(l.origin_rotation[k], of + "the origin's rotation");
+    for (int k = 0; k < 6; ++k)
+      link.inertia[k] = value(l.inertia[k], "link '" + l.name + "': the inertia");
+    link.mass = value(l.mass, "link '" + l.name + "': the mass");
+    tree.links.push_back(link);
+  }
+  for (int k = 0; k < 3; ++k)
+    tree.gravity[k] = value(f.tree.gravity[k], "gravity");
+  return tree;
+}
+
+// M(q0) positive definite: the joints determine the links' motion there (a link with neither mass nor inertia
+// about its joint's axis beyond it leaves its joint's q'' undetermined).
+void checkTreeMassMatrix(const Model& model, const SystemFile& f)
+{
+  const int n = model.coordinateCount();
+  State s{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), n), Eigen::VectorXd::Zero(n)};
+  const Eigen::MatrixXd m = model.dynamics(s, 0.0, model.zeroInput()).mass_matrix;
+  const Eigen::LLT<Eigen::MatrixXd> llt(m);
+  const double scale = m.diagonal().cwiseAbs().maxCoeff();
+  for (int j = 0; j < n; ++j)
+    if (llt.info() != Eigen::Success || !(llt.matrixL()(j, j) * llt.matrixL()(j, j) > 1e-12 * scale))
+      throw std::invalid_argument(f.source + ": the mass matrix is singular at the initial state, first at joint '" +
+                                  f.tree.links[j].joint +
+                                  "': a link with neither mass nor inertia about its joint's axis beyond it");
+}
+
+std::shared_ptr<const CompiledModel> compileTreeAtParameterValues(const SystemFile& f)
+{
+  const GiNaC::exmap at = parameterValues(f);
+  CompiledSystem c = compileTree(numericTree(f, at));
+  describeFile(f, at, c);
+  c.dimension = 3;
+  auto model = std::make_shared<const CompiledModel>(std::move(c));
+  checkTreeMassMatrix(*model, f);
+  return model;
 }
 }  // namespace
 
 std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
 {
+  if (!f.tree.links.empty())
+    return compileTreeAtParameterValues(f);
+  return compileDerivedModel(f);
+}
+
+std::shared_ptr<const CompiledModel> compileDerivedModel(const SystemFile& f)
+{
+  if (!f.derived)
+    throw std::invalid_argument(f.source + ": a tree of " + std::to_string(f.tree.links.size()) +
+                                " joints is not derived symbolically (at most " + std::to_string(kDerivedTreeJoints) +
+                                ")");
   const GiNaC::exmap at = parameterValues(f);  // a parameter below its min: refused by name, before anything else
   try
   {

@@ -45,6 +45,8 @@ SystemFile SystemFileReader::read()
 {
   readHeader();
   readParameters();
+  if (root_["tree"])
+    return readTreeFile();
   readCoordinates();
   makeSymbolTables();
   readInputNames();
@@ -66,14 +68,25 @@ void SystemFileReader::readHeader()
 {
   if (!root_.IsMap())
     r_.fail(root_, "a system file is a mapping with name, parameters, coordinates, particles, potential and inputs");
-  r_.keys(
-      root_, "the system file",
-      {"name", "description", "dimension", "parameters", "coordinates", "particles", "bodies", "potential", "inputs",
-       "initial_position", "initial_velocity", "links", "lagrangian", "constraints", "velocity_constraints"});
+  if (root_["tree"])
+  {
+    // A tree's coordinates are its joints, its bodies its links and U their weight: the keys that say those
+    // otherwise have no place beside it (nor, as yet, inputs and constraints).
+    r_.keys(root_, "a system file with a tree",
+            {"name", "description", "dimension", "parameters", "tree", "gravity", "initial_position",
+             "initial_velocity"});
+    if (!root_["name"])
+      r_.fail(root_, "the key 'name' is missing");
+  }
+  else
+    r_.keys(
+        root_, "the system file",
+        {"name", "description", "dimension", "parameters", "coordinates", "particles", "bodies", "potential", "inputs",
+         "initial_position", "initial_velocity", "links", "lagrangian", "constraints", "velocity_constraints"});
   for (const char* required : {"name", "coordinates"})
-    if (!root_[required])
+    if (!root_[required] && !root_["tree"])
       r_.fail(root_, std::string("the key '") + required + "' is missing");
-  if (!root_["particles"] && !root_["bodies"] && !root_["lagrangian"])
+  if (!root_["particles"] && !root_["bodies"] && !root_["lagrangian"] && !root_["tree"])
     r_.fail(root_, "the key 'particles' is missing (or 'bodies', or give the Lagrangian itself as 'lagrangian')");
   d_.system = r_.name(root_["name"], "name");
   if (root_["dimension"])
@@ -555,7 +568,7 @@ void SystemFileReader::checkMassMatrix(const GiNaC::exmap& at) const
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
   const Eigen::VectorXd sv = svd.singularValues();
   if (!(sv.minCoeff() > 1e-12 * sv.maxCoeff()))
-    r_.fail(root_["coordinates"],
+    r_.fail(root_["coordinates"] ? root_["coordinates"] : root_["tree"],
             "the mass matrix is singular at the initial state: the coordinates do not determine the "
             "particles' positions and bodies' orientations there (or a particle has no mass, or a body no inertia)");
 }

@@ -57,6 +57,14 @@ private:
   void readBodyLoad(const YAML::Node& in, const std::string& what);
   void checkBodyInertias(const GiNaC::exmap& at) const;
 
+  // tree_reader.cpp: a kinematic tree (`tree:`), its joints the coordinates and its links bodies in space.
+  SystemFile readTreeFile();
+  void readTreeJoints();
+  void readTreeLinks();
+  std::array<GiNaC::ex, 3> readTreeVector(const YAML::Node& n, const std::string& what);
+  void checkTreeInertias() const;
+  void deriveTree();
+
   void countCoordinates();
   void readPotential();
   void readInputLoads();
@@ -85,7 +93,7 @@ private:
   /// The symbols each kind of expression may use: parameters alone (masses, sizes), with q and t (positions, U), and
   /// with q' and the inputs (forces).
   GiNaC::symtab of_parameters_, of_positions_, of_forces_;
-  YAML::Node particles_, bodies_;
+  YAML::Node particles_, bodies_, tree_;
   std::vector<GiNaC::ex> masses_;
   std::map<std::string, std::size_t> particle_index_, body_index_;
   std::vector<std::array<GiNaC::ex, 3>> forces_;  ///< on each particle, world components

@@ -30,12 +30,6 @@ const char* const kUsage =
 
 SymbolicDerivation derive(const std::string& system, const SymbolicOptions& options)
 {
-  if (isSystemFilePath(system))
-  {
-    if (!options.options.empty())
-      throw std::invalid_argument("a system file has no options (--option, --spring-model): " + system);
-    return readSystemFile(system, options).derivation;
-  }
   return withSystem(system, [&](auto tag) { return deriveSymbolic<decltype(tag)::template Type>(options); });
 }
 
@@ -280,6 +274,43 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
   if (latex)
     out << "\\end{document}\n";
 }
+// A tree too large to derive from L: its recursions and data (treeEquationText), a few lines per joint.
+void printTree(const SystemFile& f, bool latex, std::ostream& out)
+{
+  const Printer p{latex, out};
+  const EquationText t = treeEquationText(f);
+  const std::string& title = f.derivation.title;
+  if (latex)
+    out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n"
+        << "\\begin{document}\n\\section*{" << title << "}\n";
+  else
+    out << title << " (" << t.system << ")\n";
+  const std::size_t n = t.coordinates.size();
+  p.heading("Degrees of freedom");
+  p.text("A kinematic tree of B = " + std::to_string(n) + " links in space, each moved by one joint from its parent: " +
+         "K_H = 5B = " + std::to_string(t.holonomic_constraints) + ", M = 6B - K_H = " + std::to_string(n) +
+         " (more than " + std::to_string(kDerivedTreeJoints) +
+         " joints: the equations are printed as the recursions that evaluate them, not expanded)");
+  p.heading("Energies and the Lagrangian");
+  p.begin();
+  p.line("T", latex ? t.kinetic_energy_latex : t.kinetic_energy);
+  p.line("U", latex ? t.potential_energy_latex : t.potential_energy);
+  p.line("L", t.lagrangian);
+  p.end();
+  p.heading(latex ? "Euler-Lagrange equations, by the recursive Newton-Euler algorithm"
+                  : "Euler-Lagrange equations d/dt(dL/dq_j_dot) - dL/dq_j = Q_j, by the recursive Newton-Euler "
+                    "algorithm: joint j's axis a_j against the force (moment) its link's subtree needs");
+  p.begin();
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    const std::string& e = latex ? t.equations_latex[j] : t.equations[j];
+    const auto split = e.find(" = ");
+    p.line(e.substr(0, split), e.substr(split + 3));
+  }
+  p.end();
+  if (latex)
+    out << "\\end{document}\n";
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -311,7 +342,18 @@ int main(int argc, char** argv)
     for (const auto& [name, text] : system_arguments.params)
       options.values[name] = parseNumber("--param " + name, text);
     options.options = system_arguments.options;
-    print(derive(system, options), latex, options, std::cout);
+    if (!isSystemFilePath(system))
+      print(derive(system, options), latex, options, std::cout);
+    else
+    {
+      if (!options.options.empty())
+        throw std::invalid_argument("a system file has no options (--option, --spring-model): " + system);
+      const SystemFile f = readSystemFile(system, options);
+      if (f.derived)
+        print(f.derivation, latex, options, std::cout);
+      else
+        printTree(f, latex, std::cout);
+    }
   }
   catch (const std::exception& e)
   {

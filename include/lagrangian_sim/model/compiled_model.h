@@ -23,11 +23,16 @@
 //                         (empty without velocity constraints)
 //   velocity_constraint_derivatives: dA_kj/dq_i (s blocks n x n, index (k n + j) n + i), each one's physical force
 //                         per unit multiplier (s) (empty without)
+// and, for a system whose q'' has a program of its own (a kinematic tree's articulated-body algorithm), reading
+// (z, t, tau) with tau the direct generalised forces (n more registers):
+//   forward_dynamics:     q'', Q, L (the hot path instead of equations' M and b and a solve)
+//   forward_dynamics_derivatives: dq''/dz, dQ/dz (n x (2n + inputCount()) each, row-major), dL/dz
 #pragma once
 
 #include <array>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -46,6 +51,10 @@ struct CompiledSystem
   std::function<std::string(const double* q)> domain_violation;
   ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints,
       constraint_hessians, velocity_constraints, velocity_constraint_derivatives;
+  ExpressionProgram forward_dynamics, forward_dynamics_derivatives;  ///< empty, or as above
+  /// Null, or what makes terms_derivatives, momentum_derivatives and forward_dynamics_derivatives when a model first
+  /// needs one of them (left empty until then: their size grows as n^3 where the rest grows as n^2).
+  std::function<void(CompiledSystem&)> derivatives;
 };
 
 class CompiledModel;
@@ -122,12 +131,28 @@ private:
   /// Runs `program` at (z, t), z = (q, q', u) (null q' or u: zero), into the workspace's output buffer `slot` (0 or 1).
   const double* run(CompiledWorkspace& w, const ExpressionProgram& program, double t, const double* q, const double* qd,
                     const double* u, int slot) const;
+  /// The same for a program that also reads the direct generalised forces tau (registers after t; null: zero).
+  const double* runWithForces(CompiledWorkspace& w, const ExpressionProgram& program, double t, const double* q,
+                              const double* qd, const double* u, const double* q_direct, int slot) const;
   /// q'' from the terms program's outputs: M q'' = q_direct - b (Cholesky; false if M is not positive definite).
   bool solveAcceleration(const double* terms, const double* q_direct, double* qdd) const;
   /// How many kinematics outputs a body's orientation takes: its angle in the plane, its rotation's 9 in space.
   int bodyOrientationSize() const { return system_.dimension == 3 ? 9 : 1; }
+  struct DerivativePrograms
+  {
+    ExpressionProgram terms, momentum, forward_dynamics;  ///< CompiledSystem's *_derivatives
+  };
+  /// The derivative programs, made on the first call where the system makes them lazily (thread-safe: a model is
+  /// shared, const, between threads, and call_once orders the one write before every read).
+  const DerivativePrograms& derivativePrograms() const;
+  /// Throws std::invalid_argument when the derivative programs' sizes do not match the description.
+  void checkDerivativePrograms(const DerivativePrograms& d) const;
+  /// The program's registers and outputs in the workspace, grown for a program made after it was.
+  static void fit(CompiledWorkspace& w, const ExpressionProgram& program);
 
   CompiledSystem system_;
+  mutable std::once_flag derivatives_once_;
+  mutable DerivativePrograms derivatives_;
   int n_, inputs_, points_, bodies_, width_, constraints_, velocity_constraints_;
 };
 

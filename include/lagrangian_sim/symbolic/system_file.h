@@ -13,6 +13,7 @@
 
 #include "lagrangian_sim/model/compiled_model.h"
 #include "lagrangian_sim/model/formulation.h"
+#include "lagrangian_sim/model/kinematic_tree.h"
 #include "lagrangian_sim/presentation/presentation.h"
 #include "lagrangian_sim/model/parameter_source.h"
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
@@ -55,10 +56,21 @@ struct SystemFile
   std::vector<std::string> constraint_force_descriptions;
   /// The same for each of derivation.velocity_constraint_names.
   std::vector<std::string> velocity_constraint_descriptions, velocity_constraint_force_descriptions;
+  /// A kinematic tree (the file's `tree:`; no links otherwise), in the parameters' symbols: its joints are the
+  /// coordinates, its links the bodies (in space), U their weight in `gravity`. Its model comes from the tree's
+  /// recursions (tree_programs.h).
+  BasicKinematicTree<GiNaC::ex> tree;
+  /// Whether `derivation` holds the equations derived from L (every file but a tree of more than kDerivedTreeJoints
+  /// joints, whose printed equations are the recursions': treeEquationText).
+  bool derived = true;
   /// Every expression the file gives, in its order: a failure found later (while deriving, or compiling at other
   /// parameter values) is named by the first of them that fails the same way on its own.
   std::vector<SystemFileExpression> expressions;
 };
+
+/// The largest tree a system file's reader also derives symbolically from L (its printed equations, and the oracle
+/// the tree's recursions are tested against); a larger tree's equations are printed as its recursions.
+constexpr std::size_t kDerivedTreeJoints = 6;
 
 /// The largest system file read, in bytes (1 MiB); each expression in it has the limits of expression_parser.h.
 constexpr std::size_t kMaxSystemFileSize = 1 << 20;
@@ -82,6 +94,19 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
 /// f.parameter_values (a caller may set them, each checked against its min here). Throws std::invalid_argument naming
 /// a parameter below its min or an expression that does not compile.
 std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f);
+
+/// The same by the symbolic route (L differentiated and compiled, compilePrograms) for a file whose derivation holds
+/// its equations (f.derived): for a tree, the test oracle of its recursions.
+std::shared_ptr<const CompiledModel> compileDerivedModel(const SystemFile& f);
+
+/// The equations of a tree too large to derive from L (f.derived false), as get_equations and the equations tool
+/// print them: T, U and L as sums over the links of named quantities (each link's velocities, by the recursions
+/// that compute them), the equations of motion as the recursive Newton-Euler algorithm's residuals, and the size
+/// of the programs that evaluate them. Bounded by the tree's size (a few lines per link).
+EquationText treeEquationText(const SystemFile& f);
+
+/// The file's equations as text: its derivation's (SymbolicDerivation::text) or its tree's (treeEquationText).
+EquationText systemFileEquationText(const SystemFile& f);
 
 /// How the file's system is shown: a sphere per particle (of its mass at the parameters' values) and its links.
 Presentation compileSystemPresentation(const SystemFile& f);

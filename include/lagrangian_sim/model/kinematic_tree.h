@@ -1,0 +1,220 @@
+// A kinematic tree of rigid bodies in space: each link placed relative to its parent (or the fixed world) by a joint
+// that one coordinate moves, a turn about an axis or a slide along it, and the links' poses in world axes. Its
+// equations come from link-by-link recursions (tree_dynamics.h), templated on the scalar like the poses: with
+// double they are the numbers; traced with TapeValue (tape.h) they are the compiled programs of the one evaluator
+// (tree_programs.h). Plain C++, in the core; the conventions are URDF's (a joint frame given by its origin in the
+// parent's frame, the axis in the joint frame; the inertia about the centre of mass in the link's axes).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace lagrangian_sim
+{
+template <class S>
+using Vector3 = std::array<S, 3>;
+template <class S>
+using Matrix3 = std::array<S, 9>;  ///< row-major
+
+/// A link and the joint that moves it; P is the type of its numbers (double, or a symbolic expression in a system
+/// file's parameters); the axis is a number always.
+template <class P>
+struct BasicTreeLink
+{
+  enum class Joint
+  {
+    kRevolute,   ///< a turn by q about the axis (rad)
+    kPrismatic,  ///< a slide by q along the axis (m)
+  };
+  std::string name;   ///< the link
+  std::string joint;  ///< its joint, the coordinate's name
+  int parent = -1;    ///< the parent link's index, -1 for the fixed world
+  Joint type = Joint::kRevolute;
+  std::array<P, 3> origin_translation{{P(0), P(0), P(0)}};  ///< the joint frame's origin in the parent's frame, m
+  std::array<P, 9> origin_rotation{{P(1), P(0), P(0), P(0), P(1), P(0), P(0), P(0), P(1)}};  ///< its axes, ditto
+  std::array<double, 3> axis{{0.0, 0.0, 1.0}};  ///< unit, in the joint frame
+  P mass = P(0);                                ///< kg
+  std::array<P, 3> center{{P(0), P(0), P(0)}};  ///< the centre of mass in the link's frame, m
+  std::array<P, 6> inertia{{P(0), P(0), P(0), P(0), P(0), P(0)}};  ///< ixx, iyy, izz, ixy, ixz, iyz about it, kg m^2
+};
+
+template <class P>
+struct BasicKinematicTree
+{
+  std::string name;
+  std::vector<BasicTreeLink<P>> links;  ///< link j moved by coordinate j, each after its parent
+  std::array<P, 3> gravity{{P(0), P(0), P(-9.81)}};  ///< m/s^2, in world axes
+
+  /// Throws std::invalid_argument naming the first link that is not a link of a tree: a parent not before it, an
+  /// axis not of unit length, an origin rotation that is not one, a negative mass, an inertia no body has (a
+  /// principal moment below 0 or above the sum of the other two), a name given twice. (Numeric trees only.)
+  void validate() const;
+};
+
+using TreeLink = BasicTreeLink<double>;
+using KinematicTree = BasicKinematicTree<double>;
+template <>
+void KinematicTree::validate() const;
+
+/// Link i's frame in world axes at q.
+template <class S>
+struct LinkPose
+{
+  Matrix3<S> rotation;  ///< the link's axes in world
+  Vector3<S> origin;    ///< its frame's origin (on the joint axis), world
+  Vector3<S> axis;      ///< its joint axis, world
+  Vector3<S> center;    ///< its centre of mass, world
+};
+
+/// A number as the scalar S: S(v), except where a scalar's own exact form differs (a symbolic expression's exact
+/// rational, specialised where that scalar is used), so that an axis of 0s and 1s stays exact.
+template <class S>
+S number(double v)
+{
+  return S(v);
+}
+
+namespace tree_detail
+{
+template <class S, class P>
+S scalar(const P& p)
+{
+  if constexpr (std::is_same_v<P, double>)
+    return number<S>(p);
+  else
+    return S(p);
+}
+
+template <class S>
+Vector3<S> cross(const Vector3<S>& a, const Vector3<S>& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+template <class S>
+S dot(const Vector3<S>& a, const Vector3<S>& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class S>
+Vector3<S> plus(const Vector3<S>& a, const Vector3<S>& b)
+{
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+template <class S>
+Vector3<S> minus(const Vector3<S>& a, const Vector3<S>& b)
+{
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+template <class S>
+Vector3<S> times(const S& s, const Vector3<S>& a)
+{
+  return {s * a[0], s * a[1], s * a[2]};
+}
+template <class S, class T>
+Vector3<S> rotate(const std::array<T, 9>& r, const Vector3<S>& v)
+{
+  Vector3<S> out;
+  for (int i = 0; i < 3; ++i)
+    out[i] = scalar<S>(r[3 * i]) * v[0] + scalar<S>(r[3 * i + 1]) * v[1] + scalar<S>(r[3 * i + 2]) * v[2];
+  return out;
+}
+template <class S, class T>
+Matrix3<S> product(const Matrix3<S>& a, const std::array<T, 9>& b)
+{
+  Matrix3<S> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out[3 * i + j] = a[3 * i] * scalar<S>(b[j]) + a[3 * i + 1] * scalar<S>(b[3 + j]) + a[3 * i + 2] * scalar<S>(b[6 + j]);
+  return out;
+}
+template <class S, class P>
+Vector3<S> constant(const std::array<P, 3>& v)
+{
+  return {scalar<S>(v[0]), scalar<S>(v[1]), scalar<S>(v[2])};
+}
+
+/// The turn by q about the unit axis a: an elementary rotation where a is a coordinate axis (URDF's usual case; its
+/// zeros and ones exact, so that a trace folds them), Rodrigues' formula otherwise.
+template <class S>
+Matrix3<S> turn(const std::array<double, 3>& a, const S& q)
+{
+  using std::cos;
+  using std::sin;
+  const S c = cos(q), s = sin(q), zero = number<S>(0.0), one = number<S>(1.0);
+  for (int k = 0; k < 3; ++k)
+    if ((a[k] == 1.0 || a[k] == -1.0) && a[(k + 1) % 3] == 0.0 && a[(k + 2) % 3] == 0.0)
+    {
+      const S sk = a[k] > 0.0 ? s : -s;
+      const int i = (k + 1) % 3, j = (k + 2) % 3;
+      Matrix3<S> r{zero, zero, zero, zero, zero, zero, zero, zero, zero};
+      r[3 * k + k] = one;
+      r[3 * i + i] = c;
+      r[3 * j + j] = c;
+      r[3 * i + j] = -sk;
+      r[3 * j + i] = sk;
+      return r;
+    }
+  const S v = one - c;
+  const auto n = [](double x) { return number<S>(x); };
+  return {c + v * n(a[0] * a[0]),        v * n(a[0] * a[1]) - s * n(a[2]), v * n(a[0] * a[2]) + s * n(a[1]),
+          v * n(a[0] * a[1]) + s * n(a[2]), c + v * n(a[1] * a[1]),        v * n(a[1] * a[2]) - s * n(a[0]),
+          v * n(a[0] * a[2]) - s * n(a[1]), v * n(a[1] * a[2]) + s * n(a[0]), c + v * n(a[2] * a[2])};
+}
+
+}  // namespace tree_detail
+
+/// Every link's pose at q (coordinateCount() = links.size() entries), parents first.
+template <class S, class P>
+std::vector<LinkPose<S>> linkPoses(const BasicKinematicTree<P>& tree, const S* q)
+{
+  using namespace tree_detail;
+  std::vector<LinkPose<S>> poses(tree.links.size());
+  for (std::size_t i = 0; i < tree.links.size(); ++i)
+  {
+    const BasicTreeLink<P>& link = tree.links[i];
+    LinkPose<S>& p = poses[i];
+    Matrix3<S> joint_frame;  // the joint frame's axes in world
+    Vector3<S> origin;
+    if (link.parent < 0)
+    {
+      for (int k = 0; k < 9; ++k)
+        joint_frame[k] = scalar<S>(link.origin_rotation[k]);
+      origin = constant<S>(link.origin_translation);
+    }
+    else
+    {
+      const LinkPose<S>& parent = poses[link.parent];
+      joint_frame = product(parent.rotation, link.origin_rotation);
+      origin = plus(parent.origin, rotate(parent.rotation, constant<S>(link.origin_translation)));
+    }
+    p.axis = rotate(joint_frame, constant<S>(link.axis));
+    if (link.type == BasicTreeLink<P>::Joint::kRevolute)
+    {
+      p.rotation = product(joint_frame, turn(link.axis, q[i]));
+      p.origin = origin;
+    }
+    else
+    {
+      p.rotation = joint_frame;
+      p.origin = plus(origin, times(q[i], p.axis));
+    }
+    p.center = plus(p.origin, rotate(p.rotation, constant<S>(link.center)));
+  }
+  return poses;
+}
+
+/// U = -sum over links of m g . r_c.
+template <class S, class P>
+S potentialEnergy(const BasicKinematicTree<P>& tree, const std::vector<LinkPose<S>>& poses)
+{
+  S energy = number<S>(0.0);
+  for (std::size_t i = 0; i < tree.links.size(); ++i)
+    energy = energy - tree_detail::scalar<S>(tree.links[i].mass) *
+                          tree_detail::dot(tree_detail::constant<S>(tree.gravity), poses[i].center);
+  return energy;
+}
+
+}  // namespace lagrangian_sim

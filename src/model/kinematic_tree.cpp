@@ -1,0 +1,91 @@
+#include "lagrangian_sim/model/kinematic_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace lagrangian_sim
+{
+namespace
+{
+constexpr double kTolerance = 1e-9;
+
+bool isRotation(const std::array<double, 9>& r)
+{
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+    {
+      double s = 0.0;
+      for (int k = 0; k < 3; ++k)
+        s += r[3 * k + i] * r[3 * k + j];
+      if (std::abs(s - (i == j ? 1.0 : 0.0)) > kTolerance)
+        return false;
+    }
+  const double det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
+                     r[2] * (r[3] * r[7] - r[4] * r[6]);
+  return std::abs(det - 1.0) <= kTolerance;
+}
+
+// The principal moments' conditions without an eigen-solver: a symmetric I is a body's inertia if and only if
+// J = tr(I)/2 - I (the mass distribution's second moments) is positive semidefinite, which its principal minors say.
+bool isInertia(const std::array<double, 6>& i)
+{
+  const double half = 0.5 * (i[0] + i[1] + i[2]);
+  const double j[9] = {half - i[0], -i[3], -i[4], -i[3], half - i[1], -i[5], -i[4], -i[5], half - i[2]};
+  const double scale = std::max({std::abs(i[0]), std::abs(i[1]), std::abs(i[2]), 1e-300});
+  const double tol = kTolerance * scale;
+  for (int k = 0; k < 3; ++k)
+    if (j[4 * k] < -tol)
+      return false;
+  for (const auto& [a, b] : {std::pair<int, int>{0, 1}, {0, 2}, {1, 2}})
+    if (j[4 * a] * j[4 * b] - j[3 * a + b] * j[3 * a + b] < -tol * scale)
+      return false;
+  const double det = j[0] * (j[4] * j[8] - j[5] * j[7]) - j[1] * (j[3] * j[8] - j[5] * j[6]) +
+                     j[2] * (j[3] * j[7] - j[4] * j[6]);
+  return det >= -tol * scale * scale;
+}
+}  // namespace
+
+template <>
+void KinematicTree::validate() const
+{
+  std::set<std::string> links_seen, joints_seen;
+  for (std::size_t i = 0; i < links.size(); ++i)
+  {
+    const TreeLink& l = links[i];
+    const std::string what = name + ": link '" + l.name + "' (" + std::to_string(i) + ")";
+    if (l.name.empty() || l.joint.empty())
+      throw std::invalid_argument(what + " needs a name and a joint name");
+    if (!links_seen.insert(l.name).second)
+      throw std::invalid_argument(what + ": the link name is given twice");
+    if (!joints_seen.insert(l.joint).second)
+      throw std::invalid_argument(what + ": the joint name '" + l.joint + "' is given twice");
+    if (l.parent < -1 || l.parent >= static_cast<int>(i))
+      throw std::invalid_argument(what + ": its parent " + std::to_string(l.parent) +
+                                  " is not a link before it (or -1, the world)");
+    const double norm = std::sqrt(l.axis[0] * l.axis[0] + l.axis[1] * l.axis[1] + l.axis[2] * l.axis[2]);
+    if (!(std::abs(norm - 1.0) <= kTolerance))
+      throw std::invalid_argument(what + ": the axis of joint '" + l.joint + "' is not of unit length");
+    if (!isRotation(l.origin_rotation))
+      throw std::invalid_argument(what + ": the origin rotation of joint '" + l.joint + "' is not a rotation");
+    for (double v : l.origin_translation)
+      if (!std::isfinite(v))
+        throw std::invalid_argument(what + ": the origin of joint '" + l.joint + "' is not finite");
+    if (!(l.mass >= 0.0) || !std::isfinite(l.mass))
+      throw std::invalid_argument(what + ": the mass must be finite and at least 0");
+    for (double v : l.center)
+      if (!std::isfinite(v))
+        throw std::invalid_argument(what + ": the centre of mass is not finite");
+    if (!std::all_of(l.inertia.begin(), l.inertia.end(), [](double v) { return std::isfinite(v); }) ||
+        !isInertia(l.inertia))
+      throw std::invalid_argument(what +
+                                  ": the inertia is no body's (a principal moment below 0, or one above the sum of the "
+                                  "other two)");
+  }
+  for (double g : gravity)
+    if (!std::isfinite(g))
+      throw std::invalid_argument(name + ": the gravity is not finite");
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,200 @@
+#include "lagrangian_sim/model/tree_programs.h"
+
+#include <limits>
+#include <utility>
+
+#include "lagrangian_sim/model/tape.h"
+#include "lagrangian_sim/model/tree_dynamics.h"
+
+namespace lagrangian_sim
+{
+namespace
+{
+// Everything the programs are made of, traced once on one tape over (q, q', t, tau), so that what two programs
+// share (the links' transforms, above all) is one set of nodes. tau, the generalised forces the articulated-body
+// algorithm takes, is read by the forward-dynamics programs alone.
+struct TreeTrace
+{
+  explicit TreeTrace(const KinematicTree& tree)
+      : n(static_cast<int>(tree.links.size())), width(2 * n), tape(3 * n + 1), zero(tape.constant(0.0))
+  {
+    std::vector<TapeValue> q, qd, tau;
+    for (int j = 0; j < n; ++j)
+    {
+      q.emplace_back(&tape, j);
+      qd.emplace_back(&tape, n + j);
+      tau.emplace_back(&tape, width + 1 + j);
+    }
+    const auto x = linkTransforms(tree, q.data());
+    poses = linkPoses(tree, q.data());
+    for (const TapeValue& m : massMatrix(tree, x))
+      mass.push_back(m.nodeOn(tape));
+    std::vector<TapeValue> h(n);
+    inverseDynamics(tree, x, qd.data(), static_cast<const TapeValue*>(nullptr), true, h.data());
+    for (const TapeValue& b : h)
+      bias.push_back(b.nodeOn(tape));
+    for (const TapeValue& a : forwardDynamics(tree, x, qd.data(), tau.data()))
+      acceleration.push_back(a.nodeOn(tape));
+    kinetic = kineticEnergy(tree, x, qd.data()).nodeOn(tape);
+    potential = potentialEnergy(tree, poses).nodeOn(tape);
+    lagrangian = tape.subtract(kinetic, potential);
+    jacobi = tape.add(kinetic, potential);  // no explicit t: p . q' - L = 2 T - L = T + U
+  }
+
+  std::vector<int> gradient(int node, int from, int count)
+  {
+    std::vector<int> out;
+    for (int k = from; k < from + count; ++k)
+      out.push_back(tape.derivative(node, k));
+    return out;
+  }
+  void append(std::vector<int>& to, const std::vector<int>& what) { to.insert(to.end(), what.begin(), what.end()); }
+  ExpressionProgram program(const std::vector<int>& outputs) { return tape.program(outputs, width + 1); }
+
+  int n, width;
+  Tape tape;
+  std::vector<LinkPose<TapeValue>> poses;
+  std::vector<int> mass, bias, acceleration;
+  int zero, kinetic = 0, potential = 0, lagrangian = 0, jacobi = 0;
+};
+
+void compileDynamics(TreeTrace& tr, CompiledSystem& c)
+{
+  const int n = tr.n;
+  const std::vector<int> forces(n, tr.zero);  // Q: a tree has no applied-force inputs of its own
+  std::vector<int> equations = tr.mass;
+  tr.append(equations, tr.bias);
+  tr.append(equations, forces);
+  std::vector<int> terms = equations;
+  equations.push_back(tr.lagrangian);
+  c.equations = tr.program(equations);
+  for (int e : {tr.kinetic, tr.potential, tr.lagrangian, tr.jacobi})
+    terms.push_back(e);
+  c.terms = tr.program(terms);
+  std::vector<int> forward = tr.acceleration;
+  tr.append(forward, forces);
+  forward.push_back(tr.lagrangian);
+  c.forward_dynamics = tr.tape.program(forward);
+}
+
+void compileMomentum(TreeTrace& tr, CompiledSystem& c)
+{
+  const int n = tr.n;
+  std::vector<int> momentum;  // p = M q', dL/dq, Q, L, dp/dt
+  for (int j = 0; j < n; ++j)
+  {
+    int p = tr.zero;
+    for (int k = 0; k < n; ++k)
+      p = tr.tape.add(p, tr.tape.multiply(tr.mass[j * n + k], n + k));
+    momentum.push_back(p);
+  }
+  tr.append(momentum, tr.gradient(tr.lagrangian, 0, n));
+  momentum.insert(momentum.end(), n, tr.zero);
+  momentum.push_back(tr.lagrangian);
+  momentum.insert(momentum.end(), n, tr.zero);  // no explicit t
+  c.momentum = tr.program(momentum);
+}
+
+void compileKinematics(TreeTrace& tr, CompiledSystem& c)
+{
+  std::vector<int> kinematics;
+  for (const auto& pose : tr.poses)
+    for (const TapeValue& x : pose.center)
+      kinematics.push_back(x.nodeOn(tr.tape));
+  for (const auto& pose : tr.poses)
+    for (const TapeValue& x : pose.center)
+      tr.append(kinematics, tr.gradient(x.nodeOn(tr.tape), 0, tr.n));
+  for (const auto& pose : tr.poses)
+    for (const TapeValue& x : pose.rotation)
+      kinematics.push_back(x.nodeOn(tr.tape));
+  c.kinematics = tr.program(kinematics);
+}
+
+// The derivative programs, made when a model first needs them (an implicit integrator's Jacobian, linearize): their
+// sizes grow as n^2 (dq''/dz) and n^3 (dM/dq), and a node that only integrates explicitly never pays for them.
+void compileDerivatives(const KinematicTree& tree, CompiledSystem& c)
+{
+  TreeTrace tr(tree);
+  const int n = tr.n;
+  std::vector<int> derivatives;  // dM_jk/dq_l, db/dz, dQ/dz, dL/dz
+  for (int e : tr.mass)
+    tr.append(derivatives, tr.gradient(e, 0, n));
+  for (int e : tr.bias)
+    tr.append(derivatives, tr.gradient(e, 0, tr.width));
+  derivatives.insert(derivatives.end(), n * tr.width, tr.zero);
+  const std::vector<int> dl = tr.gradient(tr.lagrangian, 0, tr.width);
+  tr.append(derivatives, dl);
+  c.terms_derivatives = tr.program(derivatives);
+
+  std::vector<int> forward;  // dq''/dz, dQ/dz, dL/dz
+  for (int e : tr.acceleration)
+    tr.append(forward, tr.gradient(e, 0, tr.width));
+  forward.insert(forward.end(), n * tr.width, tr.zero);
+  tr.append(forward, dl);
+  c.forward_dynamics_derivatives = tr.tape.program(forward);
+
+  std::vector<int> momentum;  // dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q')
+  for (int j = 0; j < n; ++j)
+  {
+    for (int l = 0; l < n; ++l)  // p = M q': dp_j/dq_l = (dM_jk/dq_l) q'_k
+    {
+      int s = tr.zero;
+      for (int k = 0; k < n; ++k)
+        s = tr.tape.add(s, tr.tape.multiply(tr.tape.derivative(tr.mass[j * n + k], l), n + k));
+      momentum.push_back(s);
+    }
+    for (int l = 0; l < n; ++l)
+      momentum.push_back(tr.mass[j * n + l]);
+  }
+  for (int j = 0; j < n; ++j)
+    tr.append(momentum, tr.gradient(dl[j], 0, tr.width));
+  momentum.insert(momentum.end(), n * tr.width, tr.zero);
+  c.momentum_derivatives = tr.program(momentum);
+}
+
+SystemDescription describe(const KinematicTree& tree)
+{
+  SystemDescription d;
+  d.name = tree.name;
+  d.title = "Kinematic tree '" + tree.name + "'";
+  for (const TreeLink& link : tree.links)
+  {
+    const bool revolute = link.type == TreeLink::Joint::kRevolute;
+    d.coordinates.push_back({link.joint, revolute ? "rad" : "m",
+                             std::string(revolute ? "the turn" : "the slide") + " of joint '" + link.joint +
+                                 "', moving link '" + link.name + "'"});
+    BodyInfo body;
+    body.name = link.name;
+    body.description = "link '" + link.name + "'";
+    body.spatial = true;
+    d.bodies.push_back(body);
+  }
+  d.default_position.assign(tree.links.size(), 0.0);
+  d.default_velocity.assign(tree.links.size(), 0.0);
+  d.default_state_description = "at rest with every joint at 0";
+  return d;
+}
+}  // namespace
+
+CompiledSystem compileTree(const KinematicTree& tree)
+{
+  tree.validate();
+  CompiledSystem c;
+  c.description = describe(tree);
+  c.dimension = 3;
+  c.domains.assign(tree.links.size(),
+                   {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()});
+  TreeTrace trace(tree);
+  compileDynamics(trace, c);
+  compileMomentum(trace, c);
+  compileKinematics(trace, c);
+  c.derivatives = [tree](CompiledSystem& s) { compileDerivatives(tree, s); };
+  return c;
+}
+
+std::shared_ptr<const CompiledModel> treeModel(const KinematicTree& tree)
+{
+  return std::make_shared<const CompiledModel>(compileTree(tree));
+}
+
+}  // namespace lagrangian_sim

@@ -1,0 +1,73 @@
+// A large tree's printed equations: the recursions that evaluate T, U and the equations of motion, written once for
+// all links with the tree's data per joint, instead of expressions whose expanded size grows without bound.
+#include <sstream>
+
+#include "lagrangian_sim/symbolic/system_file.h"
+
+namespace lagrangian_sim
+{
+namespace
+{
+std::string vectorText(const std::array<GiNaC::ex, 3>& v)
+{
+  return "[" + toText(v[0]) + ", " + toText(v[1]) + ", " + toText(v[2]) + "]";
+}
+
+std::string axisText(const std::array<double, 3>& a)
+{
+  std::ostringstream out;
+  out << "[" << a[0] << ", " << a[1] << ", " << a[2] << "]";
+  return out.str();
+}
+}  // namespace
+
+EquationText treeEquationText(const SystemFile& f)
+{
+  const SymbolicDerivation& d = f.derivation;
+  EquationText t;
+  t.system = d.system;
+  for (const auto& s : d.q)
+    t.coordinates.push_back(s.get_name());
+  t.bodies = static_cast<int>(f.tree.links.size());
+  t.holonomic_constraints = d.holonomic_constraints;
+  t.degrees_of_freedom = static_cast<int>(d.q.size());
+  // Link i's velocity (w_i, v_i) in its own axes at its frame's origin, from its parent p(i)'s: E_i is its joint's
+  // rotation from the parent's axes, r_i its origin in them, a_i its axis, c_i its centre of mass, I_i its inertia.
+  t.kinetic_energy =
+      "sum over links i of (m_i |v_i + w_i x c_i|^2 + w_i . I_i w_i) / 2, with w_i = E_i w_p(i) + a_i q_i_dot "
+      "(revolute) or E_i w_p(i) (prismatic), v_i = E_i (v_p(i) + w_p(i) x r_i) (+ a_i q_i_dot, prismatic), "
+      "w and v of the world 0";
+  t.kinetic_energy_latex =
+      "\\sum_i \\tfrac{1}{2}\\left(m_i \\lvert v_i + \\omega_i \\times c_i\\rvert^2 + \\omega_i^T I_i \\omega_i\\right),"
+      "\\quad \\omega_i = E_i \\omega_{p(i)} + a_i \\dot{q}_i,\\quad v_i = E_i (v_{p(i)} + \\omega_{p(i)} \\times r_i)";
+  t.potential_energy = "-sum over links i of m_i g . r_c_i(q), g = " + vectorText(f.tree.gravity) +
+                       ", r_c_i the centre of mass of link i in world axes";
+  t.potential_energy_latex = "-\\sum_i m_i\\, g \\cdot r_{c,i}(q)";
+  t.lagrangian = "T - U";
+  t.lagrangian_latex = "T - U";
+  for (std::size_t j = 0; j < f.tree.links.size(); ++j)
+  {
+    const BasicTreeLink<GiNaC::ex>& link = f.tree.links[j];
+    const bool revolute = link.type == BasicTreeLink<GiNaC::ex>::Joint::kRevolute;
+    const std::string q = d.q[j].get_name();
+    const std::string parent = link.parent < 0 ? "world" : f.tree.links[link.parent].name;
+    // d/dt dL/dq_j' - dL/dq_j is the part of link j's subtree's force (moment) along the joint's axis: the recursive
+    // Newton-Euler algorithm's tau_j, each link's f_i = I_i a_i + w_i x* I_i w_i (a_0 = -g), summed inward.
+    t.equations.push_back("a_" + q + " . " + (revolute ? "n" : "f") + "(subtree of " + link.name + ") = Q_" + q +
+                          " (joint '" + link.joint + "', " + (revolute ? "revolute" : "prismatic") + " about " +
+                          axisText(link.axis) + ", from '" + parent + "' at " + vectorText(link.origin_translation) +
+                          "; link '" + link.name + "': m = " + toText(link.mass) +
+                          ", c = " + vectorText(link.center) + ")");
+    t.equations_latex.push_back("a_{" + q + "}^T f_{\\mathrm{" + link.name + "}} = Q_{" + q + "}");
+    t.generalized_forces.push_back("0");
+    t.generalized_forces_latex.push_back("0");
+  }
+  return t;
+}
+
+EquationText systemFileEquationText(const SystemFile& f)
+{
+  return f.derived ? f.derivation.text() : treeEquationText(f);
+}
+
+}  // namespace lagrangian_sim
