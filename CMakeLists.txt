@@ -289,13 +289,23 @@ if(benchmark_FOUND)
   target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic benchmark::benchmark)
   # The dual-number engine (test/oracle/), measured beside the product's route.
   target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
-  target_include_directories(${PROJECT_NAME}_bench PRIVATE test)
   target_compile_options(${PROJECT_NAME}_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   install(TARGETS ${PROJECT_NAME}_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # How the derivation scales: n-link chains' start-up and q'' (bench/chain_bench.cpp writes the files it times).
   add_executable(${PROJECT_NAME}_chain_bench bench/chain_bench.cpp)
   target_link_libraries(${PROJECT_NAME}_chain_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic benchmark::benchmark)
   target_compile_options(${PROJECT_NAME}_chain_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+  # MuJoCo's mj_forward on the same chains, the benchmark's anchor (Debian's libmujoco-dev; its rows left out without).
+  # The header and library themselves: bookworm's mujocoConfig.cmake names an include directory it does not install.
+  find_path(LAGRANGIAN_SIM_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(LAGRANGIAN_SIM_MUJOCO_LIBRARY mujoco)
+  if(LAGRANGIAN_SIM_MUJOCO_INCLUDE_DIR AND LAGRANGIAN_SIM_MUJOCO_LIBRARY)
+    target_include_directories(${PROJECT_NAME}_chain_bench SYSTEM PRIVATE ${LAGRANGIAN_SIM_MUJOCO_INCLUDE_DIR})
+    target_link_libraries(${PROJECT_NAME}_chain_bench ${LAGRANGIAN_SIM_MUJOCO_LIBRARY})
+    target_compile_definitions(${PROJECT_NAME}_chain_bench PRIVATE LAGRANGIAN_SIM_HAVE_MUJOCO=1)
+  else()
+    message(STATUS "MuJoCo (libmujoco-dev) not found: the chain benchmark runs without its rows")
+  endif()
   install(TARGETS ${PROJECT_NAME}_chain_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 else()
   message(STATUS "Google Benchmark (libbenchmark-dev) not found: the bench target is not built")
@@ -441,7 +451,7 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
   package_rostest(test_rigid_body_node test/ros/rigid_body_cart_pole.test test/ros/test_rigid_body_node.cpp)
   foreach(example physical_pendulum double_rod_pendulum ladder knife_edge chaplygin_sleigh rolling_disk heavy_top
-                  tumbling_book tumbling_book_quaternion rod_pendulum_3d)
+                  tumbling_book tumbling_book_quaternion rod_pendulum_3d three_link_arm)
     add_rostest(test/ros/rigid_body_${example}.test DEPENDENCIES ${PROJECT_NAME}_test_rigid_body_node)
   endforeach()
   package_rostest(test_constrained_node test/ros/cart_pendulum_constrained.test

@@ -67,11 +67,15 @@
   <test_depend>topic_tools</test_depend>
   <!-- check_urdf -->
   <test_depend>liburdfdom-tools</test_depend>
+  <!-- KDL: the independent reference for a kinematic tree's M, h and gravity terms (test_kinematic_trees) -->
+  <test_depend>liborocos-kdl-dev</test_depend>
   <!-- scripts/test's builds of the same sources (the SUNDIALS version matrix) from a compiler cache -->
   <test_depend>ccache</test_depend>
   <!-- scripts/check_setup resolves rosdep.yaml's keys for every platform with rosdep itself -->
   <test_depend>python3-rosdep</test_depend>
   <build_depend>benchmark</build_depend>
+  <!-- MuJoCo's mj_forward on the benchmark's chains, an anchor of the chain benchmark (its rows are left out without it) -->
+  <build_depend>mujoco</build_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

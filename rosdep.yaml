@@ -10,3 +10,6 @@
 sundials: {debian: {bookworm: [libsundials-dev], trixie: [libsundials-dev]}, ubuntu: {focal: [libsundials-dev], jammy: [libsundials-dev], noble: [libsundials-dev]}}
 ginac: {debian: {bookworm: [libginac-dev], trixie: [libginac-dev]}, ubuntu: {focal: [libginac-dev], jammy: [libginac-dev], noble: [libginac-dev]}}
 xbyak: {debian: {bookworm: [libxbyak-dev], trixie: [libxbyak-dev]}, ubuntu: {focal: [], jammy: [libxbyak-dev], noble: [libxbyak-dev]}}
+# MuJoCo is a benchmark anchor only (lagrangian_sim_chain_bench leaves its rows out without it): [] where a release
+# does not package it, or where its packaging was not checked.
+mujoco: {debian: {bookworm: [libmujoco-dev], trixie: [libmujoco-dev]}, ubuntu: {focal: [], jammy: [], noble: []}}

@@ -1,12 +1,17 @@
-// How the derivation scales: planar n-link chains from system files (point bobs of 1 kg on massless links of 0.5 m,
-// each link's angle from the downward vertical a coordinate), written by this benchmark for n = 2, 5, 10 and 20, each
-// timed for its start-up (read, validate, derive, compile: what lagrangian_node does before its first sample) and one
-// q'' (Model::forwardDynamics on 1,024 pre-drawn states). Not a test: the goals (issue 35) live in
-// docs/performance.md, beside the fitted exponents this prints.
+// How the equations scale: n-link chains, written by this benchmark as system files and timed for their start-up
+// (read, validate, derive, compile: what lagrangian_node does before its first sample) and one q''
+// (Model::forwardDynamics on 1,024 pre-drawn states), with MuJoCo's mj_forward on the same chains in the same run.
+//   planar:   a tree file (tree:) of n rods of 1 kg and 0.5 m, each turning about y from its parent's end;
+//   spatial:  the same with the axes alternating between y and x (a chain in 3-D);
+//   symbolic: the symbolic route's chain (n point bobs of 1 kg on massless links of 0.5 m, each link's angle from the
+//             downward vertical a coordinate, positions as sums of sines), for n up to 20 (its start-up grows as
+//             about n^2.7: minutes at n = 100).
+// MuJoCo's chains are the tree files' (MJCF written beside them; a rod's inertia about its own axis 1e-9 kg m^2,
+// where MuJoCo needs it positive), contacts off; its start-up row is mj_loadXML, its q'' row mj_forward.
+// Not a test: the goals (issue 35) live in docs/performance.md, beside the fitted exponents this prints.
 //
 // Run: build/devel/lib/lagrangian_sim/lagrangian_sim_chain_bench [--chain_files=DIR] [Google Benchmark flags]. The
-// files go to DIR (default: a temporary folder, removed at the end). n = 50 and 100 are not run: the symbolic route's
-// start-up grows as about n^2.8 (minutes at n = 100).
+// files go to DIR (default: a temporary folder, removed at the end).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -20,17 +25,80 @@
 #include <string>
 #include <vector>
 
+#ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
+
 #include "lagrangian_sim/symbolic/system_file.h"
 
 using namespace lagrangian_sim;
 
 namespace
 {
-const std::vector<int> kLinks{2, 5, 10, 20};
+const std::vector<int> kLinks{2, 5, 10, 20, 50, 100};
+constexpr int kSymbolicLinks = 20;  // the largest symbolic-route chain timed
 constexpr int kStates = 1024;
+const std::vector<std::string> kKinds{"planar", "spatial", "symbolic"};
 
-// The chain's system file: bob k at l (sum_i<=k sin(theta_i), -sum_i<=k cos(theta_i)), U = m g sum_k y_k.
-std::string chainFile(int n)
+std::vector<int> linksOf(const std::string& kind)
+{
+  std::vector<int> out;
+  for (int n : kLinks)
+    if (kind != "symbolic" || n <= kSymbolicLinks)
+      out.push_back(n);
+  return out;
+}
+
+// Joint k's axis: about y throughout the plane's chain; y and x in turn in space.
+const char* axis(bool spatial, int k)
+{
+  return spatial && k % 2 == 0 ? "[1, 0, 0]" : "[0, 1, 0]";
+}
+
+std::string treeFile(int n, bool spatial)
+{
+  std::ostringstream f;
+  f << "# A chain of " << n << " rods in " << (spatial ? "space" : "a plane")
+    << ", written by lagrangian_sim_chain_bench.\n"
+    << "name: chain_" << n << "\nparameters: {m: {value: 1.0, unit: kg}, L: {value: 0.5, unit: m}}\ntree:\n";
+  for (int k = 1; k <= n; ++k)
+    f << "  - {joint: q_" << k << ", link: rod_" << k << (k > 1 ? ", parent: rod_" + std::to_string(k - 1) : "")
+      << (k > 1 ? ", origin: {xyz: [0, 0, -L]}" : "") << ", axis: " << axis(spatial, k)
+      << ", mass: m, center: [0, 0, -L/2], shape: {rod: L}}\n";
+  f << "initial_position: [";
+  for (int k = 1; k <= n; ++k)
+    f << (k > 1 ? ", " : "") << 0.1 * k / n;
+  f << "]\n";
+  return f.str();
+}
+
+std::string mujocoFile(int n, bool spatial)
+{
+  std::ostringstream f;
+  f << "<mujoco model=\"chain_" << n << "\">\n  <option gravity=\"0 0 -9.81\"><flag contact=\"disable\"/></option>\n"
+    << "  <worldbody>\n";
+  const double inertia = 1.0 * 0.5 * 0.5 / 12.0;
+  for (int k = 1; k <= n; ++k)
+  {
+    std::string a = axis(spatial, k);
+    a = a.substr(1, a.size() - 2);
+    for (char& c : a)
+      if (c == ',')
+        c = ' ';
+    f << std::string(2 * k + 2, ' ') << "<body name=\"rod_" << k << "\" pos=\"0 0 " << (k > 1 ? -0.5 : 0.0)
+      << "\">\n"
+      << std::string(2 * k + 4, ' ') << "<joint name=\"q_" << k << "\" type=\"hinge\" axis=\"" << a << "\"/>\n"
+      << std::string(2 * k + 4, ' ') << "<inertial pos=\"0 0 -0.25\" mass=\"1\" diaginertia=\"" << inertia << " "
+      << inertia << " 1e-9\"/>\n";
+  }
+  for (int k = n; k >= 1; --k)
+    f << std::string(2 * k + 2, ' ') << "</body>\n";
+  f << "  </worldbody>\n</mujoco>\n";
+  return f.str();
+}
+
+// The symbolic route's chain: bob k at l (sum_i<=k sin(theta_i), -sum_i<=k cos(theta_i)), U = m g sum_k y_k.
+std::string symbolicFile(int n)
 {
   std::ostringstream f;
   f << "# A planar chain of " << n << " point bobs on massless links, written by lagrangian_sim_chain_bench.\n"
@@ -59,43 +127,135 @@ std::string chainFile(int n)
 
 std::filesystem::path chainDirectory;
 
-std::string chainPath(int n)
+std::string chainPath(const std::string& kind, int n, const char* extension = ".yaml")
 {
-  return (chainDirectory / ("chain_" + std::to_string(n) + ".yaml")).string();
+  return (chainDirectory / ("chain_" + kind + "_" + std::to_string(n) + extension)).string();
 }
 
-void startup(benchmark::State& state, int n)
+void writeChains()
+{
+  std::filesystem::create_directories(chainDirectory);
+  for (const std::string& kind : kKinds)
+    for (int n : linksOf(kind))
+    {
+      std::ofstream(chainPath(kind, n)) << (kind == "symbolic" ? symbolicFile(n) : treeFile(n, kind == "spatial"));
+      if (kind != "symbolic")
+        std::ofstream(chainPath(kind, n, ".xml")) << mujocoFile(n, kind == "spatial");
+    }
+}
+
+struct States
+{
+  std::vector<Eigen::VectorXd> q, qd;
+  explicit States(int n)
+  {
+    std::mt19937_64 rng(static_cast<unsigned>(n));
+    std::uniform_real_distribution<double> angle(-1.0, 1.0), rate(-2.0, 2.0);
+    for (int s = 0; s < kStates; ++s)
+    {
+      q.emplace_back(n);
+      qd.emplace_back(n);
+      for (int j = 0; j < n; ++j)
+      {
+        q.back()[j] = angle(rng);
+        qd.back()[j] = rate(rng);
+      }
+    }
+  }
+};
+
+void startup(benchmark::State& state, const std::string& path)
 {
   for (auto _ : state)
   {
-    const auto model = compileSystemModel(readSystemFile(chainPath(n)));
+    const auto model = compileSystemModel(readSystemFile(path));
     benchmark::DoNotOptimize(model.get());
   }
 }
 
-void acceleration(benchmark::State& state, int n)
+void acceleration(benchmark::State& state, const std::string& path, int n)
 {
-  const auto model = compileSystemModel(readSystemFile(chainPath(n)));
-  std::mt19937_64 rng(static_cast<unsigned>(n));
-  std::uniform_real_distribution<double> angle(-1.0, 1.0), rate(-2.0, 2.0);
-  std::vector<Eigen::VectorXd> q(kStates, Eigen::VectorXd(n)), qd(kStates, Eigen::VectorXd(n));
-  for (int s = 0; s < kStates; ++s)
-    for (int j = 0; j < n; ++j)
-    {
-      q[s][j] = angle(rng);
-      qd[s][j] = rate(rng);
-    }
+  const auto model = compileSystemModel(readSystemFile(path));
+  const States states(n);
   const auto workspace = model->makeWorkspace();
   Eigen::VectorXd qdd(n), force(n);
   double lagrangian = 0.0;
   int s = 0;
   for (auto _ : state)
   {
-    model->forwardDynamics(*workspace, 0.0, q[s].data(), qd[s].data(), nullptr, nullptr, qdd.data(), force.data(),
-                           &lagrangian);
+    model->forwardDynamics(*workspace, 0.0, states.q[s].data(), states.qd[s].data(), nullptr, nullptr, qdd.data(),
+                           force.data(), &lagrangian);
     benchmark::DoNotOptimize(qdd.data());
     s = (s + 1) % kStates;
   }
+}
+
+#ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
+mjModel* loadMujoco(const std::string& path)
+{
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  if (!m)
+    throw std::runtime_error("mj_loadXML " + path + ": " + error);
+  return m;
+}
+
+void mujocoStartup(benchmark::State& state, const std::string& path)
+{
+  for (auto _ : state)
+  {
+    mjModel* m = loadMujoco(path);
+    benchmark::DoNotOptimize(m);
+    mj_deleteModel(m);
+  }
+}
+
+void mujocoForward(benchmark::State& state, const std::string& path, int n)
+{
+  mjModel* m = loadMujoco(path);
+  mjData* d = mj_makeData(m);
+  const States states(n);
+  int s = 0;
+  for (auto _ : state)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      d->qpos[j] = states.q[s][j];
+      d->qvel[j] = states.qd[s][j];
+    }
+    mj_forward(m, d);
+    benchmark::DoNotOptimize(d->qacc);
+    s = (s + 1) % kStates;
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+#endif
+
+void registerRows()
+{
+  for (const std::string& kind : kKinds)
+    for (int n : linksOf(kind))
+    {
+      const std::string path = chainPath(kind, n), row = kind + "/" + std::to_string(n);
+      auto* up = benchmark::RegisterBenchmark(("startup/" + row).c_str(),
+                                              [path](benchmark::State& s) { startup(s, path); });
+      up->Unit(benchmark::kMillisecond);
+      if (n >= 10)
+        up->Iterations(3);
+      benchmark::RegisterBenchmark(("qdd/" + row).c_str(),
+                                   [path, n](benchmark::State& s) { acceleration(s, path, n); });
+#ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
+      if (kind == "symbolic")
+        continue;
+      const std::string xml = chainPath(kind, n, ".xml");
+      benchmark::RegisterBenchmark(("mujoco_startup/" + row).c_str(),
+                                   [xml](benchmark::State& s) { mujocoStartup(s, xml); })
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("mujoco_forward/" + row).c_str(),
+                                   [xml, n](benchmark::State& s) { mujocoForward(s, xml, n); });
+#endif
+    }
 }
 
 // Least squares of log(time) against log(n): the exponent p of time ~ n^p.
@@ -137,6 +297,37 @@ public:
 private:
   std::map<std::string, double> time_;
 };
+
+void summarise(const Collect& reporter)
+{
+  for (const std::string& kind : kKinds)
+  {
+    std::printf("\n%s chains\n\n| links n | start-up (ms) | q'' (ns) | MuJoCo mj_loadXML (ms) | MuJoCo mj_forward (ns) |\n"
+                "|---|---|---|---|---|\n",
+                kind.c_str());
+    std::map<std::string, std::vector<std::pair<int, double>>> fits;
+    for (int n : linksOf(kind))
+    {
+      const std::string row = kind + "/" + std::to_string(n);
+      double values[4];
+      const char* rows[4] = {"startup/", "qdd/", "mujoco_startup/", "mujoco_forward/"};
+      for (int k = 0; k < 4; ++k)
+      {
+        values[k] = reporter.get(rows[k] + row);
+        if (values[k] > 0.0)
+          fits[rows[k]].emplace_back(n, values[k]);
+      }
+      std::printf("| %d | %.1f | %.0f | %s | %s |\n", n, values[0], values[1],
+                  values[2] > 0.0 ? std::to_string(values[2]).substr(0, 5).c_str() : "-",
+                  values[3] > 0.0 ? std::to_string(static_cast<long>(values[3])).c_str() : "-");
+    }
+    std::printf("\nFitted exponents (time ~ n^p, least squares over the rows run):");
+    for (const auto& [row, points] : fits)
+      if (points.size() >= 2)
+        std::printf(" %s n^%.2f;", row.substr(0, row.size() - 1).c_str(), exponent(points));
+    std::printf("\n");
+  }
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -152,43 +343,13 @@ int main(int argc, char** argv)
   chainDirectory = temporary ? std::filesystem::temp_directory_path() /
                                    ("lagrangian_sim_chains_" + std::to_string(std::random_device()()))
                              : std::filesystem::path(directory);
-  std::filesystem::create_directories(chainDirectory);
-  for (int n : kLinks)
-    std::ofstream(chainPath(n)) << chainFile(n);
-
-  for (int n : kLinks)
-  {
-    auto* row = benchmark::RegisterBenchmark(("chain_startup/" + std::to_string(n)).c_str(),
-                                             [n](benchmark::State& s) { startup(s, n); });
-    row->Unit(benchmark::kMillisecond);
-    if (n >= 10)
-      row->Iterations(3);
-  }
-  for (int n : kLinks)
-    benchmark::RegisterBenchmark(("chain_qdd/" + std::to_string(n)).c_str(),
-                                 [n](benchmark::State& s) { acceleration(s, n); });
+  writeChains();
+  registerRows();
   int count = static_cast<int>(rest.size());
   benchmark::Initialize(&count, rest.data());
   Collect reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-
-  std::vector<std::pair<int, double>> startups, accelerations;
-  std::printf("\n| links n | start-up (ms) | q'' (ns) |\n|---|---|---|\n");
-  for (int n : kLinks)
-  {
-    const double up = reporter.get("chain_startup/" + std::to_string(n));
-    const double qdd = reporter.get("chain_qdd/" + std::to_string(n));
-    std::printf("| %d | %.1f | %.0f |\n", n, up, qdd);
-    if (up > 0.0)
-      startups.emplace_back(n, up);
-    if (qdd > 0.0)
-      accelerations.emplace_back(n, qdd);
-  }
-  if (startups.size() >= 2)
-    std::printf("\nStart-up grows as n^%.2f", exponent(startups));
-  if (accelerations.size() >= 2)
-    std::printf(", q'' as n^%.2f", exponent(accelerations));
-  std::printf(" (least squares over the rows run).\n");
+  summarise(reporter);
   if (temporary)
     std::filesystem::remove_all(chainDirectory);
   return 0;

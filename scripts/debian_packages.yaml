@@ -51,6 +51,7 @@ topic_tools: {debian: [libtopic-tools-dev]}
 python3-catkin-lint: {debian: [catkin-lint]}
 clang-format: {debian: [clang-format]}
 liburdfdom-tools: {debian: [liburdfdom-tools]}
+liborocos-kdl-dev: {debian: [liborocos-kdl-dev]}
 ccache: {debian: [ccache]}
 python3-rosdep: {debian: [python3-rosdep2]}
 python3-sympy: {debian: [python3-sympy]}

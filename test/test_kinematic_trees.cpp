@@ -407,7 +407,10 @@ TEST(KinematicTree, DerivativesEqualCentralDifferences)
 // 8.6e-15, T and U 7.3e-16, the articulated-body q'' 1.9e-13, dq''/dz 1.3e-13).
 TEST(KinematicTree, TreeFileEqualsItsDerivation)
 {
-  const SystemFile f = readSystemFile(exampleFile("three_link_arm.yaml"));
+  SystemFile f = readSystemFile(exampleFile("three_link_arm.yaml"));
+  EXPECT_FALSE(f.derived);
+  EXPECT_THROW(compileDerivedModel(f), std::invalid_argument);
+  deriveTreeFile(f);
   ASSERT_TRUE(f.derived);
   const auto tree = compileSystemModel(f);
   const auto derived = compileDerivedModel(f);
@@ -464,7 +467,7 @@ std::string chainTreeFile(int n)
 
 TEST(KinematicTree, LargeTreeFilePrintsItsRecursions)
 {
-  // Past kDerivedTreeJoints: no derivation from L, the printed equations a few lines per joint, E conserved.
+  // Past kDerivedTreeJoints: the printed equations a few lines per joint, not derived from L; E conserved.
   const SystemFile f = parseSystemFile(chainTreeFile(50), "rod_chain");
   EXPECT_FALSE(f.derived);
   const EquationText t = systemFileEquationText(f);

@@ -832,5 +832,5 @@ TEST(SystemFile, EveryExampleFileRuns)
       EXPECT_NEAR(pushed.dynamics().jacobi_integral - before, pushed.inputWork(), 1e-7);
     }
   }
-  EXPECT_EQ(examples, 18);
+  EXPECT_EQ(examples, 19);
 }

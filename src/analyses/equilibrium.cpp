@@ -67,27 +67,41 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   ForwardDynamicsDerivatives d;
   int it = 0;
+  // Newton on the net generalised force at rest, F(q) = Q - h(q, 0) = M(q) q''(q, 0) (inverse dynamics' residual at
+  // q' = q'' = 0, negated), with its exact Jacobian; steps accepted while |F| falls. |q''| = |M^-1 F| alone has
+  // minima where F is not 0 (M varies with q: an arm with a tilted elbow stalls at one), |F| only where dF/dq is
+  // singular. The answer is judged by q'' as before.
+  InverseDynamics id;
+  const auto force = [&](const Eigen::VectorXd& at, bool with_derivatives)
+  {
+    model.inverseDynamics(0.0, at.data(), zero.data(), zero.data(), u.applied.data(), u.generalized.data(),
+                          with_derivatives, id);
+    return id.residual.lpNorm<Eigen::Infinity>();
+  };
+  double f_norm = force(q, false);
   for (; it < options.max_iterations && r.norm > target; ++it)
   {
-    model.forwardDynamicsDerivatives(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data(), d);
-    // Minimum-norm Newton step: a neutral direction (dq''/dq singular along it) is left where it is.
-    const Eigen::VectorXd step = d.acceleration.leftCols(n).completeOrthogonalDecomposition().solve(-r.acceleration);
+    force(q, true);
+    // Minimum-norm Newton step: a neutral direction (dF/dq singular along it) is left where it is.
+    const Eigen::VectorXd step =
+        id.residual_derivatives.leftCols(n).completeOrthogonalDecomposition().solve(-id.residual);
     if (!step.allFinite())
       break;
-    double alpha = 1.0;
+    double alpha = 1.0, f_trial = f_norm;
     AtRest trial;
     Eigen::VectorXd qt;
     for (int k = 0; k < 40; ++k, alpha *= 0.5)
     {
       qt = q + alpha * step;
       trial = atRest(model, qt, u);
-      if (trial.defined && trial.norm < r.norm)
+      if (trial.defined && (f_trial = force(qt, false)) < f_norm)
         break;
     }
-    if (!(trial.defined && trial.norm < r.norm))
+    if (!(trial.defined && f_trial < f_norm))
       break;
     q = qt;
     r = trial;
+    f_norm = f_trial;
   }
 
   Equilibrium e;

@@ -30,12 +30,11 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
     setup.models = setup.make_models(params);
     setup.settings = readNodeSettings(params, *setup.models.minimal);
     // The symbolic equations of the active formulation (the same options as the simulation), in symbols.
-    const auto start = ros::WallTime::now();
     std::map<std::string, std::string> options;
     for (const OptionDescription& o : setup.models.minimal->description().options)
       options[o.name] = o.value;
-    setup.settings.equations = deriveEquationText(system, options, setup.settings.formulation);
-    ROS_DEBUG("%s: symbolic derivation took %.1f ms", system.c_str(), (ros::WallTime::now() - start).toSec() * 1e3);
+    setup.settings.equations = LazyEquationText([system, options, formulation = setup.settings.formulation]
+                                                { return deriveEquationText(system, options, formulation); });
     return setup;
   }
   const std::string url = params.text("system_file", "");
@@ -62,7 +61,7 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
   };
   setup.models = setup.make_models(params);
   setup.settings = readNodeSettings(params, *setup.models.minimal);
-  setup.settings.equations = systemFileEquationText(file);
+  setup.settings.equations = LazyEquationText([file] { return systemFileEquationText(file); });
   ROS_INFO("%s: %s read, derived and compiled in %.1f ms", setup.system.c_str(), url.c_str(),
            (ros::WallTime::now() - start).toSec() * 1e3);
   return setup;

@@ -72,7 +72,7 @@ bool SimulatorServices::onGetEquations(GetEquations::Request& /*req*/, GetEquati
   res.bias = toStd(dyn.bias);
   res.generalized_force = toStd(dyn.generalized_force);
   res.acceleration = toStd(dyn.acceleration);
-  const EquationText& eq = settings_.equations;
+  const EquationText& eq = settings_.equations.get();
   res.lagrangian = eq.lagrangian;
   res.lagrangian_latex = eq.lagrangian_latex;
   res.kinetic_energy = eq.kinetic_energy;

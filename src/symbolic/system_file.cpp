@@ -280,9 +280,7 @@ std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f)
 std::shared_ptr<const CompiledModel> compileDerivedModel(const SystemFile& f)
 {
   if (!f.derived)
-    throw std::invalid_argument(f.source + ": a tree of " + std::to_string(f.tree.links.size()) +
-                                " joints is not derived symbolically (at most " + std::to_string(kDerivedTreeJoints) +
-                                ")");
+    throw std::invalid_argument(f.source + ": the tree's equations are not derived from L (deriveTreeFile first)");
   const GiNaC::exmap at = parameterValues(f);  // a parameter below its min: refused by name, before anything else
   try
   {

@@ -63,7 +63,6 @@ private:
   void readTreeLinks();
   std::array<GiNaC::ex, 3> readTreeVector(const YAML::Node& n, const std::string& what);
   void checkTreeInertias() const;
-  void deriveTree();
 
   void countCoordinates();
   void readPotential();

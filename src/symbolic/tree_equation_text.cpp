@@ -67,7 +67,13 @@ EquationText treeEquationText(const SystemFile& f)
 
 EquationText systemFileEquationText(const SystemFile& f)
 {
-  return f.derived ? f.derivation.text() : treeEquationText(f);
+  if (f.derived)
+    return f.derivation.text();
+  if (f.tree.links.size() > kDerivedTreeJoints)
+    return treeEquationText(f);
+  SystemFile derived = f;
+  deriveTreeFile(derived);
+  return derived.derivation.text();
 }
 
 }  // namespace lagrangian_sim

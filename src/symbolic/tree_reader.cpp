@@ -45,9 +45,7 @@ SystemFile SystemFileReader::readTreeFile()
   checkTreeInertias();
   // n = 6B - K_H: each joint leaves one of a body's six freedoms.
   d_.holonomic_constraints = static_cast<int>(5 * n_);
-  f_.derived = n_ <= kDerivedTreeJoints;
-  if (f_.derived)
-    deriveTree();
+  f_.derived = false;  // deriveTreeFile, when asked: the model needs only the recursions
   return std::move(f_);
 }
 
@@ -203,23 +201,28 @@ void SystemFileReader::checkTreeInertias() const
   }
 }
 
-void SystemFileReader::deriveTree()
+void deriveTreeFile(SystemFile& f, const SymbolicOptions& options)
 {
+  if (f.tree.links.empty() || f.derived)
+    return;
   // As bodies in space: each link's centre of mass and rotation by the tree's kinematics in symbols, its angular
   // velocity in its own axes by the recursion w_i = E_i w_parent + a_i q_i' (no simplification needed), U its weight.
-  const std::vector<ex> q(d_.q.begin(), d_.q.end());
-  const std::vector<LinkPose<ex>> poses = linkPoses(f_.tree, q.data());
-  std::vector<std::array<ex, 3>> rates(n_);
+  SymbolicDerivation& d = f.derivation;
+  const std::size_t n = d.q.size();
+  const std::vector<ex> q(d.q.begin(), d.q.end());
+  const std::vector<LinkPose<ex>> poses = linkPoses(f.tree, q.data());
+  std::vector<std::array<ex, 3>> rates(n);
   ex potential = 0;
-  for (std::size_t i = 0; i < n_; ++i)
+  for (std::size_t i = 0; i < n; ++i)
   {
-    const BasicTreeLink<ex>& link = f_.tree.links[i];
+    const BasicTreeLink<ex>& link = f.tree.links[i];
     std::array<ex, 9> local = link.origin_rotation;  // the link's axes in its parent's: O turn(q)
     std::array<ex, 3> along{ex(0), ex(0), ex(0)};
     if (link.type == BasicTreeLink<ex>::Joint::kRevolute)
     {
-      local = rotationProduct(local, tree_detail::turn(link.axis, ex(d_.q[i])));
-      along = {link.axis[0] * d_.qd[i], link.axis[1] * d_.qd[i], link.axis[2] * d_.qd[i]};
+      local = rotationProduct(local, tree_detail::turn(link.axis, ex(d.q[i])));
+      for (int a = 0; a < 3; ++a)
+        along[a] = number<ex>(link.axis[a]) * d.qd[i];
     }
     for (int a = 0; a < 3; ++a)
     {
@@ -229,21 +232,30 @@ void SystemFileReader::deriveTree()
           w += local[3 * b + a] * rates[link.parent][b];
       rates[i][a] = w;
     }
-    d_.body_names.push_back(link.name);
-    d_.positions.push_back(poses[i].center);
-    d_.body_rotations.push_back(poses[i].rotation);
-    d_.body_angular_velocities.push_back(rates[i]);
-    d_.body_rotation_matrices.push_back(false);
+    d.body_names.push_back(link.name);
+    d.positions.push_back(poses[i].center);
+    d.body_rotations.push_back(poses[i].rotation);
+    d.body_angular_velocities.push_back(rates[i]);
+    d.body_rotation_matrices.push_back(false);
     const auto& in = link.inertia;
-    d_.body_inertia_tensors.push_back({in[0], in[3], in[4], in[3], in[1], in[5], in[4], in[5], in[2]});
+    d.body_inertia_tensors.push_back({in[0], in[3], in[4], in[3], in[1], in[5], in[4], in[5], in[2]});
     for (int c = 0; c < 3; ++c)
-      potential -= link.mass * f_.tree.gravity[c] * poses[i].center[c];
+      potential -= link.mass * f.tree.gravity[c] * poses[i].center[c];
   }
-  d_.potential = potential;
-  forces_.clear();
-  derive();
-  const GiNaC::exmap at = initialValues();
-  checkMassMatrix(at);
+  d.potential = potential;
+  try
+  {
+    completeDerivation(d, f.masses, {}, options, std::vector<ex>(n, ex(0)));
+  }
+  catch (const std::invalid_argument&)  // an option's own message: not in the file
+  {
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    failLater(f, "deriving the equations of motion", e, [&](const ex& x) { (void)x.expand(); });
+  }
+  f.derived = true;
 }
 
 }  // namespace lagrangian_sim

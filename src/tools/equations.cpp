@@ -348,7 +348,9 @@ int main(int argc, char** argv)
     {
       if (!options.options.empty())
         throw std::invalid_argument("a system file has no options (--option, --spring-model): " + system);
-      const SystemFile f = readSystemFile(system, options);
+      SystemFile f = readSystemFile(system, options);
+      if (f.tree.links.size() <= kDerivedTreeJoints)
+        deriveTreeFile(f, options);
       if (f.derived)
         print(f.derivation, latex, options, std::cout);
       else

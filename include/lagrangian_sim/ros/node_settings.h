@@ -33,7 +33,7 @@ struct NodeSettings
   double lockstep_timeout = 0.0;   ///< ~lockstep_timeout, wall s to wait after a sample for its input; 0 = none
   double log_period = 1.0;         ///< ~log_period, wall s between INFO status lines; 0 = none
   double diagnostic_period = 1.0;  ///< ~diagnostic_period, wall s between /diagnostics statuses
-  EquationText equations;          ///< the symbolic derivation, for get_equations (empty: not derived)
+  LazyEquationText equations;      ///< the symbolic derivation, for get_equations (derived when first asked)
   double marker_rate = 30.0;       ///< ~marker_rate, wall Hz of the markers topic; 0 = no markers
   double trail_length = 0.0;       ///< ~trail_length, simulated s of path drawn behind the moving bodies; 0 = none
   double visual_density = 1000.0;  ///< ~visual_density, kg/m^3: bodies are spheres or cubes of their mass

@@ -2,8 +2,13 @@
 // GiNaC header, so the ROS glue does not need one.
 #pragma once
 
+#include <exception>
+#include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lagrangian_sim/model/formulation.h"
@@ -33,6 +38,46 @@ struct EquationText
   std::vector<std::string> constraints, constraints_latex;                    ///< "f_k(q) = 0"
   std::vector<std::string> velocity_constraint_names;                         ///< the velocity constraints, if any
   std::vector<std::string> velocity_constraints, velocity_constraints_latex;  ///< "A_k(q, t) q' + a0_k(q, t) = 0"
+};
+
+/// An EquationText derived when first read: a system's printed equations can take longer to derive than its model
+/// takes to compile (a tree's, from L), and a node need not pay for them before its first sample. Copies share one
+/// derivation; get() is thread-safe. A derivation that fails leaves a text that says why in its Lagrangian.
+class LazyEquationText
+{
+public:
+  LazyEquationText() : shared_(std::make_shared<Shared>()) {}
+  explicit LazyEquationText(std::function<EquationText()> derive) : LazyEquationText()
+  {
+    shared_->derive = std::move(derive);
+  }
+  const EquationText& get() const
+  {
+    std::call_once(shared_->once,
+                   [s = shared_.get()]
+                   {
+                     if (!s->derive)
+                       return;
+                     try
+                     {
+                       s->text = s->derive();
+                     }
+                     catch (const std::exception& e)
+                     {
+                       s->text.lagrangian = std::string("(not derived: ") + e.what() + ")";
+                     }
+                   });
+    return shared_->text;
+  }
+
+private:
+  struct Shared
+  {
+    std::once_flag once;
+    std::function<EquationText()> derive;
+    EquationText text;
+  };
+  std::shared_ptr<Shared> shared_;
 };
 
 /// The equations of the built-in system called `system` (built_in_systems/registry.h), in symbols, in the formulation

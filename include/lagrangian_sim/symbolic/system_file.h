@@ -60,16 +60,16 @@ struct SystemFile
   /// coordinates, its links the bodies (in space), U their weight in `gravity`. Its model comes from the tree's
   /// recursions (tree_programs.h).
   BasicKinematicTree<GiNaC::ex> tree;
-  /// Whether `derivation` holds the equations derived from L (every file but a tree of more than kDerivedTreeJoints
-  /// joints, whose printed equations are the recursions': treeEquationText).
+  /// Whether `derivation` holds the equations derived from L: every file's but a tree's, which deriveTreeFile derives
+  /// when asked (its model needs only the recursions).
   bool derived = true;
   /// Every expression the file gives, in its order: a failure found later (while deriving, or compiling at other
   /// parameter values) is named by the first of them that fails the same way on its own.
   std::vector<SystemFileExpression> expressions;
 };
 
-/// The largest tree a system file's reader also derives symbolically from L (its printed equations, and the oracle
-/// the tree's recursions are tested against); a larger tree's equations are printed as its recursions.
+/// The largest tree whose printed equations (systemFileEquationText, the equations tool) are derived from L; a
+/// larger tree's are printed as its recursions (treeEquationText).
 constexpr std::size_t kDerivedTreeJoints = 6;
 
 /// The largest system file read, in bytes (1 MiB); each expression in it has the limits of expression_parser.h.
@@ -95,6 +95,12 @@ SystemFile parseSystemFile(const std::string& text, const std::string& source, c
 /// a parameter below its min or an expression that does not compile.
 std::shared_ptr<const CompiledModel> compileSystemModel(const SystemFile& f);
 
+/// Derives a tree file's equations from L (f.derived afterwards): its links as bodies in space, their rotations and
+/// centres by the tree's kinematics in symbols. For the printed equations, and the symbolic route that tests the
+/// recursions; the time it takes grows quickly with the tree (a few hundred ms at six joints in space). Nothing for
+/// a file already derived. `options` as readSystemFile's.
+void deriveTreeFile(SystemFile& f, const SymbolicOptions& options = {});
+
 /// The same by the symbolic route (L differentiated and compiled, compilePrograms) for a file whose derivation holds
 /// its equations (f.derived): for a tree, the test oracle of its recursions.
 std::shared_ptr<const CompiledModel> compileDerivedModel(const SystemFile& f);
@@ -105,7 +111,8 @@ std::shared_ptr<const CompiledModel> compileDerivedModel(const SystemFile& f);
 /// of the programs that evaluate them. Bounded by the tree's size (a few lines per link).
 EquationText treeEquationText(const SystemFile& f);
 
-/// The file's equations as text: its derivation's (SymbolicDerivation::text) or its tree's (treeEquationText).
+/// The file's equations as text: its derivation's (SymbolicDerivation::text); for a tree of at most
+/// kDerivedTreeJoints joints the same after deriveTreeFile, for a larger one treeEquationText.
 EquationText systemFileEquationText(const SystemFile& f);
 
 /// How the file's system is shown: a sphere per particle (of its mass at the parameters' values) and its links.
