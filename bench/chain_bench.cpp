@@ -6,8 +6,9 @@
 //   symbolic: the symbolic route's chain (n point bobs of 1 kg on massless links of 0.5 m, each link's angle from the
 //             downward vertical a coordinate, positions as sums of sines), for n up to 20 (its start-up grows as
 //             about n^2.7: minutes at n = 100).
-// MuJoCo's chains are the tree files' (MJCF written beside them; a rod's inertia about its own axis 1e-9 kg m^2,
-// where MuJoCo needs it positive), contacts off; its start-up row is mj_loadXML, its q'' row mj_forward.
+// MuJoCo's chains are the tree files' (URDF written beside them, which mj_loadXML reads; a rod's inertia about its
+// own axis 1e-9 kg m^2, where MuJoCo needs it positive; no geometry, so no contacts); its start-up row is
+// mj_loadXML, its q'' row mj_forward (every stage: kinematics, inertia, its factorisation, the accelerations).
 // Not a test: the goals (issue 35) live in docs/performance.md, beside the fitted exponents this prints.
 //
 // Run: build/devel/lib/lagrangian_sim/lagrangian_sim_chain_bench [--chain_files=DIR] [Google Benchmark flags]. The
@@ -72,11 +73,13 @@ std::string treeFile(int n, bool spatial)
   return f.str();
 }
 
+// The same chain as URDF, which MuJoCo loads as it loads MJCF: flat (MJCF nests a body in its parent, and MuJoCo's
+// XML parser refuses nesting deeper than 100).
 std::string mujocoFile(int n, bool spatial)
 {
   std::ostringstream f;
-  f << "<mujoco model=\"chain_" << n << "\">\n  <option gravity=\"0 0 -9.81\"><flag contact=\"disable\"/></option>\n"
-    << "  <worldbody>\n";
+  f.precision(17);
+  f << "<robot name=\"chain_" << n << "\">\n  <link name=\"anchor\"/>\n";
   const double inertia = 1.0 * 0.5 * 0.5 / 12.0;
   for (int k = 1; k <= n; ++k)
   {
@@ -85,15 +88,13 @@ std::string mujocoFile(int n, bool spatial)
     for (char& c : a)
       if (c == ',')
         c = ' ';
-    f << std::string(2 * k + 2, ' ') << "<body name=\"rod_" << k << "\" pos=\"0 0 " << (k > 1 ? -0.5 : 0.0)
-      << "\">\n"
-      << std::string(2 * k + 4, ' ') << "<joint name=\"q_" << k << "\" type=\"hinge\" axis=\"" << a << "\"/>\n"
-      << std::string(2 * k + 4, ' ') << "<inertial pos=\"0 0 -0.25\" mass=\"1\" diaginertia=\"" << inertia << " "
-      << inertia << " 1e-9\"/>\n";
+    f << "  <link name=\"rod_" << k << "\"><inertial><origin xyz=\"0 0 -0.25\"/><mass value=\"1\"/><inertia ixx=\""
+      << inertia << "\" iyy=\"" << inertia << "\" izz=\"1e-9\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+      << "  <joint name=\"q_" << k << "\" type=\"continuous\"><parent link=\""
+      << (k > 1 ? "rod_" + std::to_string(k - 1) : std::string("anchor")) << "\"/><child link=\"rod_" << k
+      << "\"/><origin xyz=\"0 0 " << (k > 1 ? -0.5 : 0.0) << "\"/><axis xyz=\"" << a << "\"/></joint>\n";
   }
-  for (int k = n; k >= 1; --k)
-    f << std::string(2 * k + 2, ' ') << "</body>\n";
-  f << "  </worldbody>\n</mujoco>\n";
+  f << "</robot>\n";
   return f.str();
 }
 
@@ -140,7 +141,7 @@ void writeChains()
     {
       std::ofstream(chainPath(kind, n)) << (kind == "symbolic" ? symbolicFile(n) : treeFile(n, kind == "spatial"));
       if (kind != "symbolic")
-        std::ofstream(chainPath(kind, n, ".xml")) << mujocoFile(n, kind == "spatial");
+        std::ofstream(chainPath(kind, n, ".urdf")) << mujocoFile(n, kind == "spatial");
     }
 }
 
@@ -191,12 +192,13 @@ void acceleration(benchmark::State& state, const std::string& path, int n)
 }
 
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
-mjModel* loadMujoco(const std::string& path)
+// The model, or null with the row skipped and MuJoCo's message.
+mjModel* loadMujoco(benchmark::State& state, const std::string& path)
 {
   char error[1000] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
   if (!m)
-    throw std::runtime_error("mj_loadXML " + path + ": " + error);
+    state.SkipWithError(("mj_loadXML " + path + ": " + error).c_str());
   return m;
 }
 
@@ -204,7 +206,9 @@ void mujocoStartup(benchmark::State& state, const std::string& path)
 {
   for (auto _ : state)
   {
-    mjModel* m = loadMujoco(path);
+    mjModel* m = loadMujoco(state, path);
+    if (!m)
+      break;
     benchmark::DoNotOptimize(m);
     mj_deleteModel(m);
   }
@@ -212,7 +216,21 @@ void mujocoStartup(benchmark::State& state, const std::string& path)
 
 void mujocoForward(benchmark::State& state, const std::string& path, int n)
 {
-  mjModel* m = loadMujoco(path);
+  mjModel* m = loadMujoco(state, path);
+  if (!m)
+  {
+    for (auto _ : state)
+      break;
+    return;
+  }
+  if (m->nv != n)
+  {
+    state.SkipWithError(("MuJoCo's " + path + " has " + std::to_string(m->nv) + " degrees of freedom").c_str());
+    mj_deleteModel(m);
+    for (auto _ : state)
+      break;
+    return;
+  }
   mjData* d = mj_makeData(m);
   const States states(n);
   int s = 0;
@@ -229,6 +247,40 @@ void mujocoForward(benchmark::State& state, const std::string& path, int n)
   }
   mj_deleteData(d);
   mj_deleteModel(m);
+}
+// The largest |q'' - MuJoCo's qacc| relative to |qacc| over 64 of the states: that both time the same physics (to
+// the 1e-9 kg m^2 MuJoCo gives a rod about its axis).
+double mujocoAgreement(const std::string& kind, int n)
+{
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(chainPath(kind, n, ".urdf").c_str(), nullptr, error, sizeof error);
+  if (!m || m->nv != n)
+  {
+    if (m)
+      mj_deleteModel(m);
+    return std::nan("");
+  }
+  mjData* d = mj_makeData(m);
+  const auto model = compileSystemModel(readSystemFile(chainPath(kind, n)));
+  const States states(n);
+  Eigen::VectorXd qdd(n), force(n);
+  double lagrangian = 0.0, worst = 0.0;
+  for (int s = 0; s < 64; ++s)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      d->qpos[j] = states.q[s][j];
+      d->qvel[j] = states.qd[s][j];
+    }
+    mj_forward(m, d);
+    model->forwardDynamics(0.0, states.q[s].data(), states.qd[s].data(), nullptr, nullptr, qdd.data(), force.data(),
+                           &lagrangian);
+    const Eigen::Map<const Eigen::VectorXd> qacc(d->qacc, n);
+    worst = std::max(worst, (qdd - qacc).lpNorm<Eigen::Infinity>() / qacc.lpNorm<Eigen::Infinity>());
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return worst;
 }
 #endif
 
@@ -248,7 +300,7 @@ void registerRows()
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
       if (kind == "symbolic")
         continue;
-      const std::string xml = chainPath(kind, n, ".xml");
+      const std::string xml = chainPath(kind, n, ".urdf");
       benchmark::RegisterBenchmark(("mujoco_startup/" + row).c_str(),
                                    [xml](benchmark::State& s) { mujocoStartup(s, xml); })
           ->Unit(benchmark::kMillisecond);
@@ -302,8 +354,8 @@ void summarise(const Collect& reporter)
 {
   for (const std::string& kind : kKinds)
   {
-    std::printf("\n%s chains\n\n| links n | start-up (ms) | q'' (ns) | MuJoCo mj_loadXML (ms) | MuJoCo mj_forward (ns) |\n"
-                "|---|---|---|---|---|\n",
+    std::printf("\n%s chains\n\n| links n | start-up (ms) | q'' (ns) | MuJoCo mj_loadXML (ms) | MuJoCo mj_forward (ns) | "
+                "q'' against MuJoCo's qacc |\n|---|---|---|---|---|---|\n",
                 kind.c_str());
     std::map<std::string, std::vector<std::pair<int, double>>> fits;
     for (int n : linksOf(kind))
@@ -317,9 +369,18 @@ void summarise(const Collect& reporter)
         if (values[k] > 0.0)
           fits[rows[k]].emplace_back(n, values[k]);
       }
-      std::printf("| %d | %.1f | %.0f | %s | %s |\n", n, values[0], values[1],
+      std::string agreement = "-";
+#ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
+      if (kind != "symbolic")
+      {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1e", mujocoAgreement(kind, n));
+        agreement = text;
+      }
+#endif
+      std::printf("| %d | %.1f | %.0f | %s | %s | %s |\n", n, values[0], values[1],
                   values[2] > 0.0 ? std::to_string(values[2]).substr(0, 5).c_str() : "-",
-                  values[3] > 0.0 ? std::to_string(static_cast<long>(values[3])).c_str() : "-");
+                  values[3] > 0.0 ? std::to_string(static_cast<long>(values[3])).c_str() : "-", agreement.c_str());
     }
     std::printf("\nFitted exponents (time ~ n^p, least squares over the rows run):");
     for (const auto& [row, points] : fits)
