@@ -290,8 +290,8 @@ void registerRows()
     for (int n : linksOf(kind))
     {
       const std::string path = chainPath(kind, n), row = kind + "/" + std::to_string(n);
-      auto* up = benchmark::RegisterBenchmark(("startup/" + row).c_str(),
-                                              [path](benchmark::State& s) { startup(s, path); });
+      auto* up =
+          benchmark::RegisterBenchmark(("startup/" + row).c_str(), [path](benchmark::State& s) { startup(s, path); });
       up->Unit(benchmark::kMillisecond);
       if (n >= 10)
         up->Iterations(3);
@@ -354,9 +354,10 @@ void summarise(const Collect& reporter)
 {
   for (const std::string& kind : kKinds)
   {
-    std::printf("\n%s chains\n\n| links n | start-up (ms) | q'' (ns) | MuJoCo mj_loadXML (ms) | MuJoCo mj_forward (ns) | "
-                "q'' against MuJoCo's qacc |\n|---|---|---|---|---|---|\n",
-                kind.c_str());
+    std::printf(
+        "\n%s chains\n\n| links n | start-up (ms) | q'' (ns) | MuJoCo mj_loadXML (ms) | MuJoCo mj_forward (ns) | "
+        "q'' against MuJoCo's qacc |\n|---|---|---|---|---|---|\n",
+        kind.c_str());
     std::map<std::string, std::vector<std::pair<int, double>>> fits;
     for (int n : linksOf(kind))
     {

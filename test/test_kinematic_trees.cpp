@@ -83,8 +83,8 @@ TEST(Tape, DerivativesEqualTheirClosedForms)
   for (int k = 0; k < 200; ++k)
   {
     const double a = uniform(rng, 0.1, 3.0), b = uniform(rng, -3.0, 3.0);
-    const double dx = b * std::cos(a * b) / std::sqrt(a) - 0.5 * std::sin(a * b) / std::pow(a, 1.5) +
-                      2.0 * a * std::cos(b);
+    const double dx =
+        b * std::cos(a * b) / std::sqrt(a) - 0.5 * std::sin(a * b) / std::pow(a, 1.5) + 2.0 * a * std::cos(b);
     const double dy = a * std::cos(a * b) / std::sqrt(a) - a * a * std::sin(b);
     EXPECT_NEAR(evaluate(p, {a, b}, 1), dx, 1e-14 * (1.0 + std::abs(dx)));
     EXPECT_NEAR(evaluate(p, {a, b}, 2), dy, 1e-14 * (1.0 + std::abs(dy)));
@@ -127,9 +127,9 @@ void expectSameDynamics(const Model& tree, const Model& file, const std::vector<
       permuted[j] = t.acceleration[order[j]];
     worst = std::max(worst, relativeError(permuted, f.acceleration));
     const double scale = std::abs(f.kinetic_energy) + std::abs(f.potential_energy);
-    worst_energy = std::max(worst_energy, (std::abs(t.kinetic_energy - f.kinetic_energy) +
-                                           std::abs(t.potential_energy - f.potential_energy)) /
-                                              scale);
+    worst_energy = std::max(
+        worst_energy,
+        (std::abs(t.kinetic_energy - f.kinetic_energy) + std::abs(t.potential_energy - f.potential_energy)) / scale);
   }
   EXPECT_LE(worst, tolerance);
   EXPECT_LE(worst_energy, tolerance);
@@ -221,13 +221,8 @@ KinematicTree arm()
 {
   KinematicTree tree;
   tree.name = "arm";
-  const std::array<std::array<double, 3>, 7> axes{{{0, 0, 1},
-                                                   {0, 1, 0},
-                                                   {0.6, 0.0, 0.8},
-                                                   {0, 1, 0},
-                                                   {0, 0, 1},
-                                                   {0.0, 0.28, 0.96},
-                                                   {1, 0, 0}}};
+  const std::array<std::array<double, 3>, 7> axes{
+      {{0, 0, 1}, {0, 1, 0}, {0.6, 0.0, 0.8}, {0, 1, 0}, {0, 0, 1}, {0.0, 0.28, 0.96}, {1, 0, 0}}};
   for (int k = 0; k < 7; ++k)
   {
     TreeLink l = link("link_" + std::to_string(k + 1), "joint_" + std::to_string(k + 1), k - 1, axes[k]);
@@ -340,12 +335,13 @@ TEST(KinematicTree, ArticulatedBodyEqualsCompositeRigidBody)
   // q'' by the articulated-body algorithm (Model::forwardDynamics's program) against M^-1 (tau - h) with M by the
   // composite-rigid-body algorithm and h by Newton-Euler (Model::dynamics), with direct generalised forces, at 1,000
   // random states of the arm and of a branched tree: 1e-12 relative (measured 1.1e-14).
-  for (KinematicTree tree : {arm(), [] {
-         KinematicTree t = arm();
-         t.links[3].parent = 1;
-         t.links[5].parent = 2;
-         return t;
-       }()})
+  for (KinematicTree tree : {arm(), []
+                             {
+                               KinematicTree t = arm();
+                               t.links[3].parent = 1;
+                               t.links[5].parent = 2;
+                               return t;
+                             }()})
   {
     const auto model = treeModel(tree);
     const int n = model->coordinateCount();
@@ -479,8 +475,8 @@ TEST(KinematicTree, LargeTreeFilePrintsItsRecursions)
   EXPECT_EQ(t.degrees_of_freedom, 50);
   EXPECT_THROW(compileDerivedModel(f), std::invalid_argument);
   const auto model = compileSystemModel(f);
-  Simulation simulation(model, IntegratorOptions{}, {Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), 50),
-                                                      Eigen::VectorXd::Zero(50)});
+  Simulation simulation(model, IntegratorOptions{},
+                        {Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), 50), Eigen::VectorXd::Zero(50)});
   const auto energy = [&]
   {
     const Dynamics d = model->dynamics(simulation.state(), 0.0, model->zeroInput());

@@ -200,10 +200,9 @@ CompiledWorkspace::CompiledWorkspace(const CompiledModel& owner) : owner_(&owner
   const CompiledSystem& c = owner.system_;
   // Lazily made derivative programs are not read here (another thread may be making them): fit() sizes for them.
   const CompiledModel::DerivativePrograms none, &d = c.derivatives ? none : owner.derivatives_;
-  for (const ExpressionProgram* p :
-       {&c.equations, &c.terms, &d.terms, &c.momentum, &d.momentum, &c.kinematics, &c.constraints,
-        &c.constraint_hessians, &c.velocity_constraints, &c.velocity_constraint_derivatives, &c.forward_dynamics,
-        &d.forward_dynamics})
+  for (const ExpressionProgram* p : {&c.equations, &c.terms, &d.terms, &c.momentum, &d.momentum, &c.kinematics,
+                                     &c.constraints, &c.constraint_hessians, &c.velocity_constraints,
+                                     &c.velocity_constraint_derivatives, &c.forward_dynamics, &d.forward_dynamics})
   {
     registers = std::max(registers, static_cast<std::size_t>(p->registerCount()));
     outputs = std::max(outputs, static_cast<std::size_t>(p->outputCount()));
@@ -249,8 +248,8 @@ __attribute__((always_inline)) inline const double* CompiledModel::run(CompiledW
 }
 
 const double* CompiledModel::runWithForces(CompiledWorkspace& w, const ExpressionProgram& program, double t,
-                                          const double* q, const double* qd, const double* u, const double* q_direct,
-                                          int slot) const
+                                           const double* q, const double* qd, const double* u, const double* q_direct,
+                                           int slot) const
 {
   double* r = w.registers_.data();
   for (int j = 0; j < n_; ++j)

@@ -22,8 +22,8 @@ bool isRotation(const std::array<double, 9>& r)
       if (std::abs(s - (i == j ? 1.0 : 0.0)) > kTolerance)
         return false;
     }
-  const double det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
-                     r[2] * (r[3] * r[7] - r[4] * r[6]);
+  const double det =
+      r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) + r[2] * (r[3] * r[7] - r[4] * r[6]);
   return std::abs(det - 1.0) <= kTolerance;
 }
 
@@ -41,8 +41,8 @@ bool isInertia(const std::array<double, 6>& i)
   for (const auto& [a, b] : {std::pair<int, int>{0, 1}, {0, 2}, {1, 2}})
     if (j[4 * a] * j[4 * b] - j[3 * a + b] * j[3 * a + b] < -tol * scale)
       return false;
-  const double det = j[0] * (j[4] * j[8] - j[5] * j[7]) - j[1] * (j[3] * j[8] - j[5] * j[6]) +
-                     j[2] * (j[3] * j[7] - j[4] * j[6]);
+  const double det =
+      j[0] * (j[4] * j[8] - j[5] * j[7]) - j[1] * (j[3] * j[8] - j[5] * j[6]) + j[2] * (j[3] * j[7] - j[4] * j[6]);
   return det >= -tol * scale * scale;
 }
 }  // namespace

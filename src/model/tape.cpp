@@ -21,8 +21,8 @@ std::uint64_t bitsOf(double v)
 std::size_t Tape::KeyHash::operator()(const Key& k) const
 {
   std::uint64_t h = static_cast<std::uint64_t>(k.op) * 0x9E3779B97F4A7C15ULL;
-  for (std::uint64_t v :
-       {static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)), static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.b)), k.bits})
+  for (std::uint64_t v : {static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)),
+                          static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.b)), k.bits})
     h = (h ^ v) * 0xBF58476D1CE4E5B9ULL + (h >> 29);
   return static_cast<std::size_t>(h);
 }
@@ -283,8 +283,7 @@ ExpressionProgram Tape::program(const std::vector<int>& outputs, int inputs) con
                               : binary(POp::kAdd);
         break;
       case Op::kSubtract:
-        reg[i] = b_constant ? emit(POp::kOffset, registerOf(n.a), 0, -constantValue(n.b))
-                            : binary(POp::kSubtract);
+        reg[i] = b_constant ? emit(POp::kOffset, registerOf(n.a), 0, -constantValue(n.b)) : binary(POp::kSubtract);
         break;
       case Op::kMultiply:
         reg[i] = a_constant   ? emit(POp::kScale, registerOf(n.b), 0, constantValue(n.a))

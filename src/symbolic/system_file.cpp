@@ -222,7 +222,8 @@ KinematicTree numericTree(const SystemFile& f, const GiNaC::exmap& at)
     link.name = l.name;
     link.joint = l.joint;
     link.parent = l.parent;
-    link.type = l.type == BasicTreeLink<ex>::Joint::kRevolute ? TreeLink::Joint::kRevolute : TreeLink::Joint::kPrismatic;
+    link.type =
+        l.type == BasicTreeLink<ex>::Joint::kRevolute ? TreeLink::Joint::kRevolute : TreeLink::Joint::kPrismatic;
     link.axis = l.axis;
     const std::string of = "joint '" + l.joint + "': ";
     for (int k = 0; k < 3; ++k)

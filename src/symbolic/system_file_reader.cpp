@@ -72,9 +72,9 @@ void SystemFileReader::readHeader()
   {
     // A tree's coordinates are its joints, its bodies its links and U their weight: the keys that say those
     // otherwise have no place beside it (nor, as yet, inputs and constraints).
-    r_.keys(root_, "a system file with a tree",
-            {"name", "description", "dimension", "parameters", "tree", "gravity", "initial_position",
-             "initial_velocity"});
+    r_.keys(
+        root_, "a system file with a tree",
+        {"name", "description", "dimension", "parameters", "tree", "gravity", "initial_position", "initial_velocity"});
     if (!root_["name"])
       r_.fail(root_, "the key 'name' is missing");
   }

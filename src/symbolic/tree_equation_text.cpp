@@ -38,7 +38,8 @@ EquationText treeEquationText(const SystemFile& f)
       "(revolute) or E_i w_p(i) (prismatic), v_i = E_i (v_p(i) + w_p(i) x r_i) (+ a_i q_i_dot, prismatic), "
       "w and v of the world 0";
   t.kinetic_energy_latex =
-      "\\sum_i \\tfrac{1}{2}\\left(m_i \\lvert v_i + \\omega_i \\times c_i\\rvert^2 + \\omega_i^T I_i \\omega_i\\right),"
+      "\\sum_i \\tfrac{1}{2}\\left(m_i \\lvert v_i + \\omega_i \\times c_i\\rvert^2 + \\omega_i^T I_i "
+      "\\omega_i\\right),"
       "\\quad \\omega_i = E_i \\omega_{p(i)} + a_i \\dot{q}_i,\\quad v_i = E_i (v_{p(i)} + \\omega_{p(i)} \\times r_i)";
   t.potential_energy = "-sum over links i of m_i g . r_c_i(q), g = " + vectorText(f.tree.gravity) +
                        ", r_c_i the centre of mass of link i in world axes";
@@ -56,8 +57,8 @@ EquationText treeEquationText(const SystemFile& f)
     t.equations.push_back("a_" + q + " . " + (revolute ? "n" : "f") + "(subtree of " + link.name + ") = Q_" + q +
                           " (joint '" + link.joint + "', " + (revolute ? "revolute" : "prismatic") + " about " +
                           axisText(link.axis) + ", from '" + parent + "' at " + vectorText(link.origin_translation) +
-                          "; link '" + link.name + "': m = " + toText(link.mass) +
-                          ", c = " + vectorText(link.center) + ")");
+                          "; link '" + link.name + "': m = " + toText(link.mass) + ", c = " + vectorText(link.center) +
+                          ")");
     t.equations_latex.push_back("a_{" + q + "}^T f_{\\mathrm{" + link.name + "}} = Q_{" + q + "}");
     t.generalized_forces.push_back("0");
     t.generalized_forces_latex.push_back("0");

@@ -35,9 +35,9 @@ struct BasicTreeLink
   Joint type = Joint::kRevolute;
   std::array<P, 3> origin_translation{{P(0), P(0), P(0)}};  ///< the joint frame's origin in the parent's frame, m
   std::array<P, 9> origin_rotation{{P(1), P(0), P(0), P(0), P(1), P(0), P(0), P(0), P(1)}};  ///< its axes, ditto
-  std::array<double, 3> axis{{0.0, 0.0, 1.0}};  ///< unit, in the joint frame
-  P mass = P(0);                                ///< kg
-  std::array<P, 3> center{{P(0), P(0), P(0)}};  ///< the centre of mass in the link's frame, m
+  std::array<double, 3> axis{{0.0, 0.0, 1.0}};                     ///< unit, in the joint frame
+  P mass = P(0);                                                   ///< kg
+  std::array<P, 3> center{{P(0), P(0), P(0)}};                     ///< the centre of mass in the link's frame, m
   std::array<P, 6> inertia{{P(0), P(0), P(0), P(0), P(0), P(0)}};  ///< ixx, iyy, izz, ixy, ixz, iyz about it, kg m^2
 };
 
@@ -45,7 +45,7 @@ template <class P>
 struct BasicKinematicTree
 {
   std::string name;
-  std::vector<BasicTreeLink<P>> links;  ///< link j moved by coordinate j, each after its parent
+  std::vector<BasicTreeLink<P>> links;               ///< link j moved by coordinate j, each after its parent
   std::array<P, 3> gravity{{P(0), P(0), P(-9.81)}};  ///< m/s^2, in world axes
 
   /// Throws std::invalid_argument naming the first link that is not a link of a tree: a parent not before it, an
@@ -127,7 +127,8 @@ Matrix3<S> product(const Matrix3<S>& a, const std::array<T, 9>& b)
   Matrix3<S> out;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      out[3 * i + j] = a[3 * i] * scalar<S>(b[j]) + a[3 * i + 1] * scalar<S>(b[3 + j]) + a[3 * i + 2] * scalar<S>(b[6 + j]);
+      out[3 * i + j] =
+          a[3 * i] * scalar<S>(b[j]) + a[3 * i + 1] * scalar<S>(b[3 + j]) + a[3 * i + 2] * scalar<S>(b[6 + j]);
   return out;
 }
 template <class S, class P>
@@ -159,8 +160,8 @@ Matrix3<S> turn(const std::array<double, 3>& a, const S& q)
     }
   const S v = one - c;
   const auto n = [](double x) { return number<S>(x); };
-  return {c + v * n(a[0] * a[0]),        v * n(a[0] * a[1]) - s * n(a[2]), v * n(a[0] * a[2]) + s * n(a[1]),
-          v * n(a[0] * a[1]) + s * n(a[2]), c + v * n(a[1] * a[1]),        v * n(a[1] * a[2]) - s * n(a[0]),
+  return {c + v * n(a[0] * a[0]),           v * n(a[0] * a[1]) - s * n(a[2]), v * n(a[0] * a[2]) + s * n(a[1]),
+          v * n(a[0] * a[1]) + s * n(a[2]), c + v * n(a[1] * a[1]),           v * n(a[1] * a[2]) - s * n(a[0]),
           v * n(a[0] * a[2]) - s * n(a[1]), v * n(a[1] * a[2]) + s * n(a[0]), c + v * n(a[2] * a[2])};
 }
 

@@ -102,49 +102,88 @@ S jointComponent(const TreeLink& link, const SpatialVector<S>& f)
 {
   return dot(constant<S>(link.axis), link.type == TreeLink::Joint::kRevolute ? f.angular : f.linear);
 }
-/// The 6 x 6 matrix of X (parent to link): [E 0; -E [r]x E].
+/// Row-major 3 x 3 blocks of a 6 x 6 matrix.
 template <class S>
-std::array<S, 36> motionMatrix(const LinkTransform<S>& x)
+Matrix3<S> block(const std::array<S, 36>& m, int row, int column)
 {
-  std::array<S, 36> m;
-  m.fill(S(0.0));
-  const Vector3<S>& r = x.translation;
-  const S rx[9] = {S(0.0), -r[2], r[1], r[2], S(0.0), -r[0], -r[1], r[0], S(0.0)};
+  Matrix3<S> b;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-    {
-      m[6 * i + j] = x.rotation[3 * i + j];
-      m[6 * (i + 3) + j + 3] = x.rotation[3 * i + j];
-      S s(0.0);
-      for (int k = 0; k < 3; ++k)
-        s = s + x.rotation[3 * i + k] * rx[3 * k + j];
-      m[6 * (i + 3) + j] = -s;
-    }
-  return m;
+      b[3 * i + j] = m[6 * (row + i) + column + j];
+  return b;
 }
-/// X^T I X: a link's inertia (its coordinates) about the parent's origin, in the parent's coordinates.
+template <class S>
+Matrix3<S> times(const Matrix3<S>& a, const Matrix3<S>& b)
+{
+  Matrix3<S> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+  return out;
+}
+/// E^T M E.
+template <class S>
+Matrix3<S> congruence(const Matrix3<S>& e, const Matrix3<S>& m)
+{
+  const Matrix3<S> me = times(m, e);
+  Matrix3<S> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out[3 * i + j] = e[i] * me[j] + e[3 + i] * me[3 + j] + e[6 + i] * me[6 + j];
+  return out;
+}
+/// [r]x M (each column of M crossed with r), and M [r]x.
+template <class S>
+Matrix3<S> crossTimes(const Vector3<S>& r, const Matrix3<S>& m)
+{
+  Matrix3<S> out;
+  for (int j = 0; j < 3; ++j)
+  {
+    const Vector3<S> c = cross(r, Vector3<S>{m[j], m[3 + j], m[6 + j]});
+    for (int i = 0; i < 3; ++i)
+      out[3 * i + j] = c[i];
+  }
+  return out;
+}
+template <class S>
+Matrix3<S> timesCross(const Matrix3<S>& m, const Vector3<S>& r)
+{
+  Matrix3<S> out;  // row i of M [r]x is -(r x row i) = row i x r
+  for (int i = 0; i < 3; ++i)
+  {
+    const Vector3<S> c = cross(Vector3<S>{m[3 * i], m[3 * i + 1], m[3 * i + 2]}, r);
+    for (int j = 0; j < 3; ++j)
+      out[3 * i + j] = c[j];
+  }
+  return out;
+}
+/// X^T I X: a link's inertia (its coordinates) about the parent's origin, in the parent's coordinates. With
+/// I = [A B; B^T C] and X = diag(E, E) [1 0; -[r]x 1], block by block: A' = E^T A E, B' = E^T B E, C' = E^T C E,
+/// then [A' + [r]x B'^T - (B' + [r]x C') [r]x, B' + [r]x C'; (..)^T, C'] (a third of the full product's work).
 template <class S>
 SpatialInertia<S> inertiaToParent(const LinkTransform<S>& x, const SpatialInertia<S>& i)
 {
-  const std::array<S, 36> m = motionMatrix(x);
-  std::array<S, 36> ix;  // I X
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c)
-    {
-      S s(0.0);
-      for (int k = 0; k < 6; ++k)
-        s = s + i[6 * r + k] * m[6 * k + c];
-      ix[6 * r + c] = s;
-    }
+  const Matrix3<S> a = congruence(x.rotation, block(i, 0, 0)), b = congruence(x.rotation, block(i, 0, 3)),
+                   c = congruence(x.rotation, block(i, 3, 3));
+  const Vector3<S>& r = x.translation;
+  Matrix3<S> bt;
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q)
+      bt[3 * p + q] = b[3 * q + p];
+  Matrix3<S> w = crossTimes(r, c);
+  for (int k = 0; k < 9; ++k)
+    w[k] = b[k] + w[k];
+  const Matrix3<S> rbt = crossTimes(r, bt), wr = timesCross(w, r);
   SpatialInertia<S> out;
-  for (int r = 0; r < 6; ++r)
-    for (int c = r; c < 6; ++c)  // symmetric: the upper triangle, mirrored
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q)
     {
-      S s(0.0);
-      for (int k = 0; k < 6; ++k)
-        s = s + m[6 * k + r] * ix[6 * k + c];
-      out[6 * r + c] = s;
-      out[6 * c + r] = s;
+      // The upper triangle of the top-left block, mirrored: symmetric to the bit.
+      if (q >= p)
+        out[6 * p + q] = out[6 * q + p] = a[3 * p + q] + rbt[3 * p + q] - wr[3 * p + q];
+      out[6 * p + q + 3] = out[6 * (q + 3) + p] = w[3 * p + q];
+      if (q >= p)
+        out[6 * (p + 3) + q + 3] = out[6 * (q + 3) + p + 3] = c[3 * p + q];
     }
   return out;
 }
@@ -309,8 +348,8 @@ std::vector<S> forwardDynamics(const KinematicTree& tree, const std::vector<Link
   {
     const TreeLink& link = tree.links[i];
     u_vector[i] = times(articulated[i], jointMotion(link, S(1.0)));  // U = I^A S
-    d[i] = jointComponent(link, u_vector[i]);                      // D = S^T U
-    u[i] = tau[i] - jointComponent(link, bias[i]);                  // u = tau - S^T p^A
+    d[i] = jointComponent(link, u_vector[i]);                        // D = S^T U
+    u[i] = tau[i] - jointComponent(link, bias[i]);                   // u = tau - S^T p^A
     inverse[i] = S(1.0) / d[i];
     if (link.parent < 0)
       continue;
@@ -329,8 +368,8 @@ std::vector<S> forwardDynamics(const KinematicTree& tree, const std::vector<Link
       }
     const S ratio = u[i] * inverse[i];
     const SpatialVector<S> carried =
-        plus(plus(bias[i], times(reduced, velocity_product[i])), SpatialVector<S>{times(ratio, u_vector[i].angular),
-                                                                                  times(ratio, u_vector[i].linear)});
+        plus(plus(bias[i], times(reduced, velocity_product[i])),
+             SpatialVector<S>{times(ratio, u_vector[i].angular), times(ratio, u_vector[i].linear)});
     addTo(articulated[link.parent], inertiaToParent(x[i], reduced));
     bias[link.parent] = plus(bias[link.parent], forceToParent(x[i], carried));
   }
@@ -340,8 +379,7 @@ std::vector<S> forwardDynamics(const KinematicTree& tree, const std::vector<Link
   for (std::size_t i = 0; i < n; ++i)
   {
     const TreeLink& link = tree.links[i];
-    const SpatialVector<S> ap =
-        plus(motionToChild(x[i], link.parent < 0 ? base : a[link.parent]), velocity_product[i]);
+    const SpatialVector<S> ap = plus(motionToChild(x[i], link.parent < 0 ? base : a[link.parent]), velocity_product[i]);
     qdd[i] = (u[i] - dot(u_vector[i], ap)) * inverse[i];
     a[i] = plus(ap, jointMotion(link, qdd[i]));
   }
