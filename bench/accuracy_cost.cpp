@@ -89,7 +89,7 @@ double energyError(const std::shared_ptr<const Model>& m, const IntegratorOption
   const auto energy = [&]
   {
     const State x = sim.state();
-    return m->kineticEnergy(x) + m->potentialEnergy(x.position);
+    return m->kineticEnergy(x, 0.0) + m->potentialEnergy(x.position, 0.0);
   };
   const double e0 = energy();
   double worst = 0.0;

@@ -125,10 +125,10 @@ void expectSameModel(const Model& built_in, const Model& file, const std::vector
                       s > 0 ? relativeError(a.multipliers, b.multipliers) : 0.0,
                       s > 0 ? relativeError(a.forces, b.forces) : 0.0,
                       s > 0 ? relativeError(a.velocity_residuals, b.velocity_residuals) : 0.0,
-                      std::abs(built_in.kineticEnergy(state) - file.kineticEnergy(state)) /
-                          std::max(1.0, std::abs(file.kineticEnergy(state))),
-                      std::abs(built_in.potentialEnergy(q) - file.potentialEnergy(q)) /
-                          std::max(1.0, std::abs(file.potentialEnergy(q)))});
+                      std::abs(built_in.kineticEnergy(state, 0.0) - file.kineticEnergy(state, 0.0)) /
+                          std::max(1.0, std::abs(file.kineticEnergy(state, 0.0))),
+                      std::abs(built_in.potentialEnergy(q, 0.0) - file.potentialEnergy(q, 0.0)) /
+                          std::max(1.0, std::abs(file.potentialEnergy(q, 0.0)))});
     const auto centres = built_in.particlePositions(q), file_centres = file.particlePositions(q);
     ASSERT_EQ(centres.size(), file_centres.size());
     for (std::size_t i = 0; i < centres.size(); ++i)

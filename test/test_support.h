@@ -51,7 +51,7 @@ inline State makeState(std::initializer_list<double> q, std::initializer_list<do
 inline double totalEnergy(const Simulation& sim)
 {
   const State s = sim.state();
-  return sim.model().kineticEnergy(s) + sim.model().potentialEnergy(s.position);
+  return sim.model().kineticEnergy(s, sim.time()) + sim.model().potentialEnergy(s.position, sim.time());
 }
 
 /// Positions q sampled every `dt` seconds up to `duration` (the first sample is the initial state).

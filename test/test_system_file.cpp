@@ -313,10 +313,10 @@ TEST(SystemFile, CompiledModelsAreTheBuiltInSystems)
       compare(worst, force_a, force_b);
       compare(worst, Eigen::VectorXd::Constant(1, l_a), Eigen::VectorXd::Constant(1, l_b));
       const State x{q, qd};
-      compare(worst, Eigen::VectorXd::Constant(1, compiled->kineticEnergy(x)),
-              Eigen::VectorXd::Constant(1, built_in->kineticEnergy(x)));
-      compare(worst, Eigen::VectorXd::Constant(1, compiled->potentialEnergy(q)),
-              Eigen::VectorXd::Constant(1, built_in->potentialEnergy(q)));
+      compare(worst, Eigen::VectorXd::Constant(1, compiled->kineticEnergy(x, 0.0)),
+              Eigen::VectorXd::Constant(1, built_in->kineticEnergy(x, 0.0)));
+      compare(worst, Eigen::VectorXd::Constant(1, compiled->potentialEnergy(q, 0.0)),
+              Eigen::VectorXd::Constant(1, built_in->potentialEnergy(q, 0.0)));
 
       MomentumTerms ma, mb;
       compiled->momentumTerms(0.0, q.data(), qd.data(), u.data(), direct.data(), true, ma);
@@ -513,7 +513,7 @@ initial_velocity: [1.0, 0.0]
   double qdd = 0.0, force = 0.0, l = 0.0;
   alone->forwardDynamics(0.0, q, qd, nullptr, nullptr, &qdd, &force, &l);
   EXPECT_NEAR(qdd, -4.0 * 0.3, 1e-15);
-  EXPECT_NEAR(alone->kineticEnergy(State{vector({0.3}), vector({0.5})}), 0.5 * 0.25 + 2 * 0.09, 1e-15);
+  EXPECT_NEAR(alone->kineticEnergy(State{vector({0.3}), vector({0.5})}, 0.0), 0.5 * 0.25 + 2 * 0.09, 1e-15);
   expectInvalid([] { parseSystemFile("name: nothing\ncoordinates: [{name: x}]\n", "nothing.yaml"); },
                 {"'particles' is missing", "lagrangian"});
   expectInvalid([] { parseSystemFile("name: bad\ncoordinates: [{name: x}]\nlagrangian: x_dot^2 + z\n", "bad.yaml"); },

@@ -106,7 +106,7 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
 
   Equilibrium e;
   e.position = q;
-  e.potential = model.potentialEnergy(q);
+  e.potential = model.potentialEnergy(q, 0.0);
   e.residual = r.norm;
   e.iterations = it;
   std::ostringstream msg;

@@ -583,10 +583,10 @@ Dynamics CompiledModel::dynamics(const State& state, double t, const Input& inpu
   return out;
 }
 
-double CompiledModel::potentialEnergy(const Eigen::VectorXd& q) const
+double CompiledModel::potentialEnergy(const Eigen::VectorXd& q, double t) const
 {
   CompiledWorkspace w(*this);
-  return run(w, system_.terms, 0.0, q.data(), nullptr, nullptr, 0)[n_ * n_ + 2 * n_ + 1];
+  return run(w, system_.terms, t, q.data(), nullptr, nullptr, 0)[n_ * n_ + 2 * n_ + 1];
 }
 
 std::vector<Vec2<double>> CompiledModel::particlePositions(const Eigen::VectorXd& q) const
@@ -600,16 +600,40 @@ std::vector<Vec2<double>> CompiledModel::particlePositions(const Eigen::VectorXd
   return out;
 }
 
+void CompiledModel::pointsFrom(const double* k, std::vector<Eigen::Vector3d>& points) const
+{
+  points.resize(points_);
+  for (int i = 0; i < points_; ++i)
+    points[i] = system_.dimension == 3 ? Eigen::Vector3d(k[3 * i], k[3 * i + 1], k[3 * i + 2])
+                                       : Eigen::Vector3d(k[2 * i], 0.0, k[2 * i + 1]);
+}
+
+void CompiledModel::rotationsFrom(const double* k, std::vector<Eigen::Matrix3d>& rotations) const
+{
+  rotations.resize(bodies_);
+  const double* r = k + 3 * points_ * (1 + n_);
+  for (int b = 0; b < bodies_; ++b)
+    for (int e = 0; e < 9; ++e)
+      rotations[b](e / 3, e % 3) = r[9 * b + e];
+}
+
 std::vector<Eigen::Vector3d> CompiledModel::pointsInWorld(const Eigen::VectorXd& q, double t) const
 {
   CompiledWorkspace w(*this);
-  const int dim = system_.dimension;
-  const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0);
-  std::vector<Eigen::Vector3d> out(points_);
-  for (int i = 0; i < points_; ++i)
-    out[i] =
-        dim == 3 ? Eigen::Vector3d(k[3 * i], k[3 * i + 1], k[3 * i + 2]) : Eigen::Vector3d(k[2 * i], 0.0, k[2 * i + 1]);
+  std::vector<Eigen::Vector3d> out;
+  pointsFrom(run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0), out);
   return out;
+}
+
+void CompiledModel::pointsAndRotationsInWorld(const Eigen::VectorXd& q, double t, std::vector<Eigen::Vector3d>& points,
+                                              std::vector<Eigen::Matrix3d>& rotations) const
+{
+  if (system_.dimension != 3)
+    return Model::pointsAndRotationsInWorld(q, t, points, rotations);
+  CompiledWorkspace w(*this);
+  const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0);
+  pointsFrom(k, points);
+  rotationsFrom(k, rotations);
 }
 
 std::vector<double> CompiledModel::bodyAngles(const Eigen::VectorXd& q, double t) const
@@ -627,11 +651,8 @@ std::vector<Eigen::Matrix3d> CompiledModel::bodyRotationsInWorld(const Eigen::Ve
   if (system_.dimension != 3)
     return Model::bodyRotationsInWorld(q, t);
   CompiledWorkspace w(*this);
-  const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0) + 3 * points_ * (1 + n_);
-  std::vector<Eigen::Matrix3d> out(bodies_);
-  for (int b = 0; b < bodies_; ++b)
-    for (int e = 0; e < 9; ++e)
-      out[b](e / 3, e % 3) = k[9 * b + e];
+  std::vector<Eigen::Matrix3d> out;
+  rotationsFrom(run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0), out);
   return out;
 }
 

@@ -43,13 +43,13 @@ void Model::checkState(const State& state) const
     throw std::invalid_argument(d.name + ": " + why);
 }
 
-double Model::kineticEnergy(const State& state) const
+double Model::kineticEnergy(const State& state, double t) const
 {
   const SystemDescription& d = description();
   const auto name_of = [&](int j) { return d.coordinates[j].name; };
   checkVector(d, "position", state.position, coordinateCount(), false, name_of, true);
   checkVector(d, "velocity", state.velocity, coordinateCount(), false, name_of, true);
-  return dynamics(state, 0.0, zeroInput()).kinetic_energy;
+  return dynamics(state, t, zeroInput()).kinetic_energy;
 }
 
 std::string massMatrixViolation(const double* m, int n, const std::vector<CoordinateInfo>& coordinates, int digits)
@@ -132,6 +132,13 @@ std::vector<Eigen::Matrix3d> Model::bodyRotationsInWorld(const Eigen::VectorXd& 
   for (double angle : bodyAngles(q, t))
     out.push_back(Eigen::AngleAxisd(angle, -Eigen::Vector3d::UnitY()).toRotationMatrix());
   return out;
+}
+
+void Model::pointsAndRotationsInWorld(const Eigen::VectorXd& q, double t, std::vector<Eigen::Vector3d>& points,
+                                      std::vector<Eigen::Matrix3d>& rotations) const
+{
+  points = pointsInWorld(q, t);
+  rotations = description().bodies.empty() ? std::vector<Eigen::Matrix3d>() : bodyRotationsInWorld(q, t);
 }
 
 // A model without velocity constraints (velocityConstraintCount() = 0) has nothing to write.

@@ -38,10 +38,9 @@ std::vector<Eigen::Isometry3d> FramePublisher::inRoot(const Eigen::VectorXd& q, 
 {
   if (!particle_frames_)
     return rootTransforms(frames_, parents_, q);
-  const std::vector<Eigen::Vector3d> positions = model_->pointsInWorld(q, t);
-  // The kinematics program runs once per call: ask for the rotations only where there are bodies.
-  const std::vector<Eigen::Matrix3d> rotations =
-      model_->description().bodies.empty() ? std::vector<Eigen::Matrix3d>() : model_->bodyRotationsInWorld(q, t);
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Matrix3d> rotations;
+  model_->pointsAndRotationsInWorld(q, t, positions, rotations);
   return rootTransforms(frames_, parents_, q, &positions, &rotations);
 }
 
@@ -86,11 +85,7 @@ void FramePublisher::publish(const Eigen::VectorXd& q, double t, const ros::Time
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Matrix3d> rotations;
   if (particle_frames_)
-  {
-    positions = model_->pointsInWorld(q, t);
-    if (!model_->description().bodies.empty())
-      rotations = model_->bodyRotationsInWorld(q, t);
-  }
+    model_->pointsAndRotationsInWorld(q, t, positions, rotations);
   for (size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].joint != FrameInfo::kFixed)
       moving->transforms.push_back(

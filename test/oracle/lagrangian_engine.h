@@ -474,7 +474,7 @@ public:
     return d;
   }
 
-  double potentialEnergy(const Eigen::VectorXd& q) const override
+  double potentialEnergy(const Eigen::VectorXd& q, double /*t*/) const override  // the built-in systems are scleronomic
   {
     checkSize("q", q, kDof);
     return system_.potential(toArray(Vector(q)));

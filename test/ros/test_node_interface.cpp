@@ -98,8 +98,8 @@ TEST_F(NodeInterface, EnergyTopicMatchesGetEnergyAndTheEngine)
   EXPECT_NEAR(topic->action, e.action, 1e-12);
   EXPECT_NEAR(e.total, e.kinetic + e.potential, 1e-12);
   const State s{vec(js->position), vec(js->velocity)};
-  EXPECT_NEAR(e.kinetic, model_->kineticEnergy(s), 1e-12);
-  EXPECT_NEAR(e.potential, model_->potentialEnergy(s.position), 1e-12);
+  EXPECT_NEAR(e.kinetic, model_->kineticEnergy(s, 0.0), 1e-12);
+  EXPECT_NEAR(e.potential, model_->potentialEnergy(s.position, 0.0), 1e-12);
   EXPECT_NEAR(e.lagrangian, e.kinetic - e.potential, 1e-12);
   setPaused(g_ns, false);
 }

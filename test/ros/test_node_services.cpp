@@ -153,7 +153,7 @@ TEST_F(NodeServices, PauseFreezesTimeWithoutRepeatingAStamp)
   const GetEnergy e = call<GetEnergy>(kNs + "/get_energy");
   EXPECT_EQ(e.response.energy.header.stamp, paused_at->header.stamp);
   EXPECT_DOUBLE_EQ(e.response.energy.kinetic,
-                   model_->kineticEnergy(State{vec(paused_at->position), vec(paused_at->velocity)}));
+                   model_->kineticEnergy(State{vec(paused_at->position), vec(paused_at->velocity)}, 0.0));
   setPaused(kNs, false);
   EXPECT_GT(timeAfter(0.3), stamp(paused_at) + 0.1);
   const std::vector<ros::Time> stamps = recorder_->stampsSince(mark);
@@ -204,7 +204,7 @@ TEST_F(NodeServices, SetStateAcceptsAGoodStateAndRefusesBadOnesUntouched)
     const GetEnergy e = call<GetEnergy>(kNs + "/get_energy");
     return Eigen::Vector2d(e.response.energy.kinetic, e.response.energy.potential);
   };
-  const Eigen::Vector2d expected(model_->kineticEnergy(set), model_->potentialEnergy(set.position));
+  const Eigen::Vector2d expected(model_->kineticEnergy(set, 0.0), model_->potentialEnergy(set.position, 0.0));
   EXPECT_EQ(energies(), expected);
 
   const struct

@@ -113,7 +113,7 @@ public:
                        const double* u, const double* q_direct, bool with_derivatives,
                        InverseDynamics& out) const override;
   Dynamics dynamics(const State& state, double t, const Input& input) const override;
-  double potentialEnergy(const Eigen::VectorXd& q) const override;
+  double potentialEnergy(const Eigen::VectorXd& q, double t) const override;
   /// (x, y) at t = 0 (for a spatial system, the projection onto its x-y plane): pointsInWorld has r_i.
   std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const override;
   /// dr/dq at t = 0, dimension * N rows (x, y and, in space, z of each particle in turn).
@@ -121,6 +121,9 @@ public:
   std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const override;
   std::vector<Eigen::Matrix3d> bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const override;
   std::vector<Eigen::Vector3d> pointsInWorld(const Eigen::VectorXd& q, double t) const override;
+  /// One run of the kinematics program for both.
+  void pointsAndRotationsInWorld(const Eigen::VectorXd& q, double t, std::vector<Eigen::Vector3d>& points,
+                                 std::vector<Eigen::Matrix3d>& rotations) const override;
   std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
                              const double* u = nullptr, const double* q_direct = nullptr) const override;
 
@@ -147,6 +150,9 @@ private:
   const DerivativePrograms& derivativePrograms() const;
   /// Throws std::invalid_argument when the derivative programs' sizes do not match the description.
   void checkDerivativePrograms(const DerivativePrograms& d) const;
+  /// The points and the rotations from the kinematics program's outputs k.
+  void pointsFrom(const double* k, std::vector<Eigen::Vector3d>& points) const;
+  void rotationsFrom(const double* k, std::vector<Eigen::Matrix3d>& rotations) const;
   /// The program's registers and outputs in the workspace, grown for a program made after it was.
   static void fit(CompiledWorkspace& w, const ExpressionProgram& program);
 

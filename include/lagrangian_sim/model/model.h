@@ -244,11 +244,11 @@ public:
                                InverseDynamics& out) const = 0;
 
   virtual Dynamics dynamics(const State& state, double t, const Input& input) const = 0;
-  /// U at t = 0 (dynamics() has T and U at any t, for a system whose positions depend on time).
-  virtual double potentialEnergy(const Eigen::VectorXd& q) const = 0;
-  /// T at t = 0: dynamics() at the state, without inputs. Throws like checkState on a state of the wrong size or with
-  /// a non-finite entry.
-  double kineticEnergy(const State& state) const;
+  /// U at (q, t) (a system file's U may depend on t).
+  virtual double potentialEnergy(const Eigen::VectorXd& q, double t) const = 0;
+  /// T at (q, q', t): dynamics() at the state, without inputs. Throws like checkState on a state of the wrong size or
+  /// with a non-finite entry.
+  double kineticEnergy(const State& state, double t) const;
   /// r_i(q) of every particle, in the notes' plane (m).
   virtual std::vector<Vec2<double>> particlePositions(const Eigen::VectorXd& q) const = 0;
   /// dr/dq, 2N x n: rows 2i and 2i + 1 are dx_i/dq and dy_i/dq, so that the particles' velocities are J q'.
@@ -265,6 +265,9 @@ public:
   /// turned by phi_b about e_z, world -y (so that its x axis lies along the body's x, its z axis along the body's y);
   /// a body in space's R_b(q, t). None without bodies.
   virtual std::vector<Eigen::Matrix3d> bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const;
+  /// Both at once (what tf needs every sample): pointsInWorld, and bodyRotationsInWorld (none without bodies).
+  virtual void pointsAndRotationsInWorld(const Eigen::VectorXd& q, double t, std::vector<Eigen::Vector3d>& points,
+                                         std::vector<Eigen::Matrix3d>& rotations) const;
 
   /// Empty if the equations of motion are defined at (q, q') (coordinateCount() entries each) at time t under the
   /// inputs u (inputCount() entries) and q_direct (coordinateCount() entries; null: zero), otherwise why not: q inside
