@@ -212,7 +212,7 @@ TEST(KinematicTree, PlanarChainEqualsItsSystemFile)
   std::vector<int> order(n);
   for (int j = 0; j < n; ++j)
     order[j] = j;
-  expectSameDynamics(*model, *file, order, 1e-13, 3.0);  // measured 4.1e-14
+  expectSameDynamics(*model, *file, order, 1e-13, 3.0);  // measured 4.4e-14
 }
 
 // A 7-joint arm (URDF-like: each joint frame at an offset and a turn from its parent's, axes not along the frame's
@@ -265,7 +265,7 @@ TEST(KinematicTree, ArmEqualsKdl)
 {
   // M, the velocity terms C q' and the gravity terms G against KDL's ChainDynParam, and M q'' + C q' + G against its
   // recursive Newton-Euler solver, at 200 random states: 1e-12 relative (both are sums of a few hundred rounded
-  // terms; measured 1.7e-14).
+  // terms; measured 2.8e-14).
   const KinematicTree tree = arm();
   const auto model = treeModel(tree);
   const KDL::Chain chain = kdlChain(tree);
@@ -334,7 +334,7 @@ TEST(KinematicTree, ArticulatedBodyEqualsCompositeRigidBody)
 {
   // q'' by the articulated-body algorithm (Model::forwardDynamics's program) against M^-1 (tau - h) with M by the
   // composite-rigid-body algorithm and h by Newton-Euler (Model::dynamics), with direct generalised forces, at 1,000
-  // random states of the arm and of a branched tree: 1e-12 relative (measured 1.1e-14).
+  // random states of the arm and of a branched tree: 1e-12 relative (measured 5.3e-15).
   for (KinematicTree tree : {arm(), []
                              {
                                KinematicTree t = arm();
@@ -400,7 +400,7 @@ TEST(KinematicTree, DerivativesEqualCentralDifferences)
 
 // A tree file's model (the recursions) against the same file's symbolic route (L derived and compiled: the old
 // route, kept as the oracle) at 1,000 random states: q'', T, U and the derivatives' programs (measured: M q'' solve
-// 8.6e-15, T and U 7.3e-16, the articulated-body q'' 1.9e-13, dq''/dz 1.3e-13).
+// 6.7e-15, T and U 7.4e-16, the articulated-body q'' 2.7e-14, dq''/dz 1.8e-14).
 TEST(KinematicTree, TreeFileEqualsItsDerivation)
 {
   SystemFile f = readSystemFile(exampleFile("three_link_arm.yaml"));
@@ -437,10 +437,8 @@ TEST(KinematicTree, TreeFileEqualsItsDerivation)
                                                     db.acceleration.lpNorm<Eigen::Infinity>());
     }
   }
-  // The articulated-body algorithm solves without forming M: its rounding differs from a Cholesky solve by about
-  // cond(M) eps (measured 1.9e-13 here), where M, h, T and U above agree to 1e-13.
-  EXPECT_LE(worst, 1e-12);
-  EXPECT_LE(worst_jacobian, 1e-12);
+  EXPECT_LE(worst, 1e-13);
+  EXPECT_LE(worst_jacobian, 1e-13);
   ::testing::Test::RecordProperty("worst_forward_dynamics_error", scientific(worst));
   ::testing::Test::RecordProperty("worst_jacobian_error", scientific(worst_jacobian));
 }

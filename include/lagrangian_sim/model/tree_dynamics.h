@@ -102,6 +102,16 @@ S jointComponent(const TreeLink& link, const SpatialVector<S>& f)
 {
   return dot(constant<S>(link.axis), link.type == TreeLink::Joint::kRevolute ? f.angular : f.linear);
 }
+/// The joint's motion subspace S as an index of the spatial vector (0 to 2 a turn about x, y, z; 3 to 5 a slide along
+/// them) where it is a unit coordinate axis, else -1.
+inline int coordinateAxis(const TreeLink& link)
+{
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(link.axis[k]) == 1.0 && link.axis[(k + 1) % 3] == 0.0 && link.axis[(k + 2) % 3] == 0.0)
+      return link.type == TreeLink::Joint::kRevolute ? k : 3 + k;
+  return -1;
+}
+
 /// Row-major 3 x 3 blocks of a 6 x 6 matrix.
 template <class S>
 Matrix3<S> block(const std::array<S, 36>& m, int row, int column)
@@ -360,10 +370,13 @@ std::vector<S> forwardDynamics(const KinematicTree& tree, const std::vector<Link
     S scaled[6];
     for (int r = 0; r < 6; ++r)
       scaled[r] = uv[r] * inverse[i];
+    // I^a S = 0: where S is a coordinate axis (a turn about, or a slide along, x, y or z of the link), its row and
+    // column of I^a are zero, exactly, not I^A's entries less their rounded selves.
+    const int along = coordinateAxis(link);
     for (int r = 0; r < 6; ++r)
       for (int c = r; c < 6; ++c)
       {
-        reduced[6 * r + c] = reduced[6 * r + c] - uv[r] * scaled[c];
+        reduced[6 * r + c] = r == along || c == along ? S(0.0) : reduced[6 * r + c] - uv[r] * scaled[c];
         reduced[6 * c + r] = reduced[6 * r + c];
       }
     const S ratio = u[i] * inverse[i];
