@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -271,18 +272,21 @@ TEST(ExpressionCompiler, FusedProductsGiveTheSameBits)
   }
 }
 
-// The machine code (NativeProgram, where this build has it) gives the interpreter's outputs to the bit: for a set
-// covering every instruction, the built-in systems' equations, and random programs of 400 instructions over 12
-// inputs (more values alive than there are xmm registers to hold them, each read again far from where it was made).
+// The machine code (NativeProgram, where this build has it) gives the interpreter's outputs to the bit, in every
+// encoding this processor has: for a set covering every instruction (an output given twice, an input as an output),
+// the built-in systems' equations, and random programs of 400 instructions over 12 inputs (more values alive than
+// there are xmm registers to hold them, each read again far from where it was made).
 TEST(ExpressionCompiler, NativeCodeGivesTheInterpretersBits)
 {
-  const auto bits = [](const ExpressionProgram& p, const std::vector<double>& in, bool native)
+  using Encoding = NativeProgram::Encoding;
+  // Where native is null, the interpreter's bits.
+  const auto bits = [](const ExpressionProgram& p, const std::vector<double>& in, const NativeProgram* native)
   {
     std::vector<double> registers(static_cast<std::size_t>(p.registerCount())),
         out(static_cast<std::size_t>(p.outputCount()));
     std::copy(in.begin(), in.end(), registers.begin());
     if (native)
-      p.evaluateInPlace(registers.data(), out.data());
+      native->function()(registers.data(), out.data());
     else
       p.interpret(registers.data(), out.data());
     std::vector<std::uint64_t> b(out.size());
@@ -290,18 +294,37 @@ TEST(ExpressionCompiler, NativeCodeGivesTheInterpretersBits)
     return b;
   };
   std::printf("machine code: %s\n", NativeProgram::supported() ? "yes (x86-64, Xbyak)" : "no: interpreted");
+  std::vector<Encoding> encodings;
+  for (Encoding e : {Encoding::kSse2, Encoding::kAvx, Encoding::kAvx512})
+    if (NativeProgram::supported(e))
+      encodings.push_back(e);
+  std::printf("encodings on this processor: %zu of SSE2, AVX, AVX-512\n", encodings.size());
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> value(-4.0, 4.0);
   std::vector<std::pair<std::string, ExpressionProgram>> programs;
 
   const GiNaC::symbol x("x"), y("y"), z("z");
-  programs.emplace_back(
-      "every instruction",
-      compileExpressions({x * y + z, x - y, x / y, 3 * x, x + 2.5, x * x, GiNaC::sin(x) * GiNaC::cos(x) + y,
-                          GiNaC::sqrt(GiNaC::abs(z)), GiNaC::exp(y), GiNaC::log(GiNaC::abs(x) + 1), GiNaC::tan(z),
-                          GiNaC::pow(GiNaC::abs(y) + 1, GiNaC::numeric(5, 2)), z - x * y, x * y - z, z - 3 * y,
-                          2 * z + x, GiNaC::ex(7), GiNaC::sqrt(x)},  // sqrt of a negative x: NaN
-                         {x, y, z}));
+  programs.emplace_back("every instruction", compileExpressions({x * y + z,
+                                                                 x - y,
+                                                                 x / y,
+                                                                 3 * x,
+                                                                 x + 2.5,
+                                                                 x * x,
+                                                                 GiNaC::sin(x) * GiNaC::cos(x) + y,
+                                                                 GiNaC::sqrt(GiNaC::abs(z)),
+                                                                 GiNaC::exp(y),
+                                                                 GiNaC::log(GiNaC::abs(x) + 1),
+                                                                 GiNaC::tan(z),
+                                                                 GiNaC::pow(GiNaC::abs(y) + 1, GiNaC::numeric(5, 2)),
+                                                                 z - x * y,
+                                                                 x * y - z,
+                                                                 z - 3 * y,
+                                                                 2 * z + x,
+                                                                 GiNaC::ex(7),
+                                                                 GiNaC::sqrt(x),
+                                                                 x * y + z,
+                                                                 x},  // sqrt of a negative x: NaN
+                                                                {x, y, z}));
   for (const SymbolicDerivation& d : builtInDerivations())
   {
     const std::vector<GiNaC::symbol> inputs = equationInputs(d);
@@ -353,12 +376,22 @@ TEST(ExpressionCompiler, NativeCodeGivesTheInterpretersBits)
   for (const auto& [name, p] : programs)
   {
     EXPECT_EQ(p.native(), NativeProgram::supported()) << name;
+    std::vector<std::shared_ptr<const NativeProgram>> natives;
+    for (Encoding e : encodings)
+    {
+      natives.push_back(NativeProgram::translate(p, e));
+      ASSERT_TRUE(natives.back()) << name << ": encoding " << static_cast<int>(e);
+    }
     for (int trial = 0; trial < 200; ++trial)
     {
       std::vector<double> in(static_cast<std::size_t>(p.inputCount()));
       for (double& v : in)
         v = value(rng);
-      ASSERT_EQ(bits(p, in, true), bits(p, in, false)) << name << "\n" << p.listing();
+      const std::vector<std::uint64_t> interpreted = bits(p, in, nullptr);
+      for (std::size_t e = 0; e < natives.size(); ++e)
+        ASSERT_EQ(bits(p, in, natives[e].get()), interpreted)
+            << name << ", encoding " << static_cast<int>(encodings[e]) << "\n"
+            << p.listing();
     }
   }
 }

@@ -263,6 +263,21 @@ ExpressionProgram Tape::program(const std::vector<int>& outputs, int inputs) con
       reg[node] = emit(POp::kConstant, 0, 0, constantValue(node));
     return reg[node];
   };
+  const auto sineCosinePair = [&](int argument)
+  {
+    auto pair = sines.find(argument);
+    if (pair == sines.end())
+    {
+      pair = sines.emplace(argument, emit(POp::kSinCos, argument)).first;
+      emit(POp::kCosOfPrevious);
+    }
+    return pair->second;
+  };
+  // The sines and cosines of inputs first: each pair is a library call, across which machine code keeps no value in a
+  // register (native_program.h), so that calls are best made before there are values to keep.
+  for (int i = inputs_; i < size(); ++i)
+    if (needed[i] && (nodes_[i].op == Op::kSin || nodes_[i].op == Op::kCos) && nodes_[i].a < read)
+      sineCosinePair(nodes_[i].a);
   for (int i = inputs_; i < size(); ++i)
   {
     if (!needed[i] || nodes_[i].op == Op::kConstant)
@@ -300,14 +315,8 @@ ExpressionProgram Tape::program(const std::vector<int>& outputs, int inputs) con
       case Op::kSin:
       case Op::kCos:
       {
-        const int a = registerOf(n.a);
-        auto pair = sines.find(a);
-        if (pair == sines.end())
-        {
-          pair = sines.emplace(a, emit(POp::kSinCos, a)).first;
-          emit(POp::kCosOfPrevious);
-        }
-        reg[i] = n.op == Op::kSin ? pair->second : pair->second + 1;
+        const int sine = sineCosinePair(registerOf(n.a));
+        reg[i] = n.op == Op::kSin ? sine : sine + 1;
         break;
       }
       case Op::kSqrt:

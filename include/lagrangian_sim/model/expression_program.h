@@ -65,6 +65,7 @@ public:
   void evaluate(const double* inputs, double* outputs, double* registers) const;
   /// The same with the inputs already in registers 0 to inputCount() - 1 (no copy): the program's machine code
   /// where this build and system have it (NativeProgram, translated when the program is made), else interpret().
+  /// The inputs are left as they were; the other registers are scratch (machine code keeps its values elsewhere).
   void evaluateInPlace(double* registers, double* outputs) const
   {
     if (native_function_)

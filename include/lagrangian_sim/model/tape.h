@@ -62,8 +62,9 @@ public:
   int derivative(int node, int input);
 
   /// The program computing `outputs` (nodes) from the first `inputs` inputs (all: -1): only the nodes they need, in
-  /// tape order, each sine with its cosine as one pair, products used once fused into their sums
-  /// (ExpressionProgram::fuseProducts). Throws std::invalid_argument when an output needs a later input.
+  /// tape order (the sines and cosines of inputs first), each sine with its cosine as one pair, products used once
+  /// fused into their sums (ExpressionProgram::fuseProducts). Throws std::invalid_argument when an output needs a later
+  /// input.
   ExpressionProgram program(const std::vector<int>& outputs, int inputs = -1) const;
 
 private:
