@@ -146,6 +146,7 @@ add_library(${PROJECT_NAME}_core
   src/model/compiled_model.cpp
   src/model/expression_program.cpp
   src/model/formulation.cpp
+  src/model/inertia.cpp
   src/model/kinematic_tree.cpp
   src/model/model.cpp
   src/model/native_program.cpp

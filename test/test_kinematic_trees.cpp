@@ -4,6 +4,7 @@
 // gravity terms against KDL (an independent rigid-body library) for a 7-joint arm with tilted axes, offsets and full
 // inertia tensors; and the tree's energy conserved under the integrator.
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <sstream>
 #include <string>
@@ -14,6 +15,8 @@
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
 #include "lagrangian_sim/integrators/simulation.h"
+#include "lagrangian_sim/model/inertia.h"
+#include "lagrangian_sim/model/native_program.h"
 #include "lagrangian_sim/model/tape.h"
 #include "lagrangian_sim/model/tree_dynamics.h"
 #include "lagrangian_sim/model/tree_programs.h"
@@ -330,6 +333,56 @@ TEST(KinematicTree, BranchedTreeKeepsItsEnergy)
   EXPECT_NEAR(p, p0, 1e-9 * std::abs(p0));
 }
 
+// A tree's programs are long, with many values alive at once and hundreds of outputs: their machine code, in every
+// encoding this processor has, gives the interpreter's bits (the arm's programs and their derivatives, and a 20-link
+// chain in space's q'', at 100 random inputs each).
+TEST(KinematicTree, MachineCodeGivesTheInterpretersBits)
+{
+  using Encoding = NativeProgram::Encoding;
+  KinematicTree chain;
+  for (int k = 0; k < 20; ++k)
+  {
+    TreeLink l = link("rod_" + std::to_string(k), "q_" + std::to_string(k), k - 1,
+                      k % 2 ? std::array<double, 3>{1, 0, 0} : std::array<double, 3>{0, 1, 0});
+    l.origin_translation = {0, 0, k ? -0.5 : 0.0};
+    l.mass = 1.0;
+    l.center = {0, 0, -0.25};
+    l.inertia = {0.02, 0.02, 0.001, 0, 0, 0};
+    chain.links.push_back(l);
+  }
+  CompiledSystem a = compileTree(arm());
+  a.derivatives(a);
+  const std::vector<std::pair<std::string, ExpressionProgram>> programs{
+      {"arm forward_dynamics", a.forward_dynamics},
+      {"arm equations", a.equations},
+      {"arm terms", a.terms},
+      {"arm momentum", a.momentum},
+      {"arm kinematics", a.kinematics},
+      {"arm terms_derivatives", a.terms_derivatives},
+      {"arm forward_dynamics_derivatives", a.forward_dynamics_derivatives},
+      {"chain forward_dynamics", compileTree(chain).forward_dynamics}};
+  std::mt19937_64 rng(5);
+  for (const auto& [name, p] : programs)
+    for (Encoding e : {Encoding::kSse2, Encoding::kAvx, Encoding::kAvx512})
+    {
+      if (!NativeProgram::supported(e))
+        continue;
+      const auto native = NativeProgram::translate(p, e);
+      ASSERT_TRUE(native) << name;
+      std::vector<double> registers(static_cast<std::size_t>(p.registerCount()));
+      std::vector<double> interpreted(static_cast<std::size_t>(p.outputCount())), machine(interpreted.size());
+      for (int trial = 0; trial < 100; ++trial)
+      {
+        for (int k = 0; k < p.inputCount(); ++k)
+          registers[k] = uniform(rng, -3.0, 3.0);
+        p.interpret(registers.data(), interpreted.data());
+        native->function()(registers.data(), machine.data());
+        ASSERT_EQ(0, std::memcmp(interpreted.data(), machine.data(), machine.size() * sizeof(double)))
+            << name << ", encoding " << static_cast<int>(e);
+      }
+    }
+}
+
 TEST(KinematicTree, ArticulatedBodyEqualsCompositeRigidBody)
 {
   // q'' by the articulated-body algorithm (Model::forwardDynamics's program) against M^-1 (tau - h) with M by the
@@ -510,6 +563,18 @@ TEST(KinematicTree, TreeFilesRefuseWhatIsNoTree)
   refused(head + "tree:\n  - {joint: a, link: a, axis: [0, 0, 1], mass: 1}\n", "used twice");
   refused(head + "tree:\n  - {joint: a, link: b, axis: [0, 0, 1], mass: 1, inertia: {ixx: 1, iyy: 1, izz: 3}}\n",
           "principal moments");
+}
+
+TEST(Inertia, RefusesWhatNoBodyHas)
+{
+  // A thin rod along z (izz = 0), a point mass's (all 0), a flat plate's (izz = ixx + iyy), a tilted box's (products),
+  // and none: a negative moment, izz above ixx + iyy, products too large for the moments, a NaN.
+  for (const std::array<double, 6>& body : std::vector<std::array<double, 6>>{
+           {1, 1, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}, {1, 2, 3, 0, 0, 0}, {2, 3, 4, 0.5, -0.25, 0.1}})
+    EXPECT_EQ(inertiaViolation(body), "");
+  for (const std::array<double, 6>& none : std::vector<std::array<double, 6>>{
+           {-1, 1, 1, 0, 0, 0}, {1, 1, 2.001, 0, 0, 0}, {1, 1, 1, 1.5, 0, 0}, {1, 1, std::nan(""), 0, 0, 0}})
+    EXPECT_NE(inertiaViolation(none).find("inertia tensor"), std::string::npos);
 }
 
 TEST(KinematicTree, RefusesWhatIsNoTree)

@@ -1,6 +1,7 @@
 #include "lagrangian_sim/model/kinematic_tree.h"
 
-#include <algorithm>
+#include "lagrangian_sim/model/inertia.h"
+
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -27,24 +28,6 @@ bool isRotation(const std::array<double, 9>& r)
   return std::abs(det - 1.0) <= kTolerance;
 }
 
-// The principal moments' conditions without an eigen-solver: a symmetric I is a body's inertia if and only if
-// J = tr(I)/2 - I (the mass distribution's second moments) is positive semidefinite, which its principal minors say.
-bool isInertia(const std::array<double, 6>& i)
-{
-  const double half = 0.5 * (i[0] + i[1] + i[2]);
-  const double j[9] = {half - i[0], -i[3], -i[4], -i[3], half - i[1], -i[5], -i[4], -i[5], half - i[2]};
-  const double scale = std::max({std::abs(i[0]), std::abs(i[1]), std::abs(i[2]), 1e-300});
-  const double tol = kTolerance * scale;
-  for (int k = 0; k < 3; ++k)
-    if (j[4 * k] < -tol)
-      return false;
-  for (const auto& [a, b] : {std::pair<int, int>{0, 1}, {0, 2}, {1, 2}})
-    if (j[4 * a] * j[4 * b] - j[3 * a + b] * j[3 * a + b] < -tol * scale)
-      return false;
-  const double det =
-      j[0] * (j[4] * j[8] - j[5] * j[7]) - j[1] * (j[3] * j[8] - j[5] * j[6]) + j[2] * (j[3] * j[7] - j[4] * j[6]);
-  return det >= -tol * scale * scale;
-}
 }  // namespace
 
 template <>
@@ -77,11 +60,9 @@ void KinematicTree::validate() const
     for (double v : l.center)
       if (!std::isfinite(v))
         throw std::invalid_argument(what + ": the centre of mass is not finite");
-    if (!std::all_of(l.inertia.begin(), l.inertia.end(), [](double v) { return std::isfinite(v); }) ||
-        !isInertia(l.inertia))
-      throw std::invalid_argument(what +
-                                  ": the inertia is no body's (a principal moment below 0, or one above the sum of the "
-                                  "other two)");
+    const std::string inertia = inertiaViolation(l.inertia);
+    if (!inertia.empty())
+      throw std::invalid_argument(what + ": " + inertia);
   }
   for (double g : gravity)
     if (!std::isfinite(g))

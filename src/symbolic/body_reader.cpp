@@ -1,11 +1,13 @@
 // A system file's rigid bodies: in the notes' plane a centre of mass, an angle and a moment of inertia; in space a
 // centre of mass, an orientation (a sequence of rotations about the body's axes, or a rotation matrix) and an inertia
 // tensor about the centre in body axes; either with its inertia following from a shape. And the loads on them.
+#include <array>
 #include <cmath>
 #include <sstream>
 
 #include <Eigen/Dense>
 
+#include "lagrangian_sim/model/inertia.h"
 #include "system_file_reader.h"
 
 namespace lagrangian_sim
@@ -291,22 +293,16 @@ void SystemFileReader::checkBodyInertias(const GiNaC::exmap& at) const
   {
     const YAML::Node body = bodies_[b];
     const std::string of = "body '" + d_.body_names[b] + "': ";
-    Eigen::Matrix3d inertia, rotation;
+    Eigen::Matrix3d rotation;
+    std::array<double, 6> inertia;
+    const int entry[6] = {0, 4, 8, 1, 2, 5};  // ixx, iyy, izz, ixy, ixz, iyz of the row-major tensor
+    for (int k = 0; k < 6; ++k)
+      inertia[k] = realValueAt(d_.body_inertia_tensors[b][entry[k]], at);
     for (int k = 0; k < 9; ++k)
-    {
-      inertia(k / 3, k % 3) = realValueAt(d_.body_inertia_tensors[b][k], at);
       rotation(k / 3, k % 3) = realValueAt(d_.body_rotations[b][k], at);
-    }
-    // A mass distribution's principal moments are non-negative and each at most the sum of the other two.
-    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
-    const double tolerance = 1e-12 * std::max(1e-300, moments.cwiseAbs().maxCoeff());
-    if (!inertia.allFinite() || moments.minCoeff() < -tolerance || moments[2] > moments[0] + moments[1] + tolerance)
-    {
-      std::ostringstream msg;
-      msg << of << "the inertia tensor has principal moments " << moments[0] << ", " << moments[1] << ", " << moments[2]
-          << " kg m^2, which no body has (they must be at least 0, each at most the sum of the other two)";
-      r_.fail(body["inertia"] ? body["inertia"] : body["shape"], msg.str());
-    }
+    const std::string violation = inertiaViolation(inertia);
+    if (!violation.empty())
+      r_.fail(body["inertia"] ? body["inertia"] : body["shape"], of + violation);
     // R(q0) a rotation: orthonormal, determinant +1 (a quaternion's R only on its unit sphere: the initial state).
     const double off = (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (!rotation.allFinite() || !(off <= kInitialStateTolerance) || !(rotation.determinant() > 0.0))

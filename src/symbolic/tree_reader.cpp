@@ -3,11 +3,10 @@
 // data in its own frame). Its equations come from the tree's recursions (tree_programs.h); a tree of at most
 // kDerivedTreeJoints joints is also derived symbolically from L, as bodies in space, for its printed equations and
 // as the recursions' test oracle.
+#include <array>
 #include <cmath>
-#include <sstream>
 
-#include <Eigen/Dense>
-
+#include "lagrangian_sim/model/inertia.h"
 #include "system_file_reader.h"
 
 namespace lagrangian_sim
@@ -181,22 +180,14 @@ void SystemFileReader::checkTreeInertias() const
   const GiNaC::exmap at = initialValues();
   for (std::size_t j = 0; j < n_; ++j)
   {
-    const auto& in = f_.tree.links[j].inertia;
-    Eigen::Matrix3d inertia;
-    const int index[9] = {0, 3, 4, 3, 1, 5, 4, 5, 2};
-    for (int k = 0; k < 9; ++k)
-      inertia(k / 3, k % 3) = realValueAt(in[index[k]], at);
-    // A mass distribution's principal moments are non-negative and each at most the sum of the other two.
-    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
-    const double tolerance = 1e-12 * std::max(1e-300, moments.cwiseAbs().maxCoeff());
-    if (!inertia.allFinite() || moments.minCoeff() < -tolerance || moments[2] > moments[0] + moments[1] + tolerance)
+    std::array<double, 6> inertia;
+    for (int k = 0; k < 6; ++k)
+      inertia[k] = realValueAt(f_.tree.links[j].inertia[k], at);
+    const std::string violation = inertiaViolation(inertia);
+    if (!violation.empty())
     {
-      std::ostringstream msg;
-      msg << "link '" << f_.tree.links[j].name << "': the inertia tensor has principal moments " << moments[0] << ", "
-          << moments[1] << ", " << moments[2]
-          << " kg m^2, which no body has (they must be at least 0, each at most the sum of the other two)";
       const YAML::Node e = tree_[j];
-      r_.fail(e["inertia"] ? e["inertia"] : e, msg.str());
+      r_.fail(e["inertia"] ? e["inertia"] : e, "link '" + f_.tree.links[j].name + "': " + violation);
     }
   }
 }
