@@ -1,7 +1,8 @@
 // Rigid bodies and velocity constraints written as built-in systems (C++ definitions, built_in_body_systems.h) rather
 // than as system files: each derives the same equations and the same model as its file (the knife edge, the rolling
-// disk, the physical pendulum), the knife edge follows its closed form, and a built-in velocity constraint that is
-// integrable, or a default state that breaks one, is refused by name when the model is built.
+// disk, the physical pendulum; in space the heavy top, the 3-D rod pendulum and a spherical pendulum), the knife edge
+// follows its closed form, and a built-in velocity constraint that is integrable, or a default state that breaks one,
+// is refused by name when the model is built.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -27,9 +28,12 @@ SystemFile exampleFile(const std::string& name)
   return readSystemFile(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files/" + name + ".yaml");
 }
 
+// a = b, symbolically: sin(-x) = -sin(x) and cos(-x) = cos(x) first (GiNaC keeps a file's turn by -theta as it is).
 bool same(const GiNaC::ex& a, const GiNaC::ex& b)
 {
-  return simplifyTrig(GiNaC::normal(a - b)).is_zero();
+  const GiNaC::ex x = GiNaC::wild();
+  const GiNaC::lst even_odd{GiNaC::sin(-x) == -GiNaC::sin(x), GiNaC::cos(-x) == GiNaC::cos(x)};
+  return simplifyTrig(GiNaC::normal((a - b).subs(even_odd))).is_zero();
 }
 
 // The built-in's derivation against the file's, expression by expression (the symbols of a name are one symbol):
@@ -71,6 +75,21 @@ void expectSameDerivation(const SymbolicDerivation& built_in, const SymbolicDeri
     EXPECT_TRUE(same(built_in.body_angles[b], file.body_angles[b]));
     EXPECT_TRUE(same(built_in.body_inertias[b], file.body_inertias[b]));
   }
+  EXPECT_EQ(built_in.dimension, file.dimension);
+  ASSERT_EQ(built_in.body_rotations.size(), file.body_rotations.size());
+  for (std::size_t b = 0; b < file.body_rotations.size(); ++b)
+    for (int k = 0; k < 9; ++k)
+    {
+      EXPECT_TRUE(same(built_in.body_rotations[b][k], file.body_rotations[b][k]))
+          << "R_" << b << "[" << k << "]: " << built_in.body_rotations[b][k] << " against "
+          << file.body_rotations[b][k];
+      EXPECT_TRUE(same(built_in.body_inertia_tensors[b][k], file.body_inertia_tensors[b][k]))
+          << built_in.body_inertia_tensors[b][k] << " against " << file.body_inertia_tensors[b][k];
+    }
+  ASSERT_EQ(built_in.positions.size(), file.positions.size());
+  for (std::size_t i = 0; i < file.positions.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_TRUE(same(built_in.positions[i][c], file.positions[i][c])) << "r_" << i << "[" << c << "]";
   for (std::size_t k = 0; k < file.velocity_constraint_names.size(); ++k)
   {
     EXPECT_TRUE(same(built_in.velocityConstraint(k), file.velocityConstraint(k))) << file.velocity_constraint_names[k];
@@ -133,6 +152,20 @@ void expectSameModel(const Model& built_in, const Model& file, const std::vector
     ASSERT_EQ(centres.size(), file_centres.size());
     for (std::size_t i = 0; i < centres.size(); ++i)
       worst = std::max({worst, std::abs(centres[i].x - file_centres[i].x), std::abs(centres[i].y - file_centres[i].y)});
+    // In space, every point in world axes and the bodies' rotations; in the plane, the bodies' angles.
+    const auto points = built_in.pointsInWorld(q, 0.0), file_points = file.pointsInWorld(q, 0.0);
+    ASSERT_EQ(points.size(), file_points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      worst = std::max(worst, (points[i] - file_points[i]).lpNorm<Eigen::Infinity>());
+    const auto& bodies = file.description().bodies;
+    if (std::any_of(bodies.begin(), bodies.end(), [](const BodyInfo& b) { return b.spatial; }))
+    {
+      const auto rotations = built_in.bodyRotationsInWorld(q, 0.0), file_rotations = file.bodyRotationsInWorld(q, 0.0);
+      ASSERT_EQ(rotations.size(), file_rotations.size());
+      for (std::size_t b = 0; b < rotations.size(); ++b)
+        worst = std::max(worst, (rotations[b] - file_rotations[b]).lpNorm<Eigen::Infinity>());
+      continue;
+    }
     const auto angles = built_in.bodyAngles(q, 0.0), file_angles = file.bodyAngles(q, 0.0);
     ASSERT_EQ(angles.size(), file_angles.size());
     for (std::size_t b = 0; b < angles.size(); ++b)
@@ -170,6 +203,48 @@ TEST(BuiltInBodies, ThePhysicalPendulumWrittenInCIsItsFile)
   const SystemFile f = exampleFile("physical_pendulum");
   expectSameDerivation(deriveSymbolic<PhysicalPendulum>(), f.derivation);
   expectSameModel(*compileBuiltIn<PhysicalPendulum>(PhysicalPendulum<double>()), *compileSystemModel(f), {0, 1});
+}
+
+// Bodies in space written in C++: Lagrange's top (turns about its own axes, a torque in world axes and one in its
+// own), the 3-D rod pendulum (its orientation as a matrix, a force at its free end), and a spherical pendulum (a
+// particle in space), each against its file.
+TEST(BuiltInBodies, TheHeavyTopWrittenInCIsItsFile)
+{
+  const SystemFile f = exampleFile("heavy_top");
+  const SymbolicDerivation d = deriveSymbolic<HeavyTop>();
+  expectSameDerivation(d, f.derivation);
+  // The notes' count in space: N = 0, B = 1, K_H = 3 (the pivot): M = 3N + 6B - K_H = 3.
+  const EquationText text = d.text();
+  EXPECT_EQ(text.bodies, 1);
+  EXPECT_EQ(text.degrees_of_freedom, 3);
+  const auto model = compileBuiltIn<HeavyTop>(HeavyTop<double>());
+  ASSERT_EQ(model->description().bodies.size(), 1u);
+  EXPECT_TRUE(model->description().bodies[0].spatial);
+  expectSameModel(*model, *compileSystemModel(f), {0, 1});
+}
+
+TEST(BuiltInBodies, TheRodPendulumInSpaceWrittenInCIsItsFile)
+{
+  const SystemFile f = exampleFile("rod_pendulum_3d");
+  expectSameDerivation(deriveSymbolic<RodPendulum3d>(), f.derivation);
+  expectSameModel(*compileBuiltIn<RodPendulum3d>(RodPendulum3d<double>()), *compileSystemModel(f), {0});
+}
+
+TEST(BuiltInBodies, TheSphericalPendulumWrittenInCIsItsFile)
+{
+  const SystemFile f = parseSystemFile(
+      "name: spherical_pendulum\ndimension: 3\n"
+      "parameters: {m: {value: 1.0}, l: {value: 1.0}, g: {value: 9.81}}\n"
+      "coordinates: [{name: theta}, {name: phi}]\n"
+      "particles: [{name: bob, mass: m, position: [l*sin(theta)*cos(phi), l*sin(theta)*sin(phi), -l*cos(theta)]}]\n"
+      "potential: -m*g*l*cos(theta)\n"
+      "inputs: [{name: F, particle: bob, force: [0, F, 0]}]\n"
+      "initial_position: [0.6, 0.0]\ninitial_velocity: [0.0, 4.0]\n",
+      "spherical_pendulum.yaml");
+  const SymbolicDerivation d = deriveSymbolic<SphericalPendulum>();
+  expectSameDerivation(d, f.derivation);
+  EXPECT_EQ(d.text().degrees_of_freedom, 2);  // M = 3N - K_H
+  expectSameModel(*compileBuiltIn<SphericalPendulum>(SphericalPendulum<double>()), *compileSystemModel(f), {0});
 }
 
 // The built-in knife edge against the closed form of velocity_constraint_references.h over 10 s, as its file is in

@@ -238,6 +238,54 @@ TEST(SystemFile, EquationsToolReadsFiles)
   EXPECT_NE(message.find(":3:"), std::string::npos) << message;
 }
 
+// A file written point by point grows as n^2 in its printed equations: past a total (kPrintedTotal; here 8 kB) the
+// longest expressions give way to their sizes, and T, L and the equations are printed as what they are made of. A
+// 12-bob chain (some 40 kB of expanded T, L, Q and equations) prints within the bound, all of it on request; the cart
+// pendulum's text is whole either way.
+TEST(SystemFile, LargeEquationsArePrintedInBoundedSize)
+{
+  const int n = 12;
+  std::string file = "name: chain\nparameters: {m: {value: 1}, l: {value: 0.5}, g: {value: 9.81}}\ncoordinates:\n";
+  for (int i = 1; i <= n; ++i)
+    file += "  - {name: theta_" + std::to_string(i) + "}\n";
+  file += "particles:\n";
+  std::string x, y, potential;
+  for (int i = 1; i <= n; ++i)
+  {
+    x += (i > 1 ? " + " : "") + std::string("l*sin(theta_") + std::to_string(i) + ")";
+    y += (i > 1 ? " - " : "-") + std::string("l*cos(theta_") + std::to_string(i) + ")";
+    file += "  - {name: bob_" + std::to_string(i) + ", mass: m, position: [" + x + ", " + y + "]}\n";
+    potential += (i > 1 ? " + " : "") + std::string("m*g*(") + y + ")";
+  }
+  file += "potential: " + potential + "\n";
+  const SystemFile f = parseSystemFile(file, "chain.yaml");
+  const auto size = [](const EquationText& t)
+  {
+    std::size_t s = t.kinetic_energy.size() + t.potential_energy.size() + t.lagrangian.size();
+    for (const auto* v : {&t.equations, &t.generalized_forces})
+      for (const std::string& e : *v)
+        s += e.size();
+    return s;
+  };
+  const std::size_t total = 8192;
+  const EquationText full = f.derivation.text(std::string::npos, std::string::npos);
+  const EquationText bounded = f.derivation.text(kPrintedLength, total);
+  EXPECT_GT(size(full), 4 * total);
+  EXPECT_LT(size(bounded), total + 400);  // T's sum of named terms and L's "T - U" beside their summaries
+  EXPECT_EQ(bounded.kinetic_energy.rfind("1/2*m*|v_bob_1|^2 + 1/2*m*|v_bob_2|^2", 0), 0u) << bounded.kinetic_energy;
+  EXPECT_NE(bounded.kinetic_energy.find(" terms, "), std::string::npos);
+  EXPECT_EQ(bounded.lagrangian.rfind("T - U [", 0), 0u) << bounded.lagrangian;
+  EXPECT_EQ(bounded.equations[0].rfind("d/dt(dL/dtheta_1_dot) - dL/dtheta_1 = Q_theta_1 [", 0), 0u)
+      << bounded.equations[0];
+  EXPECT_EQ(bounded.generalized_forces[0], "0");  // a short expression is printed as it is
+  EXPECT_EQ(full.kinetic_energy, toText(f.derivation.kinetic));
+  const SystemFile cart = readSystemFile(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files/cart_pendulum.yaml");
+  const EquationText whole = cart.derivation.text(std::string::npos, std::string::npos), small = cart.derivation.text();
+  EXPECT_EQ(small.kinetic_energy, whole.kinetic_energy);
+  EXPECT_EQ(small.lagrangian, whole.lagrangian);
+  EXPECT_EQ(small.equations, whole.equations);
+}
+
 TEST(SystemFile, ParametersCanBeGivenValues)
 {
   SymbolicOptions options;

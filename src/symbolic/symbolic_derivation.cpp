@@ -3,6 +3,7 @@
 #include "lagrangian_sim/symbolic/expression_parser.h"
 #include "lagrangian_sim/built_in_systems/registry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -304,6 +305,7 @@ void completeDerivation(SymbolicDerivation& d, const std::vector<ex>& masses,
 {
   const size_t n = d.q.size();
   const GiNaC::symbol t = timeSymbol();
+  d.masses = masses;
 
   // Numeric values for parameters, by symbol or by parameter name.
   GiNaC::exmap values;
@@ -717,8 +719,107 @@ std::string SymbolicDerivation::pointName(std::size_t i) const
   return i < particle_names.size() ? particle_names[i] : body_names.at(i - particle_names.size());
 }
 
-EquationText SymbolicDerivation::text() const
+namespace
 {
+// 1234567 -> "1,234,567".
+std::string grouped(std::size_t v)
+{
+  std::string s = std::to_string(v);
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3)
+    s.insert(static_cast<std::size_t>(i), ",");
+  return s;
+}
+
+// What stands for an expression of `characters` characters printed, past `limit`.
+std::string notPrinted(const ex& e, std::size_t characters, std::size_t limit, bool latex)
+{
+  const std::size_t terms = GiNaC::is_a<GiNaC::add>(e) ? e.nops() : 1;
+  const std::string s = "[" + grouped(terms) + (terms == 1 ? " term, " : " terms, ") + grouped(characters) +
+                        " characters: past the " + grouped(limit) + " printed]";
+  return latex ? "\\text{" + s + "}" : s;
+}
+
+// T as the sum it is made of, over the points' velocities and the bodies' turning: 1/2*m*|v_bob|^2 + ...
+std::string kineticSum(const SymbolicDerivation& d, bool latex)
+{
+  std::string s;
+  const auto term = [&](const std::string& t) { s += (s.empty() ? "" : " + ") + t; };
+  const auto name = [&](const std::string& base, const std::string& of)
+  { return latex ? base + "_{\\mathrm{" + of + "}}" : base + "_" + of; };
+  const auto half = latex ? std::string("\\frac{1}{2} ") : std::string("1/2*");
+  const auto number = [&](const ex& e) { return latex ? toLatex(e) : toText(e); };
+  for (std::size_t i = 0; i < d.masses.size(); ++i)
+    term(half + number(d.masses[i]) +
+         (latex ? " |" + name("\\vec{v}", d.pointName(i)) + "|^{2}" : "*|" + name("v", d.pointName(i)) + "|^2"));
+  for (std::size_t b = 0; b < d.body_angles.size(); ++b)
+    term(half + number(d.body_inertias[b]) +
+         (latex ? " " + name("\\dot{\\varphi}", d.body_names[b]) + "^{2}"
+                : "*" + name("phi", d.body_names[b]) + "_dot^2"));
+  for (std::size_t b = 0; b < d.body_rotations.size(); ++b)
+  {
+    const std::string omega = name(latex ? "\\vec{\\Omega}" : "Omega", d.body_names[b]);
+    term(half + (latex ? omega + "^{T} " + name("I", d.body_names[b]) + " " + omega
+                       : omega + "." + name("I", d.body_names[b]) + "." + omega));
+  }
+  return s.empty() ? "0" : s;
+}
+}  // namespace
+
+std::size_t printedShare(const std::vector<std::size_t>& lengths, std::size_t limit, std::size_t total)
+{
+  // The longest expressions give way first: the largest length that, printing every expression up to it and a
+  // summary (under 80 characters) for each longer one, comes to at most `total`.
+  constexpr std::size_t kSummary = 80;
+  std::vector<std::size_t> sorted = lengths;
+  std::sort(sorted.begin(), sorted.end());
+  std::size_t all = 0;
+  for (std::size_t l : sorted)
+    all += l;
+  if (all <= total)
+    return limit;
+  // Every expression of the share's length or less is printed: a share is the last of its equals.
+  std::size_t share = 0, printed = 0;
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+  {
+    printed += sorted[k];
+    if (k + 1 < sorted.size() && sorted[k + 1] == sorted[k])
+      continue;
+    if (printed + kSummary * (sorted.size() - k - 1) > total)
+      break;
+    share = sorted[k];
+  }
+  return std::min(limit, share);
+}
+
+std::vector<std::size_t> SymbolicDerivation::printedLengths() const
+{
+  std::vector<std::size_t> out;
+  for (const ex* e : {&kinetic, &potential, &lagrangian})
+    out.push_back(toText(*e).size());
+  for (std::size_t j = 0; j < q.size(); ++j)
+  {
+    out.push_back(toText(generalized_forces[j]).size());
+    out.push_back(ordered(lhs[j], qdd, toText, "*").size() + 3 + toText(rhs[j]).size());
+  }
+  for (const ex& c : constraints)
+    out.push_back(toText(c).size());
+  for (std::size_t k = 0; k < velocity_constraint_names.size(); ++k)
+    out.push_back(ordered(velocityConstraint(k), qd, toText, "*").size());
+  return out;
+}
+
+std::string printedText(const ex& e, bool latex, std::size_t limit)
+{
+  const std::string text = toText(e);
+  if (text.size() <= limit)
+    return latex ? toLatex(e) : text;
+  return notPrinted(e, text.size(), limit, latex);
+}
+
+EquationText SymbolicDerivation::text(std::size_t limit, std::size_t total) const
+{
+  if (total != std::string::npos)
+    limit = printedShare(printedLengths(), limit, total);
   EquationText t;
   t.system = system;
   t.formulation = formulation;
@@ -730,32 +831,76 @@ EquationText SymbolicDerivation::text() const
   t.nonholonomic_constraints = nonholonomic_constraints;
   t.lagrangian_coordinates = lagrangian_coordinates;
   t.degrees_of_freedom = coordinateCount();
-  t.lagrangian = toText(lagrangian);
-  t.lagrangian_latex = toLatex(lagrangian);
-  t.kinetic_energy = toText(kinetic);
-  t.kinetic_energy_latex = toLatex(kinetic);
-  t.potential_energy = toText(potential);
-  t.potential_energy_latex = toLatex(potential);
+  // Each expression once as plain text, which decides whether it is printed (both forms) or summarised.
+  const auto print = [limit](const ex& e, std::string& text, std::string& latex)
+  {
+    text = toText(e);
+    if (text.size() <= limit)
+      latex = toLatex(e);
+    else
+    {
+      latex = notPrinted(e, text.size(), limit, true);
+      text = notPrinted(e, text.size(), limit, false);
+    }
+  };
+  print(kinetic, t.kinetic_energy, t.kinetic_energy_latex);
+  print(potential, t.potential_energy, t.potential_energy_latex);
+  print(lagrangian, t.lagrangian, t.lagrangian_latex);
+  // Past the limit, T as the sum it is made of (when the points' masses are known), L as T - U and the rest.
+  const bool long_kinetic = toText(kinetic).size() > limit;
+  const std::size_t lagrangian_characters = toText(lagrangian).size();
+  if (long_kinetic && masses.size() == positions.size())
+  {
+    t.kinetic_energy = kineticSum(*this, false) + " " + t.kinetic_energy;
+    t.kinetic_energy_latex = kineticSum(*this, true) + " " + t.kinetic_energy_latex;
+  }
+  if (long_kinetic || toText(potential).size() > limit || lagrangian_characters > limit)
+  {
+    std::string extra, extra_latex;
+    if (!gauge_term.is_zero())
+      extra += " + dG/dt", extra_latex += " + \\frac{dG}{dt}";
+    if (!extra_lagrangian.is_zero())
+      extra += " + (" + printedText(extra_lagrangian, false, limit) + ")",
+          extra_latex += " + \\left(" + printedText(extra_lagrangian, true, limit) + "\\right)";
+    t.lagrangian = "T - U" + extra + " " + notPrinted(lagrangian, lagrangian_characters, limit, false);
+    t.lagrangian_latex = "T - U" + extra_latex + " " + notPrinted(lagrangian, lagrangian_characters, limit, true);
+  }
   for (size_t j = 0; j < q.size(); ++j)
   {
-    t.generalized_forces.push_back(toText(generalized_forces[j]));
-    t.generalized_forces_latex.push_back(toLatex(generalized_forces[j]));
-    t.equations.push_back(ordered(lhs[j], qdd, toText, "*") + " = " + toText(rhs[j]));
-    t.equations_latex.push_back(ordered(lhs[j], qdd, toLatex, " ") + " = " + toLatex(rhs[j]));
+    std::string force, force_latex;
+    print(generalized_forces[j], force, force_latex);
+    t.generalized_forces.push_back(force);
+    t.generalized_forces_latex.push_back(force_latex);
+    const std::string equation = ordered(lhs[j], qdd, toText, "*") + " = " + toText(rhs[j]);
+    if (equation.size() <= limit)
+    {
+      t.equations.push_back(equation);
+      t.equations_latex.push_back(ordered(lhs[j], qdd, toLatex, " ") + " = " + toLatex(rhs[j]));
+      continue;
+    }
+    // The equation by what it is, and its size.
+    const std::string qj = q[j].get_name(), qj_latex = toLatex(q[j]), qdj_latex = toLatex(qd[j]);
+    t.equations.push_back("d/dt(dL/d" + qj + "_dot) - dL/d" + qj + " = Q_" + qj + " " +
+                          notPrinted(lhs[j] - rhs[j], equation.size(), limit, false));
+    t.equations_latex.push_back("\\frac{d}{dt}\\frac{\\partial L}{\\partial " + qdj_latex +
+                                "} - \\frac{\\partial L}{\\partial " + qj_latex + "} = Q_{" + qj_latex + "} " +
+                                notPrinted(lhs[j] - rhs[j], equation.size(), limit, true));
   }
   t.formulation_kind = formulation_kind;
   t.constraint_names = constraint_names;
   for (size_t k = 0; k < constraints.size(); ++k)
   {
-    t.constraints.push_back(toText(constraints[k]) + " = 0");
-    t.constraints_latex.push_back(toLatex(constraints[k]) + " = 0");
+    t.constraints.push_back(printedText(constraints[k], false, limit) + " = 0");
+    t.constraints_latex.push_back(printedText(constraints[k], true, limit) + " = 0");
   }
   t.velocity_constraint_names = velocity_constraint_names;
   for (size_t k = 0; k < velocity_constraint_names.size(); ++k)
   {
     const ex c = velocityConstraint(k);
-    t.velocity_constraints.push_back(ordered(c, qd, toText, "*") + " = 0");
-    t.velocity_constraints_latex.push_back(ordered(c, qd, toLatex, " ") + " = 0");
+    const std::string text = ordered(c, qd, toText, "*");
+    t.velocity_constraints.push_back((text.size() <= limit ? text : notPrinted(c, text.size(), limit, false)) + " = 0");
+    t.velocity_constraints_latex.push_back(
+        (text.size() <= limit ? ordered(c, qd, toLatex, " ") : notPrinted(c, text.size(), limit, true)) + " = 0");
   }
   return t;
 }

@@ -1,18 +1,20 @@
 // equations: the Lagrangian derivation of a system, done symbolically from the definition the simulator integrates.
 //
-//   rosrun lagrangian_sim equations SYSTEM [--latex] [--param NAME=VALUE ...] [--option NAME=VALUE ...]
+//   rosrun lagrangian_sim equations SYSTEM [--latex] [--full] [--param NAME=VALUE ...] [--option NAME=VALUE ...]
 //                                          [--spring-model MODEL] [--gauge "G(q)"]
 //
 // SYSTEM is cart_pendulum, spring_pendulum or atwood_machine, or a system file (FILE.yaml, see the README's "Your
 // own system"; its options are its parameters). --param substitutes a value (by the notes' symbol, m_p,
 // or the parameter name, bob_mass); --option sets a non-numeric option of the system by name; --spring-model picks the
 // spring pendulum's formulation (potential or applied_force); --gauge adds dG/dt to L, which changes L and the momenta
-// but not the equations. --latex writes a complete LaTeX document (scripts/equations_pdf turns it into a PDF). No ROS
-// master is needed.
+// but not the equations. --latex writes a complete LaTeX document (scripts/equations_pdf turns it into a PDF). An
+// expression longer than kPrintedLength characters is printed as its size, and T, L and the equations as what they
+// are made of, unless --full asks for every one whole. No ROS master is needed.
 #include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "lagrangian_sim/symbolic/symbolic_derivation.h"
 #include "lagrangian_sim/symbolic/system_file.h"
@@ -24,7 +26,7 @@ using namespace lagrangian_sim;
 namespace
 {
 const char* const kUsage =
-    "usage: equations SYSTEM [--latex] [--param NAME=VALUE ...] [--option NAME=VALUE ...]\n"
+    "usage: equations SYSTEM [--latex] [--full] [--param NAME=VALUE ...] [--option NAME=VALUE ...]\n"
     "                        [--spring-model potential|applied_force] [--gauge \"G(q)\"]\n"
     "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine, or a system file FILE.yaml\n";
 
@@ -38,8 +40,9 @@ struct Printer
 {
   bool latex;
   std::ostream& out;
+  std::size_t limit;  // the longest expression printed whole (printedText)
 
-  std::string ex(const GiNaC::ex& e) const { return latex ? toLatex(e) : toText(e); }
+  std::string ex(const GiNaC::ex& e) const { return printedText(e, latex, limit); }
   std::string sym(const GiNaC::symbol& s) const { return ex(s); }
   void heading(const std::string& h) const
   {
@@ -74,10 +77,28 @@ struct Printer
   }
 };
 
-void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& options, std::ostream& out)
+// The plain-text lengths of every expression print() prints: what the derivation's text has, and the kinematics and
+// the partial derivatives.
+std::vector<std::size_t> printedLengths(const SymbolicDerivation& d)
 {
-  const Printer p{latex, out};
-  const EquationText t = d.text();
+  std::vector<std::size_t> out = d.printedLengths();
+  for (const auto* points : {&d.positions, &d.velocities})
+    for (const auto& r : *points)
+      for (const GiNaC::ex& c : r)
+        out.push_back(toText(c).size());
+  for (const auto* partials : {&d.dL_dqd, &d.dL_dq, &d.ddt_dL_dqd})
+    for (const GiNaC::ex& e : *partials)
+      out.push_back(toText(e).size());
+  return out;
+}
+
+void print(const SymbolicDerivation& d, bool latex, std::size_t limit, const SymbolicOptions& options,
+           std::ostream& out)
+{
+  if (limit != std::string::npos)
+    limit = printedShare(printedLengths(d), limit);
+  const Printer p{latex, out, limit};
+  const EquationText t = d.text(limit, std::string::npos);
   const size_t n = d.q.size();
   if (latex)
     out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n"
@@ -229,16 +250,16 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
 
   p.heading("Energies and the Lagrangian");
   p.begin();
-  p.line("T", p.ex(d.kinetic));
-  p.line("U", p.ex(d.potential));
+  p.line("T", latex ? t.kinetic_energy_latex : t.kinetic_energy);
+  p.line("U", latex ? t.potential_energy_latex : t.potential_energy);
   if (!options.gauge.empty())
   {
     p.line(latex ? "\\frac{dG}{dt}" : "dG/dt",
            p.ex(d.gauge_term) + (latex ? "\\quad (G = " : "   (G = ") + options.gauge + ")");
-    p.line(latex ? "L' = T - U + \\frac{dG}{dt}" : "L' = T - U + dG/dt", p.ex(d.lagrangian));
+    p.line(latex ? "L' = T - U + \\frac{dG}{dt}" : "L' = T - U + dG/dt", latex ? t.lagrangian_latex : t.lagrangian);
   }
   else
-    p.line("L = T - U", p.ex(d.lagrangian));
+    p.line(t.lagrangian.rfind("T - U", 0) == 0 ? "L" : "L = T - U", latex ? t.lagrangian_latex : t.lagrangian);
   p.end();
 
   p.heading("Partial derivatives");
@@ -277,7 +298,7 @@ void print(const SymbolicDerivation& d, bool latex, const SymbolicOptions& optio
 // A tree too large to derive from L: its recursions and data (treeEquationText), a few lines per joint.
 void printTree(const SystemFile& f, bool latex, std::ostream& out)
 {
-  const Printer p{latex, out};
+  const Printer p{latex, out, kPrintedLength};
   const EquationText t = treeEquationText(f);
   const std::string& title = f.derivation.title;
   if (latex)
@@ -324,6 +345,7 @@ int main(int argc, char** argv)
   SymbolicOptions options;
   SystemArguments system_arguments;
   bool latex = false;
+  std::size_t limit = kPrintedLength;
   try
   {
     for (int i = 2; i < argc; ++i)
@@ -333,6 +355,8 @@ int main(int argc, char** argv)
         continue;
       if (a == "--latex")
         latex = true;
+      else if (a == "--full")
+        limit = std::string::npos;
       else if (a == "--gauge")
         options.gauge = flagValue(argc, argv, i);
       else
@@ -343,7 +367,7 @@ int main(int argc, char** argv)
       options.values[name] = parseNumber("--param " + name, text);
     options.options = system_arguments.options;
     if (!isSystemFilePath(system))
-      print(derive(system, options), latex, options, std::cout);
+      print(derive(system, options), latex, limit, options, std::cout);
     else
     {
       if (!options.options.empty())
@@ -352,7 +376,7 @@ int main(int argc, char** argv)
       if (f.tree.links.size() <= kDerivedTreeJoints)
         deriveTreeFile(f, options);
       if (f.derived)
-        print(f.derivation, latex, options, std::cout);
+        print(f.derivation, latex, limit, options, std::cout);
       else
         printTree(f, latex, std::cout);
     }

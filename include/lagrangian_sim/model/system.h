@@ -23,7 +23,13 @@
 //   bodyPlacements(q)      -> std::array<BodyPlacement<S>, kBodies>    its centre r_c(q) and angle phi(q)
 //   bodyLoads(q, q', u)    -> std::array<BodyLoad<S>, kBodies>         a force at a point of it, and a torque
 // (T gains m |r_c'|^2 / 2 + I phi'^2 / 2 per body; SystemGeometry's frames put a kParticle frame with `body` set at
-// its centre, the particle index kParticles + b). Velocity (non-holonomic) constraints, optionally:
+// its centre, the particle index kParticles + b). In space, optionally: kDimension = 3, and then world axes with z up
+// (a system file's `dimension: 3`), Vec3 for Vec2 in positions(q) and appliedForces, n = 3N + 6B - K_H, and bodies
+//   bodyInertias()         -> std::array<SpatialBodyInertia<P>, kBodies>    its mass and inertia tensor (URDF's names)
+//   bodyPlacements(q)      -> std::array<SpatialBodyPlacement<S>, kBodies>  its centre and orientation R(q)
+//   bodyLoads(q, q', u)    -> std::array<SpatialBodyLoad<S>, kBodies>       a force at a point, torques in either axes
+// (T gains Omega^T I Omega / 2 per body, Omega its angular velocity in its own axes). Velocity (non-holonomic)
+// constraints, optionally:
 // kVelocityConstraints with
 //   velocityConstraintInfo()              -> std::array<ConstraintInfo, kVelocityConstraints>
 //   velocityConstraints(q)                -> std::array<VelocityConstraint<S, kDof>, kVelocityConstraints>
@@ -47,6 +53,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace lagrangian_sim
 {
@@ -121,6 +128,54 @@ struct BodyLoad
   Vec2<S> force;
   Vec2<S> point;
   S torque;
+};
+
+/// A vector in space, in world axes (z up): a system of kDimension 3.
+template <class S>
+struct Vec3
+{
+  S x{};
+  S y{};
+  S z{};
+};
+
+/// A built-in rigid body in space: its mass (kg) and its inertia tensor about its centre of mass in its own axes
+/// (kg m^2), {ixx, iyy, izz, ixy, ixz, iyz} as URDF names them (the tensor's entries: I_xy = ixy, not -ixy).
+template <class P>
+struct SpatialBodyInertia
+{
+  P mass;
+  std::array<P, 6> tensor;
+};
+
+/// One turn of an orientation: about the body's own axis `axis` (0, 1, 2: x, y, z) by `angle` (rad).
+template <class S>
+struct BodyTurn
+{
+  int axis;
+  S angle;
+};
+
+/// Where a built-in rigid body in space is: its centre of mass (world axes, m) and its orientation R(q), either as
+/// turns about the body's own axes in turn (intrinsic: {{2, psi}, {0, theta}, {2, phi}} for Z-X-Z Euler angles) or,
+/// where `turns` is empty, as the matrix `rotation` (row-major; its columns are the body's axes in world axes).
+template <class S>
+struct SpatialBodyPlacement
+{
+  Vec3<S> centre;
+  std::vector<BodyTurn<S>> turns;
+  std::array<S, 9> rotation{};
+};
+
+/// What the inputs do to a built-in rigid body in space: a force (world components, N) at a point in the body's own
+/// axes from its centre of mass (m), a torque in world axes and a torque in the body's own axes (N m).
+template <class S>
+struct SpatialBodyLoad
+{
+  Vec3<S> force;
+  Vec3<S> point;
+  Vec3<S> torque;
+  Vec3<S> body_torque;
 };
 
 /// A velocity constraint's left-hand side sum_j a_j(q) q_j' + a_0(q): the coefficients a_j and the term a_0.
@@ -358,6 +413,16 @@ struct BodyCount : std::integral_constant<int, 0>
 };
 template <class System>
 struct BodyCount<System, std::void_t<decltype(System::kBodies)>> : std::integral_constant<int, System::kBodies>
+{
+};
+
+/// A system's dimension: System::kDimension (3: in space), or 2, the notes' plane, when it declares none.
+template <class System, class = void>
+struct DimensionOf : std::integral_constant<int, 2>
+{
+};
+template <class System>
+struct DimensionOf<System, std::void_t<decltype(System::kDimension)>> : std::integral_constant<int, System::kDimension>
 {
 };
 

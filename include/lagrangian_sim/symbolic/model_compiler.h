@@ -105,7 +105,11 @@ std::shared_ptr<const CompiledModel> compileBuiltIn(const SystemT<double>& syste
   }
   if constexpr (BodyCount<System>::value > 0)
     for (const auto& b : System::bodies())
-      desc.bodies.push_back({b.name, b.description});  // drawn by SystemGeometry's visuals, not from a shape
+    {
+      BodyInfo info{b.name, b.description};  // drawn by SystemGeometry's visuals, not from a shape
+      info.spatial = DimensionOf<System>::value == 3;
+      desc.bodies.push_back(info);
+    }
   if constexpr (VelocityConstraintCount<System>::value > 0)
   {
     desc.velocity_constraints.assign(System::velocityConstraintInfo().begin(), System::velocityConstraintInfo().end());

@@ -34,12 +34,24 @@ struct SymbolicOptions
   std::string gauge;
 };
 
+/// The most characters of one expression printed whole (a screen or two), and of all of a derivation's together: a
+/// 20-link chain written point by point has equations of tens of thousands of characters each, which no reader reads
+/// and no service should send.
+constexpr std::size_t kPrintedLength = 4000;
+constexpr std::size_t kPrintedTotal = 65536;
+/// The longest expression printed whole among expressions of `lengths` characters (plain text): `limit` while they
+/// come to at most `total` together; else the longest give way first, to a summary each, until the rest fit.
+std::size_t printedShare(const std::vector<std::size_t>& lengths, std::size_t limit = kPrintedLength,
+                         std::size_t total = kPrintedTotal);
+
 struct SymbolicDerivation
 {
   std::string system;
   std::string title;  ///< what the notes call the system
   std::string formulation;
   std::vector<std::string> particle_names;
+  /// m_i of the points, the particles' and then the bodies' (as given to completeDerivation).
+  std::vector<GiNaC::ex> masses;
   int particles = 0, holonomic_constraints = 0, nonholonomic_constraints = 0;
   /// Coordinates beyond the points' 2N + 3B (3N + 6B in space): those a system file's `lagrangian` term brings with
   /// its own kinetic energy (a rolling disk's angle about its axle), or redundant ones that kept constraints tie (a
@@ -115,9 +127,18 @@ struct SymbolicDerivation
   std::vector<GiNaC::ex> remainder() const;
   /// M row-major, then b: the outputs a compiled program of the equations of motion M q'' + b = 0 writes.
   std::vector<GiNaC::ex> equationsOfMotion() const;
-  /// The text forms (plain and LaTeX) of everything a user asks for.
-  EquationText text() const;
+  /// The text forms (plain and LaTeX) of everything a user asks for, each expression whose plain text is longer than
+  /// its printedShare of `limit` and `total` replaced by its size (printedText); T, L and the Euler-Lagrange
+  /// equations then in the named quantities they are made of (1/2 m |v_bob|^2 + ..., T - U,
+  /// d/dt(dL/dq_j_dot) - dL/dq_j = Q_j).
+  EquationText text(std::size_t limit = kPrintedLength, std::size_t total = kPrintedTotal) const;
+  /// The plain-text lengths of the expressions text() prints (T, U, L, each Q_j and equation, the constraints).
+  std::vector<std::size_t> printedLengths() const;
 };
+
+/// e as plain text or LaTeX, or, where its plain text is longer than `limit`, what it is: "[1,234 terms, 56,789
+/// characters: past the 4,000 printed]".
+std::string printedText(const GiNaC::ex& e, bool latex, std::size_t limit = kPrintedLength);
 
 /// Simplifies as a person would: expands, then applies sin^2 + cos^2 = 1 where it shortens the expression.
 GiNaC::ex simplifyTrig(const GiNaC::ex& e);
@@ -193,6 +214,50 @@ namespace detail
 {
 /// The one symbol of that name, with its LaTeX form: "theta" -> \theta, "m_p" -> m_{p}, "x_dot" -> \dot{x}.
 GiNaC::symbol makeSymbol(const std::string& name);
+
+/// A built-in system's bodies in space into `d` (its coordinates and the bodies' names set): each centre of mass as a
+/// point of its mass after the particles, its rotation and angular velocity (from its turns, else its matrix), its
+/// inertia tensor, and its loads' generalised forces added to `direct`.
+template <class System, std::size_t n, std::size_t kInputs>
+void addSpatialBodies(const System& system, const std::array<GiNaC::ex, n>& q, const std::array<GiNaC::ex, n>& qd,
+                      const std::array<GiNaC::ex, kInputs>& u, SymbolicDerivation& d, std::vector<GiNaC::ex>& masses,
+                      std::vector<GiNaC::ex>& direct)
+{
+  using GiNaC::ex;
+  const auto placements = system.bodyPlacements(q);
+  const auto inertias = system.bodyInertias();
+  for (int b = 0; b < System::kBodies; ++b)
+  {
+    const auto& placement = placements[b];
+    d.positions.push_back({placement.centre.x, placement.centre.y, placement.centre.z});
+    if (placement.turns.empty())
+    {
+      d.body_rotations.push_back(placement.rotation);
+      d.body_angular_velocities.push_back(matrixAngularVelocity(placement.rotation, d));
+    }
+    else
+    {
+      std::vector<std::pair<int, ex>> turns;
+      std::array<ex, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+      for (const auto& turn : placement.turns)
+      {
+        turns.emplace_back(turn.axis, turn.angle);
+        rotation = rotationProduct(rotation, elementaryRotation(turn.axis, turn.angle));
+      }
+      d.body_rotations.push_back(rotation);
+      d.body_angular_velocities.push_back(sequenceAngularVelocity(turns, d));
+    }
+    d.body_rotation_matrices.push_back(placement.turns.empty());
+    const auto& i = inertias[b].tensor;  // ixx, iyy, izz, ixy, ixz, iyz
+    d.body_inertia_tensors.push_back({i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]});
+    masses.push_back(inertias[b].mass);
+  }
+  const auto loads = system.bodyLoads(q, qd, u);
+  const auto components = [](const auto& v) { return std::array<ex, 3>{v.x, v.y, v.z}; };
+  for (int b = 0; b < System::kBodies; ++b)
+    addSpatialBodyLoad(d, b, components(loads[b].force), components(loads[b].point), components(loads[b].torque),
+                       components(loads[b].body_torque), direct);
+}
 }  // namespace detail
 
 /// Time t, the one symbol named "t".
@@ -262,36 +327,53 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
   for (int k = 0; k < System::kInputs; ++k)
     u[k] = d.inputs[k];
 
+  constexpr bool spatial = DimensionOf<System>::value == 3;
+  static_assert(DimensionOf<System>::value == 2 || spatial, "kDimension is 2 (the notes' plane) or 3 (space)");
+  d.dimension = DimensionOf<System>::value;
   for (const auto& r : system.positions(q))
-    d.positions.push_back({r.x, r.y, 0});
+    if constexpr (spatial)
+      d.positions.push_back({r.x, r.y, r.z});
+    else
+      d.positions.push_back({r.x, r.y, 0});
   d.potential = system.potential(q);
   std::vector<std::array<ex, 3>> forces;
   for (const auto& f : system.appliedForces(q, qd, u))
-    forces.push_back({f.x, f.y, 0});
+    if constexpr (spatial)
+      forces.push_back({f.x, f.y, f.z});
+    else
+      forces.push_back({f.x, f.y, 0});
   std::vector<ex> masses;
   for (const auto& m : system.masses())
     masses.push_back(m);
   std::vector<ex> direct(n, ex(0));
   if constexpr (BodyCount<System>::value > 0)
   {
-    // A body's centre of mass moves as a point of its mass, after the particles; its angle turns it.
-    const auto placements = system.bodyPlacements(q);
-    const auto inertias = system.bodyInertias();
     for (int b = 0; b < System::kBodies; ++b)
-    {
       d.body_names.push_back(System::bodies()[b].name);
-      d.positions.push_back({placements[b].centre.x, placements[b].centre.y, 0});
-      d.body_angles.push_back(placements[b].angle);
-      d.body_inertias.push_back(inertias[b].moment);
-      masses.push_back(inertias[b].mass);
+    if constexpr (spatial)
+      detail::addSpatialBodies(system, q, qd, u, d, masses, direct);
+    else
+    {
+      // A body's centre of mass moves as a point of its mass, after the particles; its angle turns it.
+      const auto placements = system.bodyPlacements(q);
+      const auto inertias = system.bodyInertias();
+      for (int b = 0; b < System::kBodies; ++b)
+      {
+        d.positions.push_back({placements[b].centre.x, placements[b].centre.y, 0});
+        d.body_angles.push_back(placements[b].angle);
+        d.body_inertias.push_back(inertias[b].moment);
+        masses.push_back(inertias[b].mass);
+      }
+      const auto loads = system.bodyLoads(q, qd, u);
+      for (int b = 0; b < System::kBodies; ++b)
+        addBodyLoad(d, b, {loads[b].force.x, loads[b].force.y}, {loads[b].point.x, loads[b].point.y}, loads[b].torque,
+                    direct);
     }
-    const auto loads = system.bodyLoads(q, qd, u);
-    for (int b = 0; b < System::kBodies; ++b)
-      addBodyLoad(d, b, {loads[b].force.x, loads[b].force.y}, {loads[b].point.x, loads[b].point.y}, loads[b].torque,
-                  direct);
   }
-  // n = 2N + 3B + E - K_H (K_H those the coordinates eliminate): E, coordinates only a Lagrangian term moves.
-  constexpr int points = 2 * System::kParticles + 3 * BodyCount<System>::value;
+  // n = 2N + 3B + E - K_H (3N + 6B + E - K_H in space; K_H those the coordinates eliminate): E, coordinates only a
+  // Lagrangian term moves.
+  constexpr int points = spatial ? 3 * System::kParticles + 6 * BodyCount<System>::value
+                                 : 2 * System::kParticles + 3 * BodyCount<System>::value;
   if constexpr (HasExtraLagrangian<System, ex>::value)
   {
     d.extra_lagrangian = system.extraLagrangian(q, qd, ex(timeSymbol()));
@@ -299,7 +381,8 @@ SymbolicDerivation deriveSymbolic(const SymbolicOptions& options = {})
   }
   else
     static_assert(n + System::kEliminatedConstraints == points,
-                  "kDof, kParticles, kBodies and kEliminatedConstraints disagree: n = 2N + 3B - K_H");
+                  "kDof, kParticles, kBodies and kEliminatedConstraints disagree: n = 2N + 3B - K_H (3N + 6B - K_H "
+                  "in space)");
   if constexpr (IsConstrainedFormulation<System>::value)
     d.formulation_kind = "constrained";
   if constexpr (ConstraintCount<System>::value > 0)
