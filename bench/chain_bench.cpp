@@ -184,7 +184,7 @@ void acceleration(benchmark::State& state, const std::string& path, int n)
   int s = 0;
   for (auto _ : state)
   {
-    model->forwardDynamics(*workspace, 0.0, states.q[s].data(), states.qd[s].data(), nullptr, nullptr, qdd.data(),
+    model->forwardDynamics(*workspace, states.q[s].data(), states.qd[s].data(), 0.0, nullptr, nullptr, qdd.data(),
                            force.data(), &lagrangian);
     benchmark::DoNotOptimize(qdd.data());
     s = (s + 1) % kStates;
@@ -273,7 +273,7 @@ double mujocoAgreement(const std::string& kind, int n)
       d->qvel[j] = states.qd[s][j];
     }
     mj_forward(m, d);
-    model->forwardDynamics(0.0, states.q[s].data(), states.qd[s].data(), nullptr, nullptr, qdd.data(), force.data(),
+    model->forwardDynamics(states.q[s].data(), states.qd[s].data(), 0.0, nullptr, nullptr, qdd.data(), force.data(),
                            &lagrangian);
     const Eigen::Map<const Eigen::VectorXd> qacc(d->qacc, n);
     worst = std::max(worst, (qdd - qacc).lpNorm<Eigen::Infinity>() / qacc.lpNorm<Eigen::Infinity>());

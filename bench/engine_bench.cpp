@@ -302,7 +302,7 @@ void modelAcceleration(benchmark::State& state, const ModelT& model, const Sampl
   const std::unique_ptr<ModelWorkspace> workspace = model.makeWorkspace();  // the caller's, as the simulation's
   for (auto _ : state)
   {
-    model.forwardDynamics(*workspace, 0.0, s.q[i].data(), s.qd[i].data(), s.u[i].data(), nullptr, qdd.data(),
+    model.forwardDynamics(*workspace, s.q[i].data(), s.qd[i].data(), 0.0, s.u[i].data(), nullptr, qdd.data(),
                           force.data(), &lagrangian);
     benchmark::DoNotOptimize(qdd.data());
     benchmark::ClobberMemory();

@@ -128,7 +128,7 @@ void expectSameModel(const Model& built_in, const Model& file, const std::vector
     {
       Eigen::VectorXd c(s), gamma(s);
       Eigen::MatrixXd a(s, n), dc(s, n);
-      file.velocityConstraints(*file_workspace, 0.0, q.data(), w.data(), c.data(), a.data(), gamma.data(), dc.data());
+      file.velocityConstraints(*file_workspace, q.data(), w.data(), 0.0, c.data(), a.data(), gamma.data(), dc.data());
       qd = w - a.completeOrthogonalDecomposition().solve(c);
     }
     Eigen::VectorXd u(built_in.inputCount()), v = Eigen::VectorXd::Zero(file.inputCount());

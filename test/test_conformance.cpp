@@ -310,9 +310,9 @@ TYPED_TEST(Conformance, TheCompiledModelAndTheDualNumberOracleGiveTheSameMomentu
   {
     const LagrangianEngine<TypeParam> oracle(p, derivation);
     MomentumTerms a, b;
-    compiled->momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(),
+    compiled->momentumTerms(s.position.data(), s.velocity.data(), 0.3, u.applied.data(), q_direct.data(),
                             with_derivatives, a);
-    oracle.momentumTerms(0.3, s.position.data(), s.velocity.data(), u.applied.data(), q_direct.data(), with_derivatives,
+    oracle.momentumTerms(s.position.data(), s.velocity.data(), 0.3, u.applied.data(), q_direct.data(), with_derivatives,
                          b);
     const auto close = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& y)
     { return (x - y).lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + y.lpNorm<Eigen::Infinity>()); };

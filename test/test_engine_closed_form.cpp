@@ -125,7 +125,7 @@ void expectCompiledClosedForm(std::mt19937_64& rng, Draw draw_parameters, Expect
         u[k] = uniform(rng, -50, 50);
       Eigen::Matrix<double, n, 1> qdd, force;
       double lagrangian = 0.0;
-      model->forwardDynamics(0.0, q.data(), qd.data(), u.data(), nullptr, qdd.data(), force.data(), &lagrangian);
+      model->forwardDynamics(q.data(), qd.data(), 0.0, u.data(), nullptr, qdd.data(), force.data(), &lagrangian);
       const double err = relativeError(qdd, expected_of(p, q, qd, u));
       worst = std::max(worst, err);
       ASSERT_LE(err, kRelTol) << System::kName << " set " << set << " q = " << q.transpose();
@@ -268,12 +268,12 @@ TEST(EngineClosedForm, ForwardDynamicsDerivativesMatchDifferences)
   const auto evaluate = [&](const Eigen::VectorXd& at)
   {
     Eigen::VectorXd out(2 * n + 1);  // q'', Q, L
-    engine.forwardDynamics(0.0, at.data(), at.data() + n, at.data() + 2 * n, nullptr, out.data(), out.data() + n,
+    engine.forwardDynamics(at.data(), at.data() + n, 0.0, at.data() + 2 * n, nullptr, out.data(), out.data() + n,
                            out.data() + 2 * n);
     return out;
   };
   ForwardDynamicsDerivatives d;
-  engine.forwardDynamicsDerivatives(0.0, z.data(), z.data() + n, z.data() + 2 * n, nullptr, d);
+  engine.forwardDynamicsDerivatives(z.data(), z.data() + n, 0.0, z.data() + 2 * n, nullptr, d);
   ASSERT_EQ(d.acceleration.cols(), 2 * n + m);
   // The value part of the same evaluation is Q itself.
   EXPECT_LE((d.generalized_force_value - evaluate(z).segment(n, n)).lpNorm<Eigen::Infinity>(), 1e-15);

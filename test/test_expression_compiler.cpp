@@ -153,7 +153,7 @@ void expectEngineAccelerations(const char* name)
     const Eigen::VectorXd compiled = mass.partialPivLu().solve(-b);
     Eigen::VectorXd engine(n), q_force(n);
     double lagrangian = 0.0;
-    model->forwardDynamics(0.0, s.position.data(), s.velocity.data(), u.data(), nullptr, engine.data(), q_force.data(),
+    model->forwardDynamics(s.position.data(), s.velocity.data(), 0.0, u.data(), nullptr, engine.data(), q_force.data(),
                            &lagrangian);
     worst = std::max(worst, (compiled - engine).lpNorm<Eigen::Infinity>() / (1.0 + engine.lpNorm<Eigen::Infinity>()));
   }

@@ -323,7 +323,7 @@ TEST(KinematicTree, BranchedTreeKeepsItsEnergy)
     const State s = simulation.state();
     const Dynamics d = model->dynamics(s, 0.0, model->zeroInput());
     MomentumTerms terms;
-    model->momentumTerms(0.0, s.position.data(), s.velocity.data(), nullptr, nullptr, false, terms);
+    model->momentumTerms(s.position.data(), s.velocity.data(), 0.0, nullptr, nullptr, false, terms);
     return std::pair<double, double>{d.kinetic_energy + d.potential_energy, terms.momentum[0]};
   };
   const auto [e0, p0] = integrals();
@@ -350,7 +350,7 @@ TEST(KinematicTree, MachineCodeGivesTheInterpretersBits)
     l.inertia = {0.02, 0.02, 0.001, 0, 0, 0};
     chain.links.push_back(l);
   }
-  CompiledSystem a = compileTree(arm());
+  CompiledSystem a = compileTree(arm(), describeTree(arm()));
   a.derivatives(a);
   const std::vector<std::pair<std::string, ExpressionProgram>> programs{
       {"arm forward_dynamics", a.forward_dynamics},
@@ -360,7 +360,7 @@ TEST(KinematicTree, MachineCodeGivesTheInterpretersBits)
       {"arm kinematics", a.kinematics},
       {"arm terms_derivatives", a.terms_derivatives},
       {"arm forward_dynamics_derivatives", a.forward_dynamics_derivatives},
-      {"chain forward_dynamics", compileTree(chain).forward_dynamics}};
+      {"chain forward_dynamics", compileTree(chain, describeTree(chain)).forward_dynamics}};
   std::mt19937_64 rng(5);
   for (const auto& [name, p] : programs)
     for (Encoding e : {Encoding::kSse2, Encoding::kAvx, Encoding::kAvx512})
@@ -414,7 +414,7 @@ TEST(KinematicTree, ArticulatedBodyEqualsCompositeRigidBody)
       }
       Eigen::VectorXd qdd(n), force(n);
       double lagrangian = 0.0;
-      model->forwardDynamics(*workspace, 0.0, s.position.data(), s.velocity.data(), nullptr, u.generalized.data(),
+      model->forwardDynamics(*workspace, s.position.data(), s.velocity.data(), 0.0, nullptr, u.generalized.data(),
                              qdd.data(), force.data(), &lagrangian);
       worst = std::max(worst, relativeError(qdd, model->dynamics(s, 0.0, u).acceleration));
     }
@@ -436,7 +436,7 @@ TEST(KinematicTree, DerivativesEqualCentralDifferences)
     s.velocity[j] = uniform(rng, -1.0, 1.0);
   }
   ForwardDynamicsDerivatives d;
-  model->forwardDynamicsDerivatives(0.0, s.position.data(), s.velocity.data(), nullptr, nullptr, d);
+  model->forwardDynamicsDerivatives(s.position.data(), s.velocity.data(), 0.0, nullptr, nullptr, d);
   const double h = 1e-6;
   Eigen::MatrixXd numeric(n, 2 * n);
   for (int c = 0; c < 2 * n; ++c)
@@ -478,14 +478,14 @@ TEST(KinematicTree, TreeFileEqualsItsDerivation)
       qd[j] = uniform(rng, -3.0, 3.0);
     }
     double la = 0.0, lb = 0.0;
-    tree->forwardDynamics(0.0, q.data(), qd.data(), nullptr, nullptr, a.data(), fa.data(), &la);
-    derived->forwardDynamics(0.0, q.data(), qd.data(), nullptr, nullptr, b.data(), fb.data(), &lb);
+    tree->forwardDynamics(q.data(), qd.data(), 0.0, nullptr, nullptr, a.data(), fa.data(), &la);
+    derived->forwardDynamics(q.data(), qd.data(), 0.0, nullptr, nullptr, b.data(), fb.data(), &lb);
     worst = std::max(worst, relativeError(a, b));
     if (k % 10 == 0)
     {
       ForwardDynamicsDerivatives da, db;
-      tree->forwardDynamicsDerivatives(0.0, q.data(), qd.data(), nullptr, nullptr, da);
-      derived->forwardDynamicsDerivatives(0.0, q.data(), qd.data(), nullptr, nullptr, db);
+      tree->forwardDynamicsDerivatives(q.data(), qd.data(), 0.0, nullptr, nullptr, da);
+      derived->forwardDynamicsDerivatives(q.data(), qd.data(), 0.0, nullptr, nullptr, db);
       worst_jacobian = std::max(worst_jacobian, (da.acceleration - db.acceleration).lpNorm<Eigen::Infinity>() /
                                                     db.acceleration.lpNorm<Eigen::Infinity>());
     }

@@ -41,7 +41,7 @@ double worstAcceleration(const Model& model, std::initializer_list<std::array<do
     for (int k = 0; k < m; ++k)
       u[k] = uniform(rng, -2.0, 2.0);
     double l = 0.0;
-    model.forwardDynamics(0.0, q.data(), qd.data(), u.data(), nullptr, qdd.data(), force.data(), &l);
+    model.forwardDynamics(q.data(), qd.data(), 0.0, u.data(), nullptr, qdd.data(), force.data(), &l);
     const Eigen::VectorXd expected = closed(q, qd, u);
     worst = std::max(worst, (qdd - expected).lpNorm<Eigen::Infinity>() / (1.0 + expected.lpNorm<Eigen::Infinity>()));
   }

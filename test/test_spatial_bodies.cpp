@@ -108,7 +108,7 @@ TEST(SpatialBodies, HeavyTopMatchesItsEquations)
     q << uniform(rng, -3, 3), uniform(rng, 0.1, 3.0), uniform(rng, -3, 3);
     qd << uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -200, 200);
     double l = 0.0;
-    model->forwardDynamics(0.0, q.data(), qd.data(), u.data(), nullptr, qdd.data(), force.data(), &l);
+    model->forwardDynamics(q.data(), qd.data(), 0.0, u.data(), nullptr, qdd.data(), force.data(), &l);
     const Eigen::Vector3d expected = top.acceleration(q, qd);
     worst = std::max(worst, (qdd - expected).lpNorm<Eigen::Infinity>() / (1.0 + expected.lpNorm<Eigen::Infinity>()));
   }
@@ -299,7 +299,7 @@ TEST(SpatialBodies, RodPendulumSwingsOnItsCone)
     qd << uniform(rng, -5, 5), uniform(rng, -5, 5);
     u << uniform(rng, -2, 2);
     double lagrangian = 0.0;
-    model->forwardDynamics(0.0, q.data(), qd.data(), u.data(), nullptr, qdd.data(), force.data(), &lagrangian);
+    model->forwardDynamics(q.data(), qd.data(), 0.0, u.data(), nullptr, qdd.data(), force.data(), &lagrangian);
     const double s = std::sin(q[0]), c = std::cos(q[0]), I = L * L / 3;  // m = 1 kg
     // The push F e_x at r_end = L (sin cos(phi), sin sin(phi), -cos): Q = F L (cos cos(phi), -sin sin(phi)).
     const Eigen::Vector2d Q(u[0] * L * c * std::cos(q[1]), -u[0] * L * s * std::sin(q[1]));
@@ -372,7 +372,7 @@ TEST(SpatialBodies, TorquesInWorldAndBodyAxes)
     qd << uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5);
     u << uniform(rng, -2, 2), uniform(rng, -2, 2);
     double l = 0.0;
-    model->forwardDynamics(0.0, q.data(), qd.data(), u.data(), nullptr, qdd.data(), force.data(), &l);
+    model->forwardDynamics(q.data(), qd.data(), 0.0, u.data(), nullptr, qdd.data(), force.data(), &l);
     const double c = std::cos(q[1]);
     worst = std::max(worst, (force - Eigen::Vector3d(u[0] + u[1] * c, 0.0, u[0] * c + u[1])).lpNorm<Eigen::Infinity>());
   }

@@ -355,8 +355,8 @@ TEST(SystemFile, CompiledModelsAreTheBuiltInSystems)
         u[j] = uniform(rng, -3, 3);
       Eigen::VectorXd qdd_a(n), qdd_b(n), force_a(n), force_b(n);
       double l_a = 0.0, l_b = 0.0;
-      compiled->forwardDynamics(0.0, q.data(), qd.data(), u.data(), direct.data(), qdd_a.data(), force_a.data(), &l_a);
-      built_in->forwardDynamics(0.0, q.data(), qd.data(), u.data(), direct.data(), qdd_b.data(), force_b.data(), &l_b);
+      compiled->forwardDynamics(q.data(), qd.data(), 0.0, u.data(), direct.data(), qdd_a.data(), force_a.data(), &l_a);
+      built_in->forwardDynamics(q.data(), qd.data(), 0.0, u.data(), direct.data(), qdd_b.data(), force_b.data(), &l_b);
       compare(worst, qdd_a, qdd_b);
       compare(worst, force_a, force_b);
       compare(worst, Eigen::VectorXd::Constant(1, l_a), Eigen::VectorXd::Constant(1, l_b));
@@ -367,8 +367,8 @@ TEST(SystemFile, CompiledModelsAreTheBuiltInSystems)
               Eigen::VectorXd::Constant(1, built_in->potentialEnergy(q, 0.0)));
 
       MomentumTerms ma, mb;
-      compiled->momentumTerms(0.0, q.data(), qd.data(), u.data(), direct.data(), true, ma);
-      built_in->momentumTerms(0.0, q.data(), qd.data(), u.data(), direct.data(), true, mb);
+      compiled->momentumTerms(q.data(), qd.data(), 0.0, u.data(), direct.data(), true, ma);
+      built_in->momentumTerms(q.data(), qd.data(), 0.0, u.data(), direct.data(), true, mb);
       compare(worst, ma.momentum, mb.momentum);
       compare(worst, ma.force, mb.force);
       compare(worst, ma.generalized_force, mb.generalized_force);
@@ -376,15 +376,15 @@ TEST(SystemFile, CompiledModelsAreTheBuiltInSystems)
       compare(worst_derivative, ma.force_jacobian, mb.force_jacobian);
 
       ForwardDynamicsDerivatives da, db;
-      compiled->forwardDynamicsDerivatives(0.0, q.data(), qd.data(), u.data(), direct.data(), da);
-      built_in->forwardDynamicsDerivatives(0.0, q.data(), qd.data(), u.data(), direct.data(), db);
+      compiled->forwardDynamicsDerivatives(q.data(), qd.data(), 0.0, u.data(), direct.data(), da);
+      built_in->forwardDynamicsDerivatives(q.data(), qd.data(), 0.0, u.data(), direct.data(), db);
       compare(worst_derivative, da.acceleration, db.acceleration);
       compare(worst_derivative, da.generalized_force, db.generalized_force);
       compare(worst_derivative, da.lagrangian, db.lagrangian);
 
       InverseDynamics ia, ib;
-      compiled->inverseDynamics(0.0, q.data(), qd.data(), qdd_b.data(), u.data(), direct.data(), true, ia);
-      built_in->inverseDynamics(0.0, q.data(), qd.data(), qdd_b.data(), u.data(), direct.data(), true, ib);
+      compiled->inverseDynamics(q.data(), qd.data(), 0.0, qdd_b.data(), u.data(), direct.data(), true, ia);
+      built_in->inverseDynamics(q.data(), qd.data(), 0.0, qdd_b.data(), u.data(), direct.data(), true, ib);
       compare(worst, ia.residual, ib.residual);
       compare(worst_derivative, ia.mass_matrix, ib.mass_matrix);
       compare(worst_derivative, ia.residual_derivatives, ib.residual_derivatives);
@@ -400,7 +400,7 @@ TEST(SystemFile, CompiledModelsAreTheBuiltInSystems)
       for (std::size_t i = 0; i < ra.size(); ++i)
         compare(worst, vector({ra[i].x, ra[i].y}), vector({rb[i].x, rb[i].y}));
       compare(worst_derivative, compiled->particleJacobian(q), built_in->particleJacobian(q));
-      EXPECT_EQ(compiled->stateViolation(0.0, q.data(), qd.data(), u.data()), "");
+      EXPECT_EQ(compiled->stateViolation(q.data(), qd.data(), 0.0, u.data()), "");
     }
     EXPECT_LE(worst, 1e-12);
     EXPECT_LE(worst_derivative, 1e-10);
@@ -421,7 +421,7 @@ TEST(SystemFile, DoublePendulumRunsAsAModel)
     const double q[2] = {th1, th2}, qd[2] = {w1, w2}, u[2] = {tau, push};
     Eigen::Vector2d qdd, force;
     double l = 0.0;
-    model->forwardDynamics(0.0, q, qd, u, nullptr, qdd.data(), force.data(), &l);
+    model->forwardDynamics(q, qd, 0.0, u, nullptr, qdd.data(), force.data(), &l);
     const Eigen::Vector2d closed = doublePendulumAcceleration(th1, th2, w1, w2, tau, push);
     worst = std::max(worst, (qdd - closed).lpNorm<Eigen::Infinity>() / (1.0 + closed.lpNorm<Eigen::Infinity>()));
   }
@@ -466,7 +466,7 @@ TEST(SystemFile, SpringCartPendulumMatchesItsClosedForm)
     const double q[2] = {x, th}, qd[2] = {v, w}, u[1] = {f};
     Eigen::Vector2d qdd, force;
     double lagrangian = 0.0;
-    model->forwardDynamics(0.0, q, qd, u, nullptr, qdd.data(), force.data(), &lagrangian);
+    model->forwardDynamics(q, qd, 0.0, u, nullptr, qdd.data(), force.data(), &lagrangian);
     Eigen::Matrix2d mc;
     mc << cm + m, m * l * std::cos(th), m * l * std::cos(th), m * l * l;
     const Eigen::Vector2d rhs(f + m * l * std::sin(th) * w * w - k * x, -m * g * l * std::sin(th));
@@ -513,7 +513,7 @@ initial_velocity: [1.0, 0.0]
                  u[2] = {uniform(rng, -2, 2), uniform(rng, -2, 2)};
     Eigen::Vector2d qdd, force;
     double lagrangian = 0.0;
-    model->forwardDynamics(0.0, q, qd, u, nullptr, qdd.data(), force.data(), &lagrangian);
+    model->forwardDynamics(q, qd, 0.0, u, nullptr, qdd.data(), force.data(), &lagrangian);
     const Eigen::Vector2d closed(w * qd[1] + u[0] / 2.0, -w * qd[0] + u[1] / 2.0);
     worst = std::max(worst, (qdd - closed).lpNorm<Eigen::Infinity>() / (1.0 + closed.lpNorm<Eigen::Infinity>()));
   }
@@ -547,8 +547,8 @@ initial_velocity: [1.0, 0.0]
                  u[1] = {uniform(rng, -2, 2)};
     Eigen::Vector2d a, b, fa, fb;
     double la = 0.0, lb = 0.0;
-    gauged_model->forwardDynamics(0.0, q, qd, u, nullptr, a.data(), fa.data(), &la);
-    built_in->forwardDynamics(0.0, q, qd, u, nullptr, b.data(), fb.data(), &lb);
+    gauged_model->forwardDynamics(q, qd, 0.0, u, nullptr, a.data(), fa.data(), &la);
+    built_in->forwardDynamics(q, qd, 0.0, u, nullptr, b.data(), fb.data(), &lb);
     worst = std::max(worst, (a - b).lpNorm<Eigen::Infinity>() / (1.0 + b.lpNorm<Eigen::Infinity>()));
   }
   EXPECT_LE(worst, 1e-12);
@@ -559,7 +559,7 @@ initial_velocity: [1.0, 0.0]
   EXPECT_EQ(alone->description().particles.size(), 0u);
   const double q[1] = {0.3}, qd[1] = {0.5};
   double qdd = 0.0, force = 0.0, l = 0.0;
-  alone->forwardDynamics(0.0, q, qd, nullptr, nullptr, &qdd, &force, &l);
+  alone->forwardDynamics(q, qd, 0.0, nullptr, nullptr, &qdd, &force, &l);
   EXPECT_NEAR(qdd, -4.0 * 0.3, 1e-15);
   EXPECT_NEAR(alone->kineticEnergy(State{vector({0.3}), vector({0.5})}, 0.0), 0.5 * 0.25 + 2 * 0.09, 1e-15);
   expectInvalid([] { parseSystemFile("name: nothing\ncoordinates: [{name: x}]\n", "nothing.yaml"); },
@@ -600,7 +600,7 @@ TEST(SystemFile, RotatingHoopMatchesItsClosedForm)
                  t = uniform(rng, 0, 100);
     const double q[1] = {th}, qd[1] = {w}, u[1] = {tau};
     double qdd = 0.0, force = 0.0, l = 0.0;
-    model->forwardDynamics(t, q, qd, u, nullptr, &qdd, &force, &l);
+    model->forwardDynamics(q, qd, t, u, nullptr, &qdd, &force, &l);
     const double closed = omega * omega * std::sin(th) * std::cos(th) - g / R * std::sin(th) + tau / (m * R * R);
     worst = std::max(worst, std::abs(qdd - closed) / (1.0 + std::abs(closed)));
     const Eigen::Vector3d r = model->pointsInWorld(vector({th}), t)[0];

@@ -301,13 +301,13 @@ TEST(VelocityConstraints, TheConstraintProgramsDerivativesAreTheirDifferences)
       {
         Eigen::VectorXd c(s), gamma(s);
         Eigen::MatrixXd a(s, n), dc(s, n), derivatives(n, n * s);
-        model->velocityConstraints(*workspace, t, q.data(), qd.data(), c.data(), a.data(), gamma.data(), dc.data());
-        model->velocityConstraintCoefficientDerivatives(*workspace, t, q.data(), derivatives.data());
+        model->velocityConstraints(*workspace, q.data(), qd.data(), t, c.data(), a.data(), gamma.data(), dc.data());
+        model->velocityConstraintCoefficientDerivatives(*workspace, q.data(), t, derivatives.data());
         const auto at = [&](const Eigen::VectorXd& position, const Eigen::VectorXd& velocity, double time)
         {
           Eigen::VectorXd value(s);
           Eigen::MatrixXd coefficients(s, n);
-          model->velocityConstraints(*workspace, time, position.data(), velocity.data(), value.data(),
+          model->velocityConstraints(*workspace, position.data(), velocity.data(), time, value.data(),
                                      coefficients.data(), nullptr, nullptr);
           return std::make_pair(value, coefficients);
         };

@@ -22,12 +22,12 @@ AtRest atRest(const Model& model, const Eigen::VectorXd& q, const Input& u)
   const int n = model.coordinateCount();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   if (!q.allFinite() ||
-      !model.stateViolation(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data()).empty())
+      !model.stateViolation(q.data(), zero.data(), 0.0, u.applied.data(), u.generalized.data()).empty())
     return r;
   r.acceleration.resize(n);
   Eigen::VectorXd force(n);
   double lagrangian = 0.0;
-  model.forwardDynamics(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data(), r.acceleration.data(),
+  model.forwardDynamics(q.data(), zero.data(), 0.0, u.applied.data(), u.generalized.data(), r.acceleration.data(),
                         force.data(), &lagrangian);
   r.norm = r.acceleration.lpNorm<Eigen::Infinity>();
   r.defined = std::isfinite(r.norm);
@@ -58,7 +58,7 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
   if (!r.defined)  // defined at rest without the inputs (checkState), but not under them
   {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-    std::string why = model.stateViolation(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data());
+    std::string why = model.stateViolation(q.data(), zero.data(), 0.0, u.applied.data(), u.generalized.data());
     throw std::invalid_argument(model.description().name + ": the guess " + describeState(model, State{q, zero}) +
                                 " under the inputs" + describeInputs(model, u) + ": " +
                                 (why.empty() ? "q'' is not finite" : why));
@@ -74,7 +74,7 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
   InverseDynamics id;
   const auto force = [&](const Eigen::VectorXd& at, bool with_derivatives)
   {
-    model.inverseDynamics(0.0, at.data(), zero.data(), zero.data(), u.applied.data(), u.generalized.data(),
+    model.inverseDynamics(at.data(), zero.data(), 0.0, zero.data(), u.applied.data(), u.generalized.data(),
                           with_derivatives, id);
     return id.residual.lpNorm<Eigen::Infinity>();
   };
@@ -119,7 +119,7 @@ Equilibrium findEquilibrium(const Model& model, const Eigen::VectorXd& guess, co
   }
   e.found = true;
   // K = -M dq''/dq at the equilibrium (where Q - h = 0, so the M' q'' term vanishes).
-  model.forwardDynamicsDerivatives(0.0, q.data(), zero.data(), u.applied.data(), u.generalized.data(), d);
+  model.forwardDynamicsDerivatives(q.data(), zero.data(), 0.0, u.applied.data(), u.generalized.data(), d);
   const Dynamics at = model.dynamics(State{q, zero}, 0.0, u);
   const Eigen::MatrixXd stiffness = -at.mass_matrix * d.acceleration.leftCols(n);
   // An answer that is not finite is none: an input so large that the stiffness (or U) overflows at the point found.

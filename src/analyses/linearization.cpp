@@ -22,7 +22,7 @@ Linearization linearize(const Model& model, double t, const State& state, const 
   const int n = model.coordinateCount(), m = model.inputCount();
   const Eigen::VectorXd q_direct = input.generalized.size() ? input.generalized : Eigen::VectorXd::Zero(n);
   ForwardDynamicsDerivatives d;
-  model.forwardDynamicsDerivatives(t, state.position.data(), state.velocity.data(), input.applied.data(),
+  model.forwardDynamicsDerivatives(state.position.data(), state.velocity.data(), t, input.applied.data(),
                                    q_direct.data(), d);
   const Dynamics dynamics = model.dynamics(state, t, Input{input.applied, q_direct});
 

@@ -77,7 +77,7 @@ StationaryPath findStationaryPath(const Model& model, const Eigen::VectorXd& q0,
   for (const auto* end : {&q0, &q1})
   {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-    const std::string why = model.stateViolation(0.0, end->data(), zero.data());
+    const std::string why = model.stateViolation(end->data(), zero.data(), 0.0);
     if (!why.empty())
       throw std::invalid_argument(d.name + ": the end point " + (end == &q0 ? "q(0)" : "q(T)") +
                                   " is not allowed: " + why);
@@ -178,7 +178,7 @@ StationaryPath findStationaryPath(const Model& model, const Eigen::VectorXd& q0,
       {
         trial[k] -= alpha * step.segment(n * (k - 1), n);
         const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-        inside = model.stateViolation(0.0, trial[k].data(), zero.data()).empty();
+        inside = model.stateViolation(trial[k].data(), zero.data(), 0.0).empty();
       }
       if (!inside)
         continue;

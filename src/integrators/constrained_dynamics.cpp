@@ -28,7 +28,7 @@ ConstrainedAcceleration constrainedDynamics(const Model& model, double t, const 
   {
     Eigen::MatrixXd a(s, n);
     Eigen::VectorXd value(s), gamma(s);
-    model.velocityConstraints(t, state.position.data(), state.velocity.data(), value.data(), a.data(), gamma.data(),
+    model.velocityConstraints(state.position.data(), state.velocity.data(), t, value.data(), a.data(), gamma.data(),
                               nullptr);
     c.bottomRows(s) = a;
     rate.tail(s) = gamma;
@@ -54,7 +54,7 @@ ConstrainedAcceleration constrainedDynamics(const Model& model, double t, const 
   if (m > 0)
     model.constraintForces(state.position.data(), out.multipliers.data(), out.forces.data());
   if (s > 0)
-    model.velocityConstraintForces(t, state.position.data(), out.multipliers.data() + m, out.forces.data() + m);
+    model.velocityConstraintForces(state.position.data(), t, out.multipliers.data() + m, out.forces.data() + m);
   out.acceleration = free + mass.solve(out.constraint_force);
   return out;
 }

@@ -195,7 +195,7 @@ void Simulation::setInput(const Input& input)
   // Finite inputs can still overflow Q = sum_i F_i . dr_i/dq_j (1e308 N times a lever arm): judge the held state
   // under the new inputs here, where they enter, so that no published generalised force is infinite.
   const std::string why =
-      model_->stateViolation(*workspace_, t_, x_.data(), x_.data() + n_, next.applied.data(), next.generalized.data());
+      model_->stateViolation(*workspace_, x_.data(), x_.data() + n_, t_, next.applied.data(), next.generalized.data());
   if (!why.empty())
     throw std::invalid_argument(model_->description().name + ": the inputs" + describeInputs(*model_, next) +
                                 " are refused at the current state: " + why);
@@ -264,7 +264,7 @@ void Simulation::advanceTo(double t)
   // where no evaluation is singular but the polar description stops meaning what it says), or to where the equations
   // lose their precision: refuse that step with the same judgement as a state that is set (Model::stateViolation),
   // so that the held state is always one whose equations can be evaluated.
-  std::string why = scratch_.allFinite() ? model_->stateViolation(*workspace_, t, scratch_.data(), scratch_.data() + n_,
+  std::string why = scratch_.allFinite() ? model_->stateViolation(*workspace_, scratch_.data(), scratch_.data() + n_, t,
                                                                   input_.applied.data(), input_.generalized.data())
                                          : std::string("non-finite state");
   State minimal;
@@ -300,9 +300,8 @@ void Simulation::setState(const State& state)
   const State integrated = integratedFrom(state);
   model_->checkState(integrated);
   // Under the inputs held, too: a force that is fine at one state can overflow Q at another (r F at large r).
-  const std::string why =
-      model_->stateViolation(*workspace_, t_, integrated.position.data(), integrated.velocity.data(),
-                             input_.applied.data(), input_.generalized.data());
+  const std::string why = model_->stateViolation(*workspace_, integrated.position.data(), integrated.velocity.data(),
+                                                 t_, input_.applied.data(), input_.generalized.data());
   if (!why.empty())
     throw std::invalid_argument(model_->description().name + ": under the inputs held, " + why);
   load(integrated);  // time, work and action go on
@@ -326,7 +325,7 @@ void Simulation::firstOrderRhs(double t, const double* x, const double* u, const
                                double* xdot) const
 {
   double lagrangian = 0.0;
-  model_->forwardDynamics(*workspace_, t, x, x + n_, u, q_direct, xdot + n_, force, &lagrangian);
+  model_->forwardDynamics(*workspace_, x, x + n_, t, u, q_direct, xdot + n_, force, &lagrangian);
   double power = 0.0;
   for (int j = 0; j < n_; ++j)
   {
@@ -376,7 +375,7 @@ void Simulation::jacobian(double t, const double* x, double* jac)
   // right-hand side, so their columns are zero. d(Q . q')/dq' = (dQ/dq')^T q' + Q.
   const double* u = input_.applied.data();
   const double* q_direct = input_.generalized.data();
-  model_->forwardDynamicsDerivatives(*workspace_, t, x, x + n_, u, q_direct, derivatives_);
+  model_->forwardDynamicsDerivatives(*workspace_, x, x + n_, t, u, q_direct, derivatives_);
   const int size = dimension();
   Eigen::Map<Eigen::MatrixXd> J(jac, size, size);
   J.setZero();
@@ -426,12 +425,12 @@ void Simulation::residual(double t, const double* y, const double* yp, double* r
   const double* lambda = y + 2 * n_ + 2;
   const double* mu = lambda + m_;
   const double* nu = mu + m_;
-  model_->inverseDynamics(*workspace_, t, q, v, yp + n_, input_.applied.data(), input_.generalized.data(), false,
+  model_->inverseDynamics(*workspace_, q, v, t, yp + n_, input_.applied.data(), input_.generalized.data(), false,
                           inverse_);
   if (m_ > 0)
     model_->constraints(*workspace_, q, nullptr, f_.data(), g_.data(), nullptr);
   if (s_ > 0)
-    model_->velocityConstraints(*workspace_, t, q, v, c_.data(), a_.data(), nullptr, nullptr);
+    model_->velocityConstraints(*workspace_, q, v, t, c_.data(), a_.data(), nullptr, nullptr);
   double power = 0.0;
   for (int j = 0; j < n_; ++j)
   {
@@ -474,7 +473,7 @@ void Simulation::jacobian(double t, const double* y, const double* yp, double cj
   const double* lambda = y + 2 * n_ + 2;
   const double* mu = lambda + m_;
   const double* nu = mu + m_;
-  model_->inverseDynamics(*workspace_, t, y, v, yp + n_, input_.applied.data(), input_.generalized.data(), true,
+  model_->inverseDynamics(*workspace_, y, v, t, yp + n_, input_.applied.data(), input_.generalized.data(), true,
                           inverse_);
   if (m_ > 0)
   {
@@ -483,8 +482,8 @@ void Simulation::jacobian(double t, const double* y, const double* yp, double cj
   }
   if (s_ > 0)
   {
-    model_->velocityConstraints(*workspace_, t, y, v, nullptr, a_.data(), nullptr, c_dq_.data());
-    model_->velocityConstraintCoefficientDerivatives(*workspace_, t, y, a_derivatives_.data());
+    model_->velocityConstraints(*workspace_, y, v, t, nullptr, a_.data(), nullptr, c_dq_.data());
+    model_->velocityConstraintCoefficientDerivatives(*workspace_, y, t, a_derivatives_.data());
   }
   const int size = dimension();
   const int w = 2 * n_, a = 2 * n_ + 1, l0 = 2 * n_ + 2, m0 = l0 + m_, n0 = m0 + m_;

@@ -77,7 +77,7 @@ void VariationalIntegrator::velocity(const Eigen::VectorXd& q, const Eigen::Vect
 {
   // velocityOfMomentum's simplified Newton on d2L/dq'2 (exact in one step for L = T - U), on members: the node asks
   // for it at every output.
-  model_.momentumTerms(*workspace_, t, q.data(), v.data(), zero_input_.data(), nullptr, true, velocity_terms_);
+  model_.momentumTerms(*workspace_, q.data(), v.data(), t, zero_input_.data(), nullptr, true, velocity_terms_);
   velocity_mass_.compute(velocity_terms_.momentum_jacobian.rightCols(n_));
   for (int i = 0; i < kMaxIterations; ++i)
   {
@@ -86,7 +86,7 @@ void VariationalIntegrator::velocity(const Eigen::VectorXd& q, const Eigen::Vect
     v -= velocity_step_;
     if (!(velocity_step_.lpNorm<Eigen::Infinity>() > 1e-15 * (1.0 + v.lpNorm<Eigen::Infinity>())))
       return;
-    model_.momentumTerms(*workspace_, t, q.data(), v.data(), zero_input_.data(), nullptr, false, velocity_terms_);
+    model_.momentumTerms(*workspace_, q.data(), v.data(), t, zero_input_.data(), nullptr, false, velocity_terms_);
   }
 }
 
@@ -106,7 +106,7 @@ void VariationalIntegrator::evaluateStages(double t, double h, const Input& inpu
       for (int k = 0; k < n_; ++k)
         x[k] += w * v[j * n_ + k];
     }
-    model_.momentumTerms(*workspace_, t + tableau_.c[i] * h, x, v + i * n_, input.applied.data(),
+    model_.momentumTerms(*workspace_, x, v + i * n_, t + tableau_.c[i] * h, input.applied.data(),
                          input.generalized.data(), with_derivatives, stages_[i]);
   }
   evaluations_ += s_;
@@ -344,7 +344,7 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
   for (int it = 0; it < kMaxIterations && !done; ++it)
   {
     stage_position_ = q + (h / 2) * v;
-    model_.momentumTerms(*workspace_, tm, stage_position_.data(), v.data(), input.applied.data(),
+    model_.momentumTerms(*workspace_, stage_position_.data(), v.data(), tm, input.applied.data(),
                          input.generalized.data(), true, mid);
     evaluations_ += 1;
     jacobian_evaluations_ += 1;
@@ -370,7 +370,7 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
   if (!done || !v.allFinite() || !multipliers_.allFinite())
     notConverged(t, h, change);
   stage_position_ = q + (h / 2) * v;
-  model_.momentumTerms(*workspace_, tm, stage_position_.data(), v.data(), input.applied.data(),
+  model_.momentumTerms(*workspace_, stage_position_.data(), v.data(), tm, input.applied.data(),
                        input.generalized.data(), false, mid);
   evaluations_ += 1;
   end_position_ = q + h * v;
@@ -386,7 +386,7 @@ void VariationalIntegrator::constrainedStep(double t, double h, const Input& inp
   previous_change = 0.0;
   for (int it = 0; it < kMaxIterations && !done; ++it)
   {
-    model_.momentumTerms(*workspace_, t + h, q1.data(), end_velocity.data(), input.applied.data(),
+    model_.momentumTerms(*workspace_, q1.data(), end_velocity.data(), t + h, input.applied.data(),
                          input.generalized.data(), true, end_terms_);
     evaluations_ += 1;
     jacobian_evaluations_ += 1;

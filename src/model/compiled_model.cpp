@@ -267,7 +267,7 @@ __attribute__((always_inline)) inline bool CompiledModel::solveAcceleration(cons
   return solveByCholesky(n_, terms, terms + n_ * n_, q_direct, qdd);
 }
 
-void CompiledModel::forwardDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+void CompiledModel::forwardDynamics(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                     const double* u, const double* q_direct, double* qdd, double* generalized_force,
                                     double* lagrangian) const
 {
@@ -298,7 +298,7 @@ void CompiledModel::forwardDynamics(ModelWorkspace& workspace, double t, const d
   *lagrangian = terms[n_ * n_ + 2 * n_];
 }
 
-void CompiledModel::forwardDynamicsDerivatives(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+void CompiledModel::forwardDynamicsDerivatives(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                                const double* u, const double* q_direct,
                                                ForwardDynamicsDerivatives& out) const
 {
@@ -310,7 +310,7 @@ void CompiledModel::forwardDynamicsDerivatives(ModelWorkspace& workspace, double
   out.generalized_force_value.resize(n_);
   Eigen::VectorXd qdd(n_);
   double lagrangian = 0.0;
-  forwardDynamics(w, t, q, qd, u, q_direct, qdd.data(), out.generalized_force_value.data(), &lagrangian);
+  forwardDynamics(w, q, qd, t, u, q_direct, qdd.data(), out.generalized_force_value.data(), &lagrangian);
   const DerivativePrograms& programs = derivativePrograms();
   if (programs.forward_dynamics.outputCount() > 0)
   {
@@ -352,7 +352,7 @@ void CompiledModel::forwardDynamicsDerivatives(ModelWorkspace& workspace, double
     out.lagrangian[c] = dl[c];
 }
 
-void CompiledModel::momentumTerms(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+void CompiledModel::momentumTerms(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                   const double* u, const double* q_direct, bool with_derivatives,
                                   MomentumTerms& out) const
 {
@@ -424,7 +424,7 @@ void CompiledModel::constraintForces(const double* q, const double* multipliers,
     forces[k] = multipliers[k] * along[k];
 }
 
-void CompiledModel::velocityConstraints(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+void CompiledModel::velocityConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                         double* c, double* coefficients, double* rate, double* c_dq) const
 {
   CompiledWorkspace& w = own(workspace);
@@ -451,7 +451,7 @@ void CompiledModel::velocityConstraints(ModelWorkspace& workspace, double t, con
   }
 }
 
-void CompiledModel::velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, double t, const double* q,
+void CompiledModel::velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, const double* q, double t,
                                                              double* derivatives) const
 {
   CompiledWorkspace& w = own(workspace);
@@ -466,7 +466,7 @@ void CompiledModel::velocityConstraintCoefficientDerivatives(ModelWorkspace& wor
         derivatives[k * n_ * n_ + i * n_ + j] = d[(k * n_ + j) * n_ + i];
 }
 
-void CompiledModel::velocityConstraintForces(double t, const double* q, const double* multipliers, double* forces) const
+void CompiledModel::velocityConstraintForces(const double* q, double t, const double* multipliers, double* forces) const
 {
   CompiledWorkspace w(*this);
   const int s = velocity_constraints_;
@@ -507,7 +507,7 @@ LagrangianPartials CompiledModel::lagrangianPartials(const Eigen::VectorXd& q, c
   return out;
 }
 
-void CompiledModel::inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+void CompiledModel::inverseDynamics(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                     const double* qdd, const double* u, const double* q_direct, bool with_derivatives,
                                     InverseDynamics& out) const
 {
@@ -668,7 +668,7 @@ Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
   return j;
 }
 
-std::string CompiledModel::stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+std::string CompiledModel::stateViolation(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                           const double* u, const double* q_direct) const
 {
   CompiledWorkspace& w = own(workspace);

@@ -38,7 +38,7 @@ void Model::checkState(const State& state) const
   const auto name_of = [&](int j) { return d.coordinates[j].name; };
   checkVector(d, "position", state.position, coordinateCount(), false, name_of, true);
   checkVector(d, "velocity", state.velocity, coordinateCount(), false, name_of, true);
-  const std::string why = stateViolation(0.0, state.position.data(), state.velocity.data());
+  const std::string why = stateViolation(state.position.data(), state.velocity.data(), 0.0);
   if (!why.empty())
     throw std::invalid_argument(d.name + ": " + why);
 }
@@ -142,14 +142,14 @@ void Model::pointsAndRotationsInWorld(const Eigen::VectorXd& q, double t, std::v
 }
 
 // A model without velocity constraints (velocityConstraintCount() = 0) has nothing to write.
-void Model::velocityConstraints(ModelWorkspace&, double, const double*, const double*, double*, double*, double*,
+void Model::velocityConstraints(ModelWorkspace&, const double*, const double*, double, double*, double*, double*,
                                 double*) const
 {
 }
 
-void Model::velocityConstraintCoefficientDerivatives(ModelWorkspace&, double, const double*, double*) const {}
+void Model::velocityConstraintCoefficientDerivatives(ModelWorkspace&, const double*, double, double*) const {}
 
-void Model::velocityConstraintForces(double, const double*, const double*, double*) const {}
+void Model::velocityConstraintForces(const double*, double, const double*, double*) const {}
 
 Input Model::zeroInput() const
 {
@@ -197,7 +197,7 @@ Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q,
   Eigen::VectorXd v = guess;
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(model.inputCount());  // p does not depend on the inputs
   MomentumTerms terms;
-  model.momentumTerms(t, q.data(), v.data(), u.data(), nullptr, true, terms);
+  model.momentumTerms(q.data(), v.data(), t, u.data(), nullptr, true, terms);
   const Eigen::LDLT<Eigen::MatrixXd> mass(terms.momentum_jacobian.rightCols(model.coordinateCount()));
   for (int i = 0; i < 50; ++i)
   {
@@ -205,7 +205,7 @@ Eigen::VectorXd velocityOfMomentum(const Model& model, const Eigen::VectorXd& q,
     v -= step;
     if (step.lpNorm<Eigen::Infinity>() <= 1e-15 * (1.0 + v.lpNorm<Eigen::Infinity>()))
       break;
-    model.momentumTerms(t, q.data(), v.data(), u.data(), nullptr, false, terms);
+    model.momentumTerms(q.data(), v.data(), t, u.data(), nullptr, false, terms);
   }
   return v;
 }

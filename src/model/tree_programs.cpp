@@ -152,7 +152,9 @@ void compileDerivatives(const KinematicTree& tree, CompiledSystem& c)
   c.momentum_derivatives = tr.program(momentum);
 }
 
-SystemDescription describe(const KinematicTree& tree)
+}  // namespace
+
+SystemDescription describeTree(const KinematicTree& tree)
 {
   SystemDescription d;
   d.name = tree.name;
@@ -174,13 +176,12 @@ SystemDescription describe(const KinematicTree& tree)
   d.default_state_description = "at rest with every joint at 0";
   return d;
 }
-}  // namespace
 
-CompiledSystem compileTree(const KinematicTree& tree)
+CompiledSystem compileTree(const KinematicTree& tree, SystemDescription description)
 {
   tree.validate();
   CompiledSystem c;
-  c.description = describe(tree);
+  c.description = std::move(description);
   c.dimension = 3;
   c.domains.assign(tree.links.size(),
                    {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()});
@@ -194,7 +195,7 @@ CompiledSystem compileTree(const KinematicTree& tree)
 
 std::shared_ptr<const CompiledModel> treeModel(const KinematicTree& tree)
 {
-  return std::make_shared<const CompiledModel>(compileTree(tree));
+  return std::make_shared<const CompiledModel>(compileTree(tree, describeTree(tree)));
 }
 
 }  // namespace lagrangian_sim

@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Dense>
 #include <yaml-cpp/yaml.h>
@@ -262,9 +263,10 @@ void checkTreeMassMatrix(const Model& model, const SystemFile& f)
 std::shared_ptr<const CompiledModel> compileTreeAtParameterValues(const SystemFile& f)
 {
   const GiNaC::exmap at = parameterValues(f);
-  CompiledSystem c = compileTree(numericTree(f, at));
-  describeFile(f, at, c);
-  c.dimension = 3;
+  CompiledSystem described;
+  describeFile(f, at, described);
+  CompiledSystem c = compileTree(numericTree(f, at), std::move(described.description));
+  c.domains = std::move(described.domains);
   auto model = std::make_shared<const CompiledModel>(std::move(c));
   checkTreeMassMatrix(*model, f);
   return model;

@@ -200,7 +200,7 @@ public:
   using Model::momentumTerms;
   using Model::stateViolation;
 
-  void forwardDynamics(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd, const double* u,
+  void forwardDynamics(ModelWorkspace& /*workspace*/, const double* q, const double* qd, double t, const double* u,
                        const double* q_direct, double* qdd, double* generalized_force,
                        double* lagrangian) const override
   {
@@ -213,7 +213,7 @@ public:
     *lagrangian = terms.lagrangian;
   }
 
-  void forwardDynamicsDerivatives(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd,
+  void forwardDynamicsDerivatives(ModelWorkspace& /*workspace*/, const double* q, const double* qd, double t,
                                   const double* u, const double* q_direct,
                                   ForwardDynamicsDerivatives& out) const override
   {
@@ -247,7 +247,7 @@ public:
     }
   }
 
-  void momentumTerms(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd, const double* u,
+  void momentumTerms(ModelWorkspace& /*workspace*/, const double* q, const double* qd, double t, const double* u,
                      const double* q_direct, bool with_derivatives, MomentumTerms& out) const override
   {
     out.momentum.resize(kDof);
@@ -380,7 +380,7 @@ public:
     }
   }
 
-  void inverseDynamics(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd, const double* qdd,
+  void inverseDynamics(ModelWorkspace& /*workspace*/, const double* q, const double* qd, double t, const double* qdd,
                        const double* u, const double* q_direct, bool with_derivatives,
                        InverseDynamics& out) const override
   {
@@ -505,7 +505,7 @@ public:
     return jacobian;
   }
 
-  std::string stateViolation(ModelWorkspace& /*workspace*/, double t, const double* q, const double* qd,
+  std::string stateViolation(ModelWorkspace& /*workspace*/, const double* q, const double* qd, double t,
                              const double* u = nullptr, const double* q_direct = nullptr) const override
   {
     Vec<double, kDof> qa, qda, qf = zeroVec<double, kDof>();

@@ -299,7 +299,7 @@ TEST(RigidBodyNode, VelocityConstraintsAreHeldAndTheirForcesReported)
   set.request.position = toStd(states.rbegin()->second.position);
   set.request.velocity = toStd(states.rbegin()->second.velocity);
   Eigen::MatrixXd a(s, model->coordinateCount());
-  model->velocityConstraints(0.0, states.rbegin()->second.position.data(), nullptr, nullptr, a.data(), nullptr,
+  model->velocityConstraints(states.rbegin()->second.position.data(), nullptr, 0.0, nullptr, a.data(), nullptr,
                              nullptr);
   for (int j = 0; j < model->coordinateCount(); ++j)
     set.request.velocity[j] += 0.5 * a(0, j);  // along the first constraint's normal: A q' changes by 0.5 |a|^2

@@ -88,13 +88,13 @@ public:
   using Model::inverseDynamics;
   using Model::momentumTerms;
   using Model::stateViolation;
-  void forwardDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+  void forwardDynamics(ModelWorkspace& workspace, const double* q, const double* qd, double t, const double* u,
                        const double* q_direct, double* qdd, double* generalized_force,
                        double* lagrangian) const override;
-  void forwardDynamicsDerivatives(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+  void forwardDynamicsDerivatives(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                   const double* u, const double* q_direct,
                                   ForwardDynamicsDerivatives& out) const override;
-  void momentumTerms(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+  void momentumTerms(ModelWorkspace& workspace, const double* q, const double* qd, double t, const double* u,
                      const double* q_direct, bool with_derivatives, MomentumTerms& out) const override;
   LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) const override;
   int constraintCount() const override { return constraints_; }
@@ -104,12 +104,12 @@ public:
   void constraintForces(const double* q, const double* multipliers, double* forces) const override;
   int velocityConstraintCount() const override { return velocity_constraints_; }
   using Model::velocityConstraints;
-  void velocityConstraints(ModelWorkspace& workspace, double t, const double* q, const double* qd, double* c,
+  void velocityConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double t, double* c,
                            double* coefficients, double* rate, double* c_dq) const override;
-  void velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, double t, const double* q,
+  void velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, const double* q, double t,
                                                 double* derivatives) const override;
-  void velocityConstraintForces(double t, const double* q, const double* multipliers, double* forces) const override;
-  void inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* qdd,
+  void velocityConstraintForces(const double* q, double t, const double* multipliers, double* forces) const override;
+  void inverseDynamics(ModelWorkspace& workspace, const double* q, const double* qd, double t, const double* qdd,
                        const double* u, const double* q_direct, bool with_derivatives,
                        InverseDynamics& out) const override;
   Dynamics dynamics(const State& state, double t, const Input& input) const override;
@@ -124,7 +124,7 @@ public:
   /// One run of the kinematics program for both.
   void pointsAndRotationsInWorld(const Eigen::VectorXd& q, double t, std::vector<Eigen::Vector3d>& points,
                                  std::vector<Eigen::Matrix3d>& rotations) const override;
-  std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+  std::string stateViolation(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                              const double* u = nullptr, const double* q_direct = nullptr) const override;
 
 private:

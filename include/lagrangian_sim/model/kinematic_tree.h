@@ -137,6 +137,15 @@ Vector3<S> constant(const std::array<P, 3>& v)
   return {scalar<S>(v[0]), scalar<S>(v[1]), scalar<S>(v[2])};
 }
 
+/// k where the unit vector a is e_k or -e_k (a coordinate axis), else -1.
+inline int unitAxis(const std::array<double, 3>& a)
+{
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(a[k]) == 1.0 && a[(k + 1) % 3] == 0.0 && a[(k + 2) % 3] == 0.0)
+      return k;
+  return -1;
+}
+
 /// The turn by q about the unit axis a: an elementary rotation where a is a coordinate axis (URDF's usual case; its
 /// zeros and ones exact, so that a trace folds them), Rodrigues' formula otherwise.
 template <class S>
@@ -145,19 +154,18 @@ Matrix3<S> turn(const std::array<double, 3>& a, const S& q)
   using std::cos;
   using std::sin;
   const S c = cos(q), s = sin(q), zero = number<S>(0.0), one = number<S>(1.0);
-  for (int k = 0; k < 3; ++k)
-    if ((a[k] == 1.0 || a[k] == -1.0) && a[(k + 1) % 3] == 0.0 && a[(k + 2) % 3] == 0.0)
-    {
-      const S sk = a[k] > 0.0 ? s : -s;
-      const int i = (k + 1) % 3, j = (k + 2) % 3;
-      Matrix3<S> r{zero, zero, zero, zero, zero, zero, zero, zero, zero};
-      r[3 * k + k] = one;
-      r[3 * i + i] = c;
-      r[3 * j + j] = c;
-      r[3 * i + j] = -sk;
-      r[3 * j + i] = sk;
-      return r;
-    }
+  if (const int k = unitAxis(a); k >= 0)
+  {
+    const S sk = a[k] > 0.0 ? s : -s;
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    Matrix3<S> r{zero, zero, zero, zero, zero, zero, zero, zero, zero};
+    r[3 * k + k] = one;
+    r[3 * i + i] = c;
+    r[3 * j + j] = c;
+    r[3 * i + j] = -sk;
+    r[3 * j + i] = sk;
+    return r;
+  }
   const S v = one - c;
   const auto n = [](double x) { return number<S>(x); };
   return {c + v * n(a[0] * a[0]),           v * n(a[0] * a[1]) - s * n(a[2]), v * n(a[0] * a[2]) + s * n(a[1]),

@@ -142,7 +142,7 @@ struct InverseDynamics
   Eigen::RowVectorXd lagrangian_derivatives;      ///< dL/d(q, q'), 1 x 2n (with derivatives only)
 };
 
-/// The terms of the discrete Euler-Lagrange equations at one point (t, q, q') of a step (a quadrature node of a
+/// The terms of the discrete Euler-Lagrange equations at one point (q, q', t) of a step (a quadrature node of a
 /// Galerkin discrete Lagrangian): the momentum and its rate, and with derivatives their Jacobians.
 struct MomentumTerms
 {
@@ -179,24 +179,25 @@ public:
   int inputCount() const { return static_cast<int>(description().inputs.size()); }
 
   /// A workspace for the evaluations below that take one: an integrator makes one and passes it to every call. Each
-  /// of those has a form without it, which makes a workspace per call (an allocation): for one-off queries.
+  /// of those has a form without it, which makes a workspace per call (an allocation): for one-off queries. In every
+  /// evaluation time comes right after the state it goes with: (q, t), (q, q', t), (state, t), then the inputs.
   virtual std::unique_ptr<ModelWorkspace> makeWorkspace() const = 0;
 
-  /// q'' = M^-1 (Q - h) at (t, q, q') under the inputs u (inputCount() entries) and the direct generalised forces
+  /// q'' = M^-1 (Q - h) at (q, q', t) under the inputs u (inputCount() entries) and the direct generalised forces
   /// q_direct (coordinateCount() entries, or null for zero), with Q and L at the same point: one evaluation of the
   /// equations. Allocation-free with a workspace: this is the integrators' hot path. qdd and generalized_force have
   /// coordinateCount() entries.
-  virtual void forwardDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+  virtual void forwardDynamics(ModelWorkspace& workspace, const double* q, const double* qd, double t, const double* u,
                                const double* q_direct, double* qdd, double* generalized_force,
                                double* lagrangian) const = 0;
   /// The same evaluation with its exact first derivatives along (q, q', u) (no finite differences), for the BDF
   /// Jacobian and for linearisation (df/dx, df/du).
-  virtual void forwardDynamicsDerivatives(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+  virtual void forwardDynamicsDerivatives(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                           const double* u, const double* q_direct,
                                           ForwardDynamicsDerivatives& out) const = 0;
-  /// The momentum terms at (t, q, q') under u and q_direct (null: zero); the Jacobians only with_derivatives.
+  /// The momentum terms at (q, q', t) under u and q_direct (null: zero); the Jacobians only with_derivatives.
   /// Allocation-free after the first call with `out`.
-  virtual void momentumTerms(ModelWorkspace& workspace, double t, const double* q, const double* qd, const double* u,
+  virtual void momentumTerms(ModelWorkspace& workspace, const double* q, const double* qd, double t, const double* u,
                              const double* q_direct, bool with_derivatives, MomentumTerms& out) const = 0;
   /// L, dL/dq, dL/dq', and the second partials, exact.
   virtual LagrangianPartials lagrangianPartials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -224,22 +225,22 @@ public:
   /// A^T nu. None by default.
   virtual int velocityConstraintCount() const { return 0; }
   /// c = A q' + a0 (s entries), A = dc/dq' (column-major s x n), the rate term gamma = (dc/dq) q' + dc/dt (s entries:
-  /// c' = A q'' + gamma along the motion) and dc/dq (column-major s x n), at (t, q, q'); any pointer may be null.
-  virtual void velocityConstraints(ModelWorkspace& workspace, double t, const double* q, const double* qd, double* c,
+  /// c' = A q'' + gamma along the motion) and dc/dq (column-major s x n), at (q, q', t); any pointer may be null.
+  virtual void velocityConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double t, double* c,
                                    double* coefficients, double* rate, double* c_dq) const;
   /// dA_kj/dq_i at (t, q): s column-major n x n blocks, entry (j, i) of block k (for the DAE Jacobian:
   /// d(A^T nu)/dq = sum_k nu_k dA_k/dq).
-  virtual void velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, double t, const double* q,
+  virtual void velocityConstraintCoefficientDerivatives(ModelWorkspace& workspace, const double* q, double t,
                                                         double* derivatives) const;
   /// The physical force of each velocity constraint under the multipliers nu (s entries), as constraintForces does
   /// for the holonomic ones: nu_k d_k . A_k along the direction d_k its definition gives, or nu_k |A_k|.
-  virtual void velocityConstraintForces(double t, const double* q, const double* multipliers, double* forces) const;
+  virtual void velocityConstraintForces(const double* q, double t, const double* multipliers, double* forces) const;
   /// Whether the system keeps constraints of either kind: then only IDA integrates it (a DAE).
   bool keepsConstraints() const { return constraintCount() > 0 || velocityConstraintCount() > 0; }
 
   /// The inverse dynamics at (t, q, q', q'') under u and q_direct (null: zero), and with_derivatives, its
   /// derivatives (see InverseDynamics).
-  virtual void inverseDynamics(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+  virtual void inverseDynamics(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                const double* qdd, const double* u, const double* q_direct, bool with_derivatives,
                                InverseDynamics& out) const = 0;
 
@@ -274,24 +275,24 @@ public:
   /// the coordinates' domain (r > 0 for the spring pendulum, say), the mass matrix finite and well enough conditioned
   /// to solve for q'' to kSolveDigits significant digits (massMatrixViolation), and T, U, L, h, Q and q'' finite. One
   /// evaluation of the equations: the simulation judges every state it holds with it, under the inputs it holds.
-  virtual std::string stateViolation(ModelWorkspace& workspace, double t, const double* q, const double* qd,
+  virtual std::string stateViolation(ModelWorkspace& workspace, const double* q, const double* qd, double t,
                                      const double* u = nullptr, const double* q_direct = nullptr) const = 0;
 
   // The same without a workspace of the caller's (one per call).
-  void forwardDynamics(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+  void forwardDynamics(const double* q, const double* qd, double t, const double* u, const double* q_direct,
                        double* qdd, double* generalized_force, double* lagrangian) const
   {
-    forwardDynamics(*makeWorkspace(), t, q, qd, u, q_direct, qdd, generalized_force, lagrangian);
+    forwardDynamics(*makeWorkspace(), q, qd, t, u, q_direct, qdd, generalized_force, lagrangian);
   }
-  void forwardDynamicsDerivatives(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+  void forwardDynamicsDerivatives(const double* q, const double* qd, double t, const double* u, const double* q_direct,
                                   ForwardDynamicsDerivatives& out) const
   {
-    forwardDynamicsDerivatives(*makeWorkspace(), t, q, qd, u, q_direct, out);
+    forwardDynamicsDerivatives(*makeWorkspace(), q, qd, t, u, q_direct, out);
   }
-  void momentumTerms(double t, const double* q, const double* qd, const double* u, const double* q_direct,
+  void momentumTerms(const double* q, const double* qd, double t, const double* u, const double* q_direct,
                      bool with_derivatives, MomentumTerms& out) const
   {
-    momentumTerms(*makeWorkspace(), t, q, qd, u, q_direct, with_derivatives, out);
+    momentumTerms(*makeWorkspace(), q, qd, t, u, q_direct, with_derivatives, out);
   }
   void constraints(const double* q, const double* qd, double* f, double* jacobian, double* velocity_product) const
   {
@@ -301,20 +302,20 @@ public:
   {
     constraintHessians(*makeWorkspace(), q, hessians);
   }
-  void velocityConstraints(double t, const double* q, const double* qd, double* c, double* coefficients, double* rate,
+  void velocityConstraints(const double* q, const double* qd, double t, double* c, double* coefficients, double* rate,
                            double* c_dq) const
   {
-    velocityConstraints(*makeWorkspace(), t, q, qd, c, coefficients, rate, c_dq);
+    velocityConstraints(*makeWorkspace(), q, qd, t, c, coefficients, rate, c_dq);
   }
-  void inverseDynamics(double t, const double* q, const double* qd, const double* qdd, const double* u,
+  void inverseDynamics(const double* q, const double* qd, double t, const double* qdd, const double* u,
                        const double* q_direct, bool with_derivatives, InverseDynamics& out) const
   {
-    inverseDynamics(*makeWorkspace(), t, q, qd, qdd, u, q_direct, with_derivatives, out);
+    inverseDynamics(*makeWorkspace(), q, qd, t, qdd, u, q_direct, with_derivatives, out);
   }
-  std::string stateViolation(double t, const double* q, const double* qd, const double* u = nullptr,
+  std::string stateViolation(const double* q, const double* qd, double t, const double* u = nullptr,
                              const double* q_direct = nullptr) const
   {
-    return stateViolation(*makeWorkspace(), t, q, qd, u, q_direct);
+    return stateViolation(*makeWorkspace(), q, qd, t, u, q_direct);
   }
   /// Throws std::invalid_argument naming the offending value: wrong sizes, a non-finite entry, or a state where the
   /// equations are not defined (stateViolation at t = 0).

@@ -106,10 +106,8 @@ S jointComponent(const TreeLink& link, const SpatialVector<S>& f)
 /// them) where it is a unit coordinate axis, else -1.
 inline int coordinateAxis(const TreeLink& link)
 {
-  for (int k = 0; k < 3; ++k)
-    if (std::abs(link.axis[k]) == 1.0 && link.axis[(k + 1) % 3] == 0.0 && link.axis[(k + 2) % 3] == 0.0)
-      return link.type == TreeLink::Joint::kRevolute ? k : 3 + k;
-  return -1;
+  const int k = tree_detail::unitAxis(link.axis);
+  return k < 0 ? -1 : link.type == TreeLink::Joint::kRevolute ? k : 3 + k;
 }
 
 /// Row-major 3 x 3 blocks of a 6 x 6 matrix.

@@ -12,11 +12,14 @@
 
 namespace lagrangian_sim
 {
-/// The tree's system: its description (a coordinate per joint, a body per link, at rest at q = 0 by default) and its
-/// programs. Validates the tree first (KinematicTree::validate).
-CompiledSystem compileTree(const KinematicTree& tree);
+/// The tree's system: its programs, described by `description` (describeTree's, or a front end's own: a system
+/// file's). Validates the tree first (KinematicTree::validate); every coordinate's domain is the real line.
+CompiledSystem compileTree(const KinematicTree& tree, SystemDescription description);
 
-/// compileTree's system as a model.
+/// A tree's description of itself: a coordinate per joint, a body per link, at rest at q = 0 by default.
+SystemDescription describeTree(const KinematicTree& tree);
+
+/// The tree's system with its own description, as a model.
 std::shared_ptr<const CompiledModel> treeModel(const KinematicTree& tree);
 
 }  // namespace lagrangian_sim
