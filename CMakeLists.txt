@@ -98,6 +98,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
+    ${PROJECT_NAME}_urdf
   CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nodelet
     pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3 GINAC SUNDIALS
@@ -195,6 +196,13 @@ target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_IN
 target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
+# ---- the URDF front end: a robot's URDF as a kinematic tree (urdfdom, Debian's liburdfdom-dev: no ROS headers) ------
+find_package(urdfdom REQUIRED)
+add_library(${PROJECT_NAME}_urdf src/urdf/urdf_robot.cpp)
+target_include_directories(${PROJECT_NAME}_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_urdf ${PROJECT_NAME}_core ${urdfdom_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_urdf PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
 # Every executable's target is lagrangian_sim_<name>, so that none collides with another package's target in a
 # catkin_make workspace (one CMake project for all its packages); the file keeps the <name> that rosrun, the launch
 # files and the .test files use.
@@ -279,6 +287,10 @@ add_executable(${PROJECT_NAME}_accuracy_cost bench/accuracy_cost.cpp)
 target_link_libraries(${PROJECT_NAME}_accuracy_cost ${PROJECT_NAME}_symbolic)
 target_compile_options(${PROJECT_NAME}_accuracy_cost PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 install(TARGETS ${PROJECT_NAME}_accuracy_cost RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# KDL (liborocos-kdl-dev) and kdl_parser (libkdl-parser-dev): the tests' rigid-body reference, and an anchor of the
+# robot benchmark.
+find_package(orocos_kdl QUIET)
+find_package(kdl_parser QUIET)
 # Google Benchmark:
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -308,13 +320,32 @@ if(benchmark_FOUND)
     message(STATUS "MuJoCo (libmujoco-dev) not found: the chain benchmark runs without its rows")
   endif()
   install(TARGETS ${PROJECT_NAME}_chain_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  # A robot from its URDF against KDL (liborocos-kdl-dev with kdl_parser) and MuJoCo on the same file.
+  add_executable(${PROJECT_NAME}_robot_bench bench/robot_bench.cpp)
+  target_link_libraries(${PROJECT_NAME}_robot_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_urdf benchmark::benchmark)
+  target_compile_options(${PROJECT_NAME}_robot_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+  target_compile_definitions(${PROJECT_NAME}_robot_bench PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(orocos_kdl_FOUND AND kdl_parser_FOUND)
+    target_include_directories(${PROJECT_NAME}_robot_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
+                               ${kdl_parser_INCLUDE_DIRS})
+    target_link_libraries(${PROJECT_NAME}_robot_bench ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
+    target_compile_definitions(${PROJECT_NAME}_robot_bench PRIVATE LAGRANGIAN_SIM_HAVE_KDL=1)
+  else()
+    message(STATUS "KDL or kdl_parser not found: the robot benchmark runs without its KDL row")
+  endif()
+  if(LAGRANGIAN_SIM_MUJOCO_INCLUDE_DIR AND LAGRANGIAN_SIM_MUJOCO_LIBRARY)
+    target_include_directories(${PROJECT_NAME}_robot_bench SYSTEM PRIVATE ${LAGRANGIAN_SIM_MUJOCO_INCLUDE_DIR})
+    target_link_libraries(${PROJECT_NAME}_robot_bench ${LAGRANGIAN_SIM_MUJOCO_LIBRARY})
+    target_compile_definitions(${PROJECT_NAME}_robot_bench PRIVATE LAGRANGIAN_SIM_HAVE_MUJOCO=1)
+  endif()
+  install(TARGETS ${PROJECT_NAME}_robot_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 else()
   message(STATUS "Google Benchmark (libbenchmark-dev) not found: the bench target is not built")
 endif()
 
 # ---- install ---------------------------------------------------------------------------------------------------
 install(TARGETS ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
-                ${PROJECT_NAME}_symbolic
+                ${PROJECT_NAME}_symbolic ${PROJECT_NAME}_urdf
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -366,6 +397,7 @@ if(CATKIN_ENABLE_TESTING)
     test_stationary_point
     test_symbolic
     test_system_file
+    test_urdf
     test_variational
     test_velocity_constraints
   )
@@ -386,16 +418,22 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_cart_pendulum_controller ${PROJECT_NAME}_control)
   target_link_libraries(${PROJECT_NAME}_test_lqr ${PROJECT_NAME}_control)
   # KDL (liborocos-kdl-dev): the independent reference for a kinematic tree's M, h and gravity terms
-  find_package(orocos_kdl REQUIRED)
+  if(NOT orocos_kdl_FOUND OR NOT kdl_parser_FOUND)
+    message(FATAL_ERROR "${PROJECT_NAME}: the tests need KDL and kdl_parser: install liborocos-kdl-dev and "
+                        "libkdl-parser-dev (scripts/setup does)")
+  endif()
   target_include_directories(${PROJECT_NAME}_test_kinematic_trees SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_kinematic_trees ${orocos_kdl_LIBRARIES})
+  # ... and, with kdl_parser (libkdl-parser-dev: ROS's own reading of a URDF into KDL), for the URDF front end's
+  target_include_directories(${PROJECT_NAME}_test_urdf SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_urdf ${PROJECT_NAME}_urdf ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
   # the Gauss-Legendre tableau, private to the core
   target_include_directories(${PROJECT_NAME}_test_variational PRIVATE src/integrators)
   # The plain gtests alone (scripts/test builds and runs them against other SUNDIALS versions and under the sanitizers).
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
   foreach(name test_built_in_bodies test_kinematic_trees test_rigid_bodies test_spatial_bodies test_symbolic
-               test_system_file test_velocity_constraints)
+               test_system_file test_urdf test_velocity_constraints)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")

@@ -18,6 +18,8 @@
   <depend>eigen</depend>
   <depend>ginac</depend>
   <depend>sundials</depend>
+  <!-- URDF parsing (the parser ROS's urdf package wraps): the URDF front end -->
+  <depend>urdfdom</depend>
   <depend>diagnostic_msgs</depend>
   <!-- /diagnostics, and the dynamic_reconfigure protocol's messages (the server is ours: the tables are data) -->
   <depend>diagnostic_updater</depend>
@@ -67,8 +69,6 @@
   <test_depend>topic_tools</test_depend>
   <!-- check_urdf -->
   <test_depend>liburdfdom-tools</test_depend>
-  <!-- KDL: the independent reference for a kinematic tree's M, h and gravity terms (test_kinematic_trees) -->
-  <test_depend>liborocos-kdl-dev</test_depend>
   <!-- scripts/test's builds of the same sources (the SUNDIALS version matrix) from a compiler cache -->
   <test_depend>ccache</test_depend>
   <!-- scripts/check_setup resolves rosdep.yaml's keys for every platform with rosdep itself -->
@@ -76,6 +76,10 @@
   <build_depend>benchmark</build_depend>
   <!-- MuJoCo's mj_forward on the benchmark's chains, an anchor of the chain benchmark (its rows are left out without it) -->
   <build_depend>mujoco</build_depend>
+  <!-- KDL, and kdl_parser (ROS's own reading of a URDF into KDL): the tests' independent reference for a kinematic
+       tree's and a URDF's M, h and frames (test_kinematic_trees, test_urdf), and an anchor of the robot benchmark -->
+  <build_depend>liborocos-kdl-dev</build_depend>
+  <build_depend>kdl_parser</build_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

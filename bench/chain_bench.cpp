@@ -21,7 +21,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +30,7 @@
 #endif
 
 #include "lagrangian_sim/symbolic/system_file.h"
+#include "random_states.h"
 
 using namespace lagrangian_sim;
 
@@ -38,7 +38,6 @@ namespace
 {
 const std::vector<int> kLinks{2, 5, 10, 20, 50, 100};
 constexpr int kSymbolicLinks = 20;  // the largest symbolic-route chain timed
-constexpr int kStates = 1024;
 const std::vector<std::string> kKinds{"planar", "spatial", "symbolic"};
 
 std::vector<int> linksOf(const std::string& kind)
@@ -145,26 +144,6 @@ void writeChains()
     }
 }
 
-struct States
-{
-  std::vector<Eigen::VectorXd> q, qd;
-  explicit States(int n)
-  {
-    std::mt19937_64 rng(static_cast<unsigned>(n));
-    std::uniform_real_distribution<double> angle(-1.0, 1.0), rate(-2.0, 2.0);
-    for (int s = 0; s < kStates; ++s)
-    {
-      q.emplace_back(n);
-      qd.emplace_back(n);
-      for (int j = 0; j < n; ++j)
-      {
-        q.back()[j] = angle(rng);
-        qd.back()[j] = rate(rng);
-      }
-    }
-  }
-};
-
 void startup(benchmark::State& state, const std::string& path)
 {
   for (auto _ : state)
@@ -174,21 +153,9 @@ void startup(benchmark::State& state, const std::string& path)
   }
 }
 
-void acceleration(benchmark::State& state, const std::string& path, int n)
+void acceleration(benchmark::State& state, const std::string& path)
 {
-  const auto model = compileSystemModel(readSystemFile(path));
-  const States states(n);
-  const auto workspace = model->makeWorkspace();
-  Eigen::VectorXd qdd(n), force(n);
-  double lagrangian = 0.0;
-  int s = 0;
-  for (auto _ : state)
-  {
-    model->forwardDynamics(*workspace, states.q[s].data(), states.qd[s].data(), 0.0, nullptr, nullptr, qdd.data(),
-                           force.data(), &lagrangian);
-    benchmark::DoNotOptimize(qdd.data());
-    s = (s + 1) % kStates;
-  }
+  bench::timeForwardDynamics(state, *compileSystemModel(readSystemFile(path)));
 }
 
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
@@ -232,7 +199,7 @@ void mujocoForward(benchmark::State& state, const std::string& path, int n)
     return;
   }
   mjData* d = mj_makeData(m);
-  const States states(n);
+  const bench::RandomStates states(n);
   int s = 0;
   for (auto _ : state)
   {
@@ -243,7 +210,7 @@ void mujocoForward(benchmark::State& state, const std::string& path, int n)
     }
     mj_forward(m, d);
     benchmark::DoNotOptimize(d->qacc);
-    s = (s + 1) % kStates;
+    s = (s + 1) % bench::kStates;
   }
   mj_deleteData(d);
   mj_deleteModel(m);
@@ -262,7 +229,7 @@ double mujocoAgreement(const std::string& kind, int n)
   }
   mjData* d = mj_makeData(m);
   const auto model = compileSystemModel(readSystemFile(chainPath(kind, n)));
-  const States states(n);
+  const bench::RandomStates states(n);
   Eigen::VectorXd qdd(n), force(n);
   double lagrangian = 0.0, worst = 0.0;
   for (int s = 0; s < 64; ++s)
@@ -295,8 +262,7 @@ void registerRows()
       up->Unit(benchmark::kMillisecond);
       if (n >= 10)
         up->Iterations(3);
-      benchmark::RegisterBenchmark(("qdd/" + row).c_str(),
-                                   [path, n](benchmark::State& s) { acceleration(s, path, n); });
+      benchmark::RegisterBenchmark(("qdd/" + row).c_str(), [path](benchmark::State& s) { acceleration(s, path); });
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
       if (kind == "symbolic")
         continue;

@@ -10,6 +10,8 @@ catkin: {debian: [catkin, python3-catkin-pkg, python3-empy]}
 cmake: {debian: [cmake]}
 eigen: {debian: [libeigen3-dev]}
 yaml-cpp: {debian: [libyaml-cpp-dev]}
+# urdfdom and its headers, and console_bridge, whose handler gathers urdfdom's messages
+urdfdom: {debian: [liburdfdom-dev, liburdfdom-headers-dev, libconsole-bridge-dev]}
 benchmark: {debian: [libbenchmark-dev]}
 message_generation: {debian: [ros-message-generation, python3-genmsg, python3-gencpp, python3-genpy]}
 message_runtime: {debian: [ros-message-runtime]}
@@ -52,6 +54,7 @@ python3-catkin-lint: {debian: [catkin-lint]}
 clang-format: {debian: [clang-format]}
 liburdfdom-tools: {debian: [liburdfdom-tools]}
 liborocos-kdl-dev: {debian: [liborocos-kdl-dev]}
+kdl_parser: {debian: [libkdl-parser-dev]}
 ccache: {debian: [ccache]}
 python3-rosdep: {debian: [python3-rosdep2]}
 python3-sympy: {debian: [python3-sympy]}

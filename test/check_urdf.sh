@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The URDFs: what the robot_description tool writes for each system parses with check_urdf (Debian's
 # liburdfdom-tools) and equals the committed urdf/<system>.urdf (so it cannot go stale); a bad parameter is refused
-# by name; all_systems.launch's layout parses.
+# by name; all_systems.launch's layout and the shipped robot (seven_joint_arm) parse.
 #   test/check_urdf.sh ROBOT_DESCRIPTION_TOOL SOURCE_DIR
 set -uo pipefail
 tool="$1"
@@ -56,11 +56,13 @@ grep -q 'origin xyz="0.04991670832[0-9]* 0 0.49750208[0-9]*" rpy="0 0.1 0"' "$wo
 # R (0, 0, l) = (0, -l sin 0.5, l cos 0.5) with l = 0.05, roll 0.5.
 grep -q 'origin xyz="0 -0.0239712769[0-9]* 0.0438791280[0-9]*" rpy="0.5 0 0"' "$work/heavy_top.urdf" ||
   fail "heavy_top.yaml: the top's joint is not at its initial position and orientation"
-if check_urdf "$src/urdf/all_systems_layout.urdf" >/dev/null 2>&1; then
-  echo "ok: urdf/all_systems_layout.urdf parses"
-else
-  fail "check_urdf rejects urdf/all_systems_layout.urdf"
-fi
+for urdf in all_systems_layout seven_joint_arm; do
+  if check_urdf "$src/urdf/$urdf.urdf" >/dev/null 2>&1; then
+    echo "ok: urdf/$urdf.urdf parses"
+  else
+    fail "check_urdf rejects urdf/$urdf.urdf"
+  fi
+done
 # Bad input: one message naming the parameter, exit status 1.
 if "$tool" cart_pendulum --param length=-0.5 >/dev/null 2>"$work/err"; then
   fail "length = -0.5 was accepted"
