@@ -2,8 +2,8 @@
 // in one run. Rows: start-up (urdfdom's reading, the tree, its programs' trace and machine code: readUrdfFile and
 // treeModel), q'' (Model::forwardDynamics on 1,024 pre-drawn states); KDL's route to q'' (kdl_parser's chain from the
 // root to the tip: ChainDynParam's M, C q' and G, then an LDLT solve; the chain leaves out links off the path to the
-// tip, such as the arm's camera); MuJoCo's mj_loadXML and mj_forward (every stage; it reads the URDF's damping too,
-// which the package's model does not yet apply). Not a test: the goals live in docs/performance.md.
+// tip, such as the arm's camera, and no damping); MuJoCo's mj_loadXML and mj_forward (every stage, with the URDF's
+// damping, as the package's model has it). Not a test: the goals live in docs/performance.md.
 //
 // Run: build/devel/lib/lagrangian_sim/lagrangian_sim_robot_bench [--urdf=PATH] [--tip=LINK] [Google Benchmark flags]
 // (default: the package's urdf/seven_joint_arm.urdf, tip gripper).

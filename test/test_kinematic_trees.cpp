@@ -425,8 +425,12 @@ TEST(KinematicTree, ArticulatedBodyEqualsCompositeRigidBody)
 
 TEST(KinematicTree, DerivativesEqualCentralDifferences)
 {
-  // dq''/d(q, q') from the tape (made on first use) against central differences of q'' (step 1e-6): 1e-7 relative.
-  const auto model = treeModel(arm());
+  // dq''/d(q, q') from the tape (made on first use) against central differences of q'' (step 1e-6): 1e-7 relative,
+  // with the joints damped (Q = -b q', so dQ/dq' = -diag(b), exactly).
+  KinematicTree tree = arm();
+  for (std::size_t k = 0; k < tree.links.size(); ++k)
+    tree.links[k].damping = 0.05 * static_cast<double>(k + 1);
+  const auto model = treeModel(tree);
   const int n = model->coordinateCount();
   State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
   std::mt19937_64 rng(5);
@@ -449,6 +453,10 @@ TEST(KinematicTree, DerivativesEqualCentralDifferences)
                      (2 * h);
   }
   EXPECT_LE((d.acceleration - numeric).lpNorm<Eigen::Infinity>() / numeric.lpNorm<Eigen::Infinity>(), 1e-7);
+  Eigen::MatrixXd force = Eigen::MatrixXd::Zero(n, 2 * n);
+  for (int j = 0; j < n; ++j)
+    force(j, n + j) = -tree.links[j].damping;
+  EXPECT_EQ(d.generalized_force, force);
 }
 
 // A tree file's model (the recursions) against the same file's symbolic route (L derived and compiled: the old

@@ -15,6 +15,7 @@
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/model/tree_programs.h"
 #include "lagrangian_sim/urdf/urdf_robot.h"
 #include "test_support.h"
@@ -141,7 +142,11 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot, const std::
     for (int j = 0; j < n; ++j)
       m.col(j) = torques(s.position, zero, Eigen::VectorXd::Unit(n, j)) - gravity;
     worst = std::max(worst, (d.mass_matrix - m).lpNorm<Eigen::Infinity>() / m.lpNorm<Eigen::Infinity>());
-    worst = std::max(worst, relativeError(d.bias, torques(s.position, s.velocity, zero)));
+    worst = std::max(worst, relativeError(d.bias, torques(s.position, s.velocity, zero)));  // h: no damping in it
+    Eigen::VectorXd damping(n);
+    for (int j = 0; j < n; ++j)
+      damping[j] = -robot.tree.links[j].damping * s.velocity[j];
+    EXPECT_EQ(d.generalized_force, damping);  // Q = -b q', exactly
     // The tool's frame: its body's pose by the tree, then its fixed offset, against KDL's end of the chain.
     KDL::JntArray q(n);
     for (int k = 0; k < n; ++k)
@@ -185,6 +190,35 @@ TEST(Urdf, ArmEqualsKdlParsersReading)
   EXPECT_EQ(robot.joints[4].upper, 2.0);
   EXPECT_EQ(robot.joints[0].damping, 0.1);
   expectSameAsKdl(xml, robot, "tool");
+}
+
+// The joints' damping takes energy out exactly as the ledger says: the shipped arm released from rest at q = 0.5 rad
+// in every joint, E(t) - E(0) equal to the work of the damping forces (Simulation::inputWork, the integral of Q . q')
+// to 1e-8 J over 3 s (E0 some 20 J), and that work negative; without damping E stays where it was (1e-8 J).
+TEST(Urdf, DampingTakesTheEnergyTheLedgerSays)
+{
+  UrdfRobot robot = readUrdfFile(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/urdf/seven_joint_arm.urdf");
+  ASSERT_GT(robot.tree.links[0].damping, 0.0);
+  for (bool damped : {true, false})
+  {
+    KinematicTree tree = robot.tree;
+    if (!damped)
+      for (TreeLink& l : tree.links)
+        l.damping = 0.0;
+    const auto model = treeModel(tree);
+    const int n = model->coordinateCount();
+    Simulation simulation(model, IntegratorOptions{}, {Eigen::VectorXd::Constant(n, 0.5), Eigen::VectorXd::Zero(n)});
+    const auto energy = [&] {
+      return model->kineticEnergy(simulation.state(), 0.0) + model->potentialEnergy(simulation.state().position, 0.0);
+    };
+    const double e0 = energy();
+    simulation.advanceTo(3.0);
+    EXPECT_NEAR(energy() - e0, simulation.inputWork(), 1e-8) << (damped ? "damped" : "undamped");
+    if (damped)
+      EXPECT_LT(simulation.inputWork(), -0.1);
+    else
+      EXPECT_EQ(simulation.inputWork(), 0.0);
+  }
 }
 
 // The arm the package ships (urdf/seven_joint_arm.urdf), read from its file.

@@ -60,6 +60,8 @@ void KinematicTree::validate() const
     for (double v : l.center)
       if (!std::isfinite(v))
         throw std::invalid_argument(what + ": the centre of mass is not finite");
+    if (!(l.damping >= 0.0) || !std::isfinite(l.damping))
+      throw std::invalid_argument(what + ": the damping of joint '" + l.joint + "' must be finite and at least 0");
     const std::string inertia = inertiaViolation(l.inertia);
     if (!inertia.empty())
       throw std::invalid_argument(what + ": " + inertia);

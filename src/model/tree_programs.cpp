@@ -23,7 +23,10 @@ struct TreeTrace
     {
       q.emplace_back(&tape, j);
       qd.emplace_back(&tape, n + j);
-      tau.emplace_back(&tape, width + 1 + j);
+      // Q_j = -b_j q_j' (a joint's damping), and the articulated-body algorithm's forces are tau_j + Q_j.
+      const double b = tree.links[j].damping;
+      force.push_back(b == 0.0 ? zero : tape.multiply(tape.constant(-b), n + j));
+      tau.push_back(TapeValue(&tape, width + 1 + j) + TapeValue(&tape, force.back()));
     }
     const auto x = linkTransforms(tree, q.data());
     poses = linkPoses(tree, q.data());
@@ -31,8 +34,8 @@ struct TreeTrace
       mass.push_back(m.nodeOn(tape));
     std::vector<TapeValue> h(n);
     inverseDynamics(tree, x, qd.data(), static_cast<const TapeValue*>(nullptr), true, h.data());
-    for (const TapeValue& b : h)
-      bias.push_back(b.nodeOn(tape));
+    for (int j = 0; j < n; ++j)  // b = h - Q
+      bias.push_back(tape.subtract(h[j].nodeOn(tape), force[j]));
     for (const TapeValue& a : forwardDynamics(tree, x, qd.data(), tau.data()))
       acceleration.push_back(a.nodeOn(tape));
     kinetic = kineticEnergy(tree, x, qd.data()).nodeOn(tape);
@@ -54,14 +57,13 @@ struct TreeTrace
   int n, width;
   Tape tape;
   std::vector<LinkPose<TapeValue>> poses;
-  std::vector<int> mass, bias, acceleration;
+  std::vector<int> mass, bias, force, acceleration;  ///< M, b = h - Q, Q, q''
   int zero, kinetic = 0, potential = 0, lagrangian = 0, jacobi = 0;
 };
 
 void compileDynamics(TreeTrace& tr, CompiledSystem& c)
 {
-  const int n = tr.n;
-  const std::vector<int> forces(n, tr.zero);  // Q: a tree has no applied-force inputs of its own
+  const std::vector<int>& forces = tr.force;  // Q: the joints' damping (a tree has no applied-force inputs)
   std::vector<int> equations = tr.mass;
   tr.append(equations, tr.bias);
   tr.append(equations, forces);
@@ -89,7 +91,7 @@ void compileMomentum(TreeTrace& tr, CompiledSystem& c)
     momentum.push_back(p);
   }
   tr.append(momentum, tr.gradient(tr.lagrangian, 0, n));
-  momentum.insert(momentum.end(), n, tr.zero);
+  tr.append(momentum, tr.force);
   momentum.push_back(tr.lagrangian);
   momentum.insert(momentum.end(), n, tr.zero);  // no explicit t
   c.momentum = tr.program(momentum);
@@ -121,7 +123,8 @@ void compileDerivatives(const KinematicTree& tree, CompiledSystem& c)
     tr.append(derivatives, tr.gradient(e, 0, n));
   for (int e : tr.bias)
     tr.append(derivatives, tr.gradient(e, 0, tr.width));
-  derivatives.insert(derivatives.end(), n * tr.width, tr.zero);
+  for (int e : tr.force)
+    tr.append(derivatives, tr.gradient(e, 0, tr.width));
   const std::vector<int> dl = tr.gradient(tr.lagrangian, 0, tr.width);
   tr.append(derivatives, dl);
   c.terms_derivatives = tr.program(derivatives);
@@ -129,7 +132,8 @@ void compileDerivatives(const KinematicTree& tree, CompiledSystem& c)
   std::vector<int> forward;  // dq''/dz, dQ/dz, dL/dz
   for (int e : tr.acceleration)
     tr.append(forward, tr.gradient(e, 0, tr.width));
-  forward.insert(forward.end(), n * tr.width, tr.zero);
+  for (int e : tr.force)
+    tr.append(forward, tr.gradient(e, 0, tr.width));
   tr.append(forward, dl);
   c.forward_dynamics_derivatives = tr.tape.program(forward);
 
@@ -148,7 +152,8 @@ void compileDerivatives(const KinematicTree& tree, CompiledSystem& c)
   }
   for (int j = 0; j < n; ++j)
     tr.append(momentum, tr.gradient(dl[j], 0, tr.width));
-  momentum.insert(momentum.end(), n * tr.width, tr.zero);
+  for (int e : tr.force)
+    tr.append(momentum, tr.gradient(e, 0, tr.width));
   c.momentum_derivatives = tr.program(momentum);
 }
 

@@ -250,7 +250,7 @@ private:
     }
     if (joint.dynamics)
     {
-      info.damping = joint.dynamics->damping;
+      info.damping = robot_.tree.links.back().damping = joint.dynamics->damping;
       info.friction = joint.dynamics->friction;
     }
     robot_.joints.push_back(info);

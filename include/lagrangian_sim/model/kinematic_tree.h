@@ -39,6 +39,8 @@ struct BasicTreeLink
   P mass = P(0);                                                   ///< kg
   std::array<P, 3> center{{P(0), P(0), P(0)}};                     ///< the centre of mass in the link's frame, m
   std::array<P, 6> inertia{{P(0), P(0), P(0), P(0), P(0), P(0)}};  ///< ixx, iyy, izz, ixy, ixz, iyz about it, kg m^2
+  /// The joint's viscous damping b (N m s/rad, N s/m; URDF's <dynamics damping>): the generalised force -b q'.
+  P damping = P(0);
 };
 
 template <class P>
@@ -50,7 +52,8 @@ struct BasicKinematicTree
 
   /// Throws std::invalid_argument naming the first link that is not a link of a tree: a parent not before it, an
   /// axis not of unit length, an origin rotation that is not one, a negative mass, an inertia no body has (a
-  /// principal moment below 0 or above the sum of the other two), a name given twice. (Numeric trees only.)
+  /// principal moment below 0 or above the sum of the other two), a negative damping, a name given twice. (Numeric
+  /// trees only.)
   void validate() const;
 };
 

@@ -1,6 +1,7 @@
 // A robot's URDF as a kinematic tree (kinematic_tree.h), the front end of issue 36: read with urdfdom (the parser
 // ROS's own urdf package wraps), each movable joint (revolute, continuous, prismatic) a coordinate along its axis from
-// its origin and the link it moves a rigid body with the link's <inertial>, every fixed joint merged into its parent
+// its origin (its <dynamics damping> the generalised force -b q', its friction read but not modelled) and the link it
+// moves a rigid body with the link's <inertial>, every fixed joint merged into its parent
 // (the child's inertia added to the body it is fixed to, its frame kept for tf), as kdl_parser and
 // robot_state_publisher read a URDF. The root link does not move: its inertia is ignored, as KDL ignores it.
 // Gravity is 9.81 m/s^2 along the root's -z. Plain C++ over urdfdom (no ROS header).
@@ -22,7 +23,7 @@ struct UrdfJoint
   bool limited = false;             ///< revolute and prismatic joints have limits; continuous ones none
   double lower = 0.0, upper = 0.0;  ///< rad or m
   double effort = 0.0, velocity = 0.0;
-  double damping = 0.0;   ///< N m s/rad or N s/m: the generalised force -damping q'
+  double damping = 0.0;   ///< N m s/rad or N s/m: the generalised force -damping q' (the tree link's damping)
   double friction = 0.0;  ///< Coulomb friction: read, not modelled
 };
 
