@@ -324,7 +324,6 @@ if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_robot_bench bench/robot_bench.cpp)
   target_link_libraries(${PROJECT_NAME}_robot_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_urdf benchmark::benchmark)
   target_compile_options(${PROJECT_NAME}_robot_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
-  target_compile_definitions(${PROJECT_NAME}_robot_bench PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(orocos_kdl_FOUND AND kdl_parser_FOUND)
     target_include_directories(${PROJECT_NAME}_robot_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
                                ${kdl_parser_INCLUDE_DIRS})

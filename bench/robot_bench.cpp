@@ -6,12 +6,15 @@
 // damping, as the package's model has it). Not a test: the goals live in docs/performance.md.
 //
 // Run: build/devel/lib/lagrangian_sim/lagrangian_sim_robot_bench [--urdf=PATH] [--tip=LINK] [Google Benchmark flags]
-// (default: the package's urdf/seven_joint_arm.urdf, tip gripper).
+// (default: urdf/seven_joint_arm.urdf of the lagrangian_sim package found on ROS_PACKAGE_PATH, tip gripper).
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,8 +37,20 @@ using namespace lagrangian_sim;
 
 namespace
 {
-std::string urdf_path = LAGRANGIAN_SIM_SOURCE_DIR "/urdf/seven_joint_arm.urdf";
+std::string urdf_path;
 std::string tip = "gripper";
+
+// The package's example arm on ROS_PACKAGE_PATH (a source folder, or an install space's share/), or empty.
+std::string exampleArm()
+{
+  const char* path = std::getenv("ROS_PACKAGE_PATH");
+  std::stringstream folders(path ? path : "");
+  for (std::string folder; std::getline(folders, folder, ':');)
+    for (const char* under : {"/urdf/seven_joint_arm.urdf", "/lagrangian_sim/urdf/seven_joint_arm.urdf"})
+      if (std::ifstream(folder + under))
+        return folder + under;
+  return "";
+}
 
 void startup(benchmark::State& state)
 {
@@ -131,6 +146,7 @@ void mujocoForward(benchmark::State& state)
 
 int main(int argc, char** argv)
 {
+  urdf_path = exampleArm();
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i)
     if (std::strncmp(argv[i], "--urdf=", 7) == 0)
@@ -139,6 +155,13 @@ int main(int argc, char** argv)
       tip = argv[i] + 6;
     else
       rest.push_back(argv[i]);
+  if (urdf_path.empty())
+  {
+    std::fprintf(stderr,
+                 "lagrangian_sim_robot_bench: give --urdf=PATH, or source the workspace's setup.bash so that "
+                 "ROS_PACKAGE_PATH has lagrangian_sim (its urdf/seven_joint_arm.urdf)\n");
+    return 2;
+  }
   benchmark::RegisterBenchmark("startup/urdf", startup)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("qdd/urdf", acceleration);
 #ifdef LAGRANGIAN_SIM_HAVE_KDL
