@@ -198,22 +198,7 @@ void mujocoForward(benchmark::State& state, const std::string& path, int n)
       break;
     return;
   }
-  mjData* d = mj_makeData(m);
-  const bench::RandomStates states(n);
-  int s = 0;
-  for (auto _ : state)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      d->qpos[j] = states.q[s][j];
-      d->qvel[j] = states.qd[s][j];
-    }
-    mj_forward(m, d);
-    benchmark::DoNotOptimize(d->qacc);
-    s = (s + 1) % bench::kStates;
-  }
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  bench::timeMujocoForward(state, m);
 }
 // The largest |q'' - MuJoCo's qacc| relative to |qacc| over 64 of the states: that both time the same physics (to
 // the 1e-9 kg m^2 MuJoCo gives a rod about its axis).

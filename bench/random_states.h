@@ -1,5 +1,5 @@
 // What the benchmarks share: pre-drawn random states (so that no row times the same state over and over), and q''
-// through Model::forwardDynamics over them, as an integrator calls it.
+// through Model::forwardDynamics over them, as an integrator calls it, and MuJoCo's mj_forward over them.
 #pragma once
 
 #include <random>
@@ -7,6 +7,10 @@
 
 #include <Eigen/Dense>
 #include <benchmark/benchmark.h>
+
+#ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
 
 #include "lagrangian_sim/model/model.h"
 
@@ -54,6 +58,29 @@ inline void timeForwardDynamics(benchmark::State& state, const Model& model)
     s = (s + 1) % kStates;
   }
 }
+
+#ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
+/// One mj_forward per iteration on MuJoCo's model `m` (nv coordinates), state after state; deletes m.
+inline void timeMujocoForward(benchmark::State& state, mjModel* m)
+{
+  mjData* d = mj_makeData(m);
+  const RandomStates states(m->nv);
+  int s = 0;
+  for (auto _ : state)
+  {
+    for (int j = 0; j < m->nv; ++j)
+    {
+      d->qpos[j] = states.q[s][j];
+      d->qvel[j] = states.qd[s][j];
+    }
+    mj_forward(m, d);
+    benchmark::DoNotOptimize(d->qacc);
+    s = (s + 1) % kStates;
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+#endif
 
 }  // namespace bench
 }  // namespace lagrangian_sim

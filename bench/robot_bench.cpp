@@ -124,22 +124,7 @@ void mujocoForward(benchmark::State& state)
     state.SkipWithError(error);
     return;
   }
-  mjData* d = mj_makeData(m);
-  const bench::RandomStates states(m->nv);
-  int s = 0;
-  for (auto _ : state)
-  {
-    for (int j = 0; j < m->nv; ++j)
-    {
-      d->qpos[j] = states.q[s][j];
-      d->qvel[j] = states.qd[s][j];
-    }
-    mj_forward(m, d);
-    benchmark::DoNotOptimize(d->qacc);
-    s = (s + 1) % bench::kStates;
-  }
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  bench::timeMujocoForward(state, m);
 }
 #endif
 }  // namespace

@@ -831,30 +831,31 @@ EquationText SymbolicDerivation::text(std::size_t limit, std::size_t total) cons
   t.nonholonomic_constraints = nonholonomic_constraints;
   t.lagrangian_coordinates = lagrangian_coordinates;
   t.degrees_of_freedom = coordinateCount();
-  // Each expression once as plain text, which decides whether it is printed (both forms) or summarised.
-  const auto print = [limit](const ex& e, std::string& text, std::string& latex)
+  // Each expression once as plain text, which decides whether it is printed (both forms) or summarised; the number
+  // of characters, or 0 where it is printed whole.
+  const auto print = [limit](const ex& e, std::string& text, std::string& latex) -> std::size_t
   {
     text = toText(e);
     if (text.size() <= limit)
-      latex = toLatex(e);
-    else
     {
-      latex = notPrinted(e, text.size(), limit, true);
-      text = notPrinted(e, text.size(), limit, false);
+      latex = toLatex(e);
+      return 0;
     }
+    const std::size_t characters = text.size();
+    latex = notPrinted(e, characters, limit, true);
+    text = notPrinted(e, characters, limit, false);
+    return characters;
   };
-  print(kinetic, t.kinetic_energy, t.kinetic_energy_latex);
+  const bool long_kinetic = print(kinetic, t.kinetic_energy, t.kinetic_energy_latex) > 0;
   print(potential, t.potential_energy, t.potential_energy_latex);
-  print(lagrangian, t.lagrangian, t.lagrangian_latex);
+  const std::size_t long_lagrangian = print(lagrangian, t.lagrangian, t.lagrangian_latex);
   // Past the limit, T as the sum it is made of (when the points' masses are known), L as T - U and the rest.
-  const bool long_kinetic = toText(kinetic).size() > limit;
-  const std::size_t lagrangian_characters = toText(lagrangian).size();
   if (long_kinetic && masses.size() == positions.size())
   {
     t.kinetic_energy = kineticSum(*this, false) + " " + t.kinetic_energy;
     t.kinetic_energy_latex = kineticSum(*this, true) + " " + t.kinetic_energy_latex;
   }
-  if (long_kinetic || toText(potential).size() > limit || lagrangian_characters > limit)
+  if (long_lagrangian > 0)
   {
     std::string extra, extra_latex;
     if (!gauge_term.is_zero())
@@ -862,8 +863,8 @@ EquationText SymbolicDerivation::text(std::size_t limit, std::size_t total) cons
     if (!extra_lagrangian.is_zero())
       extra += " + (" + printedText(extra_lagrangian, false, limit) + ")",
           extra_latex += " + \\left(" + printedText(extra_lagrangian, true, limit) + "\\right)";
-    t.lagrangian = "T - U" + extra + " " + notPrinted(lagrangian, lagrangian_characters, limit, false);
-    t.lagrangian_latex = "T - U" + extra_latex + " " + notPrinted(lagrangian, lagrangian_characters, limit, true);
+    t.lagrangian = "T - U" + extra + " " + t.lagrangian;
+    t.lagrangian_latex = "T - U" + extra_latex + " " + t.lagrangian_latex;
   }
   for (size_t j = 0; j < q.size(); ++j)
   {
