@@ -184,6 +184,15 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 add_library(${PROJECT_NAME}_control src/control/cart_pendulum_controller.cpp src/control/lqr.cpp)
 target_compile_options(${PROJECT_NAME}_control PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
+# ---- the URDF front end: a robot's URDF as a kinematic tree (urdfdom, Debian's liburdfdom-dev: no ROS headers) ------
+# TinyXML2 (Debian's libtinyxml2-dev, as ROS's urdf uses it): a cycle of joints named where urdfdom names none.
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+add_library(${PROJECT_NAME}_urdf src/urdf/urdf_robot.cpp)
+target_include_directories(${PROJECT_NAME}_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_urdf ${PROJECT_NAME}_core ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+target_compile_options(${PROJECT_NAME}_urdf PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+
 # ---- symbolic derivation (GiNaC): the same definitions instantiated with a symbolic scalar ---------------------
 # yaml-cpp (Debian's libyaml-cpp-dev): system files, and the node's yaml config for the URDF writer (robot_description).
 find_package(yaml-cpp REQUIRED)
@@ -191,17 +200,12 @@ add_library(${PROJECT_NAME}_symbolic src/symbolic/body_reader.cpp src/symbolic/e
                                      src/symbolic/expression_parser.cpp src/symbolic/model_compiler.cpp
                                      src/symbolic/symbolic_derivation.cpp src/symbolic/system_file.cpp
                                      src/symbolic/system_file_reader.cpp src/symbolic/tree_equation_text.cpp
-                                     src/symbolic/tree_reader.cpp)
+                                     src/symbolic/tree_reader.cpp src/symbolic/urdf_system_file.cpp)
 target_include_directories(${PROJECT_NAME}_symbolic SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${GINAC_LIBRARIES} ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_symbolic ${PROJECT_NAME}_core ${PROJECT_NAME}_urdf ${GINAC_LIBRARIES}
+                      ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_symbolic PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
-# ---- the URDF front end: a robot's URDF as a kinematic tree (urdfdom, Debian's liburdfdom-dev: no ROS headers) ------
-find_package(urdfdom REQUIRED)
-add_library(${PROJECT_NAME}_urdf src/urdf/urdf_robot.cpp)
-target_include_directories(${PROJECT_NAME}_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_urdf ${PROJECT_NAME}_core ${urdfdom_LIBRARIES})
-target_compile_options(${PROJECT_NAME}_urdf PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 
 # Every executable's target is lagrangian_sim_<name>, so that none collides with another package's target in a
 # catkin_make workspace (one CMake project for all its packages); the file keeps the <name> that rosrun, the launch
@@ -506,6 +510,12 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_rosbag test/ros/rosbag_round_trip.test test/ros/test_rosbag.cpp)
   target_include_directories(${PROJECT_NAME}_test_rosbag SYSTEM PRIVATE ${rosbag_INCLUDE_DIRS} ${topic_tools_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_rosbag ${rosbag_LIBRARIES} ${topic_tools_LIBRARIES})
+  # The node on a robot's URDF; KDL (kdl_parser's tree) the oracle of its mass matrix, as in test_urdf.
+  package_rostest(test_urdf_node test/ros/urdf_node.test test/ros/test_urdf_node.cpp)
+  add_rostest(test/ros/urdf_frames.test DEPENDENCIES ${PROJECT_NAME}_test_urdf_node)
+  target_include_directories(${PROJECT_NAME}_test_urdf_node SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
+                             ${kdl_parser_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_urdf_node ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
   package_rostest(test_controller test/ros/controller_balance.test test/ros/test_controller.cpp)
   add_rostest(test/ros/controller_swing_up.test DEPENDENCIES ${PROJECT_NAME}_test_controller)
   add_rostest(test/ros/controller_balance_nodelet.test DEPENDENCIES ${PROJECT_NAME}_test_controller)

@@ -20,6 +20,7 @@
   <depend>sundials</depend>
   <!-- URDF parsing (the parser ROS's urdf package wraps): the URDF front end -->
   <depend>urdfdom</depend>
+  <depend>tinyxml2</depend>
   <depend>diagnostic_msgs</depend>
   <!-- /diagnostics, and the dynamic_reconfigure protocol's messages (the server is ours: the tables are data) -->
   <depend>diagnostic_updater</depend>

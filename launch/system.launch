@@ -5,9 +5,11 @@
      config/system.rviz (a sphere per particle, tf). The node broadcasts the particles' frames itself: they move as
      r_i(q, t), which no chain of one-coordinate joints reproduces. robot_description is set all the same, a link per
      particle on a floating joint (robot_state_publisher skips those), for rviz's RobotModel and other readers.
-       roslaunch lagrangian_sim system.launch file:=$(rospack find lagrangian_sim)/system_files/double_pendulum.yaml -->
+       roslaunch lagrangian_sim system.launch file:=$(rospack find lagrangian_sim)/system_files/double_pendulum.yaml
+     With urdf:=ROBOT.urdf the system is the robot instead (robot.launch does so with the robot's rviz config). -->
 <launch>
   <arg name="file" default="$(find lagrangian_sim)/system_files/double_pendulum.yaml" doc="the system file: a path or package:// URL"/>
+  <arg name="urdf" default="" doc="a robot's URDF (an absolute path), the system instead of file: loaded into robot_description, which the node reads (~robot_description)"/>
   <arg name="ns" default="system" doc="namespace of the node's topics and services"/>
   <arg name="config" default="" doc="a YAML file of private parameters (the file's parameters, initial state, settings); empty: none"/>
   <arg name="publish_rate" default="100.0" doc="output steps per simulated second, Hz (0.1 to 1e4)"/>
@@ -32,7 +34,8 @@
     <node pkg="$(eval 'nodelet' if manager else 'lagrangian_sim')" type="$(eval 'nodelet' if manager else 'lagrangian_node')" name="simulator"
           args="$(eval 'load lagrangian_sim/Simulator ' + manager if manager else '')" output="$(arg output)"
           required="true">
-      <param name="system_file" type="str" value="$(arg file)"/>
+      <param unless="$(eval urdf != '')" name="system_file" type="str" value="$(arg file)"/>
+      <param if="$(eval urdf != '')" name="robot_description" type="str" value="robot_description"/>
       <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
       <param name="publish_rate" type="double" value="$(arg publish_rate)"/>
       <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
@@ -48,8 +51,10 @@
       <param name="marker_rate" type="double" value="$(arg marker_rate)"/>
       <param name="trail_length" type="double" value="$(arg trail_length)"/>
     </node>
-    <param name="robot_description"
+    <param unless="$(eval urdf != '')" name="robot_description"
            command="rosrun lagrangian_sim robot_description '$(arg file)' --config '$(arg config)' --root '$(arg frame_id)' --prefix '$(arg tf_prefix)'"/>
+    <!-- A robot's own URDF, as robot_state_publisher and rviz's RobotModel read it: the node's tf frames are its links. -->
+    <param if="$(eval urdf != '')" name="robot_description" textfile="$(arg urdf)"/>
     <!-- In the system's namespace, so that the config's relative topic names (markers) resolve to this instance. -->
     <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
   </group>

@@ -12,6 +12,7 @@ eigen: {debian: [libeigen3-dev]}
 yaml-cpp: {debian: [libyaml-cpp-dev]}
 # urdfdom and its headers, and console_bridge, whose handler gathers urdfdom's messages
 urdfdom: {debian: [liburdfdom-dev, liburdfdom-headers-dev, libconsole-bridge-dev]}
+tinyxml2: {debian: [libtinyxml2-dev]}
 benchmark: {debian: [libbenchmark-dev]}
 message_generation: {debian: [ros-message-generation, python3-genmsg, python3-gencpp, python3-genpy]}
 message_runtime: {debian: [ros-message-runtime]}

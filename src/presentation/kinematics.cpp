@@ -41,16 +41,20 @@ Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& 
     }
     return t;
   }
+  // As KDL's joint pose: the origin's rotation O, then the motion along the axis given in the joint frame.
+  const Eigen::Matrix3d origin = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frame.rotation.data());
   t.translation() = toVector3(frame.origin);
+  t.linear() = origin;
   const double value = jointValue(frame, q);
   if (frame.joint == FrameInfo::kPrismatic)
-    t.translation() += value * toVector3(frame.axis);
+    t.translation() += origin * (value * toVector3(frame.axis));
   else if (frame.joint == FrameInfo::kRevolute)
-    t.linear() = Eigen::AngleAxisd(value, toVector3(frame.axis)).toRotationMatrix();
+    t.linear() = origin * Eigen::AngleAxisd(value, toVector3(frame.axis)).toRotationMatrix();
   return t;
 }
 
-std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int points)
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int points,
+                              bool planar)
 {
   std::vector<int> parents;
   for (size_t i = 0; i < frames.size(); ++i)
@@ -65,7 +69,7 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
       fail("has parent '" + f.parent + "', which is not a frame defined before it");
     if (f.particle < -1 || f.particle >= points)
       fail("names point " + std::to_string(f.particle) + " of " + std::to_string(points));
-    if (f.origin[1] != 0.0)
+    if (planar && f.origin[1] != 0.0)
       fail("has its origin off the plane y = 0");
     if (f.joint == FrameInfo::kParticle && (f.particle < 0 || !f.parent.empty()))
       fail("is at a particle's position, so it needs a particle and the root frame as its parent");
@@ -77,7 +81,7 @@ std::vector<int> frameParents(const std::string& system, const std::vector<Frame
       if (std::abs(a.norm() - 1.0) > 1e-12)
         fail("has an axis that is not a unit vector");
       // In the plane: a slide along x-z, a turn about y, so that every frame keeps its y axis along world +-y.
-      if (f.joint == FrameInfo::kPrismatic ? a.y() != 0.0 : (a.x() != 0.0 || a.z() != 0.0))
+      if (planar && (f.joint == FrameInfo::kPrismatic ? a.y() != 0.0 : (a.x() != 0.0 || a.z() != 0.0)))
         fail("has a joint axis that leaves the x-z plane");
     }
     parents.push_back(parent);
@@ -97,6 +101,33 @@ std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& fram
     out.push_back(parents[i] < 0 ? local : out[static_cast<size_t>(parents[i])] * local);
   }
   return out;
+}
+
+std::string limitViolations(const SystemDescription& description, const Eigen::VectorXd& q)
+{
+  std::ostringstream out;
+  for (const FrameInfo& f : description.frames)
+  {
+    if (f.joint != FrameInfo::kRevolute && f.joint != FrameInfo::kPrismatic)
+      continue;
+    const double v = jointValue(f, q);
+    const bool below = v<f.limits[0], above = v> f.limits[1];
+    if (!below && !above)
+      continue;
+    const CoordinateInfo& c = description.coordinates[static_cast<std::size_t>(f.coordinate)];
+    const bool own = f.multiplier == 1.0 && f.offset == 0.0;  // the coordinate's joint, or one that mimics it
+    out << (out.tellp() > 0 ? ", " : "") << (own ? c.name : "the joint of " + f.name) << " = " << std::setprecision(4)
+        << v << " " << c.unit << (below ? " below " : " above ") << (below ? f.limits[0] : f.limits[1]);
+  }
+  return out.str();
+}
+
+bool framesInPlane(const SystemDescription& description)
+{
+  for (const BodyInfo& b : description.bodies)
+    if (b.spatial)
+      return false;
+  return true;
 }
 
 bool hasParticleFrames(const std::vector<FrameInfo>& frames)

@@ -108,7 +108,7 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
 {
   const SystemDescription& d = model.description();
   const std::vector<FrameInfo>& frames = d.frames;
-  frameParents(d.name, frames, d.coordinateCount(), d.points());
+  frameParents(d.name, frames, d.coordinateCount(), d.points(), framesInPlane(d));
   // A system file's particles move as any r_i(q, t), which no chain of one-coordinate joints reproduces: each hangs
   // from the root by a floating joint, at its initial position. robot_state_publisher skips floating joints, and the
   // node broadcasts those frames itself.
@@ -204,11 +204,14 @@ std::string robotDescription(const Model& model, const Presentation& presentatio
                        : f.joint == FrameInfo::kPrismatic ? "prismatic"
                        : bounded                          ? "revolute"
                                                           : "continuous";
+    const Eigen::Vector3d o =
+        rollPitchYaw(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(f.rotation.data()));
     // Joint names stay unprefixed: they are the names in joint_states.
     out << "  <joint name=\"" << joint << "\" type=\"" << type << "\">\n"
         << "    <parent link=\"" << link(frameIndex(frames, f.parent)) << "\"/>\n"
         << "    <child link=\"" << link(frame) << "\"/>\n"
-        << "    <origin xyz=\"" << triple(f.origin[0], f.origin[1], f.origin[2]) << "\" rpy=\"0 0 0\"/>\n";
+        << "    <origin xyz=\"" << triple(f.origin[0], f.origin[1], f.origin[2]) << "\" rpy=\""
+        << triple(o.x(), o.y(), o.z()) << "\"/>\n";
     if (f.joint != FrameInfo::kFixed)
       out << "    <axis xyz=\"" << triple(f.axis[0], f.axis[1], f.axis[2]) << "\"/>\n";
     if (f.joint == FrameInfo::kPrismatic || bounded)

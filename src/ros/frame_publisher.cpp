@@ -13,7 +13,7 @@ FramePublisher::FramePublisher(const Model& model, const NodeSettings& settings)
   tf_ = ros::NodeHandle().advertise<tf2_msgs::TFMessage>("/tf", 100);
   particle_frames_ = hasParticleFrames(frames_);
   const SystemDescription& d = model.description();
-  parents_ = frameParents(d.name, frames_, model.coordinateCount(), d.points());
+  parents_ = frameParents(d.name, frames_, model.coordinateCount(), d.points(), framesInPlane(d));
   const auto prefixed = [&](const std::string& name)
   { return settings.tf_prefix.empty() ? name : settings.tf_prefix + "/" + name; };
   for (const FrameInfo& f : frames_)

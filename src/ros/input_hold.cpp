@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <geometry_msgs/Vector3.h>
+#include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/Float64MultiArray.h>
 
@@ -58,6 +59,38 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
       "generalized_force", 1,
       [this](const std_msgs::Float64MultiArrayConstPtr& m) { holdArray(generalized_, m->data, "coordinate"); },
       ros::VoidConstPtr(), hints);
+  for (const CoordinateInfo& c : model.description().coordinates)
+    coordinates_.push_back(c.name);
+  effort_ = nh.subscribe<sensor_msgs::JointState>(
+      "effort", 1, [this](const sensor_msgs::JointStateConstPtr& m) { holdEfforts(*m); }, ros::VoidConstPtr(), hints);
+}
+
+void InputHold::holdEfforts(const sensor_msgs::JointState& m)
+{
+  // Checked whole before anything is held: a message with one bad entry changes nothing.
+  const auto refuse = [&](const std::string& why)
+  {
+    ROS_WARN_THROTTLE(1.0, "%s: rejected a message on '%s': %s; the previous generalised force stays in effect",
+                      system_.c_str(), effort_.getTopic().c_str(), why.c_str());
+  };
+  if (m.effort.size() != m.name.size())
+    return refuse(std::to_string(m.name.size()) + " names and " + std::to_string(m.effort.size()) +
+                  " efforts (one effort per name)");
+  std::vector<std::size_t> index;
+  for (std::size_t k = 0; k < m.name.size(); ++k)
+  {
+    const auto at = std::find(coordinates_.begin(), coordinates_.end(), m.name[k]);
+    if (at == coordinates_.end())
+      return refuse("'" + m.name[k] + "' is not a joint of " + system_);
+    if (!std::isfinite(m.effort[k]))
+      return refuse("the effort of joint '" + m.name[k] + "' is not finite");
+    index.push_back(static_cast<std::size_t>(at - coordinates_.begin()));
+  }
+  auto lock = guard_.forCallback();
+  Eigen::VectorXd v = generalized_.value;  // a joint not named keeps its effort
+  for (std::size_t k = 0; k < index.size(); ++k)
+    v[static_cast<Eigen::Index>(index[k])] = m.effort[k];
+  store(generalized_, v);
 }
 
 void InputHold::holdArray(Channel& c, const std::vector<double>& data, const char* per)
@@ -85,6 +118,11 @@ void InputHold::hold(Channel& c, const Eigen::VectorXd& v, const char* why_not)
                       c.subscriber.getTopic().c_str(), c.what);
     return;
   }
+  store(c, v);
+}
+
+void InputHold::store(Channel& c, const Eigen::VectorXd& v)
+{
   c.value = v;
   c.since = sim_.time();
   c.timed_out = false;
@@ -102,7 +140,9 @@ void InputHold::interrupt()
 
 bool InputHold::hasPublishers() const
 {
-  return applied_.subscriber.getNumPublishers() + generalized_.subscriber.getNumPublishers() > 0;
+  return applied_.subscriber.getNumPublishers() + generalized_.subscriber.getNumPublishers() +
+             effort_.getNumPublishers() >
+         0;
 }
 
 bool InputHold::waitForInput(std::unique_lock<std::mutex>& lock, long received,

@@ -16,10 +16,54 @@
 #include "lagrangian_sim/symbolic/equation_text.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/system_file.h"
+#include "lagrangian_sim/symbolic/urdf_system_file.h"
 #include "lagrangian_sim/built_in_systems/registry.h"
 
 namespace lagrangian_sim
 {
+namespace
+{
+// The system of ~system_file, ~urdf_file or the URDF in the parameter ~robot_description names (exactly one of them),
+// and what it came from, for the log.
+SystemFile readSystemSource(ParameterReader& params, std::string& from)
+{
+  const std::string system_file = params.text("system_file", ""), urdf_file = params.text("urdf_file", ""),
+                    description = params.text("robot_description", "");
+  const int given = !system_file.empty() + !urdf_file.empty() + !description.empty();
+  const std::string names = "'" + params.fullName("system_file") + "', '" + params.fullName("urdf_file") + "' or '" +
+                            params.fullName("robot_description") + "'";
+  if (given == 0)
+    throw std::invalid_argument("one of the parameters " + names +
+                                " is required: the path (or package:// URL) of a system file, such as "
+                                "package://lagrangian_sim/system_files/double_pendulum.yaml; of a robot's URDF; or "
+                                "the name of the parameter holding a URDF (robot_description)");
+  if (given > 1)
+    throw std::invalid_argument("parameters " + names + ": give one of them, not " + std::to_string(given));
+  const std::string name = !system_file.empty() ? "system_file"
+                           : !urdf_file.empty() ? "urdf_file"
+                                                : "robot_description";
+  try
+  {
+    if (!description.empty())
+    {
+      const std::string xml = params.textOutside(description);
+      from = "the URDF in parameter '" + description + "'";
+      return urdfSystemFile(readUrdf(xml, from), from);
+    }
+    from = !system_file.empty() ? system_file : urdf_file;
+    if (!urdf_file.empty() && !isUrdfPath(urdf_file))
+      throw std::invalid_argument(urdf_file +
+                                  ": a URDF's name ends in .urdf (a xacro file is expanded first: "
+                                  "xacro ROBOT.urdf.xacro > ROBOT.urdf)");
+    return readSystemFile(from);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument("parameter '" + params.fullName(name) + "': " + e.what());
+  }
+}
+}  // namespace
+
 SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& system)
 {
   SimulatorSetup setup;
@@ -37,21 +81,9 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
                                                 { return deriveEquationText(system, options, formulation); });
     return setup;
   }
-  const std::string url = params.text("system_file", "");
-  if (url.empty())
-    throw std::invalid_argument("parameter '" + params.fullName("system_file") +
-                                "' is required: the path (or package:// URL) of a system file, such as "
-                                "package://lagrangian_sim/system_files/double_pendulum.yaml");
   const auto start = ros::WallTime::now();
-  SystemFile file;
-  try
-  {
-    file = readSystemFile(url);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument("parameter '" + params.fullName("system_file") + "': " + e.what());
-  }
+  std::string from;
+  const SystemFile file = readSystemSource(params, from);
   setup.system = file.derivation.system;
   setup.make_models = [file](ParameterSource& source)
   {
@@ -62,7 +94,7 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
   setup.models = setup.make_models(params);
   setup.settings = readNodeSettings(params, *setup.models.minimal);
   setup.settings.equations = LazyEquationText([file] { return systemFileEquationText(file); });
-  ROS_INFO("%s: %s read, derived and compiled in %.1f ms", setup.system.c_str(), url.c_str(),
+  ROS_INFO("%s: %s read, derived and compiled in %.1f ms", setup.system.c_str(), from.c_str(),
            (ros::WallTime::now() - start).toSec() * 1e3);
   return setup;
 }

@@ -93,13 +93,17 @@ const std::vector<NumberSetting>& numberSettings()
 NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
 {
   const SystemDescription& d = model.description();
-  const size_t n = static_cast<size_t>(model.coordinateCount());
   NodeSettings s;
   std::string units;
+  std::vector<std::string> names;
   for (const auto& c : d.coordinates)
+  {
     units += (units.empty() ? "" : ", ") + std::string(c.name) + " in " + c.unit;
-  s.initial.position = toEigen(params.numbers("initial_position", d.default_position, n, units));
-  s.initial.velocity = toEigen(params.numbers("initial_velocity", d.default_velocity, n, units + " per s"));
+    names.push_back(c.name);
+  }
+  // In the coordinates' order, or by name.
+  s.initial.position = toEigen(params.numbers("initial_position", d.default_position, names, units));
+  s.initial.velocity = toEigen(params.numbers("initial_velocity", d.default_velocity, names, units + " per s"));
   try
   {
     model.checkState(s.initial);

@@ -1,9 +1,12 @@
 #include "lagrangian_sim/ros/parameter_reader.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
+#include <ros/names.h>
+#include <ros/param.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
 namespace lagrangian_sim
@@ -106,6 +109,46 @@ std::vector<double> ParameterReader::numbers(const std::string& name, const std:
       throw std::invalid_argument("parameter '" + fullName(name) + "' entry " + std::to_string(i) +
                                   " must be a number (" + unit + "), got " + describe(v[i]));
   return out;
+}
+
+std::vector<double> ParameterReader::numbers(const std::string& name, const std::vector<double>& default_value,
+                                             const std::vector<std::string>& names, const std::string& unit)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!nh_.getParam(name, v) || v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    return numbers(name, default_value, names.size(), unit);
+  read_.insert(fullName(name));
+  std::vector<double> out = default_value;
+  for (auto& [key, value] : v)
+  {
+    const auto at = std::find(names.begin(), names.end(), key);
+    if (at == names.end())
+    {
+      std::string known;
+      for (const std::string& n : names)
+        known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("parameter '" + fullName(name) + "' names '" + key + "', which is none of " + known);
+    }
+    if (!toNumber(value, out[static_cast<std::size_t>(at - names.begin())]))
+      throw std::invalid_argument("parameter '" + fullName(name) + "' entry '" + key + "' must be a number (" + unit +
+                                  "), got " + describe(value));
+  }
+  return out;
+}
+
+std::string ParameterReader::textOutside(const std::string& name) const
+{
+  // From the node's namespace (the private one's parent, "/" at the top), upwards: the private parameter of the same
+  // name is not found first.
+  const std::string ns = ros::names::parentNamespace(nh_.getNamespace());
+  std::string found;
+  XmlRpc::XmlRpcValue v;
+  if (!ros::param::search(ns, name, found) || !ros::param::get(found, v))
+    throw std::invalid_argument("parameter '" + ros::names::resolve(ns, name) +
+                                "' is not set (nor in any namespace above)");
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
+    throw std::invalid_argument("parameter '" + found + "' must be a string, got " + describe(v));
+  return static_cast<std::string>(v);
 }
 
 std::vector<std::string> ParameterReader::unread() const

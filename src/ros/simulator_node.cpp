@@ -14,6 +14,7 @@
 
 #include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/Energy.h"
+#include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/sample_messages.h"
 
@@ -510,6 +511,8 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
   else if (skips > 0 || (judged && real_time && achieved < 0.9 * settings_.real_time_factor))
     status.summaryf(DiagnosticStatus::WARN, "behind the real-time schedule: real-time factor %.3g of %.3g", achieved,
                     settings_.real_time_factor);
+  else if (const std::string outside = limitViolations(model_->description(), sim_.state().position); !outside.empty())
+    status.summary(DiagnosticStatus::WARN, "outside the joint limits (not enforced): " + outside);
   else
     status.summary(DiagnosticStatus::OK, "running");
   status.add("system", model_->description().name);

@@ -1,4 +1,5 @@
 #include "lagrangian_sim/symbolic/system_file.h"
+#include "lagrangian_sim/symbolic/urdf_system_file.h"
 
 #include "lagrangian_sim/model/tree_programs.h"
 
@@ -37,7 +38,7 @@ bool isSystemFilePath(const std::string& argument)
     return argument.size() > suffix.size() &&
            argument.compare(argument.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  return ends(".yaml") || ends(".yml");
+  return ends(".yaml") || ends(".yml") || isUrdfPath(argument);
 }
 
 std::string resolvePackageUrl(const std::string& url)
@@ -88,19 +89,25 @@ std::string resolvePackageUrl(const std::string& url)
                               " is not found along ROS_PACKAGE_PATH or CMAKE_PREFIX_PATH");
 }
 
-SystemFile readSystemFile(const std::string& path, const SymbolicOptions& options)
+std::string readFileText(const std::string& path, std::size_t limit, const std::string& what)
 {
   std::ifstream in(resolvePackageUrl(path), std::ios::binary);
   if (!in)
     throw std::invalid_argument(path + ": cannot be read");
-  // Read no more than a system file can be (a device or a huge file would otherwise be read whole first).
-  std::string text(kMaxSystemFileSize + 1, '\0');
+  // Read no more than the limit (a device or a huge file would otherwise be read whole first).
+  std::string text(limit + 1, '\0');
   in.read(&text[0], static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxSystemFileSize)
-    throw std::invalid_argument(path + ": larger than " + std::to_string(kMaxSystemFileSize) +
-                                " bytes, the limit on a system file");
-  return parseSystemFile(text, path, options);
+  if (text.size() > limit)
+    throw std::invalid_argument(path + ": larger than " + std::to_string(limit) + " bytes, the limit on " + what);
+  return text;
+}
+
+SystemFile readSystemFile(const std::string& path, const SymbolicOptions& options)
+{
+  if (isUrdfPath(path))
+    return readUrdfSystemFile(path);
+  return parseSystemFile(readFileText(path, kMaxSystemFileSize, "a system file"), path, options);
 }
 
 SystemFile parseSystemFile(const std::string& text, const std::string& source, const SymbolicOptions& options)
@@ -160,12 +167,13 @@ void describeFile(const SystemFile& f, const GiNaC::exmap& at, CompiledSystem& c
   desc.eliminated_constraints = d.holonomic_constraints - static_cast<int>(d.constraints.size());
   desc.parameters = f.parameters;
   c.domains = f.domains;
+  desc.frames = f.frames;
   // A tf frame at each particle's r_i(q): positions written as any functions of q are no joint chain.
-  for (std::size_t i = 0; i < f.particles.size(); ++i)
+  for (std::size_t i = 0; f.frames.empty() && i < f.particles.size(); ++i)
     desc.frames.push_back(
         {f.particles[i].name, "", static_cast<int>(i), FrameInfo::kParticle, -1, {{0, 0, 0}}, {{0, 0, 0}}});
   // A body's frame at its centre of mass, turned by its angle.
-  for (std::size_t b = 0; b < f.bodies.size(); ++b)
+  for (std::size_t b = 0; f.frames.empty() && b < f.bodies.size(); ++b)
   {
     FrameInfo frame{f.bodies[b].name, "",         static_cast<int>(f.particles.size() + b), FrameInfo::kParticle, -1,
                     {{0, 0, 0}},      {{0, 0, 0}}};
@@ -237,6 +245,7 @@ KinematicTree numericTree(const SystemFile& f, const GiNaC::exmap& at)
     for (int k = 0; k < 6; ++k)
       link.inertia[k] = value(l.inertia[k], "link '" + l.name + "': the inertia");
     link.mass = value(l.mass, "link '" + l.name + "': the mass");
+    link.damping = value(l.damping, of + "the damping");
     tree.links.push_back(link);
   }
   for (int k = 0; k < 3; ++k)

@@ -1,5 +1,6 @@
 // A large tree's printed equations: the recursions that evaluate T, U and the equations of motion, written once for
 // all links with the tree's data per joint, instead of expressions whose expanded size grows without bound.
+#include <iomanip>
 #include <sstream>
 
 #include "lagrangian_sim/symbolic/system_file.h"
@@ -8,9 +9,20 @@ namespace lagrangian_sim
 {
 namespace
 {
+// A number as a person reads it (0.3, not the exact rational of the double 0.3 that the tree holds); an expression
+// in the parameters as it is.
+std::string shown(const GiNaC::ex& e)
+{
+  if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_real())
+    return toText(e);
+  std::ostringstream out;
+  out << std::setprecision(6) << GiNaC::ex_to<GiNaC::numeric>(e).to_double();
+  return out.str();
+}
+
 std::string vectorText(const std::array<GiNaC::ex, 3>& v)
 {
-  return "[" + toText(v[0]) + ", " + toText(v[1]) + ", " + toText(v[2]) + "]";
+  return "[" + shown(v[0]) + ", " + shown(v[1]) + ", " + shown(v[2]) + "]";
 }
 
 std::string axisText(const std::array<double, 3>& a)
@@ -57,11 +69,12 @@ EquationText treeEquationText(const SystemFile& f)
     t.equations.push_back("a_" + q + " . " + (revolute ? "n" : "f") + "(subtree of " + link.name + ") = Q_" + q +
                           " (joint '" + link.joint + "', " + (revolute ? "revolute" : "prismatic") + " about " +
                           axisText(link.axis) + ", from '" + parent + "' at " + vectorText(link.origin_translation) +
-                          "; link '" + link.name + "': m = " + toText(link.mass) + ", c = " + vectorText(link.center) +
+                          "; link '" + link.name + "': m = " + shown(link.mass) + ", c = " + vectorText(link.center) +
                           ")");
     t.equations_latex.push_back("a_{" + q + "}^T f_{\\mathrm{" + link.name + "}} = Q_{" + q + "}");
-    t.generalized_forces.push_back("0");
-    t.generalized_forces_latex.push_back("0");
+    const GiNaC::ex damping = -link.damping * d.qd[j];  // Q_j = -b_j q_j'
+    t.generalized_forces.push_back(toText(damping));
+    t.generalized_forces_latex.push_back(toLatex(damping));
   }
   return t;
 }

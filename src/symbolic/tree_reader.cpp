@@ -236,7 +236,10 @@ void deriveTreeFile(SystemFile& f, const SymbolicOptions& options)
   d.potential = potential;
   try
   {
-    completeDerivation(d, f.masses, {}, options, std::vector<ex>(n, ex(0)));
+    std::vector<ex> damping(n);  // Q_j = -b_j q_j'
+    for (std::size_t j = 0; j < n; ++j)
+      damping[j] = -f.tree.links[j].damping * d.qd[j];
+    completeDerivation(d, f.masses, {}, options, damping);
   }
   catch (const std::invalid_argument&)  // an option's own message: not in the file
   {

@@ -329,6 +329,12 @@ void printTree(const SystemFile& f, bool latex, std::ostream& out)
     p.line(e.substr(0, split), e.substr(split + 3));
   }
   p.end();
+  p.heading("Generalised forces (the joints' damping; the node's efforts are added to them)");
+  p.begin();
+  for (std::size_t j = 0; j < n; ++j)
+    p.line((latex ? "Q_{" : "Q_") + t.coordinates[j] + (latex ? "}" : ""),
+           latex ? t.generalized_forces_latex[j] : t.generalized_forces[j]);
+  p.end();
   if (latex)
     out << "\\end{document}\n";
 }
@@ -336,6 +342,7 @@ void printTree(const SystemFile& f, bool latex, std::ostream& out)
 
 int main(int argc, char** argv)
 {
+  urdfAsSystem(argc, argv);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
   {
     std::cout << kUsage;

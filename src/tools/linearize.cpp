@@ -215,5 +215,6 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+  urdfAsSystem(argc, argv);
   return toolMain("linearize", [&] { return run(argc, argv); });
 }

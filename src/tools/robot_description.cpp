@@ -71,6 +71,7 @@ void readConfig(const SystemDescription& description, const std::string& file, S
 
 int main(int argc, char** argv)
 {
+  urdfAsSystem(argc, argv);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
   {
     std::cerr << kUsage;

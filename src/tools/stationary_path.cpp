@@ -191,5 +191,6 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+  urdfAsSystem(argc, argv);
   return toolMain("stationary_path", [&] { return run(argc, argv); });
 }

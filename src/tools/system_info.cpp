@@ -2,7 +2,8 @@
 // the table stays the one place the defaults are written.
 //
 //   rosrun lagrangian_sim system_info SYSTEM --config   the default config/SYSTEM.yaml (values, symbols, units,
-//                                                       domains and descriptions from the table)
+//                                                       domains and descriptions from the table); for a system
+//                                                       file or a URDF (--urdf ROBOT.urdf) its parameters likewise
 //   rosrun lagrangian_sim system_info --readme-table    the README's table of every system's parameters
 //   rosrun lagrangian_sim system_info --list            the built-in systems' names, one a line
 //
@@ -13,6 +14,8 @@
 #include <vector>
 
 #include "lagrangian_sim/symbolic/model_compiler.h"
+#include "lagrangian_sim/symbolic/system_file.h"
+#include "tool_main.h"
 
 using namespace lagrangian_sim;
 
@@ -20,12 +23,13 @@ namespace
 {
 const char* const kUsage =
     "usage: system_info SYSTEM --config | system_info --readme-table | system_info --list\n"
-    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine\n";
+    "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine, a system file FILE.yaml, or a robot's URDF\n"
+    "          (--urdf ROBOT.urdf)\n";
 
 SystemDescription describe(const std::string& system)
 {
   DefaultParameters defaults;
-  return makeModel(system, defaults)->description();
+  return makeToolModel(system, defaults)->description();
 }
 
 /// The shortest text that reads back as v, with a decimal point (1.0, 0.1, 9.81, -0.8).
@@ -62,12 +66,15 @@ const char* domainSign(ParameterDomain domain, bool unicode)
   return unicode ? "≥ 0" : ">= 0";
 }
 
-void config(const SystemDescription& d, std::ostream& out)
+void config(const std::string& system, const SystemDescription& d, std::ostream& out)
 {
   out << "# " << d.title << " (" << d.name << "): the node's physical parameters and initial state, loaded into its\n"
-      << "# private namespace. Written by `rosrun lagrangian_sim system_info " << d.name << " --config` from the\n"
-      << "# parameter table in include/lagrangian_sim/built_in_systems/" << d.name << ".h (scripts/update_config).\n"
-      << "# Coordinates:";
+      << "# private namespace. Written by `rosrun lagrangian_sim system_info " << system << " --config` from the\n";
+  if (isSystemFilePath(system))
+    out << "# file " << system << ".\n";
+  else
+    out << "# parameter table in include/lagrangian_sim/built_in_systems/" << d.name << ".h (scripts/update_config).\n";
+  out << "# Coordinates:";
   for (size_t j = 0; j < d.coordinates.size(); ++j)
     out << (j ? ";" : "") << " " << d.coordinates[j].name << " (" << d.coordinates[j].unit << "), "
         << d.coordinates[j].description;
@@ -148,6 +155,7 @@ void readmeTable(std::ostream& out)
 
 int main(int argc, char** argv)
 {
+  urdfAsSystem(argc, argv);
   const std::vector<std::string> args(argv + 1, argv + argc);
   try
   {
@@ -157,7 +165,7 @@ int main(int argc, char** argv)
       for (const std::string& name : BuiltInSystems::nameList())
         std::cout << name << "\n";
     else if (args.size() == 2 && args[1] == "--config")
-      config(describe(args[0]), std::cout);
+      config(args[0], describe(args[0]), std::cout);
     else
     {
       std::cerr << kUsage;

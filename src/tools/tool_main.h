@@ -1,10 +1,12 @@
 // The command-line tools' common frame: every error is one line "<tool>: <message>" on stderr and exit status 2.
 #pragma once
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace lagrangian_sim
 {
@@ -21,6 +23,25 @@ int toolMain(const char* tool, F&& run)
     std::cerr << tool << ": " << e.what() << "\n";
     return 2;
   }
+}
+
+/// `--urdf PATH`, anywhere among the arguments, made the SYSTEM argument (argv[1]) that it is: a robot's URDF is a
+/// system file to every tool that takes one (a path ending in .urdf may also be given as SYSTEM itself). The other
+/// arguments keep their order; argc shrinks by one.
+inline void urdfAsSystem(int& argc, char** argv)
+{
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--urdf")
+    {
+      std::vector<char*> args{argv[0], argv[i + 1]};
+      for (int k = 1; k < argc; ++k)
+        if (k != i && k != i + 1)
+          args.push_back(argv[k]);
+      std::copy(args.begin(), args.end(), argv);
+      argc = static_cast<int>(args.size());
+      argv[argc] = nullptr;
+      return;
+    }
 }
 
 /// The value after the flag argv[i], advancing i; std::invalid_argument "<flag> needs a value" at the end.

@@ -1,12 +1,15 @@
 #include "lagrangian_sim/urdf/urdf_robot.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace lagrangian_sim
@@ -137,6 +140,46 @@ private:
   std::string text_;
 };
 
+// Where urdfdom finds no root, the joints that make a cycle, named ("joints 'a', 'b' make a cycle: l1 -> l2 -> l1"),
+// or empty: urdfdom's own message names no element then. Read with TinyXML2, the XML library ROS's urdf uses.
+std::string cycleOf(const std::string& xml)
+{
+  tinyxml2::XMLDocument document;
+  if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS || !document.RootElement())
+    return "";
+  std::map<std::string, std::pair<std::string, std::string>> parent;  // child link -> (parent link, joint)
+  for (const tinyxml2::XMLElement* j = document.RootElement()->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint"))
+  {
+    const tinyxml2::XMLElement* p = j->FirstChildElement("parent");
+    const tinyxml2::XMLElement* c = j->FirstChildElement("child");
+    if (p && c && p->Attribute("link") && c->Attribute("link") && j->Attribute("name"))
+      parent[c->Attribute("link")] = {p->Attribute("link"), j->Attribute("name")};
+  }
+  for (const auto& start : parent)
+  {
+    // Up from `start` through the parents: a link seen twice closes a cycle.
+    std::vector<std::string> path{start.first};
+    for (auto up = parent.find(start.first); up != parent.end(); up = parent.find(up->second.first))
+    {
+      const std::size_t seen =
+          static_cast<std::size_t>(std::find(path.begin(), path.end(), up->second.first) - path.begin());
+      path.push_back(up->second.first);
+      if (seen + 1 == path.size())
+        continue;
+      std::string joints, links;
+      for (std::size_t l = seen; l < path.size(); ++l)
+      {
+        links += (links.empty() ? "" : " <- ") + path[l];
+        if (l + 1 < path.size())
+          joints += (joints.empty() ? "'" : ", '") + parent.at(path[l]).second + "'";
+      }
+      return "joints " + joints + " make a cycle (" + links + "): a URDF is a tree";
+    }
+  }
+  return "";
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source)
 {
   static std::mutex mutex;  // console_bridge's handler is one for the process
@@ -146,8 +189,13 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
   if (!model)
+  {
+    const std::string cycle = cycleOf(xml);
     throw std::invalid_argument(source + ": not a URDF: " +
-                                (messages.text().empty() ? std::string("urdfdom could not read it") : messages.text()));
+                                (!cycle.empty()            ? cycle
+                                 : messages.text().empty() ? std::string("urdfdom could not read it")
+                                                           : messages.text()));
+  }
   return model;
 }
 
@@ -187,10 +235,25 @@ public:
   }
 
 private:
-  // Link `link`, fixed to tree link `body` (-1: the root) at `pose`, and what hangs from it.
-  void visit(const urdf::Link& link, int body, const Pose& pose)
+  // Link `link`, fixed to tree link `body` (-1: the root) at `pose` and attached by `joint` (null for the root), and
+  // what hangs from it.
+  void visit(const urdf::Link& link, int body, const Pose& pose, const urdf::Joint* joint = nullptr)
   {
-    robot_.frames.push_back({link.name, body, pose.translation, pose.rotation});
+    UrdfLinkFrame frame;
+    frame.name = link.name;
+    frame.body = body;
+    frame.translation = pose.translation;
+    frame.rotation = pose.rotation;
+    if (joint)
+    {
+      frame.parent = joint->parent_link_name;
+      frame.joint = joint->name;
+      frame.coordinate = joint->type == urdf::Joint::FIXED ? -1 : body;
+      const Pose origin = Pose{}.then(joint->parent_to_joint_origin_transform);
+      frame.origin_translation = origin.translation;
+      frame.origin_rotation = origin.rotation;
+    }
+    robot_.frames.push_back(frame);
     if (link.inertial && body >= 0)
       bodies_[body].add(*link.inertial, pose);
     for (const urdf::JointSharedPtr& joint : link.child_joints)
@@ -202,10 +265,10 @@ private:
       const Pose at = pose.then(joint->parent_to_joint_origin_transform);
       if (joint->type == urdf::Joint::FIXED)
       {
-        visit(*child, body, at);
+        visit(*child, body, at, joint.get());
         continue;
       }
-      visit(*child, addJoint(*joint, body, at), Pose{});
+      visit(*child, addJoint(*joint, body, at), Pose{}, joint.get());
     }
   }
   // A movable joint as a tree link (the child's body) from `body`, its frame at `at` there; the link's index.

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -21,6 +23,7 @@
 #include <std_srvs/SetBool.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
 #include "lagrangian_sim/ros/node_settings.h"
@@ -261,6 +264,106 @@ inline Eigen::VectorXd vec(const std::vector<double>& v)
   Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
   for (size_t i = 0; i < v.size(); ++i)
     out[static_cast<Eigen::Index>(i)] = v[i];
+  return out;
+}
+
+/// A node's state at one output step.
+struct StepSample
+{
+  Eigen::VectorXd q, qd;
+};
+
+/// A node's joint states by output step (stamp / dt: the node publishes /clock) from start() on, each once.
+class StepRecorder
+{
+public:
+  StepRecorder(const std::string& ns, double dt) : dt_(dt)
+  {
+    sub_ = nh_.subscribe<sensor_msgs::JointState>(
+        ns + "/joint_states", 100000,
+        [this](const sensor_msgs::JointStateConstPtr& m)
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (recording_)
+            samples_[std::lround(m->header.stamp.toSec() / dt_)] = StepSample{vec(m->position), vec(m->velocity)};
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  }
+  bool connected() const { return sub_.getNumPublishers() > 0; }
+  void start()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    recording_ = true;
+  }
+  /// The last step recorded, -1 before the first.
+  long latest() const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return samples_.empty() ? -1L : samples_.rbegin()->first;
+  }
+  /// The last sample recorded (empty vectors before the first).
+  StepSample last() const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return samples_.empty() ? StepSample{} : samples_.rbegin()->second;
+  }
+  /// Whether a sample at simulated time t or later arrives before the wall-clock deadline.
+  bool waitUntil(double t, ros::WallTime deadline) const
+  {
+    while (latest() * dt_ < t && ros::WallTime::now() < deadline)
+      ros::WallDuration(0.001).sleep();
+    return latest() * dt_ >= t;
+  }
+  std::map<long, StepSample> samples() const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return samples_;
+  }
+
+private:
+  ros::NodeHandle nh_;
+  ros::Subscriber sub_;
+  double dt_;
+  mutable std::mutex mutex_;
+  bool recording_ = false;
+  std::map<long, StepSample> samples_;
+};
+
+/// How a node's samples differ from the offline engine's integration of the same model.
+struct OfflineComparison
+{
+  double worst = 0.0;         ///< the largest difference, over q and q' (inf-norm)
+  long compared = 0;          ///< samples compared
+  long first_deviation = -1;  ///< the first step that differs, -1 for none
+};
+
+/// The node's samples against a Simulation of `model` from settings.initial with settings.integrator, holding
+/// input(k) over step k, to the last sample's step: the node and the offline run take the same steps on the same
+/// equations, so a deterministic node differs by nothing.
+inline OfflineComparison compareWithOffline(const std::map<long, StepSample>& samples,
+                                            const std::shared_ptr<const Model>& model, const NodeSettings& settings,
+                                            const std::function<Input(long)>& input)
+{
+  OfflineComparison out;
+  if (samples.empty())
+    return out;
+  const double dt = 1.0 / settings.publish_rate;
+  Simulation offline(model, settings.integrator, settings.initial);
+  for (long k = 0; k <= samples.rbegin()->first; ++k)
+  {
+    offline.setInput(input(k));
+    const auto it = samples.find(k);
+    if (it != samples.end())
+    {
+      const double d = std::max((it->second.q - offline.state().position).lpNorm<Eigen::Infinity>(),
+                                (it->second.qd - offline.state().velocity).lpNorm<Eigen::Infinity>());
+      if (d > 0 && out.first_deviation < 0)
+        out.first_deviation = k;
+      out.worst = std::max(out.worst, d);
+      ++out.compared;
+    }
+    offline.advanceTo(static_cast<double>(k + 1) * dt);
+  }
   return out;
 }
 

@@ -157,6 +157,52 @@ TEST(BadParameters, SystemFileNode)
   expectFatal("lagrangian_node", "typo_file", "integrator", std::string("euler"), {"'/typo_file/integrator'"});
 }
 
+// lagrangian_node on a URDF (~robot_description naming the parameter that holds it, or ~urdf_file): a bad URDF is
+// refused with the element named and the node not started; so are two sources at once, and an initial state by
+// name that names no joint.
+TEST(BadParameters, UrdfNode)
+{
+  const std::string inertial =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" "
+      "ixz=\"0\" iyz=\"0\"/></inertial>";
+  const auto joint = [](const std::string& name, const std::string& type, const std::string& parent,
+                        const std::string& child, const std::string& axis)
+  {
+    return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" +
+           child + "\"/><axis xyz=\"" + axis +
+           "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  };
+  const auto robot = [](const std::string& body)
+  { return "<robot name=\"r\"><link name=\"base\"/>" + body + "</robot>"; };
+  const std::string arm = joint("j1", "revolute", "base", "l1", "0 0 1");
+  const std::string link = "<link name=\"l1\">" + inertial + "</link>";
+  const auto refused = [&](const std::string& name, const std::string& xml, std::initializer_list<const char*> says)
+  {
+    ros::param::set("/" + name + "_urdf", xml);
+    expectFatal("lagrangian_node", name, "robot_description", name + "_urdf", says);
+  };
+  refused("no_inertial", robot(arm + "<link name=\"l1\"/>"),
+          {"'/no_inertial/robot_description'", "link 'l1'", "no <inertial>"});
+  refused("zero_axis", robot(joint("j1", "revolute", "base", "l1", "0 0 0") + link), {"joint 'j1'", "axis"});
+  refused("link_twice", robot(arm + link + link), {"link 'l1'", "not unique"});
+  refused("cycle", robot(arm + link + joint("j2", "revolute", "l1", "base", "0 0 1")), {"'j1'", "'j2'", "cycle"});
+  refused("floating", robot(joint("j1", "floating", "base", "l1", "0 0 1") + link), {"joint 'j1' (floating)"});
+  refused("garbage", "this is not xml <", {"'/garbage/robot_description'", "not a URDF"});
+  expectFatal("lagrangian_node", "no_description", "robot_description", std::string("nowhere"),
+              {"'/nowhere'", "not set"});
+  expectFatal("lagrangian_node", "xacro", "urdf_file", std::string("/robot.urdf.xacro"),
+              {"'/xacro/urdf_file'", "xacro"});
+  ros::param::set("/two_sources/urdf_file", std::string("package://lagrangian_sim/urdf/seven_joint_arm.urdf"));
+  expectFatal("lagrangian_node", "two_sources", "system_file",
+              std::string("package://lagrangian_sim/system_files/double_pendulum.yaml"), {"give one of them"});
+  XmlRpc::XmlRpcValue by_name;
+  by_name["joint_1"] = 0.5;
+  by_name["elbow"] = 1.0;
+  ros::param::set("/unknown_joint/urdf_file", std::string("package://lagrangian_sim/urdf/seven_joint_arm.urdf"));
+  expectFatal("lagrangian_node", "unknown_joint", "initial_position", by_name,
+              {"'/unknown_joint/initial_position'", "'elbow'", "joint_7"});
+}
+
 // A start state where the equations are undefined (r^2 underflows) or the energy is infinite is refused by name.
 TEST(BadParameters, InitialStateWhereTheEquationsAreUndefined)
 {

@@ -37,11 +37,6 @@ std::shared_ptr<const CompiledModel> modelOfFileNode()
   return compileSystemModel(file);
 }
 
-struct Sample
-{
-  Eigen::VectorXd q, qd;
-};
-
 TEST(SystemFileNode, NamesAndFramesComeFromTheFile)
 {
   const auto model = modelOfFileNode();
@@ -81,33 +76,11 @@ TEST(SystemFileNode, TrajectoryMatchesOfflineIntegrationBitForBit)
   const double dt = 1.0 / settings.publish_rate;
 
   ros::NodeHandle nh;
-  std::mutex mutex;
-  std::map<long, Sample> samples;
-  bool recording = false;
-  const auto sub = nh.subscribe<sensor_msgs::JointState>(
-      kNs + "/joint_states", 100000,
-      [&](const sensor_msgs::JointStateConstPtr& m)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (recording)
-          samples[std::lround(m->header.stamp.toSec() / dt)] = Sample{vec(m->position), vec(m->velocity)};
-      },
-      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  StepRecorder recorder(kNs, dt);
   const auto pub = nh.advertise<std_msgs::Float64MultiArray>(kNs + "/force", 10);
-  while (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0)
+  while (pub.getNumSubscribers() == 0 || !recorder.connected())
     ros::Duration(0.05).sleep();
-  const auto latest = [&]
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    return samples.empty() ? -1L : samples.rbegin()->first;
-  };
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
-  const auto waitUntil = [&](double t)
-  {
-    while (latest() * dt < t && ros::WallTime::now() < deadline)
-      ros::WallDuration(0.001).sleep();
-    return latest() * dt >= t;
-  };
   const auto publish = [&](double tau1, double push)
   {
     std_msgs::Float64MultiArray m;
@@ -132,56 +105,34 @@ TEST(SystemFileNode, TrajectoryMatchesOfflineIntegrationBitForBit)
   setPaused(kNs, true);
   call<std_srvs::Empty>(kNs + "/reset");
   ros::WallDuration(0.3).sleep();
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    recording = true;
-  }
+  recorder.start();
   publish(0.5, 0.0);
   ASSERT_TRUE(holds(0.5, 0.0, 0.0));
   setPaused(kNs, false);
-  ASSERT_TRUE(waitUntil(1.0));
+  ASSERT_TRUE(recorder.waitUntil(1.0, deadline));
   setPaused(kNs, true);
   ros::WallDuration(0.1).sleep();
-  const long switch_step = latest();
-  double theta1 = 0.0;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    theta1 = samples.rbegin()->second.q[0];
-  }
+  const long switch_step = recorder.latest();
   publish(-0.3, 1.0);
-  ASSERT_TRUE(holds(-0.3, 1.0, theta1));
+  ASSERT_TRUE(holds(-0.3, 1.0, recorder.last().q[0]));
   setPaused(kNs, false);
-  ASSERT_TRUE(waitUntil(2.5)) << "the node did not reach t = 2.5 s";
+  ASSERT_TRUE(recorder.waitUntil(2.5, deadline)) << "the node did not reach t = 2.5 s";
   setPaused(kNs, true);
   ros::WallDuration(0.2).sleep();
 
-  std::lock_guard<std::mutex> lock(mutex);
-  Simulation offline(model, settings.integrator, settings.initial);
-  const long n = samples.rbegin()->first;
-  double worst = 0.0;
-  long compared = 0, first_deviation = -1;
-  for (long k = 0; k <= n; ++k)
-  {
-    const bool first = k < switch_step;
-    Eigen::VectorXd u(2);
-    u << (first ? 0.5 : -0.3), (first ? 0.0 : 1.0);
-    offline.setInput(Input{u, Eigen::VectorXd()});
-    const auto it = samples.find(k);
-    if (it != samples.end())
-    {
-      const double d = std::max((it->second.q - offline.state().position).lpNorm<Eigen::Infinity>(),
-                                (it->second.qd - offline.state().velocity).lpNorm<Eigen::Infinity>());
-      if (d > 0 && first_deviation < 0)
-        first_deviation = k;
-      worst = std::max(worst, d);
-      ++compared;
-    }
-    offline.advanceTo(static_cast<double>(k + 1) * dt);
-  }
-  EXPECT_GE(compared, 30) << "too few samples received to compare";
-  EXPECT_EQ(worst, 0.0) << compared << " of " << n + 1 << " samples, input switched at t = " << switch_step * dt
-                        << " s, first deviation at step " << first_deviation;
-  EXPECT_GT(std::abs(samples.rbegin()->second.q[1] - settings.initial.position[1]), 1e-3);  // it moved
+  const OfflineComparison c = compareWithOffline(recorder.samples(), model, settings,
+                                                 [&](long k)
+                                                 {
+                                                   const bool first = k < switch_step;
+                                                   Eigen::VectorXd u(2);
+                                                   u << (first ? 0.5 : -0.3), (first ? 0.0 : 1.0);
+                                                   return Input{u, Eigen::VectorXd()};
+                                                 });
+  EXPECT_GE(c.compared, 30) << "too few samples received to compare";
+  EXPECT_EQ(c.worst, 0.0) << c.compared << " of " << recorder.latest() + 1
+                          << " samples, input switched at t = " << switch_step * dt << " s, first deviation at step "
+                          << c.first_deviation;
+  EXPECT_GT(std::abs(recorder.last().q[1] - settings.initial.position[1]), 1e-3);  // it moved
 }
 
 }  // namespace

@@ -209,10 +209,10 @@ struct InputInfo
 /// A tf frame of the system and the joint that attaches it to its parent, in URDF's terms (so that the node's tf and
 /// robot_state_publisher with the generated URDF give the same frames). The frame sits at `origin` in its parent's
 /// axes and then slides along `axis` (prismatic) or turns about it (revolute, right-handed) by the joint value
-/// multiplier * q[coordinate] + offset. Vectors are in ROS axes (x, y, z): the notes' plane (e_x, e_y) is the world
-/// x-z plane, so translations lie in x-z and rotations are about +-y. A frame with a particle has that particle's
-/// r_i(q) as its origin (test_frames checks it against positions(q) for every system). Parents come before their
-/// children.
+/// multiplier * q[coordinate] + offset. Vectors are in ROS axes (x, y, z): for a planar system the notes' plane
+/// (e_x, e_y) is the world x-z plane, so translations lie in x-z and rotations are about +-y. A frame with a
+/// particle has that particle's r_i(q) as its origin (test_frames checks it against positions(q) for every system).
+/// Parents come before their children.
 struct FrameInfo
 {
   enum Joint
@@ -241,6 +241,9 @@ struct FrameInfo
   /// For a kParticle frame at a rigid body's centre: the body's index (its orientation from
   /// Model::bodyRotationsInWorld turns the frame); -1 for a particle's frame, which keeps the root frame's axes.
   int body = -1;
+  /// The joint frame's axes in the parent frame (row-major; URDF's origin rpy), which the axis is in: identity for
+  /// the built-in systems, whose frames keep the plane's axes.
+  std::array<double, 9> rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
 };
 
 /// A shape that draws part of the system in rviz. It sits at the origin of `frame` (empty: the root frame) and so

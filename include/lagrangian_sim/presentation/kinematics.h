@@ -24,17 +24,27 @@ int frameIndex(const std::vector<FrameInfo>& frames, const std::string& name);
 /// multiplier * q[coordinate] + offset (0 for a fixed joint), m or rad.
 double jointValue(const FrameInfo& frame, const Eigen::VectorXd& q);
 
-/// The frame in its parent at q: the joint origin, then the joint's slide or turn; a kParticle frame at its point's
-/// position in `positions` (the model's pointsInWorld(q, t); std::invalid_argument without them). A rigid body's
-/// frame (FrameInfo::body) is turned by its rotation in `rotations` (Model::bodyRotationsInWorld).
+/// The frame in its parent at q: the joint origin (its translation and rotation), then the joint's slide or turn; a
+/// kParticle frame at its point's position in `positions` (the model's pointsInWorld(q, t); std::invalid_argument
+/// without them). A rigid body's frame (FrameInfo::body) is turned by its rotation in `rotations`
+/// (Model::bodyRotationsInWorld).
 Eigen::Isometry3d jointTransform(const FrameInfo& frame, const Eigen::VectorXd& q,
                                  const std::vector<Eigen::Vector3d>* positions = nullptr,
                                  const std::vector<Eigen::Matrix3d>* rotations = nullptr);
 
 /// The index of each frame's parent, -1 for the root frame. Throws std::invalid_argument naming the frame if its
-/// parent is unknown or listed after it, if a name repeats, or if its joint does not fit the plane (see FrameInfo).
-/// `points`: the particles and bodies' centres (SystemDescription::points) a kParticle frame may name.
-std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int points);
+/// parent is unknown or listed after it, if a name repeats, or, with `planar`, if its joint does not fit the plane
+/// (see FrameInfo). `points`: the particles and bodies' centres (SystemDescription::points) a kParticle frame may
+/// name.
+std::vector<int> frameParents(const std::string& system, const std::vector<FrameInfo>& frames, int dof, int points,
+                              bool planar = true);
+
+/// The joints whose values at q are outside their limits (FrameInfo::limits: a URDF's <limit>, which the simulation
+/// reports and does not enforce), as "shoulder_pan = 3.2 rad above 2.9, ...", or empty.
+std::string limitViolations(const SystemDescription& description, const Eigen::VectorXd& q);
+
+/// Whether a system's frames keep the notes' plane: it has no body in space (a robot's links are).
+bool framesInPlane(const SystemDescription& description);
 
 /// Every frame in the root frame at q; `parents` from frameParents.
 std::vector<Eigen::Isometry3d> rootTransforms(const std::vector<FrameInfo>& frames, const std::vector<int>& parents,

@@ -1,8 +1,9 @@
 // The node's inputs: the `force` topic, whose message type follows the system's inputs (std_msgs/Float64 for one,
 // geometry_msgs/Vector3 in the world x-z plane for a planar force, std_msgs/Float64MultiArray otherwise), and
-// `generalized_force` (one value per coordinate). Each message is validated as it arrives and held (zero-order
-// hold) until the next output boundary hands it to the simulation; after input_timeout simulated seconds without a
-// message an input falls back to zero. In lockstep the loop waits, after each sample, for the input that answers it.
+// `generalized_force` (one value per coordinate), or `effort` (sensor_msgs/JointState: efforts by joint name). Each
+// message is validated as it arrives and held (zero-order hold) until the next output boundary hands it to the
+// simulation; after input_timeout simulated seconds without a message an input falls back to zero. In lockstep the loop
+// waits, after each sample, for the input that answers it.
 #pragma once
 
 #include <chrono>
@@ -14,6 +15,7 @@
 
 #include <Eigen/Dense>
 #include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
 
 #include "lagrangian_sim/ros/state_guard.h"
 #include "lagrangian_sim/integrators/simulation.h"
@@ -60,6 +62,11 @@ private:
   void hold(Channel& c, const Eigen::VectorXd& v, const char* why_not);
   /// Holds a Float64MultiArray's data on c if it has one finite value per entry of c ("per" names them).
   void holdArray(Channel& c, const std::vector<double>& data, const char* per);
+  /// Holds an `effort` message's efforts, by joint name, on the generalised force (the joints it does not name keep
+  /// theirs) if every name is a coordinate's and every effort finite.
+  void holdEfforts(const sensor_msgs::JointState& m);
+  /// v on c, with the guard held.
+  void store(Channel& c, const Eigen::VectorXd& v);
   void expire(Channel& c, double now);
 
   Simulation& sim_;
@@ -69,6 +76,8 @@ private:
   std::optional<std::chrono::steady_clock::time_point> last_input_;
   bool interrupted_ = false;
   Channel applied_, generalized_;
+  ros::Subscriber effort_;                ///< efforts by name, into generalized_
+  std::vector<std::string> coordinates_;  ///< the integrated model's coordinates, as `effort` names them
   long received_ = 0;
   std::condition_variable arrived_;
 };

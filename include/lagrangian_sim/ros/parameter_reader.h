@@ -27,6 +27,15 @@ public:
   std::vector<double> numbers(const std::string& name, const std::vector<double>& default_value, size_t size,
                               const std::string& unit);
 
+  /// The same, also given as a dictionary by `names` (a coordinate's value by its name, the others keeping their
+  /// defaults); an unknown name is refused, naming it and the known ones.
+  std::vector<double> numbers(const std::string& name, const std::vector<double>& default_value,
+                              const std::vector<std::string>& names, const std::string& unit);
+  /// The text of the parameter `name` outside the private namespace, searched for upwards from the node's namespace
+  /// as robot_state_publisher finds robot_description; throws std::invalid_argument naming it when none is found or
+  /// it is not a string.
+  std::string textOutside(const std::string& name) const;
+
   /// The full name of a private parameter, for messages.
   std::string fullName(const std::string& name) const;
   /// Private parameters that were set but never read: likely typos.

@@ -60,6 +60,9 @@ struct SystemFile
   /// coordinates, its links the bodies (in space), U their weight in `gravity`. Its model comes from the tree's
   /// recursions (tree_programs.h).
   BasicKinematicTree<GiNaC::ex> tree;
+  /// The tf frames where the front end gives them (a URDF's links, as robot_state_publisher's); empty: a frame at
+  /// each particle and at each body's centre of mass.
+  std::vector<FrameInfo> frames;
   /// Whether `derivation` holds the equations derived from L: every file's but a tree's, which deriveTreeFile derives
   /// when asked (its model needs only the recursions).
   bool derived = true;
@@ -80,7 +83,12 @@ constexpr std::size_t kMaxSystemFileSize = 1 << 20;
 /// when the package is not found.
 std::string resolvePackageUrl(const std::string& url);
 
-/// Reads, validates and derives the system in `path` (a path or package:// URL). Throws std::invalid_argument
+/// The text of the file `path` (a path or package:// URL); throws std::invalid_argument when it cannot be read or is
+/// larger than `limit` bytes (the limit on `what`, which the message names).
+std::string readFileText(const std::string& path, std::size_t limit, const std::string& what);
+
+/// Reads, validates and derives the system in `path` (a path or package:// URL; a URDF where it ends in .urdf:
+/// readUrdfSystemFile, its errors naming the URDF's element). Throws std::invalid_argument
 /// "<path>:<line>:<column>: ..." on a YAML syntax error, a missing or unknown key, an expression that does not parse
 /// (naming its key), an unknown symbol (naming it and the known ones), a duplicate name, a wrong number of components,
 /// a parameter below its min, a mass matrix that is singular at the initial state, or a constrained initial state off
@@ -133,7 +141,8 @@ std::shared_ptr<const Model> makeToolModel(const std::string& system, ParameterS
 /// The same with both formulations and the presentation (makeFormulations, or compileSystemFormulations).
 Formulations makeToolFormulations(const std::string& system, ParameterSource& source);
 
-/// Whether a command-line argument names a system file rather than a built-in system (it ends in .yaml or .yml).
+/// Whether a command-line argument names a system file rather than a built-in system (it ends in .yaml or .yml, or
+/// in .urdf: a robot's URDF, read as a tree file by urdfSystemFile).
 bool isSystemFilePath(const std::string& argument);
 
 }  // namespace lagrangian_sim

@@ -28,13 +28,19 @@ struct UrdfJoint
 };
 
 /// Where a URDF link is: fixed to tree link `body` (-1: the root, which does not move), at `translation` and
-/// `rotation` (row-major) in that body's frame.
+/// `rotation` (row-major) in that body's frame; and, as robot_state_publisher has it, attached to its URDF parent
+/// link by its joint, whose origin is in the parent link's frame.
 struct UrdfLinkFrame
 {
   std::string name;
   int body = -1;
   std::array<double, 3> translation{{0.0, 0.0, 0.0}};
   std::array<double, 9> rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  std::string parent;   ///< the parent link (empty for the root)
+  std::string joint;    ///< the joint from it (empty for the root)
+  int coordinate = -1;  ///< the tree link (and coordinate) the joint moves; -1 for a fixed joint
+  std::array<double, 3> origin_translation{{0.0, 0.0, 0.0}};  ///< the joint's origin in the parent link's frame
+  std::array<double, 9> origin_rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
 };
 
 struct UrdfRobot
