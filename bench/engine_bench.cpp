@@ -212,10 +212,8 @@ void throughput(benchmark::State& state, const Formulations& models, const State
 // at 1e-12, at most 10000 steps per output step), from its default state, output every 0.01 s with the sample's
 // dynamics (energies, generalised forces) computed at each boundary. bench/node_bench.py sets the node's fast mode
 // against this, in the same run.
-void nodeAlone(benchmark::State& state, const std::string& system)
+void nodeAlone(benchmark::State& state, const Formulations& models)
 {
-  DefaultParameters defaults;
-  const Formulations models = makeFormulations(system, defaults);
   IntegratorOptions options;
   options.max_steps = 10000;
   const SystemDescription& d = models.minimal->description();
@@ -226,11 +224,17 @@ void nodeAlone(benchmark::State& state, const std::string& system)
   for (auto _ : state)
   {
     Simulation sim(models, Formulation::kMinimal, options, initial);
-    for (int k = 1; k <= 2000; ++k)
+    try
     {
-      const Dynamics sample = sim.dynamics();
-      benchmark::DoNotOptimize(sample.kinetic_energy);
-      sim.advanceTo(k * 0.01);
+      for (int k = 1; k <= 2000; ++k)
+      {
+        const Dynamics sample = sim.dynamics();
+        benchmark::DoNotOptimize(sample.kinetic_energy);
+        sim.advanceTo(k * 0.01);
+      }
+    }
+    catch (const IntegrationError&)  // Atwood's mass reaches the pulley at 8.2 s: the run ends there
+    {
     }
     simulated += sim.time();
   }
@@ -558,7 +562,18 @@ int main(int argc, char** argv)
 
   for (const char* system : {"cart_pendulum", "spring_pendulum", "atwood_machine"})
     benchmark::RegisterBenchmark((std::string("node_alone/") + system).c_str(),
-                                 [system](benchmark::State& s) { nodeAlone(s, system); })
+                                 [system](benchmark::State& s)
+                                 {
+                                   DefaultParameters defaults;
+                                   nodeAlone(s, makeFormulations(system, defaults));
+                                 })
+        ->Unit(benchmark::kMillisecond);
+  // lagrangian_node's Simulation on a system file and on a robot's URDF (node_bench.py's fast-mode rows), each read
+  // when its row runs.
+  for (const char* file : {"system_files/double_pendulum.yaml", "urdf/seven_joint_arm.urdf"})
+    benchmark::RegisterBenchmark(
+        (std::string("node_alone/") + file).c_str(), [file](benchmark::State& s)
+        { nodeAlone(s, compileSystemFormulations(readSystemFile(std::string("package://lagrangian_sim/") + file))); })
         ->Unit(benchmark::kMillisecond);
 
   otherIntegrators<CartPendulum<>>("cart_pendulum", makeState({0.0, 2.5}, {0.3, 4.0}));

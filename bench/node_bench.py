@@ -13,6 +13,8 @@
      sample where the force computed from it is applied (p50, p99). Target: p99 below one period at 1 kHz.
 
 Run: scripts/bench (or, with the package's devel space sourced, /usr/bin/python3 bench/node_bench.py [SYSTEM]).
+With SYSTEM a robot's URDF (ROBOT.urdf: lagrangian_node's ~urdf_file), it measures the start-up, real time at 1 kHz and
+the fast mode beside the double pendulum's system file.
 It starts its own master on port 11399 and stops everything it started.
 
   /usr/bin/python3 bench/node_bench.py --fast [--before DIR] [--rounds N] [SYSTEM]
@@ -76,6 +78,10 @@ class Node:
         env = dict(os.environ)
         if directory:  # an earlier build: its node, and its libraries ahead of the devel space's (RUNPATH)
             env["LD_LIBRARY_PATH"] = directory + ":" + env.get("LD_LIBRARY_PATH", "")
+        params = dict(params)
+        if system.endswith(".urdf") or system.endswith(".yaml"):  # lagrangian_node on a robot's URDF or a file
+            params["urdf_file" if system.endswith(".urdf") else "system_file"] = system
+            system = "lagrangian"
         exe = os.path.join(directory, system + "_node") if directory else node_executable(system)
         if manager:  # the nodelet lagrangian_sim/Simulator in that manager
             exe = ["rosrun", "nodelet", "nodelet", "load", "lagrangian_sim/Simulator", manager, "_system:=" + system]
@@ -166,16 +172,16 @@ def node_alone(system):
             return json.load(f)["benchmarks"][0]["sim_s_per_wall_s"]
 
 
-def as_fast_as_possible(system, seconds=10.0, directory=None):
-    node = Node(system, "bench_fast", {"publish_rate": 100.0, "real_time_factor": 0.0, "publish_clock": True,
-                                       "log_period": 0.0}, directory)
+def as_fast_as_possible(system, seconds=10.0, directory=None, ns="bench_fast"):
+    node = Node(system, ns, {"publish_rate": 100.0, "real_time_factor": 0.0, "publish_clock": True,
+                             "log_period": 0.0}, directory)
     try:
         # The one subscriber: joint_states. Simulation time is read from get_energy (its stamp is simulation time
         # with publish_clock), so that no second high-rate subscriber competes for the CPU.
-        rec = Recorder("/bench_fast/joint_states")
-        wait_for("/bench_fast/joint_states", JointState)
-        rospy.wait_for_service("/bench_fast/get_energy")
-        get_energy = rospy.ServiceProxy("/bench_fast/get_energy", GetEnergy)
+        rec = Recorder("/%s/joint_states" % ns)
+        wait_for("/%s/joint_states" % ns, JointState)
+        rospy.wait_for_service("/%s/get_energy" % ns)
+        get_energy = rospy.ServiceProxy("/%s/get_energy" % ns, GetEnergy)
         time.sleep(1.0)
         t0, w0 = get_energy().energy.header.stamp.to_sec(), time.monotonic()
         rec.window(seconds)
@@ -307,6 +313,22 @@ def fast_only(system, rounds, before):
             print("| %s | %.0f | %s | %.2f |" % (name, median, ", ".join("%.0f" % v for v in values), median / alone))
 
 
+def robot(urdf, beside="package://lagrangian_sim/system_files/double_pendulum.yaml"):
+    """lagrangian_node on a robot's URDF: start-up, real time at 1 kHz, and the fast mode beside a system file's."""
+    st = start_up(urdf)
+    rt = real_time_1khz(urdf)
+    fast, fast_file = as_fast_as_possible(urdf), as_fast_as_possible(beside, ns="bench_fast_file")
+    print("\n%s, %s" % (urdf, time.strftime("%Y-%m-%d")))
+    print("| measurement | result | target |\n|---|---|---|")
+    print("| start-up: process start to first joint_states (median of 5) | %.0f ms | < 300 ms |" % (1e3 * st))
+    print("| real time, publish_rate 1000: rate | %.2f Hz (%+.3f %%) | within 0.5 %% |"
+          % (rt["rate"], 100.0 * (rt["rate"] - 1000.0) / 1000.0))
+    print("| period jitter p50 / p99 / max | %.3f / %.3f / %.3f ms | p99 < 1 ms |" % (rt["p50"], rt["p99"], rt["max"]))
+    print("| node CPU at 1 kHz | %.1f %% of one core | < 10 %% |" % rt["cpu"])
+    print("| real_time_factor 0, 100 Hz output, one subscriber | %.0f simulated s per wall s; %s beside it: %.0f | |"
+          % (fast["speed"], beside.rsplit("/", 1)[-1], fast_file["speed"]))
+
+
 def main():
     argv = sys.argv[1:]
     fast, before, rounds = "--fast" in argv, None, 3
@@ -325,6 +347,9 @@ def main():
         rospy.init_node("node_bench", anonymous=True, disable_signals=True)
         if fast:
             fast_only(system, rounds, before)
+            return
+        if system.endswith(".urdf"):
+            robot(system)
             return
         rt = real_time_1khz(system)
         # The diagnostics' own cost: the same at 100 statuses per second instead of 1.

@@ -1,12 +1,14 @@
-// A robot from its URDF (issue 36): the package's URDF front end against the rigid-body libraries on the same file,
-// in one run. Rows: start-up (urdfdom's reading, the tree, its programs' trace and machine code: readUrdfFile and
-// treeModel), q'' (Model::forwardDynamics on 1,024 pre-drawn states); KDL's route to q'' (kdl_parser's chain from the
-// root to the tip: ChainDynParam's M, C q' and G, then an LDLT solve; the chain leaves out links off the path to the
-// tip, such as the arm's camera, and no damping); MuJoCo's mj_loadXML and mj_forward (every stage, with the URDF's
-// damping, as the package's model has it). Not a test: the goals live in docs/performance.md.
+// Robots from their URDFs (issue 36): the package's URDF front end against the rigid-body libraries on the same files,
+// in one run: the shipped seven-joint arm (a chain), quadruped (12 joints, four branches) and humanoid (30 joints).
+// Rows per robot: start-up (urdfdom's reading, the tree, its programs' trace and machine code: readUrdfFile and
+// treeModel); q'' (Model::forwardDynamics on 1,024 pre-drawn states); KDL's route to q'' (kdl_parser's tree: for a
+// chain, ChainDynParam's M, C q' and G, then an LDLT solve; for a tree, which ChainDynParam cannot take, M from n
+// Newton-Euler passes of TreeIdSolver_RNE with unit accelerations and h from one more, then LDLT; no damping);
+// MuJoCo's mj_loadXML and mj_forward (every stage, with the URDF's damping, as the package's model has it). Not a
+// test: the goals live in docs/performance.md.
 //
-// Run: build/devel/lib/lagrangian_sim/lagrangian_sim_robot_bench [--urdf=PATH] [--tip=LINK] [Google Benchmark flags]
-// (default: urdf/seven_joint_arm.urdf of the lagrangian_sim package found on ROS_PACKAGE_PATH, tip gripper).
+// Run: build/devel/lib/lagrangian_sim/lagrangian_sim_robot_bench [--urdf=PATH ...] [Google Benchmark flags]
+// (default: the three URDFs in urdf/ of the lagrangian_sim package found on ROS_PACKAGE_PATH).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -23,6 +25,7 @@
 #ifdef LAGRANGIAN_SIM_HAVE_KDL
 #include <kdl/chaindynparam.hpp>
 #include <kdl/tree.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 #endif
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
@@ -37,22 +40,25 @@ using namespace lagrangian_sim;
 
 namespace
 {
-std::string urdf_path;
-std::string tip = "gripper";
-
-// The package's example arm on ROS_PACKAGE_PATH (a source folder, or an install space's share/), or empty.
-std::string exampleArm()
+// The package's URDF `file` on ROS_PACKAGE_PATH (a source folder, or an install space's share/), or empty.
+std::string packageUrdf(const std::string& file)
 {
   const char* path = std::getenv("ROS_PACKAGE_PATH");
   std::stringstream folders(path ? path : "");
   for (std::string folder; std::getline(folders, folder, ':');)
-    for (const char* under : {"/urdf/seven_joint_arm.urdf", "/lagrangian_sim/urdf/seven_joint_arm.urdf"})
-      if (std::ifstream(folder + under))
-        return folder + under;
+    for (const std::string under : {"/urdf/", "/lagrangian_sim/urdf/"})
+      if (std::ifstream(folder + under + file))
+        return folder + under + file;
   return "";
 }
 
-void startup(benchmark::State& state)
+std::string readText(const std::string& path)
+{
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void startup(benchmark::State& state, const std::string& urdf_path)
 {
   for (auto _ : state)
   {
@@ -61,23 +67,25 @@ void startup(benchmark::State& state)
   }
 }
 
-void acceleration(benchmark::State& state)
+void acceleration(benchmark::State& state, const std::string& urdf_path)
 {
   bench::timeForwardDynamics(state, *treeModel(readUrdfFile(urdf_path).tree));
 }
 
 #ifdef LAGRANGIAN_SIM_HAVE_KDL
-void kdlAcceleration(benchmark::State& state)
+// A chain from the root through every joint (the arm), if the tree is one.
+bool wholeChain(const KDL::Tree& tree, KDL::Chain& chain)
 {
-  std::ifstream in(urdf_path);
-  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  KDL::Tree tree;
-  KDL::Chain chain;
-  if (!kdl_parser::treeFromString(xml, tree) || !tree.getChain(readUrdfFile(urdf_path).root, tip, chain))
-  {
-    state.SkipWithError(("kdl_parser: no chain to " + tip).c_str());
-    return;
-  }
+  for (const auto& [name, element] : tree.getSegments())
+    if (GetTreeElementChildren(element).empty() &&
+        tree.getChain(GetTreeElementSegment(tree.getRootSegment()->second).getName(), name, chain) &&
+        chain.getNrOfJoints() == tree.getNrOfJoints())
+      return true;
+  return false;
+}
+
+void kdlChainAcceleration(benchmark::State& state, const KDL::Chain& chain)
+{
   const int n = static_cast<int>(chain.getNrOfJoints());
   KDL::ChainDynParam parameters(chain, KDL::Vector(0, 0, -9.81));
   const bench::RandomStates states(n);
@@ -97,10 +105,52 @@ void kdlAcceleration(benchmark::State& state)
     s = (s + 1) % bench::kStates;
   }
 }
+
+void kdlTreeAcceleration(benchmark::State& state, const KDL::Tree& tree)
+{
+  const int n = static_cast<int>(tree.getNrOfJoints());
+  KDL::TreeIdSolver_RNE bias(tree, KDL::Vector(0, 0, -9.81)), inertia(tree, KDL::Vector::Zero());
+  const bench::RandomStates states(n);
+  KDL::JntArray q(n), qd(n), zero(n), unit(n), column(n), h(n);
+  Eigen::MatrixXd mass(n, n);
+  Eigen::VectorXd qdd(n);
+  int s = 0;
+  for (auto _ : state)
+  {
+    q.data = states.q[s];
+    qd.data = states.qd[s];
+    bias.CartToJnt(q, qd, zero, KDL::WrenchMap(), h);
+    for (int k = 0; k < n; ++k)
+    {
+      SetToZero(unit);
+      unit(k) = 1.0;
+      inertia.CartToJnt(q, zero, unit, KDL::WrenchMap(), column);
+      mass.col(k) = column.data;
+    }
+    qdd = mass.ldlt().solve(-h.data);
+    benchmark::DoNotOptimize(qdd.data());
+    s = (s + 1) % bench::kStates;
+  }
+}
+
+void kdlAcceleration(benchmark::State& state, const std::string& urdf_path)
+{
+  KDL::Tree tree;
+  if (!kdl_parser::treeFromString(readText(urdf_path), tree))
+  {
+    state.SkipWithError("kdl_parser could not read the URDF");
+    return;
+  }
+  KDL::Chain chain;
+  if (wholeChain(tree, chain))
+    kdlChainAcceleration(state, chain);
+  else
+    kdlTreeAcceleration(state, tree);
+}
 #endif
 
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
-void mujocoStartup(benchmark::State& state)
+void mujocoStartup(benchmark::State& state, const std::string& urdf_path)
 {
   char error[1000] = "";
   for (auto _ : state)
@@ -115,7 +165,7 @@ void mujocoStartup(benchmark::State& state)
   }
 }
 
-void mujocoForward(benchmark::State& state)
+void mujocoForward(benchmark::State& state, const std::string& urdf_path)
 {
   char error[1000] = "";
   mjModel* m = mj_loadXML(urdf_path.c_str(), nullptr, error, sizeof error);
@@ -131,31 +181,37 @@ void mujocoForward(benchmark::State& state)
 
 int main(int argc, char** argv)
 {
-  urdf_path = exampleArm();
+  std::vector<std::string> robots;
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i)
     if (std::strncmp(argv[i], "--urdf=", 7) == 0)
-      urdf_path = argv[i] + 7;
-    else if (std::strncmp(argv[i], "--tip=", 6) == 0)
-      tip = argv[i] + 6;
+      robots.push_back(argv[i] + 7);
     else
       rest.push_back(argv[i]);
-  if (urdf_path.empty())
+  if (robots.empty())
+    for (const char* file : {"seven_joint_arm.urdf", "quadruped.urdf", "humanoid.urdf"})
+      robots.push_back(packageUrdf(file));
+  if (robots.front().empty())
   {
     std::fprintf(stderr,
                  "lagrangian_sim_robot_bench: give --urdf=PATH, or source the workspace's setup.bash so that "
-                 "ROS_PACKAGE_PATH has lagrangian_sim (its urdf/seven_joint_arm.urdf)\n");
+                 "ROS_PACKAGE_PATH has lagrangian_sim (its urdf/*.urdf)\n");
     return 2;
   }
-  benchmark::RegisterBenchmark("startup/urdf", startup)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("qdd/urdf", acceleration);
+  for (const std::string& path : robots)
+  {
+    const std::string robot = readUrdfFile(path).tree.name;
+    benchmark::RegisterBenchmark(("startup/urdf/" + robot).c_str(), startup, path)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("qdd/urdf/" + robot).c_str(), acceleration, path);
 #ifdef LAGRANGIAN_SIM_HAVE_KDL
-  benchmark::RegisterBenchmark("qdd/kdl", kdlAcceleration);
+    benchmark::RegisterBenchmark(("qdd/kdl/" + robot).c_str(), kdlAcceleration, path);
 #endif
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
-  benchmark::RegisterBenchmark("startup/mujoco", mujocoStartup)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("qdd/mujoco", mujocoForward);
+    benchmark::RegisterBenchmark(("startup/mujoco/" + robot).c_str(), mujocoStartup, path)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("qdd/mujoco/" + robot).c_str(), mujocoForward, path);
 #endif
+  }
   int count = static_cast<int>(rest.size());
   benchmark::Initialize(&count, rest.data());
   benchmark::RunSpecifiedBenchmarks();

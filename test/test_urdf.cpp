@@ -1,10 +1,13 @@
-// The URDF front end (urdf_robot.h) against ROS's own reading of a URDF into KDL (kdl_parser) and KDL's dynamics: a
-// 7-joint arm written here for it (joint origins turned by rpy, axes off the frames' axes, a prismatic joint, inertial
-// frames turned by rpy with off-diagonal inertias, a massive link fixed mid-chain and a tool fixed at the end), whose
-// M, C q' + G and link frames equal KDL's at random states; and bad URDFs refused with the element named.
+// The URDF front end (urdf_robot.h, urdf_system_file.h) against ROS's own reading of a URDF into KDL (kdl_parser) and
+// KDL's dynamics: a 7-joint arm written here for it (joint origins turned by rpy, axes off the frames' axes, a
+// prismatic joint, inertial frames turned by rpy with off-diagonal inertias, a massive link fixed mid-chain and a tool
+// fixed at the end) and the three robots the package ships (a chain, a four-legged tree, a 30-joint humanoid), whose
+// M, C q' + G and link frames equal KDL's at random states; the URDF as a tree file; energy conserved without
+// damping and taken by it as the ledger says; and bad URDFs refused with the element named.
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
 #include <string>
 
@@ -12,11 +15,13 @@
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/tree.hpp>
+#include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
 #include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/model/tree_programs.h"
+#include "lagrangian_sim/symbolic/urdf_system_file.h"
 #include "lagrangian_sim/urdf/urdf_robot.h"
 #include "test_support.h"
 
@@ -87,42 +92,42 @@ std::string refusal(const std::string& xml)
 }
 
 // M and h = C q' + G against KDL's tree solver of Newton-Euler on kdl_parser's tree from the same text (fixed links
-// off the chain to `tip` included), h as the torques at q'' = 0 and M's column j as those at q'' = e_j less G; and
-// `tip`'s frame (a link fixed to the last) against KDL's forward kinematics, at 200 random states: 1e-12 relative.
-void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot, const std::string& tip)
+// included), h as the torques at q'' = 0 and M's column j as those at q'' = e_j less G; and every URDF link's frame
+// (a moving link's, or one fixed to it) against KDL's forward kinematics of the tree, at 200 random states: 1e-12
+// relative.
+void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
 {
   KDL::Tree kdl_tree;
   ASSERT_TRUE(kdl_parser::treeFromString(xml, kdl_tree));
-  ASSERT_EQ(kdl_tree.getNrOfJoints(), 7u);
+  const int n = static_cast<int>(robot.tree.links.size());
+  ASSERT_EQ(kdl_tree.getNrOfJoints(), static_cast<unsigned>(n));
   // KDL's joint numbers by joint name, to the tree's order.
-  std::vector<int> kdl_index(7, -1);
+  std::vector<int> kdl_index(n, -1);
   for (const auto& [name, element] : kdl_tree.getSegments())
   {
     const KDL::Joint& j = GetTreeElementSegment(element).getJoint();
-    for (int k = 0; k < 7; ++k)
+    for (int k = 0; k < n; ++k)
       if (j.getType() != KDL::Joint::None && j.getName() == robot.tree.links[k].joint)
         kdl_index[k] = static_cast<int>(GetTreeElementQNr(element));
   }
-  for (int k = 0; k < 7; ++k)
+  for (int k = 0; k < n; ++k)
     ASSERT_GE(kdl_index[k], 0) << robot.tree.links[k].joint;
   KDL::TreeIdSolver_RNE newton_euler(kdl_tree, KDL::Vector(0, 0, -9.81));
-  KDL::Chain chain;
-  ASSERT_TRUE(kdl_tree.getChain(robot.root, tip, chain));
-  KDL::ChainFkSolverPos_recursive kinematics(chain);
+  KDL::TreeFkSolverPos_recursive kinematics(kdl_tree);
   const auto model = treeModel(robot.tree);
-  const int n = 7;
   std::mt19937_64 rng(7);
   double worst = 0.0, frames = 0.0;
+  const auto kdlJoints = [&](const Eigen::VectorXd& v)
+  {
+    KDL::JntArray out(n);
+    for (int k = 0; k < n; ++k)
+      out(kdl_index[k]) = v[k];
+    return out;
+  };
   const auto torques = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd)
   {
-    KDL::JntArray a(n), b(n), c(n), out(n);
-    for (int k = 0; k < n; ++k)
-    {
-      a(kdl_index[k]) = q[k];
-      b(kdl_index[k]) = qd[k];
-      c(kdl_index[k]) = qdd[k];
-    }
-    EXPECT_GE(newton_euler.CartToJnt(a, b, c, KDL::WrenchMap(), out), 0);
+    KDL::JntArray out(n);
+    EXPECT_GE(newton_euler.CartToJnt(kdlJoints(q), kdlJoints(qd), kdlJoints(qdd), KDL::WrenchMap(), out), 0);
     Eigen::VectorXd tau(n);
     for (int k = 0; k < n; ++k)
       tau[k] = out(kdl_index[k]);
@@ -147,33 +152,41 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot, const std::
     for (int j = 0; j < n; ++j)
       damping[j] = -robot.tree.links[j].damping * s.velocity[j];
     EXPECT_EQ(d.generalized_force, damping);  // Q = -b q', exactly
-    // The tool's frame: its body's pose by the tree, then its fixed offset, against KDL's end of the chain.
-    KDL::JntArray q(n);
-    for (int k = 0; k < n; ++k)
-      q(k) = s.position[k];  // the chain's joints are the arm's, in order
+    // Each link: its body's pose by the tree, then its fixed offset, against KDL's frame of the segment.
     const std::vector<LinkPose<double>> poses = linkPoses(robot.tree, s.position.data());
-    const UrdfLinkFrame& tool = robot.frames.back();
-    ASSERT_EQ(tool.name, tip);
-    const LinkPose<double>& body = poses[tool.body];
-    KDL::Frame end;
-    ASSERT_GE(kinematics.JntToCart(q, end), 0);
-    for (int a = 0; a < 3; ++a)
+    const KDL::JntArray q = kdlJoints(s.position);
+    for (const UrdfLinkFrame& link : robot.frames)
     {
-      double p = body.origin[a];
-      for (int b = 0; b < 3; ++b)
+      if (link.body < 0)
+        continue;
+      const LinkPose<double>& body = poses[link.body];
+      KDL::Frame expected;
+      ASSERT_GE(kinematics.JntToCart(q, expected, link.name), 0) << link.name;
+      for (int a = 0; a < 3; ++a)
       {
-        p += body.rotation[3 * a + b] * tool.translation[b];
-        double r = 0.0;
-        for (int c = 0; c < 3; ++c)
-          r += body.rotation[3 * a + c] * tool.rotation[3 * c + b];
-        frames = std::max(frames, std::abs(r - end.M(a, b)));
+        double p = body.origin[a];
+        for (int b = 0; b < 3; ++b)
+        {
+          p += body.rotation[3 * a + b] * link.translation[b];
+          double r = 0.0;
+          for (int c = 0; c < 3; ++c)
+            r += body.rotation[3 * a + c] * link.rotation[3 * c + b];
+          frames = std::max(frames, std::abs(r - expected.M(a, b)));
+        }
+        frames = std::max(frames, std::abs(p - expected.p(a)));
       }
-      frames = std::max(frames, std::abs(p - end.p(a)));
     }
   }
   EXPECT_LE(worst, 1e-12);
   EXPECT_LE(frames, 1e-12);
-  std::printf("M, C q' + G against KDL: %.1e relative; the tool's frame: %.1e\n", worst, frames);
+  std::printf("%s: M, C q' + G against KDL: %.1e relative; the links' frames: %.1e\n", robot.tree.name.c_str(), worst,
+              frames);
+}
+
+std::string shippedUrdf(const std::string& file)
+{
+  std::ifstream in(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/urdf/" + file);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 }  // namespace
 
@@ -189,7 +202,7 @@ TEST(Urdf, ArmEqualsKdlParsersReading)
   EXPECT_TRUE(robot.joints[4].limited);
   EXPECT_EQ(robot.joints[4].upper, 2.0);
   EXPECT_EQ(robot.joints[0].damping, 0.1);
-  expectSameAsKdl(xml, robot, "tool");
+  expectSameAsKdl(xml, robot);
 }
 
 // The joints' damping takes energy out exactly as the ledger says: the shipped arm released from rest at q = 0.5 rad
@@ -221,16 +234,84 @@ TEST(Urdf, DampingTakesTheEnergyTheLedgerSays)
   }
 }
 
-// The arm the package ships (urdf/seven_joint_arm.urdf), read from its file.
-TEST(Urdf, ShippedArmEqualsKdlParsersReading)
+// The robots the package ships: the arm (a chain), the quadruped (four branches of three joints from a fixed body)
+// and the humanoid (30 joints: a waist, a neck, two arms and two legs).
+TEST(Urdf, ShippedRobotsEqualKdlParsersReading)
 {
-  const std::string path = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/urdf/seven_joint_arm.urdf";
-  const UrdfRobot robot = readUrdfFile(path);
-  ASSERT_EQ(robot.tree.links.size(), 7u);
-  EXPECT_EQ(robot.tree.name, "seven_joint_arm");
-  std::ifstream in(path);
-  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  expectSameAsKdl(xml, robot, "gripper");
+  for (const auto& [file, joints] :
+       std::map<std::string, std::size_t>{{"seven_joint_arm.urdf", 7}, {"quadruped.urdf", 12}, {"humanoid.urdf", 30}})
+  {
+    const std::string path = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/urdf/" + file;
+    const UrdfRobot robot = readUrdfFile(path);
+    ASSERT_EQ(robot.tree.links.size(), joints) << file;
+    expectSameAsKdl(shippedUrdf(file), robot);
+  }
+}
+
+// The URDF as a tree file (urdfSystemFile), as the node and the tools read it: the same model as the tree's own at
+// the URDF's values, bit for bit; its parameters gravity and <joint>_damping; and, at other values, g and b as given.
+TEST(Urdf, AsATreeFileItIsTheSameModel)
+{
+  const UrdfRobot robot = readUrdf(shippedUrdf("quadruped.urdf"), "quadruped.urdf");
+  SystemFile file = urdfSystemFile(robot, "quadruped.urdf");
+  ASSERT_EQ(file.parameters.size(), 13u);
+  EXPECT_EQ(file.parameters[0].name, "gravity");
+  EXPECT_EQ(file.parameters[1].name, "front_left_hip_roll_damping");
+  EXPECT_EQ(file.frames.size(), robot.frames.size());
+  EXPECT_NE(file.coordinates[2].description.find("limits [-2.6, -0.1] rad"), std::string::npos)
+      << file.coordinates[2].description;
+  EXPECT_EQ(file.initial_position[2], -0.1);  // the knee's limit nearest 0
+  const auto tree = treeModel(robot.tree);
+  std::shared_ptr<const CompiledModel> model = compileSystemModel(file);
+  std::mt19937_64 rng(3);
+  const int n = tree->coordinateCount();
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
+    for (int j = 0; j < n; ++j)
+    {
+      s.position[j] = uniform(rng, -2.0, 2.0);
+      s.velocity[j] = uniform(rng, -2.0, 2.0);
+    }
+    EXPECT_EQ(model->dynamics(s, 0.0, model->zeroInput()).acceleration,
+              tree->dynamics(s, 0.0, tree->zeroInput()).acceleration);
+  }
+  // g = 0 and b = 2 on one joint: Q of that joint -2 q', and U = 0.
+  file.parameter_values[0] = 0.0;
+  file.parameter_values[1] = 2.0;
+  model = compileSystemModel(file);
+  const State s{Eigen::VectorXd::Constant(n, 0.3), Eigen::VectorXd::Constant(n, 0.5)};
+  const Dynamics d = model->dynamics(s, 0.0, model->zeroInput());
+  EXPECT_EQ(d.generalized_force[0], -1.0);
+  EXPECT_EQ(d.potential_energy, 0.0);
+}
+
+// Without damping the quadruped's energy stays T + U = E(0) over 100 s of its twelve joints flailing (at the
+// integrator's default tolerances: 1e-9 of E's scale, its largest kinetic or potential term).
+TEST(Urdf, EnergyIsConservedWithoutDamping)
+{
+  UrdfRobot robot = readUrdf(shippedUrdf("quadruped.urdf"), "quadruped.urdf");
+  for (TreeLink& l : robot.tree.links)
+    l.damping = 0.0;
+  const auto model = treeModel(robot.tree);
+  const int n = model->coordinateCount();
+  Simulation simulation(model, IntegratorOptions{}, {Eigen::VectorXd::Constant(n, 0.4), Eigen::VectorXd::Zero(n)});
+  const auto energy = [&](double& scale)
+  {
+    const double t = model->kineticEnergy(simulation.state(), 0.0);
+    const double u = model->potentialEnergy(simulation.state().position, 0.0);
+    scale = std::max({scale, std::abs(t), std::abs(u)});
+    return t + u;
+  };
+  double scale = 0.0, worst = 0.0;
+  const double e0 = energy(scale);
+  for (int k = 1; k <= 100; ++k)
+  {
+    simulation.advanceTo(static_cast<double>(k));
+    worst = std::max(worst, std::abs(energy(scale) - e0));
+  }
+  EXPECT_LE(worst, 1e-9 * scale);
+  std::printf("quadruped, 100 s undamped: |E - E0| at most %.1e J of %.1f J\n", worst, scale);
 }
 
 TEST(Urdf, BadUrdfsAreRefusedByName)
@@ -263,5 +344,10 @@ TEST(Urdf, BadUrdfsAreRefusedByName)
       "<axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"
       "<mimic joint=\"shoulder\" multiplier=\"2\"/></joint></robot>";
   expect(two, "joint 'wrist' (revolute): mimics joint 'shoulder', and mimic joints are not supported yet");
-  EXPECT_NE(refusal(head + arm + arm + "</robot>"), "(accepted)");  // a link twice: urdfdom's own message
+  expect(head + arm + arm + "</robot>", "link 'arm' is not unique");  // urdfdom's own message
+  expect(head + arm + joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 1") +
+             joint("back", "revolute", "arm", "base", "xyz=\"0 0 0\"", "0 0 1") + "</robot>",
+         "joints 'shoulder', 'back' make a cycle (arm <- base <- arm)");
+  expect(head + arm + joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 0") + "</robot>",
+         "joint 'shoulder' (revolute): its axis must not be zero");
 }

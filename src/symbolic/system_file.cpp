@@ -94,12 +94,15 @@ std::string readFileText(const std::string& path, std::size_t limit, const std::
   std::ifstream in(resolvePackageUrl(path), std::ios::binary);
   if (!in)
     throw std::invalid_argument(path + ": cannot be read");
-  // Read no more than the limit (a device or a huge file would otherwise be read whole first).
-  std::string text(limit + 1, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > limit)
-    throw std::invalid_argument(path + ": larger than " + std::to_string(limit) + " bytes, the limit on " + what);
+  // In pieces, and no more than the limit (a device or a huge file would otherwise be read whole first).
+  std::string text;
+  char piece[1 << 16];
+  while (in.read(piece, sizeof piece) || in.gcount() > 0)
+  {
+    text.append(piece, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > limit)
+      throw std::invalid_argument(path + ": larger than " + std::to_string(limit) + " bytes, the limit on " + what);
+  }
   return text;
 }
 
