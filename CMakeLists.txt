@@ -513,6 +513,7 @@ if(CATKIN_ENABLE_TESTING)
   # The node on a robot's URDF; KDL (kdl_parser's tree) the oracle of its mass matrix, as in test_urdf.
   package_rostest(test_urdf_node test/ros/urdf_node.test test/ros/test_urdf_node.cpp)
   add_rostest(test/ros/urdf_frames.test DEPENDENCIES ${PROJECT_NAME}_test_urdf_node)
+  add_rostest(test/ros/urdf_mimic.test DEPENDENCIES ${PROJECT_NAME}_test_urdf_node)
   target_include_directories(${PROJECT_NAME}_test_urdf_node SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
                              ${kdl_parser_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_urdf_node ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})

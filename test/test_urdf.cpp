@@ -314,6 +314,118 @@ TEST(Urdf, EnergyIsConservedWithoutDamping)
   std::printf("quadruped, 100 s undamped: |E - E0| at most %.1e J of %.1f J\n", worst, scale);
 }
 
+// test/urdf/gripper.urdf: a gripper on a two-joint arm with <mimic> joints, finger_b mirroring finger_a (multiplier
+// -1, offset 0.02 m) and elbow_twin following the elbow (0.5, 0.1 rad), so 5 joints move on 3 coordinates. Against
+// KDL's dynamics of the five-joint tree without the constraints (kdl_parser ignores <mimic>): with J the constant map
+// from the coordinates to the joints (q_joints = J q + c), M = J^T M_KDL J and h = J^T h_KDL at the joints' values,
+// at 200 random states (1e-12 relative); the mimics' damping -b a^2 q' on their leaders; the energy kept without
+// damping over 20 s; the description's coordinates, and the tree file's mimic joints for joint_states and tf.
+TEST(Urdf, MimicJointsFollowTheirLeaders)
+{
+  std::ifstream in(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/test/urdf/gripper.urdf");
+  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const UrdfRobot robot = readUrdf(xml, "gripper.urdf");
+  ASSERT_EQ(robot.tree.links.size(), 5u);
+  ASSERT_EQ(robot.tree.coordinateCount(), 3);
+  const auto model = treeModel(robot.tree);
+  ASSERT_EQ(model->coordinateCount(), 3);
+  EXPECT_EQ(model->description().coordinates[2].name, "finger_a");
+
+  KDL::Tree kdl_tree;
+  ASSERT_TRUE(kdl_parser::treeFromString(xml, kdl_tree));
+  ASSERT_EQ(kdl_tree.getNrOfJoints(), 5u);
+  const int links = 5, n = 3;
+  std::vector<int> kdl_index(links, -1);
+  for (const auto& [name, element] : kdl_tree.getSegments())
+    for (int k = 0; k < links; ++k)
+      if (GetTreeElementSegment(element).getJoint().getName() == robot.tree.links[k].joint)
+        kdl_index[k] = static_cast<int>(GetTreeElementQNr(element));
+  // J and c: each joint's value from the coordinates.
+  const std::vector<int> coordinate = robot.tree.coordinateOf();
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(links, n);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(links);
+  for (int k = 0; k < links; ++k)
+  {
+    j(k, coordinate[k]) = robot.tree.links[k].multiplier;
+    c[k] = robot.tree.links[k].offset;
+  }
+  KDL::TreeIdSolver_RNE newton_euler(kdl_tree, KDL::Vector(0, 0, -9.81));
+  const auto torques = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd)
+  {
+    KDL::JntArray a(links), b(links), e(links), out(links);
+    for (int k = 0; k < links; ++k)
+    {
+      a(kdl_index[k]) = q[k];
+      b(kdl_index[k]) = qd[k];
+      e(kdl_index[k]) = qdd[k];
+    }
+    EXPECT_GE(newton_euler.CartToJnt(a, b, e, KDL::WrenchMap(), out), 0);
+    Eigen::VectorXd tau(links);
+    for (int k = 0; k < links; ++k)
+      tau[k] = out(kdl_index[k]);
+    return tau;
+  };
+  std::mt19937_64 rng(11);
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
+    for (int k = 0; k < n; ++k)
+    {
+      s.position[k] = uniform(rng, -1.0, 1.0);
+      s.velocity[k] = uniform(rng, -2.0, 2.0);
+    }
+    const Eigen::VectorXd q = j * s.position + c, qd = j * s.velocity, zero = Eigen::VectorXd::Zero(links);
+    const Eigen::VectorXd gravity = torques(q, zero, zero);
+    Eigen::MatrixXd m(links, links);
+    for (int k = 0; k < links; ++k)
+      m.col(k) = torques(q, zero, Eigen::VectorXd::Unit(links, k)) - gravity;
+    const Eigen::MatrixXd expected_m = j.transpose() * m * j;
+    const Eigen::VectorXd expected_h = j.transpose() * torques(q, qd, zero);
+    const Dynamics d = model->dynamics(s, 0.0, model->zeroInput());
+    worst =
+        std::max(worst, (d.mass_matrix - expected_m).lpNorm<Eigen::Infinity>() / expected_m.lpNorm<Eigen::Infinity>());
+    worst = std::max(worst, relativeError(d.bias, expected_h));
+    // Q = -(b_own + b_mimic a^2) q' per coordinate: the elbow 0.1 + 0.3 / 4, finger_a 0.1 + 0.3.
+    EXPECT_NEAR(d.generalized_force[1], -(0.1 + 0.3 * 0.25) * s.velocity[1], 1e-15);
+    EXPECT_NEAR(d.generalized_force[2], -(0.1 + 0.3) * s.velocity[2], 1e-15);
+  }
+  EXPECT_LE(worst, 1e-12);
+  std::printf("mimic joints: M and h against J^T (KDL's) J: %.1e relative\n", worst);
+
+  KinematicTree undamped = robot.tree;
+  for (TreeLink& l : undamped.links)
+    l.damping = 0.0;
+  const auto free = treeModel(undamped);
+  Simulation simulation(free, IntegratorOptions{}, {Eigen::Vector3d(0.3, 0.8, 0.05), Eigen::Vector3d(1.0, 0.0, 0.0)});
+  const auto energy = [&]
+  { return free->kineticEnergy(simulation.state(), 0.0) + free->potentialEnergy(simulation.state().position, 0.0); };
+  const double e0 = energy();
+  simulation.advanceTo(20.0);
+  EXPECT_NEAR(energy(), e0, 1e-9 * std::abs(e0) + 1e-9);
+
+  const SystemFile file = urdfSystemFile(robot, "gripper.urdf");
+  ASSERT_EQ(file.coordinates.size(), 3u);
+  ASSERT_EQ(file.following_joints.size(), 2u);
+  for (const SystemDescription::FollowingJoint& f : file.following_joints)  // in urdfdom's order of the links
+  {
+    EXPECT_EQ(f.coordinate, f.name == "elbow_twin" ? 1 : 2) << f.name;
+    EXPECT_EQ(f.multiplier, f.name == "elbow_twin" ? 0.5 : -1.0) << f.name;
+    EXPECT_EQ(f.offset, f.name == "elbow_twin" ? 0.1 : 0.02) << f.name;
+  }
+  EXPECT_NE(file.coordinates[1].description.find("joint 'elbow_twin' mimics it: 0.5 elbow + 0.1"), std::string::npos)
+      << file.coordinates[1].description;
+  const auto compiled = compileSystemModel(file);
+  const State s{Eigen::Vector3d(0.2, -0.4, 0.03), Eigen::Vector3d(0.5, 1.0, -0.2)};
+  const Eigen::VectorXd qdd = model->dynamics(s, 0.0, model->zeroInput()).acceleration;
+  EXPECT_EQ(compiled->dynamics(s, 0.0, compiled->zeroInput()).acceleration, qdd);
+  // The same from L, derived symbolically with the mimics substituted (the recursions' oracle).
+  SystemFile derived = file;
+  deriveTreeFile(derived);
+  const auto symbolic = compileDerivedModel(derived);
+  EXPECT_LE(relativeError(symbolic->dynamics(s, 0.0, symbolic->zeroInput()).acceleration, qdd), 1e-12);
+}
+
 TEST(Urdf, BadUrdfsAreRefusedByName)
 {
   const std::string head = "<robot name=\"bad\">" + link("base", 1, "xyz=\"0 0 0\"",
@@ -343,7 +455,10 @@ TEST(Urdf, BadUrdfsAreRefusedByName)
       "<joint name=\"wrist\" type=\"revolute\"><parent link=\"arm\"/><child link=\"hand\"/>"
       "<axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"
       "<mimic joint=\"shoulder\" multiplier=\"2\"/></joint></robot>";
-  expect(two, "joint 'wrist' (revolute): mimics joint 'shoulder', and mimic joints are not supported yet");
+  EXPECT_EQ(refusal(two), "(accepted)");  // a mimic joint follows its leader
+  std::string of_fixed = two;
+  of_fixed.replace(of_fixed.find("<mimic joint=\"shoulder\""), 24, "<mimic joint=\"nothing\" ");
+  expect(of_fixed, "joint 'wrist' (revolute) mimics joint 'nothing', which is no movable joint");
   expect(head + arm + arm + "</robot>", "link 'arm' is not unique");  // urdfdom's own message
   expect(head + arm + joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 1") +
              joint("back", "revolute", "arm", "base", "xyz=\"0 0 0\"", "0 0 1") + "</robot>",

@@ -65,7 +65,15 @@ void KinematicTree::validate() const
     const std::string inertia = inertiaViolation(l.inertia);
     if (!inertia.empty())
       throw std::invalid_argument(what + ": " + inertia);
+    if (l.mimic >= 0 && (l.mimic >= static_cast<int>(links.size()) || l.mimic == static_cast<int>(i) ||
+                         links[static_cast<std::size_t>(l.mimic)].mimic >= 0))
+      throw std::invalid_argument(what + ": joint '" + l.joint + "' mimics link " + std::to_string(l.mimic) +
+                                  ", which is no other link with a coordinate of its own");
+    if (!std::isfinite(l.multiplier) || !std::isfinite(l.offset))
+      throw std::invalid_argument(what + ": the mimic multiplier and offset of joint '" + l.joint + "' must be finite");
   }
+  if (coordinateCount() == 0)
+    throw std::invalid_argument(name + ": no joint has a coordinate of its own");
   for (double g : gravity)
     if (!std::isfinite(g))
       throw std::invalid_argument(name + ": the gravity is not finite");

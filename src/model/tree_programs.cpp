@@ -16,32 +16,76 @@ namespace
 struct TreeTrace
 {
   explicit TreeTrace(const KinematicTree& tree)
-      : n(static_cast<int>(tree.links.size())), width(2 * n), tape(3 * n + 1), zero(tape.constant(0.0))
+      : n(tree.coordinateCount()), width(2 * n), tape(3 * n + 1), zero(tape.constant(0.0)), mimics(tree.hasMimics())
   {
     std::vector<TapeValue> q, qd, tau;
+    const std::vector<int> coordinate = tree.coordinateOf();
+    // Q_j = -b_j q_j' (a joint's damping; a mimic's, -b a^2 q_j' on its leader's coordinate by virtual work), and
+    // the articulated-body algorithm's forces are tau_j + Q_j.
+    std::vector<double> damping(n, 0.0);
+    for (std::size_t i = 0; i < tree.links.size(); ++i)
+      damping[coordinate[i]] += tree.links[i].damping * tree.links[i].multiplier * tree.links[i].multiplier;
     for (int j = 0; j < n; ++j)
     {
       q.emplace_back(&tape, j);
       qd.emplace_back(&tape, n + j);
-      // Q_j = -b_j q_j' (a joint's damping), and the articulated-body algorithm's forces are tau_j + Q_j.
-      const double b = tree.links[j].damping;
-      force.push_back(b == 0.0 ? zero : tape.multiply(tape.constant(-b), n + j));
+      force.push_back(damping[j] == 0.0 ? zero : tape.multiply(tape.constant(-damping[j]), n + j));
       tau.push_back(TapeValue(&tape, width + 1 + j) + TapeValue(&tape, force.back()));
     }
-    const auto x = linkTransforms(tree, q.data());
-    poses = linkPoses(tree, q.data());
-    for (const TapeValue& m : massMatrix(tree, x))
-      mass.push_back(m.nodeOn(tape));
-    std::vector<TapeValue> h(n);
-    inverseDynamics(tree, x, qd.data(), static_cast<const TapeValue*>(nullptr), true, h.data());
+    // Every link's joint value and rate: a mimic's from its leader's coordinate.
+    const std::vector<TapeValue> values = jointValues(tree, q.data()), rates = jointValues(tree, qd.data(), true);
+    const auto x = linkTransforms(tree, values.data());
+    poses = linkPoses(tree, values.data());
+    const std::vector<TapeValue> full_mass = massMatrix(tree, x);
+    std::vector<TapeValue> h(tree.links.size());
+    inverseDynamics(tree, x, rates.data(), static_cast<const TapeValue*>(nullptr), true, h.data());
+    // Onto the coordinates by the mimics' constant Jacobian J (dq_link/dq = multiplier e_c): M = J^T M_links J,
+    // h = J^T h_links; the identity without mimics.
+    mass = project(tree, coordinate, full_mass);
+    const std::vector<int> bias_links = projectVector(tree, coordinate, h);
     for (int j = 0; j < n; ++j)  // b = h - Q
-      bias.push_back(tape.subtract(h[j].nodeOn(tape), force[j]));
-    for (const TapeValue& a : forwardDynamics(tree, x, qd.data(), tau.data()))
-      acceleration.push_back(a.nodeOn(tape));
-    kinetic = kineticEnergy(tree, x, qd.data()).nodeOn(tape);
+      bias.push_back(tape.subtract(bias_links[j], force[j]));
+    // q'' by the articulated-body algorithm where every joint is a coordinate; with mimics, M q'' = tau - b solved.
+    if (!mimics)
+      for (const TapeValue& a : forwardDynamics(tree, x, qd.data(), tau.data()))
+        acceleration.push_back(a.nodeOn(tape));
+    kinetic = kineticEnergy(tree, x, rates.data()).nodeOn(tape);
     potential = potentialEnergy(tree, poses).nodeOn(tape);
     lagrangian = tape.subtract(kinetic, potential);
     jacobi = tape.add(kinetic, potential);  // no explicit t: p . q' - L = 2 T - L = T + U
+  }
+
+  std::vector<int> project(const KinematicTree& tree, const std::vector<int>& coordinate,
+                           const std::vector<TapeValue>& full)
+  {
+    const std::size_t links = tree.links.size();
+    std::vector<TapeValue> m(static_cast<std::size_t>(n * n), TapeValue(0.0));
+    for (std::size_t i = 0; i < links; ++i)
+      for (std::size_t l = 0; l < links; ++l)
+      {
+        const TapeValue& e = full[i * links + l];
+        const double a = tree.links[i].multiplier * tree.links[l].multiplier;
+        TapeValue& to = m[static_cast<std::size_t>(coordinate[i] * n + coordinate[l])];
+        to = mimics ? to + TapeValue(a) * e : e;
+      }
+    std::vector<int> out;
+    for (const TapeValue& e : m)
+      out.push_back(e.nodeOn(tape));
+    return out;
+  }
+  std::vector<int> projectVector(const KinematicTree& tree, const std::vector<int>& coordinate,
+                                 const std::vector<TapeValue>& full)
+  {
+    std::vector<TapeValue> v(static_cast<std::size_t>(n), TapeValue(0.0));
+    for (std::size_t i = 0; i < tree.links.size(); ++i)
+    {
+      TapeValue& to = v[static_cast<std::size_t>(coordinate[i])];
+      to = mimics ? to + TapeValue(tree.links[i].multiplier) * full[i] : full[i];
+    }
+    std::vector<int> out;
+    for (const TapeValue& e : v)
+      out.push_back(e.nodeOn(tape));
+    return out;
   }
 
   std::vector<int> gradient(int node, int from, int count)
@@ -54,11 +98,13 @@ struct TreeTrace
   void append(std::vector<int>& to, const std::vector<int>& what) { to.insert(to.end(), what.begin(), what.end()); }
   ExpressionProgram program(const std::vector<int>& outputs) { return tape.program(outputs, width + 1); }
 
-  int n, width;
+  int n, width;  ///< the coordinates, and (q, q')'s width
   Tape tape;
+  int zero;
+  bool mimics;  ///< some joint mimics another: no articulated-body program
   std::vector<LinkPose<TapeValue>> poses;
-  std::vector<int> mass, bias, force, acceleration;  ///< M, b = h - Q, Q, q''
-  int zero, kinetic = 0, potential = 0, lagrangian = 0, jacobi = 0;
+  std::vector<int> mass, bias, force, acceleration;  ///< M, b = h - Q, Q, q'' (empty with mimics)
+  int kinetic = 0, potential = 0, lagrangian = 0, jacobi = 0;
 };
 
 void compileDynamics(TreeTrace& tr, CompiledSystem& c)
@@ -73,6 +119,8 @@ void compileDynamics(TreeTrace& tr, CompiledSystem& c)
   for (int e : {tr.kinetic, tr.potential, tr.lagrangian, tr.jacobi})
     terms.push_back(e);
   c.terms = tr.program(terms);
+  if (tr.mimics)
+    return;  // q'' from M and b
   std::vector<int> forward = tr.acceleration;
   tr.append(forward, forces);
   forward.push_back(tr.lagrangian);
@@ -129,13 +177,16 @@ void compileDerivatives(const KinematicTree& tree, CompiledSystem& c)
   tr.append(derivatives, dl);
   c.terms_derivatives = tr.program(derivatives);
 
-  std::vector<int> forward;  // dq''/dz, dQ/dz, dL/dz
-  for (int e : tr.acceleration)
-    tr.append(forward, tr.gradient(e, 0, tr.width));
-  for (int e : tr.force)
-    tr.append(forward, tr.gradient(e, 0, tr.width));
-  tr.append(forward, dl);
-  c.forward_dynamics_derivatives = tr.tape.program(forward);
+  if (!tr.mimics)
+  {
+    std::vector<int> forward;  // dq''/dz, dQ/dz, dL/dz
+    for (int e : tr.acceleration)
+      tr.append(forward, tr.gradient(e, 0, tr.width));
+    for (int e : tr.force)
+      tr.append(forward, tr.gradient(e, 0, tr.width));
+    tr.append(forward, dl);
+    c.forward_dynamics_derivatives = tr.tape.program(forward);
+  }
 
   std::vector<int> momentum;  // dp/d(q, q'), d(dL/dq)/d(q, q'), dQ/d(q, q')
   for (int j = 0; j < n; ++j)
@@ -167,17 +218,18 @@ SystemDescription describeTree(const KinematicTree& tree)
   for (const TreeLink& link : tree.links)
   {
     const bool revolute = link.type == TreeLink::Joint::kRevolute;
-    d.coordinates.push_back({link.joint, revolute ? "rad" : "m",
-                             std::string(revolute ? "the turn" : "the slide") + " of joint '" + link.joint +
-                                 "', moving link '" + link.name + "'"});
+    if (link.mimic < 0)
+      d.coordinates.push_back({link.joint, revolute ? "rad" : "m",
+                               std::string(revolute ? "the turn" : "the slide") + " of joint '" + link.joint +
+                                   "', moving link '" + link.name + "'"});
     BodyInfo body;
     body.name = link.name;
     body.description = "link '" + link.name + "'";
     body.spatial = true;
     d.bodies.push_back(body);
   }
-  d.default_position.assign(tree.links.size(), 0.0);
-  d.default_velocity.assign(tree.links.size(), 0.0);
+  d.default_position.assign(d.coordinates.size(), 0.0);
+  d.default_velocity.assign(d.coordinates.size(), 0.0);
   d.default_state_description = "at rest with every joint at 0";
   return d;
 }
@@ -188,7 +240,7 @@ CompiledSystem compileTree(const KinematicTree& tree, SystemDescription descript
   CompiledSystem c;
   c.description = std::move(description);
   c.dimension = 3;
-  c.domains.assign(tree.links.size(),
+  c.domains.assign(static_cast<std::size_t>(tree.coordinateCount()),
                    {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()});
   TreeTrace trace(tree);
   compileDynamics(trace, c);

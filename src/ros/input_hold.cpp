@@ -61,6 +61,8 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
       ros::VoidConstPtr(), hints);
   for (const CoordinateInfo& c : model.description().coordinates)
     coordinates_.push_back(c.name);
+  for (const SystemDescription::FollowingJoint& f : model.description().following_joints)
+    mimics_.push_back(f.name);
   effort_ = nh.subscribe<sensor_msgs::JointState>(
       "effort", 1, [this](const sensor_msgs::JointStateConstPtr& m) { holdEfforts(*m); }, ros::VoidConstPtr(), hints);
 }
@@ -81,7 +83,12 @@ void InputHold::holdEfforts(const sensor_msgs::JointState& m)
   {
     const auto at = std::find(coordinates_.begin(), coordinates_.end(), m.name[k]);
     if (at == coordinates_.end())
-      return refuse("'" + m.name[k] + "' is not a joint of " + system_);
+    {
+      const bool mimic = std::find(mimics_.begin(), mimics_.end(), m.name[k]) != mimics_.end();
+      return refuse("'" + m.name[k] + "' is " +
+                    (mimic ? "a mimic joint, moved by its leader's coordinate: give the leader's effort"
+                           : "not a joint of " + system_));
+    }
     if (!std::isfinite(m.effort[k]))
       return refuse("the effort of joint '" + m.name[k] + "' is not finite");
     index.push_back(static_cast<std::size_t>(at - coordinates_.begin()));

@@ -48,6 +48,14 @@ sensor_msgs::JointState jointStateMessage(const SystemDescription& description, 
   js.position = toStd(state.position);
   js.velocity = toStd(state.velocity);
   js.effort = toStd(d.generalized_force);
+  // A mimic joint's value follows its coordinate's; its force acts through that coordinate's effort (0 here).
+  for (const SystemDescription::FollowingJoint& f : description.following_joints)
+  {
+    js.name.push_back(f.name);
+    js.position.push_back(f.multiplier * state.position[f.coordinate] + f.offset);
+    js.velocity.push_back(f.multiplier * state.velocity[f.coordinate]);
+    js.effort.push_back(0.0);
+  }
   return js;
 }
 

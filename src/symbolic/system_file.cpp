@@ -171,6 +171,7 @@ void describeFile(const SystemFile& f, const GiNaC::exmap& at, CompiledSystem& c
   desc.parameters = f.parameters;
   c.domains = f.domains;
   desc.frames = f.frames;
+  desc.following_joints = f.following_joints;
   // A tf frame at each particle's r_i(q): positions written as any functions of q are no joint chain.
   for (std::size_t i = 0; f.frames.empty() && i < f.particles.size(); ++i)
     desc.frames.push_back(
@@ -249,6 +250,9 @@ KinematicTree numericTree(const SystemFile& f, const GiNaC::exmap& at)
       link.inertia[k] = value(l.inertia[k], "link '" + l.name + "': the inertia");
     link.mass = value(l.mass, "link '" + l.name + "': the mass");
     link.damping = value(l.damping, of + "the damping");
+    link.mimic = l.mimic;
+    link.multiplier = l.multiplier;
+    link.offset = l.offset;
     tree.links.push_back(link);
   }
   for (int k = 0; k < 3; ++k)
@@ -268,7 +272,7 @@ void checkTreeMassMatrix(const Model& model, const SystemFile& f)
   for (int j = 0; j < n; ++j)
     if (llt.info() != Eigen::Success || !(llt.matrixL()(j, j) * llt.matrixL()(j, j) > 1e-12 * scale))
       throw std::invalid_argument(f.source + ": the mass matrix is singular at the initial state, first at joint '" +
-                                  f.tree.links[j].joint +
+                                  f.coordinates[static_cast<std::size_t>(j)].name +
                                   "': a link with neither mass nor inertia about its joint's axis beyond it");
 }
 

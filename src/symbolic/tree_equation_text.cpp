@@ -40,7 +40,7 @@ EquationText treeEquationText(const SystemFile& f)
   t.system = d.system;
   for (const auto& s : d.q)
     t.coordinates.push_back(s.get_name());
-  t.bodies = static_cast<int>(f.tree.links.size());
+  t.bodies = static_cast<int>(f.tree.links.size());  // a mimic joint's link too
   t.holonomic_constraints = d.holonomic_constraints;
   t.degrees_of_freedom = static_cast<int>(d.q.size());
   // Link i's velocity (w_i, v_i) in its own axes at its frame's origin, from its parent p(i)'s: E_i is its joint's
@@ -58,23 +58,41 @@ EquationText treeEquationText(const SystemFile& f)
   t.potential_energy_latex = "-\\sum_i m_i\\, g \\cdot r_{c,i}(q)";
   t.lagrangian = "T - U";
   t.lagrangian_latex = "T - U";
-  for (std::size_t j = 0; j < f.tree.links.size(); ++j)
+  const std::vector<int> coordinate = f.tree.coordinateOf();
+  std::vector<GiNaC::ex> forces(d.q.size(), GiNaC::ex(0));  // Q_j = -b_j q_j' (a mimic's -b a^2 q_j')
+  for (std::size_t i = 0; i < f.tree.links.size(); ++i)
   {
-    const BasicTreeLink<GiNaC::ex>& link = f.tree.links[j];
+    const BasicTreeLink<GiNaC::ex>& l = f.tree.links[i];
+    forces[coordinate[i]] -= l.damping * exactValue(l.multiplier * l.multiplier) * d.qd[coordinate[i]];
+  }
+  // A mimic joint's subtree force enters its leader's equation times its multiplier (J^T f).
+  std::vector<std::string> followers(d.q.size());
+  for (const BasicTreeLink<GiNaC::ex>& l : f.tree.links)
+    if (l.mimic >= 0)
+      followers[coordinate[static_cast<std::size_t>(l.mimic)]] +=
+          " + " + shown(exactValue(l.multiplier)) + " a_" + l.joint + " . " +
+          (l.type == BasicTreeLink<GiNaC::ex>::Joint::kRevolute ? "n" : "f") + "(subtree of " + l.name +
+          ") [mimic joint '" + l.joint + "': " + shown(exactValue(l.multiplier)) + " q + " +
+          shown(exactValue(l.offset)) + "]";
+  for (std::size_t i = 0; i < f.tree.links.size(); ++i)
+  {
+    const BasicTreeLink<GiNaC::ex>& link = f.tree.links[i];
+    if (link.mimic >= 0)
+      continue;
+    const std::size_t j = static_cast<std::size_t>(coordinate[i]);
     const bool revolute = link.type == BasicTreeLink<GiNaC::ex>::Joint::kRevolute;
     const std::string q = d.q[j].get_name();
     const std::string parent = link.parent < 0 ? "world" : f.tree.links[link.parent].name;
     // d/dt dL/dq_j' - dL/dq_j is the part of link j's subtree's force (moment) along the joint's axis: the recursive
     // Newton-Euler algorithm's tau_j, each link's f_i = I_i a_i + w_i x* I_i w_i (a_0 = -g), summed inward.
-    t.equations.push_back("a_" + q + " . " + (revolute ? "n" : "f") + "(subtree of " + link.name + ") = Q_" + q +
-                          " (joint '" + link.joint + "', " + (revolute ? "revolute" : "prismatic") + " about " +
-                          axisText(link.axis) + ", from '" + parent + "' at " + vectorText(link.origin_translation) +
-                          "; link '" + link.name + "': m = " + shown(link.mass) + ", c = " + vectorText(link.center) +
-                          ")");
+    t.equations.push_back("a_" + q + " . " + (revolute ? "n" : "f") + "(subtree of " + link.name + ")" + followers[j] +
+                          " = Q_" + q + " (joint '" + link.joint + "', " + (revolute ? "revolute" : "prismatic") +
+                          " about " + axisText(link.axis) + ", from '" + parent + "' at " +
+                          vectorText(link.origin_translation) + "; link '" + link.name + "': m = " + shown(link.mass) +
+                          ", c = " + vectorText(link.center) + ")");
     t.equations_latex.push_back("a_{" + q + "}^T f_{\\mathrm{" + link.name + "}} = Q_{" + q + "}");
-    const GiNaC::ex damping = -link.damping * d.qd[j];  // Q_j = -b_j q_j'
-    t.generalized_forces.push_back(toText(damping));
-    t.generalized_forces_latex.push_back(toLatex(damping));
+    t.generalized_forces.push_back(toText(forces[j]));
+    t.generalized_forces_latex.push_back(toLatex(forces[j]));
   }
   return t;
 }

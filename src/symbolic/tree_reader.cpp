@@ -199,21 +199,23 @@ void deriveTreeFile(SystemFile& f, const SymbolicOptions& options)
   // As bodies in space: each link's centre of mass and rotation by the tree's kinematics in symbols, its angular
   // velocity in its own axes by the recursion w_i = E_i w_parent + a_i q_i' (no simplification needed), U its weight.
   SymbolicDerivation& d = f.derivation;
-  const std::size_t n = d.q.size();
-  const std::vector<ex> q(d.q.begin(), d.q.end());
-  const std::vector<LinkPose<ex>> poses = linkPoses(f.tree, q.data());
-  std::vector<std::array<ex, 3>> rates(n);
+  const std::size_t n = d.q.size(), links = f.tree.links.size();
+  const std::vector<ex> q(d.q.begin(), d.q.end()), qd(d.qd.begin(), d.qd.end());
+  // Each link's joint value and rate: a mimic's its leader's coordinate's, times its multiplier.
+  const std::vector<ex> values = jointValues(f.tree, q.data()), joint_rates = jointValues(f.tree, qd.data(), true);
+  const std::vector<LinkPose<ex>> poses = linkPoses(f.tree, values.data());
+  std::vector<std::array<ex, 3>> rates(links);
   ex potential = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < links; ++i)
   {
     const BasicTreeLink<ex>& link = f.tree.links[i];
     std::array<ex, 9> local = link.origin_rotation;  // the link's axes in its parent's: O turn(q)
     std::array<ex, 3> along{ex(0), ex(0), ex(0)};
     if (link.type == BasicTreeLink<ex>::Joint::kRevolute)
     {
-      local = rotationProduct(local, tree_detail::turn(link.axis, ex(d.q[i])));
+      local = rotationProduct(local, tree_detail::turn(link.axis, values[i]));
       for (int a = 0; a < 3; ++a)
-        along[a] = number<ex>(link.axis[a]) * d.qd[i];
+        along[a] = number<ex>(link.axis[a]) * joint_rates[i];
     }
     for (int a = 0; a < 3; ++a)
     {
@@ -236,9 +238,13 @@ void deriveTreeFile(SystemFile& f, const SymbolicOptions& options)
   d.potential = potential;
   try
   {
-    std::vector<ex> damping(n);  // Q_j = -b_j q_j'
-    for (std::size_t j = 0; j < n; ++j)
-      damping[j] = -f.tree.links[j].damping * d.qd[j];
+    std::vector<ex> damping(n, ex(0));  // Q_j = -b_j q_j' (a mimic's -b a^2 q_j' on its leader's coordinate)
+    const std::vector<int> coordinate = f.tree.coordinateOf();
+    for (std::size_t i = 0; i < links; ++i)
+    {
+      const BasicTreeLink<ex>& l = f.tree.links[i];
+      damping[coordinate[i]] -= l.damping * number<ex>(l.multiplier * l.multiplier) * d.qd[coordinate[i]];
+    }
     completeDerivation(d, f.masses, {}, options, damping);
   }
   catch (const std::invalid_argument&)  // an option's own message: not in the file

@@ -1,5 +1,6 @@
 #include "lagrangian_sim/symbolic/urdf_system_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <iomanip>
@@ -40,6 +41,37 @@ std::string jointDescription(const UrdfJoint& joint, const TreeLink& link)
   return text;
 }
 
+// A mimic joint as its leader's description says it.
+std::string mimicDescription(const UrdfJoint& joint)
+{
+  return "; joint '" + joint.name + "' mimics it: " + number(joint.multiplier) + " " + joint.mimics +
+         (joint.offset == 0.0 ? std::string() : " + " + number(joint.offset));
+}
+
+// v as the exact rational of its shortest decimal form (0.02 as 1/50, not the double's 5764607523034235/2^58): the
+// same double again when evaluated, so the tree's programs see the URDF's numbers unchanged, and a derivation printed
+// from it reads as the URDF does.
+GiNaC::numeric decimalValue(double v)
+{
+  if (v == 0.0 || !std::isfinite(v))
+    return exactValue(v);
+  for (int digits = 1; digits <= 17; ++digits)
+  {
+    std::ostringstream out;
+    out << std::scientific << std::setprecision(digits - 1) << v;
+    if (std::stod(out.str()) != v)
+      continue;
+    const std::string text = out.str();  // [-]d.ddde[+-]xx
+    const std::size_t e = text.find('e');
+    std::string mantissa = text.substr(0, e);
+    mantissa.erase(std::remove(mantissa.begin(), mantissa.end(), '.'), mantissa.end());
+    const int exponent = std::stoi(text.substr(e + 1)) - (digits - 1);
+    const GiNaC::numeric m(mantissa.c_str()), scale = GiNaC::numeric(10).power(std::abs(exponent));
+    return exponent >= 0 ? m * scale : m / scale;
+  }
+  return exactValue(v);
+}
+
 // A tree link's numbers as exact expressions (so that the tree's programs see the URDF's doubles unchanged).
 BasicTreeLink<ex> exactLink(const TreeLink& l)
 {
@@ -52,14 +84,17 @@ BasicTreeLink<ex> exactLink(const TreeLink& l)
   out.axis = l.axis;
   for (int k = 0; k < 3; ++k)
   {
-    out.origin_translation[k] = exactValue(l.origin_translation[k]);
-    out.center[k] = exactValue(l.center[k]);
+    out.origin_translation[k] = decimalValue(l.origin_translation[k]);
+    out.center[k] = decimalValue(l.center[k]);
   }
   for (int k = 0; k < 9; ++k)
-    out.origin_rotation[k] = exactValue(l.origin_rotation[k]);
+    out.origin_rotation[k] = decimalValue(l.origin_rotation[k]);
   for (int k = 0; k < 6; ++k)
-    out.inertia[k] = exactValue(l.inertia[k]);
-  out.mass = exactValue(l.mass);
+    out.inertia[k] = decimalValue(l.inertia[k]);
+  out.mass = decimalValue(l.mass);
+  out.mimic = l.mimic;
+  out.multiplier = l.multiplier;
+  out.offset = l.offset;
   return out;
 }
 
@@ -83,10 +118,11 @@ public:
     addParameter("gravity", "g", "m/s^2", 9.81, "gravitational acceleration along the root link's -z");
     f_.tree.name = robot_.tree.name;
     f_.tree.gravity = {ex(0), ex(0), -ex(d.parameters.front())};
+    coordinate_ = robot_.tree.coordinateOf();
     for (std::size_t j = 0; j < robot_.tree.links.size(); ++j)
       addJoint(j);
-    // n = 6B - K_H: each joint leaves one of a body's six freedoms.
-    d.holonomic_constraints = static_cast<int>(5 * robot_.tree.links.size());
+    // n = 6B - K_H: each joint leaves one of a body's six freedoms, and each mimic takes its own.
+    d.holonomic_constraints = static_cast<int>(6 * robot_.tree.links.size()) - static_cast<int>(f_.coordinates.size());
     addFrames();
     return std::move(f_);
   }
@@ -113,14 +149,23 @@ private:
     const UrdfJoint& joint = robot_.joints[j];
     SymbolicDerivation& d = f_.derivation;
     const bool revolute = link.type == TreeLink::Joint::kRevolute;
-    f_.coordinates.push_back({link.joint, revolute ? "rad" : "m", jointDescription(joint, link)});
-    f_.domains.push_back({-INFINITY, INFINITY});  // limits are reported, not enforced
-    d.q.push_back(detail::makeSymbol(link.joint));
-    d.qd.push_back(detail::makeSymbol(link.joint + "_dot"));
-    d.qdd.push_back(detail::makeSymbol(link.joint + "_ddot"));
-    // At rest at 0, or at the limit nearest it.
-    f_.initial_position.push_back(joint.limited ? std::min(std::max(0.0, joint.lower), joint.upper) : 0.0);
-    f_.initial_velocity.push_back(0.0);
+    if (link.mimic >= 0)
+    {
+      CoordinateInfo& leader = f_.coordinates[static_cast<std::size_t>(coordinate_[j])];
+      leader.description += mimicDescription(joint);
+      f_.following_joints.push_back({link.joint, coordinate_[j], link.multiplier, link.offset});
+    }
+    else
+    {
+      f_.coordinates.push_back({link.joint, revolute ? "rad" : "m", jointDescription(joint, link)});
+      f_.domains.push_back({-INFINITY, INFINITY});  // limits are reported, not enforced
+      d.q.push_back(detail::makeSymbol(link.joint));
+      d.qd.push_back(detail::makeSymbol(link.joint + "_dot"));
+      d.qdd.push_back(detail::makeSymbol(link.joint + "_ddot"));
+      // At rest at 0, or at the limit nearest it.
+      f_.initial_position.push_back(joint.limited ? std::min(std::max(0.0, joint.lower), joint.upper) : 0.0);
+      f_.initial_velocity.push_back(0.0);
+    }
 
     addParameter(dampingParameterName(link.joint), "b_" + link.joint, revolute ? "N m s/rad" : "N s/m", link.damping,
                  "the viscous damping of joint '" + link.joint + "' (<dynamics damping>)");
@@ -149,7 +194,9 @@ private:
         const TreeLink& link = robot_.tree.links[static_cast<std::size_t>(l.coordinate)];
         const UrdfJoint& joint = robot_.joints[static_cast<std::size_t>(l.coordinate)];
         frame.joint = link.type == TreeLink::Joint::kRevolute ? FrameInfo::kRevolute : FrameInfo::kPrismatic;
-        frame.coordinate = l.coordinate;
+        frame.coordinate = coordinate_[static_cast<std::size_t>(l.coordinate)];
+        frame.multiplier = link.multiplier;
+        frame.offset = link.offset;
         frame.axis = link.axis;
         if (joint.limited)
           frame.limits = {joint.lower, joint.upper};
@@ -160,6 +207,7 @@ private:
 
   const UrdfRobot& robot_;
   SystemFile f_;
+  std::vector<int> coordinate_;               ///< each tree link's coordinate (its leader's for a mimic)
   std::map<std::string, std::string> names_;  ///< parameter names taken, and by what
 };
 }  // namespace

@@ -140,8 +140,8 @@ private:
   std::string text_;
 };
 
-// Where urdfdom finds no root, the joints that make a cycle, named ("joints 'a', 'b' make a cycle: l1 -> l2 -> l1"),
-// or empty: urdfdom's own message names no element then. Read with TinyXML2, the XML library ROS's urdf uses.
+// The joints that make a cycle, named ("joints 'a', 'b' make a cycle (l1 <- l2 <- l1)"), or empty. Read with
+// TinyXML2, the XML library ROS's urdf uses: only the joints' parent and child links.
 std::string cycleOf(const std::string& xml)
 {
   tinyxml2::XMLDocument document;
@@ -182,6 +182,9 @@ std::string cycleOf(const std::string& xml)
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source)
 {
+  // Before urdfdom, which names no element of a cycle and leaks its links' shared pointers on one.
+  if (const std::string cycle = cycleOf(xml); !cycle.empty())
+    throw std::invalid_argument(source + ": not a URDF: " + cycle);
   static std::mutex mutex;  // console_bridge's handler is one for the process
   const std::lock_guard<std::mutex> lock(mutex);
   Messages messages;
@@ -189,13 +192,8 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
   if (!model)
-  {
-    const std::string cycle = cycleOf(xml);
     throw std::invalid_argument(source + ": not a URDF: " +
-                                (!cycle.empty()            ? cycle
-                                 : messages.text().empty() ? std::string("urdfdom could not read it")
-                                                           : messages.text()));
-  }
+                                (messages.text().empty() ? std::string("urdfdom could not read it") : messages.text()));
   return model;
 }
 
@@ -215,6 +213,7 @@ public:
     if (robot_.tree.links.empty())
       throw std::invalid_argument(source_ + ": robot '" + model_.getName() +
                                   "' has no movable joint (revolute, continuous or prismatic)");
+    resolveMimics();
     for (std::size_t i = 0; i < robot_.tree.links.size(); ++i)
     {
       TreeLink& l = robot_.tree.links[i];
@@ -235,6 +234,24 @@ public:
   }
 
 private:
+  // Each <mimic> joint's leader by name, as a tree link: a movable joint that mimics none.
+  void resolveMimics()
+  {
+    for (std::size_t i = 0; i < robot_.joints.size(); ++i)
+    {
+      const UrdfJoint& j = robot_.joints[i];
+      if (j.mimics.empty())
+        continue;
+      const auto leader = std::find_if(robot_.joints.begin(), robot_.joints.end(),
+                                       [&](const UrdfJoint& k) { return k.name == j.mimics; });
+      if (leader == robot_.joints.end() || !leader->mimics.empty())
+        throw std::invalid_argument(source_ + ": joint '" + j.name + "' (" + j.type + ") mimics joint '" + j.mimics +
+                                    "', which is no movable joint with a value of its own (a fixed joint, a mimic, "
+                                    "or none)");
+      robot_.tree.links[i].mimic = static_cast<int>(leader - robot_.joints.begin());
+    }
+  }
+
   // Link `link`, fixed to tree link `body` (-1: the root) at `pose` and attached by `joint` (null for the root), and
   // what hangs from it.
   void visit(const urdf::Link& link, int body, const Pose& pose, const urdf::Joint* joint = nullptr)
@@ -280,9 +297,6 @@ private:
       throw std::invalid_argument(what +
                                   ": only revolute, continuous, prismatic and fixed joints are supported (a "
                                   "floating or planar base is not yet)");
-    if (joint.mimic)
-      throw std::invalid_argument(what + ": mimics joint '" + joint.mimic->joint_name +
-                                  "', and mimic joints are not supported yet");
     const Vector axis = vector(joint.axis);
     const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
     if (!(norm > 0.0) || !std::isfinite(norm))
@@ -315,6 +329,12 @@ private:
     {
       info.damping = robot_.tree.links.back().damping = joint.dynamics->damping;
       info.friction = joint.dynamics->friction;
+    }
+    if (joint.mimic)
+    {
+      info.mimics = joint.mimic->joint_name;
+      info.multiplier = robot_.tree.links.back().multiplier = joint.mimic->multiplier;
+      info.offset = robot_.tree.links.back().offset = joint.mimic->offset;
     }
     robot_.joints.push_back(info);
     return static_cast<int>(robot_.tree.links.size()) - 1;

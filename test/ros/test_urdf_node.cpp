@@ -1,13 +1,15 @@
 // lagrangian_node on a robot's URDF (~robot_description naming the parameter that holds it), the shipped
 // seven-joint arm:
 // - its joint_states are named as the URDF's movable joints, and get_equations reports the joints' limits;
+// - gravity and a joint's damping reconfigure live;
 // - linearize's B block is [0; M(q)^-1], M from KDL (kdl_parser's tree from the same text, its Newton-Euler solver)
 //   at states away from rest, to 1e-9 relative;
 // - under /clock, its trajectory with efforts published by joint name on `effort` (a joint not named keeping its
 //   effort) and in joint order on `generalized_force` equals the offline engine's integration of the same model
 //   with the same schedule, bit for bit; efforts naming an unknown joint, or not finite, change nothing;
 // - robot_state_publisher with the same URDF and the node's joint_states gives the node's own frames to 1e-9
-//   (urdf_frames.test).
+//   (urdf_frames.test), and so for test/urdf/gripper.urdf's mimic joints, which joint_states lists after the
+//   coordinates with their values (urdf_mimic.test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +18,8 @@
 #include <random>
 #include <sstream>
 
+#include <dynamic_reconfigure/DoubleParameter.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <kdl/tree.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl_parser/kdl_parser.hpp>
@@ -38,7 +42,8 @@ using namespace lagrangian_sim::rostesting;
 
 namespace
 {
-const std::string kNs = "/arm", kNode = "/arm/simulator";
+// The robot's namespace: the test's private parameter ~ns (urdf_mimic.test's gripper), or the arm's.
+std::string kNs = "/arm", kNode = "/arm/simulator";
 const std::vector<std::string> kJoints{"joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6", "joint_7"};
 
 std::string urdfText()
@@ -157,6 +162,45 @@ TEST(UrdfNode, LinearizationsInputBlockIsTheInverseOfKdlsMassMatrix)
   ::testing::Test::RecordProperty("worst_relative_error", text(worst));
 }
 
+// Gravity and a joint's damping reconfigured live (dynamic_reconfigure's set_parameters): at a state set while
+// paused, get_equations' Q and h follow them (h at rest is the weight's torques, zero without gravity; Q_2 = -b q_2'),
+// and reconfiguring back restores them.
+TEST(UrdfNode, GravityAndDampingReconfigureLive)
+{
+  const auto reconfigure = [](const std::string& name, double value)
+  {
+    dynamic_reconfigure::Reconfigure srv;
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = name;
+    p.value = value;
+    srv.request.config.doubles.push_back(p);
+    EXPECT_TRUE(ros::service::waitForService(kNode + "/set_parameters", ros::Duration(10.0)));
+    EXPECT_TRUE(ros::service::call(kNode + "/set_parameters", srv)) << name;
+  };
+  setPaused(kNs, true);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(7, 0.2, 0.8), rest = Eigen::VectorXd::Zero(7);
+  Eigen::VectorXd moving = rest;
+  moving[1] = 1.5;
+  const auto equationsAt = [&](const Eigen::VectorXd& qd)
+  {
+    setState(q, qd);
+    return call<GetEquations>(kNs + "/get_equations");
+  };
+  const GetEquations weighed = equationsAt(rest);
+  ASSERT_EQ(weighed.response.bias.size(), 7u);
+  EXPECT_GT(vec(weighed.response.bias).norm(), 1.0);  // the arm's weight at q
+  reconfigure("gravity", 0.0);
+  reconfigure("joint_2_damping", 3.0);
+  EXPECT_LE(vec(equationsAt(rest).response.bias).norm(), 1e-12);
+  EXPECT_NEAR(equationsAt(moving).response.generalized_force[1], -3.0 * 1.5, 1e-12);
+  reconfigure("gravity", 9.81);
+  reconfigure("joint_2_damping", 0.5);
+  EXPECT_LE((vec(equationsAt(rest).response.bias) - vec(weighed.response.bias)).norm(), 1e-12);
+  EXPECT_NEAR(equationsAt(moving).response.generalized_force[1], -0.5 * 1.5, 1e-12);
+  call<std_srvs::Empty>(kNs + "/reset");
+  setPaused(kNs, false);
+}
+
 TEST(UrdfNode, EffortsByNameMoveItAsTheOfflineSimulationBitForBit)
 {
   const auto model = modelOfUrdfNode();
@@ -263,6 +307,18 @@ TEST(UrdfFrames, RobotStatePublisherGivesTheNodesFrames)
     ASSERT_TRUE(buffer.canTransform(reference_root, "reference/" + f.name, ros::Time(0), ros::Duration(20.0)))
         << f.name;
   }
+  // joint_states: the coordinates, then the mimic joints at multiplier q + offset.
+  const auto first = waitFor<sensor_msgs::JointState>(kNs + "/joint_states");
+  ASSERT_TRUE(first);
+  const std::size_t n = d.coordinates.size();
+  ASSERT_EQ(first->name.size(), n + d.following_joints.size());
+  for (std::size_t k = 0; k < d.following_joints.size(); ++k)
+  {
+    const SystemDescription::FollowingJoint& f = d.following_joints[k];
+    EXPECT_EQ(first->name[n + k], f.name);
+    EXPECT_EQ(first->position[n + k],
+              f.multiplier * first->position[static_cast<std::size_t>(f.coordinate)] + f.offset);
+  }
   setPaused(kNs, true);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
@@ -274,9 +330,10 @@ TEST(UrdfFrames, RobotStatePublisherGivesTheNodesFrames)
       q[j] = angle(rng);
     setState(q, Eigen::VectorXd::Zero(q.size()));
     sensor_msgs::JointStateConstPtr js;
-    for (int i = 0; i < 200 && !(js && (vec(js->position) - q).norm() == 0.0); ++i)
+    const auto holds = [&] { return js && (vec(js->position).head(q.size()) - q).norm() == 0.0; };
+    for (int i = 0; i < 200 && !holds(); ++i)
       js = waitFor<sensor_msgs::JointState>(kNs + "/joint_states");
-    ASSERT_TRUE(js && (vec(js->position) - q).norm() == 0.0) << "the node never published q = " << q.transpose();
+    ASSERT_TRUE(holds()) << "the node never published q = " << q.transpose();
     const auto expected = rootTransforms(d.frames, parents, q);
     for (std::size_t i = 0; i < d.frames.size(); ++i)
     {
@@ -301,5 +358,11 @@ TEST(UrdfFrames, RobotStatePublisherGivesTheNodesFrames)
 
 int main(int argc, char** argv)
 {
-  return runRosTests(argc, argv, "urdf_node_test", 2);
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "urdf_node_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  if (ros::param::get("~ns", kNs))
+    kNode = kNs + "/simulator";
+  return RUN_ALL_TESTS();
 }

@@ -41,20 +41,57 @@ struct BasicTreeLink
   std::array<P, 6> inertia{{P(0), P(0), P(0), P(0), P(0), P(0)}};  ///< ixx, iyy, izz, ixy, ixz, iyz about it, kg m^2
   /// The joint's viscous damping b (N m s/rad, N s/m; URDF's <dynamics damping>): the generalised force -b q'.
   P damping = P(0);
+  /// A <mimic> joint's leader (the index of the link whose coordinate this joint follows, itself no mimic): this
+  /// joint's value is then multiplier * q_leader + offset, a holonomic constraint eliminated, and no coordinate of
+  /// its own; -1 for a joint with its own coordinate.
+  int mimic = -1;
+  double multiplier = 1.0;
+  double offset = 0.0;  ///< rad or m
 };
 
 template <class P>
 struct BasicKinematicTree
 {
   std::string name;
-  std::vector<BasicTreeLink<P>> links;               ///< link j moved by coordinate j, each after its parent
+  /// Each after its parent; the links that mimic none are moved by the coordinates, in their order (coordinate j
+  /// the j-th such link's joint), the others by their leaders' (coordinateOf).
+  std::vector<BasicTreeLink<P>> links;
   std::array<P, 3> gravity{{P(0), P(0), P(-9.81)}};  ///< m/s^2, in world axes
 
   /// Throws std::invalid_argument naming the first link that is not a link of a tree: a parent not before it, an
   /// axis not of unit length, an origin rotation that is not one, a negative mass, an inertia no body has (a
-  /// principal moment below 0 or above the sum of the other two), a negative damping, a name given twice. (Numeric
-  /// trees only.)
+  /// principal moment below 0 or above the sum of the other two), a negative damping, a name given twice, a mimic of
+  /// no link or of a mimic, a multiplier or offset not finite. (Numeric trees only.)
   void validate() const;
+
+  /// Whether some joint mimics another.
+  bool hasMimics() const
+  {
+    for (const auto& l : links)
+      if (l.mimic >= 0)
+        return true;
+    return false;
+  }
+  /// Each link's coordinate: its own, or its leader's for a mimic joint.
+  std::vector<int> coordinateOf() const
+  {
+    std::vector<int> own(links.size(), -1), out(links.size(), -1);
+    int n = 0;
+    for (std::size_t i = 0; i < links.size(); ++i)
+      if (links[i].mimic < 0)
+        own[i] = n++;
+    for (std::size_t i = 0; i < links.size(); ++i)
+      out[i] = links[i].mimic < 0 ? own[i] : own[static_cast<std::size_t>(links[i].mimic)];
+    return out;
+  }
+  /// The number of coordinates: the links that mimic none.
+  int coordinateCount() const
+  {
+    int n = 0;
+    for (const auto& l : links)
+      n += l.mimic < 0 ? 1 : 0;
+    return n;
+  }
 };
 
 using TreeLink = BasicTreeLink<double>;
@@ -178,7 +215,29 @@ Matrix3<S> turn(const std::array<double, 3>& a, const S& q)
 
 }  // namespace tree_detail
 
-/// Every link's pose at q (coordinateCount() = links.size() entries), parents first.
+/// Each link's joint value from the coordinates q (coordinateCount() of them): its coordinate's, or multiplier times
+/// its leader's plus offset; with `rates`, the rates from q' (the offset left out).
+template <class S, class P>
+std::vector<S> jointValues(const BasicKinematicTree<P>& tree, const S* q, bool rates = false)
+{
+  const std::vector<int> coordinate = tree.coordinateOf();
+  std::vector<S> out;
+  out.reserve(tree.links.size());
+  for (std::size_t i = 0; i < tree.links.size(); ++i)
+  {
+    const BasicTreeLink<P>& l = tree.links[i];
+    const S& v = q[coordinate[i]];
+    if (l.mimic < 0)
+      out.push_back(v);
+    else if (rates || l.offset == 0.0)
+      out.push_back(number<S>(l.multiplier) * v);
+    else
+      out.push_back(number<S>(l.multiplier) * v + number<S>(l.offset));
+  }
+  return out;
+}
+
+/// Every link's pose at the joint values q (links.size() entries: jointValues of the coordinates), parents first.
 template <class S, class P>
 std::vector<LinkPose<S>> linkPoses(const BasicKinematicTree<P>& tree, const S* q)
 {

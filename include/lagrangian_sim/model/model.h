@@ -80,6 +80,15 @@ struct SystemDescription
   std::vector<BodyInfo> bodies;
   std::vector<InputInfo> inputs;
   std::vector<FrameInfo> frames;
+  /// Joints that follow a coordinate without one of their own (a URDF's <mimic> joints: value multiplier *
+  /// q[coordinate] + offset), which joint_states lists after the coordinates, with their values.
+  struct FollowingJoint
+  {
+    std::string name;
+    int coordinate;
+    double multiplier, offset;
+  };
+  std::vector<FollowingJoint> following_joints;
   std::vector<double> default_position;   ///< initial q when no ~initial_position is given
   std::vector<double> default_velocity;   ///< initial q' when no ~initial_velocity is given
   std::string default_state_description;  ///< what the default initial state does

@@ -78,6 +78,7 @@ private:
   Channel applied_, generalized_;
   ros::Subscriber effort_;                ///< efforts by name, into generalized_
   std::vector<std::string> coordinates_;  ///< the integrated model's coordinates, as `effort` names them
+  std::vector<std::string> mimics_;       ///< its mimic joints, which `effort` may not name
   long received_ = 0;
   std::condition_variable arrived_;
 };

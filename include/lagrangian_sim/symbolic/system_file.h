@@ -63,6 +63,8 @@ struct SystemFile
   /// The tf frames where the front end gives them (a URDF's links, as robot_state_publisher's); empty: a frame at
   /// each particle and at each body's centre of mass.
   std::vector<FrameInfo> frames;
+  /// Joints that follow a coordinate (a URDF's <mimic> joints), for joint_states.
+  std::vector<SystemDescription::FollowingJoint> following_joints;
   /// Whether `derivation` holds the equations derived from L: every file's but a tree's, which deriveTreeFile derives
   /// when asked (its model needs only the recursions).
   bool derived = true;

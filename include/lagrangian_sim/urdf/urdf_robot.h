@@ -1,6 +1,7 @@
 // A robot's URDF as a kinematic tree (kinematic_tree.h), the front end of issue 36: read with urdfdom (the parser
 // ROS's own urdf package wraps), each movable joint (revolute, continuous, prismatic) a coordinate along its axis from
-// its origin (its <dynamics damping> the generalised force -b q', its friction read but not modelled) and the link it
+// its origin (a <mimic> joint instead following its leader's, the constraint eliminated; its <dynamics damping> the
+// generalised force -b q', its friction read but not modelled) and the link it
 // moves a rigid body with the link's <inertial>, every fixed joint merged into its parent
 // (the child's inertia added to the body it is fixed to, its frame kept for tf), as kdl_parser and
 // robot_state_publisher read a URDF. The root link does not move: its inertia is ignored, as KDL ignores it.
@@ -25,6 +26,9 @@ struct UrdfJoint
   double effort = 0.0, velocity = 0.0;
   double damping = 0.0;   ///< N m s/rad or N s/m: the generalised force -damping q' (the tree link's damping)
   double friction = 0.0;  ///< Coulomb friction: read, not modelled
+  /// A <mimic> joint's leader (empty: none), and its value multiplier * q_leader + offset (the tree link's mimic).
+  std::string mimics;
+  double multiplier = 1.0, offset = 0.0;
 };
 
 /// Where a URDF link is: fixed to tree link `body` (-1: the root, which does not move), at `translation` and
@@ -46,14 +50,16 @@ struct UrdfLinkFrame
 struct UrdfRobot
 {
   KinematicTree tree;                 ///< a link per movable joint, named as the URDF's child link and joint
-  std::vector<UrdfJoint> joints;      ///< per coordinate, in the tree's order
+  std::vector<UrdfJoint> joints;      ///< per tree link (a mimic joint's too), in the tree's order
   std::vector<UrdfLinkFrame> frames;  ///< every URDF link, the root first
   std::string root;                   ///< the root link's name
 };
 
-/// The robot of the URDF text `xml` (`source` names it in messages). Throws std::invalid_argument naming the element:
-/// a text urdfdom cannot read (with its own message), a floating or planar joint, a mimic joint, an axis of zero
-/// length, an inertia no body has, a moving link with no mass or inertia on it or fixed to it, no movable joint.
+/// The robot of the URDF text `xml` (`source` names it in messages); a <mimic> joint a tree link that follows its
+/// leader's coordinate. Throws std::invalid_argument naming the element: a text urdfdom cannot read (with its own
+/// message, or the joints of a cycle), a floating or planar joint, a mimic of no movable joint with a value of its
+/// own, an axis of zero length, an inertia no body has, a moving link with no mass or inertia on it or fixed to it,
+/// no movable joint.
 UrdfRobot readUrdf(const std::string& xml, const std::string& source);
 /// The same from a file.
 UrdfRobot readUrdfFile(const std::string& path);
