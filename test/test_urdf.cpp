@@ -92,9 +92,10 @@ std::string refusal(const std::string& xml)
 }
 
 // M and h = C q' + G against KDL's tree solver of Newton-Euler on kdl_parser's tree from the same text (fixed links
-// included), h as the torques at q'' = 0 and M's column j as those at q'' = e_j less G; and every URDF link's frame
-// (a moving link's, or one fixed to it) against KDL's forward kinematics of the tree, at 200 random states: 1e-12
-// relative.
+// included), h as the torques at q'' = 0 and M's column j as those at q'' = e_j less G; q'' against M_KDL^-1 (-h_KDL -
+// b q', to 1e-14 relative per unit of M's condition number, which it carries); T + U against q'^T M_KDL q' / 2 and -sum
+// m g . c over KDL's segments (their centres by KDL's forward kinematics); and every URDF link's frame (a moving
+// link's, or one fixed to it) against KDL's forward kinematics, at 1,000 random states: 1e-12 relative.
 void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
 {
   KDL::Tree kdl_tree;
@@ -133,7 +134,8 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
       tau[k] = out(kdl_index[k]);
     return tau;
   };
-  for (int trial = 0; trial < 200; ++trial)
+  double accelerations = 0.0, energies = 0.0, worst_acceleration = 0.0, worst_condition = 0.0;
+  for (int trial = 0; trial < 1000; ++trial)
   {
     State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
     for (int j = 0; j < n; ++j)
@@ -146,12 +148,33 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
     Eigen::MatrixXd m(n, n);
     for (int j = 0; j < n; ++j)
       m.col(j) = torques(s.position, zero, Eigen::VectorXd::Unit(n, j)) - gravity;
+    const Eigen::VectorXd h = torques(s.position, s.velocity, zero);
     worst = std::max(worst, (d.mass_matrix - m).lpNorm<Eigen::Infinity>() / m.lpNorm<Eigen::Infinity>());
-    worst = std::max(worst, relativeError(d.bias, torques(s.position, s.velocity, zero)));  // h: no damping in it
+    worst = std::max(worst, relativeError(d.bias, h));  // h: no damping in it
     Eigen::VectorXd damping(n);
     for (int j = 0; j < n; ++j)
       damping[j] = -robot.tree.links[j].damping * s.velocity[j];
     EXPECT_EQ(d.generalized_force, damping);  // Q = -b q', exactly
+    // q'' carries M's condition number: both sides solve M q'' = Q - h, with M and h equal to rounding.
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(m);
+    const double condition = spectrum.eigenvalues().maxCoeff() / spectrum.eigenvalues().minCoeff();
+    const double error = relativeError(d.acceleration, m.ldlt().solve(damping - h));
+    accelerations = std::max(accelerations, error / condition);
+    worst_acceleration = std::max(worst_acceleration, error);
+    worst_condition = std::max(worst_condition, condition);
+    // T + U from KDL: its M, and its segments' centres of mass (the root's, which does not move, left out).
+    double potential = 0.0;
+    for (const auto& [name, element] : kdl_tree.getSegments())
+    {
+      const KDL::Segment& segment = GetTreeElementSegment(element);
+      KDL::Frame frame;
+      if (name == kdl_tree.getRootSegment()->first || kinematics.JntToCart(kdlJoints(s.position), frame, name) < 0)
+        continue;
+      potential -= segment.getInertia().getMass() * -9.81 * (frame * segment.getInertia().getCOG()).z();
+    }
+    const double kinetic = 0.5 * s.velocity.dot(m * s.velocity);
+    energies = std::max(energies, std::abs(d.kinetic_energy + d.potential_energy - kinetic - potential) /
+                                      (std::abs(kinetic) + std::abs(potential)));
     // Each link: its body's pose by the tree, then its fixed offset, against KDL's frame of the segment.
     const std::vector<LinkPose<double>> poses = linkPoses(robot.tree, s.position.data());
     const KDL::JntArray q = kdlJoints(s.position);
@@ -178,9 +201,13 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
     }
   }
   EXPECT_LE(worst, 1e-12);
+  EXPECT_LE(accelerations, 1e-14);  // relative, per unit of M's condition number
+  EXPECT_LE(energies, 1e-12);
   EXPECT_LE(frames, 1e-12);
-  std::printf("%s: M, C q' + G against KDL: %.1e relative; the links' frames: %.1e\n", robot.tree.name.c_str(), worst,
-              frames);
+  std::printf(
+      "%s, 1,000 states against KDL: M, C q' + G %.1e relative; q'' %.1e (%.1e per unit of M's condition "
+      "number, which reaches %.0f); T + U %.1e; the links' frames %.1e\n",
+      robot.tree.name.c_str(), worst, worst_acceleration, accelerations, worst_condition, energies, frames);
 }
 
 std::string shippedUrdf(const std::string& file)
