@@ -326,7 +326,7 @@ if(benchmark_FOUND)
   install(TARGETS ${PROJECT_NAME}_chain_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # A robot from its URDF against KDL (liborocos-kdl-dev with kdl_parser) and MuJoCo on the same file.
   add_executable(${PROJECT_NAME}_robot_bench bench/robot_bench.cpp)
-  target_link_libraries(${PROJECT_NAME}_robot_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_urdf benchmark::benchmark)
+  target_link_libraries(${PROJECT_NAME}_robot_bench ${PROJECT_NAME}_core ${PROJECT_NAME}_symbolic benchmark::benchmark)
   target_compile_options(${PROJECT_NAME}_robot_bench PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
   if(orocos_kdl_FOUND AND kdl_parser_FOUND)
     target_include_directories(${PROJECT_NAME}_robot_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}

@@ -8,7 +8,8 @@
 // test: the goals live in docs/performance.md.
 //
 // Run: build/devel/lib/lagrangian_sim/lagrangian_sim_robot_bench [--urdf=PATH ...] [Google Benchmark flags]
-// (default: the three URDFs in urdf/ of the lagrangian_sim package found on ROS_PACKAGE_PATH).
+// (default: the three URDFs in urdf/ of the lagrangian_sim package, found along ROS_PACKAGE_PATH or
+// CMAKE_PREFIX_PATH).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -33,6 +34,7 @@
 #endif
 
 #include "lagrangian_sim/model/tree_programs.h"
+#include "lagrangian_sim/symbolic/system_file.h"
 #include "lagrangian_sim/urdf/urdf_robot.h"
 #include "random_states.h"
 
@@ -40,24 +42,6 @@ using namespace lagrangian_sim;
 
 namespace
 {
-// The package's URDF `file` on ROS_PACKAGE_PATH (a source folder, or an install space's share/), or empty.
-std::string packageUrdf(const std::string& file)
-{
-  const char* path = std::getenv("ROS_PACKAGE_PATH");
-  std::stringstream folders(path ? path : "");
-  for (std::string folder; std::getline(folders, folder, ':');)
-    for (const std::string under : {"/urdf/", "/lagrangian_sim/urdf/"})
-      if (std::ifstream(folder + under + file))
-        return folder + under + file;
-  return "";
-}
-
-std::string readText(const std::string& path)
-{
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 void startup(benchmark::State& state, const std::string& urdf_path)
 {
   for (auto _ : state)
@@ -136,7 +120,7 @@ void kdlTreeAcceleration(benchmark::State& state, const KDL::Tree& tree)
 void kdlAcceleration(benchmark::State& state, const std::string& urdf_path)
 {
   KDL::Tree tree;
-  if (!kdl_parser::treeFromString(readText(urdf_path), tree))
+  if (!kdl_parser::treeFromString(readFileText(urdf_path, 16 << 20, "a URDF"), tree))
   {
     state.SkipWithError("kdl_parser could not read the URDF");
     return;
@@ -188,14 +172,18 @@ int main(int argc, char** argv)
       robots.push_back(argv[i] + 7);
     else
       rest.push_back(argv[i]);
-  if (robots.empty())
-    for (const char* file : {"seven_joint_arm.urdf", "quadruped.urdf", "humanoid.urdf"})
-      robots.push_back(packageUrdf(file));
-  if (robots.front().empty())
+  try
+  {
+    if (robots.empty())  // the package's own, found as rospack finds it
+      for (const char* file : {"seven_joint_arm.urdf", "quadruped.urdf", "humanoid.urdf"})
+        robots.push_back(resolvePackageUrl(std::string("package://lagrangian_sim/urdf/") + file));
+  }
+  catch (const std::invalid_argument& e)
   {
     std::fprintf(stderr,
-                 "lagrangian_sim_robot_bench: give --urdf=PATH, or source the workspace's setup.bash so that "
-                 "ROS_PACKAGE_PATH has lagrangian_sim (its urdf/*.urdf)\n");
+                 "lagrangian_sim_robot_bench: %s; give --urdf=PATH, or source the workspace's setup.bash so that "
+                 "ROS_PACKAGE_PATH has lagrangian_sim\n",
+                 e.what());
     return 2;
   }
   for (const std::string& path : robots)

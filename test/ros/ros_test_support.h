@@ -23,6 +23,7 @@
 #include <std_srvs/SetBool.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "lagrangian_sim/GetEquations.h"
 #include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/presentation/kinematics.h"
 #include "lagrangian_sim/ros/parameter_reader.h"
@@ -328,6 +329,29 @@ private:
   bool recording_ = false;
   std::map<long, StepSample> samples_;
 };
+
+/// Whether get_equations' generalised force (the node's Q at its state and held input) satisfies `holds` before the
+/// wall-clock deadline: an input a node has taken in is seen there.
+inline bool untilGeneralizedForce(const std::string& ns, ros::WallTime deadline,
+                                  const std::function<bool(const std::vector<double>&)>& holds)
+{
+  while (ros::WallTime::now() < deadline)
+  {
+    if (holds(call<GetEquations>(ns + "/get_equations").response.generalized_force))
+      return true;
+    ros::WallDuration(0.002).sleep();
+  }
+  return false;
+}
+
+/// The node paused at its reset state, and `recorder` recording from there.
+inline void recordFromReset(const std::string& ns, StepRecorder& recorder)
+{
+  setPaused(ns, true);
+  call<std_srvs::Empty>(ns + "/reset");
+  ros::WallDuration(0.3).sleep();
+  recorder.start();
+}
 
 /// How a node's samples differ from the offline engine's integration of the same model.
 struct OfflineComparison

@@ -91,21 +91,13 @@ TEST(SystemFileNode, TrajectoryMatchesOfflineIntegrationBitForBit)
   // and theta1 that of the paused step (its sample is the last one received).
   const auto holds = [&](double tau1, double push, double theta1)
   {
-    while (ros::WallTime::now() < deadline)
-    {
-      const auto eq = call<GetEquations>(kNs + "/get_equations");
-      if (eq.response.generalized_force.size() == 2 &&
-          std::abs(eq.response.generalized_force[0] - (tau1 + push * std::cos(theta1))) < 1e-12)
-        return true;
-      ros::WallDuration(0.002).sleep();
-    }
-    return false;
+    return untilGeneralizedForce(kNs, deadline,
+                                 [&](const std::vector<double>& q) {
+                                   return q.size() == 2 && std::abs(q[0] - (tau1 + push * std::cos(theta1))) < 1e-12;
+                                 });
   };
 
-  setPaused(kNs, true);
-  call<std_srvs::Empty>(kNs + "/reset");
-  ros::WallDuration(0.3).sleep();
-  recorder.start();
+  recordFromReset(kNs, recorder);
   publish(0.5, 0.0);
   ASSERT_TRUE(holds(0.5, 0.0, 0.0));
   setPaused(kNs, false);

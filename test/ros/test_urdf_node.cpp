@@ -226,25 +226,18 @@ TEST(UrdfNode, EffortsByNameMoveItAsTheOfflineSimulationBitForBit)
   // get_equations evaluates Q at the node's state and held input: Q = tau - b q', q' the paused step's.
   const auto holds = [&](const Eigen::VectorXd& tau)
   {
-    while (ros::WallTime::now() < deadline)
-    {
-      const auto eq = call<GetEquations>(kNs + "/get_equations");
-      const StepSample last = recorder.last();
-      Eigen::VectorXd expected = tau;
-      for (int j = 0; j < n && last.qd.size() == n; ++j)
-        expected[j] -= dampingOf(*model, j) * last.qd[j];
-      if (eq.response.generalized_force.size() == static_cast<std::size_t>(n) &&
-          (vec(eq.response.generalized_force) - expected).norm() < 1e-9)
-        return true;
-      ros::WallDuration(0.002).sleep();
-    }
-    return false;
+    return untilGeneralizedForce(kNs, deadline,
+                                 [&](const std::vector<double>& q)
+                                 {
+                                   const StepSample last = recorder.last();
+                                   Eigen::VectorXd expected = tau;
+                                   for (int j = 0; j < n && last.qd.size() == n; ++j)
+                                     expected[j] -= dampingOf(*model, j) * last.qd[j];
+                                   return q.size() == static_cast<std::size_t>(n) && (vec(q) - expected).norm() < 1e-9;
+                                 });
   };
 
-  setPaused(kNs, true);
-  call<std_srvs::Empty>(kNs + "/reset");
-  ros::WallDuration(0.3).sleep();
-  recorder.start();
+  recordFromReset(kNs, recorder);
   // Phase 1: two joints by name. Phase 2: one more by name (the others keep theirs), after two refused messages;
   // then all of them in joint order on generalized_force.
   Eigen::VectorXd first = Eigen::VectorXd::Zero(n);
