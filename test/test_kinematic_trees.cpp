@@ -583,6 +583,11 @@ TEST(Inertia, RefusesWhatNoBodyHas)
   for (const std::array<double, 6>& none : std::vector<std::array<double, 6>>{
            {-1, 1, 1, 0, 0, 0}, {1, 1, 2.001, 0, 0, 0}, {1, 1, 1, 1.5, 0, 0}, {1, 1, std::nan(""), 0, 0, 0}})
     EXPECT_NE(inertiaViolation(none).find("inertia tensor"), std::string::npos);
+  // The tree's own check (inertiaIndefiniteness) lets the triangle inequality go: a URDF's rounding is warned of.
+  EXPECT_EQ(inertiaIndefiniteness({1, 1, 2.001, 0, 0, 0}), "");
+  for (const std::array<double, 6>& indefinite :
+       std::vector<std::array<double, 6>>{{-1, 1, 1, 0, 0, 0}, {1, 1, 1, 1.5, 0, 0}, {1, 1, std::nan(""), 0, 0, 0}})
+    EXPECT_NE(inertiaIndefiniteness(indefinite).find("inertia tensor"), std::string::npos);
 }
 
 TEST(KinematicTree, RefusesWhatIsNoTree)
@@ -594,7 +599,7 @@ TEST(KinematicTree, RefusesWhatIsNoTree)
   tree.links[2].axis = {1, 1, 0};
   EXPECT_THROW(treeModel(tree), std::invalid_argument);
   tree = arm();
-  tree.links[1].inertia = {1.0, 1.0, 3.0, 0, 0, 0};  // izz above ixx + iyy
+  tree.links[1].inertia = {1.0, 1.0, -3.0, 0, 0, 0};  // a negative principal moment
   EXPECT_THROW(treeModel(tree), std::invalid_argument);
   tree = arm();
   tree.links[4].joint = tree.links[2].joint;

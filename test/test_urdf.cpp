@@ -5,10 +5,13 @@
 // M, C q' + G and link frames equal KDL's at random states; the URDF as a tree file; energy conserved without
 // damping and taken by it as the ledger says; and bad URDFs refused with the element named.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <random>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -92,45 +95,66 @@ std::string refusal(const std::string& xml)
 }
 
 // M and h = C q' + G against KDL's tree solver of Newton-Euler on kdl_parser's tree from the same text (fixed links
-// included), h as the torques at q'' = 0 and M's column j as those at q'' = e_j less G; q'' against M_KDL^-1 (-h_KDL -
-// b q', to 1e-14 relative per unit of M's condition number, which it carries); T + U against q'^T M_KDL q' / 2 and -sum
-// m g . c over KDL's segments (their centres by KDL's forward kinematics); and every URDF link's frame (a moving
-// link's, or one fixed to it) against KDL's forward kinematics, at 1,000 random states: 1e-12 relative.
+// included; kdl_parser ignores <mimic>, so a mimic joint is one of KDL's joints): with J the constant map from the
+// coordinates to the joints (q_joints = J q + c; J = I without mimics), M = J^T M_KDL J and h = J^T h_KDL at the
+// joints' values, h as KDL's torques at q'' = 0 and M_KDL's column j as those at q'' = e_j less G; Q = -J^T b J q';
+// q'' against M^-1 (Q - h), to 1e-14 relative per unit of M's condition number, which it carries; T + U against
+// q'^T M q' / 2 and -sum m g . c over KDL's segments (their centres by KDL's forward kinematics); and every URDF
+// link's frame (a moving link's, or one fixed to it) against KDL's forward kinematics, at 1,000 random states (joints
+// with limits inside them): 1e-12 relative.
 void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
 {
   KDL::Tree kdl_tree;
   ASSERT_TRUE(kdl_parser::treeFromString(xml, kdl_tree));
-  const int n = static_cast<int>(robot.tree.links.size());
-  ASSERT_EQ(kdl_tree.getNrOfJoints(), static_cast<unsigned>(n));
+  const int links = static_cast<int>(robot.tree.links.size()), n = robot.tree.coordinateCount();
+  ASSERT_EQ(kdl_tree.getNrOfJoints(), static_cast<unsigned>(links));
   // KDL's joint numbers by joint name, to the tree's order.
-  std::vector<int> kdl_index(n, -1);
+  std::vector<int> kdl_index(links, -1);
   for (const auto& [name, element] : kdl_tree.getSegments())
   {
     const KDL::Joint& j = GetTreeElementSegment(element).getJoint();
-    for (int k = 0; k < n; ++k)
+    for (int k = 0; k < links; ++k)
       if (j.getType() != KDL::Joint::None && j.getName() == robot.tree.links[k].joint)
         kdl_index[k] = static_cast<int>(GetTreeElementQNr(element));
   }
-  for (int k = 0; k < n; ++k)
+  for (int k = 0; k < links; ++k)
     ASSERT_GE(kdl_index[k], 0) << robot.tree.links[k].joint;
+  const std::vector<int> coordinate = robot.tree.coordinateOf();
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(links, n);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(links), b(links);
+  for (int k = 0; k < links; ++k)
+  {
+    j(k, coordinate[k]) = robot.tree.links[k].multiplier;
+    c[k] = robot.tree.links[k].offset;
+    b[k] = robot.tree.links[k].damping;
+  }
+  // A coordinate's range: its joint's limits where it has them, else [-2, 2].
+  std::vector<std::pair<double, double>> range(n, {-2.0, 2.0});
+  for (int k = 0; k < links; ++k)
+    if (robot.tree.links[k].mimic < 0 && robot.joints[k].limited)
+      range[coordinate[k]] = {std::max(-2.0, robot.joints[k].lower), std::min(2.0, robot.joints[k].upper)};
   KDL::TreeIdSolver_RNE newton_euler(kdl_tree, KDL::Vector(0, 0, -9.81));
   KDL::TreeFkSolverPos_recursive kinematics(kdl_tree);
+  std::set<std::string> fixed_to_root;
+  for (const UrdfLinkFrame& link : robot.frames)
+    if (link.body < 0)
+      fixed_to_root.insert(link.name);
   const auto model = treeModel(robot.tree);
   std::mt19937_64 rng(7);
   double worst = 0.0, frames = 0.0;
   const auto kdlJoints = [&](const Eigen::VectorXd& v)
   {
-    KDL::JntArray out(n);
-    for (int k = 0; k < n; ++k)
+    KDL::JntArray out(links);
+    for (int k = 0; k < links; ++k)
       out(kdl_index[k]) = v[k];
     return out;
   };
   const auto torques = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd)
   {
-    KDL::JntArray out(n);
+    KDL::JntArray out(links);
     EXPECT_GE(newton_euler.CartToJnt(kdlJoints(q), kdlJoints(qd), kdlJoints(qdd), KDL::WrenchMap(), out), 0);
-    Eigen::VectorXd tau(n);
-    for (int k = 0; k < n; ++k)
+    Eigen::VectorXd tau(links);
+    for (int k = 0; k < links; ++k)
       tau[k] = out(kdl_index[k]);
     return tau;
   };
@@ -138,23 +162,26 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
   for (int trial = 0; trial < 1000; ++trial)
   {
     State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
-    for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k)
     {
-      s.position[j] = uniform(rng, -2.0, 2.0);
-      s.velocity[j] = uniform(rng, -2.0, 2.0);
+      s.position[k] = uniform(rng, range[k].first, range[k].second);
+      s.velocity[k] = uniform(rng, -2.0, 2.0);
     }
+    const Eigen::VectorXd q = j * s.position + c, qd = j * s.velocity, zero = Eigen::VectorXd::Zero(links);
     const Dynamics d = model->dynamics(s, 0.0, model->zeroInput());
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), gravity = torques(s.position, zero, zero);
-    Eigen::MatrixXd m(n, n);
-    for (int j = 0; j < n; ++j)
-      m.col(j) = torques(s.position, zero, Eigen::VectorXd::Unit(n, j)) - gravity;
-    const Eigen::VectorXd h = torques(s.position, s.velocity, zero);
+    const Eigen::VectorXd gravity = torques(q, zero, zero);
+    Eigen::MatrixXd m_joints(links, links);
+    for (int k = 0; k < links; ++k)
+      m_joints.col(k) = torques(q, zero, Eigen::VectorXd::Unit(links, k)) - gravity;
+    const Eigen::MatrixXd m = j.transpose() * m_joints * j;
+    const Eigen::VectorXd h = j.transpose() * torques(q, qd, zero);
     worst = std::max(worst, (d.mass_matrix - m).lpNorm<Eigen::Infinity>() / m.lpNorm<Eigen::Infinity>());
     worst = std::max(worst, relativeError(d.bias, h));  // h: no damping in it
-    Eigen::VectorXd damping(n);
-    for (int j = 0; j < n; ++j)
-      damping[j] = -robot.tree.links[j].damping * s.velocity[j];
-    EXPECT_EQ(d.generalized_force, damping);  // Q = -b q', exactly
+    const Eigen::VectorXd damping = -(j.transpose() * b.asDiagonal() * j) * s.velocity;
+    if (robot.tree.hasMimics())
+      EXPECT_LE(relativeError(d.generalized_force, damping), 1e-15);
+    else
+      EXPECT_EQ(d.generalized_force, damping);  // Q = -b q', exactly
     // q'' carries M's condition number: both sides solve M q'' = Q - h, with M and h equal to rounding.
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(m);
     const double condition = spectrum.eigenvalues().maxCoeff() / spectrum.eigenvalues().minCoeff();
@@ -162,13 +189,15 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
     accelerations = std::max(accelerations, error / condition);
     worst_acceleration = std::max(worst_acceleration, error);
     worst_condition = std::max(worst_condition, condition);
-    // T + U from KDL: its M, and its segments' centres of mass (the root's, which does not move, left out).
+    // T + U from KDL: its M, and its segments' centres of mass (the root's, and those of links fixed to it, which do
+    // not move, left out).
     double potential = 0.0;
     for (const auto& [name, element] : kdl_tree.getSegments())
     {
       const KDL::Segment& segment = GetTreeElementSegment(element);
       KDL::Frame frame;
-      if (name == kdl_tree.getRootSegment()->first || kinematics.JntToCart(kdlJoints(s.position), frame, name) < 0)
+      if (name == kdl_tree.getRootSegment()->first || fixed_to_root.count(name) != 0 ||
+          kinematics.JntToCart(kdlJoints(q), frame, name) < 0)
         continue;
       potential -= segment.getInertia().getMass() * -9.81 * (frame * segment.getInertia().getCOG()).z();
     }
@@ -176,25 +205,25 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
     energies = std::max(energies, std::abs(d.kinetic_energy + d.potential_energy - kinetic - potential) /
                                       (std::abs(kinetic) + std::abs(potential)));
     // Each link: its body's pose by the tree, then its fixed offset, against KDL's frame of the segment.
-    const std::vector<LinkPose<double>> poses = linkPoses(robot.tree, s.position.data());
-    const KDL::JntArray q = kdlJoints(s.position);
+    const std::vector<LinkPose<double>> poses = linkPoses(robot.tree, q.data());
+    const KDL::JntArray kdl_q = kdlJoints(q);
     for (const UrdfLinkFrame& link : robot.frames)
     {
       if (link.body < 0)
         continue;
       const LinkPose<double>& body = poses[link.body];
       KDL::Frame expected;
-      ASSERT_GE(kinematics.JntToCart(q, expected, link.name), 0) << link.name;
+      ASSERT_GE(kinematics.JntToCart(kdl_q, expected, link.name), 0) << link.name;
       for (int a = 0; a < 3; ++a)
       {
         double p = body.origin[a];
-        for (int b = 0; b < 3; ++b)
+        for (int e = 0; e < 3; ++e)
         {
-          p += body.rotation[3 * a + b] * link.translation[b];
+          p += body.rotation[3 * a + e] * link.translation[e];
           double r = 0.0;
-          for (int c = 0; c < 3; ++c)
-            r += body.rotation[3 * a + c] * link.rotation[3 * c + b];
-          frames = std::max(frames, std::abs(r - expected.M(a, b)));
+          for (int f = 0; f < 3; ++f)
+            r += body.rotation[3 * a + f] * link.rotation[3 * f + e];
+          frames = std::max(frames, std::abs(r - expected.M(a, e)));
         }
         frames = std::max(frames, std::abs(p - expected.p(a)));
       }
@@ -205,9 +234,9 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
   EXPECT_LE(energies, 1e-12);
   EXPECT_LE(frames, 1e-12);
   std::printf(
-      "%s, 1,000 states against KDL: M, C q' + G %.1e relative; q'' %.1e (%.1e per unit of M's condition "
-      "number, which reaches %.0f); T + U %.1e; the links' frames %.1e\n",
-      robot.tree.name.c_str(), worst, worst_acceleration, accelerations, worst_condition, energies, frames);
+      "%s (%d joints, %d coordinates), 1,000 states against KDL: M, C q' + G %.1e relative; q'' %.1e (%.1e per unit "
+      "of M's condition number, which reaches %.1e); T + U %.1e; the links' frames %.1e\n",
+      robot.tree.name.c_str(), links, n, worst, worst_acceleration, accelerations, worst_condition, energies, frames);
 }
 
 std::string shippedUrdf(const std::string& file)
@@ -272,6 +301,43 @@ TEST(Urdf, ShippedRobotsEqualKdlParsersReading)
     const UrdfRobot robot = readUrdfFile(path);
     ASSERT_EQ(robot.tree.links.size(), joints) << file;
     expectSameAsKdl(shippedUrdf(file), robot);
+  }
+}
+
+// Any robot's URDF, as a user checks their own: LAGRANGIAN_SIM_TEST_URDFS=ROBOT.urdf[:OTHER.urdf...] runs the
+// comparison with KDL above on each, and the node's route (the URDF as a tree file, compiled) against the tree's own
+// model bit for bit. Without the variable there is nothing to check, and the test says so as a skip.
+TEST(Urdf, GivenRobotsEqualKdlParsersReading)
+{
+  const char* given = std::getenv("LAGRANGIAN_SIM_TEST_URDFS");
+  if (given == nullptr || *given == '\0')
+    GTEST_SKIP() << "set LAGRANGIAN_SIM_TEST_URDFS to a URDF (or several, separated by ':') to check it against KDL";
+  std::stringstream paths(given);
+  for (std::string path; std::getline(paths, path, ':');)
+  {
+    if (path.empty())
+      continue;
+    SCOPED_TRACE(path);
+    std::ifstream in(path);
+    ASSERT_TRUE(in) << "cannot read " << path;
+    const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const UrdfRobot robot = readUrdf(xml, path);
+    expectSameAsKdl(xml, robot);
+    const auto tree = treeModel(robot.tree);
+    const auto compiled = compileSystemModel(urdfSystemFile(robot, path));
+    const int n = tree->coordinateCount();
+    std::mt19937_64 rng(5);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+      State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
+      for (int k = 0; k < n; ++k)
+      {
+        s.position[k] = uniform(rng, -1.0, 1.0);
+        s.velocity[k] = uniform(rng, -1.0, 1.0);
+      }
+      EXPECT_EQ(compiled->dynamics(s, 0.0, compiled->zeroInput()).acceleration,
+                tree->dynamics(s, 0.0, tree->zeroInput()).acceleration);
+    }
   }
 }
 
@@ -472,9 +538,22 @@ TEST(Urdf, BadUrdfsAreRefusedByName)
   expect(head + "<link name=\"arm\"/>" + joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 1") +
              "</robot>",
          "link 'arm' moves (joint 'shoulder') but has no <inertial>");
-  expect(head + link("arm", 1, "xyz=\"0 0 0\"", "ixx=\"1\" iyy=\"1\" izz=\"3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"") +
+  expect(head + link("arm", 1, "xyz=\"0 0 0\"", "ixx=\"-1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"") +
              joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 1") + "</robot>",
-         "link 'arm' (0): the inertia tensor has principal moments");
+         "link 'arm' (0): the inertia tensor has principal moments -1, 1, 1 kg m^2, which no body has (they must be "
+         "at least 0)");
+  // Moments breaking only the triangle inequality (CAD exports round them so): simulated as given, with a warning
+  // naming the link, as KDL and Gazebo take them; the tree file carries the warning to the node and the tools.
+  const UrdfRobot rounded = readUrdf(
+      head + link("arm", 1, "xyz=\"0 0 0\"", "ixx=\"1\" iyy=\"1\" izz=\"2.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"") +
+          joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 1") + "</robot>",
+      "rounded.urdf");
+  ASSERT_EQ(rounded.warnings.size(), 1u);
+  EXPECT_EQ(rounded.warnings[0],
+            "rounded.urdf: link 'arm' (with the links fixed to it): the inertia tensor has principal moments 1, 1, "
+            "2.01 kg m^2, which no body has (they must be at least 0, each at most the sum of the other two); it is "
+            "simulated as given, as KDL and Gazebo take it");
+  EXPECT_EQ(urdfSystemFile(rounded, "rounded.urdf").warnings, rounded.warnings);
   expect(head + "</robot>", "robot 'bad' has no movable joint");
   const std::string two =
       head + arm + link("hand", 1, "xyz=\"0 0 0\"", "ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"") +

@@ -62,7 +62,7 @@ void KinematicTree::validate() const
         throw std::invalid_argument(what + ": the centre of mass is not finite");
     if (!(l.damping >= 0.0) || !std::isfinite(l.damping))
       throw std::invalid_argument(what + ": the damping of joint '" + l.joint + "' must be finite and at least 0");
-    const std::string inertia = inertiaViolation(l.inertia);
+    const std::string inertia = inertiaIndefiniteness(l.inertia);
     if (!inertia.empty())
       throw std::invalid_argument(what + ": " + inertia);
     if (l.mimic >= 0 && (l.mimic >= static_cast<int>(links.size()) || l.mimic == static_cast<int>(i) ||

@@ -84,6 +84,8 @@ SimulatorSetup readSimulatorSetup(ParameterReader& params, const std::string& sy
   const auto start = ros::WallTime::now();
   std::string from;
   const SystemFile file = readSystemSource(params, from);
+  for (const std::string& warning : file.warnings)
+    ROS_WARN("%s", warning.c_str());
   setup.system = file.derivation.system;
   setup.make_models = [file](ParameterSource& source)
   {

@@ -357,11 +357,18 @@ void readParameterValues(SystemFile& f, ParameterSource& source)
     f.parameter_values[i] = source.number(f.parameters[i].name, f.parameter_values[i], f.parameters[i].unit);
 }
 
+void printWarnings(const SystemFile& file, std::ostream& out)
+{
+  for (const std::string& w : file.warnings)
+    out << "warning: " << w << "\n";
+}
+
 Formulations makeToolFormulations(const std::string& system, ParameterSource& source)
 {
   if (!isSystemFilePath(system))
     return makeFormulations(system, source);
   SystemFile f = readSystemFile(system);
+  printWarnings(f);
   readParameterValues(f, source);
   return compileSystemFormulations(f);
 }
@@ -371,6 +378,7 @@ std::shared_ptr<const Model> makeToolModel(const std::string& system, ParameterS
   if (!isSystemFilePath(system))
     return makeModel(system, source);
   SystemFile f = readSystemFile(system);
+  printWarnings(f);
   readParameterValues(f, source);
   return compileSystemModel(f);
 }

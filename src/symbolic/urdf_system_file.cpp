@@ -225,7 +225,9 @@ std::string dampingParameterName(const std::string& joint)
 
 SystemFile urdfSystemFile(const UrdfRobot& robot, const std::string& source)
 {
-  return UrdfFileBuilder(robot, source).build();
+  SystemFile file = UrdfFileBuilder(robot, source).build();
+  file.warnings = robot.warnings;
+  return file;
 }
 
 bool isUrdfPath(const std::string& path)

@@ -380,6 +380,7 @@ int main(int argc, char** argv)
       if (!options.options.empty())
         throw std::invalid_argument("a system file has no options (--option, --spring-model): " + system);
       SystemFile f = readSystemFile(system, options);
+      printWarnings(f);
       if (f.tree.links.size() <= kDerivedTreeJoints)
         deriveTreeFile(f, options);
       if (f.derived)

@@ -1,5 +1,7 @@
 #include "lagrangian_sim/urdf/urdf_robot.h"
 
+#include "lagrangian_sim/model/inertia.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -221,6 +223,10 @@ public:
         throw std::invalid_argument(source_ + ": link '" + l.name + "' moves (joint '" + l.joint +
                                     "') but has no <inertial>, nor any link fixed to it: it would have no mass");
       bodies_[i].into(l);
+      const std::string violation = inertiaViolation(l.inertia);
+      if (!violation.empty() && inertiaIndefiniteness(l.inertia).empty())
+        robot_.warnings.push_back(source_ + ": link '" + l.name + "' (with the links fixed to it): " + violation +
+                                  "; it is simulated as given, as KDL and Gazebo take it");
     }
     try
     {

@@ -12,5 +12,10 @@ namespace lagrangian_sim
 /// each at most the sum of the other two (to 1e-12 of the largest). Otherwise why not, with the principal moments,
 /// e.g. "the inertia tensor has principal moments 0.1, 0.1, 0.5 kg m^2, which no body has (...)".
 std::string inertiaViolation(const std::array<double, 6>& inertia);
+/// The weaker check the dynamics needs: empty if the tensor is finite and positive semidefinite (its principal
+/// moments at least 0, to 1e-12 of the largest), whether or not a body could have it. A URDF's tensor that passes
+/// this but not inertiaViolation (CAD exports often break the triangle inequality by rounding) is simulated as
+/// given, with a warning, as KDL and Gazebo take it.
+std::string inertiaIndefiniteness(const std::array<double, 6>& inertia);
 
 }  // namespace lagrangian_sim

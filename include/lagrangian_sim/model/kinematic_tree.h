@@ -59,8 +59,9 @@ struct BasicKinematicTree
   std::array<P, 3> gravity{{P(0), P(0), P(-9.81)}};  ///< m/s^2, in world axes
 
   /// Throws std::invalid_argument naming the first link that is not a link of a tree: a parent not before it, an
-  /// axis not of unit length, an origin rotation that is not one, a negative mass, an inertia no body has (a
-  /// principal moment below 0 or above the sum of the other two), a negative damping, a name given twice, a mimic of
+  /// axis not of unit length, an origin rotation that is not one, a negative mass, an inertia that is not positive
+  /// semidefinite (inertiaIndefiniteness: the front ends check the triangle inequality too, or warn), a negative
+  /// damping, a name given twice, a mimic of
   /// no link or of a mimic, a multiplier or offset not finite. (Numeric trees only.)
   void validate() const;
 

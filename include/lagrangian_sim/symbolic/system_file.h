@@ -7,6 +7,7 @@
 // line and column in every message.
 #pragma once
 
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ struct SystemFile
   std::vector<double> initial_velocity;
   std::vector<std::array<double, 2>> domains;  ///< each coordinate's [lo, hi] (+-inf when the file gives none)
   std::string description;
+  /// What the reader let pass but the user should hear (a URDF's UrdfRobot::warnings): the node logs each as a
+  /// warning, the tools print each on stderr.
+  std::vector<std::string> warnings;
   /// As data, for the model's description: name, symbol, unit, the file's value as default and value, domain
   /// (positive, non-negative or finite, from min), description; and each one's min (-inf when the file gives none).
   std::vector<ParameterDescription> parameters;
@@ -136,8 +140,12 @@ Formulations compileSystemFormulations(const SystemFile& f);
 /// compileSystemModel checks them.
 void readParameterValues(SystemFile& f, ParameterSource& source);
 
+/// Each of the file's warnings on `out`, a line "warning: ..." each: how the command-line tools say them.
+void printWarnings(const SystemFile& file, std::ostream& out = std::cerr);
+
 /// The model a command-line tool names: a system file (isSystemFilePath; its parameters from `source`, the file's
-/// values as defaults) or a built-in system (makeModel). Throws std::invalid_argument like those.
+/// values as defaults, its warnings printed) or a built-in system (makeModel). Throws std::invalid_argument like
+/// those.
 std::shared_ptr<const Model> makeToolModel(const std::string& system, ParameterSource& source);
 
 /// The same with both formulations and the presentation (makeFormulations, or compileSystemFormulations).

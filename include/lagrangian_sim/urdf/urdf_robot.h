@@ -53,13 +53,16 @@ struct UrdfRobot
   std::vector<UrdfJoint> joints;      ///< per tree link (a mimic joint's too), in the tree's order
   std::vector<UrdfLinkFrame> frames;  ///< every URDF link, the root first
   std::string root;                   ///< the root link's name
+  /// What the URDF has that no body could have but the dynamics takes (an inertia breaking the triangle inequality,
+  /// as CAD exports round them), each naming the link: simulated as given, as KDL and Gazebo do.
+  std::vector<std::string> warnings;
 };
 
 /// The robot of the URDF text `xml` (`source` names it in messages); a <mimic> joint a tree link that follows its
 /// leader's coordinate. Throws std::invalid_argument naming the element: a text urdfdom cannot read (with its own
 /// message, or the joints of a cycle), a floating or planar joint, a mimic of no movable joint with a value of its
-/// own, an axis of zero length, an inertia no body has, a moving link with no mass or inertia on it or fixed to it,
-/// no movable joint.
+/// own, an axis of zero length, an inertia that is not positive semidefinite, a moving link with no mass or inertia on
+/// it or fixed to it, no movable joint.
 UrdfRobot readUrdf(const std::string& xml, const std::string& source);
 /// The same from a file.
 UrdfRobot readUrdfFile(const std::string& path);
