@@ -291,6 +291,11 @@ add_executable(${PROJECT_NAME}_accuracy_cost bench/accuracy_cost.cpp)
 target_link_libraries(${PROJECT_NAME}_accuracy_cost ${PROJECT_NAME}_symbolic)
 target_compile_options(${PROJECT_NAME}_accuracy_cost PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
 install(TARGETS ${PROJECT_NAME}_accuracy_cost RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The node benchmark's anchor: a roscpp node that only publishes a JointState at a fixed rate (ROS's own share).
+add_executable(${PROJECT_NAME}_publisher_floor bench/publisher_floor.cpp)
+target_link_libraries(${PROJECT_NAME}_publisher_floor ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_publisher_floor PRIVATE ${LAGRANGIAN_SIM_CXX_FLAGS})
+install(TARGETS ${PROJECT_NAME}_publisher_floor RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # KDL (liborocos-kdl-dev) and kdl_parser (libkdl-parser-dev): the tests' rigid-body reference, and an anchor of the
 # robot benchmark.
 find_package(orocos_kdl QUIET)

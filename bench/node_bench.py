@@ -13,8 +13,10 @@
      sample where the force computed from it is applied (p50, p99). Target: p99 below one period at 1 kHz.
 
 Run: scripts/bench (or, with the package's devel space sourced, /usr/bin/python3 bench/node_bench.py [SYSTEM]).
-With SYSTEM a robot's URDF (ROBOT.urdf: lagrangian_node's ~urdf_file), it measures the start-up, real time at 1 kHz and
-the fast mode beside the double pendulum's system file.
+With SYSTEM a robot's URDF (ROBOT.urdf: lagrangian_node's ~urdf_file), it measures the start-up, real time at 1 kHz
+(twice, interleaved with the same robot at rest without gravity, whose CPU is all but the integration's), the
+anchor lagrangian_sim_publisher_floor (a roscpp node that only publishes a JointState of as many joints at 1 kHz: ROS's
+own share of the CPU), and the fast mode beside the double pendulum's system file.
 It starts its own master on port 11399 and stops everything it started.
 
   /usr/bin/python3 bench/node_bench.py --fast [--before DIR] [--rounds N] [SYSTEM]
@@ -101,10 +103,12 @@ class Recorder:
     def __init__(self, topic):
         self.lock = threading.Lock()
         self.stamps = []
+        self.names = []
         self.recording = False
         self.sub = rospy.Subscriber(topic, JointState, self.cb, queue_size=100000, tcp_nodelay=True)
 
     def cb(self, msg):
+        self.names = msg.name
         if self.recording:
             with self.lock:
                 self.stamps.append(msg.header.stamp.to_sec())
@@ -142,8 +146,11 @@ def start_up(system, runs=5):
     return sorted(times)[len(times) // 2]
 
 
-def real_time_1khz(system, seconds=10.0, diagnostic_period=1.0):
-    node = Node(system, "bench_rt", {"publish_rate": 1000.0, "log_period": 0.0, "diagnostic_period": diagnostic_period})
+def real_time_1khz(system, seconds=10.0, diagnostic_period=1.0, extra=None):
+    params = {"publish_rate": 1000.0, "log_period": 0.0, "diagnostic_period": diagnostic_period}
+    params.update(extra or {})
+    node = Node(system, "bench_rt", params)
+    rec = None
     try:
         rec = Recorder("/bench_rt/joint_states")
         wait_for("/bench_rt/joint_states", JointState)
@@ -155,9 +162,32 @@ def real_time_1khz(system, seconds=10.0, diagnostic_period=1.0):
         rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
         jitter = [abs(p - 1e-3) * 1e3 for p in periods]
         return {"rate": rate, "p50": percentile(jitter, 50), "p99": percentile(jitter, 99),
-                "max": max(jitter), "cpu": 100.0 * (c1 - c0) / (w1 - w0), "samples": len(stamps)}
+                "max": max(jitter), "cpu": 100.0 * (c1 - c0) / (w1 - w0), "samples": len(stamps),
+                "names": rec.names}
     finally:
+        if rec:  # one subscriber per run: an old one left connected would cost the next node a send per sample
+            rec.sub.unregister()
         node.stop()
+
+
+def publisher_floor(joints, seconds=10.0):
+    """CPU (% of a core) of lagrangian_sim_publisher_floor publishing a JointState at 1 kHz to one subscriber."""
+    proc = subprocess.Popen([executable("lagrangian_sim_publisher_floor"), "__ns:=/bench_floor", "_joints:=%d" % joints,
+                             "_rate:=1000"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rec = None
+    try:
+        rec = Recorder("/bench_floor/joint_states")
+        wait_for("/bench_floor/joint_states", JointState)
+        time.sleep(1.0)
+        c0, w0 = cpu_seconds(proc.pid), time.monotonic()
+        rec.window(seconds)
+        c1, w1 = cpu_seconds(proc.pid), time.monotonic()
+        return 100.0 * (c1 - c0) / (w1 - w0)
+    finally:
+        if rec:
+            rec.sub.unregister()
+        proc.send_signal(signal.SIGINT)
+        proc.wait(5)
 
 
 def node_alone(system):
@@ -316,7 +346,11 @@ def fast_only(system, rounds, before):
 def robot(urdf, beside="package://lagrangian_sim/system_files/double_pendulum.yaml"):
     """lagrangian_node on a robot's URDF: start-up, real time at 1 kHz, and the fast mode beside a system file's."""
     st = start_up(urdf)
-    rt = real_time_1khz(urdf)
+    # The arm falling and flailing, then the same arm at rest without gravity (the same samples and messages, the
+    # integration nearly free), twice, interleaved: what the integration costs, and what the rest does.
+    runs = [real_time_1khz(urdf, extra={"gravity": 0.0} if k % 2 else None) for k in range(4)]
+    rt, rest = runs[2], runs[3]
+    floors = [publisher_floor(len(rt["names"])) for _ in range(2)]
     fast, fast_file = as_fast_as_possible(urdf), as_fast_as_possible(beside, ns="bench_fast_file")
     print("\n%s, %s" % (urdf, time.strftime("%Y-%m-%d")))
     print("| measurement | result | target |\n|---|---|---|")
@@ -324,7 +358,11 @@ def robot(urdf, beside="package://lagrangian_sim/system_files/double_pendulum.ya
     print("| real time, publish_rate 1000: rate | %.2f Hz (%+.3f %%) | within 0.5 %% |"
           % (rt["rate"], 100.0 * (rt["rate"] - 1000.0) / 1000.0))
     print("| period jitter p50 / p99 / max | %.3f / %.3f / %.3f ms | p99 < 1 ms |" % (rt["p50"], rt["p99"], rt["max"]))
-    print("| node CPU at 1 kHz | %.1f %% of one core | < 10 %% |" % rt["cpu"])
+    print("| node CPU at 1 kHz | %.1f %% of one core (%.1f %% in the first run) | < 10 %% |" % (rt["cpu"], runs[0]["cpu"]))
+    print("| the same at rest without gravity: all but the integration | %.1f %% (%.1f %%) | |"
+          % (rest["cpu"], runs[1]["cpu"]))
+    print("| anchor: a roscpp node only publishing a %d-joint JointState at 1 kHz (lagrangian_sim_publisher_floor), "
+          "the same subscriber | %.1f %%, %.1f %% | |" % (len(rt["names"]), floors[0], floors[1]))
     print("| real_time_factor 0, 100 Hz output, one subscriber | %.0f simulated s per wall s; %s beside it: %.0f | |"
           % (fast["speed"], beside.rsplit("/", 1)[-1], fast_file["speed"]))
 

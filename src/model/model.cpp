@@ -52,6 +52,22 @@ double Model::kineticEnergy(const State& state, double t) const
   return dynamics(state, t, zeroInput()).kinetic_energy;
 }
 
+namespace
+{
+// An upper bound on the condition number of the symmetric matrix s with unit diagonal, without its eigenvalues
+// (infinity if it is not positive definite): the largest eigenvalue is at most the largest absolute row sum, and the
+// smallest at least 1 / trace(s^-1), trace(s^-1) being |L^-1|_F^2 for the Cholesky factor L. At most n^2 times the
+// condition number itself, and a fraction of an eigenvalue solver's cost: most states pass on it.
+double conditionBound(const Eigen::MatrixXd& s)
+{
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(s);
+  if (cholesky.info() != Eigen::Success)
+    return std::numeric_limits<double>::infinity();
+  const Eigen::MatrixXd inverse_factor = cholesky.matrixL().solve(Eigen::MatrixXd::Identity(s.rows(), s.cols()));
+  return s.cwiseAbs().rowwise().sum().maxCoeff() * inverse_factor.squaredNorm();
+}
+}  // namespace
+
 std::string massMatrixViolation(const double* m, int n, const std::vector<CoordinateInfo>& coordinates, int digits)
 {
   // Judged with numbers only; a message is written only for a matrix that fails (this runs every output step).
@@ -83,6 +99,8 @@ std::string massMatrixViolation(const double* m, int n, const std::vector<Coordi
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k)
           s(j, k) = j == k ? 1.0 : m[j * n + k] / std::sqrt(m[j * n + j] * m[k * n + k]);
+      if (conditionBound(s) * std::numeric_limits<double>::epsilon() <= std::pow(10.0, -digits))
+        return {};
       const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s, Eigen::EigenvaluesOnly);
       lo = eig.eigenvalues().minCoeff();
       hi = eig.eigenvalues().maxCoeff();
