@@ -4,8 +4,8 @@
 // treeModel); q'' (Model::forwardDynamics on 1,024 pre-drawn states); KDL's route to q'' (kdl_parser's tree: for a
 // chain, ChainDynParam's M, C q' and G, then an LDLT solve; for a tree, which ChainDynParam cannot take, M from n
 // Newton-Euler passes of TreeIdSolver_RNE with unit accelerations and h from one more, then LDLT; no damping);
-// MuJoCo's mj_loadXML and mj_forward (every stage, with the URDF's damping, as the package's model has it). Not a
-// test: the goals live in docs/performance.md.
+// MuJoCo's mj_loadXML and mj_forward (every stage, with the URDF's damping, as the package's model has it; a URDF's
+// meshes stripped for it). Not a test: the goals live in docs/performance.md.
 //
 // Run: build/devel/lib/lagrangian_sim/lagrangian_sim_robot_bench [--urdf=PATH ...] [Google Benchmark flags]
 // (default: the three URDFs in urdf/ of the lagrangian_sim package, found along ROS_PACKAGE_PATH or
@@ -15,8 +15,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -134,6 +136,21 @@ void kdlAcceleration(benchmark::State& state, const std::string& urdf_path)
 #endif
 
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
+// The URDF as MuJoCo can load it: without the <visual> and <collision> elements that draw meshes (package:// URLs
+// and files MuJoCo cannot open; the dynamics are the <inertial>s'), written beside the temporary directory's other
+// files; the path itself where there is no mesh.
+std::string withoutMeshes(const std::string& path, const std::string& robot)
+{
+  const std::string text = readFileText(path, 64 << 20, "a URDF");
+  if (text.find("<mesh") == std::string::npos)
+    return path;
+  static const std::regex drawn(R"(<(visual|collision)\b[^>]*>((?!</\1>)[\s\S])*?<mesh\b[\s\S]*?</\1>)");
+  const std::string stripped = (std::filesystem::temp_directory_path() / ("lagrangian_sim_robot_bench_" + robot +
+                                                                        ".urdf")).string();
+  std::ofstream(stripped) << std::regex_replace(text, drawn, "");
+  return stripped;
+}
+
 void mujocoStartup(benchmark::State& state, const std::string& urdf_path)
 {
   char error[1000] = "";
@@ -195,9 +212,10 @@ int main(int argc, char** argv)
     benchmark::RegisterBenchmark(("qdd/kdl/" + robot).c_str(), kdlAcceleration, path);
 #endif
 #ifdef LAGRANGIAN_SIM_HAVE_MUJOCO
-    benchmark::RegisterBenchmark(("startup/mujoco/" + robot).c_str(), mujocoStartup, path)
+    const std::string mujoco_path = withoutMeshes(path, robot);
+    benchmark::RegisterBenchmark(("startup/mujoco/" + robot).c_str(), mujocoStartup, mujoco_path)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("qdd/mujoco/" + robot).c_str(), mujocoForward, path);
+    benchmark::RegisterBenchmark(("qdd/mujoco/" + robot).c_str(), mujocoForward, mujoco_path);
 #endif
   }
   int count = static_cast<int>(rest.size());
