@@ -565,6 +565,33 @@ TEST(Urdf, BadUrdfsAreRefusedByName)
   std::string of_fixed = two;
   of_fixed.replace(of_fixed.find("<mimic joint=\"shoulder\""), 24, "<mimic joint=\"nothing\" ");
   expect(of_fixed, "joint 'wrist' (revolute) mimics joint 'nothing', which is no movable joint");
+  // A mimic of a mimic: 'tip_joint' follows 'wrist' (3 q_wrist - 1), which follows 'shoulder' (2 q_shoulder): it is
+  // 6 q_shoulder - 1; and mimics that follow each other in a cycle are refused by their joints.
+  const std::string tip =
+      link("tip", 1, "xyz=\"0 0 0.1\"", "ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"") +
+      "<joint name=\"tip_joint\" type=\"revolute\"><parent link=\"hand\"/><child link=\"tip\"/>"
+      "<axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"
+      "<mimic joint=\"wrist\" multiplier=\"3\" offset=\"-1\"/></joint>";
+  std::string chained = two;
+  chained.insert(chained.find("</robot>"), tip);
+  const UrdfRobot chain = readUrdf(chained, "chained.urdf");
+  ASSERT_EQ(chain.tree.links.size(), 3u);
+  EXPECT_EQ(chain.tree.coordinateCount(), 1);
+  EXPECT_EQ(chain.tree.links[2].mimic, 0);
+  EXPECT_EQ(chain.tree.links[2].multiplier, 6.0);
+  EXPECT_EQ(chain.tree.links[2].offset, -1.0);
+  EXPECT_EQ(chain.joints[2].mimics, "shoulder");
+  const std::string hand =
+      link("hand", 1, "xyz=\"0 0 0\"", "ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"");
+  const std::string follows = "<axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
+  expect(head + arm + hand +
+             link("free", 1, "xyz=\"0 0 0.1\"", "ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"") +
+             joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 1") +
+             "<joint name=\"a\" type=\"revolute\"><parent link=\"arm\"/><child link=\"hand\"/>" + follows +
+             "<mimic joint=\"b\"/></joint><joint name=\"b\" type=\"revolute\"><parent link=\"hand\"/>"
+             "<child link=\"free\"/>" +
+             follows + "<mimic joint=\"a\"/></joint></robot>",
+         "joints 'a', 'b', 'a' mimic each other in a cycle: none has a value of its own");
   expect(head + arm + arm + "</robot>", "link 'arm' is not unique");  // urdfdom's own message
   expect(head + arm + joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 1") +
              joint("back", "revolute", "arm", "base", "xyz=\"0 0 0\"", "0 0 1") + "</robot>",

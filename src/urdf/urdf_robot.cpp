@@ -240,22 +240,50 @@ public:
   }
 
 private:
-  // Each <mimic> joint's leader by name, as a tree link: a movable joint that mimics none.
+  // Each <mimic> joint's leader by name, as a tree link: a movable joint that mimics none. A mimic of a mimic follows
+  // the first leader up the chain, the multipliers and offsets composed (q = a (a' q_0 + b') + b); a chain that comes
+  // back to itself is refused, naming its joints.
   void resolveMimics()
   {
+    const auto index = [&](const std::string& name)
+    {
+      return std::find_if(robot_.joints.begin(), robot_.joints.end(),
+                          [&](const UrdfJoint& k) { return k.name == name; }) -
+             robot_.joints.begin();
+    };
+    std::vector<UrdfJoint> resolved = robot_.joints;
     for (std::size_t i = 0; i < robot_.joints.size(); ++i)
     {
-      const UrdfJoint& j = robot_.joints[i];
+      UrdfJoint& j = resolved[i];
       if (j.mimics.empty())
         continue;
-      const auto leader = std::find_if(robot_.joints.begin(), robot_.joints.end(),
-                                       [&](const UrdfJoint& k) { return k.name == j.mimics; });
-      if (leader == robot_.joints.end() || !leader->mimics.empty())
-        throw std::invalid_argument(source_ + ": joint '" + j.name + "' (" + j.type + ") mimics joint '" + j.mimics +
-                                    "', which is no movable joint with a value of its own (a fixed joint, a mimic, "
-                                    "or none)");
-      robot_.tree.links[i].mimic = static_cast<int>(leader - robot_.joints.begin());
+      std::string chain = "'" + j.name + "'";
+      for (auto leader = index(j.mimics);; leader = index(robot_.joints[leader].mimics))
+      {
+        if (leader == static_cast<long>(robot_.joints.size()))
+          throw std::invalid_argument(source_ + ": joint '" + j.name + "' (" + j.type + ") mimics joint '" +
+                                      robot_.joints[i].mimics +
+                                      "', which is no movable joint with a value of its own (a fixed joint, or "
+                                      "none)" +
+                                      (chain.find(',') == std::string::npos ? "" : " at the end of " + chain));
+        const UrdfJoint& l = robot_.joints[leader];
+        if (static_cast<std::size_t>(leader) == i || chain.find("'" + l.name + "'") != std::string::npos)
+          throw std::invalid_argument(source_ + ": joints " + chain + ", '" + l.name +
+                                      "' mimic each other in a cycle: none has a value of its own");
+        chain += ", '" + l.name + "'";
+        if (l.mimics.empty())
+        {
+          j.mimics = l.name;
+          robot_.tree.links[i].mimic = static_cast<int>(leader);
+          break;
+        }
+        j.offset += j.multiplier * l.offset;
+        j.multiplier *= l.multiplier;
+      }
+      robot_.tree.links[i].multiplier = j.multiplier;
+      robot_.tree.links[i].offset = j.offset;
     }
+    robot_.joints = std::move(resolved);
   }
 
   // Link `link`, fixed to tree link `body` (-1: the root) at `pose` and attached by `joint` (null for the root), and

@@ -26,7 +26,8 @@ struct UrdfJoint
   double effort = 0.0, velocity = 0.0;
   double damping = 0.0;   ///< N m s/rad or N s/m: the generalised force -damping q' (the tree link's damping)
   double friction = 0.0;  ///< Coulomb friction: read, not modelled
-  /// A <mimic> joint's leader (empty: none), and its value multiplier * q_leader + offset (the tree link's mimic).
+  /// A <mimic> joint's leader (empty: none), and its value multiplier * q_leader + offset (the tree link's mimic); a
+  /// mimic of a mimic has the first joint up its chain with a value of its own as its leader, the values composed.
   std::string mimics;
   double multiplier = 1.0, offset = 0.0;
 };
@@ -60,9 +61,9 @@ struct UrdfRobot
 
 /// The robot of the URDF text `xml` (`source` names it in messages); a <mimic> joint a tree link that follows its
 /// leader's coordinate. Throws std::invalid_argument naming the element: a text urdfdom cannot read (with its own
-/// message, or the joints of a cycle), a floating or planar joint, a mimic of no movable joint with a value of its
-/// own, an axis of zero length, an inertia that is not positive semidefinite, a moving link with no mass or inertia on
-/// it or fixed to it, no movable joint.
+/// message, or the joints of a cycle), a floating or planar joint, mimics that lead to no movable joint with a value of
+/// its own (none, a fixed joint, or a cycle of mimics), an axis of zero length, an inertia that is not positive
+/// semidefinite, a moving link with no mass or inertia on it or fixed to it, no movable joint.
 UrdfRobot readUrdf(const std::string& xml, const std::string& source);
 /// The same from a file.
 UrdfRobot readUrdfFile(const std::string& path);
