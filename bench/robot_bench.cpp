@@ -145,8 +145,8 @@ std::string withoutMeshes(const std::string& path, const std::string& robot)
   if (text.find("<mesh") == std::string::npos)
     return path;
   static const std::regex drawn(R"(<(visual|collision)\b[^>]*>((?!</\1>)[\s\S])*?<mesh\b[\s\S]*?</\1>)");
-  const std::string stripped = (std::filesystem::temp_directory_path() / ("lagrangian_sim_robot_bench_" + robot +
-                                                                        ".urdf")).string();
+  const std::string stripped =
+      (std::filesystem::temp_directory_path() / ("lagrangian_sim_robot_bench_" + robot + ".urdf")).string();
   std::ofstream(stripped) << std::regex_replace(text, drawn, "");
   return stripped;
 }

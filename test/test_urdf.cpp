@@ -239,6 +239,23 @@ void expectSameAsKdl(const std::string& xml, const UrdfRobot& robot)
       robot.tree.name.c_str(), links, n, worst, worst_acceleration, accelerations, worst_condition, energies, frames);
 }
 
+// q'' of two models of the same robot equal bit for bit at 20 random states (q and q' in [-range, range]).
+void expectSameAccelerations(const Model& a, const Model& b, double range)
+{
+  std::mt19937_64 rng(3);
+  const int n = a.coordinateCount();
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
+    for (int j = 0; j < n; ++j)
+    {
+      s.position[j] = uniform(rng, -range, range);
+      s.velocity[j] = uniform(rng, -range, range);
+    }
+    EXPECT_EQ(a.dynamics(s, 0.0, a.zeroInput()).acceleration, b.dynamics(s, 0.0, b.zeroInput()).acceleration);
+  }
+}
+
 std::string shippedUrdf(const std::string& file)
 {
   std::ifstream in(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/urdf/" + file);
@@ -323,21 +340,7 @@ TEST(Urdf, GivenRobotsEqualKdlParsersReading)
     const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const UrdfRobot robot = readUrdf(xml, path);
     expectSameAsKdl(xml, robot);
-    const auto tree = treeModel(robot.tree);
-    const auto compiled = compileSystemModel(urdfSystemFile(robot, path));
-    const int n = tree->coordinateCount();
-    std::mt19937_64 rng(5);
-    for (int trial = 0; trial < 20; ++trial)
-    {
-      State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
-      for (int k = 0; k < n; ++k)
-      {
-        s.position[k] = uniform(rng, -1.0, 1.0);
-        s.velocity[k] = uniform(rng, -1.0, 1.0);
-      }
-      EXPECT_EQ(compiled->dynamics(s, 0.0, compiled->zeroInput()).acceleration,
-                tree->dynamics(s, 0.0, tree->zeroInput()).acceleration);
-    }
+    expectSameAccelerations(*compileSystemModel(urdfSystemFile(robot, path)), *treeModel(robot.tree), 1.0);
   }
 }
 
@@ -354,21 +357,9 @@ TEST(Urdf, AsATreeFileItIsTheSameModel)
   EXPECT_NE(file.coordinates[2].description.find("limits [-2.6, -0.1] rad"), std::string::npos)
       << file.coordinates[2].description;
   EXPECT_EQ(file.initial_position[2], -0.1);  // the knee's limit nearest 0
-  const auto tree = treeModel(robot.tree);
   std::shared_ptr<const CompiledModel> model = compileSystemModel(file);
-  std::mt19937_64 rng(3);
-  const int n = tree->coordinateCount();
-  for (int trial = 0; trial < 20; ++trial)
-  {
-    State s{Eigen::VectorXd(n), Eigen::VectorXd(n)};
-    for (int j = 0; j < n; ++j)
-    {
-      s.position[j] = uniform(rng, -2.0, 2.0);
-      s.velocity[j] = uniform(rng, -2.0, 2.0);
-    }
-    EXPECT_EQ(model->dynamics(s, 0.0, model->zeroInput()).acceleration,
-              tree->dynamics(s, 0.0, tree->zeroInput()).acceleration);
-  }
+  expectSameAccelerations(*model, *treeModel(robot.tree), 2.0);
+  const int n = model->coordinateCount();
   // g = 0 and b = 2 on one joint: Q of that joint -2 q', and U = 0.
   file.parameter_values[0] = 0.0;
   file.parameter_values[1] = 2.0;
