@@ -138,8 +138,12 @@ add_library(${PROJECT_NAME}_core
   src/analyses/stationary_point.cpp
   src/integrators/constrained_dynamics.cpp
   src/integrators/cvode_integrator.cpp
+  src/integrators/dae_form.cpp
+  src/integrators/discrete_form.cpp
   src/integrators/ida_integrator.cpp
+  src/integrators/integration_form.cpp
   src/integrators/integrator.cpp
+  src/integrators/ode_form.cpp
   src/integrators/rk4_integrator.cpp
   src/integrators/simulation.cpp
   src/integrators/sundials_compat.cpp

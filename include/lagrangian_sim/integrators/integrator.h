@@ -24,7 +24,7 @@ public:
   virtual int dimension() const = 0;
   /// x' = f(t, x). Never returns a non-finite entry: throws instead, and the integrator turns that into an
   /// IntegrationError (std::domain_error marks a configuration where f is undefined, which CVODE treats as
-  /// recoverable by a smaller step). Simulation::rhs enforces it, naming the input that made f overflow.
+  /// recoverable by a smaller step). OdeForm::rhs enforces it, naming the input that made f overflow.
   virtual void rhs(double t, const double* x, double* xdot) = 0;
   /// df/dx, column-major dimension() x dimension().
   virtual void jacobian(double t, const double* x, double* jacobian) = 0;

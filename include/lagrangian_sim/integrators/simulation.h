@@ -1,16 +1,10 @@
 // A running system: a Model, an integrator, the current time and state, the held input, and the accumulated input
-// work and action. The Model stays a stateless description of the mechanics; all state lives here, and so does the
-// form the integrator works on, which no other file knows:
-//  - ODE integrators (CVODE, RK4): x = [q, q', W, A] with x' = [q', q'', Q . q', L], the work W and the action A
-//    integrated as quadratures beside the motion;
-//  - IDA, on the constrained equations M q'' + h = Q + G^T lambda, f(q) = 0 in the stabilised index-2 form of Gear,
-//    Gupta and Leimkuhler (J. Comput. Appl. Math. 12, 1985): y = [q, v, W, A, lambda, mu] with
-//      q' = v + G^T mu,  M v' + h = Q + G^T lambda,  W' = Q . v,  A' = L,  0 = G v,  0 = f(q),
-//    where mu (zero on the exact solution) keeps the motion on f = 0 and lambda on G q' = 0, so that neither drifts;
-//    velocity constraints A(q, t) q' + a0 = 0 add their multipliers nu to y and their rows as they are (index 2):
-//      M v' + h = Q + G^T lambda + A^T nu,  0 = A v + a0;
-//  - the variational integrator, on (q, p) with p = dL/dq' (the discrete Euler-Lagrange equations): x holds q and
-//    the q' consistent with p, and W and A the discrete work and the discrete action sum_k L_d.
+// work and action. The Model stays a stateless description of the mechanics; all state lives here. Simulation is
+// the driver: time, the minimal state, the held input, the work, action and reconfiguration ledgers, validation and
+// reconfiguration. How the motion is integrated is a form's, one per way of integrating, each beside its integrator
+// (src/integrators/integration_form.h): the ODE form x = [q, q', W, A] for CVODE and RK4, the stabilised index-2
+// DAE form of the constrained equations for IDA, and the discrete form on (q, p) of the variational integrator; the
+// work W and the action A are quadratures integrated beside the motion in each.
 // A Simulation built from both formulations of a system (Formulations) speaks minimal coordinates whichever it
 // integrates: state(), setState() and reset() take and give the minimal state, and constraintForces() reports the
 // multipliers and the physical constraint forces in either formulation.
@@ -27,12 +21,12 @@
 
 namespace lagrangian_sim
 {
-class VariationalIntegrator;
+class IntegrationForm;
 
-class Simulation final : private OdeSystem, private DaeSystem
+class Simulation final
 {
 public:
-  ~Simulation() override;
+  ~Simulation();
   /// `model` in its own coordinates. Throws std::invalid_argument on bad options or a bad initial state (the message
   /// names the value), or a model with constraints and an integrator that cannot hold them (only IDA can).
   Simulation(std::shared_ptr<const Model> model, const IntegratorOptions& options, const State& initial);
@@ -57,12 +51,12 @@ public:
   const Input& input() const { return input_; }
   /// Work done on the system by all applied forces Q since the start or the last reset, J. With no time-dependent
   /// Lagrangian term, E(t) - E(0) equals this (the work-energy balance).
-  double inputWork() const { return work_before_ + x_[2 * n_]; }
+  double inputWork() const;
   /// The jumps of E = T + U that reconfigure() made since the start or the last reset, J: a parameter change at a
   /// fixed state changes T and U. E(t) - E(0) = inputWork() + reconfigurationWork() for a Lagrangian without t.
   double reconfigurationWork() const { return reconfiguration_work_; }
   /// Integral of L dt since the start or the last reset, J s (Hamilton's action).
-  double action() const { return action_before_ + x_[2 * n_ + 1]; }
+  double action() const;
   /// M, h, Q, q'', T, U, L of model() at state() under the inputs held (generalised forces on the Cartesian
   /// coordinates enter as Q = J^T F).
   Dynamics dynamics() const;
@@ -103,27 +97,11 @@ public:
   static constexpr double kMaxDerivative = 1e100;
 
 private:
-  int dimension() const override { return 2 * n_ + 2 + (dae_ ? 2 * m_ + s_ : 0); }
-  void rhs(double t, const double* x, double* xdot) override;
-  void differentialEntries(double* id) const override;
-  void residual(double t, const double* y, const double* yp, double* r) override;
-  void jacobian(double t, const double* y, const double* yp, double cj, double* jac) override;
-  /// y' consistent with y (and lambda in y) at the current time and inputs: IDA's initial values after a restart.
-  void consistentDerivative(Eigen::VectorXd& y, Eigen::VectorXd& yp) const;
-  void start();
-  /// Everything but the state: the models, the integrator and the buffers (the constructor's and reconfigure()'s).
+  /// Everything but the state: the models, the form and its integrator (the constructor's and reconfigure()'s).
   void build(const Formulations& models, Formulation which, const IntegratorOptions& options);
   /// The integrated model's state for a state in model()'s coordinates.
   State integratedFrom(const State& state) const;
-  /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: coordinateCount() entries of scratch
-  /// for Q.
-  void firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
-                     double* xdot) const;
-  void jacobian(double t, const double* x, double* jac) override;
   void load(const State& state);
-  /// The error for an entry `value` of x' at (t, x) that is not finite or beyond kMaxDerivative:
-  /// std::invalid_argument naming the inputs when they made it so, std::domain_error when the state did.
-  std::exception_ptr nonFiniteDerivative(double t, const double* x, int entry, double value) const;
 
   std::shared_ptr<const Model> model_;         ///< integrated
   std::unique_ptr<ModelWorkspace> workspace_;  ///< model_'s, for every evaluation of the integration
@@ -131,35 +109,18 @@ private:
   std::shared_ptr<const Model> constrained_;   ///< whose constraints constraintForces() reports (may be null)
   Formulation formulation_ = Formulation::kMinimal;
   IntegratorOptions options_;
-  int n_;
-  int m_;                ///< constraints of model_
+  int n_ = 0;
+  int m_ = 0;            ///< constraints of model_
   int s_ = 0;            ///< velocity constraints of model_
-  bool dae_ = false;     ///< integrated by IDA
   State minimal_state_;  ///< state() when model_ is not minimal_: updated with every change of the state
-  std::unique_ptr<Integrator> integrator_;
-  std::unique_ptr<DaeIntegrator> dae_integrator_;
-  std::unique_ptr<VariationalIntegrator> variational_;
-  Eigen::VectorXd momentum_;          ///< p = dL/dq', the variational integrator's state beside q
-  Eigen::VectorXd pending_momentum_;  ///< p at the end of a step not yet accepted
-  InverseDynamics inverse_;           ///< reused by every residual and DAE Jacobian
-  Eigen::MatrixXd g_;                 ///< G, m x n
-  Eigen::VectorXd f_;
-  Eigen::VectorXd hessians_;
-  Eigen::MatrixXd a_, c_dq_;                     ///< A and dc/dq of the velocity constraints, s x n
-  Eigen::VectorXd c_, a_derivatives_;            ///< A v + a0, and dA/dq (s blocks n x n)
+  std::unique_ptr<IntegrationForm> form_;        ///< over model_ and workspace_ (declared after them)
   std::vector<ConstraintInfo> constraint_info_;  ///< constraints(): the constrained model's, both kinds
-  Eigen::VectorXd yp_;
   double t_ = 0.0;
   double reconfiguration_work_ = 0.0;
-  // Work and action up to the last reconfigure(), which starts the integrator's quadratures again from 0, as a
+  // Work and action up to the last reconfigure(), which starts the form's quadratures again from 0, as a
   // Simulation built there would: the error weights, and so every step, are then that simulation's.
   double work_before_ = 0.0, action_before_ = 0.0;
-  Eigen::VectorXd x_;
-  Eigen::VectorXd scratch_;
-  Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation
-  ForwardDynamicsDerivatives derivatives_;  ///< reused by every Jacobian
   Input input_;
-  bool restart_ = true;
 };
 
 }  // namespace lagrangian_sim

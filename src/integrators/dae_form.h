@@ -1,0 +1,46 @@
+// The DAE form (IDA) of the constrained equations M q'' + h = Q + G^T lambda, f(q) = 0, in the stabilised index-2
+// form of Gear, Gupta and Leimkuhler (J. Comput. Appl. Math. 12, 1985): y = [q, v, W, A, lambda, mu] with
+//   q' = v + G^T mu,  M v' + h = Q + G^T lambda,  W' = Q . v,  A' = L,  0 = G v,  0 = f(q),
+// where mu (zero on the exact solution) keeps the motion on f = 0 and lambda on G q' = 0, so that neither drifts;
+// velocity constraints A(q, t) q' + a0 = 0 add their multipliers nu to y and their rows as they are (index 2):
+//   M v' + h = Q + G^T lambda + A^T nu,  0 = A v + a0.
+#pragma once
+
+#include <memory>
+
+#include "integration_form.h"
+#include "lagrangian_sim/integrators/constrained_dynamics.h"
+
+namespace lagrangian_sim
+{
+class DaeForm final : public IntegrationForm, private DaeSystem
+{
+public:
+  DaeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace);
+  void load(const State& state, double t) override;
+  long evaluations() const override { return integrator_->residualEvaluations(); }
+
+private:
+  void start(double t, const Input& input) override;
+  void step(double t, double t_out, const Input& input) override;
+  int dimension() const override { return 2 * n_ + 2 + 2 * m_ + s_; }
+  void differentialEntries(double* id) const override;
+  void residual(double t, const double* y, const double* yp, double* r) override;
+  void jacobian(double t, const double* y, const double* yp, double cj, double* jac) override;
+  /// y' consistent with y (and lambda in y) at time t under `input`: IDA's initial values after a restart.
+  void consistentDerivative(double t, const Input& input, Eigen::VectorXd& y, Eigen::VectorXd& yp) const;
+
+  const int m_;  ///< holonomic constraints
+  const int s_;  ///< velocity constraints
+  std::unique_ptr<DaeIntegrator> integrator_;
+  const Input* input_ = nullptr;  ///< the input of the advance() under way
+  Eigen::VectorXd yp_;
+  InverseDynamics inverse_;  ///< reused by every residual and Jacobian
+  Eigen::MatrixXd g_;        ///< G, m x n
+  Eigen::VectorXd f_;
+  Eigen::VectorXd hessians_;
+  Eigen::MatrixXd a_, c_dq_;           ///< A and dc/dq of the velocity constraints, s x n
+  Eigen::VectorXd c_, a_derivatives_;  ///< A v + a0, and dA/dq (s blocks n x n)
+};
+
+}  // namespace lagrangian_sim

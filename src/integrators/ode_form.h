@@ -1,0 +1,36 @@
+// The ODE form (CVODE, RK4): x = [q, q', W, A] with x' = [q', q'', Q . q', L] (integration_form.h).
+#pragma once
+
+#include <exception>
+#include <memory>
+
+#include "integration_form.h"
+
+namespace lagrangian_sim
+{
+class OdeForm final : public IntegrationForm, private OdeSystem
+{
+public:
+  OdeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace);
+  long evaluations() const override { return integrator_->rhsEvaluations(); }
+
+private:
+  void start(double t, const Input& input) override;
+  void step(double t, double t_out, const Input& input) override;
+  int dimension() const override { return 2 * n_ + 2; }
+  void rhs(double t, const double* x, double* xdot) override;
+  void jacobian(double t, const double* x, double* jacobian) override;
+  /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: n entries for Q.
+  void firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
+                     double* xdot) const;
+  /// The error for an entry `value` of x' at (t, x) that is not finite or beyond Simulation::kMaxDerivative:
+  /// std::invalid_argument naming the inputs when they made it so, std::domain_error when the state did.
+  std::exception_ptr nonFiniteDerivative(double t, const double* x, int entry, double value) const;
+
+  std::unique_ptr<Integrator> integrator_;
+  const Input* input_ = nullptr;            ///< the input of the advance() under way
+  Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation
+  ForwardDynamicsDerivatives derivatives_;  ///< reused by every Jacobian
+};
+
+}  // namespace lagrangian_sim
