@@ -392,6 +392,7 @@ if(CATKIN_ENABLE_TESTING)
     test_dual
     test_engine_closed_form
     test_equilibrium
+    test_events
     test_exact_solutions
     test_expression_compiler
     test_formulations

@@ -1,5 +1,6 @@
 #include "cvode_integrator.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -40,6 +41,11 @@ CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, OdeSystem& sy
     check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
     check(CVodeSStolerances(cvode_, options_.rel_tol, options_.abs_tol), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(cvode_, options_.max_steps), "CVodeSetMaxNumSteps");
+    if (system_.eventCount() > 0)
+    {
+      check(CVodeRootInit(cvode_, system_.eventCount(), &CvodeIntegrator::eventCallback), "CVodeRootInit");
+      events_found_.assign(static_cast<std::size_t>(system_.eventCount()), 0);
+    }
     if (bdf)
     {
       // Newton iteration (CVODE's default nonlinear solver) on a dense direct linear solver with the exact Jacobian.
@@ -123,10 +129,11 @@ void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& x0)
   t_ = t0;
 }
 
-void CvodeIntegrator::advance(double t_out, Eigen::VectorXd& x)
+double CvodeIntegrator::advance(double t_out, Eigen::VectorXd& x)
 {
   if (t_out < t_)
     throw IntegrationError("cvode: cannot advance backwards in time");
+  std::fill(events_found_.begin(), events_found_.end(), 0);
   if (t_out > t_)
   {
     context_.clearError();
@@ -153,10 +160,32 @@ void CvodeIntegrator::advance(double t_out, Eigen::VectorXd& x)
       throw IntegrationError(msg.str());
     }
     t_ = t_out;
+    if (flag == CV_ROOT_RETURN)
+    {
+      t_ = t_reached;
+      check(CVodeGetRootInfo(cvode_, events_found_.data()), "CVodeGetRootInfo");
+    }
   }
   x.resize(n_);
   for (int i = 0; i < n_; ++i)
     x[i] = NV_Ith_S(y_, i);
+  return t_;
+}
+
+int CvodeIntegrator::eventCallback(sundials::Real t, N_Vector y, sundials::Real* g, void* user_data)
+{
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  try
+  {
+    self->system_.events(t, N_VGetArrayPointer(y), g);
+    return 0;
+  }
+  catch (...)
+  {
+    if (!self->rhs_exception_)
+      self->rhs_exception_ = std::current_exception();
+    return -1;  // unrecoverable: CVode returns CV_RTFUNC_FAIL
+  }
 }
 
 int CvodeIntegrator::rhsCallback(sundials::Real t, N_Vector y, N_Vector ydot, void* user_data)

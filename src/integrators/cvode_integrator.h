@@ -22,12 +22,13 @@ public:
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   void initialize(double t0, const Eigen::VectorXd& x0) override;
-  void advance(double t_out, Eigen::VectorXd& x) override;
+  double advance(double t_out, Eigen::VectorXd& x) override;
   std::string name() const override;
   long rhsEvaluations() const override;
 
 private:
   static int rhsCallback(sundials::Real t, N_Vector y, N_Vector ydot, void* user_data);
+  static int eventCallback(sundials::Real t, N_Vector y, sundials::Real* g, void* user_data);
   static int jacobianCallback(sundials::Real t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data, N_Vector tmp1,
                               N_Vector tmp2, N_Vector tmp3);
   void check(int flag, const char* call) const;

@@ -8,11 +8,13 @@
 
 namespace lagrangian_sim
 {
-DaeForm::DaeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace)
+DaeForm::DaeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace,
+                 const EventFunctions& events)
     : IntegrationForm(model, workspace,
                       2 * model.coordinateCount() + 2 + 2 * model.constraintCount() + model.velocityConstraintCount()),
       m_(model.constraintCount()),
       s_(model.velocityConstraintCount()),
+      events_(events),
       yp_(Eigen::VectorXd::Zero(x_.size())),
       g_(Eigen::MatrixXd::Zero(m_, n_)),
       f_(Eigen::VectorXd::Zero(m_)),
@@ -46,10 +48,10 @@ void DaeForm::start(double t, const Input& input)
   integrator_->initialize(t, x_, yp_);
 }
 
-void DaeForm::step(double, double t_out, const Input& input)
+double DaeForm::step(double, double t_out, const Input& input)
 {
   input_ = &input;
-  integrator_->advance(t_out, pending_);
+  return integrator_->advance(t_out, pending_);
 }
 
 void DaeForm::differentialEntries(double* id) const

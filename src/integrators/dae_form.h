@@ -16,14 +16,19 @@ namespace lagrangian_sim
 class DaeForm final : public IntegrationForm, private DaeSystem
 {
 public:
-  DaeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace);
+  /// `events` must outlive the form.
+  DaeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace,
+          const EventFunctions& events);
   void load(const State& state, double t) override;
   long evaluations() const override { return integrator_->residualEvaluations(); }
+  const std::vector<int>& eventsFound() const override { return integrator_->eventsFound(); }
 
 private:
   void start(double t, const Input& input) override;
-  void step(double t, double t_out, const Input& input) override;
+  double step(double t, double t_out, const Input& input) override;
   int dimension() const override { return 2 * n_ + 2 + 2 * m_ + s_; }
+  int eventCount() const override { return events_.count; }
+  void events(double t, const double* y, const double*, double* g) override { events_.evaluate(t, y, y + n_, g); }
   void differentialEntries(double* id) const override;
   void residual(double t, const double* y, const double* yp, double* r) override;
   void jacobian(double t, const double* y, const double* yp, double cj, double* jac) override;
@@ -32,6 +37,7 @@ private:
 
   const int m_;  ///< holonomic constraints
   const int s_;  ///< velocity constraints
+  const EventFunctions& events_;
   std::unique_ptr<DaeIntegrator> integrator_;
   const Input* input_ = nullptr;  ///< the input of the advance() under way
   Eigen::VectorXd yp_;

@@ -33,7 +33,7 @@ void DiscreteForm::load(const State& state, double t)
   integrator_->restart();
 }
 
-void DiscreteForm::step(double t, double t_out, const Input& input)
+double DiscreteForm::step(double t, double t_out, const Input& input)
 {
   Eigen::VectorXd q = x_.head(n_), p = momentum_;
   double work = x_[2 * n_], action = x_[2 * n_ + 1];
@@ -44,6 +44,7 @@ void DiscreteForm::step(double t, double t_out, const Input& input)
   pending_[2 * n_] = work;
   pending_[2 * n_ + 1] = action;
   pending_momentum_ = p;
+  return t_out;
 }
 
 void DiscreteForm::accept()

@@ -20,14 +20,16 @@ public:
   void load(const State& state, double t) override;
   void accept() override;
   long evaluations() const override;
+  const std::vector<int>& eventsFound() const override { return no_events_; }
 
 private:
   void start(double, const Input&) override {}  // a one-step method: nothing to restart
-  void step(double t, double t_out, const Input& input) override;
+  double step(double t, double t_out, const Input& input) override;
 
   std::unique_ptr<VariationalIntegrator> integrator_;
   Eigen::VectorXd momentum_;          ///< p = dL/dq' at the held state
   Eigen::VectorXd pending_momentum_;  ///< p at the end of a step not yet accepted
+  std::vector<int> no_events_;
 };
 
 }  // namespace lagrangian_sim

@@ -51,6 +51,11 @@ IdaIntegrator::IdaIntegrator(const IntegratorOptions& options, DaeSystem& system
           NV_Ith_S(id_, i) == 1.0 ? options_.abs_tol : std::max(options_.abs_tol, kMultiplierTolerance);
     check(IDASVtolerances(ida_, options_.rel_tol, abs_tol_), "IDASVtolerances");
     check(IDASetMaxNumSteps(ida_, options_.max_steps), "IDASetMaxNumSteps");
+    if (system_.eventCount() > 0)
+    {
+      check(IDARootInit(ida_, system_.eventCount(), &IdaIntegrator::eventCallback), "IDARootInit");
+      events_found_.assign(static_cast<std::size_t>(system_.eventCount()), 0);
+    }
     check(IDASetId(ida_, id_), "IDASetId");
     check(IDASetSuppressAlg(ida_, SUNTRUE), "IDASetSuppressAlg");
     // IDA's own first step comes from |y'0| and the tolerances, and at 1e-12 with a moving start it is ~1e-13 s,
@@ -128,10 +133,11 @@ void IdaIntegrator::initialize(double t0, const Eigen::VectorXd& y0, const Eigen
   t_ = t0;
 }
 
-void IdaIntegrator::advance(double t_out, Eigen::VectorXd& y)
+double IdaIntegrator::advance(double t_out, Eigen::VectorXd& y)
 {
   if (t_out < t_)
     throw IntegrationError("ida: cannot advance backwards in time");
+  std::fill(events_found_.begin(), events_found_.end(), 0);
   if (t_out > t_)
   {
     context_.clearError();
@@ -158,10 +164,32 @@ void IdaIntegrator::advance(double t_out, Eigen::VectorXd& y)
       throw IntegrationError(msg.str());
     }
     t_ = t_out;
+    if (flag == IDA_ROOT_RETURN)
+    {
+      t_ = t_reached;
+      check(IDAGetRootInfo(ida_, events_found_.data()), "IDAGetRootInfo");
+    }
   }
   y.resize(n_);
   for (int i = 0; i < n_; ++i)
     y[i] = NV_Ith_S(y_, i);
+  return t_;
+}
+
+int IdaIntegrator::eventCallback(sundials::Real t, N_Vector y, N_Vector yp, sundials::Real* g, void* user_data)
+{
+  auto* self = static_cast<IdaIntegrator*>(user_data);
+  try
+  {
+    self->system_.events(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+    return 0;
+  }
+  catch (...)
+  {
+    if (!self->residual_exception_)
+      self->residual_exception_ = std::current_exception();
+    return -1;  // unrecoverable: IDASolve returns IDA_RTFUNC_FAIL
+  }
 }
 
 int IdaIntegrator::residualCallback(sundials::Real t, N_Vector y, N_Vector yp, N_Vector r, void* user_data)

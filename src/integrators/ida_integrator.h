@@ -22,7 +22,7 @@ public:
   IdaIntegrator& operator=(const IdaIntegrator&) = delete;
 
   void initialize(double t0, const Eigen::VectorXd& y0, const Eigen::VectorXd& yp0) override;
-  void advance(double t_out, Eigen::VectorXd& y) override;
+  double advance(double t_out, Eigen::VectorXd& y) override;
   std::string name() const override { return "ida"; }
   /// Absolute tolerance of the algebraic entries (the multipliers, N or N s) in Newton's convergence test.
   static constexpr double kMultiplierTolerance = 1e-6;
@@ -30,6 +30,7 @@ public:
 
 private:
   static int residualCallback(sundials::Real t, N_Vector y, N_Vector yp, N_Vector r, void* user_data);
+  static int eventCallback(sundials::Real t, N_Vector y, N_Vector yp, sundials::Real* g, void* user_data);
   static int jacobianCallback(sundials::Real t, sundials::Real cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix jac,
                               void* user_data, N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
   void check(int flag, const char* call) const;

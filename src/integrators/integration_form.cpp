@@ -4,6 +4,8 @@
 #include "discrete_form.h"
 #include "ode_form.h"
 
+#include <stdexcept>
+
 namespace lagrangian_sim
 {
 IntegrationForm::IntegrationForm(const Model& model, ModelWorkspace& workspace, int size)
@@ -27,7 +29,7 @@ void IntegrationForm::load(const State& state, double)
   restart_ = true;
 }
 
-void IntegrationForm::advance(double t, double t_out, const Input& input)
+double IntegrationForm::advance(double t, double t_out, const Input& input)
 {
   try
   {
@@ -36,7 +38,7 @@ void IntegrationForm::advance(double t, double t_out, const Input& input)
       start(t, input);
       restart_ = false;
     }
-    step(t, t_out, input);
+    return step(t, t_out, input);
   }
   catch (...)
   {
@@ -46,13 +48,20 @@ void IntegrationForm::advance(double t, double t_out, const Input& input)
 }
 
 std::unique_ptr<IntegrationForm> makeIntegrationForm(const IntegratorOptions& options, const Model& model,
-                                                     ModelWorkspace& workspace)
+                                                     ModelWorkspace& workspace, const EventFunctions& events)
 {
   if (options.type == IntegratorType::kVariational)
+  {
+    if (events.count > 0)
+      throw std::invalid_argument(
+          "integrator 'variational' locates no events: its steps are of fixed length, and a step that meets a "
+          "one-sided constraint needs a variational collision integrator (Fetecau, Marsden, Ortiz and West 2003), "
+          "which this package does not have; use 'cvode_adams', 'cvode_bdf' or 'ida'");
     return std::make_unique<DiscreteForm>(options, model, workspace);
+  }
   if (options.type == IntegratorType::kIda)
-    return std::make_unique<DaeForm>(options, model, workspace);
-  return std::make_unique<OdeForm>(options, model, workspace);
+    return std::make_unique<DaeForm>(options, model, workspace, events);
+  return std::make_unique<OdeForm>(options, model, workspace, events);
 }
 
 }  // namespace lagrangian_sim

@@ -9,10 +9,12 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Dense>
 
 #include "lagrangian_sim/integrators/integrator.h"
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/model/model.h"
 
 namespace lagrangian_sim
@@ -38,13 +40,22 @@ public:
 
   /// Every entry zero (W and A too): a reset.
   void clear() { x_.setZero(); }
+  /// W and A as given (another form's, when the events change).
+  void setQuadratures(double work, double action)
+  {
+    x_[2 * n_] = work;
+    x_[2 * n_ + 1] = action;
+  }
   /// Holds `state` at time t (W and A go on); the next advance() restarts the integrator.
   virtual void load(const State& state, double t);
   /// The next advance() restarts the integrator at the held state: the input changed, or a step was refused.
   void restart() { restart_ = true; }
-  /// Integrates from the held state at t to t_out > t under `input`, into pending(). On an exception the held state
-  /// stays, and the next advance() restarts from it.
-  void advance(double t, double t_out, const Input& input);
+  /// Integrates from the held state at t to t_out > t under `input`, or to the first zero of the events before it,
+  /// into pending(); returns the time reached. On an exception the held state stays, and the next advance()
+  /// restarts from it.
+  double advance(double t, double t_out, const Input& input);
+  /// Per event function, +1 (rising) or -1 (falling) if the last advance() stopped at its zero, else 0.
+  virtual const std::vector<int>& eventsFound() const = 0;
   /// pending() becomes the held state.
   virtual void accept() { x_ = pending_; }
   /// Right-hand-side, residual or discrete evaluations since the form was made.
@@ -53,8 +64,8 @@ public:
 protected:
   /// The integrator starts at the held state at time t under `input`.
   virtual void start(double t, const Input& input) = 0;
-  /// The integrator from t to t_out, into pending_.
-  virtual void step(double t, double t_out, const Input& input) = 0;
+  /// The integrator from t to t_out (or to the first event), into pending_; the time reached.
+  virtual double step(double t, double t_out, const Input& input) = 0;
 
   const Model& model_;
   ModelWorkspace& workspace_;
@@ -66,8 +77,10 @@ private:
   bool restart_ = true;
 };
 
-/// The form of the integrator `options` names (validated by the caller), over `model` and its `workspace`.
+/// The form of the integrator `options` names (validated by the caller), over `model` and its `workspace`, locating
+/// the zeros of `events` (which must outlive it; empty: none). Throws std::invalid_argument for events and an
+/// integrator that locates none (RK4, the variational integrator).
 std::unique_ptr<IntegrationForm> makeIntegrationForm(const IntegratorOptions& options, const Model& model,
-                                                     ModelWorkspace& workspace);
+                                                     ModelWorkspace& workspace, const EventFunctions& events);
 
 }  // namespace lagrangian_sim

@@ -8,8 +8,11 @@
 
 namespace lagrangian_sim
 {
-OdeForm::OdeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace)
-    : IntegrationForm(model, workspace, 2 * model.coordinateCount() + 2), force_(Eigen::VectorXd::Zero(n_))
+OdeForm::OdeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace,
+                 const EventFunctions& events)
+    : IntegrationForm(model, workspace, 2 * model.coordinateCount() + 2),
+      events_(events),
+      force_(Eigen::VectorXd::Zero(n_))
 {
   integrator_ = makeIntegrator(options, *this);
 }
@@ -20,10 +23,10 @@ void OdeForm::start(double t, const Input& input)
   integrator_->initialize(t, x_);
 }
 
-void OdeForm::step(double, double t_out, const Input& input)
+double OdeForm::step(double, double t_out, const Input& input)
 {
   input_ = &input;
-  integrator_->advance(t_out, pending_);
+  return integrator_->advance(t_out, pending_);
 }
 
 void OdeForm::firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,

@@ -11,13 +11,18 @@ namespace lagrangian_sim
 class OdeForm final : public IntegrationForm, private OdeSystem
 {
 public:
-  OdeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace);
+  /// `events` must outlive the form.
+  OdeForm(const IntegratorOptions& options, const Model& model, ModelWorkspace& workspace,
+          const EventFunctions& events);
   long evaluations() const override { return integrator_->rhsEvaluations(); }
+  const std::vector<int>& eventsFound() const override { return integrator_->eventsFound(); }
 
 private:
   void start(double t, const Input& input) override;
-  void step(double t, double t_out, const Input& input) override;
+  double step(double t, double t_out, const Input& input) override;
   int dimension() const override { return 2 * n_ + 2; }
+  int eventCount() const override { return events_.count; }
+  void events(double t, const double* x, double* g) override { events_.evaluate(t, x, x + n_, g); }
   void rhs(double t, const double* x, double* xdot) override;
   void jacobian(double t, const double* x, double* jacobian) override;
   /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: n entries for Q.
@@ -27,6 +32,7 @@ private:
   /// std::invalid_argument naming the inputs when they made it so, std::domain_error when the state did.
   std::exception_ptr nonFiniteDerivative(double t, const double* x, int entry, double value) const;
 
+  const EventFunctions& events_;
   std::unique_ptr<Integrator> integrator_;
   const Input* input_ = nullptr;            ///< the input of the advance() under way
   Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation

@@ -3,12 +3,18 @@
 #include <cmath>
 #include <exception>
 #include <sstream>
+#include <stdexcept>
 
 namespace lagrangian_sim
 {
 // step was validated where it entered, by makeIntegrator (IntegratorOptions::validate).
 Rk4Integrator::Rk4Integrator(double step, OdeSystem& system) : step_(step), system_(system)
 {
+  // A fixed step has no error control to locate a zero with: the events are for the integrators that have one.
+  if (system_.eventCount() > 0)
+    throw std::invalid_argument(
+        "integrator 'rk4' locates no events (its fixed steps have no error control to find "
+        "a zero with): use 'cvode_adams', 'cvode_bdf' or 'ida'");
   const int n = system_.dimension();
   x_ = k1_ = k2_ = k3_ = k4_ = tmp_ = Eigen::VectorXd::Zero(n);
 }
@@ -34,7 +40,7 @@ void Rk4Integrator::evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd
   }
 }
 
-void Rk4Integrator::advance(double t_out, Eigen::VectorXd& x)
+double Rk4Integrator::advance(double t_out, Eigen::VectorXd& x)
 {
   const double span = t_out - t_;
   if (span < 0.0)
@@ -64,6 +70,7 @@ void Rk4Integrator::advance(double t_out, Eigen::VectorXd& x)
   }
   t_ = t_out;
   x = x_;
+  return t_;
 }
 
 }  // namespace lagrangian_sim

@@ -16,7 +16,7 @@ public:
   Rk4Integrator(double step, OdeSystem& system);
 
   void initialize(double t0, const Eigen::VectorXd& x0) override;
-  void advance(double t_out, Eigen::VectorXd& x) override;
+  double advance(double t_out, Eigen::VectorXd& x) override;
   std::string name() const override { return "rk4"; }
   long rhsEvaluations() const override { return evaluations_; }
 

@@ -1,5 +1,6 @@
 #include "lagrangian_sim/integrators/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -62,7 +63,10 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
     constraint_info_.insert(constraint_info_.end(), d.velocity_constraints.begin(), d.velocity_constraints.end());
   }
   input_ = model_->zeroInput();
-  form_ = makeIntegrationForm(options_, *model_, *workspace_);
+  if (!events_)
+    events_ = std::make_unique<EventFunctions>();
+  form_ = makeIntegrationForm(options_, *model_, *workspace_, *events_);
+  events_found_.assign(static_cast<std::size_t>(events_->count), 0);
 }
 
 void Simulation::reconfigure(const Formulations& models, const IntegratorOptions& options)
@@ -77,7 +81,8 @@ void Simulation::reconfigure(const Formulations& models, const IntegratorOptions
                                 std::to_string(restarted.n_) + " coordinates and " + std::to_string(restarted.m_) +
                                 " constraints, this one " + std::to_string(n_) + " and " + std::to_string(m_));
   const Input held = input_;
-  restarted.setInput(held);  // the held inputs must be valid at this state under the new model too
+  restarted.setInput(held);       // the held inputs must be valid at this state under the new model too
+  restarted.setEvents(*events_);  // and the events under the new integrator
   const Dynamics before = dynamics();
   const double work = inputWork(), action_so_far = action(), t = t_;
   const double reconfiguration_work = reconfiguration_work_;
@@ -183,14 +188,17 @@ void Simulation::setInput(const Input& input)
   form_->restart();
 }
 
-void Simulation::advanceTo(double t)
+double Simulation::advanceTo(double t_out)
 {
-  if (!(t >= t_))
-    throw std::invalid_argument("Simulation::advanceTo: time " + std::to_string(t) + " s is before the current time " +
-                                std::to_string(t_) + " s");
-  if (t == t_)
-    return;
-  form_->advance(t_, t, input_);  // on an exception the form and t_ still hold the last good state
+  if (!(t_out >= t_))
+    throw std::invalid_argument("Simulation::advanceTo: time " + std::to_string(t_out) +
+                                " s is before the current time " + std::to_string(t_) + " s");
+  std::fill(events_found_.begin(), events_found_.end(), 0);
+  if (t_out == t_)
+    return t_;
+  // The time reached: t_out, or the first zero of the events before it. On an exception the form and t_ still hold
+  // the last good state.
+  const double t = form_->advance(t_, t_out, input_);
   // An integrator can carry the state smoothly out of the coordinates' domain (the spring pendulum through r = 0,
   // where no evaluation is singular but the polar description stops meaning what it says), or to where the equations
   // lose their precision: refuse that step with the same judgement as a state that is set (Model::stateViolation),
@@ -222,6 +230,29 @@ void Simulation::advanceTo(double t)
   t_ = t;
   if (model_ != minimal_)
     minimal_state_ = minimal;
+  if (events_->count > 0)
+    events_found_ = form_->eventsFound();
+  return t_;
+}
+
+void Simulation::setEvents(EventFunctions events)
+{
+  if (events.count < 0 || (events.count > 0 && !events.evaluate))
+    throw std::invalid_argument("Simulation::setEvents: " + std::to_string(events.count) + " event functions, and " +
+                                (events.evaluate ? "a" : "no") + " function for them");
+  // The new form is made (and so judged) first: a refusal changes nothing.
+  auto next_events = std::make_unique<EventFunctions>(std::move(events));
+  std::unique_ptr<IntegrationForm> next = makeIntegrationForm(options_, *model_, *workspace_, *next_events);
+  next->load(form_->state(), t_);
+  next->setQuadratures(form_->work(), form_->action());
+  form_ = std::move(next);
+  events_ = std::move(next_events);
+  events_found_.assign(static_cast<std::size_t>(events_->count), 0);
+}
+
+const std::vector<int>& Simulation::eventsFound() const
+{
+  return events_found_;
 }
 
 void Simulation::setState(const State& state)

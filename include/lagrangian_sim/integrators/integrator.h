@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -28,6 +29,10 @@ public:
   virtual void rhs(double t, const double* x, double* xdot) = 0;
   /// df/dx, column-major dimension() x dimension().
   virtual void jacobian(double t, const double* x, double* jacobian) = 0;
+  /// The event functions g_k(t, x), k < eventCount(): an advance() stops at the first time one of them crosses zero,
+  /// located by the integrator's root finding (none by default).
+  virtual int eventCount() const { return 0; }
+  virtual void events(double /*t*/, const double* /*x*/, double* /*g*/) {}
 };
 
 /// A differential-algebraic system F(t, y, y') = 0 in residual form, for IDA: the constrained equations of motion.
@@ -43,6 +48,9 @@ public:
   virtual void residual(double t, const double* y, const double* yp, double* r) = 0;
   /// dF/dy + cj dF/dy', column-major dimension() x dimension().
   virtual void jacobian(double t, const double* y, const double* yp, double cj, double* jacobian) = 0;
+  /// The event functions g_k(t, y, y'), as OdeSystem's.
+  virtual int eventCount() const { return 0; }
+  virtual void events(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*g*/) {}
 };
 
 enum class IntegratorType
@@ -91,12 +99,18 @@ public:
   virtual ~Integrator() = default;
   /// (Re)starts at (t0, x0), discarding any history.
   virtual void initialize(double t0, const Eigen::VectorXd& x0) = 0;
-  /// Advances to t_out >= the current time and writes x(t_out). Throws IntegrationError; the integrator must then be
-  /// initialize()d again.
-  virtual void advance(double t_out, Eigen::VectorXd& x) = 0;
+  /// Advances to t_out >= the current time, or to the first zero of the system's event functions before it, and
+  /// writes x there; returns the time reached. Throws IntegrationError; the integrator must then be initialize()d
+  /// again.
+  virtual double advance(double t_out, Eigen::VectorXd& x) = 0;
   virtual std::string name() const = 0;
   /// Right-hand-side evaluations since construction (a cost measure for benchmarks).
   virtual long rhsEvaluations() const = 0;
+  /// Per event function, +1 (rising) or -1 (falling) if the last advance() stopped at its zero, else 0.
+  const std::vector<int>& eventsFound() const { return events_found_; }
+
+protected:
+  std::vector<int> events_found_;
 };
 
 /// An integrator of a DaeSystem: advances (y, y') to requested output times.
@@ -106,11 +120,17 @@ public:
   virtual ~DaeIntegrator() = default;
   /// (Re)starts at (t0, y0, y0'), which must be consistent (F = 0): the caller computes them.
   virtual void initialize(double t0, const Eigen::VectorXd& y0, const Eigen::VectorXd& yp0) = 0;
-  /// Advances to t_out >= the current time and writes y(t_out). Throws IntegrationError; then initialize() again.
-  virtual void advance(double t_out, Eigen::VectorXd& y) = 0;
+  /// Advances to t_out >= the current time, or to the first zero of the system's event functions before it, and
+  /// writes y there; returns the time reached. Throws IntegrationError; then initialize() again.
+  virtual double advance(double t_out, Eigen::VectorXd& y) = 0;
   virtual std::string name() const = 0;
   /// Residual evaluations since construction.
   virtual long residualEvaluations() const = 0;
+  /// As Integrator's.
+  const std::vector<int>& eventsFound() const { return events_found_; }
+
+protected:
+  std::vector<int> events_found_;
 };
 
 /// The integrator the options name, on the given system (which must outlive it). Throws std::invalid_argument for

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <exception>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,14 @@
 namespace lagrangian_sim
 {
 class IntegrationForm;
+
+/// Functions of the motion whose zeros end an advance: g_k(t, q, q') for k < count, in integratedModel()'s
+/// coordinates. Located by the integrator's root finding (CVODE's, IDA's), not by sampling.
+struct EventFunctions
+{
+  int count = 0;
+  std::function<void(double t, const double* q, const double* qd, double* g)> evaluate;
+};
 
 class Simulation final
 {
@@ -76,10 +85,16 @@ public:
   /// Model::stateViolation; std::invalid_argument otherwise, with the held input unchanged). A changed input restarts
   /// the integrator at this boundary; an unchanged one costs nothing.
   void setInput(const Input& input);
-  /// Integrates to t >= time() with the input held. Throws IntegrationError if the solver fails or the state leaves
-  /// the coordinates' domain; the state and time then stay at the last good values and the next call restarts the
+  /// Integrates to t >= time() with the input held, or to the first zero of the events before t (eventsFound() says
+  /// which); returns the time reached, time(). Throws IntegrationError if the solver fails or the state leaves the
+  /// coordinates' domain; the state and time then stay at the last good values and the next call restarts the
   /// integrator from them.
-  void advanceTo(double t);
+  double advanceTo(double t);
+  /// From now on, advanceTo() stops at the zeros of `events` (count 0: none), the integrator restarting here. Throws
+  /// std::invalid_argument, changing nothing, for an integrator that locates none (RK4, the variational one).
+  void setEvents(EventFunctions events);
+  /// Per event function, +1 (rising) or -1 (falling) if the last advanceTo() stopped at its zero, else 0.
+  const std::vector<int>& eventsFound() const;
   /// Replaces q and q' (validated, under the inputs held); time, work and action go on.
   void setState(const State& state);
   /// Goes on with other models of the same system (new parameter values; the same coordinates and constraints) and
@@ -113,7 +128,9 @@ private:
   int m_ = 0;            ///< constraints of model_
   int s_ = 0;            ///< velocity constraints of model_
   State minimal_state_;  ///< state() when model_ is not minimal_: updated with every change of the state
-  std::unique_ptr<IntegrationForm> form_;        ///< over model_ and workspace_ (declared after them)
+  std::unique_ptr<EventFunctions> events_;  ///< the form's (held where a move of this leaves them)
+  std::vector<int> events_found_;
+  std::unique_ptr<IntegrationForm> form_;        ///< over model_, workspace_ and events_ (declared after them)
   std::vector<ConstraintInfo> constraint_info_;  ///< constraints(): the constrained model's, both kinds
   double t_ = 0.0;
   double reconfiguration_work_ = 0.0;
