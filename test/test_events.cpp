@@ -20,8 +20,11 @@ namespace
 {
 constexpr double kG = 9.81, kY0 = 1.0, kV0 = 4.0;
 
-// A particle of 2 kg in the vertical plane, y up, thrown up at kV0 from height kY0 (x moves at 1 m/s).
-const char* const kThrow = R"(
+// A particle of 2 kg in the vertical plane, y up, thrown up at kV0 from height kY0, x moving at 1 m/s; or, with
+// `wire`, a bead on a wire along y, x = 0 kept as a constraint (its multiplier in IDA's state).
+std::string throwFile(bool wire)
+{
+  return std::string(R"(
 name: thrown
 parameters:
   m: {value: 2.0, unit: kg, min: 0}
@@ -33,26 +36,9 @@ particles:
   - {name: ball, mass: m, position: [x, y]}
 potential: m*g*y
 initial_position: [0.0, 1.0]
-initial_velocity: [1.0, 4.0]
-)";
-
-// The same throw as a bead on a wire along y (x = 0 held as a constraint): IDA on the constrained form.
-const char* const kBead = R"(
-name: bead
-parameters:
-  m: {value: 2.0, unit: kg, min: 0}
-  g: {value: 9.81, unit: m/s^2}
-coordinates:
-  - {name: x, unit: m}
-  - {name: y, unit: m}
-particles:
-  - {name: ball, mass: m, position: [x, y]}
-potential: m*g*y
-constraints:
-  - {name: wire, f: x}
-initial_position: [0.0, 1.0]
-initial_velocity: [0.0, 4.0]
-)";
+)") + (wire ? "initial_velocity: [0.0, 4.0]\nconstraints:\n  - {name: wire, f: x}\n"
+            : "initial_velocity: [1.0, 4.0]\n");
+}
 
 // y(t) = y0 + v0 t - g t^2 / 2 reaches h at t = (v0 -+ sqrt(v0^2 - 2 g (h - y0))) / g, rising then falling.
 double crossing(double h, bool rising)
@@ -74,11 +60,11 @@ EventFunctions heights(std::vector<double> h)
   return e;
 }
 
-Simulation throwSimulation(IntegratorType type, const char* text = kThrow)
+Simulation throwSimulation(IntegratorType type)
 {
   IntegratorOptions options;
   options.type = type;
-  const SystemFile file = parseSystemFile(text, "thrown.yaml");
+  const SystemFile file = parseSystemFile(throwFile(false), "thrown.yaml");
   const Formulations models = compileSystemFormulations(file);
   const State start{Eigen::Vector2d(file.initial_position[0], file.initial_position[1]),
                     Eigen::Vector2d(file.initial_velocity[0], file.initial_velocity[1])};
@@ -130,7 +116,7 @@ TEST(Events, OnTheConstrainedEquations)
 {
   IntegratorOptions options;
   options.type = IntegratorType::kIda;
-  const Formulations models = compileSystemFormulations(parseSystemFile(kBead, "bead.yaml"));
+  const Formulations models = compileSystemFormulations(parseSystemFile(throwFile(true), "bead.yaml"));
   Simulation sim(models, Formulation::kMinimal, options, State{Eigen::Vector2d(0.0, kY0), Eigen::Vector2d(0.0, kV0)});
   ASSERT_EQ(sim.integratedModel().constraintCount(), 1);
   sim.setEvents(heights({1.5}));
