@@ -410,6 +410,7 @@ if(CATKIN_ENABLE_TESTING)
     test_stationary_point
     test_symbolic
     test_system_file
+    test_unilateral
     test_urdf
     test_variational
     test_velocity_constraints

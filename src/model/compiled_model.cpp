@@ -404,6 +404,28 @@ void CompiledModel::constraints(ModelWorkspace& workspace, const double* q, cons
   }
 }
 
+void CompiledModel::unilateralConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f,
+                                          double* jacobian, double* velocity_product, double* restitution) const
+{
+  CompiledWorkspace& w = own(workspace);
+  const int u = unilateralConstraintCount();
+  if (u == 0)
+    return;
+  const double* c = run(w, system_.unilateral_constraints, 0.0, q, qd, nullptr, 1);
+  for (int k = 0; k < u; ++k)
+  {
+    if (f)
+      f[k] = c[k];
+    if (jacobian)
+      for (int j = 0; j < n_; ++j)
+        jacobian[j * u + k] = c[u + k * n_ + j];  // column-major u x n
+    if (velocity_product)
+      velocity_product[k] = qd ? c[u + u * n_ + k] : 0.0;
+    if (restitution)
+      restitution[k] = c[2 * u + u * n_ + k];
+  }
+}
+
 void CompiledModel::constraintHessians(ModelWorkspace& workspace, const double* q, double* hessians) const
 {
   CompiledWorkspace& w = own(workspace);
@@ -687,6 +709,24 @@ std::string CompiledModel::stateViolation(ModelWorkspace& workspace, const doubl
           << " is outside [" << system_.domains[j][0] << ", " << system_.domains[j][1] << "]";
       return msg.str();
     }
+  // On the allowed side of the one-sided constraints (f >= 0 to the same 1e-6 relative: a contact is on f = 0).
+  if (const int u = unilateralConstraintCount(); u > 0)
+  {
+    const double* c = run(w, system_.unilateral_constraints, t, q, qd, nullptr, 1);
+    for (int k = 0; k < u; ++k)
+    {
+      double scale = 0.0;
+      for (int j = 0; j < n_; ++j)
+        scale += std::abs(c[u + k * n_ + j] * q[j]);
+      if (!(c[k] >= -kOnConstraint * std::max(1.0, scale)))
+      {
+        std::ostringstream msg;
+        msg << "the position breaks the one-sided constraint '" << system_.description.unilateral_constraints[k].name
+            << "': f = " << c[k] << " < 0";
+        return msg.str();
+      }
+    }
+  }
   // On the kept constraints, moving along them (1e-6 relative: what set_state accepts; the integrators hold them far
   // closer).
   if (constraints_ > 0)

@@ -169,6 +169,12 @@ void Model::velocityConstraintCoefficientDerivatives(ModelWorkspace&, const doub
 
 void Model::velocityConstraintForces(const double*, double, const double*, double*) const {}
 
+// A model without one-sided constraints has nothing to write.
+void Model::unilateralConstraints(ModelWorkspace&, const double*, const double*, double*, double*, double*,
+                                  double*) const
+{
+}
+
 Input Model::zeroInput() const
 {
   return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(coordinateCount())};

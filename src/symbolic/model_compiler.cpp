@@ -1,5 +1,8 @@
 #include "lagrangian_sim/symbolic/model_compiler.h"
 
+#include <sstream>
+#include <stdexcept>
+
 #include "lagrangian_sim/symbolic/expression_compiler.h"
 
 namespace lagrangian_sim
@@ -191,6 +194,42 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
     c.velocity_constraints = compileExpanded(outputs, zt);
     coefficient_derivatives.insert(coefficient_derivatives.end(), force_factor.begin(), force_factor.end());
     c.velocity_constraint_derivatives = compileExpanded(coefficient_derivatives, zt);
+  }
+
+  // The one-sided constraints f >= 0: f, G = df/dq, (d2f/dq2)[q', q'], and the restitutions, each a number from 0
+  // to 1 at the parameters' values.
+  const std::size_t u = d.unilateral_names.size();
+  if (u > 0)
+  {
+    std::vector<ex> fk(u), jacobian, product(u, ex(0)), restitution(u);
+    for (std::size_t k = 0; k < u; ++k)
+    {
+      fk[k] = value(d.unilateral_constraints[k]);
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        const ex g = fk[k].diff(d.q[j]);
+        jacobian.push_back(g);
+        for (std::size_t i = 0; i < n; ++i)
+          product[k] += g.diff(d.q[i]) * d.qd[j] * d.qd[i];
+      }
+      restitution[k] = GiNaC::evalf(value(d.restitutions[k]));
+      if (!GiNaC::is_a<GiNaC::numeric>(restitution[k]) || !(GiNaC::ex_to<GiNaC::numeric>(restitution[k]) >= 0) ||
+          !(GiNaC::ex_to<GiNaC::numeric>(restitution[k]) <= 1))
+      {
+        std::ostringstream msg;
+        msg << "one-sided constraint '" << d.unilateral_names[k] << "': the restitution ";
+        if (GiNaC::is_a<GiNaC::numeric>(d.restitutions[k]))
+          msg << restitution[k] << " is";
+        else
+          msg << d.restitutions[k] << " is " << restitution[k] << " at the parameters' values,";
+        msg << " not a number from 0 to 1";
+        throw std::invalid_argument(msg.str());
+      }
+    }
+    std::vector<ex> outputs = fk;
+    for (const std::vector<ex>* group : {&jacobian, &product, &restitution})
+      outputs.insert(outputs.end(), group->begin(), group->end());
+    c.unilateral_constraints = compileExpanded(outputs, zt);
   }
 }
 

@@ -57,6 +57,7 @@ SystemFile SystemFileReader::read()
   readConstraints();
   countCoordinates();
   readVelocityConstraints();
+  readUnilateralConstraints();
   readLinks();
   readInitialState();
   derive();
@@ -79,10 +80,10 @@ void SystemFileReader::readHeader()
       r_.fail(root_, "the key 'name' is missing");
   }
   else
-    r_.keys(
-        root_, "the system file",
-        {"name", "description", "dimension", "parameters", "coordinates", "particles", "bodies", "potential", "inputs",
-         "initial_position", "initial_velocity", "links", "lagrangian", "constraints", "velocity_constraints"});
+    r_.keys(root_, "the system file",
+            {"name", "description", "dimension", "parameters", "coordinates", "particles", "bodies", "potential",
+             "inputs", "initial_position", "initial_velocity", "links", "lagrangian", "constraints",
+             "velocity_constraints", "unilateral_constraints"});
   for (const char* required : {"name", "coordinates"})
     if (!root_[required] && !root_["tree"])
       r_.fail(root_, std::string("the key '") + required + "' is missing");
@@ -408,6 +409,40 @@ void SystemFileReader::readConstraints()
     r_.fail(constraints, std::to_string(d_.constraints.size()) + " constraints on " + std::to_string(n_) +
                              " coordinates leave no freedom: at most " + std::to_string(n_ - 1));
   d_.formulation_kind = "constrained";
+}
+
+void SystemFileReader::readUnilateralConstraints()
+{
+  // One-sided constraints f_k(q) >= 0 (a floor, a wall, a slack rope, a joint's limit): held like a holonomic
+  // constraint while in contact, released when its multiplier would pull, and met with an impact of restitution
+  // e_k (0 to 1: 1 elastic, 0 plastic; a number or an expression in the parameters) when f_k reaches 0 from above.
+  const YAML::Node list = root_["unilateral_constraints"];
+  if (!list)
+    return;
+  if (!list.IsSequence())
+    r_.fail(list, "unilateral_constraints must be a list of {name, f, restitution, description} (f(q) >= 0)");
+  GiNaC::symtab of_coordinates = of_parameters_;
+  for (const auto& s : d_.q)
+    of_coordinates[s.get_name()] = s;
+  for (std::size_t k = 0; k < list.size(); ++k)
+  {
+    const YAML::Node c = list[k];
+    const std::string what = "unilateral constraint " + std::to_string(k + 1);
+    r_.keys(c, what, {"name", "f", "restitution", "description"});
+    for (const char* key : {"name", "f"})
+      if (!c[key])
+        r_.fail(c, what + " has no " + key);
+    const std::string name = r_.name(c["name"], what + ": name");
+    claim(name, c["name"]);
+    d_.unilateral_names.push_back(name);
+    d_.unilateral_constraints.push_back(
+        r_.expression(c["f"], "unilateral constraint '" + name + "': f", of_coordinates));
+    d_.restitutions.push_back(
+        c["restitution"]
+            ? r_.expression(c["restitution"], "unilateral constraint '" + name + "': restitution", of_parameters_)
+            : GiNaC::ex(0));
+    f_.unilateral_descriptions.push_back(c["description"] ? r_.text(c["description"], what + ": description") : "");
+  }
 }
 
 void SystemFileReader::readVelocityConstraints()

@@ -69,6 +69,7 @@ private:
   void readInputLoads();
   void readConstraints();
   void readVelocityConstraints();
+  void readUnilateralConstraints();
   void readLinks();
   void readInitialState();
   void derive();

@@ -23,6 +23,8 @@
 //                         (empty without velocity constraints)
 //   velocity_constraint_derivatives: dA_kj/dq_i (s blocks n x n, index (k n + j) n + i), each one's physical force
 //                         per unit multiplier (s) (empty without)
+//   unilateral_constraints: f (u), G = df/dq (u x n, row-major), (d2f/dq2)[q', q'] (u), the restitutions e (u)
+//                         of the one-sided constraints f >= 0 (empty without)
 // and, for a system whose q'' has a program of its own (a kinematic tree's articulated-body algorithm), reading
 // (z, t, tau) with tau the direct generalised forces (n more registers):
 //   forward_dynamics:     q'', Q, L (the hot path instead of equations' M and b and a solve)
@@ -50,7 +52,7 @@ struct CompiledSystem
   /// it (the spring pendulum's r > 0 in Cartesian coordinates); null: the domains alone.
   std::function<std::string(const double* q)> domain_violation;
   ExpressionProgram equations, terms, terms_derivatives, momentum, momentum_derivatives, kinematics, constraints,
-      constraint_hessians, velocity_constraints, velocity_constraint_derivatives;
+      constraint_hessians, velocity_constraints, velocity_constraint_derivatives, unilateral_constraints;
   ExpressionProgram forward_dynamics, forward_dynamics_derivatives;  ///< empty, or as above
   /// Null, or what makes terms_derivatives, momentum_derivatives and forward_dynamics_derivatives when a model first
   /// needs one of them (left empty until then: their size grows as n^3 where the rest grows as n^2).
@@ -102,6 +104,8 @@ public:
                    double* velocity_product) const override;
   void constraintHessians(ModelWorkspace& workspace, const double* q, double* hessians) const override;
   void constraintForces(const double* q, const double* multipliers, double* forces) const override;
+  void unilateralConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f, double* jacobian,
+                             double* velocity_product, double* restitution) const override;
   int velocityConstraintCount() const override { return velocity_constraints_; }
   using Model::velocityConstraints;
   void velocityConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double t, double* c,

@@ -101,6 +101,8 @@ struct SystemDescription
   /// The velocity (non-holonomic) constraints A(q, t) q' + a0(q, t) = 0 the system keeps (Model::velocityConstraints),
   /// in that order: the notes' K_S.
   std::vector<ConstraintInfo> velocity_constraints;
+  /// The one-sided constraints f_k(q) >= 0 (Model::unilateralConstraints), in that order.
+  std::vector<ConstraintInfo> unilateral_constraints;
   /// "minimal" (every constraint eliminated by the choice of coordinates) or "constrained" (the particles' Cartesian
   /// coordinates, every constraint kept with a multiplier).
   std::string formulation = "minimal";
@@ -244,6 +246,15 @@ public:
   /// The physical force of each velocity constraint under the multipliers nu (s entries), as constraintForces does
   /// for the holonomic ones: nu_k d_k . A_k along the direction d_k its definition gives, or nu_k |A_k|.
   virtual void velocityConstraintForces(const double* q, double t, const double* multipliers, double* forces) const;
+  /// The number u of one-sided constraints f_k(q) >= 0 (description().unilateral_constraints): each held like a
+  /// holonomic constraint while active (f_k = 0, its multiplier pushing), released when the multiplier reaches zero,
+  /// and met with an impact of restitution e_k when f_k reaches 0 from above. None by default.
+  int unilateralConstraintCount() const { return static_cast<int>(description().unilateral_constraints.size()); }
+  /// f (u entries), G = df/dq (column-major u x n), the velocity product (d2f/dq2)[q', q'] (u; f'' = G q'' + it
+  /// along the motion) and the restitutions e (u, each 0 to 1), at (q, q'); any pointer may be null (qd too: the
+  /// product is then 0).
+  virtual void unilateralConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f,
+                                     double* jacobian, double* velocity_product, double* restitution) const;
   /// Whether the system keeps constraints of either kind: then only IDA integrates it (a DAE).
   bool keepsConstraints() const { return constraintCount() > 0 || velocityConstraintCount() > 0; }
 

@@ -112,6 +112,12 @@ struct SymbolicDerivation
   std::vector<GiNaC::ex> velocity_constraint_terms;
   std::vector<GiNaC::symbol> velocity_multipliers;
   std::vector<std::vector<GiNaC::ex>> velocity_constraint_force_directions;
+  /// The one-sided (unilateral) constraints f_k(q) >= 0: kept as holonomic constraints while active (f_k = 0, their
+  /// multiplier pushing), released when the multiplier reaches zero, and met with an impact of restitution e_k (an
+  /// expression in the parameters, 0 to 1) when f_k reaches 0 from above.
+  std::vector<std::string> unilateral_names;
+  std::vector<GiNaC::ex> unilateral_constraints;
+  std::vector<GiNaC::ex> restitutions;
   /// sum_j a_kj q_j' + a0_k, the left-hand side of velocity constraint k.
   GiNaC::ex velocityConstraint(std::size_t k) const;
 
