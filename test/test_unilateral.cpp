@@ -3,10 +3,13 @@
 // hemisphere, to the bit or 1e-15), described by name, a state below f = 0 refused naming the constraint, and bad
 // entries refused with their place.
 #include <cmath>
+#include <cstdio>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "lagrangian_sim/integrators/simulation.h"
 #include "lagrangian_sim/symbolic/model_compiler.h"
 #include "lagrangian_sim/symbolic/system_file.h"
 
@@ -99,4 +102,149 @@ TEST(Unilateral, BadEntriesAreRefusedWithTheirPlace)
   std::string nameless = hemisphere();
   nameless.replace(nameless.find("name: surface, "), 15, "");
   expect(nameless, "unilateral constraint 1 has no name");
+}
+
+namespace
+{
+// A ball of 0.5 kg dropped from rest at h0 = 1 m onto the floor y >= 0 with restitution e.
+std::string ball(double e)
+{
+  return R"(
+name: ball
+parameters:
+  m: {value: 0.5, unit: kg, min: 0}
+  g: {value: 9.81, unit: m/s^2}
+coordinates:
+  - {name: x, unit: m}
+  - {name: y, unit: m}
+particles:
+  - {name: ball, mass: m, position: [x, y]}
+potential: m*g*y
+unilateral_constraints:
+  - {name: floor, f: y, restitution: )" +
+         std::to_string(e) + R"(}
+initial_position: [0.0, 1.0]
+initial_velocity: [0.2, 0.0]
+)";
+}
+
+Simulation simulationOf(const std::string& text, const std::string& source, double tolerance = 1e-12)
+{
+  IntegratorOptions options;
+  options.rel_tol = options.abs_tol = tolerance;
+  const SystemFile file = parseSystemFile(text, source);
+  const Formulations models = compileSystemFormulations(file);
+  const int n = models.minimal->coordinateCount();
+  return Simulation(models, Formulation::kMinimal, options,
+                    State{Eigen::Map<const Eigen::VectorXd>(file.initial_position.data(), n),
+                          Eigen::Map<const Eigen::VectorXd>(file.initial_velocity.data(), n)});
+}
+}  // namespace
+
+// The bouncing ball against its closed forms: impacts at t_1 = sqrt(2 h0 / g) and then every 2 e^k v_1 / g (1e-9 s),
+// each taking (1 - e^2) of the kinetic energy it meets (the floor's normal part: all of y'; 1e-12 of the first's)
+// with the impulse (1 + e) m e^k v_1 (1e-8 N s), bounce heights e^(2k) h0, and the sequence ended in contact at
+// t_inf = sqrt(2 h0 / g) (1 + e) / (1 - e) (1e-9 s; Simulation::kRestTime's rule), after which the ball slides on
+// the floor at rest in y; E(t) - E(0) = -impactLosses() throughout (1e-9 J). e = 0.8 at tolerances 1e-14: its 37
+// bounces' late ones, of microjoules, carry the absolute energy error of the first ones' joules, which at 1e-12 puts
+// the rest 1e-8 s off.
+TEST(Unilateral, TheBallBouncesToRestAtTheClosedFormTimes)
+{
+  const double g = 9.81, h0 = 1.0, t1 = std::sqrt(2.0 * h0 / g), v1 = std::sqrt(2.0 * g * h0);
+  for (double e : {0.5, 0.8})
+  {
+    SCOPED_TRACE(e);
+    Simulation sim = simulationOf(ball(e), "ball.yaml", e == 0.5 ? 1e-12 : 1e-14);
+    const auto energy = [&]
+    {
+      const Dynamics d = sim.dynamics();
+      return d.kinetic_energy + d.potential_energy;
+    };
+    const double e0 = energy(), t_inf = t1 * (1.0 + e) / (1.0 - e);
+    std::vector<ContactEvent> events;
+    double worst_ledger = 0.0, worst_height = 0.0;
+    int top = 0;
+    double previous_y = 1.0, previous_rate = 0.0;
+    for (int k = 1; k <= 5000; ++k)
+    {
+      sim.advanceTo(k * 1e-3);
+      for (const ContactEvent& c : sim.takeContactEvents())
+        events.push_back(c);
+      worst_ledger = std::max(worst_ledger, std::abs(energy() - e0 + sim.impactLosses()));
+      // A bounce's top, where y' changes sign from + to -: at most e^(2 top) h0 (the output step samples it).
+      const double y = sim.state().position[1], rate = sim.state().velocity[1];
+      if (previous_rate > 0.0 && rate <= 0.0)
+      {
+        ++top;
+        const double expected = std::pow(e, 2 * top) * h0;
+        worst_height = std::max(worst_height, std::max(y, previous_y) - expected);
+      }
+      previous_y = y;
+      previous_rate = rate;
+    }
+    ASSERT_GE(events.size(), 10u);
+    double expected_time = t1, worst_time = 0.0, worst_loss = 0.0, worst_impulse = 0.0;
+    for (std::size_t i = 0; i + 1 < events.size(); ++i)
+    {
+      EXPECT_EQ(events[i].kind, "impact") << i;
+      EXPECT_EQ(events[i].constraint, "floor");
+      worst_time = std::max(worst_time, std::abs(events[i].time - expected_time));
+      // The normal speed met: e^i v1; the loss (1 - e^2) m (e^i v1)^2 / 2, the impulse (1 + e) m e^i v1.
+      const double speed = std::pow(e, static_cast<double>(i)) * v1;
+      worst_loss = std::max(worst_loss,
+                            std::abs(events[i].energy_lost - (1.0 - e * e) * 0.25 * speed * speed) / (0.25 * v1 * v1));
+      worst_impulse = std::max(worst_impulse, std::abs(events[i].impulse - (1.0 + e) * 0.5 * speed));
+      expected_time += 2.0 * std::pow(e, static_cast<double>(i + 1)) * v1 / g;
+    }
+    EXPECT_EQ(events.back().kind, "contact");
+    EXPECT_LE(worst_time, 1e-9);
+    EXPECT_LE(worst_loss, 1e-12);
+    // The impulses (1 + e) m e^i v1, to 1e-8 N s (2.5e-9 of the first): the late bounces' speeds carry the energy's
+    // absolute error, some 1e-11 J, against their own energy of microjoules.
+    EXPECT_LE(worst_impulse, 1e-8);
+    EXPECT_NEAR(events.back().time, t_inf, 1e-9);
+    EXPECT_LE(worst_ledger, 1e-9);
+    EXPECT_LE(worst_height, 1e-12);
+    ASSERT_EQ(sim.contacts(), std::vector<char>{1});
+    EXPECT_NEAR(sim.state().position[1], 0.0, 1e-12);
+    EXPECT_NEAR(sim.state().velocity[1], 0.0, 1e-12);
+    EXPECT_NEAR(sim.state().velocity[0], 0.2, 1e-12);  // frictionless: x' untouched
+    std::printf(
+        "e = %.1f: %zu impacts, their times within %.1e s of the closed form, the rest at %.9f s (closed "
+        "form %.9f s), E - E0 + losses within %.1e J\n",
+        e, events.size() - 1, worst_time, events.back().time, t_inf, worst_ledger);
+  }
+}
+
+// A particle sliding off a smooth hemisphere of radius R from its top with speed v0 leaves it where the surface's
+// force reaches zero: cos(theta) = (2 + v0^2 / (g R)) / 3, to 1e-9; then it flies a parabola.
+TEST(Unilateral, TheParticleLeavesTheHemisphereWhereTheClosedFormSays)
+{
+  const double g = 9.81, r = 2.0, v0 = 0.5;
+  Simulation sim = simulationOf(hemisphere(), "hemisphere.yaml");
+  ASSERT_EQ(sim.contacts(), std::vector<char>{1});  // on the surface at its top, pressed onto it
+  std::vector<ContactEvent> events;
+  double released_at = 0.0;
+  Eigen::Vector2d at, speed;
+  for (int k = 1; k <= 2000 && events.empty(); ++k)
+  {
+    sim.advanceTo(k * 1e-3);
+    events = sim.takeContactEvents();
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, "release");
+  released_at = events[0].time;
+  at = events[0].state.position;
+  speed = events[0].state.velocity;
+  const double cosine = at[1] / at.norm(), expected = (2.0 + v0 * v0 / (g * r)) / 3.0;
+  EXPECT_NEAR(cosine, expected, 1e-9);
+  EXPECT_NEAR(at.norm(), r, 1e-9);
+  EXPECT_EQ(sim.contacts(), std::vector<char>{0});
+  // The flight: a parabola from the release state, 0.3 s on.
+  sim.advanceTo(released_at + 0.3);
+  EXPECT_TRUE(sim.takeContactEvents().empty());
+  EXPECT_NEAR(sim.state().position[0], at[0] + speed[0] * 0.3, 1e-9);
+  EXPECT_NEAR(sim.state().position[1], at[1] + speed[1] * 0.3 - 0.5 * g * 0.09, 1e-9);
+  std::printf("hemisphere: left at cos(theta) = %.12f (closed form %.12f) at t = %.9f s\n", cosine, expected,
+              released_at);
 }

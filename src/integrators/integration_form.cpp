@@ -17,6 +17,11 @@ IntegrationForm::IntegrationForm(const Model& model, ModelWorkspace& workspace, 
 {
 }
 
+void IntegrationForm::setContactAcceleration(ContactAcceleration)
+{
+  throw std::invalid_argument("one-sided constraints are held by the ODE form only ('cvode_adams', 'cvode_bdf')");
+}
+
 State IntegrationForm::state() const
 {
   return State{x_.head(n_), x_.segment(n_, n_)};

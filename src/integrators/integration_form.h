@@ -8,6 +8,7 @@
 // time and the input only as each call passes them. Private to the core library.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -58,6 +59,11 @@ public:
   virtual const std::vector<int>& eventsFound() const = 0;
   /// pending() becomes the held state.
   virtual void accept() { x_ = pending_; }
+  /// What the active one-sided contacts make of q'' at (t, q, q'): `hold` overwrites q'' (n entries) with the
+  /// acceleration under their forces (null: no contact). Only the ODE form takes it; the others throw
+  /// std::invalid_argument.
+  using ContactAcceleration = std::function<void(double t, const double* q, const double* qd, double* qdd)>;
+  virtual void setContactAcceleration(ContactAcceleration hold);
   /// Right-hand-side, residual or discrete evaluations since the form was made.
   virtual long evaluations() const = 0;
 

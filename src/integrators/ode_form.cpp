@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "lagrangian_sim/integrators/simulation.h"
 
@@ -47,6 +48,8 @@ void OdeForm::firstOrderRhs(double t, const double* x, const double* u, const do
 void OdeForm::rhs(double t, const double* x, double* xdot)
 {
   firstOrderRhs(t, x, input_->applied.data(), input_->generalized.data(), force_.data(), xdot);
+  if (hold_)  // the contact forces do no work along G q' = 0: W' stays Q . q'
+    hold_(t, x, x + n_, xdot + n_);
   const int size = dimension();
   for (int i = 0; i < size; ++i)
     if (!(std::abs(xdot[i]) <= Simulation::kMaxDerivative))

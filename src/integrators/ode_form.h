@@ -16,6 +16,7 @@ public:
           const EventFunctions& events);
   long evaluations() const override { return integrator_->rhsEvaluations(); }
   const std::vector<int>& eventsFound() const override { return integrator_->eventsFound(); }
+  void setContactAcceleration(ContactAcceleration hold) override { hold_ = std::move(hold); }
 
 private:
   void start(double t, const Input& input) override;
@@ -35,6 +36,7 @@ private:
   const EventFunctions& events_;
   std::unique_ptr<Integrator> integrator_;
   const Input* input_ = nullptr;            ///< the input of the advance() under way
+  ContactAcceleration hold_;                ///< null, or q'' under the active contacts' forces
   Eigen::VectorXd force_;                   ///< Q at the last right-hand-side evaluation
   ForwardDynamicsDerivatives derivatives_;  ///< reused by every Jacobian
 };

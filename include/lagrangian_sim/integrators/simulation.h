@@ -32,6 +32,18 @@ struct EventFunctions
   std::function<void(double t, const double* q, const double* qd, double* g)> evaluate;
 };
 
+/// A one-sided constraint's event: an impact (f reached 0 from above: Newton's law with its restitution, or the
+/// contact's start where the impacts' sequence converges), or a release (its contact force reached 0).
+struct ContactEvent
+{
+  double time = 0.0;         ///< s
+  std::string constraint;    ///< its name
+  std::string kind;          ///< "impact", "contact" (an impact that ends at rest on it) or "release"
+  double impulse = 0.0;      ///< P along G^T (N s per unit of |grad f|); 0 for a release
+  double energy_lost = 0.0;  ///< T before less T after, J (0 for e = 1 and for a release)
+  State state;               ///< q and q' (integratedModel()'s coordinates) just after it
+};
+
 class Simulation final
 {
 public:
@@ -95,6 +107,20 @@ public:
   void setEvents(EventFunctions events);
   /// Per event function, +1 (rising) or -1 (falling) if the last advanceTo() stopped at its zero, else 0.
   const std::vector<int>& eventsFound() const;
+  /// Which one-sided constraints are in contact now (Model::unilateralConstraints' order).
+  const std::vector<char>& contacts() const { return contact_; }
+  /// The energy the impacts took since the start or the last reset, J: E(t) - E(0) = inputWork() +
+  /// reconfigurationWork() - impactLosses() for a Lagrangian without t.
+  double impactLosses() const { return impact_losses_; }
+  /// The one-sided constraints' events since the last call (in time order), and forgets them.
+  std::vector<ContactEvent> takeContactEvents();
+  /// The rule that ends a converging sequence of impacts (a ball bouncing to rest, Zeno's) in contact: when the
+  /// flights that would follow an impact, each e times the last under the normal acceleration a there, would all be
+  /// over within kRestTime (2 v+ / (|a| (1 - e)) <= it), the contact starts at that impact, its normal velocity
+  /// taken (the series' remaining loss), and its "contact" event is stamped at the series' limit, exact for a constant
+  /// a. Below this the bounces rise less than a micrometre on the notes' scales and the integrator's tolerances
+  /// would decide their timing.
+  static constexpr double kRestTime = 1e-3;
   /// Replaces q and q' (validated, under the inputs held); time, work and action go on.
   void setState(const State& state);
   /// Goes on with other models of the same system (new parameter values; the same coordinates and constraints) and
@@ -117,6 +143,16 @@ private:
   /// The integrated model's state for a state in model()'s coordinates.
   State integratedFrom(const State& state) const;
   void load(const State& state);
+  /// advanceTo() without the one-sided constraints' events.
+  double advanceSegment(double t_out);
+  /// The contacts of the held state: each one-sided constraint on f = 0, at rest on it, whose force then pushes.
+  void updateContacts();
+  /// The zeros found at time(): impacts and releases, and the held state changed as they say.
+  void meetContacts(const std::vector<int>& found);
+  /// The held state back onto f = 0 and G q' = 0 of the contacts (the integration drifts off them as it holds
+  /// f'' = 0).
+  void projectOntoContacts();
+  void contactEvents(double t, const double* q, const double* qd, double* g);
 
   std::shared_ptr<const Model> model_;         ///< integrated
   std::unique_ptr<ModelWorkspace> workspace_;  ///< model_'s, for every evaluation of the integration
@@ -138,6 +174,10 @@ private:
   // Simulation built there would: the error weights, and so every step, are then that simulation's.
   double work_before_ = 0.0, action_before_ = 0.0;
   Input input_;
+  int u_ = 0;                  ///< one-sided constraints of model_
+  std::vector<char> contact_;  ///< in contact, each
+  double impact_losses_ = 0.0;
+  std::vector<ContactEvent> contact_log_;
 };
 
 }  // namespace lagrangian_sim
