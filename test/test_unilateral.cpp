@@ -248,3 +248,61 @@ TEST(Unilateral, TheParticleLeavesTheHemisphereWhereTheClosedFormSays)
   std::printf("hemisphere: left at cos(theta) = %.12f (closed form %.12f) at t = %.9f s\n", cosine, expected,
               released_at);
 }
+
+// The ladder against a frictionless wall and floor, both one-sided, released from rest at theta0 = 20 degrees: both
+// contacts push at first; the wall's force reaches zero when the top has come down to 2/3 of its initial height,
+// cos(theta) = 2/3 cos(theta0) (1e-9), and the ladder leaves the wall there, sliding on the floor alone, its energy
+// conserved through the release (1e-9 of its 138 J).
+TEST(Unilateral, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
+{
+  const double theta0 = 0.3490658503988659, length = 3.0;
+  const std::string ladder = R"(
+name: ladder
+parameters:
+  m: {value: 10.0, unit: kg, min: 0}
+  L: {value: 3.0, unit: m, min: 0}
+  g: {value: 9.81, unit: m/s^2}
+coordinates:
+  - {name: x, unit: m}
+  - {name: y, unit: m}
+  - {name: theta, unit: rad}
+bodies:
+  - {name: ladder, mass: m, position: [x, y], angle: theta, shape: {rod: L}}
+potential: m*g*y
+unilateral_constraints:
+  - {name: wall, f: x - L/2*sin(theta), description: the top end against the wall}
+  - {name: floor, f: y - L/2*cos(theta), description: the foot on the floor}
+initial_position: [0.5130302149885031, 1.4095389311788626, 0.3490658503988659]
+initial_velocity: [0.0, 0.0, 0.0]
+)";
+  Simulation sim = simulationOf(ladder, "ladder.yaml");
+  ASSERT_EQ(sim.contacts(), (std::vector<char>{1, 1}));
+  const auto energy = [&]
+  {
+    const Dynamics d = sim.dynamics();
+    return d.kinetic_energy + d.potential_energy;
+  };
+  const double e0 = energy();
+  std::vector<ContactEvent> events;
+  double worst_energy = 0.0;
+  for (int k = 1; k <= 1500; ++k)
+  {
+    sim.advanceTo(k * 1e-3);
+    for (const ContactEvent& c : sim.takeContactEvents())
+      events.push_back(c);
+    worst_energy = std::max(worst_energy, std::abs(energy() - e0));
+  }
+  ASSERT_GE(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, "release");
+  EXPECT_EQ(events[0].constraint, "wall");
+  const Eigen::VectorXd& q = events[0].state.position;
+  const double top = q[1] + 0.5 * length * std::cos(q[2]);
+  EXPECT_NEAR(std::cos(q[2]), 2.0 / 3.0 * std::cos(theta0), 1e-9);
+  EXPECT_NEAR(top, 2.0 / 3.0 * length * std::cos(theta0), 1e-9);
+  EXPECT_EQ(sim.contacts(), (std::vector<char>{0, 1}));
+  EXPECT_LE(worst_energy, 1e-9 * std::abs(e0));
+  std::printf(
+      "ladder: left the wall at cos(theta) = %.12f (closed form %.12f) at t = %.9f s; %zu events; "
+      "|E - E0| within %.1e J\n",
+      std::cos(q[2]), 2.0 / 3.0 * std::cos(theta0), events[0].time, events.size(), worst_energy);
+}

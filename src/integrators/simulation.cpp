@@ -210,23 +210,29 @@ void Simulation::updateContacts()
   for (int k = 0; k < u_; ++k)
   {
     const double normal = terms.g.row(k).dot(s.velocity);
-    contact_[k] = std::abs(terms.f[k]) <= 1e-12 * scale && std::abs(normal) <= 1e-12 * std::max(1.0, s.velocity.norm());
+    contact_[k] = std::abs(terms.f[k]) <= 1e-9 * scale && std::abs(normal) <= 1e-9 * std::max(1.0, s.velocity.norm());
   }
-  // Of those on their surfaces at rest, the ones whose force would pull let go at once; the others push.
+  settleContacts();
+}
+
+void Simulation::settleContacts()
+{
+  State s = form_->state();
+  ContactTerms terms = contactTerms(*model_, *workspace_, s, t_, input_);
+  // Of those on their surfaces at rest, the ones whose force would pull let go, one at a time (the others' forces
+  // change with each); the rest push.
   for (bool changed = true; changed;)
   {
     changed = false;
     Eigen::VectorXd qdd(n_);
     const Eigen::VectorXd lambda = holdContacts(terms, contact_, qdd.data());
-    for (int k = 0; k < u_; ++k)
+    for (int k = 0; k < u_ && !changed; ++k)
       if (contact_[k] && !(lambda[k] > 0.0))
-      {
-        contact_[k] = 0;
-        changed = true;
-        break;  // the others' forces change with it
-      }
+        contact_[k] = 0, changed = true;
   }
-  form_->restart();
+  if (std::find(contact_.begin(), contact_.end(), 1) != contact_.end())
+    s = State{ontoSurfaces(terms, s.position, contact_), alongSurfaces(terms, s.velocity, contact_)};
+  form_->load(s, t_);  // the integrator restarts
 }
 
 void Simulation::contactEvents(double t, const double* q, const double* qd, double* g)
@@ -351,17 +357,31 @@ void Simulation::meetContacts(const std::vector<int>& found)
     s.position = ontoSurfaces(terms, s.position, touching);
     for (std::size_t i = first; i < contact_log_.size(); ++i)
       contact_log_[i].state = s;
+    for (int k = 0; k < u_; ++k)
+      contact_[k] = contact_[k] || resting[k];
   }
-  load(s);  // the contacts as the new state has them (a resting one that pulls lets go); the integrator restarts
+  form_->load(s, t_);
+  settleContacts();  // a resting one that would pull lets go; the integrator restarts
 }
 
 void Simulation::projectOntoContacts()
 {
+  // Only once the drift is past kContactDrift: each projection moves the state across the energy's level set by what
+  // it corrects (m g times a height, say), and the integration's own drift is far below the tolerance of a contact.
   State s = form_->state();
   const ContactTerms terms = contactTerms(*model_, *workspace_, s, t_, input_);
-  const State on{ontoSurfaces(terms, s.position, contact_), alongSurfaces(terms, s.velocity, contact_)};
-  if (on.position == s.position && on.velocity == s.velocity)
+  double scale = 1.0, drift = 0.0, rate_drift = 0.0;
+  for (int j = 0; j < n_; ++j)
+    scale = std::max(scale, std::abs(s.position[j]));
+  for (int k = 0; k < u_; ++k)
+    if (contact_[k])
+    {
+      drift = std::max(drift, std::abs(terms.f[k]) / scale);
+      rate_drift = std::max(rate_drift, std::abs(terms.g.row(k).dot(s.velocity)) / std::max(1.0, s.velocity.norm()));
+    }
+  if (drift <= kContactDrift && rate_drift <= kContactDrift)
     return;
+  const State on{ontoSurfaces(terms, s.position, contact_), alongSurfaces(terms, s.velocity, contact_)};
   form_->load(on, t_);  // the same contacts; the integrator restarts
 }
 

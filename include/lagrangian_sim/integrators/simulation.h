@@ -121,6 +121,9 @@ public:
   /// a. Below this the bounces rise less than a micrometre on the notes' scales and the integrator's tolerances
   /// would decide their timing.
   static constexpr double kRestTime = 1e-3;
+  /// How far a contact's f and G q' may drift (relative to the coordinates' and the velocity's scale) before the state
+  /// is put back onto its surface.
+  static constexpr double kContactDrift = 1e-10;
   /// Replaces q and q' (validated, under the inputs held); time, work and action go on.
   void setState(const State& state);
   /// Goes on with other models of the same system (new parameter values; the same coordinates and constraints) and
@@ -147,6 +150,8 @@ private:
   double advanceSegment(double t_out);
   /// The contacts of the held state: each one-sided constraint on f = 0, at rest on it, whose force then pushes.
   void updateContacts();
+  /// The contacts as they are, less those whose force would pull, and the held state onto their surfaces.
+  void settleContacts();
   /// The zeros found at time(): impacts and releases, and the held state changed as they say.
   void meetContacts(const std::vector<int>& found);
   /// The held state back onto f = 0 and G q' = 0 of the contacts (the integration drifts off them as it holds
