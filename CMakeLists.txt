@@ -91,7 +91,7 @@ if(NOT GINAC_INCLUDE_DIRS OR NOT GINAC_LIBRARY OR NOT CLN_LIBRARY)
 endif()
 set(GINAC_LIBRARIES ${GINAC_LIBRARY} ${CLN_LIBRARY})
 
-add_message_files(FILES ConstraintForces.msg ControllerStatus.msg Energy.msg)
+add_message_files(FILES ConstraintEvent.msg ConstraintForces.msg ControllerStatus.msg Energy.msg)
 add_service_files(FILES FindEquilibrium.srv GetEnergy.srv GetEquations.srv Linearize.srv SetState.srv)
 generate_messages(DEPENDENCIES std_msgs)
 

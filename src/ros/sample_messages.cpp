@@ -19,6 +19,7 @@ Energy energyMessage(const Simulation& sim, const Dynamics& d, const std::string
   e.jacobi_integral = d.jacobi_integral;
   e.input_work = sim.inputWork();
   e.reconfiguration_work = sim.reconfigurationWork();
+  e.impact_losses = sim.impactLosses();
   e.action = sim.action();
   return e;
 }

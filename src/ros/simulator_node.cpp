@@ -12,6 +12,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
+#include "lagrangian_sim/ConstraintEvent.h"
 #include "lagrangian_sim/ConstraintForces.h"
 #include "lagrangian_sim/Energy.h"
 #include "lagrangian_sim/presentation/kinematics.h"
@@ -37,6 +38,8 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
   energy_pub_ = nh_.advertise<Energy>("energy", 10);
   constraint_forces_pub_ = nh_.advertise<ConstraintForces>("constraint_forces", 10);
+  if (model_->unilateralConstraintCount() > 0)
+    constraint_events_pub_ = nh_.advertise<ConstraintEvent>("constraint_events", 100);
   if (settings_.publish_clock)
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
 
@@ -282,6 +285,19 @@ void SimulatorNode::integrateStep()
     sim_.advanceTo(static_cast<double>(step_ + 1) * dt_);
     ++step_;
     ++steps_;
+    // The one-sided constraints' impacts and releases within the step, each as it happened.
+    for (const ContactEvent& c : sim_.takeContactEvents())
+    {
+      ConstraintEvent m;
+      m.header.stamp = settings_.publish_clock ? ros::Time(c.time) : ros::Time::now();
+      m.header.frame_id = settings_.frame_id;
+      m.constraint = c.constraint;
+      m.kind = c.kind;
+      m.impulse = c.impulse;
+      m.energy_lost = c.energy_lost;
+      constraint_events_pub_.publish(m);
+      ++contact_events_;
+    }
   }
   catch (const std::exception& e)
   {
@@ -538,6 +554,17 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
   status.add("schedule skips", schedule_skips_);
   status.add("reconfigurations", reconfigure_ ? reconfigure_->accepted() : 0);
   status.add("reconfiguration work (J)", sim_.reconfigurationWork());
+  if (model_->unilateralConstraintCount() > 0)
+  {
+    status.add("one-sided constraint events (impacts, contacts, releases)", contact_events_);
+    status.add("impact losses (J)", sim_.impactLosses());
+    std::string touching;
+    const SystemDescription& d = model_->description();
+    for (std::size_t k = 0; k < sim_.contacts().size(); ++k)
+      if (sim_.contacts()[k])
+        touching += (touching.empty() ? "" : ", ") + d.unilateral_constraints[k].name;
+    status.add("in contact", touching.empty() ? "none" : touching);
+  }
   seen_ = Seen{now, sim_.time(), steps_, rhs, lockstep_misses_, schedule_skips_};
 }
 

@@ -93,7 +93,8 @@ private:
   ros::Time last_stamp_;    // of the last sample published
   bool published_ = false;  // a sample has been published (last_stamp_ is meaningful)
 
-  ros::Publisher joint_states_pub_, energy_pub_, constraint_forces_pub_, clock_pub_;
+  ros::Publisher joint_states_pub_, energy_pub_, constraint_forces_pub_, constraint_events_pub_, clock_pub_;
+  long contact_events_ = 0;  // one-sided constraints' events published, for /diagnostics
   FramePublisher frames_;
   std::unique_ptr<MarkerPublisher> markers_;  // null with marker_rate 0
   std::unique_ptr<SimulatorServices> services_;
