@@ -846,7 +846,7 @@ TEST(SystemFile, ConstrainedFilesRunVariationallyAndRefuseMinimalAlgorithms)
 
 // Every example in system_files/ reads, compiles and runs for 2 s from its own initial state (IDA for one with
 // constraints of either kind, as the node chooses), keeping its Jacobi integral (none of them has an explicit t in L)
-// to 1e-7 J, and under constant inputs changing it by their work, to 1e-7 J.
+// to 1e-7 J less what its impacts took, and under constant inputs changing it by their work, to 1e-7 J.
 TEST(SystemFile, EveryExampleFileRuns)
 {
   const std::string dir = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files";
@@ -867,7 +867,7 @@ TEST(SystemFile, EveryExampleFileRuns)
     Simulation sim(model, options, start);
     const double h0 = sim.dynamics().jacobi_integral;
     sim.advanceTo(2.0);
-    EXPECT_NEAR(sim.dynamics().jacobi_integral, h0, 1e-7);
+    EXPECT_NEAR(sim.dynamics().jacobi_integral, h0 - sim.impactLosses(), 1e-7);
     // Under constant inputs (forces on particles and on bodies' points, torques, generalised forces) it changes by
     // their work W = int Q . q' dt.
     if (model->inputCount() > 0)
@@ -877,8 +877,8 @@ TEST(SystemFile, EveryExampleFileRuns)
       const double before = pushed.dynamics().jacobi_integral;
       pushed.advanceTo(2.0);
       EXPECT_GT(std::abs(pushed.inputWork()), 1e-4);  // the inputs did work (the Cartesian pendulum least, 7e-4 J)
-      EXPECT_NEAR(pushed.dynamics().jacobi_integral - before, pushed.inputWork(), 1e-7);
+      EXPECT_NEAR(pushed.dynamics().jacobi_integral - before, pushed.inputWork() - pushed.impactLosses(), 1e-7);
     }
   }
-  EXPECT_EQ(examples, 19);
+  EXPECT_EQ(examples, 21);
 }

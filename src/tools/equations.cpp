@@ -248,6 +248,20 @@ void print(const SymbolicDerivation& d, bool latex, std::size_t limit, const Sym
     p.end();
   }
 
+  if (!d.unilateral_names.empty())
+  {
+    p.heading(latex ? "One-sided constraints $f(q) \\ge 0$: held while they push, released at zero force, an impact "
+                      "of restitution $e$ where $f$ reaches 0 from above"
+                    : "One-sided constraints f(q) >= 0: held while they push, released at zero force, an impact of "
+                      "restitution e where f reaches 0 from above");
+    p.begin();
+    for (std::size_t k = 0; k < d.unilateral_names.size(); ++k)
+      p.line(sub("f", d.unilateral_names[k]), p.ex(d.unilateral_constraints[k]) +
+                                                  (latex ? " \\ge 0\\qquad (e = " : " >= 0   (e = ") +
+                                                  p.ex(d.restitutions[k]) + ")");
+    p.end();
+  }
+
   p.heading("Energies and the Lagrangian");
   p.begin();
   p.line("T", latex ? t.kinetic_energy_latex : t.kinetic_energy);
