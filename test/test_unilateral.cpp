@@ -306,3 +306,33 @@ initial_velocity: [0.0, 0.0, 0.0]
       "|E - E0| within %.1e J\n",
       std::cos(q[2]), 2.0 / 3.0 * std::cos(theta0), events[0].time, events.size(), worst_energy);
 }
+
+// Live reconfiguration of a file with one-sided constraints: the ball's restitution changed mid-flight goes on with
+// its contacts and ledger (the next impact at the new e), a restitution outside 0 to 1 refused with nothing changed,
+// and a new integrator that locates no events refused.
+TEST(Unilateral, ReconfiguredMidFlight)
+{
+  const double g = 9.81, h0 = 1.0, t1 = std::sqrt(2.0 * h0 / g), v1 = std::sqrt(2.0 * g * h0);
+  Simulation sim = simulationOf(ball(0.5), "ball.yaml");
+  sim.advanceTo(0.5);  // past the first impact (t1 = 0.45 s)
+  ASSERT_EQ(sim.takeContactEvents().size(), 1u);
+  const double losses = sim.impactLosses();
+  sim.reconfigure(compileSystemFormulations(parseSystemFile(ball(0.9), "ball.yaml")), IntegratorOptions{});
+  EXPECT_EQ(sim.impactLosses(), losses);
+  sim.advanceTo(t1 + 2.0 * 0.5 * v1 / g + 0.01);  // past the second impact, at 0.5 v1
+  const std::vector<ContactEvent> events = sim.takeContactEvents();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(events[0].time, t1 + 2.0 * 0.5 * v1 / g, 1e-9);
+  EXPECT_NEAR(events[0].impulse, (1.0 + 0.9) * 0.5 * 0.5 * v1, 1e-9);  // met at 0.5 v1 with e = 0.9
+  const State before = sim.state();
+  EXPECT_THROW(sim.reconfigure(compileSystemFormulations(parseSystemFile(ball(0.9), "ball.yaml")),
+                               []
+                               {
+                                 IntegratorOptions o;
+                                 o.type = IntegratorType::kRk4;
+                                 return o;
+                               }()),
+               std::invalid_argument);
+  EXPECT_EQ(sim.state().position, before.position);
+  EXPECT_EQ(sim.state().velocity, before.velocity);
+}

@@ -109,8 +109,9 @@ void Simulation::reconfigure(const Formulations& models, const IntegratorOptions
                                 std::to_string(restarted.n_) + " coordinates and " + std::to_string(restarted.m_) +
                                 " constraints, this one " + std::to_string(n_) + " and " + std::to_string(m_));
   const Input held = input_;
-  restarted.setInput(held);       // the held inputs must be valid at this state under the new model too
-  restarted.setEvents(*events_);  // and the events under the new integrator
+  restarted.setInput(held);  // the held inputs must be valid at this state under the new model too
+  if (u_ == 0)
+    restarted.setEvents(*events_);  // and the events under the new integrator (one-sided constraints have their own)
   const Dynamics before = dynamics();
   const double work = inputWork(), action_so_far = action(), t = t_;
   const double reconfiguration_work = reconfiguration_work_;
