@@ -137,6 +137,7 @@ add_library(${PROJECT_NAME}_core
   src/analyses/stationary_path.cpp
   src/analyses/stationary_point.cpp
   src/integrators/constrained_dynamics.cpp
+  src/integrators/contact_set.cpp
   src/integrators/contacts.cpp
   src/integrators/cvode_integrator.cpp
   src/integrators/dae_form.cpp

@@ -2,8 +2,9 @@
 # centre (x, y) and its angle theta from the vertical, the top end kept on the wall and the foot on the floor by two
 # constraints with multipliers. Their forces are the wall's and the floor's normal forces: released from rest at
 # theta0, the wall's falls to zero when the top has come down to 2/3 of its initial height, cos(theta) =
-# 2/3 cos(theta0), where a real ladder leaves the wall (the constraint here holds it on: past that instant the wall
-# force is negative, a pull no wall exerts).
+# 2/3 cos(theta0), where a real ladder leaves the wall. The constraints here are two-sided and hold it on (past that
+# instant the wall force is negative, a pull no wall exerts): ladder_leaving_wall.yaml has the wall and the floor as
+# one-sided constraints, and leaves the wall there.
 name: ladder
 description: Ladder sliding down a wall
 parameters:

@@ -880,5 +880,5 @@ TEST(SystemFile, EveryExampleFileRuns)
       EXPECT_NEAR(pushed.dynamics().jacobi_integral - before, pushed.inputWork() - pushed.impactLosses(), 1e-7);
     }
   }
-  EXPECT_EQ(examples, 21);
+  EXPECT_EQ(examples, 23);
 }

@@ -4,6 +4,8 @@
 // entries refused with their place.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <vector>
 #include <string>
 
@@ -128,9 +130,11 @@ initial_velocity: [0.2, 0.0]
 )";
 }
 
-Simulation simulationOf(const std::string& text, const std::string& source, double tolerance = 1e-12)
+Simulation simulationOf(const std::string& text, const std::string& source, double tolerance = 1e-12,
+                        IntegratorType type = IntegratorType::kCvodeAdams)
 {
   IntegratorOptions options;
+  options.type = type;
   options.rel_tol = options.abs_tol = tolerance;
   const SystemFile file = parseSystemFile(text, source);
   const Formulations models = compileSystemFormulations(file);
@@ -138,6 +142,17 @@ Simulation simulationOf(const std::string& text, const std::string& source, doub
   return Simulation(models, Formulation::kMinimal, options,
                     State{Eigen::Map<const Eigen::VectorXd>(file.initial_position.data(), n),
                           Eigen::Map<const Eigen::VectorXd>(file.initial_velocity.data(), n)});
+}
+}  // namespace
+
+namespace
+{
+std::string shippedFile(const std::string& name)
+{
+  std::ifstream in(std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/system_files/" + name);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 }  // namespace
 
@@ -217,65 +232,51 @@ TEST(Unilateral, TheBallBouncesToRestAtTheClosedFormTimes)
 }
 
 // A particle sliding off a smooth hemisphere of radius R from its top with speed v0 leaves it where the surface's
-// force reaches zero: cos(theta) = (2 + v0^2 / (g R)) / 3, to 1e-9; then it flies a parabola.
+// force reaches zero: cos(theta) = (2 + v0^2 / (g R)) / 3, to 1e-9; then it flies a parabola. Under Adams and under
+// BDF, whose Newton matrix then carries the contact's force.
 TEST(Unilateral, TheParticleLeavesTheHemisphereWhereTheClosedFormSays)
 {
-  const double g = 9.81, r = 2.0, v0 = 0.5;
-  Simulation sim = simulationOf(hemisphere(), "hemisphere.yaml");
-  ASSERT_EQ(sim.contacts(), std::vector<char>{1});  // on the surface at its top, pressed onto it
-  std::vector<ContactEvent> events;
-  double released_at = 0.0;
-  Eigen::Vector2d at, speed;
-  for (int k = 1; k <= 2000 && events.empty(); ++k)
+  for (const IntegratorType type : {IntegratorType::kCvodeAdams, IntegratorType::kCvodeBdf})
   {
-    sim.advanceTo(k * 1e-3);
-    events = sim.takeContactEvents();
+    SCOPED_TRACE(toString(type));
+    const double g = 9.81, r = 2.0, v0 = 0.5;
+    Simulation sim = simulationOf(hemisphere(), "hemisphere.yaml", 1e-12, type);
+    ASSERT_EQ(sim.contacts(), std::vector<char>{1});  // on the surface at its top, pressed onto it
+    std::vector<ContactEvent> events;
+    double released_at = 0.0;
+    Eigen::Vector2d at, speed;
+    for (int k = 1; k <= 2000 && events.empty(); ++k)
+    {
+      sim.advanceTo(k * 1e-3);
+      events = sim.takeContactEvents();
+    }
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].kind, "release");
+    released_at = events[0].time;
+    at = events[0].state.position;
+    speed = events[0].state.velocity;
+    const double cosine = at[1] / at.norm(), expected = (2.0 + v0 * v0 / (g * r)) / 3.0;
+    EXPECT_NEAR(cosine, expected, 1e-9);
+    EXPECT_NEAR(at.norm(), r, 1e-9);
+    EXPECT_EQ(sim.contacts(), std::vector<char>{0});
+    // The flight: a parabola from the release state, 0.3 s on.
+    sim.advanceTo(released_at + 0.3);
+    EXPECT_TRUE(sim.takeContactEvents().empty());
+    EXPECT_NEAR(sim.state().position[0], at[0] + speed[0] * 0.3, 1e-9);
+    EXPECT_NEAR(sim.state().position[1], at[1] + speed[1] * 0.3 - 0.5 * g * 0.09, 1e-9);
+    std::printf("hemisphere, %s: left at cos(theta) = %.12f (closed form %.12f) at t = %.9f s\n", toString(type),
+                cosine, expected, released_at);
   }
-  ASSERT_EQ(events.size(), 1u);
-  EXPECT_EQ(events[0].kind, "release");
-  released_at = events[0].time;
-  at = events[0].state.position;
-  speed = events[0].state.velocity;
-  const double cosine = at[1] / at.norm(), expected = (2.0 + v0 * v0 / (g * r)) / 3.0;
-  EXPECT_NEAR(cosine, expected, 1e-9);
-  EXPECT_NEAR(at.norm(), r, 1e-9);
-  EXPECT_EQ(sim.contacts(), std::vector<char>{0});
-  // The flight: a parabola from the release state, 0.3 s on.
-  sim.advanceTo(released_at + 0.3);
-  EXPECT_TRUE(sim.takeContactEvents().empty());
-  EXPECT_NEAR(sim.state().position[0], at[0] + speed[0] * 0.3, 1e-9);
-  EXPECT_NEAR(sim.state().position[1], at[1] + speed[1] * 0.3 - 0.5 * g * 0.09, 1e-9);
-  std::printf("hemisphere: left at cos(theta) = %.12f (closed form %.12f) at t = %.9f s\n", cosine, expected,
-              released_at);
 }
 
-// The ladder against a frictionless wall and floor, both one-sided, released from rest at theta0 = 20 degrees: both
+// The ladder against a frictionless wall and floor, both one-sided (system_files/ladder_leaving_wall.yaml), released from rest at theta0 = 20 degrees: both
 // contacts push at first; the wall's force reaches zero when the top has come down to 2/3 of its initial height,
 // cos(theta) = 2/3 cos(theta0) (1e-9), and the ladder leaves the wall there, sliding on the floor alone, its energy
 // conserved through the release (1e-9 of its 138 J).
 TEST(Unilateral, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
 {
   const double theta0 = 0.3490658503988659, length = 3.0;
-  const std::string ladder = R"(
-name: ladder
-parameters:
-  m: {value: 10.0, unit: kg, min: 0}
-  L: {value: 3.0, unit: m, min: 0}
-  g: {value: 9.81, unit: m/s^2}
-coordinates:
-  - {name: x, unit: m}
-  - {name: y, unit: m}
-  - {name: theta, unit: rad}
-bodies:
-  - {name: ladder, mass: m, position: [x, y], angle: theta, shape: {rod: L}}
-potential: m*g*y
-unilateral_constraints:
-  - {name: wall, f: x - L/2*sin(theta), description: the top end against the wall}
-  - {name: floor, f: y - L/2*cos(theta), description: the foot on the floor}
-initial_position: [0.5130302149885031, 1.4095389311788626, 0.3490658503988659]
-initial_velocity: [0.0, 0.0, 0.0]
-)";
-  Simulation sim = simulationOf(ladder, "ladder.yaml");
+  Simulation sim = simulationOf(shippedFile("ladder_leaving_wall.yaml"), "ladder_leaving_wall.yaml");
   ASSERT_EQ(sim.contacts(), (std::vector<char>{1, 1}));
   const auto energy = [&]
   {
@@ -335,4 +336,62 @@ TEST(Unilateral, ReconfiguredMidFlight)
                std::invalid_argument);
   EXPECT_EQ(sim.state().position, before.position);
   EXPECT_EQ(sim.state().velocity, before.velocity);
+}
+
+
+// Atwood's machine with a rope that only pulls (system_files/atwood_slack_rope.yaml): mass 1 thrown up at v from rest
+// on the taut rope leaves it slack, f = l - z1 - z2 = v t - g t^2, and both masses fall freely until it snaps taut at
+// t* = v / g, mass 1 then at rest and mass 2 at v. With e = 0 the snap is plastic: the impulse mu v (mu = m1 m2 /
+// (m1 + m2)) leaves z1' = -z2' = -v m2 / (m1 + m2), takes mu v^2 / 2, and the machine runs on as Atwood's, its
+// acceleration (m1 - m2) g / (m1 + m2), the rope in contact. With e = 1 the rope throws them apart again at each snap,
+// every v / g, taking no energy. Times to 1e-9 s, velocities and positions to 1e-9, energies to 1e-9 J.
+TEST(Unilateral, AtwoodsRopeGoesSlackAndSnapsTaut)
+{
+  const double m1 = 1.05, m2 = 1.0, g = 9.81, v = 2.0, mu = m1 * m2 / (m1 + m2), snap = v / g;
+  const std::string text = shippedFile("atwood_slack_rope.yaml");
+  ASSERT_NE(text.find("restitution: {value: 0.0,"), std::string::npos);
+  {
+    SCOPED_TRACE("e = 0");
+    Simulation sim = simulationOf(text, "atwood_slack_rope.yaml");
+    EXPECT_EQ(sim.contacts(), std::vector<char>{0});  // on f = 0 but moving off it: slack at once
+    const Dynamics start = sim.dynamics();
+    sim.advanceTo(snap + 0.5);
+    const std::vector<ContactEvent> events = sim.takeContactEvents();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].kind, "contact");
+    EXPECT_NEAR(events[0].time, snap, 1e-9);
+    EXPECT_NEAR(events[0].impulse, mu * v, 1e-9);
+    EXPECT_NEAR(events[0].energy_lost, 0.5 * mu * v * v, 1e-9);
+    EXPECT_NEAR(events[0].state.velocity[0], -v * m2 / (m1 + m2), 1e-9);
+    EXPECT_NEAR(events[0].state.velocity[1], v * m2 / (m1 + m2), 1e-9);
+    EXPECT_EQ(sim.contacts(), std::vector<char>{1});
+    const double a = (m1 - m2) * g / (m1 + m2), tau = 0.5 - (events[0].time - snap);
+    const double z1 = 1.5 - v * v / (2.0 * g) - v * m2 / (m1 + m2) * tau + 0.5 * a * tau * tau;
+    EXPECT_NEAR(sim.state().position[0], z1, 1e-9);
+    EXPECT_NEAR(sim.state().position[0] + sim.state().position[1], 3.0, 1e-9);
+    const Dynamics end = sim.dynamics();
+    EXPECT_NEAR(end.kinetic_energy + end.potential_energy - start.kinetic_energy - start.potential_energy,
+                -sim.impactLosses(), 1e-9);
+  }
+  {
+    SCOPED_TRACE("e = 1");
+    std::string elastic = text;
+    elastic.replace(elastic.find("restitution: {value: 0.0,"), 25, "restitution: {value: 1.0,");
+    Simulation sim = simulationOf(elastic, "atwood_slack_rope.yaml");
+    const Dynamics start = sim.dynamics();
+    sim.advanceTo(3.5 * snap);
+    const std::vector<ContactEvent> events = sim.takeContactEvents();
+    ASSERT_EQ(events.size(), 3u);
+    for (std::size_t k = 0; k < events.size(); ++k)
+    {
+      EXPECT_EQ(events[k].kind, "impact");
+      EXPECT_NEAR(events[k].time, (k + 1) * snap, 1e-9);
+      EXPECT_NEAR(events[k].impulse, 2.0 * mu * v, 1e-9);
+      EXPECT_NEAR(events[k].energy_lost, 0.0, 1e-9);
+    }
+    EXPECT_NEAR(events[0].state.velocity[0], -2.0 * v * m2 / (m1 + m2), 1e-9);
+    EXPECT_NEAR(events[0].state.velocity[1], v * (m2 - m1) / (m1 + m2), 1e-9);
+    const Dynamics end = sim.dynamics();
+    EXPECT_NEAR(end.kinetic_energy + end.potential_energy, start.kinetic_energy + start.potential_energy, 1e-9);
+  }
 }

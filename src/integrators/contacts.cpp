@@ -22,99 +22,73 @@ ContactTerms contactTerms(const Model& model, ModelWorkspace& workspace, const S
 
 namespace
 {
-// The rows of G named by `rows`, and the indices.
-std::vector<int> selected(const std::vector<char>& rows)
+// For the rows S of `which` and a right side r (u entries, those of S read): the multipliers y_S solving
+// (G_S M^-1 G_S^T) y_S = r_S, scattered into u entries (0 elsewhere), and the change M^-1 G_S^T y_S they make (n).
+// Holding contacts, Newton's impacts and the projections onto the surfaces are each this one solve.
+struct Correction
 {
-  std::vector<int> out;
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    if (rows[k])
-      out.push_back(static_cast<int>(k));
+  Eigen::VectorXd multipliers;
+  Eigen::VectorXd change;
+};
+Correction correction(const ContactTerms& terms, const std::vector<char>& which, const Eigen::VectorXd& right_side)
+{
+  const int u = static_cast<int>(terms.f.size()), n = static_cast<int>(terms.mass.rows());
+  Correction out{Eigen::VectorXd::Zero(u), Eigen::VectorXd::Zero(n)};
+  std::vector<int> s;
+  for (int k = 0; k < u; ++k)
+    if (which[k])
+      s.push_back(k);
+  if (s.empty())
+    return out;
+  const auto rows = static_cast<Eigen::Index>(s.size());
+  Eigen::MatrixXd g(rows, n);
+  Eigen::VectorXd r(rows);
+  for (Eigen::Index i = 0; i < rows; ++i)
+  {
+    g.row(i) = terms.g.row(s[i]);
+    r[i] = right_side[s[i]];
+  }
+  const Eigen::MatrixXd m_inverse_gt = Eigen::LDLT<Eigen::MatrixXd>(terms.mass).solve(g.transpose());
+  const Eigen::VectorXd y = (g * m_inverse_gt).ldlt().solve(r);
+  for (Eigen::Index i = 0; i < rows; ++i)
+    out.multipliers[s[i]] = y[i];
+  out.change = m_inverse_gt * y;
   return out;
 }
 }  // namespace
 
 Eigen::VectorXd holdContacts(const ContactTerms& terms, const std::vector<char>& active, double* qdd)
 {
-  const int u = static_cast<int>(terms.f.size()), n = static_cast<int>(terms.free.size());
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(u);
-  Eigen::Map<Eigen::VectorXd> acceleration(qdd, n);
-  acceleration = terms.free;
-  const std::vector<int> a = selected(active);
-  if (a.empty())
-    return lambda;
-  Eigen::MatrixXd g(a.size(), n);
-  Eigen::VectorXd rate(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    g.row(static_cast<Eigen::Index>(i)) = terms.g.row(a[i]);
-    rate[static_cast<Eigen::Index>(i)] = terms.g.row(a[i]).dot(terms.free) + terms.product[a[i]];
-  }
-  const Eigen::LDLT<Eigen::MatrixXd> mass(terms.mass);
-  const Eigen::MatrixXd m_inverse_gt = mass.solve(g.transpose());
-  const Eigen::VectorXd held = (g * m_inverse_gt).ldlt().solve(-rate);
-  acceleration += m_inverse_gt * held;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    lambda[a[i]] = held[static_cast<Eigen::Index>(i)];
-  return lambda;
+  const Correction held = correction(terms, active, -(terms.g * terms.free + terms.product));
+  Eigen::Map<Eigen::VectorXd>(qdd, terms.free.size()) = terms.free + held.change;
+  return held.multipliers;
 }
 
 Eigen::VectorXd impact(const ContactTerms& terms, const Eigen::VectorXd& velocity, const std::vector<char>& hit,
                        const std::vector<char>& active, Eigen::VectorXd& impulses)
 {
-  const int u = static_cast<int>(terms.f.size()), n = static_cast<int>(velocity.size());
-  impulses = Eigen::VectorXd::Zero(u);
-  std::vector<char> involved(static_cast<std::size_t>(u));
-  for (int k = 0; k < u; ++k)
+  // The normal velocities' jumps: -(1 + e) v- for a hit, -v- for a contact.
+  const Eigen::VectorXd normal = terms.g * velocity;
+  Eigen::VectorXd jump(normal.size());
+  std::vector<char> involved(hit.size());
+  for (Eigen::Index k = 0; k < normal.size(); ++k)
+  {
     involved[k] = hit[k] || active[k];
-  const std::vector<int> s = selected(involved);
-  if (s.empty())
-    return velocity;
-  Eigen::MatrixXd g(s.size(), n);
-  Eigen::VectorXd change(s.size());  // the normal velocities' jumps: -(1 + e) v- for a hit, -v- for a contact
-  for (std::size_t i = 0; i < s.size(); ++i)
-  {
-    const auto r = static_cast<Eigen::Index>(i);
-    g.row(r) = terms.g.row(s[i]);
-    const double normal = g.row(r).dot(velocity);
-    change[r] = hit[s[i]] ? -(1.0 + terms.restitution[s[i]]) * normal : -normal;
+    jump[k] = hit[k] ? -(1.0 + terms.restitution[k]) * normal[k] : -normal[k];
   }
-  const Eigen::LDLT<Eigen::MatrixXd> mass(terms.mass);
-  const Eigen::MatrixXd m_inverse_gt = mass.solve(g.transpose());
-  const Eigen::VectorXd p = (g * m_inverse_gt).ldlt().solve(change);
-  for (std::size_t i = 0; i < s.size(); ++i)
-    impulses[s[i]] = p[static_cast<Eigen::Index>(i)];
-  return velocity + m_inverse_gt * p;
+  const Correction p = correction(terms, involved, jump);
+  impulses = p.multipliers;
+  return velocity + p.change;
 }
-
-namespace
-{
-// x - M^-1 G_S^T (G_S M^-1 G_S^T)^-1 r_S for the rows S of `which`.
-Eigen::VectorXd corrected(const ContactTerms& terms, const Eigen::VectorXd& x, const Eigen::VectorXd& residual,
-                          const std::vector<char>& which)
-{
-  const std::vector<int> s = selected(which);
-  if (s.empty())
-    return x;
-  Eigen::MatrixXd g(s.size(), x.size());
-  Eigen::VectorXd r(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i)
-  {
-    g.row(static_cast<Eigen::Index>(i)) = terms.g.row(s[i]);
-    r[static_cast<Eigen::Index>(i)] = residual[s[i]];
-  }
-  const Eigen::MatrixXd m_inverse_gt = Eigen::LDLT<Eigen::MatrixXd>(terms.mass).solve(g.transpose());
-  return x - m_inverse_gt * (g * m_inverse_gt).ldlt().solve(r);
-}
-}  // namespace
 
 Eigen::VectorXd ontoSurfaces(const ContactTerms& terms, const Eigen::VectorXd& q, const std::vector<char>& which)
 {
-  return corrected(terms, q, terms.f, which);
+  return q + correction(terms, which, -terms.f).change;
 }
 
 Eigen::VectorXd alongSurfaces(const ContactTerms& terms, const Eigen::VectorXd& qd, const std::vector<char>& which)
 {
-  return corrected(terms, qd, terms.g * qd, which);
+  return qd + correction(terms, which, -(terms.g * qd)).change;
 }
 
 }  // namespace lagrangian_sim

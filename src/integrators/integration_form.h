@@ -60,9 +60,9 @@ public:
   /// pending() becomes the held state.
   virtual void accept() { x_ = pending_; }
   /// What the active one-sided contacts make of q'' at (t, q, q'): `hold` overwrites q'' (n entries) with the
-  /// acceleration under their forces (null: no contact). Only the ODE form takes it; the others throw
-  /// std::invalid_argument.
-  using ContactAcceleration = std::function<void(double t, const double* q, const double* qd, double* qdd)>;
+  /// acceleration under their forces and returns true, or returns false when no contact is active. Only the ODE form
+  /// takes it; the others throw std::invalid_argument.
+  using ContactAcceleration = std::function<bool(double t, const double* q, const double* qd, double* qdd)>;
   virtual void setContactAcceleration(ContactAcceleration hold);
   /// Right-hand-side, residual or discrete evaluations since the form was made.
   virtual long evaluations() const = 0;

@@ -1,6 +1,8 @@
 #include "ode_form.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -102,6 +104,30 @@ void OdeForm::jacobian(double t, const double* x, double* jac)
     J(2 * n_, c) = power;
     J(2 * n_ + 1, c) = derivatives_.lagrangian[c];
   }
+  Eigen::VectorXd qdd(n_);
+  if (hold_ && hold_(t, x, x + n_, qdd.data()))
+    contactJacobian(t, x, J);
+}
+
+void OdeForm::contactJacobian(double t, const double* x, Eigen::Ref<Eigen::MatrixXd> J)
+{
+  // q'' under the contacts' forces depends on (q, q') through M, G and (d2f/dq2)[q', q'] too, which the model's
+  // exact derivatives do not carry: its rows are forward differences of the held right side (a Newton matrix need
+  // not be exact; it must not leave the contacts' stiffness out). The contact forces do no work: W's row stands.
+  const int size = dimension();
+  const Eigen::VectorXd force = force_;
+  Eigen::VectorXd base(size), moved(size);
+  rhs(t, x, base.data());
+  Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(x, size);
+  for (int c = 0; c < 2 * n_; ++c)
+  {
+    const double h = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(x[c]));
+    y[c] = x[c] + h;
+    rhs(t, y.data(), moved.data());
+    y[c] = x[c];
+    J.col(c).segment(n_, n_) = (moved.segment(n_, n_) - base.segment(n_, n_)) / h;
+  }
+  force_ = force;
 }
 
 }  // namespace lagrangian_sim

@@ -26,6 +26,8 @@ private:
   void events(double t, const double* x, double* g) override { events_.evaluate(t, x, x + n_, g); }
   void rhs(double t, const double* x, double* xdot) override;
   void jacobian(double t, const double* x, double* jacobian) override;
+  /// The rows of q'' in the Jacobian J under the active contacts' forces.
+  void contactJacobian(double t, const double* x, Eigen::Ref<Eigen::MatrixXd> J);
   /// x' = [q', q'', Q . q', L] at (t, x) under the inputs u and q_direct; force: n entries for Q.
   void firstOrderRhs(double t, const double* x, const double* u, const double* q_direct, double* force,
                      double* xdot) const;

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "contacts.h"
+#include "contact_set.h"
 #include "integration_form.h"
 
 namespace lagrangian_sim
@@ -56,21 +56,21 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
         " velocity constraints A q' + a0 = 0, which only 'ida' holds: the ODE integrators cannot, and the "
         "variational integrator rests on Hamilton's principle, which needs independent variations of every "
         "coordinate (a non-holonomic system's motion is not a stationary path of the action)");
-  u_ = model_->unilateralConstraintCount();
-  if (u_ > 0 && options_.type != IntegratorType::kCvodeAdams && options_.type != IntegratorType::kCvodeBdf)
+  const int u = model_->unilateralConstraintCount();
+  if (u > 0 && options_.type != IntegratorType::kCvodeAdams && options_.type != IntegratorType::kCvodeBdf)
     throw std::invalid_argument(
-        "Simulation: " + model_->description().name + " has " + std::to_string(u_) +
+        "Simulation: " + model_->description().name + " has " + std::to_string(u) +
         " one-sided constraints f(q) >= 0, whose impacts and releases are located here by 'cvode_adams' or "
         "'cvode_bdf' (root finding on f and on the contact forces); " +
         (options_.type == IntegratorType::kVariational
              ? "the variational integrator would need a variational collision integrator (Fetecau, Marsden, Ortiz "
                "and West 2003), which this package does not have"
              : std::string("'") + toString(options_.type) + "' does not locate them"));
-  if (u_ > 0 && (m_ > 0 || s_ > 0))
+  if (u > 0 && (m_ > 0 || s_ > 0))
     throw std::invalid_argument("Simulation: " + model_->description().name +
                                 " keeps two-sided constraints beside its one-sided ones, which only a DAE form could "
                                 "hold together; not supported");
-  contact_.assign(static_cast<std::size_t>(u_), 0);
+  contacts_ = u > 0 ? std::make_unique<ContactSet>(*model_, *workspace_) : nullptr;
   constraint_info_.clear();
   if (constrained_)
   {
@@ -79,21 +79,15 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
     constraint_info_.insert(constraint_info_.end(), d.velocity_constraints.begin(), d.velocity_constraints.end());
   }
   input_ = model_->zeroInput();
-  if (u_ > 0)  // each one's zero: f while apart, the contact force while in contact
+  if (contacts_)  // each one's zero: f while apart, the contact force while in contact
     events_ = std::make_unique<EventFunctions>(EventFunctions{
-        u_, [this](double t, const double* q, const double* qd, double* g) { contactEvents(t, q, qd, g); }});
+        u, [this](double t, const double* q, const double* qd, double* g) { contacts_->events(t, q, qd, input_, g); }});
   else if (!events_ || events_->count > 0)
     events_ = std::make_unique<EventFunctions>();
   form_ = makeIntegrationForm(options_, *model_, *workspace_, *events_);
-  if (u_ > 0)
-    form_->setContactAcceleration(
-        [this](double t, const double* q, const double* qd, double* qdd)
-        {
-          if (std::find(contact_.begin(), contact_.end(), 1) == contact_.end())
-            return;
-          const State s{Eigen::Map<const Eigen::VectorXd>(q, n_), Eigen::Map<const Eigen::VectorXd>(qd, n_)};
-          holdContacts(contactTerms(*model_, *workspace_, s, t, input_), contact_, qdd);
-        });
+  if (contacts_)
+    form_->setContactAcceleration([this](double t, const double* q, const double* qd, double* qdd)
+                                  { return contacts_->hold(t, q, qd, input_, qdd); });
   events_found_.assign(static_cast<std::size_t>(events_->count), 0);
 }
 
@@ -110,12 +104,15 @@ void Simulation::reconfigure(const Formulations& models, const IntegratorOptions
                                 " constraints, this one " + std::to_string(n_) + " and " + std::to_string(m_));
   const Input held = input_;
   restarted.setInput(held);  // the held inputs must be valid at this state under the new model too
-  if (u_ == 0)
+  if (!contacts_)
     restarted.setEvents(*events_);  // and the events under the new integrator (one-sided constraints have their own)
   const Dynamics before = dynamics();
   const double work = inputWork(), action_so_far = action(), t = t_;
   const double reconfiguration_work = reconfiguration_work_;
+  std::unique_ptr<ContactSet> contacts = std::move(contacts_);
   build(models, formulation_, options);
+  if (contacts_)  // the new set goes on with the events logged and the losses
+    contacts_->carry(*contacts);
   t_ = t;
   minimal_state_ = s;
   input_ = held;
@@ -196,61 +193,33 @@ ConstrainedAcceleration Simulation::constraintForcesAt(const State& state, const
 
 void Simulation::load(const State& state)
 {
+  if (contacts_)
+    contacts_->update(state, t_, input_);
   form_->load(state, t_);
-  if (u_ > 0)
-    updateContacts();
 }
 
-void Simulation::updateContacts()
+const std::vector<char>& Simulation::contacts() const
 {
-  const State s = form_->state();
-  const ContactTerms terms = contactTerms(*model_, *workspace_, s, t_, input_);
-  double scale = 1.0;
-  for (int j = 0; j < n_; ++j)
-    scale = std::max(scale, std::abs(s.position[j]));
-  for (int k = 0; k < u_; ++k)
-  {
-    const double normal = terms.g.row(k).dot(s.velocity);
-    contact_[k] = std::abs(terms.f[k]) <= 1e-9 * scale && std::abs(normal) <= 1e-9 * std::max(1.0, s.velocity.norm());
-  }
-  settleContacts();
+  static const std::vector<char> none;
+  return contacts_ ? contacts_->active() : none;
 }
 
-void Simulation::settleContacts()
+void Simulation::contactForces(Eigen::VectorXd& values, Eigen::VectorXd& forces) const
 {
-  State s = form_->state();
-  ContactTerms terms = contactTerms(*model_, *workspace_, s, t_, input_);
-  // Of those on their surfaces at rest, the ones whose force would pull let go, one at a time (the others' forces
-  // change with each); the rest push.
-  for (bool changed = true; changed;)
-  {
-    changed = false;
-    Eigen::VectorXd qdd(n_);
-    const Eigen::VectorXd lambda = holdContacts(terms, contact_, qdd.data());
-    for (int k = 0; k < u_ && !changed; ++k)
-      if (contact_[k] && !(lambda[k] > 0.0))
-        contact_[k] = 0, changed = true;
-  }
-  if (std::find(contact_.begin(), contact_.end(), 1) != contact_.end())
-    s = State{ontoSurfaces(terms, s.position, contact_), alongSurfaces(terms, s.velocity, contact_)};
-  form_->load(s, t_);  // the integrator restarts
+  values.resize(0);
+  forces.resize(0);
+  if (contacts_)
+    contacts_->forces(form_->state(), t_, input_, values, forces);
 }
 
-void Simulation::contactEvents(double t, const double* q, const double* qd, double* g)
+double Simulation::impactLosses() const
 {
-  const State s{Eigen::Map<const Eigen::VectorXd>(q, n_), Eigen::Map<const Eigen::VectorXd>(qd, n_)};
-  const ContactTerms terms = contactTerms(*model_, *workspace_, s, t, input_);
-  Eigen::VectorXd qdd(n_);
-  const Eigen::VectorXd lambda = holdContacts(terms, contact_, qdd.data());
-  for (int k = 0; k < u_; ++k)
-    g[k] = contact_[k] ? lambda[k] : terms.f[k];
+  return contacts_ ? contacts_->losses() : 0.0;
 }
 
 std::vector<ContactEvent> Simulation::takeContactEvents()
 {
-  std::vector<ContactEvent> out;
-  out.swap(contact_log_);
-  return out;
+  return contacts_ ? contacts_->take() : std::vector<ContactEvent>{};
 }
 
 void Simulation::setInput(const Input& input)
@@ -269,13 +238,13 @@ void Simulation::setInput(const Input& input)
                                 " are refused at the current state: " + why);
   input_ = std::move(next);
   form_->restart();
-  if (u_ > 0)  // a contact the new forces would pull off lets go here
-    updateContacts();
+  if (contacts_)  // a contact the new forces would pull off lets go here
+    contacts_->update(form_->state(), t_, input_);
 }
 
 double Simulation::advanceTo(double t_out)
 {
-  if (u_ == 0)
+  if (!contacts_)
     return advanceSegment(t_out);
   if (!(t_out >= t_))
     throw std::invalid_argument("Simulation::advanceTo: time " + std::to_string(t_out) +
@@ -289,101 +258,13 @@ double Simulation::advanceTo(double t_out)
       throw IntegrationError(model_->description().name + ": more than " + std::to_string(kMaxEvents) +
                              " one-sided constraint events before t = " + std::to_string(t_out) + " s");
     advanceSegment(t_out);
+    State onto;
     if (std::any_of(events_found_.begin(), events_found_.end(), [](int e) { return e != 0; }))
-      meetContacts(events_found_);
-    else if (std::find(contact_.begin(), contact_.end(), 1) != contact_.end())
-      projectOntoContacts();
+      form_->load(contacts_->meet(form_->state(), t_, input_, events_found_), t_);  // the integrator restarts
+    else if (contacts_->drifted(form_->state(), t_, input_, onto))
+      form_->load(onto, t_);
   }
   return t_;
-}
-
-void Simulation::meetContacts(const std::vector<int>& found)
-{
-  State s = form_->state();
-  const ContactTerms terms = contactTerms(*model_, *workspace_, s, t_, input_);
-  const SystemDescription& d = model_->description();
-  std::vector<char> hit(static_cast<std::size_t>(u_), 0);
-  for (int k = 0; k < u_; ++k)
-  {
-    if (found[k] == 0)
-      continue;
-    if (contact_[k])
-    {
-      contact_[k] = 0;  // its force reached zero: it lets go
-      contact_log_.push_back({t_, d.unilateral_constraints[k].name, "release", 0.0, 0.0, s});
-    }
-    else if (terms.g.row(k).dot(s.velocity) < 0.0)
-      hit[k] = 1;
-  }
-  if (std::find(hit.begin(), hit.end(), 1) != hit.end())
-  {
-    const double before = 0.5 * s.velocity.dot(terms.mass * s.velocity);
-    Eigen::VectorXd impulses;
-    Eigen::VectorXd velocity = impact(terms, s.velocity, hit, contact_, impulses);
-    // A sequence of impacts that converges ends in contact at its limit (the rule of kRestTime): the flights that
-    // would follow, each e times the last under the normal acceleration a here, sum to 2 v+ / (|a| (1 - e)).
-    std::vector<char> rest = contact_, resting(static_cast<std::size_t>(u_), 0);
-    std::vector<double> limit(static_cast<std::size_t>(u_), t_);
-    for (int k = 0; k < u_; ++k)
-    {
-      if (!hit[k])
-        continue;
-      const double away = terms.g.row(k).dot(velocity), back = terms.g.row(k).dot(terms.free) + terms.product[k];
-      const double e = terms.restitution[k], remaining = e == 0.0 ? 0.0 : 2.0 * away / (-back * (1.0 - e));
-      if (e == 0.0 || (back < 0.0 && e < 1.0 && remaining <= kRestTime))
-      {
-        rest[k] = resting[k] = 1;
-        limit[k] = t_ + remaining;
-      }
-    }
-    if (std::find(resting.begin(), resting.end(), 1) != resting.end())
-    {
-      Eigen::VectorXd more;
-      velocity = impact(terms, velocity, std::vector<char>(static_cast<std::size_t>(u_), 0), rest, more);
-      impulses += more;
-    }
-    const double after = 0.5 * velocity.dot(terms.mass * velocity);
-    impact_losses_ += before - after;
-    const std::size_t first = contact_log_.size();
-    for (int k = 0; k < u_; ++k)
-      if (hit[k])
-        contact_log_.push_back({limit[k], d.unilateral_constraints[k].name, resting[k] ? "contact" : "impact",
-                                impulses[k], before - after, State{}});
-    s.velocity = velocity;
-    // Onto f = 0 of those hit, where the root finding left them to within its tolerance: a flight that starts a
-    // hair below the surface and ends below it within the integrator's first step would show it no zero.
-    std::vector<char> touching = contact_;
-    for (int k = 0; k < u_; ++k)
-      touching[k] = touching[k] || hit[k];
-    s.position = ontoSurfaces(terms, s.position, touching);
-    for (std::size_t i = first; i < contact_log_.size(); ++i)
-      contact_log_[i].state = s;
-    for (int k = 0; k < u_; ++k)
-      contact_[k] = contact_[k] || resting[k];
-  }
-  form_->load(s, t_);
-  settleContacts();  // a resting one that would pull lets go; the integrator restarts
-}
-
-void Simulation::projectOntoContacts()
-{
-  // Only once the drift is past kContactDrift: each projection moves the state across the energy's level set by what
-  // it corrects (m g times a height, say), and the integration's own drift is far below the tolerance of a contact.
-  State s = form_->state();
-  const ContactTerms terms = contactTerms(*model_, *workspace_, s, t_, input_);
-  double scale = 1.0, drift = 0.0, rate_drift = 0.0;
-  for (int j = 0; j < n_; ++j)
-    scale = std::max(scale, std::abs(s.position[j]));
-  for (int k = 0; k < u_; ++k)
-    if (contact_[k])
-    {
-      drift = std::max(drift, std::abs(terms.f[k]) / scale);
-      rate_drift = std::max(rate_drift, std::abs(terms.g.row(k).dot(s.velocity)) / std::max(1.0, s.velocity.norm()));
-    }
-  if (drift <= kContactDrift && rate_drift <= kContactDrift)
-    return;
-  const State on{ontoSurfaces(terms, s.position, contact_), alongSurfaces(terms, s.velocity, contact_)};
-  form_->load(on, t_);  // the same contacts; the integrator restarts
 }
 
 double Simulation::advanceSegment(double t_out)
@@ -435,7 +316,7 @@ double Simulation::advanceSegment(double t_out)
 
 void Simulation::setEvents(EventFunctions events)
 {
-  if (u_ > 0)
+  if (contacts_)
     throw std::invalid_argument("Simulation::setEvents: " + model_->description().name +
                                 " has one-sided constraints, whose events are the simulation's own");
   if (events.count < 0 || (events.count > 0 && !events.evaluate))
@@ -477,8 +358,9 @@ void Simulation::reset(const State& state)
   model_->checkState(integrated);
   form_->clear();
   t_ = 0.0;
-  reconfiguration_work_ = work_before_ = action_before_ = impact_losses_ = 0.0;
-  contact_log_.clear();
+  reconfiguration_work_ = work_before_ = action_before_ = 0.0;
+  if (contacts_)
+    contacts_->clear();
   input_ = model_->zeroInput();
   load(integrated);
   minimal_state_ = state;

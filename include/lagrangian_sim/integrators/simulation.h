@@ -22,6 +22,7 @@
 
 namespace lagrangian_sim
 {
+class ContactSet;
 class IntegrationForm;
 
 /// Functions of the motion whose zeros end an advance: g_k(t, q, q') for k < count, in integratedModel()'s
@@ -42,6 +43,9 @@ struct ContactEvent
   double impulse = 0.0;      ///< P along G^T (N s per unit of |grad f|); 0 for a release
   double energy_lost = 0.0;  ///< T before less T after, J (0 for e = 1 and for a release)
   State state;               ///< q and q' (integratedModel()'s coordinates) just after it
+  /// The particle or body (Model::pointsInWorld's order) the constraint's force moves most at `state` (the one that
+  /// meets the surface, where its marker flashes); -1 for a system of no points.
+  int point = -1;
 };
 
 class Simulation final
@@ -108,10 +112,13 @@ public:
   /// Per event function, +1 (rising) or -1 (falling) if the last advanceTo() stopped at its zero, else 0.
   const std::vector<int>& eventsFound() const;
   /// Which one-sided constraints are in contact now (Model::unilateralConstraints' order).
-  const std::vector<char>& contacts() const { return contact_; }
+  const std::vector<char>& contacts() const;
+  /// The one-sided constraints' f (u entries) and their contact forces lambda_k |grad f_k| at the current state and
+  /// inputs (0 for those apart), into `values` and `forces`.
+  void contactForces(Eigen::VectorXd& values, Eigen::VectorXd& forces) const;
   /// The energy the impacts took since the start or the last reset, J: E(t) - E(0) = inputWork() +
   /// reconfigurationWork() - impactLosses() for a Lagrangian without t.
-  double impactLosses() const { return impact_losses_; }
+  double impactLosses() const;
   /// The one-sided constraints' events since the last call (in time order), and forgets them.
   std::vector<ContactEvent> takeContactEvents();
   /// The rule that ends a converging sequence of impacts (a ball bouncing to rest, Zeno's) in contact: when the
@@ -148,17 +155,6 @@ private:
   void load(const State& state);
   /// advanceTo() without the one-sided constraints' events.
   double advanceSegment(double t_out);
-  /// The contacts of the held state: each one-sided constraint on f = 0, at rest on it, whose force then pushes.
-  void updateContacts();
-  /// The contacts as they are, less those whose force would pull, and the held state onto their surfaces.
-  void settleContacts();
-  /// The zeros found at time(): impacts and releases, and the held state changed as they say.
-  void meetContacts(const std::vector<int>& found);
-  /// The held state back onto f = 0 and G q' = 0 of the contacts (the integration drifts off them as it holds
-  /// f'' = 0).
-  void projectOntoContacts();
-  void contactEvents(double t, const double* q, const double* qd, double* g);
-
   std::shared_ptr<const Model> model_;         ///< integrated
   std::unique_ptr<ModelWorkspace> workspace_;  ///< model_'s, for every evaluation of the integration
   std::shared_ptr<const Model> minimal_;       ///< whose coordinates state() speaks
@@ -179,10 +175,7 @@ private:
   // Simulation built there would: the error weights, and so every step, are then that simulation's.
   double work_before_ = 0.0, action_before_ = 0.0;
   Input input_;
-  int u_ = 0;                  ///< one-sided constraints of model_
-  std::vector<char> contact_;  ///< in contact, each
-  double impact_losses_ = 0.0;
-  std::vector<ContactEvent> contact_log_;
+  std::unique_ptr<ContactSet> contacts_;  ///< model_'s one-sided constraints (null: none), over workspace_
 };
 
 }  // namespace lagrangian_sim
