@@ -449,7 +449,7 @@ if(CATKIN_ENABLE_TESTING)
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
   foreach(name test_built_in_bodies test_kinematic_trees test_rigid_bodies test_spatial_bodies test_symbolic
-               test_system_file test_urdf test_velocity_constraints)
+               test_system_file test_unilateral test_urdf test_velocity_constraints)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")
@@ -504,6 +504,7 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_two_instances test/ros/two_instances.test test/ros/test_two_instances.cpp)
   package_rostest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
   package_rostest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
+  package_rostest(test_constraint_events test/ros/constraint_events.test test/ros/test_constraint_events.cpp)
   package_rostest(test_rigid_body_node test/ros/rigid_body_cart_pole.test test/ros/test_rigid_body_node.cpp)
   foreach(example physical_pendulum double_rod_pendulum ladder knife_edge chaplygin_sleigh rolling_disk heavy_top
                   tumbling_book tumbling_book_quaternion rod_pendulum_3d three_link_arm)

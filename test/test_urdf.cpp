@@ -4,6 +4,7 @@
 // fixed at the end) and the three robots the package ships (a chain, a four-legged tree, a 30-joint humanoid), whose
 // M, C q' + G and link frames equal KDL's at random states; the URDF as a tree file; energy conserved without
 // damping and taken by it as the ledger says; and bad URDFs refused with the element named.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -350,9 +351,12 @@ TEST(Urdf, AsATreeFileItIsTheSameModel)
 {
   const UrdfRobot robot = readUrdf(shippedUrdf("quadruped.urdf"), "quadruped.urdf");
   SystemFile file = urdfSystemFile(robot, "quadruped.urdf");
-  ASSERT_EQ(file.parameters.size(), 13u);
+  ASSERT_EQ(file.parameters.size(), 14u);
   EXPECT_EQ(file.parameters[0].name, "gravity");
   EXPECT_EQ(file.parameters[1].name, "front_left_hip_roll_damping");
+  EXPECT_EQ(file.parameters[13].name, "joint_limit_restitution");
+  ASSERT_EQ(file.derivation.unilateral_names.size(), 24u);  // twelve joints' lower and upper limits
+  EXPECT_EQ(file.derivation.unilateral_names[4], "front_left_knee_lower");
   EXPECT_EQ(file.frames.size(), robot.frames.size());
   EXPECT_NE(file.coordinates[2].description.find("limits [-2.6, -0.1] rad"), std::string::npos)
       << file.coordinates[2].description;
@@ -589,4 +593,115 @@ TEST(Urdf, BadUrdfsAreRefusedByName)
          "joints 'shoulder', 'back' make a cycle (arm <- base <- arm)");
   expect(head + arm + joint("shoulder", "revolute", "base", "arm", "xyz=\"0 0 0\"", "0 0 0") + "</robot>",
          "joint 'shoulder' (revolute): its axis must not be zero");
+}
+
+namespace
+{
+// A slider of mass m on a vertical prismatic joint (z up, g along -z) with limits [-0.5, 0.5] m.
+std::string sliderUrdf()
+{
+  return R"(<robot name="slider">
+  <link name="world"/>
+  <link name="carriage"><inertial><origin xyz="0 0 0"/><mass value="2.0"/>
+    <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="lift" type="prismatic"><parent link="world"/><child link="carriage"/><origin xyz="0 0 1"/>
+    <axis xyz="0 0 1"/><limit lower="-0.5" upper="0.5" effort="100" velocity="2"/></joint>
+</robot>
+)";
+}
+
+std::size_t parameterIndex(const SystemFile& file, const std::string& name)
+{
+  for (std::size_t i = 0; i < file.parameters.size(); ++i)
+    if (file.parameters[i].name == name)
+      return i;
+  ADD_FAILURE() << "no parameter " << name;
+  return 0;
+}
+}  // namespace
+
+// A URDF's joint limits are one-sided constraints (issue 37). The slider dropped from rest at q0 = 0.3 m falls onto
+// its lower limit at t = sqrt(2 (q0 + 0.5) / g) (1e-9 s) at v = g t: with joint_limit_restitution 0 it stops dead
+// there, the impact taking m v^2 / 2 (1e-9 J), and rests on the limit, which pushes; with 0.5 it bounces at v / 2.
+// Without joint limits it falls through. A state past a limit is refused by the limit's name.
+TEST(Urdf, AJointFallsOntoItsLimit)
+{
+  const UrdfRobot robot = readUrdf(sliderUrdf(), "slider.urdf");
+  const double g = 9.81, m = 2.0, q0 = 0.3, t_hit = std::sqrt(2.0 * (q0 + 0.5) / g), v = g * t_hit;
+  for (const double e : {0.0, 0.5})
+  {
+    SCOPED_TRACE(e);
+    SystemFile file = urdfSystemFile(robot, "slider.urdf");
+    ASSERT_EQ(file.derivation.unilateral_names, (std::vector<std::string>{"lift_lower", "lift_upper"}));
+    file.parameter_values[parameterIndex(file, "joint_limit_restitution")] = e;
+    const auto model = compileSystemModel(file);
+    IntegratorOptions options;
+    options.rel_tol = options.abs_tol = 1e-12;
+    Simulation sim(model, options, {Eigen::VectorXd::Constant(1, q0), Eigen::VectorXd::Zero(1)});
+    sim.advanceTo(t_hit + 1e-3);
+    const std::vector<ContactEvent> events = sim.takeContactEvents();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].constraint, "lift_lower");
+    EXPECT_EQ(events[0].kind, e == 0.0 ? "contact" : "impact");
+    EXPECT_NEAR(events[0].time, t_hit, 1e-9);
+    EXPECT_NEAR(events[0].state.velocity[0], e * v, 1e-9);
+    EXPECT_NEAR(events[0].energy_lost, 0.5 * m * v * v * (1.0 - e * e), 1e-9);
+    if (e == 0.0)
+    {
+      EXPECT_EQ(sim.contacts(), (std::vector<char>{1, 0}));
+      sim.advanceTo(1.0);
+      EXPECT_NEAR(sim.state().position[0], -0.5, 1e-10);
+    }
+    EXPECT_THROW(sim.setState({Eigen::VectorXd::Constant(1, 0.6), Eigen::VectorXd::Zero(1)}), std::invalid_argument);
+    try
+    {
+      sim.setState({Eigen::VectorXd::Constant(1, 0.6), Eigen::VectorXd::Zero(1)});
+    }
+    catch (const std::invalid_argument& error)
+    {
+      EXPECT_NE(std::string(error.what()).find("'lift_upper'"), std::string::npos) << error.what();
+    }
+  }
+  const auto unlimited = compileSystemModel(urdfSystemFile(robot, "slider.urdf", false));
+  EXPECT_EQ(unlimited->unilateralConstraintCount(), 0);
+  Simulation falling(unlimited, IntegratorOptions{}, {Eigen::VectorXd::Constant(1, q0), Eigen::VectorXd::Zero(1)});
+  falling.advanceTo(1.0);
+  EXPECT_NEAR(falling.state().position[0], q0 - 0.5 * g, 1e-6);
+}
+
+// The shipped arm released from rest with every joint at 0.5 (or 0.1 inside a limit nearer) falls onto its limits: no
+// joint passes a limit (1e-9), some meet theirs, and E(t) - E(0) = W (the joints' damping) - the impacts' losses
+// (1e-8 J) over 3 s.
+TEST(Urdf, TheArmFallsOntoItsJointLimits)
+{
+  const std::string path = std::string(LAGRANGIAN_SIM_SOURCE_DIR) + "/urdf/seven_joint_arm.urdf";
+  const UrdfRobot robot = readUrdfFile(path);
+  const auto model = compileSystemModel(urdfSystemFile(robot, path));
+  const int n = model->coordinateCount(), u = model->unilateralConstraintCount();
+  ASSERT_EQ(static_cast<std::size_t>(n), robot.joints.size());  // no mimics: a joint per coordinate
+  ASSERT_GT(u, 0);
+  Eigen::VectorXd start = Eigen::VectorXd::Constant(n, 0.5);
+  for (int j = 0; j < n; ++j)
+    if (robot.joints[j].limited)
+      start[j] = std::clamp(0.5, robot.joints[j].lower + 0.1, robot.joints[j].upper - 0.1);
+  Simulation sim(model, IntegratorOptions{}, {start, Eigen::VectorXd::Zero(n)});
+  const auto energy = [&] { return sim.dynamics().kinetic_energy + sim.dynamics().potential_energy; };
+  const double e0 = energy();
+  auto workspace = model->makeWorkspace();
+  Eigen::VectorXd f(u);
+  double lowest = INFINITY;
+  std::size_t events = 0;
+  for (int k = 1; k <= 3000; ++k)
+  {
+    sim.advanceTo(k * 1e-3);
+    model->unilateralConstraints(*workspace, sim.state().position.data(), nullptr, f.data(), nullptr, nullptr, nullptr);
+    lowest = std::min(lowest, f.minCoeff());
+    events += sim.takeContactEvents().size();
+  }
+  EXPECT_GE(lowest, -1e-9);
+  EXPECT_GT(events, 0u);
+  EXPECT_GT(sim.impactLosses(), 0.0);
+  EXPECT_NEAR(energy() - e0, sim.inputWork() - sim.impactLosses(), 1e-8);
+  std::printf("arm onto its limits: %zu events in 3 s, %.3f J taken by impacts, lowest f %.1e\n", events,
+              sim.impactLosses(), lowest);
 }

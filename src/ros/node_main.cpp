@@ -48,13 +48,15 @@ SystemFile readSystemSource(ParameterReader& params, std::string& from)
     {
       const std::string xml = params.textOutside(description);
       from = "the URDF in parameter '" + description + "'";
-      return urdfSystemFile(readUrdf(xml, from), from);
+      return urdfSystemFile(readUrdf(xml, from), from, params.boolean("joint_limits", true));
     }
     from = !system_file.empty() ? system_file : urdf_file;
     if (!urdf_file.empty() && !isUrdfPath(urdf_file))
       throw std::invalid_argument(urdf_file +
                                   ": a URDF's name ends in .urdf (a xacro file is expanded first: "
                                   "xacro ROBOT.urdf.xacro > ROBOT.urdf)");
+    if (isUrdfPath(from))
+      return readUrdfSystemFile(from, params.boolean("joint_limits", true));
     return readSystemFile(from);
   }
   catch (const std::invalid_argument& e)

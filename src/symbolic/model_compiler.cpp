@@ -196,8 +196,17 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
     c.velocity_constraint_derivatives = compileExpanded(coefficient_derivatives, zt);
   }
 
-  // The one-sided constraints f >= 0: f, G = df/dq, (d2f/dq2)[q', q'], and the restitutions, each a number from 0
-  // to 1 at the parameters' values.
+  compileUnilateralConstraints(d, at, c);
+}
+
+void compileUnilateralConstraints(const SymbolicDerivation& d, const GiNaC::exmap& at, CompiledSystem& c)
+{
+  const std::size_t n = d.q.size();
+  const auto value = [&](const ex& e) { return e.subs(at); };
+  std::vector<GiNaC::symbol> zt;
+  for (const auto* group : {&d.q, &d.qd, &d.inputs})
+    zt.insert(zt.end(), group->begin(), group->end());
+  zt.push_back(timeSymbol());
   const std::size_t u = d.unilateral_names.size();
   if (u > 0)
   {

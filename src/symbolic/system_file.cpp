@@ -288,6 +288,7 @@ std::shared_ptr<const CompiledModel> compileTreeAtParameterValues(const SystemFi
   describeFile(f, at, described);
   CompiledSystem c = compileTree(numericTree(f, at), std::move(described.description));
   c.domains = std::move(described.domains);
+  compileUnilateralConstraints(f.derivation, at, c);
   auto model = std::make_shared<const CompiledModel>(std::move(c));
   checkTreeMassMatrix(*model, f);
   return model;

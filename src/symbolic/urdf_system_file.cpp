@@ -25,13 +25,14 @@ std::string number(double v)
 }
 
 // What a coordinate's description says of its joint: its type, link, limits and ratings as the URDF gives them.
-std::string jointDescription(const UrdfJoint& joint, const TreeLink& link)
+std::string jointDescription(const UrdfJoint& joint, const TreeLink& link, bool enforced)
 {
   const bool prismatic = joint.type == "prismatic";
   const std::string unit = prismatic ? " m" : " rad";
   std::string text = joint.type + " joint moving link '" + link.name + "'";
   if (joint.limited)
-    text += "; limits [" + number(joint.lower) + ", " + number(joint.upper) + "]" + unit + " (reported, not enforced)";
+    text += "; limits [" + number(joint.lower) + ", " + number(joint.upper) + "]" + unit +
+            (enforced ? " (one-sided constraints)" : " (reported, not enforced)");
   if (joint.effort > 0.0)
     text += "; effort " + number(joint.effort) + (prismatic ? " N" : " N m");
   if (joint.velocity > 0.0)
@@ -101,7 +102,8 @@ BasicTreeLink<ex> exactLink(const TreeLink& l)
 class UrdfFileBuilder
 {
 public:
-  UrdfFileBuilder(const UrdfRobot& robot, const std::string& source) : robot_(robot)
+  UrdfFileBuilder(const UrdfRobot& robot, const std::string& source, bool joint_limits)
+      : robot_(robot), joint_limits_(joint_limits)
   {
     f_.source = source;
     f_.derived = false;  // deriveTreeFile, when asked: the model needs only the recursions
@@ -121,6 +123,8 @@ public:
     coordinate_ = robot_.tree.coordinateOf();
     for (std::size_t j = 0; j < robot_.tree.links.size(); ++j)
       addJoint(j);
+    if (joint_limits_)
+      addJointLimits();
     // n = 6B - K_H: each joint leaves one of a body's six freedoms, and each mimic takes its own.
     d.holonomic_constraints = static_cast<int>(6 * robot_.tree.links.size()) - static_cast<int>(f_.coordinates.size());
     addFrames();
@@ -157,8 +161,8 @@ private:
     }
     else
     {
-      f_.coordinates.push_back({link.joint, revolute ? "rad" : "m", jointDescription(joint, link)});
-      f_.domains.push_back({-INFINITY, INFINITY});  // limits are reported, not enforced
+      f_.coordinates.push_back({link.joint, revolute ? "rad" : "m", jointDescription(joint, link, joint_limits_)});
+      f_.domains.push_back({-INFINITY, INFINITY});  // the limits, where kept, are one-sided constraints
       d.q.push_back(detail::makeSymbol(link.joint));
       d.qd.push_back(detail::makeSymbol(link.joint + "_dot"));
       d.qdd.push_back(detail::makeSymbol(link.joint + "_ddot"));
@@ -179,6 +183,40 @@ private:
     f_.body_sizes.push_back({ex(0), ex(0), ex(0)});
     // Drawn as a rod from its parent's frame (or the root link's) to its own.
     f_.links.push_back({link.parent < 0 ? robot_.root : robot_.tree.links[link.parent].name, link.name});
+  }
+
+  // Each limited joint's limits as one-sided constraints q - lower >= 0 and upper - q >= 0, met with the restitution
+  // e of the parameter joint_limit_restitution. A mimic joint's limits are its leader's business: the URDF's
+  // followers repeat them, and two rows for one coordinate at once would make the contacts' forces undetermined.
+  void addJointLimits()
+  {
+    SymbolicDerivation& d = f_.derivation;
+    ex restitution;
+    bool added = false;
+    for (std::size_t j = 0; j < robot_.tree.links.size(); ++j)
+    {
+      const UrdfJoint& joint = robot_.joints[j];
+      if (!joint.limited || robot_.tree.links[j].mimic >= 0)
+        continue;
+      if (!added)
+      {
+        added = true;
+        addParameter("joint_limit_restitution", "e_limit", "", 0.0,
+                     "the coefficient of restitution of every joint limit (0: the joint stops dead; at most 1)");
+        restitution = d.parameters.back();
+      }
+      const ex q = d.q[static_cast<std::size_t>(coordinate_[j])];
+      const std::string unit = robot_.tree.links[j].type == TreeLink::Joint::kRevolute ? " rad" : " m";
+      for (const bool lower : {true, false})
+      {
+        d.unilateral_names.push_back(robot_.tree.links[j].joint + (lower ? "_lower" : "_upper"));
+        d.unilateral_constraints.push_back(lower ? q - joint.lower : joint.upper - q);
+        d.restitutions.push_back(restitution);
+        f_.unilateral_descriptions.push_back("joint '" + robot_.tree.links[j].joint + "' at its " +
+                                             (lower ? "lower" : "upper") + " limit " +
+                                             number(lower ? joint.lower : joint.upper) + unit);
+      }
+    }
   }
 
   // Every URDF link a frame, attached to its URDF parent by its joint, as robot_state_publisher publishes them; the
@@ -206,6 +244,7 @@ private:
   }
 
   const UrdfRobot& robot_;
+  const bool joint_limits_;
   SystemFile f_;
   std::vector<int> coordinate_;               ///< each tree link's coordinate (its leader's for a mimic)
   std::map<std::string, std::string> names_;  ///< parameter names taken, and by what
@@ -223,9 +262,9 @@ std::string dampingParameterName(const std::string& joint)
   return name;
 }
 
-SystemFile urdfSystemFile(const UrdfRobot& robot, const std::string& source)
+SystemFile urdfSystemFile(const UrdfRobot& robot, const std::string& source, bool joint_limits)
 {
-  SystemFile file = UrdfFileBuilder(robot, source).build();
+  SystemFile file = UrdfFileBuilder(robot, source, joint_limits).build();
   file.warnings = robot.warnings;
   return file;
 }
@@ -236,9 +275,9 @@ bool isUrdfPath(const std::string& path)
   return path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-SystemFile readUrdfSystemFile(const std::string& path)
+SystemFile readUrdfSystemFile(const std::string& path, bool joint_limits)
 {
-  return urdfSystemFile(readUrdf(readFileText(path, kMaxUrdfSize, "a URDF"), path), path);
+  return urdfSystemFile(readUrdf(readFileText(path, kMaxUrdfSize, "a URDF"), path), path, joint_limits);
 }
 
 }  // namespace lagrangian_sim

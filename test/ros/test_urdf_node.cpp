@@ -10,8 +10,10 @@
 // - robot_state_publisher with the same URDF and the node's joint_states gives the node's own frames to 1e-9
 //   (urdf_frames.test), and so for test/urdf/gripper.urdf's mimic joints, which joint_states lists after the
 //   coordinates with their values (urdf_mimic.test).
+// The states set and linearised at lie inside the joints' limits, which the node holds as one-sided constraints.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -51,6 +53,30 @@ std::string urdfText()
   std::string xml;
   EXPECT_TRUE(ros::param::get(kNs + "/robot_description", xml));
   return xml;
+}
+
+// Each coordinate's range: its joint's limits, inside which the node holds it (one-sided constraints), less `margin`
+// at each end; [-pi, pi] for a joint without limits.
+std::vector<std::pair<double, double>> coordinateRanges(double margin)
+{
+  const UrdfRobot robot = readUrdf(urdfText(), "robot_description");
+  std::vector<std::pair<double, double>> ranges;
+  for (std::size_t j = 0; j < robot.joints.size(); ++j)
+    if (robot.tree.links[j].mimic < 0)
+      ranges.push_back(robot.joints[j].limited
+                           ? std::make_pair(robot.joints[j].lower + margin, robot.joints[j].upper - margin)
+                           : std::make_pair(-M_PI, M_PI));
+  return ranges;
+}
+
+// A random position with each coordinate in its range (coordinateRanges).
+Eigen::VectorXd randomPosition(std::mt19937_64& rng, double margin)
+{
+  const auto ranges = coordinateRanges(margin);
+  Eigen::VectorXd q(static_cast<Eigen::Index>(ranges.size()));
+  for (std::size_t j = 0; j < ranges.size(); ++j)
+    q[static_cast<Eigen::Index>(j)] = std::uniform_real_distribution<double>(ranges[j].first, ranges[j].second)(rng);
+  return q;
 }
 
 // The node's model, rebuilt here as the node builds it: the URDF its ~robot_description names, with its private
@@ -138,14 +164,15 @@ TEST(UrdfNode, LinearizationsInputBlockIsTheInverseOfKdlsMassMatrix)
     ASSERT_GE(i, 0);
   const int n = static_cast<int>(kJoints.size());
   std::mt19937_64 rng(36);
-  std::uniform_real_distribution<double> angle(-2.0, 2.0), rate(-1.0, 1.0);
+  std::uniform_real_distribution<double> rate(-1.0, 1.0);
   double worst = 0.0;
   for (int k = 0; k < 5; ++k)
   {
     Linearize srv;
+    const Eigen::VectorXd q = randomPosition(rng, 0.1);
     for (int j = 0; j < n; ++j)
     {
-      srv.request.position.push_back(angle(rng));
+      srv.request.position.push_back(q[j]);
       srv.request.velocity.push_back(rate(rng));
     }
     srv = call(kNs + "/linearize", srv);
@@ -178,7 +205,12 @@ TEST(UrdfNode, GravityAndDampingReconfigureLive)
     EXPECT_TRUE(ros::service::call(kNode + "/set_parameters", srv)) << name;
   };
   setPaused(kNs, true);
-  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(7, 0.2, 0.8), rest = Eigen::VectorXd::Zero(7);
+  // 0.2 to 0.8 rad, each inside its joint's limits.
+  Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(7, 0.2, 0.8);
+  const auto ranges = coordinateRanges(0.1);
+  for (int j = 0; j < 7; ++j)
+    q[j] = std::clamp(q[j], ranges[j].first, ranges[j].second);
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(7);
   Eigen::VectorXd moving = rest;
   moving[1] = 1.5;
   const auto equationsAt = [&](const Eigen::VectorXd& qd)
@@ -314,13 +346,11 @@ TEST(UrdfFrames, RobotStatePublisherGivesTheNodesFrames)
   }
   setPaused(kNs, true);
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   double worst = 0.0;
   for (int k = 0; k < 5; ++k)
   {
-    Eigen::VectorXd q(model->coordinateCount());
-    for (int j = 0; j < q.size(); ++j)
-      q[j] = angle(rng);
+    const Eigen::VectorXd q = randomPosition(rng, 0.0);
+    ASSERT_EQ(q.size(), model->coordinateCount());
     setState(q, Eigen::VectorXd::Zero(q.size()));
     sensor_msgs::JointStateConstPtr js;
     const auto holds = [&] { return js && (vec(js->position).head(q.size()) - q).norm() == 0.0; };

@@ -24,6 +24,10 @@ namespace lagrangian_sim
 /// The programs of `c` (see compiled_model.h) from the derivation `d` at the parameters' values `at` (each of
 /// d.parameters to a number), and c.dimension. Throws std::invalid_argument when an expression does not compile.
 void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, CompiledSystem& c);
+/// Of those, the one-sided constraints' program (f >= 0: f, G = df/dq, (d2f/dq2)[q', q'] and the restitutions, each
+/// checked to be a number from 0 to 1 at the parameters' values; std::invalid_argument naming the constraint if
+/// not), for a tree's model too.
+void compileUnilateralConstraints(const SymbolicDerivation& d, const GiNaC::exmap& at, CompiledSystem& c);
 
 /// The model of a built-in system (a definition template over its scalar, CartPendulum, CartPendulumCartesian, ...)
 /// with the parameters and options of `system`, which are validated first (std::invalid_argument naming a bad one).
