@@ -442,7 +442,15 @@ public:
     std::printf("\nIDA on the files with velocity constraints (simulated s / wall s):");
     for (const char* system : {"knife_edge", "rolling_disk"})
       std::printf(" %s %.0f;", system, get(rate_, std::string("ida_file/") + system));
-    std::printf("\n");
+    std::printf(
+        "\n\n| one-sided example | with its events (simulated s / wall s) | without the constraints | ratio |\n"
+        "|---|---|---|---|\n");
+    for (const char* system : {"bouncing_ball", "hemisphere", "atwood_slack_rope"})
+    {
+      const double with = get(rate_, std::string("events/") + system),
+                   without = get(rate_, std::string("no_events/") + system);
+      std::printf("| %s | %.0f | %.0f | %.2f |\n", system, with, without, without > 0.0 ? with / without : 0.0);
+    }
   }
 
 private:
@@ -597,6 +605,30 @@ int main(int argc, char** argv)
                                  { throughput(s, models, initial, Formulation::kMinimal, ida()); })
         ->Unit(benchmark::kMillisecond);
   }
+
+  // Event location's cost: the files with one-sided constraints as shipped (their impacts, releases and contacts
+  // located by CVODE's root finding, the contacts held), and the same files with the constraints taken out (free
+  // flight over the same 20 s, no events), from each file's initial state; each file read when its row runs.
+  for (const char* name : {"bouncing_ball", "hemisphere", "atwood_slack_rope"})
+    for (const bool with_events : {true, false})
+      benchmark::RegisterBenchmark(
+          (std::string(with_events ? "events/" : "no_events/") + name).c_str(),
+          [=](benchmark::State& s)
+          {
+            SystemFile f = readSystemFile(std::string("package://lagrangian_sim/system_files/") + name + ".yaml");
+            if (!with_events)
+            {
+              f.derivation.unilateral_names.clear();
+              f.derivation.unilateral_constraints.clear();
+              f.derivation.restitutions.clear();
+              f.unilateral_descriptions.clear();
+            }
+            const auto n = static_cast<Eigen::Index>(f.initial_position.size());
+            const State initial{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), n),
+                                Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), n)};
+            throughput(s, compileSystemFormulations(f), initial);
+          })
+          ->Unit(benchmark::kMillisecond);
 
   benchmark::RegisterBenchmark("symbolic/cart_pendulum", symbolicDerivation<CartPendulum>)
       ->Unit(benchmark::kMillisecond);

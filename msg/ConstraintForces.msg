@@ -19,3 +19,11 @@ float64[] forces              # the physical force of each constraint, N: rail =
                               # the horizontal reaction on mass N (+x)
 float64[] residuals           # f_k(q), m: how far the state is off each holonomic constraint
 float64[] velocity_residuals  # the rows of G q', m/s, then A q' + a0 of each velocity constraint
+
+# The one-sided constraints f_k(q) >= 0 (a system file's unilateral_constraints, a URDF's joint limits), in their
+# order: each active while in contact (f = 0, its force pushing), else apart; an impact or a release is published on
+# constraint_events.
+string[] one_sided_names
+bool[] one_sided_active
+float64[] one_sided_forces    # lambda_k |grad f_k| while active (>= 0: the push along the unit normal), else 0
+float64[] one_sided_values    # f_k(q)

@@ -59,6 +59,31 @@ void MarkerPublisher::record(double t, const Eigen::VectorXd& q)
   }
 }
 
+void MarkerPublisher::flash(const ros::Time& stamp, const Eigen::Vector3d& at, const std::string& kind)
+{
+  visualization_msgs::Marker m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frames_.name(-1);
+  m.ns = "constraint_events";
+  m.id = flashes_++;
+  m.type = visualization_msgs::Marker::SPHERE;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.position.x = at.x();
+  m.pose.position.y = at.y();
+  m.pose.position.z = at.z();
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 2.0 * text_height_;
+  // An impact red, the contact that ends a sequence of them orange, a release green.
+  m.color.r = kind == "release" ? 0.2f : 1.0f;
+  m.color.g = kind == "release" ? 0.9f : kind == "contact" ? 0.6f : 0.1f;
+  m.color.b = 0.1f;
+  m.color.a = 0.8f;
+  m.lifetime = ros::Duration(0.5);
+  visualization_msgs::MarkerArray array;
+  array.markers.push_back(m);
+  markers_pub_.publish(array);
+}
+
 void MarkerPublisher::publishIfDue(const ros::Time& now, double t, const State& state)
 {
   if (visuals_.empty())

@@ -36,6 +36,13 @@ ConstraintForces constraintForcesMessage(const Simulation& sim, const std::strin
   m.forces = toStd(c.forces);
   m.residuals = toStd(c.residuals);
   m.velocity_residuals = toStd(c.velocity_residuals);
+  for (const ConstraintInfo& k : sim.integratedModel().description().unilateral_constraints)
+    m.one_sided_names.push_back(k.name);
+  m.one_sided_active.assign(sim.contacts().begin(), sim.contacts().end());
+  Eigen::VectorXd values, forces;
+  sim.contactForces(values, forces);
+  m.one_sided_forces = toStd(forces);
+  m.one_sided_values = toStd(values);
   return m;
 }
 

@@ -297,6 +297,9 @@ void SimulatorNode::integrateStep()
       m.energy_lost = c.energy_lost;
       constraint_events_pub_.publish(m);
       ++contact_events_;
+      if (markers_ && c.point >= 0)
+        markers_->flash(m.header.stamp, sim_.integratedModel().pointsInWorld(c.state.position, c.time)[c.point],
+                        c.kind);
     }
   }
   catch (const std::exception& e)

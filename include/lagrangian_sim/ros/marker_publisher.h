@@ -36,6 +36,9 @@ public:
   /// Publishes the markers of `state` at simulated time t, stamped `stamp`, if marker_rate says it is time.
   void publishIfDue(const ros::Time& stamp, double t, const State& state);
   void clearTrails();
+  /// A constraint event's flash (a one-sided constraint's impact, contact or release, by its kind): a sphere at
+  /// `at` (in the root frame) for half a second of wall time.
+  void flash(const ros::Time& stamp, const Eigen::Vector3d& at, const std::string& kind);
 
 private:
   const Model& model_;
@@ -48,6 +51,7 @@ private:
   double text_z_ = 1.0, text_height_ = 0.08;         // m: where the status text sits above the root, and its height
   std::vector<std::deque<std::pair<double, Eigen::Vector3d>>> trails_;  // (simulated t, origin in root) per visual
   std::chrono::steady_clock::time_point next_markers_;
+  int flashes_ = 0;  // the flashes' marker ids, each its own
 };
 
 }  // namespace lagrangian_sim
