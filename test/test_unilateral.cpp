@@ -269,10 +269,10 @@ TEST(Unilateral, TheParticleLeavesTheHemisphereWhereTheClosedFormSays)
   }
 }
 
-// The ladder against a frictionless wall and floor, both one-sided (system_files/ladder_leaving_wall.yaml), released from rest at theta0 = 20 degrees: both
-// contacts push at first; the wall's force reaches zero when the top has come down to 2/3 of its initial height,
-// cos(theta) = 2/3 cos(theta0) (1e-9), and the ladder leaves the wall there, sliding on the floor alone, its energy
-// conserved through the release (1e-9 of its 138 J).
+// The ladder against a frictionless wall and floor, both one-sided (system_files/ladder_leaving_wall.yaml), released
+// from rest at theta0 = 20 degrees: both contacts push at first; the wall's force reaches zero when the top has come
+// down to 2/3 of its initial height, cos(theta) = 2/3 cos(theta0) (1e-9), and the ladder leaves the wall there, sliding
+// on the floor alone, its energy conserved through the release (1e-9 of its 138 J).
 TEST(Unilateral, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
 {
   const double theta0 = 0.3490658503988659, length = 3.0;
@@ -338,7 +338,6 @@ TEST(Unilateral, ReconfiguredMidFlight)
   EXPECT_EQ(sim.state().velocity, before.velocity);
 }
 
-
 // Atwood's machine with a rope that only pulls (system_files/atwood_slack_rope.yaml): mass 1 thrown up at v from rest
 // on the taut rope leaves it slack, f = l - z1 - z2 = v t - g t^2, and both masses fall freely until it snaps taut at
 // t* = v / g, mass 1 then at rest and mass 2 at v. With e = 0 the snap is plastic: the impulse mu v (mu = m1 m2 /
@@ -393,5 +392,57 @@ TEST(Unilateral, AtwoodsRopeGoesSlackAndSnapsTaut)
     EXPECT_NEAR(events[0].state.velocity[1], v * (m2 - m1) / (m1 + m2), 1e-9);
     const Dynamics end = sim.dynamics();
     EXPECT_NEAR(end.kinetic_energy + end.potential_energy, start.kinetic_energy + start.potential_energy, 1e-9);
+  }
+}
+
+// A coordinate's domain as stops (`stops: e` on the coordinate): Atwood's machine of system_files/atwood_machine.yaml,
+// its z in [0, 3] m, released from rest at z = 1.5 m; the heavier mass 1 runs down at a = (m1 - m2) g / (m1 + m2) and
+// reaches the end z = 3 m at t = sqrt(2 * 1.5 / a) (1e-9 s), at v = a t: with e = 0 it stops dead there, the impact
+// taking (m1 + m2) v^2 / 2 (1e-9 J), and rests against the stop, which pushes; with e = 0.5 it comes back at v / 2.
+// Without stops the same run leaves the domain, an integration error naming it.
+TEST(Unilateral, ADomainsEndsAsStops)
+{
+  const double m1 = 1.05, m2 = 1.0, g = 9.81, a = (m1 - m2) * g / (m1 + m2), t_end = std::sqrt(2.0 * 1.5 / a);
+  const double v = a * t_end;
+  const std::string shipped = shippedFile("atwood_machine.yaml");
+  const std::string domain = "domain: [0, 3.0]}";
+  ASSERT_NE(shipped.find(domain), std::string::npos);
+  for (const double e : {0.0, 0.5})
+  {
+    SCOPED_TRACE(e);
+    std::string text = shipped;
+    text.replace(text.find(domain), domain.size(), "domain: [0, 3.0], stops: " + std::to_string(e) + "}");
+    Simulation sim = simulationOf(text, "atwood_machine.yaml");
+    const SystemDescription& d = sim.model().description();
+    ASSERT_EQ(d.unilateral_constraints.size(), 2u);
+    EXPECT_EQ(d.unilateral_constraints[0].name, "z_lower");
+    EXPECT_EQ(d.unilateral_constraints[1].name, "z_upper");
+    sim.advanceTo(t_end + 0.01);
+    const std::vector<ContactEvent> events = sim.takeContactEvents();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].constraint, "z_upper");
+    EXPECT_EQ(events[0].kind, e == 0.0 ? "contact" : "impact");
+    EXPECT_NEAR(events[0].time, t_end, 1e-9);
+    EXPECT_NEAR(events[0].state.velocity[0], -e * v, 1e-9);
+    EXPECT_NEAR(events[0].energy_lost, 0.5 * (m1 + m2) * v * v * (1.0 - e * e), 1e-9);
+    if (e == 0.0)
+    {
+      sim.advanceTo(5.0);
+      EXPECT_EQ(sim.contacts(), (std::vector<char>{0, 1}));
+      EXPECT_NEAR(sim.state().position[0], 3.0, 1e-10);
+    }
+  }
+  Simulation unstopped = simulationOf(shipped, "atwood_machine.yaml");
+  EXPECT_THROW(unstopped.advanceTo(t_end + 0.01), IntegrationError);
+  std::string bad = shipped;
+  bad.replace(bad.find("{name: z, unit: m, domain: [0, 3.0]}"), 36, "{name: z, unit: m, stops: 0}");
+  try
+  {
+    simulationOf(bad, "atwood_machine.yaml");
+    ADD_FAILURE() << "stops without a domain accepted";
+  }
+  catch (const std::invalid_argument& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("stops needs a domain"), std::string::npos) << error.what();
   }
 }

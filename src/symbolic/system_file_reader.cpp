@@ -171,7 +171,7 @@ void SystemFileReader::readCoordinates()
   {
     const YAML::Node c = coordinates[j];
     const std::string what = "coordinate " + std::to_string(j + 1);
-    r_.keys(c, what, {"name", "unit", "domain", "description"});
+    r_.keys(c, what, {"name", "unit", "domain", "stops", "description"});
     if (!c["name"])
       r_.fail(c, what + " has no name");
     const std::string name = r_.name(c["name"], what + ": name");
@@ -189,6 +189,9 @@ void SystemFileReader::readCoordinates()
         r_.fail(dn, "coordinate '" + name + "': domain [lo, hi] needs lo < hi");
     }
     f_.domains.push_back(domain);
+    stops_.push_back(c["stops"]);
+    if (c["stops"] && !std::isfinite(domain[0]) && !std::isfinite(domain[1]))
+      r_.fail(c["stops"], "coordinate '" + name + "': stops needs a domain [lo, hi] with a finite end to stop at");
     d_.q.push_back(detail::makeSymbol(name));
     d_.qd.push_back(detail::makeSymbol(name + "_dot"));
     d_.qdd.push_back(detail::makeSymbol(name + "_ddot"));
@@ -416,6 +419,7 @@ void SystemFileReader::readUnilateralConstraints()
   // One-sided constraints f_k(q) >= 0 (a floor, a wall, a slack rope, a joint's limit): held like a holonomic
   // constraint while in contact, released when its multiplier would pull, and met with an impact of restitution
   // e_k (0 to 1: 1 elastic, 0 plastic; a number or an expression in the parameters) when f_k reaches 0 from above.
+  readStops();
   const YAML::Node list = root_["unilateral_constraints"];
   if (!list)
     return;
@@ -442,6 +446,38 @@ void SystemFileReader::readUnilateralConstraints()
             ? r_.expression(c["restitution"], "unilateral constraint '" + name + "': restitution", of_parameters_)
             : GiNaC::ex(0));
     f_.unilateral_descriptions.push_back(c["description"] ? r_.text(c["description"], what + ": description") : "");
+  }
+}
+
+void SystemFileReader::readStops()
+{
+  // A coordinate whose domain's ends are stops (a mass reaching the pulley, a slider at the end of its rail): each
+  // finite end the one-sided constraint <name>_lower (q - lo >= 0) or <name>_upper (hi - q >= 0), met with the
+  // restitution `stops` gives. The constraints then keep the coordinate in its domain, which the domain's own check
+  // no longer does once the initial state is judged (readInitialState): the root finding meets an end to within its
+  // tolerance, not on the exact side of it.
+  for (std::size_t j = 0; j < n_; ++j)
+  {
+    if (!stops_[j])
+      continue;
+    const std::string name = d_.q[j].get_name();
+    const GiNaC::ex restitution = r_.expression(
+        stops_[j], "coordinate '" + name + "': stops (the restitution at its domain's ends)", of_parameters_);
+    const std::string unit = f_.coordinates[j].unit.empty() ? "" : " " + f_.coordinates[j].unit;
+    for (const bool lower : {true, false})
+    {
+      const double end = f_.domains[j][lower ? 0 : 1];
+      if (!std::isfinite(end))
+        continue;
+      const std::string constraint = name + (lower ? "_lower" : "_upper");
+      claim(constraint, stops_[j]);
+      d_.unilateral_names.push_back(constraint);
+      d_.unilateral_constraints.push_back(lower ? d_.q[j] - end : end - d_.q[j]);
+      d_.restitutions.push_back(restitution);
+      std::ostringstream text;
+      text << "the " << (lower ? "lower" : "upper") << " end of " << name << "'s domain, " << end << unit;
+      f_.unilateral_descriptions.push_back(text.str());
+    }
   }
 }
 
@@ -535,6 +571,9 @@ void SystemFileReader::readInitialState()
   for (std::size_t j = 0; j < n_; ++j)
     if (!(f_.initial_position[j] >= f_.domains[j][0] && f_.initial_position[j] <= f_.domains[j][1]))
       r_.fail(root_["initial_position"], "initial_position: " + d_.q[j].get_name() + " is outside its domain");
+  for (std::size_t j = 0; j < n_; ++j)  // from here on a stopped coordinate's domain is its constraints' business
+    if (stops_[j])
+      f_.domains[j] = {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 }
 
 void SystemFileReader::derive()

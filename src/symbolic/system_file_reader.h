@@ -70,6 +70,8 @@ private:
   void readConstraints();
   void readVelocityConstraints();
   void readUnilateralConstraints();
+  /// The finite ends of the domains of the coordinates with `stops:`, as one-sided constraints.
+  void readStops();
   void readLinks();
   void readInitialState();
   void derive();
@@ -94,6 +96,7 @@ private:
   /// with q' and the inputs (forces).
   GiNaC::symtab of_parameters_, of_positions_, of_forces_;
   YAML::Node particles_, bodies_, tree_;
+  std::vector<YAML::Node> stops_;  ///< each coordinate's `stops:` (its domain's ends one-sided), or none
   std::vector<GiNaC::ex> masses_;
   std::map<std::string, std::size_t> particle_index_, body_index_;
   std::vector<std::array<GiNaC::ex, 3>> forces_;  ///< on each particle, world components
