@@ -446,3 +446,59 @@ TEST(Unilateral, ADomainsEndsAsStops)
     EXPECT_NE(std::string(error.what()).find("stops needs a domain"), std::string::npos) << error.what();
   }
 }
+
+// One-sided constraints beside kept ones, under IDA: the ladder with the floor kept as a two-sided constraint (the
+// DAE's) and the wall one-sided. Both push at first; the wall's force reaches zero at cos(theta) = 2/3 cos(theta0)
+// (1e-9) and the ladder leaves the wall there, its foot held on the floor by the DAE (1e-9 m) and its energy kept
+// through the release (1e-9 of its 138 J); the kept floor's force reported with the wall's push acting (the
+// wall pushes only horizontally: the floor's force m g - m L/2 (sin theta theta'' + cos theta theta'^2) with the
+// closed forms of theta' and theta'' on both, 1e-6 N).
+TEST(Unilateral, BesideKeptConstraintsUnderIda)
+{
+  const double theta0 = 0.3490658503988659, length = 3.0, m = 10.0, g = 9.81;
+  std::string text = shippedFile("ladder_leaving_wall.yaml");
+  const std::string floor = "  - {name: floor, f: y - L/2*cos(theta), description: the foot on the floor}\n";
+  ASSERT_NE(text.find(floor), std::string::npos);
+  text.replace(text.find(floor), floor.size(), "");
+  text += "constraints:\n  - {name: floor, f: y - L/2*cos(theta), force_direction: [0, 1, 0]}\n";
+  Simulation sim = simulationOf(text, "ladder_leaving_wall.yaml", 1e-12, IntegratorType::kIda);
+  ASSERT_EQ(sim.contacts(), std::vector<char>{1});
+  const auto energy = [&]
+  {
+    const Dynamics d = sim.dynamics();
+    return d.kinetic_energy + d.potential_energy;
+  };
+  const double e0 = energy();
+  std::vector<ContactEvent> events;
+  double worst_energy = 0.0, worst_floor = 0.0, worst_force = 0.0;
+  for (int k = 1; k <= 1500; ++k)
+  {
+    sim.advanceTo(k * 1e-3);
+    for (const ContactEvent& c : sim.takeContactEvents())
+      events.push_back(c);
+    worst_energy = std::max(worst_energy, std::abs(energy() - e0));
+    const State s = sim.state();
+    worst_floor = std::max(worst_floor, std::abs(s.position[1] - 0.5 * length * std::cos(s.position[2])));
+    if (k % 100 == 0 && events.empty())
+    {
+      // On both: theta'^2 = 3 g / L (cos theta0 - cos theta), theta'' = 3 g / (2 L) sin theta.
+      const double th = s.position[2], w = std::sqrt(3.0 * g / length * (std::cos(theta0) - std::cos(th)));
+      const double alpha = 1.5 * g / length * std::sin(th);
+      const double expected = m * g - m * length / 2.0 * (std::sin(th) * alpha + std::cos(th) * w * w);
+      worst_force = std::max(worst_force, std::abs(sim.constraintForces().forces[0] - expected));
+    }
+  }
+  ASSERT_GE(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, "release");
+  EXPECT_EQ(events[0].constraint, "wall");
+  const Eigen::VectorXd& q = events[0].state.position;
+  EXPECT_NEAR(std::cos(q[2]), 2.0 / 3.0 * std::cos(theta0), 1e-9);
+  EXPECT_EQ(sim.contacts(), std::vector<char>{0});
+  EXPECT_LE(worst_energy, 1e-9 * std::abs(e0));
+  EXPECT_LE(worst_floor, 1e-9);
+  EXPECT_LE(worst_force, 1e-6);
+  std::printf(
+      "ladder under IDA, the floor kept: left the wall at cos(theta) = %.12f (closed form %.12f) at t = %.9f "
+      "s; |E - E0| within %.1e J, the foot within %.1e m of the floor, its force within %.1e N\n",
+      std::cos(q[2]), 2.0 / 3.0 * std::cos(theta0), events[0].time, worst_energy, worst_floor, worst_force);
+}

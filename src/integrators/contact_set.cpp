@@ -35,11 +35,11 @@ const ContactTerms& ContactSet::terms(double t, const double* q, const double* q
   return terms_;
 }
 
-bool ContactSet::hold(double t, const double* q, const double* qd, const Input& input, double* qdd)
+bool ContactSet::hold(double t, const double* q, const double* qd, const Input& input, double* qdd, double* force)
 {
   if (!anyActive())
     return false;
-  holdContacts(terms(t, q, qd, input), active_, qdd);
+  holdContacts(terms(t, q, qd, input), active_, qdd, force);
   return true;
 }
 

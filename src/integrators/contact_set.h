@@ -21,9 +21,9 @@ public:
   const std::vector<char>& active() const { return active_; }
   bool anyActive() const;
 
-  /// Overwrites q'' (n entries) with the acceleration under the active contacts' forces; false, leaving it, when none
-  /// is active.
-  bool hold(double t, const double* q, const double* qd, const Input& input, double* qdd);
+  /// q'' under the active contacts' forces (and the kept constraints'), into qdd, and the contacts' generalised force,
+  /// into force (n entries each; either may be null); false, writing nothing, when none is active.
+  bool hold(double t, const double* q, const double* qd, const Input& input, double* qdd, double* force);
   /// Each one's event function at (t, q, q'): f while apart, its contact force while in contact.
   void events(double t, const double* q, const double* qd, const Input& input, double* g);
 

@@ -1,6 +1,8 @@
 #include "dae_form.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +18,7 @@ DaeForm::DaeForm(const IntegratorOptions& options, const Model& model, ModelWork
       s_(model.velocityConstraintCount()),
       events_(events),
       yp_(Eigen::VectorXd::Zero(x_.size())),
+      contact_force_(Eigen::VectorXd::Zero(n_)),
       g_(Eigen::MatrixXd::Zero(m_, n_)),
       f_(Eigen::VectorXd::Zero(m_)),
       hessians_(Eigen::VectorXd::Zero(m_ * n_ * n_)),
@@ -66,7 +69,17 @@ void DaeForm::consistentDerivative(double t, const Input& input, Eigen::VectorXd
   // On f = 0, G q' = 0 and A q' + a0 = 0 (the state was set from a minimal one, or is where IDA left it): q' = v, v',
   // lambda and nu from the KKT system (constrainedDynamics), W' = Q . v, A' = L, and mu = 0.
   const State s{y.head(n_), y.segment(n_, n_)};
-  const ConstrainedAcceleration c = constrainedDynamics(model_, t, s, input);
+  // The active contacts' force enters as a generalised force beside Q: the kept constraints' multipliers are then
+  // those that hold them with the contacts held too.
+  Input held = input;
+  Eigen::VectorXd contact(n_);
+  if (hold_ && hold_(t, s.position.data(), s.velocity.data(), nullptr, contact.data()))
+  {
+    if (held.generalized.size() == 0)
+      held.generalized = Eigen::VectorXd::Zero(n_);
+    held.generalized += contact;
+  }
+  const ConstrainedAcceleration c = constrainedDynamics(model_, t, s, held);
   const Dynamics d = model_.dynamics(s, t, input);
   yp.setZero(dimension());
   yp.head(n_) = s.velocity;
@@ -91,6 +104,7 @@ void DaeForm::residual(double t, const double* y, const double* yp, double* r)
     model_.constraints(workspace_, q, nullptr, f_.data(), g_.data(), nullptr);
   if (s_ > 0)
     model_.velocityConstraints(workspace_, q, v, t, c_.data(), a_.data(), nullptr, nullptr);
+  contactForce(t, q, v);
   double power = 0.0;
   for (int j = 0; j < n_; ++j)
   {
@@ -102,6 +116,7 @@ void DaeForm::residual(double t, const double* y, const double* yp, double* r)
     }
     for (int k = 0; k < s_; ++k)
       rv -= a_(k, j) * nu[k];
+    rv -= contact_force_[j];  // no work: W' stays Q . v
     r[j] = rq;
     r[n_ + j] = rv;
     power += inverse_.generalized_force[j] * v[j];
@@ -123,6 +138,29 @@ void DaeForm::residual(double t, const double* y, const double* yp, double* r)
     if (!(std::abs(r[i]) <= Simulation::kMaxDerivative))
       throw std::domain_error(model_.description().name + ": the residual of the constrained equations is " +
                               std::to_string(r[i]) + " at t = " + std::to_string(t) + " s");
+}
+
+void DaeForm::contactForce(double t, const double* q, const double* v)
+{
+  if (!hold_ || !hold_(t, q, v, nullptr, contact_force_.data()))
+    contact_force_.setZero();
+}
+
+void DaeForm::contactJacobian(double t, const double* y, Eigen::Ref<Eigen::MatrixXd> J)
+{
+  if (!hold_ || !hold_(t, y, y + n_, nullptr, contact_force_.data()))
+    return;
+  const Eigen::VectorXd base = contact_force_;
+  Eigen::VectorXd moved = Eigen::Map<const Eigen::VectorXd>(y, 2 * n_);
+  for (int c = 0; c < 2 * n_; ++c)
+  {
+    const double h = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(y[c]));
+    moved[c] = y[c] + h;
+    contactForce(t, moved.data(), moved.data() + n_);
+    moved[c] = y[c];
+    J.col(c).segment(n_, n_) -= (contact_force_ - base) / h;
+  }
+  contact_force_ = base;
 }
 
 void DaeForm::jacobian(double t, const double* y, const double* yp, double cj, double* jac)
@@ -202,6 +240,8 @@ void DaeForm::jacobian(double t, const double* y, const double* yp, double cj, d
       J(n0 + k, i) = c_dq_(k, i);
       J(n0 + k, n_ + i) = a_(k, i);
     }
+  if (hold_)
+    contactJacobian(t, y, J);
 }
 
 }  // namespace lagrangian_sim

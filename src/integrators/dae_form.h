@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 
 #include "integration_form.h"
 #include "lagrangian_sim/integrators/constrained_dynamics.h"
@@ -22,6 +23,7 @@ public:
   void load(const State& state, double t) override;
   long evaluations() const override { return integrator_->residualEvaluations(); }
   const std::vector<int>& eventsFound() const override { return integrator_->eventsFound(); }
+  void setContactAcceleration(ContactAcceleration hold) override { hold_ = std::move(hold); }
 
 private:
   void start(double t, const Input& input) override;
@@ -32,6 +34,11 @@ private:
   void differentialEntries(double* id) const override;
   void residual(double t, const double* y, const double* yp, double* r) override;
   void jacobian(double t, const double* y, const double* yp, double cj, double* jac) override;
+  /// The active contacts' generalised force at (t, q, v) into contact_force_ (zero when none is active).
+  void contactForce(double t, const double* q, const double* v);
+  /// The rows of v' in the Jacobian J less the contact force's derivatives (difference quotients: the force comes
+  /// from a solve, not from the model's exact derivatives).
+  void contactJacobian(double t, const double* y, Eigen::Ref<Eigen::MatrixXd> J);
   /// y' consistent with y (and lambda in y) at time t under `input`: IDA's initial values after a restart.
   void consistentDerivative(double t, const Input& input, Eigen::VectorXd& y, Eigen::VectorXd& yp) const;
 
@@ -41,8 +48,10 @@ private:
   std::unique_ptr<DaeIntegrator> integrator_;
   const Input* input_ = nullptr;  ///< the input of the advance() under way
   Eigen::VectorXd yp_;
-  InverseDynamics inverse_;  ///< reused by every residual and Jacobian
-  Eigen::MatrixXd g_;        ///< G, m x n
+  ContactAcceleration hold_;       ///< null, or the one-sided contacts' force (a force beside Q)
+  Eigen::VectorXd contact_force_;  ///< the last contactForce(), n
+  InverseDynamics inverse_;        ///< reused by every residual and Jacobian
+  Eigen::MatrixXd g_;              ///< G, m x n
   Eigen::VectorXd f_;
   Eigen::VectorXd hessians_;
   Eigen::MatrixXd a_, c_dq_;           ///< A and dc/dq of the velocity constraints, s x n

@@ -59,10 +59,12 @@ public:
   virtual const std::vector<int>& eventsFound() const = 0;
   /// pending() becomes the held state.
   virtual void accept() { x_ = pending_; }
-  /// What the active one-sided contacts make of q'' at (t, q, q'): `hold` overwrites q'' (n entries) with the
-  /// acceleration under their forces and returns true, or returns false when no contact is active. Only the ODE form
-  /// takes it; the others throw std::invalid_argument.
-  using ContactAcceleration = std::function<bool(double t, const double* q, const double* qd, double* qdd)>;
+  /// What the active one-sided contacts do at (t, q, q'): `hold` writes q'' under their forces (n entries, into qdd
+  /// unless null: the ODE form's) and their generalised force (n, into force unless null: the DAE form's, a force
+  /// beside the kept constraints' in its residual) and returns true, or returns false when no contact is active. The
+  /// discrete form throws std::invalid_argument.
+  using ContactAcceleration =
+      std::function<bool(double t, const double* q, const double* qd, double* qdd, double* force)>;
   virtual void setContactAcceleration(ContactAcceleration hold);
   /// Right-hand-side, residual or discrete evaluations since the form was made.
   virtual long evaluations() const = 0;

@@ -51,7 +51,7 @@ void OdeForm::rhs(double t, const double* x, double* xdot)
 {
   firstOrderRhs(t, x, input_->applied.data(), input_->generalized.data(), force_.data(), xdot);
   if (hold_)  // the contact forces do no work along G q' = 0: W' stays Q . q'
-    hold_(t, x, x + n_, xdot + n_);
+    hold_(t, x, x + n_, xdot + n_, nullptr);
   const int size = dimension();
   for (int i = 0; i < size; ++i)
     if (!(std::abs(xdot[i]) <= Simulation::kMaxDerivative))
@@ -105,7 +105,7 @@ void OdeForm::jacobian(double t, const double* x, double* jac)
     J(2 * n_ + 1, c) = derivatives_.lagrangian[c];
   }
   Eigen::VectorXd qdd(n_);
-  if (hold_ && hold_(t, x, x + n_, qdd.data()))
+  if (hold_ && hold_(t, x, x + n_, qdd.data(), nullptr))
     contactJacobian(t, x, J);
 }
 

@@ -57,19 +57,15 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
         "variational integrator rests on Hamilton's principle, which needs independent variations of every "
         "coordinate (a non-holonomic system's motion is not a stationary path of the action)");
   const int u = model_->unilateralConstraintCount();
-  if (u > 0 && options_.type != IntegratorType::kCvodeAdams && options_.type != IntegratorType::kCvodeBdf)
+  if (u > 0 && options_.type != IntegratorType::kCvodeAdams && options_.type != IntegratorType::kCvodeBdf && !dae)
     throw std::invalid_argument(
         "Simulation: " + model_->description().name + " has " + std::to_string(u) +
-        " one-sided constraints f(q) >= 0, whose impacts and releases are located here by 'cvode_adams' or "
-        "'cvode_bdf' (root finding on f and on the contact forces); " +
+        " one-sided constraints f(q) >= 0, whose impacts and releases are located here by 'cvode_adams', "
+        "'cvode_bdf' or 'ida' (root finding on f and on the contact forces); " +
         (options_.type == IntegratorType::kVariational
              ? "the variational integrator would need a variational collision integrator (Fetecau, Marsden, Ortiz "
                "and West 2003), which this package does not have"
              : std::string("'") + toString(options_.type) + "' does not locate them"));
-  if (u > 0 && (m_ > 0 || s_ > 0))
-    throw std::invalid_argument("Simulation: " + model_->description().name +
-                                " keeps two-sided constraints beside its one-sided ones, which only a DAE form could "
-                                "hold together; not supported");
   contacts_ = u > 0 ? std::make_unique<ContactSet>(*model_, *workspace_) : nullptr;
   constraint_info_.clear();
   if (constrained_)
@@ -86,8 +82,8 @@ void Simulation::build(const Formulations& models, Formulation which, const Inte
     events_ = std::make_unique<EventFunctions>();
   form_ = makeIntegrationForm(options_, *model_, *workspace_, *events_);
   if (contacts_)
-    form_->setContactAcceleration([this](double t, const double* q, const double* qd, double* qdd)
-                                  { return contacts_->hold(t, q, qd, input_, qdd); });
+    form_->setContactAcceleration([this](double t, const double* q, const double* qd, double* qdd, double* force)
+                                  { return contacts_->hold(t, q, qd, input_, qdd, force); });
   events_found_.assign(static_cast<std::size_t>(events_->count), 0);
 }
 
@@ -173,7 +169,16 @@ const std::vector<ConstraintInfo>& Simulation::constraints() const
 ConstrainedAcceleration Simulation::constraintForces() const
 {
   if (!constrained_ || model_ == constrained_)  // no constraints (empty vectors), or the integrated ones
-    return constrainedDynamics(*model_, t_, integratedState(), input_);
+  {
+    // The active one-sided contacts' force acts beside Q: the kept constraints' multipliers are those with it.
+    const State s = integratedState();
+    Input held = input_;
+    Eigen::VectorXd contact(n_);
+    if (contacts_ && model_->keepsConstraints() &&
+        contacts_->hold(t_, s.position.data(), s.velocity.data(), input_, nullptr, contact.data()))
+      held.generalized += contact;
+    return constrainedDynamics(*model_, t_, s, held);
+  }
   return constraintForcesAt(state(), input_);
 }
 

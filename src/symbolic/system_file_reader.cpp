@@ -456,7 +456,7 @@ void SystemFileReader::readStops()
   // restitution `stops` gives. The constraints then keep the coordinate in its domain, which the domain's own check
   // no longer does once the initial state is judged (readInitialState): the root finding meets an end to within its
   // tolerance, not on the exact side of it.
-  for (std::size_t j = 0; j < n_; ++j)
+  for (std::size_t j = 0; j < stops_.size(); ++j)
   {
     if (!stops_[j])
       continue;
@@ -571,7 +571,7 @@ void SystemFileReader::readInitialState()
   for (std::size_t j = 0; j < n_; ++j)
     if (!(f_.initial_position[j] >= f_.domains[j][0] && f_.initial_position[j] <= f_.domains[j][1]))
       r_.fail(root_["initial_position"], "initial_position: " + d_.q[j].get_name() + " is outside its domain");
-  for (std::size_t j = 0; j < n_; ++j)  // from here on a stopped coordinate's domain is its constraints' business
+  for (std::size_t j = 0; j < stops_.size(); ++j)  // from here on a stopped coordinate's domain is its constraints'
     if (stops_[j])
       f_.domains[j] = {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 }
