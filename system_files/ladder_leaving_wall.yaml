@@ -1,5 +1,6 @@
 # The ladder of ladder.yaml (a uniform rod of length L, its centre (x, y) and its angle theta from the vertical) with
-# the wall and the floor as they are: one-sided constraints, pushing and never pulling. Released from rest at theta0,
+# the floor one-sided too: both are one-sided constraints, pushing and never pulling, and CVODE integrates it (IDA
+# ladder.yaml, whose floor is kept). Released from rest at theta0,
 # both push at first; the wall's force reaches zero when the top has come down to 2/3 of its initial height,
 # cos(theta) = 2/3 cos(theta0), and the ladder leaves the wall there and slides on, on the floor alone, until it lies
 # flat.

@@ -2,6 +2,7 @@
 // here independently (the physical pendulum, the cart-pole of Florian 2007 and Gym, a double pendulum of two rods,
 // the ladder on a wall), their energy over 100 s, the frames' orientation, and every bad input named with its place.
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -160,46 +161,63 @@ TEST(RigidBodies, DoubleRodPendulumMatchesItsClosedForm)
   EXPECT_LE(energyDrift(model, IntegratorOptions{}, fileState(f), 100.0), 5e-8);
 }
 
-// The ladder (m = 10 kg, L = 3 m) from rest at theta0 = 20 degrees, both ends on their constraints (IDA). While it
-// touches the wall its centre stays on the circle of radius L/2 about the corner, so with I = m L^2 / 12,
-// theta'^2 = 3 g (cos(theta0) - cos(theta)) / L and the normal forces are
+// The ladder (m = 10 kg, L = 3 m) from rest at theta0 = 20 degrees: its foot kept on the floor (a constraint of the
+// DAE, IDA) and its top against the wall, a one-sided constraint. While it touches the wall its centre stays on the
+// circle of radius L/2 about the corner, so with I = m L^2 / 12, theta'^2 = 3 g (cos(theta0) - cos(theta)) / L and
+// the normal forces are
 //   wall  = m x'' = 3 m g / 4 sin(theta) (3 cos(theta) - 2 cos(theta0)),
 //   floor = m g + m y'' = m g - m L/2 (sin(theta) theta'' + cos(theta) theta'^2), theta'' = 3 g sin(theta) / (2 L).
-// The wall's force reaches zero where cos(theta) = 2/3 cos(theta0): the top at 2/3 of its initial height. Measured:
-// forces to 1.5e-9 N, the energy to 1.9e-9 J, the crossing's height ratio to 3e-7 (linear between 1 ms samples).
+// The wall's force reaches zero where cos(theta) = 2/3 cos(theta0), the top at 2/3 of its initial height, and the
+// ladder leaves the wall there (the release located by IDA's root finding, 1e-9), then slides on the floor alone, its
+// energy kept through the release (1e-9 of its 138 J) and its foot on the floor (1e-9 m) throughout; the forces
+// before it to 1e-8 N.
 TEST(RigidBodies, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
 {
   const double m = 10.0, L = 3.0, g = 9.81, th0 = 20.0 * M_PI / 180.0;
   const SystemFile f = readSystemFile(file("ladder.yaml"));
-  EXPECT_EQ(f.derivation.holonomic_constraints, 2);  // 3B - n + the 2 kept
+  EXPECT_EQ(f.derivation.holonomic_constraints, 1);  // 3B - n + the floor, kept
   const auto model = compileSystemModel(f);
-  ASSERT_EQ(model->constraintCount(), 2);
+  ASSERT_EQ(model->constraintCount(), 1);
+  ASSERT_EQ(model->unilateralConstraintCount(), 1);
   IntegratorOptions dae;
   dae.type = IntegratorType::kIda;
   Simulation sim(model, dae, fileState(f));
+  ASSERT_EQ(sim.contacts(), std::vector<char>{1});
   const double e0 = totalEnergy(sim);
-  double force = 0.0, energy = 0.0, previous_wall = 0.0, previous_ratio = 1.0, crossing = -1.0;
-  for (int i = 1; i <= 2000 && crossing < 0.0; ++i)
+  double force = 0.0, energy = 0.0, foot = 0.0;
+  std::vector<ContactEvent> events;
+  for (int i = 1; i <= 1500; ++i)
   {
     sim.advanceTo(1e-3 * i);
+    for (const ContactEvent& e : sim.takeContactEvents())
+      events.push_back(e);
+    energy = std::max(energy, std::abs(totalEnergy(sim) - e0));
+    const Eigen::VectorXd q = sim.state().position;
+    foot = std::max(foot, std::abs(q[1] - L / 2 * std::cos(q[2])));
+    if (!events.empty())
+      continue;
     const double th = sim.state().position[2], w = sim.state().velocity[2];
     const ConstrainedAcceleration c = sim.constraintForces();
-    ASSERT_EQ(c.forces.size(), 2);
+    ASSERT_EQ(c.forces.size(), 1);
+    Eigen::VectorXd values, contact;
+    sim.contactForces(values, contact);
+    const double lambda = contact[0] / std::hypot(1.0, L / 2 * std::cos(th));  // f = x - L/2 sin(theta)
     const double wall = 0.75 * m * g * std::sin(th) * (3.0 * std::cos(th) - 2.0 * std::cos(th0));
     const double floor = m * g - m * L / 2 * (std::sin(th) * 1.5 * g * std::sin(th) / L + std::cos(th) * w * w);
-    force = std::max({force, std::abs(c.forces[0] - wall), std::abs(c.forces[1] - floor)});
+    force = std::max({force, std::abs(lambda - wall), std::abs(c.forces[0] - floor)});
     EXPECT_NEAR(w * w, 3.0 * g * (std::cos(th0) - std::cos(th)) / L, 1e-8);
-    energy = std::max(energy, std::abs(totalEnergy(sim) - e0));
-    const double ratio = std::cos(th) / std::cos(th0);       // the top's height over its initial height
-    if (i > 1 && previous_wall > 0.0 && c.forces[0] <= 0.0)  // linear between the two samples
-      crossing = previous_ratio + (ratio - previous_ratio) * previous_wall / (previous_wall - c.forces[0]);
-    previous_wall = c.forces[0];
-    previous_ratio = ratio;
   }
   EXPECT_LE(force, 1e-8);
-  EXPECT_LE(energy, 1e-8);
-  ASSERT_GT(crossing, 0.0) << "the wall's force never reached zero";
-  EXPECT_NEAR(crossing, 2.0 / 3.0, 1e-6);
+  EXPECT_LE(energy, 1e-9 * std::abs(e0));
+  EXPECT_LE(foot, 1e-9);
+  ASSERT_EQ(events.size(), 1u) << "the ladder never left the wall, or met it again";
+  EXPECT_EQ(events[0].kind, "release");
+  EXPECT_NEAR(std::cos(events[0].state.position[2]) / std::cos(th0), 2.0 / 3.0, 1e-9);
+  EXPECT_EQ(sim.contacts(), std::vector<char>{0});
+  std::printf(
+      "ladder: the forces within %.1e N, left the wall at cos(theta)/cos(theta0) - 2/3 = %.1e, |E - E0| within "
+      "%.1e J, the foot within %.1e m\n",
+      force, std::cos(events[0].state.position[2]) / std::cos(th0) - 2.0 / 3.0, energy, foot);
 }
 
 // A body's frame is at its centre of mass, turned by its angle: the physical pendulum's rod has its top end (its
