@@ -446,3 +446,81 @@ TEST(Unilateral, ADomainsEndsAsStops)
     EXPECT_NE(std::string(error.what()).find("stops needs a domain"), std::string::npos) << error.what();
   }
 }
+
+// Impacts beside a kept constraint, under IDA: a bead of 0.5 kg kept on a frictionless incline y = -x tan(alpha)
+// (alpha = 30 degrees, the DAE's constraint) slides from rest at the origin onto a one-sided stop x <= d = 1 m with
+// restitution e = 0.5. Along the incline it runs s = d / cos(alpha) at g sin(alpha), meeting the stop at t_1 =
+// sqrt(2 s / (g sin(alpha))) at v_1 = g sin(alpha) t_1; each impact reverses its speed along the incline to e times
+// it (the impulse with the incline kept), taking (1 - e^2) of its kinetic energy, the flights 2 e^k v_1 / (g
+// sin(alpha)) apart, and the sequence ends at rest on the stop at t_inf = t_1 (1 + e) / (1 - e). Times to 1e-9 s, the
+// incline held to 1e-9 m, E - E0 + losses to 1e-9 J, at IDA's tolerances 1e-14, as the ball's e = 0.8 needs (at 1e-12
+// the late bounces, of millimetres, are 1e-9 to 4e-9 s off).
+TEST(Unilateral, ImpactsBesideAKeptConstraintUnderIda)
+{
+  const double m = 0.5, g = 9.81, alpha = M_PI / 6.0, d = 1.0, e = 0.5;
+  const std::string text = R"(
+name: bead_on_incline
+parameters:
+  m: {value: 0.5, unit: kg, min: 0}
+  g: {value: 9.81, unit: m/s^2}
+  alpha: {value: 0.5235987755982988, unit: rad}
+  d: {value: 1.0, unit: m}
+coordinates:
+  - {name: x, unit: m}
+  - {name: y, unit: m}
+particles:
+  - {name: bead, mass: m, position: [x, y]}
+potential: m*g*y
+constraints:
+  - {name: incline, f: y + x*tan(alpha)}
+unilateral_constraints:
+  - {name: stop, f: d - x, restitution: 0.5}
+initial_position: [0.0, 0.0]
+initial_velocity: [0.0, 0.0]
+)";
+  Simulation sim = simulationOf(text, "bead_on_incline.yaml", 1e-14, IntegratorType::kIda);
+  const double a = g * std::sin(alpha), t1 = std::sqrt(2.0 * d / std::cos(alpha) / a), v1 = a * t1;
+  const double t_inf = t1 * (1.0 + e) / (1.0 - e);
+  const auto energy = [&]
+  {
+    const Dynamics dyn = sim.dynamics();
+    return dyn.kinetic_energy + dyn.potential_energy;
+  };
+  const double e0 = energy();
+  std::vector<ContactEvent> events;
+  double worst_ledger = 0.0, worst_incline = 0.0;
+  for (int k = 1; k <= 2500; ++k)
+  {
+    sim.advanceTo(k * 1e-3);
+    for (const ContactEvent& c : sim.takeContactEvents())
+      events.push_back(c);
+    worst_ledger = std::max(worst_ledger, std::abs(energy() - e0 + sim.impactLosses()));
+    const State s = sim.state();
+    worst_incline = std::max(worst_incline, std::abs(s.position[1] + s.position[0] * std::tan(alpha)));
+  }
+  ASSERT_GE(events.size(), 3u);
+  double t = t1, v = v1, worst_time = 0.0;
+  for (std::size_t k = 0; k + 1 < events.size(); ++k)
+  {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(events[k].kind, "impact");
+    EXPECT_NEAR(events[k].time, t, 1e-9);
+    worst_time = std::max(worst_time, std::abs(events[k].time - t));
+    EXPECT_NEAR(events[k].energy_lost, (1.0 - e * e) * 0.5 * m * v * v, 1e-9);
+    const Eigen::Vector2d after = events[k].state.velocity;
+    EXPECT_NEAR(after.norm(), e * v, 1e-9);  // back up the incline at e times its speed
+    EXPECT_NEAR(after[0], -e * v * std::cos(alpha), 1e-9);
+    t += 2.0 * e * v / a;
+    v *= e;
+  }
+  EXPECT_EQ(events.back().kind, "contact");
+  EXPECT_NEAR(events.back().time, t_inf, 1e-9);
+  EXPECT_EQ(sim.contacts(), std::vector<char>{1});
+  EXPECT_NEAR(sim.state().position[0], d, 1e-9);
+  EXPECT_LE(worst_incline, 1e-9);
+  EXPECT_LE(worst_ledger, 1e-9);
+  std::printf(
+      "bead on the incline under IDA: %zu events, the impacts within %.1e s of the closed form, the rest at "
+      "%.9f s (closed form %.9f s); the incline held to %.1e m, E - E0 + losses within %.1e J\n",
+      events.size(), worst_time, events.back().time, t_inf, worst_incline, worst_ledger);
+}
