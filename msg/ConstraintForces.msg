@@ -25,5 +25,7 @@ float64[] velocity_residuals  # the rows of G q', m/s, then A q' + a0 of each ve
 # constraint_events.
 string[] one_sided_names
 bool[] one_sided_active
-float64[] one_sided_forces    # lambda_k |grad f_k| while active (>= 0: the push along the unit normal), else 0
+float64[] one_sided_forces    # the contact's physical force while active (>= 0: it pushes), else 0: along the
+                              # constraint's force_direction, or lambda_k |grad f_k| without one; a joint limit's
+                              # torque (N m) or force (N)
 float64[] one_sided_values    # f_k(q)

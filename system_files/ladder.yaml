@@ -24,6 +24,10 @@ constraints:
     description: the foot stays on the floor
     force: "the floor's normal force on the foot, N (positive pushing up)"
 unilateral_constraints:
-  - {name: wall, f: x - L/2*sin(theta), description: the top end against the wall}
+  - name: wall
+    f: x - L/2*sin(theta)
+    force_direction: [1, 0, 0]
+    description: the top end against the wall
+    force: "the wall's normal force on the top, N (pushing away from the wall)"
 initial_position: [0.5130302149885031, 1.4095389311788626, 0.3490658503988659]
 initial_velocity: [0.0, 0.0, 0.0]

@@ -18,7 +18,15 @@ bodies:                # along its body's y axis, from the foot up to the top
   - {name: ladder, mass: m, position: [x, y], angle: theta, shape: {rod: L}}
 potential: m*g*y
 unilateral_constraints:
-  - {name: wall, f: x - L/2*sin(theta), description: the top end against the wall}
-  - {name: floor, f: y - L/2*cos(theta), description: the foot on the floor}
+  - name: wall
+    f: x - L/2*sin(theta)
+    force_direction: [1, 0, 0]
+    description: the top end against the wall
+    force: "the wall's normal force on the top, N (pushing away from the wall)"
+  - name: floor
+    f: y - L/2*cos(theta)
+    force_direction: [0, 1, 0]
+    description: the foot on the floor
+    force: "the floor's normal force on the foot, N (pushing up)"
 initial_position: [0.5130302149885031, 1.4095389311788626, 0.3490658503988659]
 initial_velocity: [0.0, 0.0, 0.0]

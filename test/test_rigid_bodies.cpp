@@ -201,10 +201,9 @@ TEST(RigidBodies, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
     ASSERT_EQ(c.forces.size(), 1);
     Eigen::VectorXd values, contact;
     sim.contactForces(values, contact);
-    const double lambda = contact[0] / std::hypot(1.0, L / 2 * std::cos(th));  // f = x - L/2 sin(theta)
     const double wall = 0.75 * m * g * std::sin(th) * (3.0 * std::cos(th) - 2.0 * std::cos(th0));
     const double floor = m * g - m * L / 2 * (std::sin(th) * 1.5 * g * std::sin(th) / L + std::cos(th) * w * w);
-    force = std::max({force, std::abs(lambda - wall), std::abs(c.forces[0] - floor)});
+    force = std::max({force, std::abs(contact[0] - wall), std::abs(c.forces[0] - floor)});
     EXPECT_NEAR(w * w, 3.0 * g * (std::cos(th0) - std::cos(th)) / L, 1e-8);
   }
   EXPECT_LE(force, 1e-8);

@@ -272,7 +272,8 @@ TEST(Unilateral, TheParticleLeavesTheHemisphereWhereTheClosedFormSays)
 // The ladder against a frictionless wall and floor, both one-sided (system_files/ladder_leaving_wall.yaml), released
 // from rest at theta0 = 20 degrees: both contacts push at first; the wall's force reaches zero when the top has come
 // down to 2/3 of its initial height, cos(theta) = 2/3 cos(theta0) (1e-9), and the ladder leaves the wall there, sliding
-// on the floor alone, its energy conserved through the release (1e-9 of its 138 J).
+// on the floor alone, its energy conserved through the release (1e-9 of its 138 J); until then both contacts report
+// their normal forces in N along their force_direction, against the closed forms (see test_rigid_bodies, 1e-8 N).
 TEST(Unilateral, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
 {
   const double theta0 = 0.3490658503988659, length = 3.0;
@@ -283,15 +284,24 @@ TEST(Unilateral, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
     const Dynamics d = sim.dynamics();
     return d.kinetic_energy + d.potential_energy;
   };
-  const double e0 = energy();
+  const double e0 = energy(), m = 10.0, g = 9.81;
   std::vector<ContactEvent> events;
-  double worst_energy = 0.0;
+  double worst_energy = 0.0, worst_force = 0.0;
   for (int k = 1; k <= 1500; ++k)
   {
     sim.advanceTo(k * 1e-3);
     for (const ContactEvent& c : sim.takeContactEvents())
       events.push_back(c);
     worst_energy = std::max(worst_energy, std::abs(energy() - e0));
+    if (!events.empty())
+      continue;
+    // Both contacts' forces along their force_direction, in N, against the closed forms on both surfaces.
+    const double th = sim.state().position[2], w2 = 3.0 * g / length * (std::cos(theta0) - std::cos(th));
+    const double wall = 0.75 * m * g * std::sin(th) * (3.0 * std::cos(th) - 2.0 * std::cos(theta0));
+    const double floor = m * g - m * length / 2 * (std::sin(th) * 1.5 * g * std::sin(th) / length + std::cos(th) * w2);
+    Eigen::VectorXd values, forces;
+    sim.contactForces(values, forces);
+    worst_force = std::max({worst_force, std::abs(forces[0] - wall), std::abs(forces[1] - floor)});
   }
   ASSERT_GE(events.size(), 1u);
   EXPECT_EQ(events[0].kind, "release");
@@ -302,6 +312,8 @@ TEST(Unilateral, TheLadderLeavesTheWallAtTwoThirdsOfItsHeight)
   EXPECT_NEAR(top, 2.0 / 3.0 * length * std::cos(theta0), 1e-9);
   EXPECT_EQ(sim.contacts(), (std::vector<char>{0, 1}));
   EXPECT_LE(worst_energy, 1e-9 * std::abs(e0));
+  EXPECT_LE(worst_force, 1e-8);
+  std::printf("ladder: the contacts' forces within %.1e N of the closed forms\n", worst_force);
   std::printf(
       "ladder: left the wall at cos(theta) = %.12f (closed form %.12f) at t = %.9f s; %zu events; "
       "|E - E0| within %.1e J\n",

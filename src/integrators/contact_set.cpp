@@ -201,8 +201,7 @@ void ContactSet::forces(const State& state, double t, const Input& input, Eigen:
   const Eigen::VectorXd lambda = holdContacts(c, active_, qdd.data());
   values = c.f;
   forces.resize(u_);
-  for (int k = 0; k < u_; ++k)
-    forces[k] = lambda[k] * c.g.row(k).norm();
+  model_.unilateralConstraintForces(workspace_, state.position.data(), lambda.data(), forces.data());
 }
 
 std::vector<ContactEvent> ContactSet::take()

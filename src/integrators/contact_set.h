@@ -36,7 +36,7 @@ public:
   /// back onto them.
   bool drifted(const State& state, double t, const Input& input, State& onto);
 
-  /// f and the contact forces lambda_k |G_k| (0 for those apart) at `state`.
+  /// f and the contacts' physical forces (Model::unilateralConstraintForces; 0 for those apart) at `state`.
   void forces(const State& state, double t, const Input& input, Eigen::VectorXd& values, Eigen::VectorXd& forces) const;
 
   double losses() const { return losses_; }

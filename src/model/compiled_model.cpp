@@ -426,6 +426,18 @@ void CompiledModel::unilateralConstraints(ModelWorkspace& workspace, const doubl
   }
 }
 
+void CompiledModel::unilateralConstraintForces(ModelWorkspace& workspace, const double* q, const double* multipliers,
+                                               double* forces) const
+{
+  CompiledWorkspace& w = own(workspace);
+  const int u = unilateralConstraintCount();
+  if (u == 0)
+    return;
+  const double* along = run(w, system_.unilateral_constraints, 0.0, q, nullptr, nullptr, 1) + 3 * u + u * n_;
+  for (int k = 0; k < u; ++k)
+    forces[k] = multipliers[k] * along[k];
+}
+
 void CompiledModel::constraintHessians(ModelWorkspace& workspace, const double* q, double* hessians) const
 {
   CompiledWorkspace& w = own(workspace);

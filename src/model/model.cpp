@@ -175,6 +175,8 @@ void Model::unilateralConstraints(ModelWorkspace&, const double*, const double*,
 {
 }
 
+void Model::unilateralConstraintForces(ModelWorkspace&, const double*, const double*, double*) const {}
+
 Input Model::zeroInput() const
 {
   return Input{Eigen::VectorXd::Zero(inputCount()), Eigen::VectorXd::Zero(coordinateCount())};

@@ -16,7 +16,7 @@ MarkerPublisher::MarkerPublisher(ros::NodeHandle& nh, const Model& model, const 
       trail_length_(settings.trail_length),
       show_text_(settings.show_text)
 {
-  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
   visuals_ = presentation.shapes(settings.visual_density);
   for (const VisualInfo& v : visuals_)
   {
@@ -59,28 +59,33 @@ void MarkerPublisher::record(double t, const Eigen::VectorXd& q)
   }
 }
 
-void MarkerPublisher::flash(const ros::Time& stamp, const Eigen::Vector3d& at, const std::string& kind)
+void MarkerPublisher::flash(const std::vector<Flash>& flashes)
 {
-  visualization_msgs::Marker m;
-  m.header.stamp = stamp;
-  m.header.frame_id = frames_.name(-1);
-  m.ns = "constraint_events";
-  m.id = flashes_++;
-  m.type = visualization_msgs::Marker::SPHERE;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.position.x = at.x();
-  m.pose.position.y = at.y();
-  m.pose.position.z = at.z();
-  m.pose.orientation.w = 1.0;
-  m.scale.x = m.scale.y = m.scale.z = 2.0 * text_height_;
-  // An impact red, the contact that ends a sequence of them orange, a release green.
-  m.color.r = kind == "release" ? 0.2f : 1.0f;
-  m.color.g = kind == "release" ? 0.9f : kind == "contact" ? 0.6f : 0.1f;
-  m.color.b = 0.1f;
-  m.color.a = 0.8f;
-  m.lifetime = ros::Duration(0.5);
+  if (flashes.empty())
+    return;
   visualization_msgs::MarkerArray array;
-  array.markers.push_back(m);
+  for (const Flash& f : flashes)
+  {
+    visualization_msgs::Marker m;
+    m.header.stamp = f.stamp;
+    m.header.frame_id = frames_.name(-1);
+    m.ns = "constraint_events";
+    m.id = flashes_++;
+    m.type = visualization_msgs::Marker::SPHERE;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.position.x = f.at.x();
+    m.pose.position.y = f.at.y();
+    m.pose.position.z = f.at.z();
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = 2.0 * text_height_;
+    // An impact red, the contact that ends a sequence of them orange, a release green.
+    m.color.r = f.kind == "release" ? 0.2f : 1.0f;
+    m.color.g = f.kind == "release" ? 0.9f : f.kind == "contact" ? 0.6f : 0.1f;
+    m.color.b = 0.1f;
+    m.color.a = 0.8f;
+    m.lifetime = ros::Duration(0.5);
+    array.markers.push_back(m);
+  }
   markers_pub_.publish(array);
 }
 

@@ -286,6 +286,7 @@ void SimulatorNode::integrateStep()
     ++step_;
     ++steps_;
     // The one-sided constraints' impacts and releases within the step, each as it happened.
+    std::vector<MarkerPublisher::Flash> flashes;
     for (const ContactEvent& c : sim_.takeContactEvents())
     {
       ConstraintEvent m;
@@ -298,9 +299,11 @@ void SimulatorNode::integrateStep()
       constraint_events_pub_.publish(m);
       ++contact_events_;
       if (markers_ && c.point >= 0)
-        markers_->flash(m.header.stamp, sim_.integratedModel().pointsInWorld(c.state.position, c.time)[c.point],
-                        c.kind);
+        flashes.push_back(
+            {m.header.stamp, sim_.integratedModel().pointsInWorld(c.state.position, c.time)[c.point], c.kind});
     }
+    if (markers_)
+      markers_->flash(flashes);
   }
   catch (const std::exception& e)
   {

@@ -21,6 +21,24 @@ ExpressionProgram compileExpanded(std::vector<ex> outputs, const std::vector<GiN
     e = GiNaC::expand(e);
   return compileExpressions(outputs, inputs);
 }
+
+// Each constraint's physical force per unit multiplier from its gradient rows (k-th row: gradient[k n .. k n + n)):
+// d_k . grad_k along its given direction (directions[k], n expressions, `at` applied), or |grad_k| (the unit normal)
+// where it has none.
+std::vector<ex> forceFactors(const std::vector<ex>& gradient, const std::vector<std::vector<ex>>& directions,
+                             std::size_t count, std::size_t n, const GiNaC::exmap& at)
+{
+  std::vector<ex> factor(count);
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    const bool given = k < directions.size() && !directions[k].empty();
+    ex along = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      along += (given ? directions[k][j].subs(at) : gradient[k * n + j]) * gradient[k * n + j];
+    factor[k] = given ? along : GiNaC::sqrt(along);
+  }
+  return factor;
+}
 }  // namespace
 
 void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, CompiledSystem& c)
@@ -142,18 +160,7 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
         }
     }
     // Each constraint's physical force per unit multiplier, d_k . grad f_k (|grad f_k| along the unit normal).
-    std::vector<ex> force_factor(m);
-    for (std::size_t k = 0; k < m; ++k)
-    {
-      const bool given = k < d.constraint_force_directions.size() && !d.constraint_force_directions[k].empty();
-      ex along = 0;
-      for (std::size_t j = 0; j < n; ++j)
-      {
-        const ex g = jacobian[k * n + j];
-        along += (given ? value(d.constraint_force_directions[k][j]) : g) * g;
-      }
-      force_factor[k] = given ? along : GiNaC::sqrt(along);
-    }
+    const std::vector<ex> force_factor = forceFactors(jacobian, d.constraint_force_directions, m, n, at);
     // What a DAE residual needs, apart from what only its Jacobian and the samples' forces need.
     std::vector<ex> constraints = fk;
     constraints.insert(constraints.end(), jacobian.begin(), jacobian.end());
@@ -168,26 +175,22 @@ void compilePrograms(const SymbolicDerivation& d, const GiNaC::exmap& at, Compil
   const std::size_t s = d.velocity_constraint_names.size();
   if (s > 0)
   {
-    std::vector<ex> ck(s), coefficients, rate(s), c_dq, coefficient_derivatives, force_factor(s);
+    std::vector<ex> ck(s), coefficients, rate(s), c_dq, coefficient_derivatives;
     for (std::size_t k = 0; k < s; ++k)
     {
       ck[k] = value(d.velocityConstraint(k));
       rate[k] = ck[k].diff(t);
-      const bool given =
-          k < d.velocity_constraint_force_directions.size() && !d.velocity_constraint_force_directions[k].empty();
-      ex along = 0;
       for (std::size_t j = 0; j < n; ++j)
       {
         const ex a = value(d.velocity_constraint_coefficients[k][j]);
         coefficients.push_back(a);
         c_dq.push_back(ck[k].diff(d.q[j]));
         rate[k] += ck[k].diff(d.q[j]) * d.qd[j];
-        along += (given ? value(d.velocity_constraint_force_directions[k][j]) : a) * a;
         for (std::size_t i = 0; i < n; ++i)
           coefficient_derivatives.push_back(a.diff(d.q[i]));
       }
-      force_factor[k] = given ? along : GiNaC::sqrt(along);
     }
+    const std::vector<ex> force_factor = forceFactors(coefficients, d.velocity_constraint_force_directions, s, n, at);
     std::vector<ex> outputs = ck;
     for (const std::vector<ex>* group : {&coefficients, &rate, &c_dq})
       outputs.insert(outputs.end(), group->begin(), group->end());
@@ -235,8 +238,9 @@ void compileUnilateralConstraints(const SymbolicDerivation& d, const GiNaC::exma
         throw std::invalid_argument(msg.str());
       }
     }
+    std::vector<ex> force_factor = forceFactors(jacobian, d.unilateral_force_directions, u, n, at);
     std::vector<ex> outputs = fk;
-    for (const std::vector<ex>* group : {&jacobian, &product, &restitution})
+    for (const std::vector<ex>* group : {&jacobian, &product, &restitution, &force_factor})
       outputs.insert(outputs.end(), group->begin(), group->end());
     c.unilateral_constraints = compileExpanded(outputs, zt);
   }

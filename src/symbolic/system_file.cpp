@@ -203,8 +203,10 @@ void describeFile(const SystemFile& f, const GiNaC::exmap& at, CompiledSystem& c
   for (std::size_t k = 0; k < d.unilateral_names.size(); ++k)
     desc.unilateral_constraints.push_back(
         {d.unilateral_names[k], f.unilateral_descriptions[k],
-         "lambda |grad f|: the contact's push along the unit normal grad f / |grad f| while active (>= 0), 0 "
-         "otherwise"});
+         k < f.unilateral_force_descriptions.size() && !f.unilateral_force_descriptions[k].empty()
+             ? f.unilateral_force_descriptions[k]
+             : "lambda |grad f|: the contact's push along the unit normal grad f / |grad f| while active (>= 0), 0 "
+               "otherwise"});
   for (std::size_t k = 0; k < d.velocity_constraint_names.size(); ++k)
     desc.velocity_constraints.push_back(
         {d.velocity_constraint_names[k], f.velocity_constraint_descriptions[k],

@@ -394,18 +394,7 @@ void SystemFileReader::readConstraints()
     d_.constraints.push_back(r_.expression(c["f"], "constraint '" + name + "': f", of_coordinates));
     d_.multipliers.push_back(detail::makeSymbol("lambda_" + name));
     f_.constraint_descriptions.push_back(c["description"] ? r_.text(c["description"], what + ": description") : "");
-    // The physical force it reports: G_k^T lambda_k along force_direction (default: the unit normal).
-    std::vector<ex> direction;
-    if (const YAML::Node given = c["force_direction"])
-    {
-      if (!given.IsSequence() || given.size() != n_)
-        r_.fail(given, "constraint '" + name + "': force_direction must list " + std::to_string(n_) +
-                           " components (one per coordinate)");
-      for (std::size_t j = 0; j < n_; ++j)
-        direction.push_back(r_.expression(
-            given[j], "constraint '" + name + "': force_direction[" + std::to_string(j) + "]", of_coordinates));
-    }
-    d_.constraint_force_directions.push_back(direction);
+    d_.constraint_force_directions.push_back(forceDirection(c, "constraint '" + name + "'", of_coordinates));
     f_.constraint_force_descriptions.push_back(c["force"] ? r_.text(c["force"], what + ": force") : "");
   }
   if (d_.constraints.size() >= n_)
@@ -424,7 +413,9 @@ void SystemFileReader::readUnilateralConstraints()
   if (!list)
     return;
   if (!list.IsSequence())
-    r_.fail(list, "unilateral_constraints must be a list of {name, f, restitution, description} (f(q) >= 0)");
+    r_.fail(list,
+            "unilateral_constraints must be a list of {name, f, restitution, description, force_direction, force} "
+            "(f(q) >= 0)");
   GiNaC::symtab of_coordinates = of_parameters_;
   for (const auto& s : d_.q)
     of_coordinates[s.get_name()] = s;
@@ -432,7 +423,7 @@ void SystemFileReader::readUnilateralConstraints()
   {
     const YAML::Node c = list[k];
     const std::string what = "unilateral constraint " + std::to_string(k + 1);
-    r_.keys(c, what, {"name", "f", "restitution", "description"});
+    r_.keys(c, what, {"name", "f", "restitution", "description", "force_direction", "force"});
     for (const char* key : {"name", "f"})
       if (!c[key])
         r_.fail(c, what + " has no " + key);
@@ -446,7 +437,25 @@ void SystemFileReader::readUnilateralConstraints()
             ? r_.expression(c["restitution"], "unilateral constraint '" + name + "': restitution", of_parameters_)
             : GiNaC::ex(0));
     f_.unilateral_descriptions.push_back(c["description"] ? r_.text(c["description"], what + ": description") : "");
+    d_.unilateral_force_directions.push_back(forceDirection(c, "unilateral constraint '" + name + "'", of_coordinates));
+    f_.unilateral_force_descriptions.push_back(c["force"] ? r_.text(c["force"], what + ": force") : "");
   }
+}
+
+std::vector<ex> SystemFileReader::forceDirection(const YAML::Node& c, const std::string& what,
+                                                 const GiNaC::symtab& of_coordinates)
+{
+  // The physical force a constraint reports: G_k^T lambda_k along force_direction (none: the unit normal).
+  std::vector<ex> direction;
+  if (const YAML::Node given = c["force_direction"])
+  {
+    if (!given.IsSequence() || given.size() != n_)
+      r_.fail(given, what + ": force_direction must list " + std::to_string(n_) + " components (one per coordinate)");
+    for (std::size_t j = 0; j < n_; ++j)
+      direction.push_back(
+          r_.expression(given[j], what + ": force_direction[" + std::to_string(j) + "]", of_coordinates));
+  }
+  return direction;
 }
 
 void SystemFileReader::readStops()
@@ -477,6 +486,8 @@ void SystemFileReader::readStops()
       std::ostringstream text;
       text << "the " << (lower ? "lower" : "upper") << " end of " << name << "'s domain, " << end << unit;
       f_.unilateral_descriptions.push_back(text.str());
+      d_.unilateral_force_directions.emplace_back();
+      f_.unilateral_force_descriptions.push_back("");
     }
   }
 }

@@ -70,6 +70,9 @@ private:
   void readConstraints();
   void readVelocityConstraints();
   void readUnilateralConstraints();
+  /// The `force_direction` of constraint entry c (n expressions of q and the parameters), or none; `what` names it.
+  std::vector<GiNaC::ex> forceDirection(const YAML::Node& c, const std::string& what,
+                                        const GiNaC::symtab& of_coordinates);
   /// The finite ends of the domains of the coordinates with `stops:`, as one-sided constraints.
   void readStops();
   void readLinks();

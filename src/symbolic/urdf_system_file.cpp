@@ -212,6 +212,10 @@ private:
         d.unilateral_names.push_back(robot_.tree.links[j].joint + (lower ? "_lower" : "_upper"));
         d.unilateral_constraints.push_back(lower ? q - joint.lower : joint.upper - q);
         d.restitutions.push_back(restitution);
+        d.unilateral_force_directions.emplace_back();  // |grad f| = 1: the force is the joint's torque or force
+        f_.unilateral_force_descriptions.push_back(std::string("the limit's ") +
+                                                   (unit == " rad" ? "torque, N m" : "force, N") +
+                                                   " on the joint (positive pushing it back inside)");
         f_.unilateral_descriptions.push_back("joint '" + robot_.tree.links[j].joint + "' at its " +
                                              (lower ? "lower" : "upper") + " limit " +
                                              number(lower ? joint.lower : joint.upper) + unit);

@@ -113,8 +113,9 @@ public:
   const std::vector<int>& eventsFound() const;
   /// Which one-sided constraints are in contact now (Model::unilateralConstraints' order).
   const std::vector<char>& contacts() const;
-  /// The one-sided constraints' f (u entries) and their contact forces lambda_k |grad f_k| at the current state and
-  /// inputs (0 for those apart), into `values` and `forces`.
+  /// The one-sided constraints' f (u entries) and their contact forces (Model::unilateralConstraintForces: along
+  /// each one's force_direction, or lambda_k |grad f_k|) at the current state and inputs (0 for those apart), into
+  /// `values` and `forces`.
   void contactForces(Eigen::VectorXd& values, Eigen::VectorXd& forces) const;
   /// The energy the impacts took since the start or the last reset, J: E(t) - E(0) = inputWork() +
   /// reconfigurationWork() - impactLosses() for a Lagrangian without t.

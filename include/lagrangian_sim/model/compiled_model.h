@@ -23,8 +23,9 @@
 //                         (empty without velocity constraints)
 //   velocity_constraint_derivatives: dA_kj/dq_i (s blocks n x n, index (k n + j) n + i), each one's physical force
 //                         per unit multiplier (s) (empty without)
-//   unilateral_constraints: f (u), G = df/dq (u x n, row-major), (d2f/dq2)[q', q'] (u), the restitutions e (u)
-//                         of the one-sided constraints f >= 0 (empty without)
+//   unilateral_constraints: f (u), G = df/dq (u x n, row-major), (d2f/dq2)[q', q'] (u), the restitutions e (u), and
+//                         d_k . grad f_k (u: each one's physical force per unit multiplier) of the one-sided
+//                         constraints f >= 0 (empty without)
 // and, for a system whose q'' has a program of its own (a kinematic tree's articulated-body algorithm), reading
 // (z, t, tau) with tau the direct generalised forces (n more registers):
 //   forward_dynamics:     q'', Q, L (the hot path instead of equations' M and b and a solve)
@@ -106,6 +107,8 @@ public:
   void constraintForces(const double* q, const double* multipliers, double* forces) const override;
   void unilateralConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f, double* jacobian,
                              double* velocity_product, double* restitution) const override;
+  void unilateralConstraintForces(ModelWorkspace& workspace, const double* q, const double* multipliers,
+                                  double* forces) const override;
   int velocityConstraintCount() const override { return velocity_constraints_; }
   using Model::velocityConstraints;
   void velocityConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double t, double* c,

@@ -255,6 +255,10 @@ public:
   /// product is then 0).
   virtual void unilateralConstraints(ModelWorkspace& workspace, const double* q, const double* qd, double* f,
                                      double* jacobian, double* velocity_product, double* restitution) const;
+  /// The physical force of each one-sided constraint under the multipliers lambda (u entries), as constraintForces
+  /// does for the kept ones: lambda_k d_k . G_k along the direction its definition gives, or lambda_k |G_k|.
+  virtual void unilateralConstraintForces(ModelWorkspace& workspace, const double* q, const double* multipliers,
+                                          double* forces) const;
   /// Whether the system keeps constraints of either kind: then only IDA integrates it (a DAE).
   bool keepsConstraints() const { return constraintCount() > 0 || velocityConstraintCount() > 0; }
 

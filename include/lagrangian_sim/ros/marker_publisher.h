@@ -38,7 +38,14 @@ public:
   void clearTrails();
   /// A constraint event's flash (a one-sided constraint's impact, contact or release, by its kind): a sphere at
   /// `at` (in the root frame) for half a second of wall time.
-  void flash(const ros::Time& stamp, const Eigen::Vector3d& at, const std::string& kind);
+  struct Flash
+  {
+    ros::Time stamp;
+    Eigen::Vector3d at;
+    std::string kind;
+  };
+  /// The flashes of one output step's events, in one message (a burst of late bounces would overrun the queue).
+  void flash(const std::vector<Flash>& flashes);
 
 private:
   const Model& model_;

@@ -118,6 +118,8 @@ struct SymbolicDerivation
   std::vector<std::string> unilateral_names;
   std::vector<GiNaC::ex> unilateral_constraints;
   std::vector<GiNaC::ex> restitutions;
+  /// Each one's force_direction d_k (n entries, or none: the unit normal), as constraint_force_directions.
+  std::vector<std::vector<GiNaC::ex>> unilateral_force_directions;
   /// sum_j a_kj q_j' + a0_k, the left-hand side of velocity constraint k.
   GiNaC::ex velocityConstraint(std::size_t k) const;
 

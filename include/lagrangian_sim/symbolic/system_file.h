@@ -60,6 +60,8 @@ struct SystemFile
   std::vector<std::string> constraint_force_descriptions;
   /// What each of derivation.unilateral_names is (the file's `description`, or empty).
   std::vector<std::string> unilateral_descriptions;
+  /// What each one's reported force is (the file's `force`, or empty).
+  std::vector<std::string> unilateral_force_descriptions;
   /// The same for each of derivation.velocity_constraint_names.
   std::vector<std::string> velocity_constraint_descriptions, velocity_constraint_force_descriptions;
   /// A kinematic tree (the file's `tree:`; no links otherwise), in the parameters' symbols: its joints are the
