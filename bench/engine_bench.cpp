@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <memory>
 #include <random>
@@ -314,6 +315,13 @@ void modelAcceleration(benchmark::State& state, const ModelT& model, const Sampl
   }
 }
 
+State fileInitialState(const SystemFile& f)
+{
+  const auto n = static_cast<Eigen::Index>(f.initial_position.size());
+  return State{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), n),
+               Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), n)};
+}
+
 std::shared_ptr<const CompiledModel> fileModel(const char* name)
 {
   // As the nodes find them: from the source tree in a devel space, from share/ in an install space.
@@ -493,14 +501,20 @@ int main(int argc, char** argv)
                                [](benchmark::State& s) { modelAcceleration(s, *spring_builtin, kSpringSamples); });
   benchmark::RegisterBenchmark("builtin/atwood_machine",
                                [](benchmark::State& s) { modelAcceleration(s, *atwood_builtin, kAtwoodSamples); });
-  static const auto cart_file = fileModel("cart_pendulum");
-  static const auto spring_file = fileModel("spring_pendulum");
-  static const auto atwood_file = fileModel("atwood_machine");
+  // Each file read when its row runs (a filter that leaves it out needs no file), before the timed loop.
   benchmark::RegisterBenchmark("file/cart_pendulum",
-                               [](benchmark::State& s) { modelAcceleration(s, *cart_file, kCartSamples); });
+                               [](benchmark::State& s)
+                               {
+                                 static const auto cart_file = fileModel("cart_pendulum");
+                                 modelAcceleration(s, *cart_file, kCartSamples);
+                               });
   benchmark::RegisterBenchmark("closed_form/spring_pendulum", closedFormSpring);
   benchmark::RegisterBenchmark("file/spring_pendulum",
-                               [](benchmark::State& s) { modelAcceleration(s, *spring_file, kSpringSamples); });
+                               [](benchmark::State& s)
+                               {
+                                 static const auto spring_file = fileModel("spring_pendulum");
+                                 modelAcceleration(s, *spring_file, kSpringSamples);
+                               });
   benchmark::RegisterBenchmark(
       "engine_particle/spring_pendulum", [](benchmark::State& s)
       { engineAcceleration<SpringPendulum<>>(s, Derivation::kParticleKinematics, kSpringSamples); });
@@ -513,7 +527,11 @@ int main(int argc, char** argv)
                                { ginacAcceleration(s, spring_eq.outputs, spring_eq.inputs, kSpringSamples); });
   benchmark::RegisterBenchmark("closed_form/atwood_machine", closedFormAtwood);
   benchmark::RegisterBenchmark("file/atwood_machine",
-                               [](benchmark::State& s) { modelAcceleration(s, *atwood_file, kAtwoodSamples); });
+                               [](benchmark::State& s)
+                               {
+                                 static const auto atwood_file = fileModel("atwood_machine");
+                                 modelAcceleration(s, *atwood_file, kAtwoodSamples);
+                               });
   for (const char* name : {"cart_pendulum", "spring_pendulum", "atwood_machine", "double_pendulum"})
     benchmark::RegisterBenchmark((std::string("file_startup/") + name).c_str(),
                                  [name](benchmark::State& s) { fileStartup(s, name); })
@@ -595,16 +613,14 @@ int main(int argc, char** argv)
   // IDA on the system files with velocity constraints (the knife edge, the rolling disk), from each file's initial
   // state; the holonomic constraints' DAE is ida_constrained's above.
   for (const char* name : {"knife_edge", "rolling_disk"})
-  {
-    const SystemFile f = readSystemFile(std::string("package://lagrangian_sim/system_files/") + name + ".yaml");
-    const Formulations models = compileSystemFormulations(f);
-    const auto n = static_cast<Eigen::Index>(f.initial_position.size());
-    const State initial{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), n),
-                        Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), n)};
-    benchmark::RegisterBenchmark((std::string("ida_file/") + name).c_str(), [=](benchmark::State& s)
-                                 { throughput(s, models, initial, Formulation::kMinimal, ida()); })
+    benchmark::RegisterBenchmark(
+        (std::string("ida_file/") + name).c_str(),
+        [=](benchmark::State& s)
+        {
+          const SystemFile f = readSystemFile(std::string("package://lagrangian_sim/system_files/") + name + ".yaml");
+          throughput(s, compileSystemFormulations(f), fileInitialState(f), Formulation::kMinimal, ida());
+        })
         ->Unit(benchmark::kMillisecond);
-  }
 
   // Event location's cost: the files with one-sided constraints as shipped (their impacts, releases and contacts
   // located by CVODE's root finding, the contacts held), and the same files with the constraints taken out (free
@@ -623,10 +639,7 @@ int main(int argc, char** argv)
               f.derivation.restitutions.clear();
               f.unilateral_descriptions.clear();
             }
-            const auto n = static_cast<Eigen::Index>(f.initial_position.size());
-            const State initial{Eigen::Map<const Eigen::VectorXd>(f.initial_position.data(), n),
-                                Eigen::Map<const Eigen::VectorXd>(f.initial_velocity.data(), n)};
-            throughput(s, compileSystemFormulations(f), initial);
+            throughput(s, compileSystemFormulations(f), fileInitialState(f));
           })
           ->Unit(benchmark::kMillisecond);
 
@@ -641,7 +654,18 @@ int main(int argc, char** argv)
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
     return 1;
   TableReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  try
+  {
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+  }
+  catch (const std::exception& e)  // a row's file not found, most often: say what to do in one line
+  {
+    std::fprintf(stderr,
+                 "lagrangian_sim_bench: %s (source the workspace first: source devel/setup.bash, or set "
+                 "ROS_PACKAGE_PATH to the package's folder)\n",
+                 e.what());
+    return 1;
+  }
   reporter.printTable();
   reporter.printIntegrators();
 #if LAGRANGIAN_SIM_BENCHMARK_HAS_SHUTDOWN

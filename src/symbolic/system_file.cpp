@@ -9,8 +9,10 @@
 #include "lagrangian_sim/built_in_systems/registry.h"
 #include "system_file_reader.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -91,9 +93,13 @@ std::string resolvePackageUrl(const std::string& url)
 
 std::string readFileText(const std::string& path, std::size_t limit, const std::string& what)
 {
-  std::ifstream in(resolvePackageUrl(path), std::ios::binary);
-  if (!in)
-    throw std::invalid_argument(path + ": cannot be read");
+  const std::string resolved = resolvePackageUrl(path);
+  if (std::filesystem::is_directory(resolved))
+    throw std::invalid_argument(path + ": cannot be read: it is a directory");
+  errno = 0;
+  std::ifstream in(resolved, std::ios::binary);
+  if (!in)  // why, as open(2) said: no such file, permission denied
+    throw std::invalid_argument(path + ": cannot be read" + (errno ? std::string(": ") + std::strerror(errno) : ""));
   // In pieces, and no more than the limit (a device or a huge file would otherwise be read whole first).
   std::string text;
   char piece[1 << 16];

@@ -162,16 +162,16 @@ void print(const SymbolicDerivation& d, bool latex, std::size_t limit, const Sym
       dof << "$B = " << d.bodies() << "$" << body_noun;
     if (d.lagrangian_coordinates > 0)
       dof << "$E = " << d.lagrangian_coordinates << "$ beyond the points' coordinates, ";
-    dof << "$K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints << "$: $M = " << count
-        << " = " << freedom << "$" << kept_text << configuration << ".";
+    dof << "$K_H = " << d.holonomic_constraints << "$, $K_S = " << d.nonholonomic_constraints
+        << "$: degrees of freedom $M = " << count << " = " << freedom << "$" << kept_text << configuration << ".";
   }
   else
   {
     dof << "Generalised coordinates q = (" << qs << "); N = " << d.particles << " particles, ";
     if (d.bodies() > 0)
       dof << "B = " << d.bodies() << body_noun;
-    dof << extra << "K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints << ": M = " << count
-        << " = " << freedom << kept_text << configuration;
+    dof << extra << "K_H = " << d.holonomic_constraints << ", K_S = " << d.nonholonomic_constraints
+        << ": degrees of freedom M = " << count << " = " << freedom << kept_text << configuration;
   }
   p.heading("Degrees of freedom");
   p.text(dof.str());
@@ -367,6 +367,7 @@ int main(int argc, char** argv)
   SystemArguments system_arguments;
   bool latex = false;
   std::size_t limit = kPrintedLength;
+  bool arguments_read = false;  // after that an error is the system's, not the command line's: no usage then
   try
   {
     for (int i = 2; i < argc; ++i)
@@ -387,6 +388,7 @@ int main(int argc, char** argv)
     for (const auto& [name, text] : system_arguments.params)
       options.values[name] = parseNumber("--param " + name, text);
     options.options = system_arguments.options;
+    arguments_read = true;
     if (!isSystemFilePath(system))
       print(derive(system, options), latex, limit, options, std::cout);
     else
@@ -405,7 +407,7 @@ int main(int argc, char** argv)
   }
   catch (const std::exception& e)
   {
-    std::cerr << "equations: " << e.what() << "\n" << kUsage;
+    std::cerr << "equations: " << e.what() << "\n" << (arguments_read ? "" : kUsage);
     return 2;
   }
   return 0;

@@ -3,7 +3,9 @@
 #include "lagrangian_sim/model/inertia.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <fstream>
 #include <mutex>
@@ -389,9 +391,10 @@ UrdfRobot readUrdf(const std::string& xml, const std::string& source)
 
 UrdfRobot readUrdfFile(const std::string& path)
 {
+  errno = 0;
   std::ifstream in(path);
-  if (!in)
-    throw std::invalid_argument(path + ": cannot be read");
+  if (!in)  // why, as open(2) said: no such file, permission denied
+    throw std::invalid_argument(path + ": cannot be read" + (errno ? std::string(": ") + std::strerror(errno) : ""));
   std::ostringstream text;
   text << in.rdbuf();
   return readUrdf(text.str(), path);
