@@ -159,7 +159,8 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
       {"input 'F'", "no particle is named 'q'"});
   bad(std::string(kGood) + "inputs:\n  - {name: F, generalized_force: [F, 0]}\n",
       {"generalized_force must list 1 components"});
-  expectInvalid([] { readSystemFile("/nonexistent/system.yaml"); }, {"/nonexistent/system.yaml", "cannot be read", "No such file or directory"});
+  expectInvalid([] { readSystemFile("/nonexistent/system.yaml"); },
+                {"/nonexistent/system.yaml", "cannot be read", "No such file or directory"});
   expectInvalid([] { readSystemFile("/dev/zero"); }, {"/dev/zero", "larger than 1048576 bytes"});
   EXPECT_TRUE(isSystemFilePath("system_files/double_pendulum.yaml"));
   EXPECT_FALSE(isSystemFilePath("cart_pendulum"));
