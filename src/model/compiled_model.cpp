@@ -200,9 +200,10 @@ CompiledWorkspace::CompiledWorkspace(const CompiledModel& owner) : owner_(&owner
   const CompiledSystem& c = owner.system_;
   // Lazily made derivative programs are not read here (another thread may be making them): fit() sizes for them.
   const CompiledModel::DerivativePrograms none, &d = c.derivatives ? none : owner.derivatives_;
-  for (const ExpressionProgram* p : {&c.equations, &c.terms, &d.terms, &c.momentum, &d.momentum, &c.kinematics,
-                                     &c.constraints, &c.constraint_hessians, &c.velocity_constraints,
-                                     &c.velocity_constraint_derivatives, &c.forward_dynamics, &d.forward_dynamics})
+  for (const ExpressionProgram* p :
+       {&c.equations, &c.terms, &d.terms, &c.momentum, &d.momentum, &c.kinematics, &c.constraints,
+        &c.constraint_hessians, &c.velocity_constraints, &c.velocity_constraint_derivatives, &c.unilateral_constraints,
+        &c.forward_dynamics, &d.forward_dynamics})
   {
     registers = std::max(registers, static_cast<std::size_t>(p->registerCount()));
     outputs = std::max(outputs, static_cast<std::size_t>(p->outputCount()));
