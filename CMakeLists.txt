@@ -20,8 +20,8 @@ if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${PROJECT_SOUR
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation nodelet pluginlib roscpp
-  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros visualization_msgs)
+  diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs interactive_markers message_generation nodelet
+  pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 # SUNDIALS 3.1 to 7.x: CVODE and IDA on serial vectors and dense matrices (src/integrators/sundials_compat.h holds what
@@ -99,8 +99,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_control ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_symbolic
     ${PROJECT_NAME}_urdf
-  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nodelet
-    pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros visualization_msgs
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs interactive_markers
+    message_runtime nodelet pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3 GINAC SUNDIALS
 )
 
@@ -157,6 +157,7 @@ add_library(${PROJECT_NAME}_core
   src/model/kinematic_tree.cpp
   src/model/model.cpp
   src/model/native_program.cpp
+  src/model/point_pull.cpp
   src/model/tape.cpp
   src/model/tree_programs.cpp
   src/presentation/kinematics.cpp
@@ -404,6 +405,7 @@ if(CATKIN_ENABLE_TESTING)
     test_linearization
     test_lqr
     test_parameters
+    test_point_pull
     test_reconfiguration
     test_rigid_bodies
     test_spatial_bodies
@@ -449,7 +451,7 @@ if(CATKIN_ENABLE_TESTING)
   add_custom_target(${PROJECT_NAME}_engine_gtests)
   add_dependencies(${PROJECT_NAME}_engine_gtests ${LAGRANGIAN_SIM_GTEST_TARGETS})
   foreach(name test_built_in_bodies test_kinematic_trees test_rigid_bodies test_spatial_bodies test_symbolic
-               test_system_file test_unilateral test_urdf test_velocity_constraints)
+               test_point_pull test_system_file test_unilateral test_urdf test_velocity_constraints)
     add_dependencies(${PROJECT_NAME}_${name} ${PROJECT_NAME}_equations)
     target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE LAGRANGIAN_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                LAGRANGIAN_SIM_EQUATIONS_TOOL="$<TARGET_FILE:${PROJECT_NAME}_equations>")

@@ -26,6 +26,7 @@
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
+  <depend>interactive_markers</depend>
   <!-- the simulator and the controller as nodelets (nodelet_plugins.xml) -->
   <depend>nodelet</depend>
   <depend>pluginlib</depend>

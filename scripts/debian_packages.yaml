@@ -19,6 +19,7 @@ message_runtime: {debian: [ros-message-runtime]}
 roscpp: {debian: [libroscpp-dev, librosconsole-dev]}
 tf2_ros: {debian: [libtf2-ros-dev]}
 diagnostic_updater: {debian: [libdiagnostic-updater-dev]}
+interactive_markers: {debian: [libinteractive-markers-dev]}
 # the nodelet library, its manager and loader (rosrun nodelet nodelet), and pluginlib
 nodelet: {debian: [libnodelet-dev, libnodeletlib-dev, libnodeletlib-tools, python3-nodelet]}
 pluginlib: {debian: [pluginlib-dev]}

@@ -42,6 +42,11 @@ inline Eigen::VectorXd vector(std::initializer_list<double> values)
   return v;
 }
 
+inline Eigen::VectorXd toEigen(const std::vector<double>& v)
+{
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
 inline State makeState(std::initializer_list<double> q, std::initializer_list<double> qd)
 {
   return State{vector(q), vector(qd)};

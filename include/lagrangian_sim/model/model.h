@@ -283,6 +283,11 @@ public:
   /// system in space (a system file's `dimension: 3`) is in world axes as it is. The planar particlePositions(q) by
   /// default; a system file's own (it may be rheonomic, with t in r_i).
   virtual std::vector<Eigen::Vector3d> pointsInWorld(const Eigen::VectorXd& q, double t) const;
+  /// dr_i/dq of the point `point` (pointsInWorld's order) at (q, t), 3 x n in the same world axes: the point moves at
+  /// J q' along the coordinates, and a force F on it does the virtual work F . J dq, so it enters as Q = J^T F.
+  /// std::out_of_range for a point the model does not have.
+  virtual Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobianInWorld(const Eigen::VectorXd& q, double t,
+                                                                        int point) const = 0;
   /// Each planar rigid body's angle phi_b(q, t) (rad, counterclockwise from e_x): none without bodies.
   /// std::logic_error for bodies in space, which have rotations.
   virtual std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const;
