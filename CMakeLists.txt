@@ -245,6 +245,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/node_main.cpp
   src/ros/node_settings.cpp
   src/ros/parameter_reader.cpp
+  src/ros/pull_markers.cpp
   src/ros/reconfigure_server.cpp
   src/ros/sample_messages.cpp
   src/ros/simulator_node.cpp
@@ -507,6 +508,10 @@ if(CATKIN_ENABLE_TESTING)
   package_rostest(test_fuzz test/ros/fuzz.test test/ros/test_fuzz.cpp)
   package_rostest(test_system_file_node test/ros/system_file_node.test test/ros/test_system_file_node.cpp)
   package_rostest(test_constraint_events test/ros/constraint_events.test test/ros/test_constraint_events.cpp)
+  package_rostest(test_pull test/ros/pull.test test/ros/test_pull.cpp)
+  foreach(variant constrained file robot)
+    add_rostest(test/ros/pull_${variant}.test DEPENDENCIES ${PROJECT_NAME}_test_pull)
+  endforeach()
   package_rostest(test_rigid_body_node test/ros/rigid_body_cart_pole.test test/ros/test_rigid_body_node.cpp)
   foreach(example physical_pendulum double_rod_pendulum ladder knife_edge chaplygin_sleigh rolling_disk heavy_top
                   tumbling_book tumbling_book_quaternion rod_pendulum_3d three_link_arm)

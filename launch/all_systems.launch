@@ -7,6 +7,7 @@
   <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
   <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
+  <arg name="interactive_markers" default="false" doc="a marker per particle and body to pull in rviz (on each system's pull/update)"/>
   <arg name="use_robot_state_publisher" default="false"
        doc="true: robot_state_publisher broadcasts each system's tf from its URDF; the nodes' own tf is off"/>
   <arg name="rviz" default="false" doc="start rviz with config/all_systems.rviz"/>
@@ -23,6 +24,7 @@
     <arg name="log_period" value="$(arg log_period)"/>
     <arg name="marker_rate" value="$(arg marker_rate)"/>
     <arg name="trail_length" value="$(arg trail_length)"/>
+    <arg name="interactive_markers" value="$(arg interactive_markers)"/>
     <arg name="use_robot_state_publisher" value="$(arg use_robot_state_publisher)"/>
   </include>
   <include file="$(find lagrangian_sim)/launch/simulator.launch">
@@ -33,6 +35,7 @@
     <arg name="log_period" value="$(arg log_period)"/>
     <arg name="marker_rate" value="$(arg marker_rate)"/>
     <arg name="trail_length" value="$(arg trail_length)"/>
+    <arg name="interactive_markers" value="$(arg interactive_markers)"/>
     <arg name="use_robot_state_publisher" value="$(arg use_robot_state_publisher)"/>
   </include>
   <include file="$(find lagrangian_sim)/launch/simulator.launch">
@@ -43,6 +46,7 @@
     <arg name="log_period" value="$(arg log_period)"/>
     <arg name="marker_rate" value="$(arg marker_rate)"/>
     <arg name="trail_length" value="$(arg trail_length)"/>
+    <arg name="interactive_markers" value="$(arg interactive_markers)"/>
     <arg name="use_robot_state_publisher" value="$(arg use_robot_state_publisher)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find lagrangian_sim)/config/all_systems.rviz"/>

@@ -19,6 +19,7 @@
   <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
   <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
+  <arg name="interactive_markers" default="false" doc="a marker per particle and body to pull in rviz (on pull/update), with a menu: pause, resume, reset, hold here"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="manager" default="" doc="a nodelet manager to run the simulator in (lagrangian_sim/Simulator); empty: a process of its own"/>
   <arg name="use_robot_state_publisher" default="false" doc="true: robot_state_publisher broadcasts tf from the URDF and joint_states; the node's own tf is off"/>

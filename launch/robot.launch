@@ -15,6 +15,7 @@
   <arg name="publish_clock" default="false" doc="publish /clock and stamp with simulation time (from 0)"/>
   <arg name="integrator" default="" doc="cvode_adams, cvode_bdf, rk4 or variational; empty: cvode_adams"/>
   <arg name="frame_id" default="world" doc="parent tf frame of the robot's root link"/>
+  <arg name="interactive_markers" default="false" doc="a marker per particle and body to pull in rviz (on pull/update), with a menu: pause, resume, reset, hold here"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="manager" default="" doc="a nodelet manager to run the simulator in (lagrangian_sim/Simulator); empty: a process of its own"/>
   <arg name="rviz" default="false" doc="start rviz with rviz_config"/>
@@ -29,6 +30,7 @@
     <arg name="publish_clock" value="$(arg publish_clock)"/>
     <arg name="integrator" value="$(arg integrator)"/>
     <arg name="frame_id" value="$(arg frame_id)"/>
+    <arg name="interactive_markers" value="$(arg interactive_markers)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="rviz" value="$(arg rviz)"/>

@@ -21,6 +21,7 @@
   <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
   <arg name="marker_rate" default="30.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
+  <arg name="interactive_markers" default="false" doc="a marker per particle and body to pull in rviz (on pull/update), with a menu: pause, resume, reset, hold here"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="manager" default="" doc="a nodelet manager to run the simulator in (lagrangian_sim/Simulator); empty: a process of its own"/>
   <arg name="use_robot_state_publisher" default="false"
@@ -48,6 +49,7 @@
       <param name="log_period" type="double" value="$(arg log_period)"/>
       <param name="marker_rate" type="double" value="$(arg marker_rate)"/>
       <param name="trail_length" type="double" value="$(arg trail_length)"/>
+      <param name="interactive_markers" type="bool" value="$(arg interactive_markers)"/>
       <param name="publish_tf" type="bool" value="$(eval not use_robot_state_publisher)"/>
     </node>
 

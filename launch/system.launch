@@ -25,6 +25,7 @@
   <arg name="log_period" default="1.0" doc="wall s between status lines (up to 1e6); 0 = silent"/>
   <arg name="marker_rate" default="100.0" doc="wall Hz of the rviz markers (up to 1e3); 0 = none. 100, not the built-in systems' 30: a rod between particles is redrawn only with the markers, and at 30 Hz its far end lags the frames"/>
   <arg name="trail_length" default="0.0" doc="simulated s of path drawn behind the bodies (up to 600); 0 = none"/>
+  <arg name="interactive_markers" default="false" doc="a marker per particle and body to pull in rviz (on pull/update), with a menu: pause, resume, reset, hold here"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="manager" default="" doc="a nodelet manager to run the simulator in (lagrangian_sim/Simulator); empty: a process of its own"/>
   <arg name="rviz" default="false" doc="start rviz with rviz_config"/>
@@ -50,6 +51,7 @@
       <param name="log_period" type="double" value="$(arg log_period)"/>
       <param name="marker_rate" type="double" value="$(arg marker_rate)"/>
       <param name="trail_length" type="double" value="$(arg trail_length)"/>
+      <param name="interactive_markers" type="bool" value="$(arg interactive_markers)"/>
     </node>
     <param unless="$(eval urdf != '')" name="robot_description"
            command="rosrun lagrangian_sim robot_description '$(arg file)' --config '$(arg config)' --root '$(arg frame_id)' --prefix '$(arg tf_prefix)'"/>

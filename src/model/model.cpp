@@ -131,6 +131,17 @@ void Model::checkInput(const Input& input) const
               [&](int i) { return std::string("Q_") + d.coordinates[i].name; });
 }
 
+Eigen::Matrix<double, 3, Eigen::Dynamic> Model::pointJacobianInWorld(const Eigen::VectorXd& q, double, int point) const
+{
+  const Eigen::MatrixXd planar = particleJacobian(q);
+  if (point < 0 || 2 * point + 1 >= planar.rows())
+    throw std::out_of_range(description().name + ": no point " + std::to_string(point));
+  Eigen::Matrix<double, 3, Eigen::Dynamic> j = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, planar.cols());
+  j.row(0) = planar.row(2 * point);
+  j.row(2) = planar.row(2 * point + 1);
+  return j;
+}
+
 std::vector<Eigen::Vector3d> Model::pointsInWorld(const Eigen::VectorXd& q, double) const
 {
   std::vector<Eigen::Vector3d> out;

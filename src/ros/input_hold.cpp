@@ -30,6 +30,7 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, do
   applied_.value = Eigen::VectorXd::Zero(inputs);
   generalized_.what = "generalised force";
   generalized_.value = Eigen::VectorXd::Zero(dof);
+  accepted_ = Input{applied_.value, generalized_.value};
 
   // Queue size 1: under the zero-order hold only the latest input before a boundary matters, and a flood of
   // messages cannot grow memory. No Nagle delay on inputs.
@@ -177,21 +178,24 @@ void InputHold::expire(Channel& c, double now)
   c.timed_out = true;
 }
 
-void InputHold::apply()
+void InputHold::apply(const Eigen::VectorXd& pull)
 {
   expire(applied_, sim_.time());
   expire(generalized_, sim_.time());
+  const bool pulling = pull.size() > 0;
   try
   {
-    sim_.setInput(Input{applied_.value, generalized_.value});  // free when unchanged
+    // Free when unchanged.
+    sim_.setInput(Input{applied_.value, pulling ? Eigen::VectorXd(generalized_.value + pull) : generalized_.value});
+    accepted_ = Input{applied_.value, generalized_.value};
   }
   catch (const std::invalid_argument& e)
   {
-    ROS_WARN_THROTTLE(1.0, "%s: rejected the inputs received on '%s' / '%s': %s; the previous ones stay in effect",
+    ROS_WARN_THROTTLE(1.0, "%s: rejected the inputs received on '%s' / '%s'%s: %s; the previous ones stay in effect",
                       system_.c_str(), applied_.subscriber.getTopic().c_str(),
-                      generalized_.subscriber.getTopic().c_str(), e.what());
-    applied_.value = sim_.input().applied;
-    generalized_.value = sim_.input().generalized;
+                      generalized_.subscriber.getTopic().c_str(), pulling ? " with the marker's pull" : "", e.what());
+    applied_.value = accepted_.applied;
+    generalized_.value = accepted_.generalized;
   }
 }
 
@@ -203,6 +207,7 @@ void InputHold::clear()
     c->since = 0.0;
     c->timed_out = false;
   }
+  accepted_ = Input{applied_.value, generalized_.value};
   // A reset ends a lockstep wait: the answer to a sample from before it is not awaited.
   ++received_;
   arrived_.notify_all();

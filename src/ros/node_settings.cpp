@@ -86,6 +86,12 @@ const std::vector<NumberSetting>& numberSettings()
        &NodeSettings::trail_length},
       {"visual_density", "kg/m^3", 1e-3, 1e6, nullptr, "density at which the bodies are drawn",
        &NodeSettings::visual_density},
+      {"pull_stiffness", "N/m", 1e-3, 1e6, nullptr, "spring of an interactive marker's pull",
+       &NodeSettings::pull_stiffness},
+      {"pull_damping", "N s/m", 0.0, 1e6, nullptr, "damper of an interactive marker's pull",
+       &NodeSettings::pull_damping},
+      {"pull_max_force", "N", 1e-3, 1e6, nullptr, "largest force of an interactive marker's pull",
+       &NodeSettings::pull_max_force},
   };
   return table;
 }
@@ -202,6 +208,7 @@ NodeSettings readNodeSettings(ParameterReader& params, const Model& model)
   s.tf_prefix = trimSlashes(params.text("tf_prefix", s.tf_prefix));
   s.publish_tf = params.boolean("publish_tf", s.publish_tf);
   s.show_text = params.boolean("show_text", s.show_text);
+  s.interactive_markers = params.boolean("interactive_markers", s.interactive_markers);
   return s;
 }
 

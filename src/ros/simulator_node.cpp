@@ -64,7 +64,15 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
         inputs_.clear();
         if (markers_)
           markers_->clearTrails();
+        if (pull_)
+          pull_->release();
       });
+  if (settings_.interactive_markers)
+    pull_ = std::make_unique<PullMarkers>(
+        nh_, sim_, settings_,
+        PullMarkers::Actions{[this] { services_->reset(); },
+                             [this](const State& state) { return services_->setState(state); },
+                             [this](bool paused) { return services_->setPaused(paused); }});
   reconfigure_ = std::make_unique<ReconfigureServer>(private_nh_, reconfigurableParameters(),
                                                      [this](const std::vector<ReconfigurableParameter>& changed)
                                                      { reconfigure(changed); });
@@ -181,8 +189,10 @@ void SimulatorNode::boundary(std::unique_lock<std::mutex>& lock)
   const long received = inputs_.received();
   try
   {
-    inputs_.apply();
+    inputs_.apply(pull_ ? pull_->boundary() : Eigen::VectorXd());
     publishSample();
+    if (pull_)
+      pull_->publishIfDue(stamp());
     if (markers_ && markers_->wantsState())
     {
       const State state = sim_.state();
@@ -357,10 +367,10 @@ std::vector<ReconfigurableParameter> SimulatorNode::reconfigurableParameters() c
     }
   // The settings a running node can change: everything but the rate, the clock, the formulation, the frames and the
   // initial state, which shape what clients have already seen.
-  static const std::set<std::string> runtime{"real_time_factor", "rel_tol",           "abs_tol",     "rk4_step",
-                                             "variational_step", "variational_order", "max_steps",   "input_timeout",
-                                             "lockstep_timeout", "log_period",        "marker_rate", "trail_length",
-                                             "visual_density"};
+  static const std::set<std::string> runtime{"real_time_factor", "rel_tol",           "abs_tol",      "rk4_step",
+                                             "variational_step", "variational_order", "max_steps",    "input_timeout",
+                                             "lockstep_timeout", "log_period",        "marker_rate",  "trail_length",
+                                             "visual_density",   "pull_stiffness",    "pull_damping", "pull_max_force"};
   const NodeSettings defaults;
   for (const NumberSetting& spec : numberSettings())
   {
@@ -476,6 +486,9 @@ void SimulatorNode::reconfigure(const std::vector<ReconfigurableParameter>& chan
     settings_.trail_length = next.trail_length;
     settings_.visual_density = next.visual_density;
     settings_.show_text = next.show_text;
+    settings_.pull_stiffness = next.pull_stiffness;
+    settings_.pull_damping = next.pull_damping;
+    settings_.pull_max_force = next.pull_max_force;
     settings_.initial = next.initial;
     inputs_.setTimeout(settings_.input_timeout);
     if (physics)

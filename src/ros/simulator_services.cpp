@@ -235,14 +235,42 @@ bool SimulatorServices::onLinearize(Linearize::Request& req, Linearize::Response
   return true;
 }
 
-bool SimulatorServices::onReset(std_srvs::Empty::Request& /*req*/, std_srvs::Empty::Response& /*res*/)
+void SimulatorServices::reset()
 {
-  auto lock = guard_.forCallback();
   sim_.reset(settings_.initial);
   on_reset_();
   if (run_.recover())
     ROS_INFO("%s: recovered from the integration failure by reset", name());
   ROS_INFO("%s: reset to the initial state, t = 0", name());
+}
+
+std::string SimulatorServices::setState(const State& state)
+{
+  try
+  {
+    sim_.setState(state);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    return e.what();
+  }
+  if (run_.recover())
+    ROS_INFO("%s: recovered from the integration failure by set_state", name());
+  return {};
+}
+
+std::string SimulatorServices::setPaused(bool paused)
+{
+  const std::string refused = run_.setPaused(paused);
+  if (refused.empty())
+    ROS_INFO("%s: %s at t = %.6g s", name(), run_.paused() ? "paused" : "resumed", sim_.time());
+  return refused;
+}
+
+bool SimulatorServices::onReset(std_srvs::Empty::Request& /*req*/, std_srvs::Empty::Response& /*res*/)
+{
+  auto lock = guard_.forCallback();
+  reset();
   return true;
 }
 
@@ -252,40 +280,28 @@ bool SimulatorServices::onSetState(SetState::Request& req, SetState::Response& r
   { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); };
   const State state{toEigen(req.position), toEigen(req.velocity)};  // copied before the lock is taken
   auto lock = guard_.forCallback();
-  try
+  res.message = setState(state);
+  res.success = res.message.empty();
+  if (res.success)
   {
-    sim_.setState(state);
+    std::ostringstream msg;
+    msg << "state set at t = " << sim_.time() << " s";
+    res.message = msg.str();
   }
-  catch (const std::invalid_argument& e)
-  {
-    res.success = false;
-    res.message = e.what();
-    return true;
-  }
-  if (run_.recover())
-    ROS_INFO("%s: recovered from the integration failure by set_state", name());
-  res.success = true;
-  std::ostringstream msg;
-  msg << "state set at t = " << sim_.time() << " s";
-  res.message = msg.str();
   return true;
 }
 
 bool SimulatorServices::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res)
 {
   auto lock = guard_.forCallback();
-  const std::string refused = run_.setPaused(req.data);
-  if (!refused.empty())
+  res.message = setPaused(req.data);
+  res.success = res.message.empty();
+  if (res.success)
   {
-    res.success = false;
-    res.message = refused;
-    return true;
+    std::ostringstream msg;
+    msg << (run_.paused() ? "paused" : "resumed") << " at t = " << sim_.time() << " s";
+    res.message = msg.str();
   }
-  std::ostringstream msg;
-  msg << (run_.paused() ? "paused" : "resumed") << " at t = " << sim_.time() << " s";
-  res.success = true;
-  res.message = msg.str();
-  ROS_INFO("%s: %s", name(), res.message.c_str());
   return true;
 }
 

@@ -127,6 +127,7 @@ public:
   Eigen::MatrixXd particleJacobian(const Eigen::VectorXd& q) const override;
   std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const override;
   std::vector<Eigen::Matrix3d> bodyRotationsInWorld(const Eigen::VectorXd& q, double t) const override;
+  int dimension() const override { return system_.dimension; }
   std::vector<Eigen::Vector3d> pointsInWorld(const Eigen::VectorXd& q, double t) const override;
   Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobianInWorld(const Eigen::VectorXd& q, double t,
                                                                 int point) const override;

@@ -188,6 +188,8 @@ public:
   /// less the constraints the coordinates keep (constraintCount() + velocityConstraintCount()).
   int coordinateCount() const { return description().coordinateCount(); }
   int inputCount() const { return static_cast<int>(description().inputs.size()); }
+  /// 2 for a system in the notes' plane (the world x-z plane), 3 for one in space: 2 by default.
+  virtual int dimension() const { return 2; }
 
   /// A workspace for the evaluations below that take one: an integrator makes one and passes it to every call. Each
   /// of those has a form without it, which makes a workspace per call (an allocation): for one-off queries. In every
@@ -285,9 +287,9 @@ public:
   virtual std::vector<Eigen::Vector3d> pointsInWorld(const Eigen::VectorXd& q, double t) const;
   /// dr_i/dq of the point `point` (pointsInWorld's order) at (q, t), 3 x n in the same world axes: the point moves at
   /// J q' along the coordinates, and a force F on it does the virtual work F . J dq, so it enters as Q = J^T F.
-  /// std::out_of_range for a point the model does not have.
+  /// std::out_of_range for a point the model does not have. The planar particleJacobian(q)'s rows by default.
   virtual Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobianInWorld(const Eigen::VectorXd& q, double t,
-                                                                        int point) const = 0;
+                                                                        int point) const;
   /// Each planar rigid body's angle phi_b(q, t) (rad, counterclockwise from e_x): none without bodies.
   /// std::logic_error for bodies in space, which have rotations.
   virtual std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const;

@@ -30,9 +30,10 @@ public:
   InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout,
             bool inputs_are_planar_force);
 
-  /// At a boundary, with the guard held: applies input_timeout and hands the held inputs to the simulation. Inputs
-  /// the simulation refuses (a Q that overflows at this state) are dropped for the ones it had, with a warning.
-  void apply();
+  /// At a boundary, with the guard held: applies input_timeout and hands the held inputs to the simulation, with
+  /// `pull` (an interactive marker's generalised force; empty: none) added to the generalised force. Inputs the
+  /// simulation refuses (a Q that overflows at this state) are dropped for the ones it had, with a warning.
+  void apply(const Eigen::VectorXd& pull = Eigen::VectorXd());
   /// Back to zero inputs (reset), with the guard held; ends a wait for input.
   void clear();
   /// Input messages accepted (and resets) so far, with the guard held.
@@ -76,6 +77,7 @@ private:
   std::optional<std::chrono::steady_clock::time_point> last_input_;
   bool interrupted_ = false;
   Channel applied_, generalized_;
+  Input accepted_;                        ///< the topics' part of the input the simulation last took (without the pull)
   ros::Subscriber effort_;                ///< efforts by name, into generalized_
   std::vector<std::string> coordinates_;  ///< the integrated model's coordinates, as `effort` names them
   std::vector<std::string> mimics_;       ///< its mimic joints, which `effort` may not name

@@ -28,16 +28,20 @@ struct NodeSettings
   IntegratorOptions integrator;  ///< ~integrator (default ida when constrained), ~rel_tol, ~abs_tol, ~rk4_step
   std::string frame_id = "world";
   std::string tf_prefix;
-  bool publish_tf = true;          ///< ~publish_tf: false when robot_state_publisher broadcasts the frames instead
-  double input_timeout = 0.0;      ///< ~input_timeout, simulated s; 0 = hold the last input forever
-  double lockstep_timeout = 0.0;   ///< ~lockstep_timeout, wall s to wait after a sample for its input; 0 = none
-  double log_period = 1.0;         ///< ~log_period, wall s between INFO status lines; 0 = none
-  double diagnostic_period = 1.0;  ///< ~diagnostic_period, wall s between /diagnostics statuses
-  LazyEquationText equations;      ///< the symbolic derivation, for get_equations (derived when first asked)
-  double marker_rate = 30.0;       ///< ~marker_rate, wall Hz of the markers topic; 0 = no markers
-  double trail_length = 0.0;       ///< ~trail_length, simulated s of path drawn behind the moving bodies; 0 = none
-  double visual_density = 1000.0;  ///< ~visual_density, kg/m^3: bodies are spheres or cubes of their mass
-  bool show_text = true;           ///< ~show_text: a text marker with t and E
+  bool publish_tf = true;            ///< ~publish_tf: false when robot_state_publisher broadcasts the frames instead
+  double input_timeout = 0.0;        ///< ~input_timeout, simulated s; 0 = hold the last input forever
+  double lockstep_timeout = 0.0;     ///< ~lockstep_timeout, wall s to wait after a sample for its input; 0 = none
+  double log_period = 1.0;           ///< ~log_period, wall s between INFO status lines; 0 = none
+  double diagnostic_period = 1.0;    ///< ~diagnostic_period, wall s between /diagnostics statuses
+  LazyEquationText equations;        ///< the symbolic derivation, for get_equations (derived when first asked)
+  double marker_rate = 30.0;         ///< ~marker_rate, wall Hz of the markers topic; 0 = no markers
+  double trail_length = 0.0;         ///< ~trail_length, simulated s of path drawn behind the moving bodies; 0 = none
+  double visual_density = 1000.0;    ///< ~visual_density, kg/m^3: bodies are spheres or cubes of their mass
+  bool show_text = true;             ///< ~show_text: a text marker with t and E
+  bool interactive_markers = false;  ///< ~interactive_markers: a marker per particle and body, to pull it in rviz
+  double pull_stiffness = 50.0;      ///< ~pull_stiffness, N/m: the pull's spring, from the point to the marker
+  double pull_damping = 2.0;         ///< ~pull_damping, N s/m: its damper, on the point's velocity
+  double pull_max_force = 100.0;     ///< ~pull_max_force, N: the largest pull
 };
 
 /// One numeric setting: accepted if it is finite and in [min, max], or exactly 0 when zero_means says what 0 does.

@@ -1,10 +1,10 @@
 // The one generic simulator node: any Model, integrated in fixed output steps. It keeps the loop, the samples
 // (joint_states, energy, /clock), the status line, the diagnostics and the live reconfiguration; its parts do the
 // rest, each taking the simulation by reference: InputHold (the input topics), FramePublisher (tf), MarkerPublisher
-// (rviz), SimulatorServices (the services), RunControl (running, paused or failed), ReconfigureServer (the
-// dynamic_reconfigure protocol). Nothing in it is specific to a system beyond what the system's description provides.
-// A new topic or service is a part of its own and one line here. The same class runs in a process of its own
-// (runSimulatorNode) and in a nodelet manager (the Simulator nodelet).
+// (rviz), PullMarkers (rviz's interactive markers), SimulatorServices (the services), RunControl (running, paused or
+// failed), ReconfigureServer (the dynamic_reconfigure protocol). Nothing in it is specific to a system beyond what the
+// system's description provides. A new topic or service is a part of its own and one line here. The same class runs in
+// a process of its own (runSimulatorNode) and in a nodelet manager (the Simulator nodelet).
 #pragma once
 
 #include <atomic>
@@ -22,6 +22,7 @@
 #include "lagrangian_sim/ros/input_hold.h"
 #include "lagrangian_sim/ros/marker_publisher.h"
 #include "lagrangian_sim/ros/node_settings.h"
+#include "lagrangian_sim/ros/pull_markers.h"
 #include "lagrangian_sim/ros/reconfigure_server.h"
 #include "lagrangian_sim/ros/run_control.h"
 #include "lagrangian_sim/ros/simulator_services.h"
@@ -97,6 +98,7 @@ private:
   long contact_events_ = 0;  // one-sided constraints' events published, for /diagnostics
   FramePublisher frames_;
   std::unique_ptr<MarkerPublisher> markers_;  // null with marker_rate 0
+  std::unique_ptr<PullMarkers> pull_;         // null without interactive_markers
   std::unique_ptr<SimulatorServices> services_;
   std::chrono::steady_clock::time_point next_log_;
   long lockstep_misses_ = 0;       // samples not answered within lockstep_timeout

@@ -30,6 +30,15 @@ public:
   SimulatorServices(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, RunControl& run,
                     const NodeSettings& settings, std::function<ros::Time()> stamp, std::function<void()> on_reset);
 
+  // What the reset, set_state and pause services do, for the node's other parts (the interactive markers' menu), with
+  // the guard held.
+  /// Back to the initial state at t = 0.
+  void reset();
+  /// The state set, or why not (empty: done).
+  std::string setState(const State& state);
+  /// Paused or resumed, or why not (empty: done).
+  std::string setPaused(bool paused);
+
 private:
   bool onGetEnergy(GetEnergy::Request& req, GetEnergy::Response& res);
   bool onGetEquations(GetEquations::Request& req, GetEquations::Response& res);
