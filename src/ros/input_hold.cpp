@@ -18,9 +18,8 @@ bool allFinite(const std::vector<double>& v)
 }
 }  // namespace
 
-InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout,
-                     bool inputs_are_planar_force)
-    : sim_(sim), guard_(guard), system_(sim.model().description().name), timeout_(input_timeout)
+InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, double input_timeout, bool inputs_are_planar_force)
+    : sim_(sim), system_(sim.model().description().name), timeout_(input_timeout)
 {
   // The generalised forces act on the integrated formulation's coordinates (the particles' Cartesian ones when
   // constrained: forces on the particles, world components).
@@ -94,16 +93,17 @@ void InputHold::holdEfforts(const sensor_msgs::JointState& m)
       return refuse("the effort of joint '" + m.name[k] + "' is not finite");
     index.push_back(static_cast<std::size_t>(at - coordinates_.begin()));
   }
-  auto lock = guard_.forCallback();
-  Eigen::VectorXd v = generalized_.value;  // a joint not named keeps its effort
+  std::lock_guard<std::mutex> lock(mailbox_);
+  // A joint not named keeps its effort: the last one received, or the one held.
+  Eigen::VectorXd v = generalized_.arrived ? generalized_.latest : generalized_.value;
   for (std::size_t k = 0; k < index.size(); ++k)
     v[static_cast<Eigen::Index>(index[k])] = m.effort[k];
-  store(generalized_, v);
+  post(generalized_, v);
 }
 
 void InputHold::holdArray(Channel& c, const std::vector<double>& data, const char* per)
 {
-  // The size is checked before anything is copied, and before the guard is taken.
+  // The size is checked before anything is copied.
   const size_t n = static_cast<size_t>(c.value.size());
   if (data.size() != n || !allFinite(data))
   {
@@ -119,21 +119,20 @@ void InputHold::holdArray(Channel& c, const std::vector<double>& data, const cha
 
 void InputHold::hold(Channel& c, const Eigen::VectorXd& v, const char* why_not)
 {
-  auto lock = guard_.forCallback();
   if (!v.allFinite())
   {
     ROS_WARN_THROTTLE(1.0, "%s: rejected %s on '%s'; the previous %s stays in effect", system_.c_str(), why_not,
                       c.subscriber.getTopic().c_str(), c.what);
     return;
   }
-  store(c, v);
+  std::lock_guard<std::mutex> lock(mailbox_);
+  post(c, v);
 }
 
-void InputHold::store(Channel& c, const Eigen::VectorXd& v)
+void InputHold::post(Channel& c, const Eigen::VectorXd& v)
 {
-  c.value = v;
-  c.since = sim_.time();
-  c.timed_out = false;
+  c.latest = v;
+  c.arrived = true;
   ++received_;
   last_input_ = std::chrono::steady_clock::now();
   arrived_.notify_all();
@@ -141,9 +140,21 @@ void InputHold::store(Channel& c, const Eigen::VectorXd& v)
 
 void InputHold::interrupt()
 {
-  auto lock = guard_.forCallback();
+  std::lock_guard<std::mutex> lock(mailbox_);
   interrupted_ = true;
   arrived_.notify_all();
+}
+
+long InputHold::received() const
+{
+  std::lock_guard<std::mutex> lock(mailbox_);
+  return received_;
+}
+
+std::optional<std::chrono::steady_clock::time_point> InputHold::lastInput() const
+{
+  std::lock_guard<std::mutex> lock(mailbox_);
+  return last_input_;
 }
 
 bool InputHold::hasPublishers() const
@@ -156,16 +167,20 @@ bool InputHold::hasPublishers() const
 bool InputHold::waitForInput(std::unique_lock<std::mutex>& lock, long received,
                              std::chrono::steady_clock::duration timeout)
 {
-  // In slices, so that shutdown is noticed (nothing notifies then).
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (received_ == received && ros::ok() && !interrupted_)
+  // The guard is released while waiting, so that a service (a reset) can run meanwhile; the wait is in slices, so
+  // that shutdown is noticed (nothing notifies then).
+  lock.unlock();
+  bool got = false;
   {
-    const auto now = std::chrono::steady_clock::now();
-    if (now >= deadline)
-      return false;
-    arrived_.wait_until(lock, std::min(deadline, now + std::chrono::milliseconds(100)));
+    std::unique_lock<std::mutex> mailbox(mailbox_);
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    for (auto now = std::chrono::steady_clock::now();
+         received_ == received && ros::ok() && !interrupted_ && now < deadline; now = std::chrono::steady_clock::now())
+      arrived_.wait_until(mailbox, std::min(deadline, now + std::chrono::milliseconds(100)));
+    got = received_ != received;
   }
-  return received_ != received;
+  lock.lock();
+  return got;
 }
 
 void InputHold::expire(Channel& c, double now)
@@ -178,15 +193,26 @@ void InputHold::expire(Channel& c, double now)
   c.timed_out = true;
 }
 
-void InputHold::apply(const Eigen::VectorXd& pull)
+void InputHold::apply()
 {
+  {
+    std::lock_guard<std::mutex> lock(mailbox_);
+    for (Channel* c : {&applied_, &generalized_})
+      if (c->arrived)
+      {
+        c->value = c->latest;
+        c->since = sim_.time();
+        c->timed_out = false;
+        c->arrived = false;
+      }
+  }
   expire(applied_, sim_.time());
   expire(generalized_, sim_.time());
-  const bool pulling = pull.size() > 0;
+  const bool pulling = pull_.size() > 0;
   try
   {
     // Free when unchanged.
-    sim_.setInput(Input{applied_.value, pulling ? Eigen::VectorXd(generalized_.value + pull) : generalized_.value});
+    sim_.setInput(Input{applied_.value, pulling ? Eigen::VectorXd(generalized_.value + pull_) : generalized_.value});
     accepted_ = Input{applied_.value, generalized_.value};
   }
   catch (const std::invalid_argument& e)
@@ -201,13 +227,16 @@ void InputHold::apply(const Eigen::VectorXd& pull)
 
 void InputHold::clear()
 {
+  std::lock_guard<std::mutex> lock(mailbox_);
   for (Channel* c : {&applied_, &generalized_})
   {
     c->value.setZero();
     c->since = 0.0;
     c->timed_out = false;
+    c->arrived = false;
   }
   accepted_ = Input{applied_.value, generalized_.value};
+  pull_.resize(0);
   // A reset ends a lockstep wait: the answer to a sample from before it is not awaited.
   ++received_;
   arrived_.notify_all();

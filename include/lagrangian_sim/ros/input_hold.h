@@ -4,6 +4,10 @@
 // message is validated as it arrives and held (zero-order hold) until the next output boundary hands it to the
 // simulation; after input_timeout simulated seconds without a message an input falls back to zero. In lockstep the loop
 // waits, after each sample, for the input that answers it.
+//
+// A message is left in a mailbox of its own (a mutex held only to copy a vector in or out), not under the
+// StateGuard: a callback never waits for the loop's output step, and the loop, waiting in lockstep, is woken by the
+// message itself.
 #pragma once
 
 #include <chrono>
@@ -17,7 +21,6 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 
-#include "lagrangian_sim/ros/state_guard.h"
 #include "lagrangian_sim/integrators/simulation.h"
 
 namespace lagrangian_sim
@@ -26,28 +29,29 @@ class InputHold
 {
 public:
   /// Subscribes in nh's namespace; two inputs as one geometry_msgs/Vector3 when `inputs_are_planar_force`
-  /// (Presentation). `sim` and `guard` must outlive it.
-  InputHold(ros::NodeHandle& nh, Simulation& sim, StateGuard& guard, double input_timeout,
-            bool inputs_are_planar_force);
+  /// (Presentation). `sim` must outlive it.
+  InputHold(ros::NodeHandle& nh, Simulation& sim, double input_timeout, bool inputs_are_planar_force);
 
-  /// At a boundary, with the guard held: applies input_timeout and hands the held inputs to the simulation, with
-  /// `pull` (an interactive marker's generalised force; empty: none) added to the generalised force. Inputs the
+  /// At a boundary, with the guard held: takes the messages received since the last one, applies input_timeout and
+  /// hands the held inputs to the simulation, with the pull (setPull) added to the generalised force. Inputs the
   /// simulation refuses (a Q that overflows at this state) are dropped for the ones it had, with a warning.
-  void apply(const Eigen::VectorXd& pull = Eigen::VectorXd());
+  void apply();
+  /// With the guard held: the interactive markers' generalised force, added from the next apply() on (empty: none).
+  void setPull(Eigen::VectorXd pull) { pull_ = std::move(pull); }
   /// Back to zero inputs (reset), with the guard held; ends a wait for input.
   void clear();
-  /// Input messages accepted (and resets) so far, with the guard held.
-  long received() const { return received_; }
+  /// Input messages accepted (and resets) so far.
+  long received() const;
   /// With the guard held: a new input_timeout (a reconfiguration), from the next boundary on.
   void setTimeout(double input_timeout) { timeout_ = input_timeout; }
-  /// With the guard held: when the last input message was accepted (steady clock), or nullopt before the first.
-  std::optional<std::chrono::steady_clock::time_point> lastInput() const { return last_input_; }
+  /// When the last input message was accepted (steady clock), or nullopt before the first.
+  std::optional<std::chrono::steady_clock::time_point> lastInput() const;
   /// Ends any wait for input now and refuses to wait again: the node is stopping (a nodelet unloaded).
   void interrupt();
   /// Whether any node publishes to the input topics.
   bool hasPublishers() const;
   /// With the guard held by `lock`: releases it until a message after the first `received` ones is accepted, or
-  /// until `timeout` (wall) has passed, or ROS shuts down; true if one was.
+  /// until `timeout` (wall) has passed, or ROS shuts down; true if one was. The guard is held again on return.
   bool waitForInput(std::unique_lock<std::mutex>& lock, long received, std::chrono::steady_clock::duration timeout);
 
 private:
@@ -55,34 +59,39 @@ private:
   {
     ros::Subscriber subscriber;
     const char* what;       // for messages: "force", "generalised force"
-    Eigen::VectorXd value;  // held since `since` (simulated s)
+    Eigen::VectorXd value;  // held since `since` (simulated s): the loop's
     double since = 0.0;
     bool timed_out = false;
+    Eigen::VectorXd latest;  // the mailbox's (under its mutex): the last message, for the next boundary
+    bool arrived = false;    // latest is new since the last boundary
   };
-  /// Holds v on c if every entry is finite (with the guard taken), else warns and keeps what c held.
+  /// Holds v on c if every entry is finite, else warns and keeps what c held.
   void hold(Channel& c, const Eigen::VectorXd& v, const char* why_not);
   /// Holds a Float64MultiArray's data on c if it has one finite value per entry of c ("per" names them).
   void holdArray(Channel& c, const std::vector<double>& data, const char* per);
   /// Holds an `effort` message's efforts, by joint name, on the generalised force (the joints it does not name keep
   /// theirs) if every name is a coordinate's and every effort finite.
   void holdEfforts(const sensor_msgs::JointState& m);
-  /// v on c, with the guard held.
-  void store(Channel& c, const Eigen::VectorXd& v);
+  /// v into c's mailbox, with the mailbox's mutex held.
+  void post(Channel& c, const Eigen::VectorXd& v);
   void expire(Channel& c, double now);
 
   Simulation& sim_;
-  StateGuard& guard_;
   const std::string system_;
   double timeout_;
-  std::optional<std::chrono::steady_clock::time_point> last_input_;
-  bool interrupted_ = false;
   Channel applied_, generalized_;
-  Input accepted_;                        ///< the topics' part of the input the simulation last took (without the pull)
+  Input accepted_;                        ///< the topics' part of the input the simulation last took (no pull)
+  Eigen::VectorXd pull_;                  ///< setPull's
   ros::Subscriber effort_;                ///< efforts by name, into generalized_
   std::vector<std::string> coordinates_;  ///< the integrated model's coordinates, as `effort` names them
   std::vector<std::string> mimics_;       ///< its mimic joints, which `effort` may not name
-  long received_ = 0;
+
+  // The mailbox: what the callbacks leave for the loop.
+  mutable std::mutex mailbox_;
   std::condition_variable arrived_;
+  long received_ = 0;
+  bool interrupted_ = false;
+  std::optional<std::chrono::steady_clock::time_point> last_input_;
 };
 
 }  // namespace lagrangian_sim
