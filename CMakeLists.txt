@@ -461,7 +461,7 @@ if(CATKIN_ENABLE_TESTING)
   # The URDFs parse (check_urdf), match the committed files, and bad parameters are refused.
   add_test(NAME urdf_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_urdf.sh $<TARGET_FILE:${PROJECT_NAME}_robot_description> ${PROJECT_SOURCE_DIR})
   set_tests_properties(urdf_files PROPERTIES TIMEOUT 60)
-  # config/<system>.yaml and the README's parameter table are what the parameter tables give.
+  # config/<system>.yaml and docs/ros_interface.md's parameter table are what the parameter tables give.
   add_test(NAME generated_files COMMAND ${PROJECT_SOURCE_DIR}/test/check_generated.sh $<TARGET_FILE:${PROJECT_NAME}_system_info>
                                         ${PROJECT_SOURCE_DIR})
   set_tests_properties(generated_files PROPERTIES TIMEOUT 60)

@@ -24,6 +24,12 @@ It starts its own master on port 11399 and stops everything it started.
 measures only the fast mode against node_alone, in N interleaved rounds (default 3); with --before, also the node
 in DIR (a copy of an earlier build's <system>_node and liblagrangian_sim_*.so), so that a change is measured before
 and after in one run.
+
+  /usr/bin/python3 bench/node_bench.py --nodelets [--rounds N]
+
+measures the cart pendulum with cart_pendulum_controller as separate processes against both as nodelets in one
+manager, interleaved, N rounds: free-running and lockstep speed at real_time_factor 0, and the 1 kHz closed loop's
+p99 latency at real time.
 """
 import os
 import signal
@@ -325,6 +331,68 @@ def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_fact
             "real_time_factor": real_time_factor, "nodelet": nodelet}
 
 
+def closed_loop_speed(lockstep_timeout, nodelet, seconds=10.0):
+    """Simulated s per wall s of the cart pendulum with cart_pendulum_controller as its one subscriber, free-running
+    or in lockstep, at real_time_factor 0 and 100 Hz output: the simulator and the controller as separate processes
+    or as nodelets in one manager. The controller swings up with its force capped at 1e-9 N, so that the motion is
+    node_alone's; simulated time is read from get_energy 10 s apart, so that no third party takes the samples."""
+    ns = "bench_speed%d%s" % (int(1e3 * lockstep_timeout), "_nodelet" if nodelet else "")
+    rospy.set_param("/%s/simulator/initial_position" % ns, [0.0, 0.1])
+    manager = None
+    if nodelet:
+        manager = subprocess.Popen(["rosrun", "nodelet", "nodelet", "manager", "__ns:=/" + ns, "__name:=manager"],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    node = Node("cart_pendulum", ns, {"publish_rate": 100.0, "log_period": 0.0, "lockstep_timeout": lockstep_timeout,
+                                      "real_time_factor": 0.0, "publish_clock": "true"},
+                manager="/%s/manager" % ns if nodelet else None)
+    controller_params = ["__ns:=/" + ns, "__name:=controller", "_mode:=swing_up", "_max_force:=1e-9"]
+    controller_args = ([executable("cart_pendulum_controller")] if not nodelet else
+                       ["rosrun", "nodelet", "nodelet", "load", "lagrangian_sim/CartPendulumController",
+                        "/%s/manager" % ns]) + controller_params
+    controller = subprocess.Popen(controller_args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        wait_for("/%s/controller_status" % ns, ControllerStatus, timeout=30.0)
+        get_energy = rospy.ServiceProxy("/%s/get_energy" % ns, GetEnergy)
+        time.sleep(1.0)
+        t0, w0 = get_energy().energy.header.stamp.to_sec(), time.monotonic()
+        time.sleep(seconds)
+        t1, w1 = get_energy().energy.header.stamp.to_sec(), time.monotonic()
+        return (t1 - t0) / (w1 - w0)
+    finally:
+        controller.send_signal(signal.SIGINT)
+        controller.wait(5)
+        node.stop()
+        if manager:
+            manager.send_signal(signal.SIGINT)
+            manager.wait(10)
+
+
+def nodelet_rounds(rounds):
+    """One manager against separate processes, interleaved, `rounds` times: free-running and lockstep speed at
+    real_time_factor 0, and the 1 kHz closed loop's latency at real time."""
+    rows = {}
+    alone = []
+    for _ in range(rounds):
+        alone.append(node_alone("cart_pendulum"))
+        for nodelet in (False, True):
+            where = "one manager" if nodelet else "separate processes"
+            rows.setdefault(("free-running, real_time_factor 0: simulated s per wall s", where), []).append(
+                closed_loop_speed(0.0, nodelet))
+            rows.setdefault(("lockstep, real_time_factor 0: simulated s per wall s", where), []).append(
+                closed_loop_speed(0.1, nodelet))
+            loop = closed_loop_latency(1000.0, nodelet=nodelet)
+            rows.setdefault(("closed loop at 1 kHz, real time: p99 sample to force applied, ms", where), []).append(
+                loop["p99"])
+    median = lambda v: sorted(v)[len(v) // 2]  # noqa: E731
+    print("\ncart_pendulum with cart_pendulum_controller, %s, %d interleaved rounds (node_alone %s)"
+          % (time.strftime("%Y-%m-%d"), rounds, ", ".join("%.0f" % a for a in alone)))
+    print("| measurement | separate processes | one manager | manager / processes |\n|---|---|---|---|")
+    for what in dict.fromkeys(k[0] for k in rows):
+        a, b = rows[(what, "separate processes")], rows[(what, "one manager")]
+        print("| %s | %.3g (%s) | %.3g (%s) | %.2f |" % (what, median(a), ", ".join("%.3g" % v for v in a), median(b),
+                                                         ", ".join("%.3g" % v for v in b), median(b) / median(a)))
+
+
 def fast_only(system, rounds, before):
     """The fast mode against node_alone (and the node of an earlier build), interleaved, `rounds` times."""
     rows = {"node_alone": [], "node": [], "node (before)": []}
@@ -376,7 +444,8 @@ def main():
     if "--rounds" in argv:
         rounds = int(argv[argv.index("--rounds") + 1])
         del argv[argv.index("--rounds"):argv.index("--rounds") + 2]
-    argv = [a for a in argv if a != "--fast"]
+    nodelets = "--nodelets" in argv
+    argv = [a for a in argv if a not in ("--fast", "--nodelets")]
     system = argv[0] if argv else "cart_pendulum"
     core = subprocess.Popen(["rosmaster", "--core", "-p", str(PORT)], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
@@ -385,6 +454,9 @@ def main():
         rospy.init_node("node_bench", anonymous=True, disable_signals=True)
         if fast:
             fast_only(system, rounds, before)
+            return
+        if nodelets:
+            nodelet_rounds(rounds)
             return
         if system.endswith(".urdf"):
             robot(system)
@@ -418,7 +490,7 @@ def main():
         print("| flood of %.0f force msgs/s for 10 s: joint_states rate | %.2f Hz | 100 Hz |"
               % (fl["sent_rate"], fl["rate"]))
         print("| node resident memory before / after the flood | %d / %d KiB | no growth |" % (fl["rss0"], fl["rss1"]))
-        print("| start-up: process start to first joint_states (median of 5) | %.0f ms | < 1 s |" % (1e3 * st))
+        print("| start-up: process start to first joint_states (median of 5) | %.0f ms | < 300 ms |" % (1e3 * st))
         for loop in loops:
             mode = ("real_time_factor 0 (%.0f simulated s per wall s)" % loop["speed"]
                     if loop["real_time_factor"] == 0.0 else "real time")

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- The simulator of the system described by a file (see the README's "Your own system"): lagrangian_node with
-     ~system_file, in the namespace /$(arg ns). The file's parameters are the defaults; config:=FILE.yaml loads
-     overrides (and any node setting) into the node's private namespace. rviz:=true starts rviz with
+     ~system_file, in the namespace /$(arg ns), by default the system's name (the file's `name:`). The file's
+     parameters are the defaults; config:=FILE.yaml loads overrides (and any node setting) into the node's private
+     namespace. rviz:=true starts rviz with
      config/system.rviz (a sphere per particle, tf). The node broadcasts the particles' frames itself: they move as
      r_i(q, t), which no chain of one-coordinate joints reproduces. robot_description is set all the same, a link per
      particle on a floating joint (robot_state_publisher skips those), for rviz's RobotModel and other readers.
@@ -10,7 +11,9 @@
 <launch>
   <arg name="file" default="$(find lagrangian_sim)/system_files/double_pendulum.yaml" doc="the system file: a path or package:// URL"/>
   <arg name="urdf" default="" doc="a robot's URDF (an absolute path), the system instead of file: loaded into robot_description, which the node reads (~robot_description)"/>
-  <arg name="ns" default="system" doc="namespace of the node's topics and services"/>
+  <!-- The default namespace is the system's name: the file's top-level `name:` (a path or a package:// URL), or the
+       URDF's robot name. -->
+  <arg name="ns" default="$(eval (lambda s: s[1:].split(s[0])[0])(open(urdf).read().split('&lt;robot', 1)[1].split('name=', 1)[1].lstrip()) if urdf else [l.split(':', 1)[1].split('#')[0].strip(' \'&quot;') for l in open(find(file.split('/')[2]) + '/' + '/'.join(file.split('/')[3:]) if file.startswith('package://') else file).read().splitlines() if l.startswith('name:')][0])" doc="namespace of the node's topics and services; default: the system's name (the file's name:, or the URDF's robot name)"/>
   <arg name="config" default="" doc="a YAML file of private parameters (the file's parameters, initial state, settings); empty: none"/>
   <arg name="publish_rate" default="100.0" doc="output steps per simulated second, Hz (0.1 to 1e4)"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s (1e-3 to 1e3); 0 = as fast as possible"/>

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
-"""Energy, coordinate and constraint-force plots of one run of a system (called by scripts/plot, which sets up and
-builds first).
+"""Energy, coordinate and constraint-force plots of one run of a system (called by scripts/plot, which makes sure the
+build and matplotlib are there).
 
-    scripts/plot SYSTEM [SECONDS] [OUT.png] [--formulation minimal|constrained]
+    scripts/plot SYSTEM|FILE.yaml [SECONDS] [OUT.png] [--formulation minimal|constrained]
 
-Runs the node on its own master and its own /clock at 10x real time, pushes it with a known force from about
-t = 1 s to t = 2 s, records `energy` and `joint_states`, and writes a PNG: T, U, E = T + U and the input work W
+SYSTEM is a built-in system; FILE.yaml a system file (lagrangian_node runs it). Runs the node on its own master and
+its own /clock at 10x real time, pushes it with a known force from about t = 1 s to t = 2 s (a file's: 0.5 in the
+unit of its first coordinate's generalised force, on generalized_force), records `energy` and `joint_states`, and writes a PNG: T, U, E = T + U and the input work W
 against time (E - W stays at E(0): the work-energy balance), each coordinate against time, and, for a system with
 constraints, the constraint forces of `constraint_forces` (the rod's tension and the rail's normal force, the rope's
 tension) against time. --formulation constrained runs the node in the constrained formulation (IDA).
@@ -19,6 +20,7 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -32,10 +34,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import rospy  # noqa: E402
 from geometry_msgs.msg import Vector3  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
-from std_msgs.msg import Float64  # noqa: E402
+from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 from std_srvs.srv import Empty, SetBool  # noqa: E402
 
 from lagrangian_sim.msg import ConstraintForces, Energy  # noqa: E402
+from lagrangian_sim.srv import GetEquations  # noqa: E402
 
 TITLES = {"cart_pendulum": "Pendulum on a cart", "spring_pendulum": "Spring pendulum",
           "atwood_machine": "Atwood's machine"}
@@ -53,6 +56,15 @@ FORCE_LABELS = {"rail": "rail: normal force on the cart", "rod": "rod: tension (
                 "rope": "rope: tension"}
 
 
+def file_name(path):
+    """A system file's top-level `name:`, or its base name."""
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("name:"):
+                return line.split(":", 1)[1].split("#")[0].strip().strip("'\"")
+    return os.path.splitext(os.path.basename(path))[0]
+
+
 def main():
     args = list(sys.argv[1:])
     formulation = "minimal"
@@ -64,9 +76,18 @@ def main():
         del args[i:i + 2]
     system = args[0] if len(args) > 0 else "cart_pendulum"
     seconds = float(args[1]) if len(args) > 1 else 10.0
-    out = args[2] if len(args) > 2 else "%s_energy.png" % system
-    if system not in TITLES:
-        sys.exit("scripts/plot: unknown system '%s'; choose one of %s" % (system, ", ".join(TITLES)))
+    is_file = system.endswith((".yaml", ".yml"))
+    if is_file:
+        if not os.path.isfile(system):
+            sys.exit("scripts/plot: the system file '%s' cannot be read: no such file" % system)
+        system = os.path.abspath(system)
+        name = file_name(system)
+    elif system not in TITLES:
+        sys.exit("scripts/plot: unknown system '%s'; choose one of %s, or a system file (FILE.yaml)"
+                 % (system, ", ".join(TITLES)))
+    else:
+        name = system
+    out = args[2] if len(args) > 2 else "%s_energy.png" % name
     if not seconds > 2.0:
         sys.exit("scripts/plot: SECONDS must be more than 2 (the push lasts from 1 s to 2 s)")
     libexec = subprocess.run(["catkin_find", "--without-underlays", "--libexec", "lagrangian_sim"],
@@ -74,19 +95,35 @@ def main():
     core = subprocess.Popen(["rosmaster", "--core", "-p", str(PORT)], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     node = None
+    log = tempfile.TemporaryFile()
     try:
         time.sleep(1.5)
         rospy.init_node("plot", anonymous=True, disable_signals=True)
-        node = subprocess.Popen([os.path.join(libexec, system + "_node"), "__ns:=/plot", "__name:=simulator",
-                                 "_publish_clock:=true", "_real_time_factor:=10.0", "_publish_rate:=100.0",
-                                 "_log_period:=0.0", "_formulation:=" + formulation],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        command = ([os.path.join(libexec, "lagrangian_node"), "_system_file:=" + system] if is_file
+                   else [os.path.join(libexec, system + "_node"), "_formulation:=" + formulation])
+        node = subprocess.Popen(command + ["__ns:=/plot", "__name:=simulator", "_publish_clock:=true",
+                                           "_real_time_factor:=10.0", "_publish_rate:=100.0", "_log_period:=0.0"],
+                                stdout=subprocess.DEVNULL, stderr=log)
         lock = threading.Lock()
         energy, states, forces = {}, {}, {}
         recording = threading.Event()
         done = threading.Event()
-        msg_type, push, push_text = PUSH[system]
-        force = rospy.Publisher("/plot/force", msg_type, queue_size=1, tcp_nodelay=True)
+        try:
+            rospy.wait_for_service("/plot/get_equations", timeout=60.0)
+        except rospy.ROSException:
+            log.seek(0)
+            sys.exit("scripts/plot: the node did not start:\n" + log.read().decode(errors="replace")[-2000:])
+        equations = rospy.ServiceProxy("/plot/get_equations", GetEquations)()
+        if is_file:
+            coordinate = equations.coordinates[0]
+            push_value = [0.5] + [0.0] * (len(equations.coordinates) - 1)
+            msg_type, push, push_text = (Float64MultiArray, Float64MultiArray(data=push_value),
+                                         "0.5 on %s (generalized_force)" % coordinate)
+            topic = "/plot/generalized_force"
+        else:
+            msg_type, push, push_text = PUSH[system]
+            topic = "/plot/force"
+        force = rospy.Publisher(topic, msg_type, queue_size=1, tcp_nodelay=True)
         phase = [0]  # 0: before the push, 1: pushing, 2: after
 
         def on_energy(m):
@@ -110,7 +147,7 @@ def main():
                 force.publish(push)
             elif phase[0] == 1 and t >= 2.0:
                 phase[0] = 2
-                force.publish(type(push)())
+                force.publish(Float64MultiArray(data=[0.0] * len(push.data)) if is_file else type(push)())
             elif t >= seconds:
                 done.set()
 
@@ -149,7 +186,7 @@ def main():
             ft = sorted(forces)
             f = [forces[t] for t in ft]
         names = list(s[0].name)
-        plotted = CONSTRAINTS[system]
+        plotted = CONSTRAINTS[system] if not is_file else (list(f[0].names) if f else [])
         if plotted and not f:
             sys.exit("scripts/plot: no constraint_forces received")
         pushed = [t for t, m in zip(st, s) if any(abs(q) > 0.0 for q in m.effort)]
@@ -169,7 +206,8 @@ def main():
         ax.axvspan(*span, color="0.9", zorder=0, label="push: %s, t = %.2f to %.2f s" % ((push_text,) + span))
         ax.set_ylabel("energy (J)")
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-        title = "%s (%d samples, simulation time, %s formulation)" % (TITLES[system], len(s), formulation)
+        title = "%s (%d samples, simulation time, %s formulation)" % (
+            TITLES.get(system, equations.system), len(s), "the file's" if is_file else formulation)
         if stopped_at is not None:
             title += "\nthe node stopped at t = %.2f s (it left its domain or the integrator failed)" % stopped_at
         ax.set_title(title)
@@ -183,7 +221,7 @@ def main():
             ax = axes[-1]
             for k, name in enumerate(plotted):
                 i = list(f[0].names).index(name)
-                ax.plot(ft, [m.forces[i] for m in f], color="C%d" % (8 + k), label=FORCE_LABELS[name])
+                ax.plot(ft, [m.forces[i] for m in f], color="C%d" % (8 + k), label=FORCE_LABELS.get(name, name))
             ax.axvspan(*span, color="0.9", zorder=0)
             ax.set_ylabel("constraint force (N)")
             ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)

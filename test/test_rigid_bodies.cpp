@@ -253,7 +253,7 @@ TEST(RigidBodies, EveryBadBodyIsNamedWithItsPlace)
   const std::string head = "name: b\nparameters: {m: 1.0, L: 1.0}\ncoordinates: [{name: th}]\nbodies:\n";
   const auto bad = [&](const std::string& body, std::initializer_list<std::string> words)
   { expectInvalid([&] { parseSystemFile(head + body, "bad.yaml"); }, words); };
-  bad("  - {name: rod, mass: m, position: [0, 0], shape: {rod: L}}\n", {"bad.yaml:5:", "body 1 has no angle"});
+  bad("  - {name: rod, mass: m, position: [0, 0], shape: {rod: L}}\n", {"bad.yaml:5:", "body 'rod' has no angle"});
   bad("  - {name: rod, mass: m, position: [0, 0], angle: th}\n", {"bad.yaml:5:", "neither inertia", "nor a shape"});
   bad("  - {name: rod, mass: m, position: [0, 0], angle: th, shape: {cone: L}}\n",
       {"bad.yaml:5:", "body 'rod': unknown shape 'cone'", "rod (length), disk (radius) or box"});
@@ -282,7 +282,7 @@ TEST(RigidBodies, EveryBadBodyIsNamedWithItsPlace)
             "bodies: [{name: rod, mass: m, position: [0, 0], angle: th, inertia: m}]\n",
             "bad.yaml");
       },
-      {"bad.yaml:5:", "unknown key 'angle' in body 1", "orientation", "rotation"});
+      {"bad.yaml:5:", "unknown key 'angle' in body 'rod'", "orientation", "rotation"});
 }
 
 }  // namespace

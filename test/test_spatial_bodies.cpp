@@ -466,7 +466,7 @@ TEST(SpatialBodies, EveryBadSpatialBodyIsNamedWithItsPlace)
   const auto bad = [&](const std::string& body, std::initializer_list<std::string> words)
   { expectInvalid([&] { parseSystemFile(head + body, "bad.yaml"); }, words); };
   bad("  - {name: top, mass: m, position: [0, 0, 0], inertia: {ixx: m, iyy: m, izz: m}}\n",
-      {"bad.yaml:6:", "body 1 has no orientation", "nor rotation"});
+      {"bad.yaml:6:", "body 'top' has no orientation", "nor rotation"});
   bad("  - {name: top, mass: m, position: [0, 0, 0], " + turns +
           ", rotation: [[1]], inertia: {ixx: m, iyy: m, izz: m}}\n",
       {"bad.yaml:6:", "has both orientation and rotation"});

@@ -146,6 +146,10 @@ TEST(SystemFile, EveryBadInputIsNamedWithItsPlace)
   bad(with("position: [x, 0]", "position: [0, 0]"), {"mass matrix is singular"});
   bad(with("mass: m,", "mass: m*x,"), {"'x'", "unknown symbol", "mass"});
   bad(with("potential:", "kinetic: 0\npotential:"), {"bad.yaml:9:", "unknown key 'kinetic'"});
+  // A slip of the keyboard: the nearest key is suggested; an entry with a name is named by it.
+  bad(with("potential:", "potental:"), {"bad.yaml:9:", "unknown key 'potental'", "did you mean 'potential'?"});
+  bad(with("{name: p, mass: m", "{name: p, mas: m"), {"unknown key 'mas' in particle 'p'", "did you mean 'mass'?"});
+  bad(with("{name: p, mass: m", "{name: p, charge: m"), {"unknown key 'charge' in particle 'p' (known:"});
   bad(with("name: bead", "name: 3bead"), {"'3bead'", "must be a name"});
   bad(std::string(kGood) + "initial_position: [0, 1]\n", {"initial_position", "list of 1 numbers"});
   bad(std::string(kGood) + "constraints: [x]\n", {"bad.yaml:10:", "constraint 1 must be a mapping"});
@@ -771,7 +775,7 @@ TEST(SystemFile, ConstraintsAreKeptWithMultipliers)
   bad("initial_velocity: [0.0, 0.0]", "initial_velocity: [0.0, 1.0]",
       {"bad.yaml:25:", "initial_velocity leaves the constraint 'rod'"});
   bad("f: (l^2", "f: x_dot + (l^2", {"bad.yaml:19:", "constraint 'rod': f", "unknown symbol 'x_dot'"});
-  bad("{name: rod, f:", "{name: rod}\n  - {name: rod2, f:", {"bad.yaml:19:", "constraint 1 has no f"});
+  bad("{name: rod, f:", "{name: rod}\n  - {name: rod2, f:", {"bad.yaml:19:", "constraint 'rod' has no f"});
   bad("constraints:           # f(q) = 0, each kept with its multiplier lambda_<name>\n",
       "constraints:\n  - {name: x_is_y, f: x - y}\n", {"2 constraints on 2 coordinates leave no freedom"});
   bad("{name: rod, f:", "{name: bob, f:", {"bad.yaml:19:", "'bob' is used twice"});

@@ -100,7 +100,7 @@ TEST(Unilateral, BadEntriesAreRefusedWithTheirPlace)
   expect(hemisphere("x"), "unilateral constraint 'surface': restitution");
   std::string unknown = hemisphere();
   unknown.replace(unknown.find("description: the smooth"), 11, "direction: ");
-  expect(unknown, "unilateral constraint 1");
+  expect(unknown, "unknown key 'direction' in unilateral constraint 'surface'");
   std::string nameless = hemisphere();
   nameless.replace(nameless.find("name: surface, "), 15, "");
   expect(nameless, "unilateral constraint 1 has no name");

@@ -30,7 +30,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
       model_(models.minimal),
       settings_(settings),
       sim_(models, settings.formulation, settings.integrator, settings.initial),
-      inputs_(nh_, sim_, guard_, settings.input_timeout, models.presentation.inputs_are_planar_force),
+      inputs_(nh_, sim_, settings.input_timeout, models.presentation.inputs_are_planar_force),
       frames_(*model_, settings_),
       diagnostics_(nh_, private_nh_, private_nh_.getNamespace())
 {
@@ -189,7 +189,9 @@ void SimulatorNode::boundary(std::unique_lock<std::mutex>& lock)
   const long received = inputs_.received();
   try
   {
-    inputs_.apply(pull_ ? pull_->boundary() : Eigen::VectorXd());
+    if (pull_)
+      inputs_.setPull(pull_->boundary());
+    inputs_.apply();
     publishSample();
     if (pull_)
       pull_->publishIfDue(stamp());

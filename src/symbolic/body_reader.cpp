@@ -36,7 +36,7 @@ void SystemFileReader::readBodies()
   for (std::size_t b = 0; b < bodies_.size(); ++b)
   {
     const YAML::Node body = bodies_[b];
-    const std::string what = "body " + std::to_string(b + 1);
+    const std::string what = YamlReader::entry(body, "body", b);
     if (dim_ == 2)
       r_.keys(body, what, {"name", "mass", "position", "angle", "inertia", "shape", "description"});
     else

@@ -170,7 +170,7 @@ void SystemFileReader::readCoordinates()
   for (std::size_t j = 0; j < coordinates.size(); ++j)
   {
     const YAML::Node c = coordinates[j];
-    const std::string what = "coordinate " + std::to_string(j + 1);
+    const std::string what = YamlReader::entry(c, "coordinate", j);
     r_.keys(c, what, {"name", "unit", "domain", "stops", "description"});
     if (!c["name"])
       r_.fail(c, what + " has no name");
@@ -238,7 +238,7 @@ void SystemFileReader::readInputNames()
             "or {name, generalized_force}");
   for (std::size_t k = 0; k < inputs.size(); ++k)
   {
-    const std::string what = "input " + std::to_string(k + 1);
+    const std::string what = YamlReader::entry(inputs[k], "input", k);
     r_.keys(inputs[k], what,
             {"name", "particle", "body", "force", "point", "torque", "body_torque", "generalized_force", "unit",
              "description"});
@@ -261,7 +261,7 @@ void SystemFileReader::readParticles()
   for (std::size_t i = 0; i < particles_.size(); ++i)
   {
     const YAML::Node particle = particles_[i];
-    const std::string what = "particle " + std::to_string(i + 1);
+    const std::string what = YamlReader::entry(particle, "particle", i);
     r_.keys(particle, what, {"name", "mass", "position", "description"});
     for (const char* key : {"name", "mass", "position"})
       if (!particle[key])
@@ -382,7 +382,7 @@ void SystemFileReader::readConstraints()
   for (std::size_t k = 0; k < constraints.size(); ++k)
   {
     const YAML::Node c = constraints[k];
-    const std::string what = "constraint " + std::to_string(k + 1);
+    const std::string what = YamlReader::entry(c, "constraint", k);
     r_.keys(c, what, {"name", "f", "description", "force_direction", "force"});
     for (const char* key : {"name", "f"})
       if (!c[key])
@@ -422,7 +422,7 @@ void SystemFileReader::readUnilateralConstraints()
   for (std::size_t k = 0; k < list.size(); ++k)
   {
     const YAML::Node c = list[k];
-    const std::string what = "unilateral constraint " + std::to_string(k + 1);
+    const std::string what = YamlReader::entry(c, "unilateral constraint", k);
     r_.keys(c, what, {"name", "f", "restitution", "description", "force_direction", "force"});
     for (const char* key : {"name", "f"})
       if (!c[key])
@@ -506,7 +506,7 @@ void SystemFileReader::readVelocityConstraints()
   for (std::size_t k = 0; k < velocity.size(); ++k)
   {
     const YAML::Node c = velocity[k];
-    const std::string what = "velocity constraint " + std::to_string(k + 1);
+    const std::string what = YamlReader::entry(c, "velocity constraint", k);
     r_.keys(c, what, {"name", "coefficients", "term", "description", "force_direction", "force"});
     for (const char* key : {"name", "coefficients"})
       if (!c[key])

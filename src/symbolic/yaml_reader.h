@@ -19,6 +19,38 @@
 
 namespace lagrangian_sim
 {
+/// The one of `names` nearest `typed` by edit distance (Levenshtein's: insertions, deletions, substitutions), if it
+/// is near enough to be a slip (at most a third of the longer name's letters, and at most 3), else empty.
+inline std::string nearestName(const std::string& typed, const std::vector<std::string>& names)
+{
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const std::string& name : names)
+  {
+    std::vector<std::size_t> row(name.size() + 1);
+    for (std::size_t j = 0; j <= name.size(); ++j)
+      row[j] = j;
+    for (std::size_t i = 1; i <= typed.size(); ++i)
+    {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= name.size(); ++j)
+      {
+        const std::size_t above = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (typed[i - 1] == name[j - 1] ? 0 : 1)});
+        diagonal = above;
+      }
+    }
+    const std::size_t d = row[name.size()];
+    if (d < best_distance && d <= std::min<std::size_t>(3, std::max(typed.size(), name.size()) / 3))
+    {
+      best = name;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
 // Where a node is, and what went wrong there: "<source>:<line>:<column>: <what>" (1-based, as editors count).
 class YamlReader
 {
@@ -45,6 +77,15 @@ public:
     throw std::invalid_argument(place(at) + ": " + what);
   }
 
+  /// How a list's entry is named in messages: "<kind> '<its name>'" where it has a name, else "<kind> <number>"
+  /// (from 1).
+  static std::string entry(const YAML::Node& n, const std::string& kind, std::size_t index)
+  {
+    if (n.IsMap() && n["name"] && n["name"].IsScalar())
+      return kind + " '" + n["name"].as<std::string>() + "'";
+    return kind + " " + std::to_string(index + 1);
+  }
+
   // The keys of a mapping, each one of `allowed`.
   void keys(const YAML::Node& map, const std::string& what, const std::vector<std::string>& allowed) const
   {
@@ -58,7 +99,9 @@ public:
         std::string list;
         for (const auto& a : allowed)
           list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, "unknown key '" + key + "' in " + what + " (known: " + list + ")");
+        const std::string nearest = nearestName(key, allowed);
+        fail(kv.first, "unknown key '" + key + "' in " + what +
+                           (nearest.empty() ? "" : ": did you mean '" + nearest + "'?") + " (known: " + list + ")");
       }
     }
   }

@@ -4,7 +4,8 @@
 //   rosrun lagrangian_sim system_info SYSTEM --config   the default config/SYSTEM.yaml (values, symbols, units,
 //                                                       domains and descriptions from the table); for a system
 //                                                       file or a URDF (--urdf ROBOT.urdf) its parameters likewise
-//   rosrun lagrangian_sim system_info --readme-table    the README's table of every system's parameters
+//   rosrun lagrangian_sim system_info --parameter-table  the table of every system's parameters, for
+//                                                       docs/ros_interface.md
 //   rosrun lagrangian_sim system_info --list            the built-in systems' names, one a line
 //
 // scripts/update_config writes both into the tree; the test generated_files fails when the committed ones differ.
@@ -22,7 +23,7 @@ using namespace lagrangian_sim;
 namespace
 {
 const char* const kUsage =
-    "usage: system_info SYSTEM --config | system_info --readme-table | system_info --list\n"
+    "usage: system_info SYSTEM --config | system_info --parameter-table | system_info --list\n"
     "  SYSTEM: cart_pendulum, spring_pendulum or atwood_machine, a system file FILE.yaml, or a robot's URDF\n"
     "          (--urdf ROBOT.urdf)\n";
 
@@ -119,7 +120,7 @@ std::string backticks(std::string text)
   return text;
 }
 
-void readmeTable(std::ostream& out)
+void parameterTable(std::ostream& out)
 {
   out << "| system | parameter | symbol | unit | default | allowed | what |\n|---|---|---|---|---|---|---|\n";
   for (const std::string& system : BuiltInSystems::nameList())
@@ -159,8 +160,8 @@ int main(int argc, char** argv)
   const std::vector<std::string> args(argv + 1, argv + argc);
   try
   {
-    if (args.size() == 1 && args[0] == "--readme-table")
-      readmeTable(std::cout);
+    if (args.size() == 1 && args[0] == "--parameter-table")
+      parameterTable(std::cout);
     else if (args.size() == 1 && args[0] == "--list")
       for (const std::string& name : BuiltInSystems::nameList())
         std::cout << name << "\n";
