@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/screenshot end to end: the PNG exists, has the asked size, is not one flat colour, shows the cart's blue box
 # (so rviz drew the markers), and no Xvfb or rviz process is left behind. Then across a reset under /clock
-# (--reset): rviz, on /use_sim_time, shows the cart after simulated time went back to 0 as it did before. Exit 77 (CTest's skip code here) where
+# (--reset): rviz, on /use_sim_time, shows the cart after simulated time went back to 0 as it did before. Then
+# mid-pull (--pull): the pull's orange arrow and the dragged marker are drawn. Exit 77 (CTest's skip code here) where
 # Xvfb, rviz, ImageMagick or xdotool is missing (scripts/setup --screenshot installs them).
 #   test/check_screenshot.sh DEVEL_SPACE
 set -uo pipefail
@@ -52,6 +53,21 @@ if awk -v a="$after_blue" -v b="$before_blue" 'BEGIN { exit !(b > 0.002 && a > 0
   echo "ok: across a reset under /clock the cart covers $before_blue of the 3-D view before and $after_blue after"
 else
   echo "FAIL: the cart covers $before_blue of the 3-D view before the reset and $after_blue after"
+  status=1
+fi
+shoot "$1" "$work/pull.png" --pull bob 0.4 0 -0.3
+# The arrow's orange, rgb(1, 0.45, 0) lit, and the marker's amber, rgb(1, 0.75, 0.1) at alpha 0.6 over the dark
+# background: each covers some of the 3-D view.
+colourFraction() {
+  convert "$1" -gravity east -crop 60%x100%+0+0 +repage -fuzz "$3" -fill black +opaque "$2" -fill white -opaque "$2" \
+    -format '%[fx:mean]' info:
+}
+arrow="$(colourFraction "$work/pull.png" 'rgb(255,115,0)' 15%)"
+marker="$(colourFraction "$work/pull.png" 'rgb(155,121,33)' 10%)"
+if awk -v a="$arrow" -v m="$marker" 'BEGIN { exit !(a > 0.0002 && m > 0.0005) }'; then
+  echo "ok: mid-pull the arrow covers $arrow and the dragged marker $marker of the 3-D view"
+else
+  echo "FAIL: mid-pull the arrow covers $arrow (> 0.0002) and the marker $marker (> 0.0005) of the 3-D view"
   status=1
 fi
 after="$(pgrep -x 'Xvfb|rviz' | sort)"

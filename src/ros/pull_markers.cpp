@@ -301,13 +301,14 @@ void PullMarkers::publishIfDue(const ros::Time& stamp)
   header.stamp = stamp;
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    // The dragged marker is the mouse's; rviz would ignore the pose anyway while it drags it.
-    if (static_cast<int>(i) == pulled_ || (points[i] - shown_[i]).norm() <= 1e-9)
+    // The dragged marker at the pull's target: the server takes a drag's poses itself, but not from a second client
+    // within a second of another's (by ros::Time, which under /clock can be that close to 0 after a reset).
+    const Eigen::Vector3d at = static_cast<int>(i) == pulled_ ? pull_.target : points[i];
+    if ((at - shown_[i]).norm() <= 1e-9)
       continue;
-    server_->setPose(names_[i], pose(points[i]), header);
-    shown_[i] = points[i];
+    server_->setPose(names_[i], pose(at), header);
+    shown_[i] = at;
   }
-  // Also what the server took from rviz's feedback (a dragged marker's pose, for the other viewers).
   server_->applyChanges();
 
   if (pulled_ < 0 && !arrow_shown_)
