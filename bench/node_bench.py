@@ -266,6 +266,30 @@ def flood(system, seconds=10.0, rate=10000.0):
         node.stop()
 
 
+class ClosedLoop:
+    """The cart pendulum's simulator and cart_pendulum_controller in namespace ns, as separate processes or as
+    nodelets in one manager (<ns>/manager); stopped in reverse."""
+
+    def __init__(self, ns, params, controller_params, nodelet):
+        self.manager = None
+        if nodelet:
+            self.manager = subprocess.Popen(["rosrun", "nodelet", "nodelet", "manager", "__ns:=/" + ns,
+                                             "__name:=manager"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.node = Node("cart_pendulum", ns, params, manager="/%s/manager" % ns if nodelet else None)
+        args = ([executable("cart_pendulum_controller")] if not nodelet else
+                ["rosrun", "nodelet", "nodelet", "load", "lagrangian_sim/CartPendulumController", "/%s/manager" % ns])
+        self.controller = subprocess.Popen(args + ["__ns:=/" + ns, "__name:=controller"] + controller_params,
+                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    def stop(self):
+        self.controller.send_signal(signal.SIGINT)
+        self.controller.wait(5)
+        self.node.stop()
+        if self.manager:
+            self.manager.send_signal(signal.SIGINT)
+            self.manager.wait(10)
+
+
 def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_factor=1.0, nodelet=False):
     """cart_pendulum_controller balancing the cart pendulum: from a joint_states sample to the first sample whose
     applied force (effort[0], the held F) is the one the controller computed from it (controller_status carries the
@@ -273,18 +297,6 @@ def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_fact
     real_time_factor 0 the stamps are simulated time (publish_clock), and the speed is simulated s per wall s."""
     ns = "bench_loop%d_%d%s" % (int(rate), int(1e3 * lockstep_timeout), "_nodelet" if nodelet else "")
     rospy.set_param("/%s/simulator/initial_position" % ns, [0.0, 0.1])
-    manager = None
-    if nodelet:  # the simulator and the controller in one manager
-        manager = subprocess.Popen(["rosrun", "nodelet", "nodelet", "manager", "__ns:=/" + ns, "__name:=manager"],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    node = Node("cart_pendulum", ns, {"publish_rate": rate, "log_period": 0.0, "lockstep_timeout": lockstep_timeout,
-                                      "real_time_factor": real_time_factor,
-                                      "publish_clock": "true" if real_time_factor == 0.0 else "false"},
-                manager="/%s/manager" % ns if nodelet else None)
-    node_args = [executable("cart_pendulum_controller"), "__ns:=/" + ns, "__name:=controller", "_mode:=balance"]
-    if nodelet:
-        node_args = ["rosrun", "nodelet", "nodelet", "load", "lagrangian_sim/CartPendulumController",
-                     "/%s/manager" % ns, "__ns:=/" + ns, "__name:=controller", "_mode:=balance"]
     lock = threading.Lock()
     applied = []   # (stamp, effort[0])
     answered = []  # (stamp of the sample answered, force)
@@ -299,19 +311,16 @@ def closed_loop_latency(rate, seconds=10.0, lockstep_timeout=0.0, real_time_fact
     subs = [rospy.Subscriber("/%s/joint_states" % ns, JointState, on_state, queue_size=100000, tcp_nodelay=True),
             rospy.Subscriber("/%s/controller_status" % ns, ControllerStatus, on_status, queue_size=100000,
                              tcp_nodelay=True)]
-    controller = subprocess.Popen(node_args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    loop = ClosedLoop(ns, {"publish_rate": rate, "log_period": 0.0, "lockstep_timeout": lockstep_timeout,
+                           "real_time_factor": real_time_factor,
+                           "publish_clock": "true" if real_time_factor == 0.0 else "false"}, ["_mode:=balance"], nodelet)
     try:
         wait_for("/%s/controller_status" % ns, ControllerStatus, timeout=30.0)
         time.sleep(seconds)
         with lock:
             states, statuses = list(applied), list(answered)
     finally:
-        controller.send_signal(signal.SIGINT)
-        controller.wait(5)
-        node.stop()
-        if manager:
-            manager.send_signal(signal.SIGINT)
-            manager.wait(10)
+        loop.stop()
         for sub in subs:
             sub.unregister()
     speed = (states[-1][0] - states[0][0]) / seconds if len(states) > 1 else 0.0
@@ -335,21 +344,14 @@ def closed_loop_speed(lockstep_timeout, nodelet, seconds=10.0):
     """Simulated s per wall s of the cart pendulum with cart_pendulum_controller as its one subscriber, free-running
     or in lockstep, at real_time_factor 0 and 100 Hz output: the simulator and the controller as separate processes
     or as nodelets in one manager. The controller swings up with its force capped at 1e-9 N, so that the motion is
-    node_alone's; simulated time is read from get_energy 10 s apart, so that no third party takes the samples."""
+    node_alone's; simulated time is read from get_energy 10 s apart, so that no third party takes the samples.
+    /use_sim_time is true, as cart_pendulum_control.launch sets it with publish_clock."""
     ns = "bench_speed%d%s" % (int(1e3 * lockstep_timeout), "_nodelet" if nodelet else "")
     rospy.set_param("/%s/simulator/initial_position" % ns, [0.0, 0.1])
-    manager = None
-    if nodelet:
-        manager = subprocess.Popen(["rosrun", "nodelet", "nodelet", "manager", "__ns:=/" + ns, "__name:=manager"],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    node = Node("cart_pendulum", ns, {"publish_rate": 100.0, "log_period": 0.0, "lockstep_timeout": lockstep_timeout,
-                                      "real_time_factor": 0.0, "publish_clock": "true"},
-                manager="/%s/manager" % ns if nodelet else None)
-    controller_params = ["__ns:=/" + ns, "__name:=controller", "_mode:=swing_up", "_max_force:=1e-9"]
-    controller_args = ([executable("cart_pendulum_controller")] if not nodelet else
-                       ["rosrun", "nodelet", "nodelet", "load", "lagrangian_sim/CartPendulumController",
-                        "/%s/manager" % ns]) + controller_params
-    controller = subprocess.Popen(controller_args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rospy.set_param("/use_sim_time", True)
+    loop = ClosedLoop(ns, {"publish_rate": 100.0, "log_period": 0.0, "lockstep_timeout": lockstep_timeout,
+                           "real_time_factor": 0.0, "publish_clock": "true"}, ["_mode:=swing_up", "_max_force:=1e-9"],
+                      nodelet)
     try:
         wait_for("/%s/controller_status" % ns, ControllerStatus, timeout=30.0)
         get_energy = rospy.ServiceProxy("/%s/get_energy" % ns, GetEnergy)
@@ -359,12 +361,8 @@ def closed_loop_speed(lockstep_timeout, nodelet, seconds=10.0):
         t1, w1 = get_energy().energy.header.stamp.to_sec(), time.monotonic()
         return (t1 - t0) / (w1 - w0)
     finally:
-        controller.send_signal(signal.SIGINT)
-        controller.wait(5)
-        node.stop()
-        if manager:
-            manager.send_signal(signal.SIGINT)
-            manager.wait(10)
+        loop.stop()
+        rospy.delete_param("/use_sim_time")
 
 
 def nodelet_rounds(rounds):

@@ -27,10 +27,14 @@ shoot() {
   exit 1
 }
 # The fraction of the 3-D view (the right part of the window; the Displays panel on the left has blue labels of its
-# own) in the cart's colour: an RGB (0.2, 0.4, 0.9) box, lit, so within a fuzz.
+# own) within a fuzz of a colour.
+colourFraction() {
+  convert "$1" -gravity east -crop 60%x100%+0+0 +repage -fuzz "$3" -fill black +opaque "$2" -fill white -opaque "$2" \
+    -format '%[fx:mean]' info:
+}
+# The cart's colour: an RGB (0.2, 0.4, 0.9) box, lit, so within a fuzz.
 cartFraction() {
-  convert "$1" -gravity east -crop 60%x100%+0+0 +repage -fuzz 12% -fill black +opaque 'rgb(51,102,230)' \
-    -fill white -opaque 'rgb(51,102,230)' -format '%[fx:mean]' info:
+  colourFraction "$1" 'rgb(51,102,230)' 12%
 }
 shoot "$1" "$work/shot.png"
 status=0
@@ -58,10 +62,6 @@ fi
 shoot "$1" "$work/pull.png" --pull bob 0.4 0 -0.3
 # The arrow's orange, rgb(1, 0.45, 0) lit, and the marker's amber, rgb(1, 0.75, 0.1) at alpha 0.6 over the dark
 # background: each covers some of the 3-D view.
-colourFraction() {
-  convert "$1" -gravity east -crop 60%x100%+0+0 +repage -fuzz "$3" -fill black +opaque "$2" -fill white -opaque "$2" \
-    -format '%[fx:mean]' info:
-}
 arrow="$(colourFraction "$work/pull.png" 'rgb(255,115,0)' 15%)"
 marker="$(colourFraction "$work/pull.png" 'rgb(155,121,33)' 10%)"
 if awk -v a="$arrow" -v m="$marker" 'BEGIN { exit !(a > 0.0002 && m > 0.0005) }'; then

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <boost/make_shared.hpp>
 #include <geometry_msgs/Vector3.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
@@ -31,11 +32,13 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, double input_timeout,
   generalized_.value = Eigen::VectorXd::Zero(dof);
   accepted_ = Input{applied_.value, generalized_.value};
 
+  ros::NodeHandle on_queue(nh);
+  on_queue.setCallbackQueue(&queue_);
   // Queue size 1: under the zero-order hold only the latest input before a boundary matters, and a flood of
   // messages cannot grow memory. No Nagle delay on inputs.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   if (inputs == 1)
-    applied_.subscriber = nh.subscribe<std_msgs::Float64>(
+    applied_.subscriber = on_queue.subscribe<std_msgs::Float64>(
         "force", 1,
         [this](const std_msgs::Float64ConstPtr& m)
         { hold(applied_, Eigen::VectorXd::Constant(1, m->data), "a non-finite force"); },
@@ -43,7 +46,7 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, double input_timeout,
   else if (inputs == 2 && inputs_are_planar_force)
     // World x and z are the notes' e_x and e_y; y is out of the plane and has no effect, but a non-finite one is a
     // bad message like any other.
-    applied_.subscriber = nh.subscribe<geometry_msgs::Vector3>(
+    applied_.subscriber = on_queue.subscribe<geometry_msgs::Vector3>(
         "force", 1,
         [this](const geometry_msgs::Vector3ConstPtr& m)
         {
@@ -52,10 +55,10 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, double input_timeout,
         },
         ros::VoidConstPtr(), hints);
   else if (inputs >= 2)
-    applied_.subscriber = nh.subscribe<std_msgs::Float64MultiArray>(
+    applied_.subscriber = on_queue.subscribe<std_msgs::Float64MultiArray>(
         "force", 1, [this](const std_msgs::Float64MultiArrayConstPtr& m) { holdArray(applied_, m->data, "input"); },
         ros::VoidConstPtr(), hints);
-  generalized_.subscriber = nh.subscribe<std_msgs::Float64MultiArray>(
+  generalized_.subscriber = on_queue.subscribe<std_msgs::Float64MultiArray>(
       "generalized_force", 1,
       [this](const std_msgs::Float64MultiArrayConstPtr& m) { holdArray(generalized_, m->data, "coordinate"); },
       ros::VoidConstPtr(), hints);
@@ -63,8 +66,31 @@ InputHold::InputHold(ros::NodeHandle& nh, Simulation& sim, double input_timeout,
     coordinates_.push_back(c.name);
   for (const SystemDescription::FollowingJoint& f : model.description().following_joints)
     mimics_.push_back(f.name);
-  effort_ = nh.subscribe<sensor_msgs::JointState>(
+  effort_ = on_queue.subscribe<sensor_msgs::JointState>(
       "effort", 1, [this](const sensor_msgs::JointStateConstPtr& m) { holdEfforts(*m); }, ros::VoidConstPtr(), hints);
+}
+
+InputHold::~InputHold()
+{
+  // Before queue_ goes (it is declared after them).
+  applied_.subscriber.shutdown();
+  generalized_.subscriber.shutdown();
+  effort_.shutdown();
+}
+
+namespace
+{
+/// Wakes a loop waiting on the input queue (a reset, a stop), and does nothing else.
+class Wake final : public ros::CallbackInterface
+{
+public:
+  CallResult call() override { return Success; }
+};
+}  // namespace
+
+void InputHold::wake()
+{
+  queue_.addCallback(boost::make_shared<Wake>());
 }
 
 void InputHold::holdEfforts(const sensor_msgs::JointState& m)
@@ -135,14 +161,15 @@ void InputHold::post(Channel& c, const Eigen::VectorXd& v)
   c.arrived = true;
   ++received_;
   last_input_ = std::chrono::steady_clock::now();
-  arrived_.notify_all();
 }
 
 void InputHold::interrupt()
 {
-  std::lock_guard<std::mutex> lock(mailbox_);
-  interrupted_ = true;
-  arrived_.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(mailbox_);
+    interrupted_ = true;
+  }
+  wake();
 }
 
 long InputHold::received() const
@@ -168,19 +195,20 @@ bool InputHold::waitForInput(std::unique_lock<std::mutex>& lock, long received,
                              std::chrono::steady_clock::duration timeout)
 {
   // The guard is released while waiting, so that a service (a reset) can run meanwhile; the wait is in slices, so
-  // that shutdown is noticed (nothing notifies then).
+  // that shutdown is noticed (nothing wakes the queue then).
   lock.unlock();
-  bool got = false;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  const auto waiting = [&]
   {
-    std::unique_lock<std::mutex> mailbox(mailbox_);
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    for (auto now = std::chrono::steady_clock::now();
-         received_ == received && ros::ok() && !interrupted_ && now < deadline; now = std::chrono::steady_clock::now())
-      arrived_.wait_until(mailbox, std::min(deadline, now + std::chrono::milliseconds(100)));
-    got = received_ != received;
-  }
+    std::lock_guard<std::mutex> mailbox(mailbox_);
+    return received_ == received && !interrupted_;
+  };
+  for (auto now = std::chrono::steady_clock::now(); waiting() && ros::ok() && now < deadline;
+       now = std::chrono::steady_clock::now())
+    queue_.callAvailable(ros::WallDuration(std::min(0.1, std::chrono::duration<double>(deadline - now).count())));
   lock.lock();
-  return got;
+  std::lock_guard<std::mutex> mailbox(mailbox_);
+  return received_ != received;
 }
 
 void InputHold::expire(Channel& c, double now)
@@ -195,6 +223,7 @@ void InputHold::expire(Channel& c, double now)
 
 void InputHold::apply()
 {
+  queue_.callAvailable();  // the messages since the last boundary, into the mailbox
   {
     std::lock_guard<std::mutex> lock(mailbox_);
     for (Channel* c : {&applied_, &generalized_})
@@ -239,7 +268,7 @@ void InputHold::clear()
   pull_.resize(0);
   // A reset ends a lockstep wait: the answer to a sample from before it is not awaited.
   ++received_;
-  arrived_.notify_all();
+  wake();
 }
 
 }  // namespace lagrangian_sim

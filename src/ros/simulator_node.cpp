@@ -248,15 +248,29 @@ bool SimulatorNode::awaitInput(std::unique_lock<std::mutex>& lock, long received
   return true;
 }
 
+void SimulatorNode::publishClock(const ros::Time& now)
+{
+  if (!settings_.publish_clock)
+    return;
+  // At most one a millisecond of wall time, and always when time goes back (a reset). As fast as possible a step
+  // takes microseconds, and every /clock message wakes a thread in every process on /use_sim_time (roscpp's own
+  // /clock subscription), the nodelet manager this node runs in too; the samples carry each step's time in their
+  // stamps regardless.
+  const auto wall = std::chrono::steady_clock::now();
+  if (clock_published_ && now >= last_clock_ && wall - last_clock_wall_ < kClockPeriod)
+    return;
+  rosgraph_msgs::Clock c;
+  c.clock = now;
+  clock_pub_.publish(c);
+  clock_published_ = true;
+  last_clock_ = now;
+  last_clock_wall_ = wall;
+}
+
 void SimulatorNode::publishSample()
 {
   const ros::Time now = stamp();
-  if (settings_.publish_clock)
-  {
-    rosgraph_msgs::Clock c;
-    c.clock = now;
-    clock_pub_.publish(c);
-  }
+  publishClock(now);
   // Under simulated time (publish_clock) a paused or failed node's time stands still. A sample stamped like the last
   // one would be a second state at the same instant, which every tf2 listener drops with a TF_REPEATED_DATA warning
   // per frame (some 200 a second at 100 Hz): publish nothing until time moves. /clock goes on, the markers too (rviz

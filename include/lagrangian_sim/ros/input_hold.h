@@ -5,19 +5,21 @@
 // simulation; after input_timeout simulated seconds without a message an input falls back to zero. In lockstep the loop
 // waits, after each sample, for the input that answers it.
 //
-// A message is left in a mailbox of its own (a mutex held only to copy a vector in or out), not under the
-// StateGuard: a callback never waits for the loop's output step, and the loop, waiting in lockstep, is woken by the
-// message itself.
+// The input topics have a callback queue of their own, which the loop drains at each boundary (and waits on, in
+// lockstep): a message wakes no thread (in a nodelet manager, neither the manager's dispatcher nor a worker), and with
+// a queue of one per topic only the latest message of each is deserialised and checked, after the step it arrived
+// in. A checked message is left in a mailbox (a mutex held only to copy a vector in or out).
 #pragma once
 
 #include <chrono>
 #include <optional>
-#include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 
@@ -31,6 +33,9 @@ public:
   /// Subscribes in nh's namespace; two inputs as one geometry_msgs/Vector3 when `inputs_are_planar_force`
   /// (Presentation). `sim` must outlive it.
   InputHold(ros::NodeHandle& nh, Simulation& sim, double input_timeout, bool inputs_are_planar_force);
+  ~InputHold();
+  InputHold(const InputHold&) = delete;
+  InputHold& operator=(const InputHold&) = delete;
 
   /// At a boundary, with the guard held: takes the messages received since the last one, applies input_timeout and
   /// hands the held inputs to the simulation, with the pull (setPull) added to the generalised force. Inputs the
@@ -46,7 +51,8 @@ public:
   void setTimeout(double input_timeout) { timeout_ = input_timeout; }
   /// When the last input message was accepted (steady clock), or nullopt before the first.
   std::optional<std::chrono::steady_clock::time_point> lastInput() const;
-  /// Ends any wait for input now and refuses to wait again: the node is stopping (a nodelet unloaded).
+  /// Ends any wait for input now and refuses to wait again (from any thread): the node is stopping (a nodelet
+  /// unloaded).
   void interrupt();
   /// Whether any node publishes to the input topics.
   bool hasPublishers() const;
@@ -75,6 +81,8 @@ private:
   /// v into c's mailbox, with the mailbox's mutex held.
   void post(Channel& c, const Eigen::VectorXd& v);
   void expire(Channel& c, double now);
+  /// Ends a wait on queue_ (from any thread).
+  void wake();
 
   Simulation& sim_;
   const std::string system_;
@@ -86,9 +94,10 @@ private:
   std::vector<std::string> coordinates_;  ///< the integrated model's coordinates, as `effort` names them
   std::vector<std::string> mimics_;       ///< its mimic joints, which `effort` may not name
 
+  ros::CallbackQueue queue_;  ///< the subscriptions', drained by the loop (apply, waitForInput)
+
   // The mailbox: what the callbacks leave for the loop.
   mutable std::mutex mailbox_;
-  std::condition_variable arrived_;
   long received_ = 0;
   bool interrupted_ = false;
   std::optional<std::chrono::steady_clock::time_point> last_input_;

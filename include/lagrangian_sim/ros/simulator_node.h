@@ -48,10 +48,10 @@ public:
   ~SimulatorNode();
 
   /// Runs until shutdown or stop(): wait for the next output boundary, apply the inputs received, publish the
-  /// sample, integrate one output step. Subscriptions and services are served meanwhile by another thread (a
-  /// spinner of its own with own_spinner, the nodelet manager's otherwise), so that no message or request, however
-  /// large or frequent, holds up the schedule (deserialising it happens there, without the lock), and no schedule,
-  /// however far behind, starves them.
+  /// sample, integrate one output step. The input topics are drained here, at each boundary (InputHold); the other
+  /// subscriptions and the services are served meanwhile by another thread (a spinner of its own with own_spinner,
+  /// the nodelet manager's otherwise), so that no request, however large or frequent, holds up the schedule
+  /// (deserialising it happens there, without the lock), and no schedule, however far behind, starves them.
   void run(bool own_spinner = true);
   /// Makes run() return at the next boundary (from any thread).
   void stop();
@@ -65,6 +65,9 @@ private:
   /// count before it), then applies it. Whether the step should go on (no reset came in meanwhile).
   bool awaitInput(std::unique_lock<std::mutex>& lock, long received);
   void publishSample();
+  /// /clock at `now`, at most every kClockPeriod of wall time (with publish_clock).
+  void publishClock(const ros::Time& now);
+  static constexpr std::chrono::milliseconds kClockPeriod{1};
   void integrateStep();
   void logStatus();
   ros::Time stamp() const;
@@ -93,6 +96,9 @@ private:
   RunControl run_;
   ros::Time last_stamp_;    // of the last sample published
   bool published_ = false;  // a sample has been published (last_stamp_ is meaningful)
+  ros::Time last_clock_;    // of the last /clock message
+  std::chrono::steady_clock::time_point last_clock_wall_;
+  bool clock_published_ = false;
 
   ros::Publisher joint_states_pub_, energy_pub_, constraint_forces_pub_, constraint_events_pub_, clock_pub_;
   long contact_events_ = 0;  // one-sided constraints' events published, for /diagnostics
