@@ -706,20 +706,30 @@ Eigen::MatrixXd CompiledModel::particleJacobian(const Eigen::VectorXd& q) const
 Eigen::Matrix<double, 3, Eigen::Dynamic> CompiledModel::pointJacobianInWorld(const Eigen::VectorXd& q, double t,
                                                                              int point) const
 {
+  return pointKinematicsInWorld(q, t, point).jacobian;
+}
+
+Model::PointKinematics CompiledModel::pointKinematicsInWorld(const Eigen::VectorXd& q, double t, int point) const
+{
   if (point < 0 || point >= points_)
     throw std::out_of_range(system_.description.name + ": no point " + std::to_string(point) + " (it has " +
                             std::to_string(points_) + ")");
   CompiledWorkspace w(*this);
   const int d = system_.dimension;
-  const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0) + d * points_;
+  const double* k = run(w, system_.kinematics, t, q.data(), nullptr, nullptr, 0);
+  PointKinematics out;
+  std::vector<Eigen::Vector3d> points;
+  pointsFrom(k, points);
+  out.at = points[static_cast<std::size_t>(point)];
   // The notes' plane (x, y) is the world x-z plane.
   const std::array<int, 3> world_row = d == 3 ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, -1, 1};
-  Eigen::Matrix<double, 3, Eigen::Dynamic> j = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n_);
+  const double* jacobian = k + d * points_;
+  out.jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n_);
   for (int axis = 0; axis < 3; ++axis)
     if (world_row[axis] >= 0)
       for (int c = 0; c < n_; ++c)
-        j(axis, c) = k[(d * point + world_row[axis]) * n_ + c];
-  return j;
+        out.jacobian(axis, c) = jacobian[(d * point + world_row[axis]) * n_ + c];
+  return out;
 }
 
 std::string CompiledModel::stateViolation(ModelWorkspace& workspace, const double* q, const double* qd, double t,

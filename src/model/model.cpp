@@ -142,6 +142,12 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> Model::pointJacobianInWorld(const Eigen
   return j;
 }
 
+Model::PointKinematics Model::pointKinematicsInWorld(const Eigen::VectorXd& q, double t, int point) const
+{
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian = pointJacobianInWorld(q, t, point);
+  return {pointsInWorld(q, t).at(static_cast<std::size_t>(point)), std::move(jacobian)};
+}
+
 std::vector<Eigen::Vector3d> Model::pointsInWorld(const Eigen::VectorXd& q, double) const
 {
   std::vector<Eigen::Vector3d> out;

@@ -7,9 +7,10 @@ namespace lagrangian_sim
 {
 PullForce pullForce(const Model& model, const State& state, double t, const PointPull& pull)
 {
-  const Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian = model.pointJacobianInWorld(state.position, t, pull.point);
+  const Model::PointKinematics point = model.pointKinematicsInWorld(state.position, t, pull.point);
+  const Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian = point.jacobian;
   PullForce out;
-  out.at = model.pointsInWorld(state.position, t).at(static_cast<std::size_t>(pull.point));
+  out.at = point.at;
   out.force = pull.stiffness * (pull.target - out.at) - pull.damping * (jacobian * state.velocity);
   const double magnitude = out.force.norm();
   if (magnitude > pull.max_force)

@@ -131,6 +131,7 @@ public:
   std::vector<Eigen::Vector3d> pointsInWorld(const Eigen::VectorXd& q, double t) const override;
   Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobianInWorld(const Eigen::VectorXd& q, double t,
                                                                 int point) const override;
+  PointKinematics pointKinematicsInWorld(const Eigen::VectorXd& q, double t, int point) const override;
   /// One run of the kinematics program for both.
   void pointsAndRotationsInWorld(const Eigen::VectorXd& q, double t, std::vector<Eigen::Vector3d>& points,
                                  std::vector<Eigen::Matrix3d>& rotations) const override;

@@ -290,6 +290,14 @@ public:
   /// std::out_of_range for a point the model does not have. The planar particleJacobian(q)'s rows by default.
   virtual Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobianInWorld(const Eigen::VectorXd& q, double t,
                                                                         int point) const;
+  /// The point r_i and its Jacobian together (one run of a compiled model's kinematics): what a force on the point
+  /// needs.
+  struct PointKinematics
+  {
+    Eigen::Vector3d at;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;
+  };
+  virtual PointKinematics pointKinematicsInWorld(const Eigen::VectorXd& q, double t, int point) const;
   /// Each planar rigid body's angle phi_b(q, t) (rad, counterclockwise from e_x): none without bodies.
   /// std::logic_error for bodies in space, which have rotations.
   virtual std::vector<double> bodyAngles(const Eigen::VectorXd& q, double t) const;
